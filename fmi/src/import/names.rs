@@ -1,0 +1,48 @@
+//! "Did you mean …?" for variable names: the candidates within a small edit distance, best first.
+
+/// Up to five names close to `name` (Levenshtein distance ≤ max(2, len/3)), or containing it.
+pub fn close_matches<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let limit = (name.chars().count() / 3).max(2);
+    let mut scored: Vec<(usize, String)> = candidates
+        .filter_map(|c| {
+            let d = distance(name, c);
+            let contains = c.contains(name)
+                || (name.len() > 3 && c.ends_with(name.rsplit('.').next().unwrap_or(name)));
+            (d <= limit || contains).then(|| (d, c.to_string()))
+        })
+        .collect();
+    scored.sort();
+    scored.into_iter().take(5).map(|(_, c)| c).collect()
+}
+
+fn distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn suggests_typos_and_suffixes() {
+        let names = ["vehicle.mass", "vehicle.speed", "steering.ratio"];
+        assert_eq!(
+            super::close_matches("vehicle.mas", names.into_iter()),
+            vec!["vehicle.mass"]
+        );
+        assert_eq!(
+            super::close_matches("speed", names.into_iter()),
+            vec!["vehicle.speed"]
+        );
+        assert!(super::close_matches("zzzzzzzz", names.into_iter()).is_empty());
+    }
+}

@@ -1,0 +1,88 @@
+//! The `.fmu` packager: a zip (Deflate, no ZIP64, forward slashes, regular files only) holding
+//! `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so` and `documentation/index.html`.
+
+use std::fs::File;
+use std::io::Write;
+use std::path::Path;
+
+use zip::CompressionMethod;
+use zip::write::SimpleFileOptions;
+
+use crate::documentation::index_html;
+use crate::guid::guid;
+use crate::model_description::{from_info, utc_timestamp};
+use crate::variables::ModelInfo;
+
+/// Errors while packaging.
+#[derive(Debug, thiserror::Error)]
+pub enum PackageError {
+    /// The variable table breaks an FMI rule.
+    #[error("the variable table is invalid:\n  {}", .0.join("\n  "))]
+    InvalidTable(Vec<String>),
+    /// File-system error, naming the path.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file involved.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// Zip or XML writing failed.
+    #[error("{0}")]
+    Write(String),
+}
+
+/// Write `out` (a `.fmu`) from the model's table, its compiled shared library and extra HTML for the
+/// documentation page. Returns the modelDescription XML that went into it.
+pub fn package(
+    info: &ModelInfo,
+    shared_library: &Path,
+    docs_html: &str,
+    out: &Path,
+) -> Result<String, PackageError> {
+    let problems = info.validate();
+    if !problems.is_empty() {
+        return Err(PackageError::InvalidTable(problems));
+    }
+    let io = |path: &Path| {
+        let path = path.display().to_string();
+        move |source| PackageError::Io { path, source }
+    };
+    let xml = from_info(info, &utc_timestamp())
+        .to_xml()
+        .map_err(|e| PackageError::Write(e.to_string()))?;
+    let binary = std::fs::read(shared_library).map_err(io(shared_library))?;
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+    }
+    let tmp = out.with_extension("fmu.partial");
+    let file = File::create(&tmp).map_err(io(&tmp))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .large_file(false)
+        .unix_permissions(0o644);
+    let html = index_html(info, &guid(info), docs_html);
+    let entries: [(String, &[u8]); 3] = [
+        ("modelDescription.xml".into(), xml.as_bytes()),
+        (
+            format!("binaries/linux64/{}.so", info.model_identifier),
+            &binary,
+        ),
+        ("documentation/index.html".into(), html.as_bytes()),
+    ];
+    for (name, bytes) in entries.iter() {
+        let opts = if name.ends_with(".so") {
+            options.unix_permissions(0o755)
+        } else {
+            options
+        };
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| PackageError::Write(format!("{name}: {e}")))?;
+        zip.write_all(bytes).map_err(io(Path::new(name)))?;
+    }
+    zip.finish()
+        .map_err(|e| PackageError::Write(e.to_string()))?;
+    std::fs::rename(&tmp, out).map_err(io(out))?;
+    Ok(xml)
+}

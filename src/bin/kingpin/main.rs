@@ -1,0 +1,54 @@
+//! The `kingpin` command-line tool: package the FMU, print its modelDescription, and simulate any FMI
+//! 2.0 Co-Simulation FMU through `fmi::import`.
+
+mod build_fmu;
+mod simulate;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "kingpin",
+    version,
+    about = "Suspension-steering-handling FMU and robust optimiser"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Package target/<profile>/libkingpin.so as an FMI 2.0 Co-Simulation FMU.
+    BuildFmu {
+        /// Where to write the FMU.
+        #[arg(long, default_value = "target/fmu/kingpin.fmu")]
+        out: PathBuf,
+        /// The compiled FMU library (default: libkingpin.so next to this executable).
+        #[arg(long)]
+        library: Option<PathBuf>,
+    },
+    /// Print the modelDescription.xml of the kingpin FMU.
+    Describe,
+    /// Simulate an FMU (default: target/fmu/kingpin.fmu) and write the outputs as CSV.
+    Simulate(simulate::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::BuildFmu { out, library } => build_fmu::run(&out, library),
+        Command::Describe => build_fmu::describe(),
+        Command::Simulate(args) => simulate::run(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("kingpin: error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
