@@ -500,6 +500,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2GetFMUstate`: a deep copy; reuses `*existing` when it is one of ours.
+    // Dereferences `state` only once it is found among the live states this instance owns.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn get_state(&mut self, existing: *mut Snapshot<M>) -> Result<*mut Snapshot<M>, Status> {
         let mut snap = self.snap.clone();
         snap.fsm = self.fsm;
@@ -519,6 +521,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2SetFMUstate`.
+    // Dereferences `state` only once it is found among the live states this instance owns.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn set_state(&mut self, state: *mut Snapshot<M>) -> Status {
         if !self.owns(state) {
             return self
@@ -533,6 +537,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2FreeFMUstate`.
+    // Dereferences `state` only once it is found among the live states this instance owns.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn free_state(&mut self, state: *mut Snapshot<M>) -> Status {
         if state.is_null() {
             return Status::Ok;
@@ -551,6 +557,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2SerializeFMUstate` bytes of `state`.
+    // Dereferences `state` only once it is found among the live states this instance owns.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize_state(&self, state: *mut Snapshot<M>) -> Result<Vec<u8>, Status> {
         if !self.owns(state) {
             return Err(

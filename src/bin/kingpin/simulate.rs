@@ -177,7 +177,7 @@ pub fn run(args: &Args) -> Result<()> {
     let start = args.start_time.or(de.start_time).unwrap_or(0.0);
     let stop = args.stop_time.or(de.stop_time).unwrap_or(start + 1.0);
     let step = args.step.or(de.step_size).unwrap_or((stop - start) / 500.0);
-    if !(step > 0.0) || !(stop > start) {
+    if !(step.is_finite() && step > 0.0 && stop.is_finite() && stop > start) {
         bail!(
             "need stop time > start time and a positive step (got start {start}, stop {stop}, step {step})"
         );

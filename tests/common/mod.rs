@@ -1,0 +1,85 @@
+//! Helpers shared by the integration tests: locate the freshly built `libkingpin.so`, package it as a
+//! `.fmu` once per test binary, and run an instance to a given point.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+use fmi::import::{Fmu, Instance};
+
+/// `target/<profile>/libkingpin.so`, built by cargo alongside the test binaries.
+pub fn library() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable path");
+    let dir = exe
+        .parent()
+        .and_then(|d| d.parent())
+        .expect("target/<profile>");
+    dir.join("libkingpin.so")
+}
+
+/// The kingpin FMU packaged from the current build (one per test binary).
+pub fn fmu_path() -> PathBuf {
+    static PATH: OnceLock<PathBuf> = OnceLock::new();
+    PATH.get_or_init(|| {
+        let exe = std::env::current_exe().expect("test executable path");
+        let name = exe
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .into_owned();
+        let out = library().with_file_name(format!("test-fmu/{name}/kingpin.fmu"));
+        fmi::package::package(
+            &kingpin::fmu::model_info(),
+            &library(),
+            kingpin::fmu::DOCUMENTATION,
+            &out,
+        )
+        .expect("package the FMU");
+        out
+    })
+    .clone()
+}
+
+/// Load the packaged FMU.
+pub fn load() -> Fmu {
+    Fmu::load(&fmu_path()).expect("load the kingpin FMU")
+}
+
+/// Instantiate, set `reals` by name, and initialise at t = 0.
+pub fn start(fmu: &Fmu, name: &str, reals: &[(&str, f64)], manoeuvre: i32) -> Instance {
+    let mut inst = fmu.instantiate(name, false).expect("instantiate");
+    inst.setup_experiment(0.0, None).expect("setup");
+    for (n, v) in reals {
+        inst.set_real_by_name(n, *v).expect("set start value");
+    }
+    let (vr, _) = inst.lookup("manoeuvre").expect("manoeuvre variable");
+    inst.set_integer(&[vr], &[manoeuvre])
+        .expect("set manoeuvre");
+    inst.enter_initialization_mode().expect("enter init");
+    inst.exit_initialization_mode().expect("exit init");
+    inst
+}
+
+/// Value references of every Real output, in modelDescription order.
+pub fn output_vrs(fmu: &Fmu) -> Vec<u32> {
+    fmu.model_description()
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi::variables::Causality::Output && v.real.is_some())
+        .map(|v| v.value_reference)
+        .collect()
+}
+
+/// Step `n` times by `h` from `t0`, returning every output after every step.
+pub fn run(inst: &mut Instance, vrs: &[u32], t0: f64, h: f64, n: usize) -> Vec<Vec<f64>> {
+    let mut rows = Vec::with_capacity(n);
+    for k in 0..n {
+        let t = t0 + k as f64 * h;
+        inst.do_step(t, h).expect("step");
+        let mut v = vec![0.0; vrs.len()];
+        inst.get_real(vrs, &mut v).expect("get");
+        rows.push(v);
+    }
+    rows
+}

@@ -1,0 +1,175 @@
+//! The FMU's outside: exactly the 34 FMI symbols, a committed modelDescription that matches the code,
+//! start values in the XML equal to what the compiled FMU reports, and a writer/reader round trip.
+
+mod common;
+
+use fmi::model_description::{ModelDescription, from_info};
+use fmi::variables::Causality;
+
+const FMI2_CS_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+#[test]
+fn shared_library_exports_exactly_the_34_fmi_functions() {
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(common::library())
+        .output()
+        .expect("run nm");
+    assert!(out.status.success());
+    let mut ours: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(str::to_string))
+        .collect();
+    ours.sort();
+    let mut want: Vec<String> = FMI2_CS_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    want.sort();
+    assert_eq!(ours, want);
+}
+
+fn strip_date(xml: &str) -> String {
+    xml.lines()
+        .map(|l| match l.find("generationDateAndTime=\"") {
+            Some(i) => {
+                let rest = &l[i + 23..];
+                let end = rest.find('"').map_or(0, |e| e);
+                format!("{}{}", &l[..i], &rest[end + 1..])
+            }
+            None => l.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn committed_model_description_is_current() {
+    let committed = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    ))
+    .expect("modelDescription/modelDescription.xml is committed");
+    let generated = from_info(&kingpin::fmu::model_info(), "2000-01-01T00:00:00Z")
+        .to_xml()
+        .expect("xml");
+    assert!(
+        strip_date(&committed) == strip_date(&generated),
+        "modelDescription/modelDescription.xml is stale: regenerate it with\n  cargo run -q -- describe > modelDescription/modelDescription.xml"
+    );
+}
+
+#[test]
+fn variable_table_obeys_the_standard() {
+    assert_eq!(kingpin::fmu::model_info().validate(), Vec::<String>::new());
+}
+
+#[test]
+fn reader_reads_back_what_the_writer_wrote() {
+    let md = from_info(&kingpin::fmu::model_info(), "2026-01-01T00:00:00Z");
+    let back = ModelDescription::from_xml(&md.to_xml().expect("xml")).expect("read");
+    assert_eq!(back, md);
+}
+
+#[test]
+fn xml_start_values_equal_what_the_compiled_fmu_reports() {
+    let fmu = common::load();
+    let md = fmu.model_description().clone();
+    let mut inst = fmu.instantiate("starts", false).expect("instantiate");
+    inst.setup_experiment(0.0, None).expect("setup");
+    inst.enter_initialization_mode().expect("init");
+    let mut checked = 0;
+    for v in &md.model_variables.variables {
+        if let Some(start) = v.real.as_ref().and_then(|r| r.start) {
+            let mut x = [f64::NAN];
+            inst.get_real(&[v.value_reference], &mut x).expect("get");
+            assert_eq!(x[0], start, "{}", v.name);
+            checked += 1;
+        }
+        if let Some(start) = v.enumeration.as_ref().and_then(|e| e.start) {
+            let mut x = [0];
+            inst.get_integer(&[v.value_reference], &mut x).expect("get");
+            assert_eq!(x[0], start, "{}", v.name);
+            checked += 1;
+        }
+    }
+    assert!(checked > 30);
+    // The Logan preset, read independently of the table.
+    assert_eq!(
+        inst.get_real_by_name("vehicle.mass").expect("mass"),
+        kingpin::model::logan::MASS.value
+    );
+    assert_eq!(
+        inst.get_real_by_name("vehicle.wheelbase").expect("L"),
+        2.630
+    );
+}
+
+#[test]
+fn model_structure_lists_every_output_and_exactly_the_initial_unknowns() {
+    let md = common::load().model_description().clone();
+    let vars = &md.model_variables.variables;
+    let outputs: Vec<u32> = md
+        .model_structure
+        .outputs
+        .as_ref()
+        .map(|o| o.unknowns.iter().map(|u| u.index).collect())
+        .unwrap_or_default();
+    let want: Vec<u32> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i as u32 + 1)
+        .collect();
+    assert_eq!(outputs, want);
+    let initial: Vec<u32> = md
+        .model_structure
+        .initial_unknowns
+        .as_ref()
+        .map(|o| o.unknowns.iter().map(|u| u.index).collect())
+        .unwrap_or_default();
+    let want: Vec<u32> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            )
+        })
+        .map(|(i, _)| i as u32 + 1)
+        .collect();
+    assert_eq!(initial, want);
+}
