@@ -1,5 +1,7 @@
 //! The FMU's outside: exactly the 34 FMI symbols, a committed modelDescription that matches the code,
 //! start values in the XML equal to what the compiled FMU reports, and a writer/reader round trip.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 

@@ -1,6 +1,8 @@
 //! Running the FMU: parallel instances are independent, FMU states reproduce trajectories bit for
 //! bit (also after serialization into a fresh instance), corrupt state bytes are rejected, and
 //! thousands of instantiate/free and load/unload cycles neither crash nor grow memory.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 

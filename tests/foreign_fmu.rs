@@ -1,6 +1,8 @@
 //! The importer on an FMU that kingpin did not build: a first-order lag written in C
 //! (`tests/foreign_fmu/first_order_lag.c`), compiled with the system C compiler, zipped with a
 //! hand-written modelDescription, and checked against the analytic step response.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use std::io::Write;
 use std::path::PathBuf;

@@ -1,6 +1,8 @@
 //! FMI 2.0 §4.2.4 walked call by call, and every kind of misuse: each forbidden call must return
 //! fmi2Error with a log message, each allowed one must not be refused — and nothing may crash. The
 //! calls run in a child process, so a crash fails the test instead of killing the runner.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 

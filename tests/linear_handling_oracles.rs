@@ -1,0 +1,133 @@
+//! The linear 3-DOF model against closed forms (vehicle-notes §4.4): the steady yaw-rate gain
+//! u/(L + K u²), the roll gradient m_s h/(K_φ − m_s g h), and — with the roll coupling removed — the
+//! 2-DOF bicycle's natural frequency and damping. The FMU run is checked against the same oracle.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use kingpin::model::linear_handling::{G, LinearParams, system};
+use nalgebra::Matrix2;
+
+fn logan() -> LinearParams {
+    use kingpin::model::logan::*;
+    LinearParams {
+        mass: MASS.value,
+        sprung_mass: SPRUNG_MASS.value,
+        wheelbase: WHEELBASE.value,
+        cg_to_front: CG_TO_FRONT.value,
+        roll_arm: ROLL_ARM.value,
+        yaw_inertia: YAW_INERTIA.value,
+        roll_inertia: ROLL_INERTIA.value,
+        roll_yaw_product: 0.0,
+        track_front: TRACK_FRONT.value,
+        track_rear: TRACK_REAR.value,
+        wheel_rate_front: WHEEL_RATE_FRONT.value,
+        wheel_rate_rear: WHEEL_RATE_REAR.value,
+        damping_front: DAMPING_FRONT.value,
+        damping_rear: DAMPING_REAR.value,
+        arb_front: ARB_FRONT.value,
+        arb_rear: ARB_REAR.value,
+        cornering_front: CORNERING_FRONT.value,
+        cornering_rear: CORNERING_REAR.value,
+        roll_steer_front: 0.0,
+        roll_steer_rear: 0.0,
+        roll_rate_slip_front: 0.0,
+        roll_rate_slip_rear: 0.0,
+        camber_thrust_front: 0.0,
+        camber_thrust_rear: 0.0,
+        overturning_front: 0.0,
+        overturning_rear: 0.0,
+    }
+}
+
+#[test]
+fn steady_state_matches_the_closed_forms() {
+    let p = logan();
+    let k = p.understeer_gradient();
+    for u in [10.0, 20.0, 30.0, 40.0] {
+        let sys = system(&p, u).expect("system");
+        let x = sys.steady_state(0.01).expect("steady state");
+        let gain = x[1] / 0.01;
+        let oracle = u / (p.wheelbase + k * u * u);
+        assert!(
+            (gain / oracle - 1.0).abs() < 1e-9,
+            "u = {u}: {gain} vs {oracle}"
+        );
+        let ay = u * x[1];
+        let roll_gradient = x[2] / ay;
+        let msh = p.sprung_mass * p.roll_arm;
+        let oracle = msh / (p.roll_stiffness() - msh * G);
+        assert!(
+            (roll_gradient / oracle - 1.0).abs() < 1e-9,
+            "{roll_gradient} vs {oracle}"
+        );
+    }
+    // The notes' Logan figures: K = 3.34e-3 rad/(m/s²), 5.19 1/s at 80 km/h (vehicle-notes §2, §3.2).
+    assert!((k - 3.34e-3).abs() < 0.01e-3, "{k}");
+}
+
+#[test]
+fn without_roll_coupling_the_yaw_modes_are_the_bicycle_ones() {
+    let mut p = logan();
+    p.roll_arm = 0.0;
+    let (m, iz, a, b, cf, cr) = (
+        p.mass,
+        p.yaw_inertia,
+        p.cg_to_front,
+        p.cg_to_rear(),
+        p.cornering_front,
+        p.cornering_rear,
+    );
+    for u in [15.0, 22.2, 35.0] {
+        let sys = system(&p, u).expect("system");
+        let yaw = Matrix2::new(sys.a[(0, 0)], sys.a[(0, 1)], sys.a[(1, 0)], sys.a[(1, 1)]);
+        let (tr, det) = (yaw.trace(), yaw.determinant());
+        let (wn, zeta) = (det.sqrt(), -tr / (2.0 * det.sqrt()));
+        let l = a + b;
+        let wn2 = cf * cr * l * l / (m * iz * u * u) + (b * cr - a * cf) / iz;
+        let two_zeta_wn = (cf + cr) / (m * u) + (a * a * cf + b * b * cr) / (iz * u);
+        assert!((wn / wn2.sqrt() - 1.0).abs() < 1e-3, "ω_n at {u}");
+        assert!(
+            (zeta / (two_zeta_wn / (2.0 * wn2.sqrt())) - 1.0).abs() < 1e-3,
+            "ζ at {u}"
+        );
+        // The roll block is decoupled: the yaw–sideslip rows take nothing from φ or p.
+        assert_eq!(sys.a[(0, 2)], 0.0);
+        assert_eq!(sys.a[(1, 3)], 0.0);
+    }
+}
+
+#[test]
+fn fmu_step_steer_settles_on_the_oracle_gain() {
+    let fmu = common::load();
+    let u = 25.0;
+    let mut inst = common::start(
+        &fmu,
+        "gain",
+        &[("vehicle.speed", u), ("manoeuvre.step.amplitude", 0.3)],
+        2,
+    );
+    for k in 0..800 {
+        inst.do_step(k as f64 * 0.01, 0.01).expect("step");
+    }
+    let r = inst.get_real_by_name("handling.yaw_rate").expect("r");
+    let delta = inst
+        .get_real_by_name("steering.road_wheel_angle")
+        .expect("δ");
+    let k = inst
+        .get_real_by_name("handling.understeer_gradient")
+        .expect("K");
+    let p = logan();
+    assert!((k - p.understeer_gradient()).abs() < 1e-15);
+    let oracle = u / (p.wheelbase + k * u * u);
+    assert!(
+        (r / delta / oracle - 1.0).abs() < 1e-4,
+        "{} vs {oracle}",
+        r / delta
+    );
+    let ay = inst
+        .get_real_by_name("handling.lateral_acceleration")
+        .expect("ay");
+    assert!((ay - u * r).abs() < 1e-4 * ay.abs(), "steady a_y = u r");
+}

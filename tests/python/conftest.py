@@ -1,0 +1,22 @@
+"""Shared fixtures for the FMPy tests: the FMU under test and the kingpin binary (both built by
+scripts/test before pytest runs)."""
+import os
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="session")
+def fmu():
+    path = pathlib.Path(os.environ.get("KINGPIN_FMU", ROOT / "target/fmu/kingpin.fmu"))
+    assert path.is_file(), f"{path} missing: run scripts/test (it builds the FMU first)"
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def kingpin_bin():
+    path = pathlib.Path(os.environ.get("KINGPIN_BIN", ROOT / "target/release/kingpin"))
+    assert path.is_file(), f"{path} missing"
+    return str(path)

@@ -1,0 +1,116 @@
+"""The kingpin FMU in a real importer, FMPy: `fmpy validate` is clean, `fmpy simulate` runs the default
+experiment, `simulate_fmu` with an input signal equals the same run through kingpin's own importer
+to 1e-12, and parameters set through FMPy move the results the way vehicle dynamics says."""
+import csv
+import math
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+FMPY = str(pathlib.Path(sys.executable).parent / "fmpy")
+
+
+def test_fmpy_validate_reports_no_problem(fmu):
+    assert validate_fmu(fmu) == []
+    out = subprocess.run([FMPY, "validate", fmu], capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "No problems found" in out.stdout
+
+
+def test_fmpy_simulate_runs_the_default_experiment(fmu, tmp_path):
+    csv_path = tmp_path / "default.csv"
+    out = subprocess.run([FMPY, "simulate", fmu, "--output-file", str(csv_path)], capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = list(csv.DictReader(open(csv_path)))
+    assert float(rows[-1]["time"]) == 5.0
+    # The default manoeuvre is a step steer: the car must end up turning left.
+    assert float(rows[-1]["handling.yaw_rate"]) > 0.1
+
+
+def steering_signal():
+    t = np.round(np.arange(0.0, 5.0 + 1e-9, 0.01), 10)
+    u = 0.4 * np.sin(2 * math.pi * 0.5 * t) * (t > 0.5)
+    signal = np.zeros(len(t), dtype=[("time", np.float64), ("steering.wheel_angle", np.float64)])
+    signal["time"], signal["steering.wheel_angle"] = t, u
+    return signal
+
+
+def test_simulate_fmu_with_input_equals_our_importer(fmu, kingpin_bin, tmp_path):
+    md = read_model_description(fmu)
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    signal = steering_signal()
+    fmpy_result = simulate_fmu(
+        fmu, start_values={"manoeuvre": 1, "vehicle.speed": 22.0}, input=signal,
+        stop_time=5.0, step_size=0.01, output_interval=0.01, output=outputs,
+    )
+    table = tmp_path / "input.csv"
+    with open(table, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time", "steering.wheel_angle"])
+        for row in signal:
+            w.writerow([repr(float(row[0])), repr(float(row[1]))])
+    ours_csv = tmp_path / "ours.csv"
+    subprocess.run(
+        [kingpin_bin, "simulate", fmu, "--set", "manoeuvre=external", "--set", "vehicle.speed=22",
+         "--input", str(table), "--stop-time", "5", "--step", "0.01", "--out", str(ours_csv)],
+        check=True,
+    )
+    ours = list(csv.reader(open(ours_csv)))
+    header, body = ours[0], np.array(ours[1:], dtype=float)
+    assert len(body) == len(fmpy_result)
+    np.testing.assert_allclose(body[:, 0], fmpy_result["time"], rtol=0, atol=1e-12)
+    for i, name in enumerate(header[1:], start=1):
+        name = name.split(" [")[0]
+        np.testing.assert_allclose(body[:, i], fmpy_result[name], rtol=1e-12, atol=1e-12, err_msg=name)
+    assert np.abs(fmpy_result["handling.yaw_rate"]).max() > 0.05
+
+
+def final(fmu, **start):
+    r = simulate_fmu(fmu, start_values=start, stop_time=5.0, step_size=0.01)
+    return r[-1]
+
+
+def test_parameters_set_through_fmpy_move_results_the_expected_way(fmu):
+    base = final(fmu)
+    # More front cornering stiffness: less understeer, more yaw rate for the same steering.
+    stiffer_front = final(fmu, **{"tyre.front.cornering_stiffness": 120000.0})
+    assert stiffer_front["handling.yaw_rate"] > base["handling.yaw_rate"] * 1.02
+    # A stiffer front anti-roll bar: less roll.
+    stiffer_bar = final(fmu, **{"suspension.front.anti_roll_bar": 40000.0})
+    assert 0 < stiffer_bar["handling.roll_angle"] < base["handling.roll_angle"] * 0.9
+    # A quicker steering ratio: more road-wheel angle and yaw for the same steering-wheel step.
+    quick = final(fmu, **{"steering.ratio": 12.0})
+    assert quick["handling.yaw_rate"] > base["handling.yaw_rate"] * 1.3
+
+
+def test_out_of_range_start_value_is_refused_with_the_variable_named(fmu):
+    out = subprocess.run([FMPY, "simulate", fmu, "--start-values", "vehicle.mass", "-3"],
+                         capture_output=True, text=True)
+    assert out.returncode != 0
+    text = out.stdout + out.stderr
+    assert "vehicle.mass: -3 kg is below its minimum 300 kg" in text, text
+
+
+def test_binary_loads_on_old_linux_and_exports_only_fmi(fmu, tmp_path):
+    """glibc <= 2.17 symbol versions (cargo-zigbuild), no non-system libraries, only the 34 fmi2 symbols."""
+    import re
+    import zipfile
+
+    with zipfile.ZipFile(fmu) as z:
+        names = z.namelist()
+        assert sorted(names) == ["binaries/linux64/kingpin.so", "documentation/index.html", "modelDescription.xml"]
+        assert all(i.compress_type == zipfile.ZIP_DEFLATED for i in z.infolist())
+        z.extract("binaries/linux64/kingpin.so", tmp_path)
+    so = str(tmp_path / "binaries/linux64/kingpin.so")
+    versions = set(re.findall(r"GLIBC_(\d+)\.(\d+)", subprocess.run(["objdump", "-T", so], capture_output=True, text=True, check=True).stdout))
+    assert max((int(a), int(b)) for a, b in versions) <= (2, 17), versions
+    needed = re.findall(r"\[(.+?)\]", subprocess.run(["readelf", "-d", so], capture_output=True, text=True, check=True).stdout)
+    system = {"libc.so.6", "libm.so.6", "libdl.so.2", "libpthread.so.0", "ld-linux-x86-64.so.2", "libgcc_s.so.1", "librt.so.1"}
+    assert set(n for n in needed if n.endswith(tuple(".so.%d" % i for i in range(10)))) <= system, needed
+    exported = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True).stdout.split("\n")
+    symbols = [line.split()[-1] for line in exported if line.strip()]
+    assert len(symbols) == 34 and all(s.startswith("fmi2") for s in symbols), symbols
