@@ -206,3 +206,79 @@ fn unloading_after_a_foreign_thread_used_the_fmu_is_safe() {
     let mut inst = common::start(&fmu, "after", &STEER, 2);
     inst.do_step(0.0, 0.1).expect("step");
 }
+
+#[test]
+fn tunable_parameter_takes_effect_at_the_next_communication_point() {
+    let fmu = common::load();
+    let mut a = common::start(&fmu, "a", &STEER, 2);
+    let mut b = common::start(&fmu, "b", &STEER, 2);
+    for k in 0..200 {
+        a.do_step(k as f64 * 0.01, 0.01).expect("step");
+        b.do_step(k as f64 * 0.01, 0.01).expect("step");
+    }
+    b.set_real_by_name("vehicle.speed", 15.0)
+        .expect("speed is tunable");
+    a.do_step(2.0, 0.01).expect("step");
+    b.do_step(2.0, 0.01).expect("step");
+    let ra = a.get_real_by_name("handling.sideslip").expect("beta");
+    let rb = b.get_real_by_name("handling.sideslip").expect("beta");
+    assert!(
+        (ra - rb).abs() > 1e-4,
+        "the new speed must act within the very next step: {ra} vs {rb}"
+    );
+    let err = b
+        .set_real_by_name("vehicle.mass", 1300.0)
+        .expect_err("mass is fixed after initialization");
+    assert!(err.to_string().contains("vehicle.mass (causality Parameter, variability Fixed) cannot be set in state stepComplete"), "{err}");
+}
+
+#[test]
+fn debug_messages_only_when_logging_is_on_errors_always() {
+    let fmu = common::load();
+    let mut quiet = fmu.instantiate("quiet", false).expect("instantiate");
+    quiet.setup_experiment(0.0, None).expect("setup");
+    assert!(quiet.take_log().is_empty());
+    let mut chatty = fmu.instantiate("chatty", true).expect("instantiate");
+    chatty.setup_experiment(0.0, None).expect("setup");
+    let log = chatty.take_log();
+    assert!(
+        log.iter()
+            .any(|m| m.category == "logAll" && m.message.contains("fmi2SetupExperiment")),
+        "{log:?}"
+    );
+    chatty.set_debug_logging(false).expect("switch off");
+    chatty.take_log();
+    chatty.enter_initialization_mode().expect("init");
+    assert!(chatty.take_log().is_empty());
+    assert!(quiet.set_real_by_name("vehicle.mass", f64::NAN).is_err());
+    let log = quiet.take_log();
+    assert!(log.is_empty(), "already drained into the error");
+    let err = fmu
+        .instantiate("q2", false)
+        .and_then(|mut i| i.set_real_by_name("vehicle.mass", 1e9))
+        .expect_err("out of range");
+    assert!(
+        err.to_string()
+            .contains("vehicle.mass: 1000000000 kg is above its maximum"),
+        "{err}"
+    );
+}
+
+#[test]
+fn documentation_page_lists_every_variable() {
+    let fmu = common::load();
+    let html = std::fs::read_to_string(fmu.root().join("documentation/index.html"))
+        .expect("documentation/index.html");
+    for v in &fmu.model_description().model_variables.variables {
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{} missing from the docs page",
+            v.name
+        );
+    }
+    assert!(html.contains("fmpy simulate kingpin.fmu"));
+    assert!(
+        html.contains("estimated: "),
+        "provenance of preset values is shown"
+    );
+}

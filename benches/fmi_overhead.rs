@@ -1,0 +1,80 @@
+//! Cost of the FMI layer: one 10 s step-steer run at 1 ms communication steps, (1) calling the model
+//! through the `Model` trait in process and (2) through `fmi::import` and the C API of the packaged
+//! FMU, reading every output after every step in both. Prints seconds per run; `scripts/bench-fmi`
+//! adds FMPy and the ratios.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use fmi::export::{Model, Store};
+use fmi::import::Fmu;
+use kingpin::fmu::{KingpinFmu, model_info};
+
+const H: f64 = 0.001;
+const STEPS: usize = 10_000;
+
+fn best_of(n: usize, mut f: impl FnMut() -> f64) -> f64 {
+    (0..n).map(|_| f()).fold(f64::INFINITY, f64::min)
+}
+
+fn main() {
+    let fmu_path = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "target/fmu/kingpin.fmu".into());
+    let info = model_info();
+    let outputs: Vec<usize> = info
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi::variables::Causality::Output)
+        .map(|v| v.vr as usize)
+        .collect();
+
+    let in_process = best_of(5, || {
+        let start = Instant::now();
+        let mut store = Store::from_start_values(&info);
+        let mut model = KingpinFmu::new();
+        if model.initialize(&mut store, 0.0).is_err() {
+            return f64::NAN;
+        }
+        let mut sum = 0.0;
+        for k in 0..STEPS {
+            if model.step(&mut store, k as f64 * H, H).is_err() {
+                return f64::NAN;
+            }
+            sum += outputs.iter().map(|&i| store.real[i]).sum::<f64>();
+        }
+        black_box(sum);
+        start.elapsed().as_secs_f64()
+    });
+
+    let Ok(fmu) = Fmu::load(std::path::Path::new(&fmu_path)) else {
+        eprintln!("cannot load {fmu_path}: run scripts/build-fmu first");
+        std::process::exit(2);
+    };
+    let vrs: Vec<u32> = outputs.iter().map(|&i| i as u32).collect();
+    let Ok(mut inst) = fmu.instantiate("bench", false) else {
+        std::process::exit(2)
+    };
+    let through_fmu = best_of(5, || {
+        let start = Instant::now();
+        let mut values = vec![0.0; vrs.len()];
+        let ok = inst.reset().is_ok()
+            && inst.setup_experiment(0.0, None).is_ok()
+            && inst.enter_initialization_mode().is_ok()
+            && inst.exit_initialization_mode().is_ok();
+        if !ok {
+            return f64::NAN;
+        }
+        let mut sum = 0.0;
+        for k in 0..STEPS {
+            if inst.do_step(k as f64 * H, H).is_err() || inst.get_real(&vrs, &mut values).is_err() {
+                return f64::NAN;
+            }
+            sum += values.iter().sum::<f64>();
+        }
+        black_box(sum);
+        start.elapsed().as_secs_f64()
+    });
+    println!("in_process_s {in_process:.6}");
+    println!("importer_s {through_fmu:.6}");
+}
