@@ -7,14 +7,36 @@ use std::sync::OnceLock;
 
 use fmi::import::{Fmu, Instance};
 
-/// `target/<profile>/libkingpin.so`, built by cargo alongside the test binaries.
+/// `target/<profile>/libkingpin.so`, (re)built once per test binary: `cargo test` builds the rlib the
+/// tests link against but not the cdylib, which would otherwise be missing on a fresh clone or stale
+/// after an edit.
 pub fn library() -> PathBuf {
-    let exe = std::env::current_exe().expect("test executable path");
-    let dir = exe
-        .parent()
-        .and_then(|d| d.parent())
-        .expect("target/<profile>");
-    dir.join("libkingpin.so")
+    static LIB: OnceLock<PathBuf> = OnceLock::new();
+    LIB.get_or_init(|| {
+        let exe = std::env::current_exe().expect("test executable path");
+        let dir = exe
+            .parent()
+            .and_then(|d| d.parent())
+            .expect("target/<profile>");
+        let mut build =
+            std::process::Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+        build.args([
+            "build",
+            "--quiet",
+            "--lib",
+            "--manifest-path",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml"),
+        ]);
+        if dir.file_name().is_some_and(|n| n == "release") {
+            build.arg("--release");
+        }
+        assert!(
+            build.status().expect("run cargo build --lib").success(),
+            "cargo build --lib failed"
+        );
+        dir.join("libkingpin.so")
+    })
+    .clone()
 }
 
 /// The kingpin FMU packaged from the current build (one per test binary).
