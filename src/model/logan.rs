@@ -107,3 +107,202 @@ pub const CORNERING_REAR: Preset = estimated(
 );
 /// Overall steering ratio.
 pub const STEERING_RATIO: Preset = estimated(17.0, "16-18:1 rack and pinion, DESIGN §3.5");
+
+/// Unsprung mass per front corner, kg.
+pub const UNSPRUNG_FRONT: Preset = estimated(37.0, "35-40 kg per front corner, vehicle-notes §2");
+/// Unsprung mass per rear corner, kg.
+pub const UNSPRUNG_REAR: Preset = estimated(32.0, "30-35 kg per rear corner, vehicle-notes §2");
+/// Seat cushion + seated driver mass on the seat spring, kg.
+pub const SEAT_MASS: Preset = estimated(
+    60.0,
+    "driver's trunk and cushion carried by the seat spring",
+);
+/// Seat position ahead of the sprung CG, m.
+pub const SEAT_X: Preset = estimated(
+    0.10,
+    "front seat just ahead of the CG of a B-segment saloon",
+);
+/// Seat position left of the sprung CG, m (left-hand drive).
+pub const SEAT_Y: Preset = estimated(0.35, "left-hand-drive driver seat");
+/// Seat stiffness, N/m.
+pub const SEAT_STIFFNESS: Preset = estimated(38_000.0, "4 Hz seat mode with 60 kg");
+/// Seat damping, N s/m.
+pub const SEAT_DAMPING: Preset = estimated(900.0, "damping ratio 0.3 of the seat mode");
+/// Sprung pitch inertia, kg m².
+pub const PITCH_INERTIA: Preset = estimated(1700.0, "pitch radius of gyration about 1.2 m");
+/// Knuckle + wheel inertia about the longitudinal axis, kg m².
+pub const WHEEL_ROLL_INERTIA: Preset =
+    estimated(0.4, "15 kg wheel and tyre about a diameter, plus knuckle");
+/// Loaded wheel radius, m.
+pub const WHEEL_RADIUS: Preset = estimated(
+    0.295,
+    "185/65 R15 loaded (0.311 m unloaded), vehicle-notes §2",
+);
+
+/// Macpherson λ_A = |OW|, m (Hurel et al. 2013 planar geometry, used as the Logan front geometry).
+pub const LAMBDA_A: Preset = estimated(
+    0.256_316,
+    "Hurel et al. 2013 hardpoints O, W (vehicle-notes §1.2)",
+);
+/// Macpherson λ_B = |OF|, m.
+pub const LAMBDA_B: Preset = estimated(
+    0.592_318,
+    "Hurel et al. 2013 hardpoints O, F (vehicle-notes §1.2)",
+);
+/// Macpherson Φ, angle of OF to the y axis, rad.
+pub const PHI: Preset = estimated(
+    1.388_466,
+    "Hurel et al. 2013 hardpoints: 79.55 deg (vehicle-notes §1.2)",
+);
+/// Macpherson Ω0, static arm angle, rad.
+pub const OMEGA0: Preset = estimated(
+    -0.239_490,
+    "Hurel et al. 2013 hardpoints: -13.72 deg (vehicle-notes §1.2)",
+);
+/// Knuckle lever λ_C = |WC|, m.
+pub const LAMBDA_C: Preset = estimated(
+    0.151_494,
+    "Hurel et al. 2013 hardpoints W, C (vehicle-notes §1.2-1.3)",
+);
+/// Knuckle angle κ between WF and WC, rad.
+pub const KNUCKLE_ANGLE: Preset = estimated(
+    1.165_212,
+    "Hurel et al. 2013 hardpoints: 66.76 deg (vehicle-notes §1.2)",
+);
+/// Strut spring stiffness along the strut, N/m.
+pub const STRUT_STIFFNESS: Preset = estimated(
+    35_300.0,
+    "25.6 kN/m wheel rate over motion ratio 0.852 squared",
+);
+/// Strut damping along the strut, N s/m.
+pub const STRUT_DAMPING: Preset = estimated(
+    2_440.0,
+    "1770 N s/m at the wheel over motion ratio 0.852 squared",
+);
+/// Tyre vertical stiffness, N/m.
+pub const TYRE_STIFFNESS: Preset =
+    estimated(200_000.0, "180-220 kN/m for 185/65 R15, vehicle-notes §2");
+/// Tyre vertical damping, N s/m.
+pub const TYRE_DAMPING: Preset =
+    estimated(150.0, "small tyre damping, typical for passenger tyres");
+/// Front cornering stiffness per tyre, N/rad.
+pub const CORNERING_FRONT_TYRE: Preset = estimated(
+    45_000.0,
+    "half the 90 kN/rad effective axle value, vehicle-notes §2",
+);
+/// Rear cornering stiffness per tyre, N/rad.
+pub const CORNERING_REAR_TYRE: Preset = estimated(
+    47_500.0,
+    "half the 95 kN/rad effective axle value, vehicle-notes §2",
+);
+/// Load sensitivity of the cornering stiffness.
+pub const LOAD_SENSITIVITY: Preset =
+    estimated(0.3, "degressive cornering stiffness of passenger tyres");
+/// Camber stiffness per tyre, N/rad.
+pub const CAMBER_STIFFNESS: Preset =
+    estimated(3_000.0, "about a fifteenth of the cornering stiffness");
+/// Pneumatic trail, m.
+pub const PNEUMATIC_TRAIL: Preset = estimated(0.03, "20-40 mm at small slip, vehicle-notes §6.1");
+/// Kingpin inclination, rad.
+pub const KINGPIN_INCLINATION: Preset =
+    estimated(0.218_166, "12.5 deg, DESIGN §3.5 / vehicle-notes §2");
+/// Caster angle, rad.
+pub const CASTER: Preset = estimated(0.034_907, "2 deg, DESIGN §3.5 / vehicle-notes §2");
+/// Caster trail at the ground, m.
+pub const CASTER_TRAIL: Preset = estimated(0.018, "15-25 mm, vehicle-notes §2");
+/// Scrub radius, m.
+pub const SCRUB_RADIUS: Preset =
+    estimated(0.008, "small positive scrub (<= 10 mm), vehicle-notes §2");
+/// Ackermann fraction.
+pub const ACKERMANN: Preset = estimated(0.6, "partial Ackermann, common on passenger cars");
+/// Steering inertia at the wheel, kg m².
+pub const STEERING_INERTIA: Preset = estimated(
+    0.05,
+    "wheel + column 0.04 kg m² plus reflected rack and road wheels, vehicle-notes §6.2",
+);
+/// Steering damping at the wheel, N m s/rad.
+pub const STEERING_DAMPING: Preset = estimated(0.2, "column damping, vehicle-notes §6.2");
+/// Steering Coulomb friction at the wheel, N m.
+pub const STEERING_FRICTION: Preset = estimated(
+    1.2,
+    "rack friction ~150 N at a 7 mm pinion radius, vehicle-notes §6.2",
+);
+
+/// The coupled model's parameters for the Logan preset (the FMU's defaults are the same values).
+pub fn vehicle() -> crate::model::vehicle::VehicleParams {
+    use crate::model::kingpin::KingpinAxis;
+    use crate::model::macpherson::MacphersonGeometry;
+    use crate::model::steering::Steering;
+    use crate::model::tyre::{TyreLateral, TyreModel};
+    let tyre = |c: Preset| TyreLateral {
+        cornering_stiffness: c.value,
+        nominal_load: 0.0,
+        load_sensitivity: LOAD_SENSITIVITY.value,
+        friction: 1.0,
+        shape: 1.3,
+        curvature: -0.5,
+        camber_stiffness: CAMBER_STIFFNESS.value,
+    };
+    let mut p = crate::model::vehicle::VehicleParams {
+        mass: MASS.value,
+        unsprung_front: UNSPRUNG_FRONT.value,
+        unsprung_rear: UNSPRUNG_REAR.value,
+        seat_mass: SEAT_MASS.value,
+        wheelbase: WHEELBASE.value,
+        cg_to_front: CG_TO_FRONT.value,
+        roll_arm: ROLL_ARM.value,
+        pitch_inertia: PITCH_INERTIA.value,
+        roll_inertia: ROLL_INERTIA.value,
+        yaw_inertia: YAW_INERTIA.value,
+        roll_yaw_product: 0.0,
+        track_front: TRACK_FRONT.value,
+        track_rear: TRACK_REAR.value,
+        wheel_roll_inertia: WHEEL_ROLL_INERTIA.value,
+        macpherson: MacphersonGeometry {
+            lambda_a: LAMBDA_A.value,
+            lambda_b: LAMBDA_B.value,
+            phi: PHI.value,
+            omega0: OMEGA0.value,
+            lambda_c: LAMBDA_C.value,
+            kappa: KNUCKLE_ANGLE.value,
+            wheel_radius: WHEEL_RADIUS.value,
+        },
+        strut_stiffness: STRUT_STIFFNESS.value,
+        strut_damping: STRUT_DAMPING.value,
+        arb_front: ARB_FRONT.value,
+        rear_wheel_rate: WHEEL_RATE_REAR.value,
+        rear_damping: DAMPING_REAR.value,
+        arb_rear: ARB_REAR.value,
+        tyre_stiffness: TYRE_STIFFNESS.value,
+        tyre_damping: TYRE_DAMPING.value,
+        tyre_front: tyre(CORNERING_FRONT_TYRE),
+        tyre_rear: tyre(CORNERING_REAR_TYRE),
+        tyre_model: TyreModel::Linear,
+        pneumatic_trail: PNEUMATIC_TRAIL.value,
+        overturning: [0.0, 0.0],
+        roll_steer: [0.0, 0.0],
+        roll_rate_slip: [0.0, 0.0],
+        seat_position: [SEAT_X.value, SEAT_Y.value],
+        seat_stiffness: SEAT_STIFFNESS.value,
+        seat_damping: SEAT_DAMPING.value,
+        kingpin: KingpinAxis {
+            inclination: KINGPIN_INCLINATION.value,
+            caster: CASTER.value,
+            caster_trail: CASTER_TRAIL.value,
+            scrub_radius: SCRUB_RADIUS.value,
+            wheel_radius: WHEEL_RADIUS.value,
+        },
+        steering: Steering {
+            ratio: STEERING_RATIO.value,
+            ackermann: ACKERMANN.value,
+            track: TRACK_FRONT.value,
+            wheelbase: WHEELBASE.value,
+            inertia: STEERING_INERTIA.value,
+            damping: STEERING_DAMPING.value,
+            friction: STEERING_FRICTION.value,
+            friction_speed: 0.02,
+        },
+    };
+    p.set_nominal_tyre_loads();
+    p
+}

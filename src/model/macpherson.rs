@@ -1,0 +1,361 @@
+//! Macpherson front-corner kinematics in the front-view plane (seed Appendix 1, eqs 24–29; DESIGN §3.1).
+//!
+//! Points, in a corner frame with y outboard and z up, origin at the control-arm inner pivot O (body):
+//! W the ball joint at the arm's outer end, F the strut top mount (body), C the wheel centre, P the
+//! contact point. The generalised coordinate is the arm rotation Ω from its static angle Ω0.
+//!
+//! - λ_A = |OW|, λ_B = |OF|, Φ the angle of OF to the y axis, Ω0 the static arm angle;
+//! - strut length by the law of cosines in triangle OWF (seed eq 24): λ² = λ_A² + λ_B² − 2 λ_A λ_B cos(Φ − Ω0 − Ω),
+//!   its rate λ̇ = −λ_A λ_B sin(Φ − Ω0 − Ω) Ω̇ / λ (eq 28);
+//! - the knuckle is rigid with the strut: its angle ψ is the direction of W→F, and the wheel centre sits
+//!   at C = W + λ_C (cos(ψ − κ), sin(ψ − κ)) with λ_C = |WC| the knuckle lever and κ the fixed angle
+//!   between WF and WC. The seed's eq 29 (z_g = λ_C (sin(Ω + Ω0) − sin Ω0) for a point on the arm) is the
+//!   first-order form of this; the exact knuckle form is used so that camber and track follow.
+//!
+//! Camber change is −(ψ − ψ0) (the knuckle turning anticlockwise in this view tilts the wheel top
+//! inboard); P = C + R_w (sin(ψ − ψ0), −cos(ψ − ψ0)).
+
+use serde::{Deserialize, Serialize};
+
+/// Macpherson geometry in the seed's symbols (metres, radians).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MacphersonGeometry {
+    /// λ_A = |OW|, control arm length.
+    pub lambda_a: f64,
+    /// λ_B = |OF|, arm pivot to strut top mount.
+    pub lambda_b: f64,
+    /// Φ, angle of OF to the y axis.
+    pub phi: f64,
+    /// Ω0, static angle of the arm OW to the y axis.
+    pub omega0: f64,
+    /// λ_C = |WC|, knuckle lever from the ball joint to the wheel centre.
+    pub lambda_c: f64,
+    /// κ, angle from the strut line W→F to W→C (fixed on the knuckle).
+    pub kappa: f64,
+    /// Loaded wheel radius R_w.
+    pub wheel_radius: f64,
+}
+
+/// Positions and first derivatives with respect to Ω of one corner at arm rotation Ω.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CornerKinematics {
+    /// Strut length λ (|WF|).
+    pub strut_length: f64,
+    /// dλ/dΩ.
+    pub strut_length_rate: f64,
+    /// Knuckle angle change ψ − ψ0.
+    pub knuckle_rotation: f64,
+    /// dψ/dΩ.
+    pub knuckle_rate: f64,
+    /// Wheel centre (y, z) in the corner frame.
+    pub wheel_centre: [f64; 2],
+    /// d(wheel centre)/dΩ.
+    pub wheel_centre_rate: [f64; 2],
+    /// Contact point (y, z).
+    pub contact: [f64; 2],
+    /// d(contact)/dΩ.
+    pub contact_rate: [f64; 2],
+}
+
+impl MacphersonGeometry {
+    /// The seed's symbols from hardpoints O, W, F, C (front view, y outboard, z up) and R_w.
+    pub fn from_hardpoints(
+        o: [f64; 2],
+        w: [f64; 2],
+        f: [f64; 2],
+        c: [f64; 2],
+        wheel_radius: f64,
+    ) -> Self {
+        let ow = [w[0] - o[0], w[1] - o[1]];
+        let of = [f[0] - o[0], f[1] - o[1]];
+        let wf = [f[0] - w[0], f[1] - w[1]];
+        let wc = [c[0] - w[0], c[1] - w[1]];
+        MacphersonGeometry {
+            lambda_a: ow[0].hypot(ow[1]),
+            lambda_b: of[0].hypot(of[1]),
+            phi: of[1].atan2(of[0]),
+            omega0: ow[1].atan2(ow[0]),
+            lambda_c: wc[0].hypot(wc[1]),
+            kappa: wf[1].atan2(wf[0]) - wc[1].atan2(wc[0]),
+            wheel_radius,
+        }
+    }
+
+    fn strut_angle(&self, alpha: f64) -> f64 {
+        (self.lambda_b * self.phi.sin() - self.lambda_a * alpha.sin())
+            .atan2(self.lambda_b * self.phi.cos() - self.lambda_a * alpha.cos())
+    }
+
+    /// Kinematics at arm rotation `omega` (closed form).
+    pub fn at(&self, omega: f64) -> CornerKinematics {
+        let alpha = self.omega0 + omega;
+        let (sa, ca) = alpha.sin_cos();
+        let w = [self.lambda_a * ca, self.lambda_a * sa];
+        let dw = [-self.lambda_a * sa, self.lambda_a * ca];
+        let gap = self.phi - alpha;
+        let l2 = self.lambda_a.powi(2) + self.lambda_b.powi(2)
+            - 2.0 * self.lambda_a * self.lambda_b * gap.cos();
+        let lambda = l2.sqrt();
+        let dlambda = -self.lambda_a * self.lambda_b * gap.sin() / lambda;
+        let d = [
+            self.lambda_b * self.phi.cos() - w[0],
+            self.lambda_b * self.phi.sin() - w[1],
+        ];
+        let psi = d[1].atan2(d[0]);
+        let dpsi = (-d[0] * dw[1] + d[1] * dw[0]) / l2;
+        let rot = psi - self.strut_angle(self.omega0);
+        let (sk, ck) = (psi - self.kappa).sin_cos();
+        let centre = [w[0] + self.lambda_c * ck, w[1] + self.lambda_c * sk];
+        let dcentre = [
+            dw[0] - self.lambda_c * dpsi * sk,
+            dw[1] + self.lambda_c * dpsi * ck,
+        ];
+        let (sr, cr) = rot.sin_cos();
+        let r = self.wheel_radius;
+        CornerKinematics {
+            strut_length: lambda,
+            strut_length_rate: dlambda,
+            knuckle_rotation: rot,
+            knuckle_rate: dpsi,
+            wheel_centre: centre,
+            wheel_centre_rate: dcentre,
+            contact: [centre[0] + r * sr, centre[1] - r * cr],
+            contact_rate: [dcentre[0] + r * dpsi * cr, dcentre[1] + r * dpsi * sr],
+        }
+    }
+
+    /// Second derivatives (d²C/dΩ², d²ψ/dΩ²) for the velocity-squared terms of the equations of
+    /// motion, by a central difference of the exact first derivatives (error O(1e-12)).
+    pub fn curvature(&self, omega: f64) -> ([f64; 2], f64) {
+        const E: f64 = 1e-6;
+        let (a, b) = (self.at(omega + E), self.at(omega - E));
+        (
+            [
+                (a.wheel_centre_rate[0] - b.wheel_centre_rate[0]) / (2.0 * E),
+                (a.wheel_centre_rate[1] - b.wheel_centre_rate[1]) / (2.0 * E),
+            ],
+            (a.knuckle_rate - b.knuckle_rate) / (2.0 * E),
+        )
+    }
+
+    /// Motion ratio −dλ/dz_C: strut compression per unit of wheel-centre rise.
+    pub fn motion_ratio(&self, k: &CornerKinematics) -> f64 {
+        -k.strut_length_rate / k.wheel_centre_rate[1]
+    }
+}
+
+/// The same kinematics by direct vector computation from hardpoints: rotate W about O by Ω, take the
+/// new strut line through F, rotate the knuckle (and C with it) by the change of that line's angle.
+/// Returns (strut length, wheel-centre (y, z), camber change). Used as an independent check.
+pub fn from_hardpoints_by_vectors(
+    o: [f64; 2],
+    w0: [f64; 2],
+    f: [f64; 2],
+    c0: [f64; 2],
+    omega: f64,
+) -> (f64, [f64; 2], f64) {
+    let rotate = |v: [f64; 2], a: f64| {
+        [
+            v[0] * a.cos() - v[1] * a.sin(),
+            v[0] * a.sin() + v[1] * a.cos(),
+        ]
+    };
+    let r = rotate([w0[0] - o[0], w0[1] - o[1]], omega);
+    let w = [o[0] + r[0], o[1] + r[1]];
+    let before = [f[0] - w0[0], f[1] - w0[1]];
+    let after = [f[0] - w[0], f[1] - w[1]];
+    let turn = (before[0] * after[1] - before[1] * after[0])
+        .atan2(before[0] * after[0] + before[1] * after[1]);
+    let k = rotate([c0[0] - w0[0], c0[1] - w0[1]], turn);
+    (after[0].hypot(after[1]), [w[0] + k[0], w[1] + k[1]], -turn)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Hurel et al. (2013) planar McPherson hardpoints, vehicle-notes §1.2.
+    const O: [f64; 2] = [0.0, 0.0];
+    const W: [f64; 2] = [0.2490, -0.0608];
+    const F: [f64; 2] = [0.1074, 0.5825];
+    const C: [f64; 2] = [0.3721, 0.0275];
+
+    #[test]
+    fn closed_form_equals_vector_computation_from_hurel_hardpoints() {
+        let g = MacphersonGeometry::from_hardpoints(O, W, F, C, 0.29);
+        assert!((g.lambda_a - 0.2563).abs() < 5e-4 && (g.omega0.to_degrees() + 13.72).abs() < 0.01);
+        assert!((g.lambda_b - 0.592).abs() < 1e-3 && (g.phi.to_degrees() - 79.55).abs() < 0.05);
+        assert!((g.kappa.to_degrees() - 66.8).abs() < 0.05);
+        for i in -40..=40 {
+            let omega = f64::from(i) * 0.005;
+            let k = g.at(omega);
+            let (len, centre, camber) = from_hardpoints_by_vectors(O, W, F, C, omega);
+            assert!(
+                (k.strut_length - len).abs() < 1e-9,
+                "strut length at {omega}"
+            );
+            assert!(
+                (k.wheel_centre[0] - centre[0]).abs() < 1e-9
+                    && (k.wheel_centre[1] - centre[1]).abs() < 1e-9
+            );
+            assert!(
+                (-k.knuckle_rotation - camber).abs() < 1e-9,
+                "camber at {omega}"
+            );
+        }
+        // Static values the notes quote: strut 0.6587 m, dz_C/dΩ 0.270 m/rad, motion ratio 0.852.
+        let k = g.at(0.0);
+        assert!((k.strut_length - 0.6587).abs() < 2e-4);
+        assert!((k.wheel_centre_rate[1] - 0.270).abs() < 2e-3);
+        assert!((g.motion_ratio(&k) - 0.852).abs() < 3e-3);
+    }
+
+    #[test]
+    fn derivatives_match_finite_differences() {
+        let g = MacphersonGeometry::from_hardpoints(O, W, F, C, 0.29);
+        let e = 1e-6;
+        for omega in [-0.15, 0.0, 0.12] {
+            let (a, b, k) = (g.at(omega + e), g.at(omega - e), g.at(omega));
+            let fd = |x: f64, y: f64| (x - y) / (2.0 * e);
+            assert!((k.strut_length_rate - fd(a.strut_length, b.strut_length)).abs() < 1e-8);
+            assert!((k.knuckle_rate - fd(a.knuckle_rotation, b.knuckle_rotation)).abs() < 1e-8);
+            for j in 0..2 {
+                assert!(
+                    (k.wheel_centre_rate[j] - fd(a.wheel_centre[j], b.wheel_centre[j])).abs()
+                        < 1e-8
+                );
+                assert!((k.contact_rate[j] - fd(a.contact[j], b.contact[j])).abs() < 1e-8);
+            }
+        }
+    }
+}
+
+/// One Macpherson corner's dynamic parameters (strut, unsprung mass, tyre) and its static preload.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CornerDynamics {
+    /// Geometry.
+    pub geometry: MacphersonGeometry,
+    /// Strut spring stiffness along the strut, N/m.
+    pub strut_stiffness: f64,
+    /// Strut damping along the strut, N s/m.
+    pub strut_damping: f64,
+    /// Unsprung mass (knuckle, wheel, half the arm), kg.
+    pub unsprung_mass: f64,
+    /// Knuckle + wheel inertia about the longitudinal axis, kg m².
+    pub wheel_roll_inertia: f64,
+    /// Tyre vertical stiffness, N/m.
+    pub tyre_stiffness: f64,
+    /// Tyre vertical damping, N s/m.
+    pub tyre_damping: f64,
+    /// Static tyre load at Ω = 0, N.
+    pub static_load: f64,
+}
+
+/// The corner's rows of M a = Q (from its Lagrangian) at one instant.
+#[derive(Debug, Clone, Copy)]
+pub struct CornerRows {
+    /// Kinematics at the current Ω.
+    pub kinematics: CornerKinematics,
+    /// M[arm, arm] = m_u |C′|² + I_u ψ′².
+    pub arm_mass: f64,
+    /// M[body point, arm] = m_u C′_z.
+    pub coupling: f64,
+    /// Q_arm: strut, gravity, tyre and velocity-squared terms.
+    pub arm_force: f64,
+    /// Force on the body point (tyre, unsprung weight, velocity-squared term); M[body, body] gets m_u.
+    pub body_force: f64,
+    /// Tyre vertical load, N.
+    pub tyre_load: f64,
+    /// Tyre deflection, m.
+    pub tyre_deflection: f64,
+}
+
+/// Standard gravity, m/s².
+const GRAVITY: f64 = 9.80665;
+
+impl CornerDynamics {
+    /// Free strut length that puts the corner in equilibrium at Ω = 0 under its static load.
+    pub fn free_length(&self) -> f64 {
+        let k = self.geometry.at(0.0);
+        k.strut_length
+            + (self.unsprung_mass * GRAVITY * k.wheel_centre_rate[1]
+                - self.static_load * k.contact_rate[1])
+                / (self.strut_stiffness * k.strut_length_rate)
+    }
+
+    /// Rows at arm rotation `omega`, its rate, the body point's height and rate (from static), the
+    /// road height and rate under the tyre, and the kingpin drop of the contact point.
+    ///
+    /// With T = ½ m_u |ż_b e_z + C′ Ω̇|² + ½ I_u (ψ′ Ω̇)², V = ½ k_s (λ − λ_free)² + m_u g (z_b + C_z)
+    /// + tyre, D = ½ c_s (λ′ Ω̇)² (seed eq 31), Lagrange's equations give
+    /// m_u C′_z z̈_b + (m_u |C′|² + I_u ψ′²) Ω̈ = k_s (λ_free − λ) λ′ − c_s λ′² Ω̇ − m_u g C′_z + F_t P′_z
+    ///   − (m_u C′·C″ + I_u ψ′ψ″) Ω̇²,
+    /// m_u z̈_b + m_u C′_z Ω̈ = F_t − m_u g − m_u C″_z Ω̇² (the corner's share of the body equations).
+    #[allow(clippy::too_many_arguments)]
+    pub fn rows(
+        &self,
+        lambda_free: f64,
+        rest: &CornerKinematics,
+        omega: f64,
+        omega_rate: f64,
+        body: f64,
+        body_rate: f64,
+        road: f64,
+        road_rate: f64,
+        drop: f64,
+    ) -> CornerRows {
+        let k = self.geometry.at(omega);
+        let (cc, psi_cc) = self.geometry.curvature(omega);
+        let j = k.wheel_centre_rate;
+        let mu = self.unsprung_mass;
+        let contact = body + (k.contact[1] - rest.contact[1]) + drop;
+        let deflection = self.static_load / self.tyre_stiffness + road - contact;
+        let rate = road_rate - body_rate - k.contact_rate[1] * omega_rate;
+        let load = if deflection <= 0.0 {
+            0.0
+        } else {
+            (self.tyre_stiffness * deflection + self.tyre_damping * rate).max(0.0)
+        };
+        let strut = self.strut_stiffness * (lambda_free - k.strut_length)
+            - self.strut_damping * k.strut_length_rate * omega_rate;
+        let w2 = omega_rate * omega_rate;
+        CornerRows {
+            kinematics: k,
+            arm_mass: mu * (j[0] * j[0] + j[1] * j[1])
+                + self.wheel_roll_inertia * k.knuckle_rate.powi(2),
+            coupling: mu * j[1],
+            arm_force: strut * k.strut_length_rate - mu * GRAVITY * j[1] + load * k.contact_rate[1]
+                - (mu * (j[0] * cc[0] + j[1] * cc[1])
+                    + self.wheel_roll_inertia * k.knuckle_rate * psi_cc)
+                    * w2,
+            body_force: load - mu * GRAVITY - mu * cc[1] * w2,
+            tyre_load: load,
+            tyre_deflection: deflection,
+        }
+    }
+
+    /// Linearised vertical wheel rate at the contact point, N/m: the arm's stiffness about Ω = 0 with
+    /// the static tyre load held (spring, preload acting through the changing geometry, gravity),
+    /// divided by (dz_P/dΩ)².
+    pub fn wheel_rate(&self) -> f64 {
+        let free = self.free_length();
+        let q = |om: f64| {
+            let k = self.geometry.at(om);
+            self.strut_stiffness * (free - k.strut_length) * k.strut_length_rate
+                - self.unsprung_mass * GRAVITY * k.wheel_centre_rate[1]
+                + self.static_load * k.contact_rate[1]
+        };
+        let e = 1e-6;
+        let stiffness = -(q(e) - q(-e)) / (2.0 * e);
+        stiffness / self.geometry.at(0.0).contact_rate[1].powi(2)
+    }
+
+    /// Linearised unsprung mass seen at the contact point, kg: (m_u |C′|² + I_u ψ′²)/(dz_P/dΩ)².
+    pub fn effective_unsprung_mass(&self) -> f64 {
+        let k = self.geometry.at(0.0);
+        let j = k.wheel_centre_rate;
+        (self.unsprung_mass * (j[0] * j[0] + j[1] * j[1])
+            + self.wheel_roll_inertia * k.knuckle_rate.powi(2))
+            / k.contact_rate[1].powi(2)
+    }
+}

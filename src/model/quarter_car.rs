@@ -1,0 +1,100 @@
+//! The seed's Macpherson quarter car (Appendix 1, eqs 30–32): sprung-mass heave z_s and arm rotation Ω,
+//! built from the same corner rows as the full vehicle. Used for the energy and natural-frequency
+//! checks of DESIGN §6.
+
+use nalgebra::{Matrix2, Vector2};
+
+use crate::model::macpherson::{CornerDynamics, CornerKinematics};
+
+/// Standard gravity, m/s².
+const G: f64 = 9.80665;
+
+/// A quarter car: the corner plus its share of the sprung mass.
+#[derive(Debug, Clone, Copy)]
+pub struct QuarterCar {
+    /// The corner (its `static_load` must be (m_s + m_u) g).
+    pub corner: CornerDynamics,
+    /// Quarter sprung mass, kg.
+    pub sprung_mass: f64,
+}
+
+/// State [z_s, Ω, ż_s, Ω̇].
+pub type QuarterState = [f64; 4];
+
+impl QuarterCar {
+    fn rest(&self) -> (f64, CornerKinematics) {
+        (self.corner.free_length(), self.corner.geometry.at(0.0))
+    }
+
+    /// [ż_s, Ω̇, z̈_s, Ω̈] with the road at height `road` (rate `road_rate`).
+    pub fn derivative(&self, x: &QuarterState, road: f64, road_rate: f64) -> QuarterState {
+        let (free, rest) = self.rest();
+        let rows = self
+            .corner
+            .rows(free, &rest, x[1], x[3], x[0], x[2], road, road_rate, 0.0);
+        let mu = self.corner.unsprung_mass;
+        let m = Matrix2::new(
+            self.sprung_mass + mu,
+            rows.coupling,
+            rows.coupling,
+            rows.arm_mass,
+        );
+        let q = Vector2::new(rows.body_force - self.sprung_mass * G, rows.arm_force);
+        let a = m
+            .lu()
+            .solve(&q)
+            .unwrap_or_else(|| Vector2::repeat(f64::NAN));
+        [x[2], x[3], a[0], a[1]]
+    }
+
+    /// Total mechanical energy T + V relative to static equilibrium, J (tyre damping must be zero
+    /// and the tyre in contact for it to be conserved).
+    pub fn energy(&self, x: &QuarterState) -> f64 {
+        let (free, rest) = self.rest();
+        let c = &self.corner;
+        let k = c.geometry.at(x[1]);
+        let j = k.wheel_centre_rate;
+        let vz = x[2] + j[1] * x[3];
+        let vy = j[0] * x[3];
+        let kinetic = 0.5 * self.sprung_mass * x[2] * x[2]
+            + 0.5 * c.unsprung_mass * (vz * vz + vy * vy)
+            + 0.5 * c.wheel_roll_inertia * (k.knuckle_rate * x[3]).powi(2);
+        let deflection = c.static_load / c.tyre_stiffness - (x[0] + k.contact[1] - rest.contact[1]);
+        let potential = 0.5 * c.strut_stiffness * (k.strut_length - free).powi(2)
+            + c.unsprung_mass * G * (x[0] + k.wheel_centre[1] - rest.wheel_centre[1])
+            + self.sprung_mass * G * x[0]
+            + 0.5 * c.tyre_stiffness * deflection.max(0.0).powi(2);
+        kinetic + potential
+    }
+
+    /// The two linearised natural frequencies (body, wheel hop), Hz: the 2-DOF sprung mass / wheel
+    /// mass system with the linearised wheel rate k_w and effective unsprung mass at the contact point.
+    pub fn linear_frequencies(&self) -> (f64, f64) {
+        let (ms, mu, kw, kt) = (
+            self.sprung_mass,
+            self.corner.effective_unsprung_mass(),
+            self.corner.wheel_rate(),
+            self.corner.tyre_stiffness,
+        );
+        // det(K − ω² M) = 0 for M = diag(m_s, m_u), K = [[k_w, −k_w], [−k_w, k_w + k_t]].
+        let a = ms * mu;
+        let b = -(kw * mu + (kw + kt) * ms);
+        let c = kw * kt;
+        let disc = (b * b - 4.0 * a * c).sqrt();
+        let tau = 2.0 * std::f64::consts::PI;
+        (
+            ((-b - disc) / (2.0 * a)).sqrt() / tau,
+            ((-b + disc) / (2.0 * a)).sqrt() / tau,
+        )
+    }
+}
+
+/// RK4 step of the quarter car on a flat road.
+pub fn rk4(car: &QuarterCar, x: &QuarterState, dt: f64) -> QuarterState {
+    let add = |a: &QuarterState, b: &QuarterState, h: f64| [0, 1, 2, 3].map(|i| a[i] + h * b[i]);
+    let k1 = car.derivative(x, 0.0, 0.0);
+    let k2 = car.derivative(&add(x, &k1, dt / 2.0), 0.0, 0.0);
+    let k3 = car.derivative(&add(x, &k2, dt / 2.0), 0.0, 0.0);
+    let k4 = car.derivative(&add(x, &k3, dt), 0.0, 0.0);
+    [0, 1, 2, 3].map(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+}

@@ -1,0 +1,128 @@
+//! ISO 8608 road profiles generated in the space domain (DESIGN §3.2, vehicle-notes §5).
+//!
+//! Displacement PSD G_d(n) = G_d(n0) (n/n0)^−2, n0 = 0.1 cycles/m, G_d(n0) = 16·4^k ×10⁻⁶ m³ for classes
+//! A (k = 0) … H (k = 7). A first-order shaping filter in distance s,
+//! dz/ds = −2π n00 z + 2π n0 √G_d(n0) w(s), n00 = 0.011 cycles/m,
+//! has one-sided PSD G_d(n0) n0²/(n² + n00²) when w has *one-sided* PSD 1 (two-sided ½) — the notes'
+//! factor-of-two pitfall is using unit two-sided intensity, which doubles the variance. The stationary
+//! variance is σ² = π n0² G_d(n0)/(2 n00). Each step is the exact Ornstein–Uhlenbeck transition, so any
+//! spatial step (any speed, any sub-step) gives the same statistics. The random numbers come from a
+//! seeded xoshiro256++ whose state is plain data, so FMU states capture it.
+
+use rand::{RngExt, SeedableRng};
+use rand_distr::StandardNormal;
+use rand_xoshiro::Xoshiro256PlusPlus;
+use serde::{Deserialize, Serialize};
+
+/// Reference spatial frequency n0, cycles/m.
+pub const N0: f64 = 0.1;
+/// Lower cut-off of the shaping filter n00, cycles/m.
+pub const N00: f64 = 0.011;
+
+/// G_d(n0) of ISO 8608 class `k` (0 = A … 7 = H), m³.
+pub fn class_psd(k: u32) -> f64 {
+    16.0e-6 * 4f64.powi(k as i32)
+}
+
+/// The closed-form stationary variance of the generated profile, m².
+pub fn stationary_variance(gd_n0: f64) -> f64 {
+    std::f64::consts::PI * N0 * N0 * gd_n0 / (2.0 * N00)
+}
+
+/// The one-sided PSD of the generated profile at spatial frequency `n` (the first-order filter).
+pub fn filter_psd(gd_n0: f64, n: f64) -> f64 {
+    gd_n0 * N0 * N0 / (n * n + N00 * N00)
+}
+
+/// One road track: the shaping-filter state and its random stream.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct RoadTrack {
+    z: f64,
+    sigma: f64,
+    rng: Xoshiro256PlusPlus,
+}
+
+impl RoadTrack {
+    /// A track of class PSD `gd_n0`, seeded; starts from the stationary distribution.
+    pub fn new(gd_n0: f64, seed: u64) -> RoadTrack {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        let sigma = stationary_variance(gd_n0).sqrt();
+        let xi: f64 = rng.sample(StandardNormal);
+        RoadTrack {
+            z: sigma * xi,
+            sigma,
+            rng,
+        }
+    }
+
+    /// Current height, m.
+    pub fn height(&self) -> f64 {
+        self.z
+    }
+
+    /// Advance by distance `ds` (> 0) and return the new height.
+    pub fn advance(&mut self, ds: f64) -> f64 {
+        let decay = (-2.0 * std::f64::consts::PI * N00 * ds).exp();
+        let xi: f64 = self.rng.sample(StandardNormal);
+        self.z = self.z * decay + self.sigma * (1.0 - decay * decay).sqrt() * xi;
+        self.z
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One-sided PSD estimate of `z` (spacing `ds`) at `n`: Hann-windowed periodograms averaged over
+    /// segments (Welch without overlap). The window keeps the steep n⁻² spectrum from leaking upward.
+    fn psd(z: &[f64], ds: f64, n: f64, segment: usize) -> f64 {
+        let tau = 2.0 * std::f64::consts::PI;
+        let window: Vec<f64> = (0..segment)
+            .map(|k| 0.5 - 0.5 * (tau * k as f64 / segment as f64).cos())
+            .collect();
+        let power = window.iter().map(|w| w * w).sum::<f64>();
+        let mut sum = 0.0;
+        let count = z.len() / segment;
+        for seg in z.chunks_exact(segment) {
+            let mean = seg.iter().sum::<f64>() / segment as f64;
+            let (mut re, mut im) = (0.0, 0.0);
+            for (k, (&x, &w)) in seg.iter().zip(&window).enumerate() {
+                let a = tau * n * k as f64 * ds;
+                re += (x - mean) * w * a.cos();
+                im -= (x - mean) * w * a.sin();
+            }
+            sum += 2.0 * ds * (re * re + im * im) / power;
+        }
+        sum / count as f64
+    }
+
+    #[test]
+    fn generated_psd_and_variance_match_iso_8608() {
+        for (class, seed) in [(2u32, 7u64), (4, 11)] {
+            let gd = class_psd(class);
+            let ds = 0.02;
+            let mut track = RoadTrack::new(gd, seed);
+            let z: Vec<f64> = (0..5_000_000).map(|_| track.advance(ds)).collect();
+            let var = z.iter().map(|x| x * x).sum::<f64>() / z.len() as f64;
+            assert!(
+                (var / stationary_variance(gd) - 1.0).abs() < 0.05,
+                "class {class}: variance {var}"
+            );
+            // ±15 % of the class G_d(n) over 0.05–2 cycles/m; each point averages a band of bins.
+            let segment = 16_384;
+            for &n in &[0.05, 0.1, 0.2, 0.5, 1.0, 2.0] {
+                let band: Vec<f64> = (-3..=3).map(|j| n * (1.0 + 0.01 * f64::from(j))).collect();
+                let measured = band
+                    .iter()
+                    .map(|&f| psd(&z[..1_600_000], ds, f, segment))
+                    .sum::<f64>()
+                    / band.len() as f64;
+                let iso = gd * (n / N0).powi(-2);
+                assert!(
+                    (measured / iso - 1.0).abs() < 0.15,
+                    "class {class}, n = {n}: {measured:e} vs ISO {iso:e}"
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,593 @@
+//! The coupled suspension–steering–handling model (DESIGN §3): one derivative function over one state
+//! vector. Body heave, pitch and roll; Macpherson arm rotations front (seed App. 1) and twist-beam
+//! wheel travels rear; the driver seat; lateral velocity and yaw rate on the **same** roll as the ride
+//! (seed App. 4); path; the steering column in torque control; running ride integrals.
+//!
+//! State vector `x` (SI units, deviations from static equilibrium where a static value exists):
+//!
+//! | index | symbol | meaning |
+//! |---|---|---|
+//! | 0 | z | body heave at the sprung CG (up) |
+//! | 1 | θ | pitch (nose down positive, ISO 8855) |
+//! | 2 | φ | roll about the roll axis (left side up = right side down positive) |
+//! | 3, 4 | Ω_fl, Ω_fr | front control-arm rotation from static (seed Ω) |
+//! | 5, 6 | z_rl, z_rr | rear wheel vertical displacement |
+//! | 7 | z_seat | seat (driver) vertical displacement |
+//! | 8–15 | | the rates of 0–7 |
+//! | 16 | v | lateral velocity (vehicle CG, on the roll axis) |
+//! | 17 | r | yaw rate |
+//! | 18, 19, 20 | X, Y, ψ | path in the ground frame and heading |
+//! | 21, 22 | θ_sw, ω_sw | steering-wheel angle and rate (integrated in torque control only) |
+//! | 23, 24 | ∫z̈², ∫z̈_seat² | running integrals for the RMS accelerations |
+//!
+//! Equations: M(q) a = Q(q, q̇) for the accelerations a of coordinates 0–7 and of v, r. The front-corner
+//! rows come from the Lagrangian of each corner, T = ½ m_u |ż_i e_z + C′ Ω̇|² + ½ I_u (ψ′Ω̇)²,
+//! V = ½ k_s (λ − λ_free)² + m_u g (z_i + C_z) + tyre, D = ½ c_s (λ′Ω̇)² (seed eq 31), with z_i the body
+//! point above the corner; the lateral/roll rows are the yaw–roll equations (vehicle-notes §4.4) with
+//! the roll restoring moment coming from the suspension forces instead of a lumped K_φ. Tyre loads
+//! come from the tyre deflections (lift-off: no pulling force); the kingpin geometry lowers each front
+//! contact point by its steer (lift) and gives the weight-returning moment.
+
+use nalgebra::{SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+use crate::model::kingpin::KingpinAxis;
+use crate::model::linear_handling::G;
+use crate::model::macpherson::{CornerDynamics, CornerKinematics, MacphersonGeometry};
+use crate::model::steering::Steering;
+use crate::model::tyre::{TyreLateral, TyreModel};
+
+/// Length of the state vector.
+pub const STATES: usize = 25;
+const NQ: usize = 8;
+const NA: usize = 10;
+/// Index of v in the state vector.
+pub const V: usize = 16;
+/// Index of r.
+pub const R: usize = 17;
+const XPOS: usize = 18;
+/// Index of the steering-wheel angle.
+pub const SW: usize = 21;
+const RMS_BODY: usize = 23;
+
+/// All parameters of the coupled model (SI units, radians).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VehicleParams {
+    /// Total mass, kg.
+    pub mass: f64,
+    /// Unsprung mass per front corner, kg.
+    pub unsprung_front: f64,
+    /// Unsprung mass per rear corner, kg.
+    pub unsprung_rear: f64,
+    /// Seat + driver mass on the seat spring, kg (part of the sprung mass).
+    pub seat_mass: f64,
+    /// Wheelbase, m.
+    pub wheelbase: f64,
+    /// Vehicle CG to front axle, m.
+    pub cg_to_front: f64,
+    /// Sprung CG height above the roll axis h, m.
+    pub roll_arm: f64,
+    /// Sprung pitch inertia, kg m².
+    pub pitch_inertia: f64,
+    /// Sprung roll inertia about its CG I_xs, kg m².
+    pub roll_inertia: f64,
+    /// Yaw inertia I_z, kg m².
+    pub yaw_inertia: f64,
+    /// Roll–yaw product I_xz, kg m².
+    pub roll_yaw_product: f64,
+    /// Front track, m.
+    pub track_front: f64,
+    /// Rear track, m.
+    pub track_rear: f64,
+    /// Front knuckle + wheel inertia about the longitudinal axis (camber rotation), kg m².
+    pub wheel_roll_inertia: f64,
+    /// Macpherson geometry (seed λ_A, λ_B, Φ, Ω0 and the knuckle).
+    pub macpherson: MacphersonGeometry,
+    /// Strut spring stiffness along the strut, N/m.
+    pub strut_stiffness: f64,
+    /// Strut damping along the strut, N s/m.
+    pub strut_damping: f64,
+    /// Front anti-roll bar, N m/rad.
+    pub arb_front: f64,
+    /// Rear wheel rate per wheel, N/m.
+    pub rear_wheel_rate: f64,
+    /// Rear damping per wheel, N s/m.
+    pub rear_damping: f64,
+    /// Rear anti-roll (twist-beam) stiffness, N m/rad.
+    pub arb_rear: f64,
+    /// Tyre vertical stiffness, N/m.
+    pub tyre_stiffness: f64,
+    /// Tyre vertical damping, N s/m.
+    pub tyre_damping: f64,
+    /// Front tyre lateral properties (per tyre).
+    pub tyre_front: TyreLateral,
+    /// Rear tyre lateral properties (per tyre).
+    pub tyre_rear: TyreLateral,
+    /// Lateral force law.
+    pub tyre_model: TyreModel,
+    /// Pneumatic trail, m.
+    pub pneumatic_trail: f64,
+    /// Overturning coefficients C_T front, rear (seed eq 49), m.
+    pub overturning: [f64; 2],
+    /// Roll steer C_δφ front, rear (seed eq 46).
+    pub roll_steer: [f64; 2],
+    /// Roll-rate slip C_β front, rear (seed eq 46), m.
+    pub roll_rate_slip: [f64; 2],
+    /// Seat position ahead of / left of the sprung CG, m.
+    pub seat_position: [f64; 2],
+    /// Seat stiffness, N/m.
+    pub seat_stiffness: f64,
+    /// Seat damping, N s/m.
+    pub seat_damping: f64,
+    /// Kingpin axis (inclination, caster, trail, scrub, R_w).
+    pub kingpin: KingpinAxis,
+    /// Steering system.
+    pub steering: Steering,
+}
+
+/// Values fixed by the parameters: static loads, preloads and positions (computed once).
+#[derive(Debug, Clone)]
+pub struct Statics {
+    /// Static tyre loads fl, fr, rl, rr, N.
+    pub loads: [f64; 4],
+    /// Sprung mass (incl. seat), kg.
+    pub sprung_mass: f64,
+    body_mass: f64,
+    /// Corner positions (x ahead of the sprung CG, y left), m.
+    pub corners: [[f64; 2]; 4],
+    body_cg: [f64; 2],
+    lambda_free: f64,
+    rest: CornerKinematics,
+}
+
+/// Where the steering comes from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SteerInput {
+    /// Steering-wheel angle and rate imposed.
+    Angle(f64, f64),
+    /// Driver torque on the wheel; the column is integrated.
+    Torque(f64),
+}
+
+/// Inputs held over a sub-step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// Forward speed u, m/s.
+    pub speed: f64,
+    /// Road heights under fl, fr, rl, rr, m.
+    pub road: [f64; 4],
+    /// Their time rates, m/s.
+    pub road_rate: [f64; 4],
+    /// Steering.
+    pub steer: SteerInput,
+}
+
+/// Everything the outputs need, computed alongside the derivative.
+#[derive(Debug, Clone, Default)]
+pub struct Aux {
+    /// Tyre vertical loads fl, fr, rl, rr, N.
+    pub fz: [f64; 4],
+    /// Tyre deflections, m.
+    pub tyre_deflection: [f64; 4],
+    /// Slip angles, rad.
+    pub slip: [f64; 4],
+    /// Lateral tyre forces (ISO y), N.
+    pub fy: [f64; 4],
+    /// Road-wheel angles fl, fr, rad.
+    pub delta: [f64; 2],
+    /// Front kinematics fl, fr.
+    pub front: [Option<CornerKinematics>; 2],
+    /// Rear suspension travel (wheel relative to body, up), m.
+    pub rear_travel: [f64; 2],
+    /// Kingpin moments fl, fr (positive: turns the wheel left), N m.
+    pub kingpin_moment: [f64; 2],
+    /// Steering-wheel torque needed to hold the wheel, N m.
+    pub steering_torque: f64,
+    /// Camber from steer fl, fr, rad.
+    pub camber_from_steer: [f64; 2],
+    /// Geometric lift of the front axle from steer, m.
+    pub lift: f64,
+    /// Overturning moments front, rear axle (C_T F_y), N m.
+    pub overturning: [f64; 2],
+    /// Accelerations of coordinates 0..7, then v̇, ṙ.
+    pub accel: [f64; NA],
+    /// Lateral acceleration of the CG a_y = v̇ + u r, m/s².
+    pub lateral_acceleration: f64,
+}
+
+impl VehicleParams {
+    /// Static loads, preloads and positions; errors name the offending parameter.
+    pub fn statics(&self) -> Result<Statics, String> {
+        let l = self.wheelbase;
+        if self.cg_to_front <= 0.0 || self.cg_to_front >= l {
+            return Err(format!(
+                "vehicle.cg_to_front_axle ({} m) must lie within vehicle.wheelbase ({l} m)",
+                self.cg_to_front
+            ));
+        }
+        let sprung = self.mass - 2.0 * self.unsprung_front - 2.0 * self.unsprung_rear;
+        let body_mass = sprung - self.seat_mass;
+        if body_mass <= 0.1 * self.mass {
+            return Err(format!(
+                "vehicle.mass ({} kg) leaves no sprung body once the unsprung and seat masses are taken",
+                self.mass
+            ));
+        }
+        let b = l - self.cg_to_front;
+        let wf = self.mass * G * b / (2.0 * l);
+        let wr = self.mass * G * self.cg_to_front / (2.0 * l);
+        let a_s = (self.mass * self.cg_to_front - 2.0 * self.unsprung_rear * l) / sprung;
+        let (tf, tr) = (self.track_front / 2.0, self.track_rear / 2.0);
+        let corners = [[a_s, tf], [a_s, -tf], [a_s - l, tr], [a_s - l, -tr]];
+        let body_cg = [
+            -self.seat_mass * self.seat_position[0] / body_mass,
+            -self.seat_mass * self.seat_position[1] / body_mass,
+        ];
+        let m = &self.macpherson;
+        let gap = m.phi - m.omega0;
+        if !(0.05..3.09).contains(&gap.abs()) || m.lambda_a <= 0.0 || m.lambda_b <= 0.0 {
+            return Err("suspension.front: the Macpherson triangle (lambda_a, lambda_b, phi, omega0) is degenerate".into());
+        }
+        let rest = m.at(0.0);
+        if rest.strut_length_rate.abs() < 1e-6 || rest.wheel_centre_rate[1] <= 0.0 {
+            return Err("suspension.front: this geometry does not move the wheel up when the arm rotates up".into());
+        }
+        let lambda_free = self.front_corner(wf).free_length();
+        let roll_stiffness = 0.5 * self.track_front.powi(2) * self.front_corner(wf).wheel_rate()
+            + 0.5 * self.track_rear.powi(2) * self.rear_wheel_rate
+            + self.arb_front
+            + self.arb_rear;
+        if roll_stiffness <= sprung * G * self.roll_arm {
+            return Err(format!(
+                "roll stiffness {roll_stiffness:.0} N m/rad does not exceed m_s g h = {:.0} N m/rad: the body would fall over",
+                sprung * G * self.roll_arm
+            ));
+        }
+        Ok(Statics {
+            loads: [wf, wf, wr, wr],
+            sprung_mass: sprung,
+            body_mass,
+            corners,
+            body_cg,
+            lambda_free,
+            rest,
+        })
+    }
+
+    /// The front corner's dynamic description under static load `load`.
+    pub fn front_corner(&self, load: f64) -> CornerDynamics {
+        CornerDynamics {
+            geometry: self.macpherson,
+            strut_stiffness: self.strut_stiffness,
+            strut_damping: self.strut_damping,
+            unsprung_mass: self.unsprung_front,
+            wheel_roll_inertia: self.wheel_roll_inertia,
+            tyre_stiffness: self.tyre_stiffness,
+            tyre_damping: self.tyre_damping,
+            static_load: load,
+        }
+    }
+
+    /// Use the static loads as the tyres' nominal loads (the cornering stiffness parameters are at the
+    /// static load).
+    pub fn set_nominal_tyre_loads(&mut self) {
+        self.tyre_front.nominal_load = self.front_static_load();
+        self.tyre_rear.nominal_load = self.mass * G * self.cg_to_front / (2.0 * self.wheelbase);
+    }
+
+    /// Static load of each front tyre, N.
+    pub fn front_static_load(&self) -> f64 {
+        self.mass * G * (self.wheelbase - self.cg_to_front) / (2.0 * self.wheelbase)
+    }
+
+    /// The linearised roll stiffness per axle (½ t² wheel rate + bar) in series with the tyres' roll
+    /// stiffness ½ t² k_t, summed over both axles: what the coupled model shows in steady roll.
+    pub fn roll_stiffness_with_tyres(&self) -> f64 {
+        let kf = 0.5
+            * self.track_front.powi(2)
+            * self.front_corner(self.front_static_load()).wheel_rate()
+            + self.arb_front;
+        let kr = 0.5 * self.track_rear.powi(2) * self.rear_wheel_rate + self.arb_rear;
+        let tf = 0.5 * self.track_front.powi(2) * self.tyre_stiffness;
+        let tr = 0.5 * self.track_rear.powi(2) * self.tyre_stiffness;
+        kf * tf / (kf + tf) + kr * tr / (kr + tr)
+    }
+}
+
+/// ẋ at state `x` with inputs `inp`; `aux` receives the quantities the outputs need.
+pub fn derivative(
+    p: &VehicleParams,
+    s: &Statics,
+    x: &SVector<f64, STATES>,
+    inp: &Inputs,
+    aux: &mut Aux,
+) -> SVector<f64, STATES> {
+    let u = inp.speed;
+    let (phi, roll_rate) = (x[2], x[NQ + 2]);
+    let mut m = SMatrix::<f64, NA, NA>::zeros();
+    let mut q = SVector::<f64, NA>::zeros();
+
+    // Steering: road-wheel angles and the kingpin geometry.
+    let (theta_sw, omega_sw) = match inp.steer {
+        SteerInput::Angle(a, rate) => (a, rate),
+        SteerInput::Torque(_) => (x[SW], x[SW + 1]),
+    };
+    let ([dl, dr], [dl_d, dr_d]) = p.steering.wheel_angles(theta_sw);
+    aux.delta = [dl, dr];
+    // The right wheel is the mirror of the left: its geometry at δ is the left one's at −δ.
+    let kp_drop = [p.kingpin.lowest_point(dl), p.kingpin.lowest_point(-dr)];
+    let kp_rate = [
+        p.kingpin.lowest_point_rate(dl),
+        -p.kingpin.lowest_point_rate(-dr),
+    ];
+    aux.camber_from_steer = [
+        p.kingpin.camber_from_steer(dl),
+        p.kingpin.camber_from_steer(-dr),
+    ];
+    aux.lift = -(kp_drop[0] + kp_drop[1]) / 2.0;
+
+    // Body inertia (about the sprung CG; roll about the roll axis) and the lateral/yaw coupling.
+    m[(0, 0)] = s.body_mass;
+    m[(1, 1)] = p.pitch_inertia;
+    m[(2, 2)] = p.roll_inertia + s.sprung_mass * p.roll_arm.powi(2);
+    m[(8, 8)] = p.mass;
+    m[(8, 2)] = -s.sprung_mass * p.roll_arm;
+    m[(2, 8)] = m[(8, 2)];
+    m[(9, 9)] = p.yaw_inertia;
+    m[(9, 2)] = -p.roll_yaw_product;
+    m[(2, 9)] = m[(9, 2)];
+    let body_weight = [
+        -s.body_mass * G,
+        s.body_mass * G * s.body_cg[0],
+        -s.body_mass * G * s.body_cg[1],
+    ];
+    for k in 0..3 {
+        q[k] += body_weight[k];
+    }
+    q[2] += s.sprung_mass * G * p.roll_arm * phi.sin() + s.sprung_mass * p.roll_arm * u * x[R];
+
+    let lever = |c: [f64; 2]| [1.0, -c[0], c[1]];
+    let body_point =
+        |g: &[f64; 3], base: usize| g[0] * x[base] + g[1] * x[base + 1] + g[2] * x[base + 2];
+
+    // Front corners: the Macpherson rows (Lagrangian, `macpherson::CornerDynamics::rows`).
+    let mut travel = [0.0; 2];
+    let mut jz = [0.0; 2];
+    for i in 0..2 {
+        let g = lever(s.corners[i]);
+        let corner = p.front_corner(s.loads[i]);
+        let rows = corner.rows(
+            s.lambda_free,
+            &s.rest,
+            x[3 + i],
+            x[NQ + 3 + i],
+            body_point(&g, 0),
+            body_point(&g, NQ),
+            inp.road[i],
+            inp.road_rate[i],
+            kp_drop[i],
+        );
+        for a in 0..3 {
+            for b in 0..3 {
+                m[(a, b)] += p.unsprung_front * g[a] * g[b];
+            }
+            m[(a, 3 + i)] += rows.coupling * g[a];
+            m[(3 + i, a)] += rows.coupling * g[a];
+            q[a] += rows.body_force * g[a];
+        }
+        m[(3 + i, 3 + i)] = rows.arm_mass;
+        q[3 + i] += rows.arm_force;
+        let k = rows.kinematics;
+        // The bar acts on the contact-point travel, so that it adds exactly its K to the roll stiffness.
+        travel[i] = k.contact[1] - s.rest.contact[1];
+        jz[i] = k.contact_rate[1];
+        aux.fz[i] = rows.tyre_load;
+        aux.tyre_deflection[i] = rows.tyre_deflection;
+        aux.front[i] = Some(k);
+    }
+    // Front anti-roll bar: V = ½ K ((s_l − s_r)/t)².
+    let bar = p.arb_front * (travel[0] - travel[1]) / p.track_front.powi(2);
+    q[3] -= bar * jz[0];
+    q[4] += bar * jz[1];
+
+    // Rear corners: wheel travel against the body, tyre.
+    let rear_rel = [
+        x[5] - body_point(&lever(s.corners[2]), 0),
+        x[6] - body_point(&lever(s.corners[3]), 0),
+    ];
+    let rear_bar = p.arb_rear * (rear_rel[0] - rear_rel[1]) / p.track_rear.powi(2);
+    for i in 0..2 {
+        let c = 2 + i;
+        let g = lever(s.corners[c]);
+        m[(5 + i, 5 + i)] = p.unsprung_rear;
+        let rel_d = x[NQ + 5 + i] - body_point(&g, NQ);
+        let bar_force = if i == 0 { rear_bar } else { -rear_bar };
+        let spring = s.loads[c] - p.unsprung_rear * G
+            + p.rear_wheel_rate * rear_rel[i]
+            + p.rear_damping * rel_d
+            + bar_force;
+        let deflection = s.loads[c] / p.tyre_stiffness + inp.road[c] - x[5 + i];
+        let fz = tyre_load(p, deflection, inp.road_rate[c] - x[NQ + 5 + i]);
+        q[5 + i] += fz - p.unsprung_rear * G - spring;
+        for a in 0..3 {
+            q[a] += spring * g[a];
+        }
+        aux.fz[c] = fz;
+        aux.tyre_deflection[c] = deflection;
+        aux.rear_travel[i] = rear_rel[i];
+    }
+
+    // Seat on its cushion.
+    let gs = lever(p.seat_position);
+    m[(7, 7)] = p.seat_mass;
+    let cushion = p.seat_mass * G
+        + p.seat_stiffness * (body_point(&gs, 0) - x[7])
+        + p.seat_damping * (body_point(&gs, NQ) - x[NQ + 7]);
+    q[7] += cushion - p.seat_mass * G;
+    for a in 0..3 {
+        q[a] -= cushion * gs[a];
+    }
+
+    // Handling: slip angles, lateral forces, yaw moment, overturning moments (seed eqs 46–50).
+    let arm = [
+        p.cg_to_front,
+        p.cg_to_front,
+        p.cg_to_front - p.wheelbase,
+        p.cg_to_front - p.wheelbase,
+    ];
+    let steer = [dl, dr, 0.0, 0.0];
+    let camber_susp = [
+        aux.front[0].map_or(0.0, |k| -k.knuckle_rotation) + aux.camber_from_steer[0],
+        aux.front[1].map_or(0.0, |k| -k.knuckle_rotation) + aux.camber_from_steer[1],
+        0.0,
+        0.0,
+    ];
+    let mut yaw_moment = 0.0;
+    let mut lateral = 0.0;
+    aux.overturning = [0.0; 2];
+    for i in 0..4 {
+        let axle = i / 2;
+        let tyre = if axle == 0 {
+            &p.tyre_front
+        } else {
+            &p.tyre_rear
+        };
+        let alpha = steer[i] + p.roll_steer[axle] * phi + p.roll_rate_slip[axle] * roll_rate / u
+            - (x[V] + arm[i] * x[R]) / u;
+        // Inclination to the road: body roll (left up) leans both wheel tops to the right.
+        let left = i % 2 == 0;
+        let gamma = if left {
+            camber_susp[i] - phi
+        } else {
+            camber_susp[i] + phi
+        };
+        let camber_force = if left {
+            tyre.camber_stiffness * gamma
+        } else {
+            -tyre.camber_stiffness * gamma
+        };
+        let fy = tyre.force(p.tyre_model, alpha, aux.fz[i])
+            + if aux.fz[i] > 0.0 { camber_force } else { 0.0 };
+        let (sd, cd) = steer[i].sin_cos();
+        lateral += fy * cd;
+        yaw_moment += arm[i] * fy * cd + s.corners[i][1] * fy * sd;
+        aux.overturning[axle] += p.overturning[axle] * fy;
+        aux.slip[i] = alpha;
+        aux.fy[i] = fy;
+    }
+    q[2] += aux.overturning[0] + aux.overturning[1];
+    q[8] += lateral - p.mass * u * x[R];
+    q[9] += yaw_moment;
+
+    // Kingpin moments: weight-returning F_z dz/dδ, lateral force × (caster + pneumatic trail).
+    let trail = p.kingpin.caster_trail + p.pneumatic_trail;
+    aux.kingpin_moment = [0, 1].map(|i| aux.fz[i] * kp_rate[i] - aux.fy[i] * trail);
+    let reflected = aux.kingpin_moment[0] * dl_d + aux.kingpin_moment[1] * dr_d;
+    aux.steering_torque = -reflected;
+
+    let a = m
+        .lu()
+        .solve(&q)
+        .unwrap_or_else(|| SVector::repeat(f64::NAN));
+    let mut dx = SVector::<f64, STATES>::zeros();
+    for k in 0..NQ {
+        dx[k] = x[NQ + k];
+        dx[NQ + k] = a[k];
+    }
+    dx[V] = a[8];
+    dx[R] = a[9];
+    let psi = x[XPOS + 2];
+    dx[XPOS] = u * psi.cos() - x[V] * psi.sin();
+    dx[XPOS + 1] = u * psi.sin() + x[V] * psi.cos();
+    dx[XPOS + 2] = x[R];
+    if let SteerInput::Torque(t) = inp.steer {
+        dx[SW] = omega_sw;
+        dx[SW + 1] = p.steering.acceleration(t, reflected, omega_sw);
+    }
+    dx[RMS_BODY] = a[0] * a[0];
+    dx[RMS_BODY + 1] = a[7] * a[7];
+    aux.accel.copy_from_slice(a.as_slice());
+    aux.lateral_acceleration = a[8] + u * x[R];
+    dx
+}
+
+/// Tyre vertical force: spring–damper in compression only, never pulling (lift-off).
+fn tyre_load(p: &VehicleParams, deflection: f64, rate: f64) -> f64 {
+    if deflection <= 0.0 {
+        0.0
+    } else {
+        (p.tyre_stiffness * deflection + p.tyre_damping * rate).max(0.0)
+    }
+}
+
+/// One classical RK4 step with inputs held (the road interpolated by the caller through `inputs`).
+pub fn rk4(
+    p: &VehicleParams,
+    s: &Statics,
+    x: &SVector<f64, STATES>,
+    dt: f64,
+    inputs: impl Fn(f64) -> Inputs,
+    aux: &mut Aux,
+) -> SVector<f64, STATES> {
+    let k1 = derivative(p, s, x, &inputs(0.0), aux);
+    let k2 = derivative(p, s, &(x + k1 * (dt / 2.0)), &inputs(0.5), aux);
+    let k3 = derivative(p, s, &(x + k2 * (dt / 2.0)), &inputs(0.5), aux);
+    let k4 = derivative(p, s, &(x + k3 * dt), &inputs(1.0), aux);
+    x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0)
+}
+
+/// Why a state is unphysical, naming the quantity; `None` when it is fine.
+pub fn divergence(x: &SVector<f64, STATES>, aux: &Aux) -> Option<String> {
+    const NAMES: [&str; STATES] = [
+        "body heave",
+        "pitch",
+        "roll",
+        "front-left arm angle",
+        "front-right arm angle",
+        "rear-left wheel travel",
+        "rear-right wheel travel",
+        "seat travel",
+        "heave rate",
+        "pitch rate",
+        "roll rate",
+        "front-left arm rate",
+        "front-right arm rate",
+        "rear-left wheel rate",
+        "rear-right wheel rate",
+        "seat rate",
+        "lateral velocity",
+        "yaw rate",
+        "x",
+        "y",
+        "heading",
+        "steering-wheel angle",
+        "steering-wheel rate",
+        "ride integral",
+        "seat integral",
+    ];
+    if let Some(i) = (0..STATES).find(|&i| !x[i].is_finite()) {
+        return Some(format!("{} is not finite", NAMES[i]));
+    }
+    if let Some(i) = (0..4).find(|&i| aux.tyre_deflection[i] > 0.15) {
+        let corner = ["front-left", "front-right", "rear-left", "rear-right"][i];
+        return Some(format!(
+            "the {corner} wheel is {:.0} mm into the ground",
+            aux.tyre_deflection[i] * 1000.0
+        ));
+    }
+    if x[2].abs() > 0.5 {
+        return Some(format!(
+            "roll angle {:.1} deg: the body rolled over",
+            x[2].to_degrees()
+        ));
+    }
+    if x[3].abs().max(x[4].abs()) > 0.6 {
+        return Some(
+            "a front control arm rotated beyond ±34 deg: outside the linkage's range".into(),
+        );
+    }
+    if x[R].abs() > 10.0 {
+        return Some(format!("yaw rate {:.1} rad/s: the vehicle spun", x[R]));
+    }
+    None
+}

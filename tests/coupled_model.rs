@@ -1,0 +1,185 @@
+//! The coupled model against independent results (DESIGN §6, issue 3 acceptance): energy of the
+//! undamped Macpherson quarter car, its natural frequencies vs the linearised 2-DOF values, static
+//! equilibrium of the full vehicle, and the linear-range handling against the closed forms
+//! u/(L + K u²) and m_s h/(K_φ − m_s g h).
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use kingpin::model::linear_handling::G;
+use kingpin::model::logan;
+use kingpin::model::quarter_car::{QuarterCar, rk4};
+use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, derivative};
+use nalgebra::SVector;
+
+fn quarter(damped: bool) -> QuarterCar {
+    let p = logan::vehicle();
+    let ms =
+        p.mass * G * (p.wheelbase - p.cg_to_front) / (2.0 * p.wheelbase) / G - p.unsprung_front;
+    let mut corner = p.front_corner(p.front_static_load());
+    if !damped {
+        corner.strut_damping = 0.0;
+        corner.tyre_damping = 0.0;
+    }
+    QuarterCar {
+        corner,
+        sprung_mass: ms,
+    }
+}
+
+#[test]
+fn undamped_quarter_car_conserves_energy_over_ten_seconds() {
+    let car = quarter(false);
+    // Released from 6 mm of wheel travel: the tyre stays on the road (18.7 mm static deflection).
+    let mut x = [0.003, 0.012, 0.0, 0.0];
+    let e0 = car.energy(&x);
+    let dt = 2.5e-4;
+    let mut worst: f64 = 0.0;
+    for _ in 0..40_000 {
+        x = rk4(&car, &x, dt);
+        worst = worst.max((car.energy(&x) - e0).abs() / e0);
+    }
+    assert!(e0 > 0.5, "the release must store energy: {e0} J");
+    assert!(worst < 1e-6, "relative energy drift {worst:e}");
+}
+
+/// Dominant frequency of `signal` (spacing `dt`) by zero crossings of its mean-removed values.
+fn crossing_frequency(signal: &[f64], dt: f64) -> f64 {
+    let mean = signal.iter().sum::<f64>() / signal.len() as f64;
+    let times: Vec<f64> = signal
+        .windows(2)
+        .enumerate()
+        .filter(|(_, w)| (w[0] - mean) <= 0.0 && (w[1] - mean) > 0.0)
+        .map(|(i, w)| (i as f64 + (mean - w[0]) / (w[1] - w[0])) * dt)
+        .collect();
+    (times.len() - 1) as f64 / (times[times.len() - 1] - times[0])
+}
+
+#[test]
+fn small_amplitude_frequencies_match_the_linearised_two_dof_values() {
+    let car = quarter(false);
+    let (f_body, f_hop) = car.linear_frequencies();
+    assert!(
+        f_body > 1.0 && f_body < 1.8 && f_hop > 9.0 && f_hop < 14.0,
+        "{f_body} {f_hop}"
+    );
+    // Excite each mode by its own eigenvector (computed from the same linearised 2-DOF system) and
+    // measure the simulated frequency.
+    let kp = car.corner.geometry.at(0.0).contact_rate[1];
+    let (ms, mu, kw) = (
+        car.sprung_mass,
+        car.corner.effective_unsprung_mass(),
+        car.corner.wheel_rate(),
+    );
+    let dt = 2e-4;
+    for (f, _name) in [(f_body, "body"), (f_hop, "hop")] {
+        let w2 = (2.0 * std::f64::consts::PI * f).powi(2);
+        // Body row: (k_w − ω² m_s) z_s = k_w z_w → z_w/z_s.
+        let ratio = (kw - w2 * ms) / kw;
+        let (zs, zw) = if ratio.abs() < 1.0 {
+            (1e-4, 1e-4 * ratio)
+        } else {
+            (1e-4 / ratio, 1e-4)
+        };
+        let _ = mu;
+        let mut x = [zs, (zw - zs) / kp, 0.0, 0.0];
+        let mut heave = Vec::new();
+        let mut wheel = Vec::new();
+        for _ in 0..50_000 {
+            x = rk4(&car, &x, dt);
+            heave.push(x[0]);
+            wheel.push(x[0] + x[1] * kp);
+        }
+        let measured = if f < 5.0 {
+            crossing_frequency(&heave, dt)
+        } else {
+            crossing_frequency(&wheel, dt)
+        };
+        assert!(
+            (measured / f - 1.0).abs() < 0.02,
+            "{_name}: simulated {measured} Hz vs linearised {f} Hz"
+        );
+    }
+}
+
+fn inputs(u: f64, steer: f64) -> Inputs {
+    Inputs {
+        speed: u,
+        road: [0.0; 4],
+        road_rate: [0.0; 4],
+        steer: SteerInput::Angle(steer, 0.0),
+    }
+}
+
+#[test]
+fn the_static_state_is_an_equilibrium() {
+    let p = logan::vehicle();
+    let s = p.statics().unwrap();
+    let mut aux = Aux::default();
+    let dx = derivative(&p, &s, &SVector::zeros(), &inputs(20.0, 0.0), &mut aux);
+    // Everything at rest except the path, which advances at the forward speed.
+    assert!(
+        dx.iter()
+            .enumerate()
+            .all(|(i, v)| i == 18 || v.abs() < 1e-9),
+        "{dx:?}"
+    );
+    assert_eq!(dx[18], 20.0);
+    let total: f64 = aux.fz.iter().sum();
+    assert!((total - p.mass * G).abs() < 1e-6);
+}
+
+fn settle(
+    p: &vehicle::VehicleParams,
+    u: f64,
+    steer: f64,
+    seconds: f64,
+) -> (SVector<f64, STATES>, Aux) {
+    let s = p.statics().unwrap();
+    let mut x = SVector::zeros();
+    let mut aux = Aux::default();
+    let dt = 1e-3;
+    for _ in 0..(seconds / dt) as usize {
+        x = vehicle::rk4(p, &s, &x, dt, |_| inputs(u, steer), &mut aux);
+    }
+    derivative(p, &s, &x, &inputs(u, steer), &mut aux);
+    (x, aux)
+}
+
+#[test]
+fn linear_range_yaw_gain_and_roll_gradient_match_the_closed_forms() {
+    let mut p = logan::vehicle();
+    // The closed forms have no camber thrust, roll steer, or steer-dependent geometry.
+    p.tyre_front.camber_stiffness = 0.0;
+    p.tyre_rear.camber_stiffness = 0.0;
+    p.kingpin.caster_trail = 0.0;
+    p.kingpin.scrub_radius = 0.0;
+    p.kingpin.inclination = 0.0;
+    p.kingpin.caster = 0.0;
+    p.steering.ackermann = 0.0;
+    let l = p.wheelbase;
+    let (a, b) = (p.cg_to_front, l - p.cg_to_front);
+    let (cf, cr) = (
+        2.0 * p.tyre_front.cornering_stiffness,
+        2.0 * p.tyre_rear.cornering_stiffness,
+    );
+    let k = p.mass * b / (l * cf) - p.mass * a / (l * cr);
+    let s = p.statics().unwrap();
+    let msh = s.sprung_mass * p.roll_arm;
+    let roll_oracle = msh / (p.roll_stiffness_with_tyres() - msh * G);
+    for u in [20.0, 25.0, 30.0] {
+        let delta = 1.5 / (u * u / (l + k * u * u)); // a_y ≈ 1.5 m/s²
+        let (x, aux) = settle(&p, u, delta * p.steering.ratio, 12.0);
+        let gain = x[vehicle::R] / delta;
+        let oracle = u / (l + k * u * u);
+        assert!(
+            (gain / oracle - 1.0).abs() < 0.02,
+            "u = {u}: yaw gain {gain} vs {oracle}"
+        );
+        let gradient = x[2] / aux.lateral_acceleration;
+        assert!(
+            (gradient / roll_oracle - 1.0).abs() < 0.03,
+            "u = {u}: roll gradient {gradient} vs {roll_oracle}"
+        );
+        assert!(aux.lateral_acceleration > 1.2 && aux.lateral_acceleration < 2.0);
+    }
+}
