@@ -287,10 +287,13 @@ impl CornerDynamics {
     /// road height and rate under the tyre, and the kingpin drop of the contact point.
     ///
     /// With T = ½ m_u |ż_b e_z + C′ Ω̇|² + ½ I_u (ψ′ Ω̇)², V = ½ k_s (λ − λ_free)² + m_u g (z_b + C_z)
-    /// + tyre, D = ½ c_s (λ′ Ω̇)² (seed eq 31), Lagrange's equations give
+    /// \+ tyre, D = ½ c_s (λ′ Ω̇)² (seed eq 31), Lagrange's equations give
+    ///
+    /// ```text
     /// m_u C′_z z̈_b + (m_u |C′|² + I_u ψ′²) Ω̈ = k_s (λ_free − λ) λ′ − c_s λ′² Ω̇ − m_u g C′_z + F_t P′_z
-    ///   − (m_u C′·C″ + I_u ψ′ψ″) Ω̇²,
-    /// m_u z̈_b + m_u C′_z Ω̈ = F_t − m_u g − m_u C″_z Ω̇² (the corner's share of the body equations).
+    ///                                          − (m_u C′·C″ + I_u ψ′ψ″) Ω̇²
+    /// m_u z̈_b + m_u C′_z Ω̈ = F_t − m_u g − m_u C″_z Ω̇²   (the corner's share of the body equations)
+    /// ```
     #[allow(clippy::too_many_arguments)]
     pub fn rows(
         &self,
