@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{51dcb3e9-e877-9735-36a7-8789bd950028}" description="Vehicle handling model (seed paper Appendix 4: linear 3-DOF yaw-roll) with Renault Logan I defaults" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T10:41:12Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{96749a29-6ce9-0bef-e459-36bdb81f0bf2}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T11:01:45Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -15,6 +15,12 @@
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
     </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
       <DisplayUnit name="deg" factor="57.29577951308232"/>
@@ -22,6 +28,10 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
@@ -45,6 +55,9 @@
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
       <DisplayUnit name="N.m/deg" factor="0.017453292519943295"/>
     </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
     <Unit name="rad.s2/m">
       <BaseUnit m="-1" s="2" rad="1"/>
       <DisplayUnit name="deg/g" factor="561.8796561619687"/>
@@ -53,8 +66,39 @@
   <TypeDefinitions>
     <SimpleType name="Manoeuvre">
       <Enumeration>
-        <Item name="external" value="1" description="Steering-wheel angle from the input steering.wheel_angle"/>
+        <Item name="external" value="1" description="Steering from the input steering.wheel_angle (or steering.torque)"/>
         <Item name="step_steer" value="2" description="Ramp to manoeuvre.step.amplitude at manoeuvre.step.rate from manoeuvre.step.start_time"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SteeringControl">
+      <Enumeration>
+        <Item name="angle" value="1" description="The steering-wheel angle is imposed"/>
+        <Item name="torque" value="2" description="The driver torque steering.torque acts on the column (inertia, damping, friction)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RoadProfile">
+      <Enumeration>
+        <Item name="smooth" value="1" description="Flat road"/>
+        <Item name="iso8608" value="2" description="ISO 8608 random road of class road.class, seed road.seed; rear wheels follow the front tracks"/>
+        <Item name="external" value="3" description="Heights from the inputs road.z_fl ... road.z_rr"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RoadClass">
+      <Enumeration>
+        <Item name="A" value="1" description="Gd(n0) = 16e-6 m3"/>
+        <Item name="B" value="2" description="Gd(n0) = 64e-6 m3"/>
+        <Item name="C" value="3" description="Gd(n0) = 256e-6 m3"/>
+        <Item name="D" value="4" description="Gd(n0) = 1024e-6 m3"/>
+        <Item name="E" value="5" description="Gd(n0) = 4096e-6 m3"/>
+        <Item name="F" value="6" description="Gd(n0) = 16384e-6 m3"/>
+        <Item name="G" value="7" description="Gd(n0) = 65536e-6 m3"/>
+        <Item name="H" value="8" description="Gd(n0) = 262144e-6 m3"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TyreModel">
+      <Enumeration>
+        <Item name="linear" value="1" description="Linear in slip with load-sensitive cornering stiffness"/>
+        <Item name="magic_formula" value="2" description="Magic Formula (Bakker &amp; Pacejka 1989) with the same small-slip stiffness"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -71,161 +115,579 @@
     <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.wheel_angle" valueReference="1" description="Steering-wheel angle input (manoeuvre = external); positive turns left" causality="input" variability="continuous">
+    <ScalarVariable name="steering.wheel_angle" valueReference="1" description="Steering-wheel angle (manoeuvre = external, angle control; the initial angle in torque control); positive turns left" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0" min="-12.566370614359172" max="12.566370614359172"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.speed" valueReference="2" description="Constant forward speed u" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="steering.torque" valueReference="2" description="Driver torque on the steering wheel (steering.control = torque)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0" min="-100" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.speed" valueReference="3" description="Forward speed u (held constant over each communication step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="22.22222222222222" min="1" max="70"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.mass" valueReference="3" description="Total mass m [estimated: curb 1090-1165 kg plus driver and kit, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.z_fl" valueReference="4" description="Road height under the front-left wheel (road.profile = external)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.z_fr" valueReference="5" description="Road height under the front-right wheel (road.profile = external)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.z_rl" valueReference="6" description="Road height under the rear-left wheel (road.profile = external)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.z_rr" valueReference="7" description="Road height under the rear-right wheel (road.profile = external)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.mass" valueReference="8" description="Total mass m [estimated: curb 1090-1165 kg plus driver and kit, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1250" min="300" max="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.sprung_mass" valueReference="4" description="Sprung mass m_s [estimated: test mass less ~35 kg unsprung per corner, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1110" min="200" max="5000"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.wheelbase" valueReference="5" description="Wheelbase L [published: saloon wheelbase 2630 mm, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.wheelbase" valueReference="9" description="Wheelbase L [published: saloon wheelbase 2630 mm, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.63" min="1.5" max="5"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.cg_to_front_axle" valueReference="6" description="CG to front axle a [estimated: 61 % front static load, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.cg_to_front_axle" valueReference="10" description="Vehicle CG to front axle a [estimated: 61 % front static load, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.026" min="0.3" max="4"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.roll_arm" valueReference="7" description="Sprung CG height above the roll axis h [estimated: vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.roll_arm" valueReference="11" description="Sprung CG height above the roll axis h [estimated: vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.45" min="0" max="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.yaw_inertia" valueReference="8" description="Yaw moment of inertia I_z [estimated: about m·a·b, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="2000" min="100" max="20000"/>
+    <ScalarVariable name="vehicle.pitch_inertia" valueReference="12" description="Sprung pitch inertia [estimated: pitch radius of gyration about 1.2 m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1700" min="100" max="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.roll_inertia" valueReference="9" description="Sprung roll inertia about its CG I_xs [estimated: vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.roll_inertia" valueReference="13" description="Sprung roll inertia about its CG I_xs [estimated: vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="400" min="10" max="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.roll_yaw_product" valueReference="10" description="Roll-yaw product of inertia I_xz" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.yaw_inertia" valueReference="14" description="Yaw inertia I_z [estimated: about m·a·b, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="2000" min="100" max="20000"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.roll_yaw_product" valueReference="15" description="Roll-yaw product of inertia I_xz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0" min="-1000" max="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.track_front" valueReference="11" description="Front track [published: 14-inch wheels, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.track_front" valueReference="16" description="Front track [published: 14-inch wheels, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.466" min="0.8" max="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.track_rear" valueReference="12" description="Rear track [published: 14-inch wheels, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.track_rear" valueReference="17" description="Rear track [published: 14-inch wheels, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.456" min="0.8" max="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.wheel_rate" valueReference="13" description="Front vertical wheel rate per wheel [estimated: 1.3 Hz front ride frequency, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="25600" min="1000" max="500000"/>
+    <ScalarVariable name="suspension.front.lambda_a" valueReference="18" description="Control-arm length lambda_A = |OW| (seed eq 24) [estimated: Hurel et al. 2013 hardpoints O, W (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.256316" min="0.1" max="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.wheel_rate" valueReference="14" description="Rear vertical wheel rate per wheel [estimated: 1.5 Hz rear ride frequency, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="21000" min="1000" max="500000"/>
+    <ScalarVariable name="suspension.front.lambda_b" valueReference="19" description="Arm pivot to strut top mount lambda_B = |OF| (seed eq 24) [estimated: Hurel et al. 2013 hardpoints O, F (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.592318" min="0.2" max="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.damping" valueReference="15" description="Front damping per wheel, at the wheel [estimated: damping ratio 0.3 on the front quarter, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1770" min="0" max="50000"/>
+    <ScalarVariable name="suspension.front.phi" valueReference="20" description="Angle Phi of line OF to the y axis (seed eq 25) [estimated: Hurel et al. 2013 hardpoints: 79.55 deg (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.388466" min="0.6981317007977318" max="2.0943951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.damping" valueReference="16" description="Rear damping per wheel, at the wheel [estimated: damping ratio 0.3 on the rear quarter, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1280" min="0" max="50000"/>
+    <ScalarVariable name="suspension.front.omega0" valueReference="21" description="Static control-arm angle Omega0 (seed eq 25) [estimated: Hurel et al. 2013 hardpoints: -13.72 deg (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.23949" min="-0.6981317007977318" max="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.anti_roll_bar" valueReference="17" description="Front anti-roll bar roll stiffness [estimated: 24.5 mm bar (published diameter), stiffness estimated]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.lambda_c" valueReference="22" description="Knuckle lever lambda_C = |WC| from the ball joint to the wheel centre [estimated: Hurel et al. 2013 hardpoints W, C (vehicle-notes §1.2-1.3)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.151494" min="0.02" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.knuckle_angle" valueReference="23" description="Angle kappa between the strut line WF and WC, fixed on the knuckle [estimated: Hurel et al. 2013 hardpoints: 66.76 deg (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.165212" min="0" max="2.6179938779914944"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.strut_stiffness" valueReference="24" description="Strut spring stiffness along the strut k_s [estimated: 25.6 kN/m wheel rate over motion ratio 0.852 squared]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="35300" min="2000" max="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.strut_damping" valueReference="25" description="Strut damping along the strut c_s [estimated: 1770 N s/m at the wheel over motion ratio 0.852 squared]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="2440" min="0" max="50000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.anti_roll_bar" valueReference="26" description="Front anti-roll bar roll stiffness [estimated: 24.5 mm bar (published diameter), stiffness estimated]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="12000" min="0" max="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.anti_roll_bar" valueReference="18" description="Rear anti-roll bar roll stiffness [estimated: twist-beam roll stiffness folded into the rear wheel rate]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.unsprung_mass" valueReference="27" description="Unsprung mass per front corner [estimated: 35-40 kg per front corner, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="37" min="5" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.wheel_roll_inertia" valueReference="28" description="Knuckle + wheel inertia about the longitudinal axis [estimated: 15 kg wheel and tyre about a diameter, plus knuckle]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.4" min="0" max="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.roll_steer" valueReference="29" description="Front roll steer C_dphi_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="-1" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.roll_rate_slip" valueReference="30" description="Front roll-rate slip C_beta_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.wheel_rate" valueReference="31" description="Rear vertical wheel rate per wheel [estimated: 1.5 Hz rear ride frequency, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="21000" min="1000" max="500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.damping" valueReference="32" description="Rear damping per wheel, at the wheel [estimated: damping ratio 0.3 on the rear quarter, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1280" min="0" max="50000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.anti_roll_bar" valueReference="33" description="Rear anti-roll (twist-beam) roll stiffness [estimated: twist-beam roll stiffness folded into the rear wheel rate]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="0" min="0" max="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.front.cornering_stiffness" valueReference="19" description="Front axle cornering stiffness C_af (both tyres) [estimated: effective axle value incl. compliance, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/rad" start="90000" min="1000" max="1000000"/>
+    <ScalarVariable name="suspension.rear.unsprung_mass" valueReference="34" description="Unsprung mass per rear corner [estimated: 30-35 kg per rear corner, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="32" min="5" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rear.cornering_stiffness" valueReference="20" description="Rear axle cornering stiffness C_ar (both tyres) [estimated: effective axle value incl. compliance, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/rad" start="95000" min="1000" max="1000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="suspension.front.roll_steer" valueReference="21" description="Front roll steer C_dphi_f (road-wheel angle per roll angle; seed eq 46)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rear.roll_steer" valueReference="35" description="Rear roll steer C_dphi_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.roll_steer" valueReference="22" description="Rear roll steer C_dphi_r" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" min="-1" max="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="suspension.front.roll_rate_slip" valueReference="23" description="Front roll-rate slip coefficient C_beta_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rear.roll_rate_slip" valueReference="36" description="Rear roll-rate slip C_beta_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0" min="-2" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.roll_rate_slip" valueReference="24" description="Rear roll-rate slip coefficient C_beta_r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0" min="-2" max="2"/>
+    <ScalarVariable name="tyre.vertical_stiffness" valueReference="37" description="Tyre vertical stiffness k_t [estimated: 180-220 kN/m for 185/65 R15, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="200000" min="20000" max="2000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.front.camber_thrust" valueReference="25" description="Front camber thrust per roll angle C_phi_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/rad" start="0" min="-1000000" max="1000000"/>
+    <ScalarVariable name="tyre.vertical_damping" valueReference="38" description="Tyre vertical damping c_t [estimated: small tyre damping, typical for passenger tyres]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="150" min="0" max="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rear.camber_thrust" valueReference="26" description="Rear camber thrust per roll angle C_phi_r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/rad" start="0" min="-1000000" max="1000000"/>
+    <ScalarVariable name="tyre.wheel_radius" valueReference="39" description="Loaded wheel radius R_w [estimated: 185/65 R15 loaded (0.311 m unloaded), vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.295" min="0.15" max="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.front.overturning_coefficient" valueReference="27" description="Front tyre overturning moment per lateral force C_Tf (seed eq 49)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0" min="-1" max="1"/>
+    <ScalarVariable name="tyre.front.cornering_stiffness" valueReference="40" description="Front cornering stiffness per tyre at the static load [estimated: half the 90 kN/rad effective axle value, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" displayUnit="N/deg" start="45000" min="1000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rear.overturning_coefficient" valueReference="28" description="Rear tyre overturning moment per lateral force C_Tr" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0" min="-1" max="1"/>
+    <ScalarVariable name="tyre.rear.cornering_stiffness" valueReference="41" description="Rear cornering stiffness per tyre at the static load [estimated: half the 95 kN/rad effective axle value, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" displayUnit="N/deg" start="47500" min="1000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.ratio" valueReference="29" description="Overall steering ratio (steering-wheel angle / road-wheel angle) [estimated: 16-18:1 rack and pinion, DESIGN §3.5]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="tyre.front.camber_stiffness" valueReference="42" description="Front camber stiffness per tyre [estimated: about a fifteenth of the cornering stiffness]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" displayUnit="N/deg" start="3000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rear.camber_stiffness" valueReference="43" description="Rear camber stiffness per tyre [estimated: about a fifteenth of the cornering stiffness]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" displayUnit="N/deg" start="3000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.front.overturning_coefficient" valueReference="44" description="Front overturning moment per lateral force C_Tf (seed eq 49)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rear.overturning_coefficient" valueReference="45" description="Rear overturning moment per lateral force C_Tr (seed eq 49)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.load_sensitivity" valueReference="46" description="Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0)) [estimated: degressive cornering stiffness of passenger tyres]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" min="-1" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.friction" valueReference="47" description="Tyre-road friction coefficient (Magic Formula peak)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1" min="0.05" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.mf_shape" valueReference="48" description="Magic Formula shape factor C" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.3" min="1" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.mf_curvature" valueReference="49" description="Magic Formula curvature factor E" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.5" min="-10" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.pneumatic_trail" valueReference="50" description="Pneumatic trail [estimated: 20-40 mm at small slip, vehicle-notes §6.1]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03" min="0" max="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.ratio" valueReference="51" description="Overall steering ratio [estimated: 16-18:1 rack and pinion, DESIGN §3.5]" causality="parameter" variability="tunable" initial="exact">
       <Real start="17" min="5" max="40"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.step.amplitude" valueReference="30" description="Step steer: final steering-wheel angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.ackermann" valueReference="52" description="Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l) [estimated: partial Ackermann, common on passenger cars]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.6" min="-1" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.kingpin_inclination" valueReference="53" description="Kingpin inclination (seed theta) [estimated: 12.5 deg, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.218166" min="-0.08726646259971647" max="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.caster" valueReference="54" description="Caster angle (seed beta) [estimated: 2 deg, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.034907" min="-0.08726646259971647" max="0.2617993877991494"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.caster_trail" valueReference="55" description="Caster trail at the ground s_a [estimated: 15-25 mm, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.018" min="-0.1" max="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.scrub_radius" valueReference="56" description="Scrub radius s_b (positive: axis meets the ground inboard) [estimated: small positive scrub (&lt;= 10 mm), vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.008" min="-0.1" max="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.inertia" valueReference="57" description="Inertia at the steering wheel (torque control) [estimated: wheel + column 0.04 kg m² plus reflected rack and road wheels, vehicle-notes §6.2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.05" min="0.001" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.damping" valueReference="58" description="Damping at the steering wheel (torque control) [estimated: column damping, vehicle-notes §6.2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.2" min="0" max="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.friction" valueReference="59" description="Coulomb friction at the steering wheel, smoothed (torque control) [estimated: rack friction ~150 N at a 7 mm pinion radius, vehicle-notes §6.2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="1.2" min="0" max="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.mass" valueReference="60" description="Seat + driver mass on the seat spring (part of the sprung mass) [estimated: driver's trunk and cushion carried by the seat spring]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="60" min="1" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.stiffness" valueReference="61" description="Seat stiffness [estimated: 4 Hz seat mode with 60 kg]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="38000" min="1000" max="500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.damping" valueReference="62" description="Seat damping [estimated: damping ratio 0.3 of the seat mode]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="900" min="0" max="20000"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.x" valueReference="63" description="Seat position ahead of the sprung CG [estimated: front seat just ahead of the CG of a B-segment saloon]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1" min="-3" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.y" valueReference="64" description="Seat position left of the sprung CG [estimated: left-hand-drive driver seat]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.35" min="-1" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.step.amplitude" valueReference="65" description="Step steer: final steering-wheel angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988" min="-12.566370614359172" max="12.566370614359172"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.step.start_time" valueReference="31" description="Step steer: time the ramp starts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.step.start_time" valueReference="66" description="Step steer: time the ramp starts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1" min="0" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.step.rate" valueReference="32" description="Step steer: steering-wheel ramp rate (ISO 7401: 200-500 deg/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.step.rate" valueReference="67" description="Step steer: ramp rate (ISO 7401: 200-500 deg/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="6.981317007977318" min="0.017453292519943295" max="87.26646259971648"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="33" description="Fixed internal integration step (RK4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001" min="0.00001" max="0.01"/>
+    <ScalarVariable name="solver.step" valueReference="68" description="Fixed internal integration step (RK4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001" min="0.00001" max="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.yaw_rate" valueReference="34" description="Yaw rate r" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="body.heave" valueReference="69" description="Body heave at the sprung CG from static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.lateral_acceleration" valueReference="35" description="Lateral acceleration of the CG a_y = dv/dt + u r" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="70" description="Body pitch (nose down positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.heave_acceleration" valueReference="71" description="Vertical acceleration of the sprung CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.lateral_velocity" valueReference="36" description="Lateral velocity of the CG v" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_acceleration" valueReference="72" description="Pitch acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.roll_acceleration" valueReference="73" description="Roll acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.acceleration" valueReference="74" description="Vertical acceleration of the seat (driver)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ride.sprung_accel_rms" valueReference="75" description="Running RMS of the sprung-mass vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ride.seat_accel_rms" valueReference="76" description="Running RMS of the seat vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.fl.vertical_force" valueReference="77" description="Front-left wheel load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.fr.vertical_force" valueReference="78" description="Front-right wheel load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rl.vertical_force" valueReference="79" description="Rear-left wheel load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rr.vertical_force" valueReference="80" description="Rear-right wheel load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.fl.deflection" valueReference="81" description="Front-left tyre deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.fr.deflection" valueReference="82" description="Front-right tyre deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rl.deflection" valueReference="83" description="Rear-left tyre deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rr.deflection" valueReference="84" description="Rear-right tyre deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.fl.slip_angle" valueReference="85" description="Front-left slip angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.fr.slip_angle" valueReference="86" description="Front-right slip angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rl.slip_angle" valueReference="87" description="Rear-left slip angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rr.slip_angle" valueReference="88" description="Rear-right slip angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.fl.lateral_force" valueReference="89" description="Front-left lateral force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.fr.lateral_force" valueReference="90" description="Front-right lateral force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rl.lateral_force" valueReference="91" description="Rear-left lateral force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rr.lateral_force" valueReference="92" description="Rear-right lateral force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.arm_angle" valueReference="93" description="Front-left control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.arm_angle" valueReference="94" description="Front-right control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.strut_deflection" valueReference="95" description="Front-left strut compression from static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.strut_deflection" valueReference="96" description="Front-right strut compression from static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.strut_rate" valueReference="97" description="Front-left strut compression rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.sideslip" valueReference="37" description="Sideslip angle at the CG beta = atan(v/u)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.strut_rate" valueReference="98" description="Front-right strut compression rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.wheel_travel" valueReference="99" description="Front-left wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.wheel_travel" valueReference="100" description="Front-right wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.camber_change" valueReference="101" description="Front-left camber change from wheel travel (top outboard positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.roll_angle" valueReference="38" description="Body roll angle phi (positive: right side down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.camber_change" valueReference="102" description="Front-right camber change from wheel travel" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.roll_rate" valueReference="39" description="Body roll rate p" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.track_change" valueReference="103" description="Front-left contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.track_change" valueReference="104" description="Front-right contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.motion_ratio" valueReference="105" description="Front-left motion ratio (strut compression per wheel travel)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.motion_ratio" valueReference="106" description="Front-right motion ratio" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rl.travel" valueReference="107" description="Rear-left wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rr.travel" valueReference="108" description="Rear-right wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.road_wheel_angle_fl" valueReference="109" description="Front-left road-wheel angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.road_wheel_angle_fr" valueReference="110" description="Front-right road-wheel angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.wheel_angle_applied" valueReference="111" description="Steering-wheel angle acting (imposed, or integrated in torque control)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.wheel_rate" valueReference="112" description="Steering-wheel angular rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.road_wheel_angle" valueReference="40" description="Road-wheel angle delta = steering-wheel angle / ratio" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.kingpin_moment_fl" valueReference="113" description="Front-left kingpin moment (weight-returning + lateral force x trails; positive steers left)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.kingpin_moment_fr" valueReference="114" description="Front-right kingpin moment" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.wheel_torque" valueReference="115" description="Steering-wheel torque needed to hold the wheels" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.camber_from_steer_fl" valueReference="116" description="Front-left camber change from steering about the kingpin axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.wheel_angle_applied" valueReference="41" description="Steering-wheel angle the manoeuvre applied" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.camber_from_steer_fr" valueReference="117" description="Front-right camber change from steering" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.understeer_gradient" valueReference="42" description="Understeer gradient K = m b/(L C_af) - m a/(L C_ar) (road wheel)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad.s2/m"/>
+    <ScalarVariable name="vehicle.lift" valueReference="118" description="Front-axle lift from steering geometry (mean of the contact drops)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.roll_stiffness" valueReference="43" description="Total roll stiffness K_phi = t_f^2 k_f/2 + t_r^2 k_r/2 + bars" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="handling.yaw_rate" valueReference="119" description="Yaw rate r" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.lateral_acceleration" valueReference="120" description="Lateral acceleration of the CG a_y = dv/dt + u r" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.lateral_velocity" valueReference="121" description="Lateral velocity of the CG v" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.sideslip" valueReference="122" description="Sideslip angle at the CG beta = atan(v/u)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.roll_angle" valueReference="123" description="Body roll angle (positive: right side down, as in a left turn)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.roll_rate" valueReference="124" description="Body roll rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.overturning_moment_front" valueReference="125" description="Front tyres' overturning moment C_Tf F_yf (seed eq 49)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.overturning_moment_rear" valueReference="126" description="Rear tyres' overturning moment C_Tr F_yr (seed eq 49)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.load_transfer_ratio" valueReference="127" description="Lateral load transfer ratio (right - left)/total wheel load" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="path.x" valueReference="128" description="CG position x in the ground frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="path.y" valueReference="129" description="CG position y in the ground frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="path.yaw" valueReference="130" description="Heading angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.height_fl" valueReference="131" description="Road height under the front-left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.height_fr" valueReference="132" description="Road height under the front-right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.height_rl" valueReference="133" description="Road height under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.height_rr" valueReference="134" description="Road height under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.sprung_mass" valueReference="135" description="Sprung mass m - 2 m_uf - 2 m_ur (seat included)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.wheel_rate" valueReference="136" description="Linearised front wheel rate at the contact point" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.roll_stiffness" valueReference="137" description="Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="handling.understeer_gradient" valueReference="138" description="Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Manoeuvre" start="2"/>
     </ScalarVariable>
+    <ScalarVariable name="steering.control" valueReference="1" description="Steering-wheel angle imposed, or driver torque with the column integrated" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SteeringControl" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.profile" valueReference="2" description="Road under the wheels" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RoadProfile" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.class" valueReference="3" description="ISO 8608 road class (road.profile = iso8608)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RoadClass" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.seed" valueReference="4" description="Seed of the ISO 8608 road generator" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.model" valueReference="5" description="Lateral tyre force law" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="TyreModel" start="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

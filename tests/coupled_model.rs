@@ -5,6 +5,8 @@
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use kingpin::model::linear_handling::G;
 use kingpin::model::logan;
 use kingpin::model::quarter_car::{QuarterCar, rk4};
@@ -182,4 +184,44 @@ fn linear_range_yaw_gain_and_roll_gradient_match_the_closed_forms() {
         );
         assert!(aux.lateral_acceleration > 1.2 && aux.lateral_acceleration < 2.0);
     }
+}
+
+#[test]
+fn fmu_step_steer_settles_on_the_oracle_gain() {
+    let fmu = common::load();
+    let u = 25.0;
+    let flat = [
+        ("vehicle.speed", u),
+        ("manoeuvre.step.amplitude", 0.2),
+        ("tyre.front.camber_stiffness", 0.0),
+        ("tyre.rear.camber_stiffness", 0.0),
+        ("steering.kingpin_inclination", 0.0),
+        ("steering.caster", 0.0),
+        ("steering.caster_trail", 0.0),
+        ("steering.scrub_radius", 0.0),
+        ("steering.ackermann", 0.0),
+    ];
+    let mut inst = common::start(&fmu, "gain", &flat, 2);
+    for k in 0..1000 {
+        inst.do_step(k as f64 * 0.01, 0.01).expect("step");
+    }
+    let r = inst.get_real_by_name("handling.yaw_rate").expect("r");
+    let delta = inst
+        .get_real_by_name("steering.wheel_angle_applied")
+        .expect("θ")
+        / inst.get_real_by_name("steering.ratio").expect("i");
+    let k = inst
+        .get_real_by_name("handling.understeer_gradient")
+        .expect("K");
+    let l = inst.get_real_by_name("vehicle.wheelbase").expect("L");
+    let oracle = u / (l + k * u * u);
+    assert!(
+        (r / delta / oracle - 1.0).abs() < 0.02,
+        "{} vs {oracle}",
+        r / delta
+    );
+    let ay = inst
+        .get_real_by_name("handling.lateral_acceleration")
+        .expect("ay");
+    assert!((ay - u * r).abs() < 1e-3 * ay.abs(), "steady a_y = u r");
 }

@@ -130,7 +130,9 @@ fn diverging_model_returns_discard_with_the_reason_and_last_good_time() {
     let log: Vec<String> = inst.take_log().into_iter().map(|m| m.message).collect();
     assert!(
         log.iter().any(|m| m.contains("diverged at t =")
-            && (m.contains("yaw rate") || m.contains("roll angle"))),
+            && ["yaw rate", "roll angle", "control arm", "into the ground"]
+                .iter()
+                .any(|q| m.contains(q))),
         "{log:?}"
     );
 }

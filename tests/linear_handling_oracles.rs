@@ -1,10 +1,8 @@
 //! The linear 3-DOF model against closed forms (vehicle-notes §4.4): the steady yaw-rate gain
 //! u/(L + K u²), the roll gradient m_s h/(K_φ − m_s g h), and — with the roll coupling removed — the
-//! 2-DOF bicycle's natural frequency and damping. The FMU run is checked against the same oracle.
+//! 2-DOF bicycle's natural frequency and damping.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
-
-mod common;
 
 use kingpin::model::linear_handling::{G, LinearParams, system};
 use nalgebra::Matrix2;
@@ -96,38 +94,4 @@ fn without_roll_coupling_the_yaw_modes_are_the_bicycle_ones() {
         assert_eq!(sys.a[(0, 2)], 0.0);
         assert_eq!(sys.a[(1, 3)], 0.0);
     }
-}
-
-#[test]
-fn fmu_step_steer_settles_on_the_oracle_gain() {
-    let fmu = common::load();
-    let u = 25.0;
-    let mut inst = common::start(
-        &fmu,
-        "gain",
-        &[("vehicle.speed", u), ("manoeuvre.step.amplitude", 0.3)],
-        2,
-    );
-    for k in 0..800 {
-        inst.do_step(k as f64 * 0.01, 0.01).expect("step");
-    }
-    let r = inst.get_real_by_name("handling.yaw_rate").expect("r");
-    let delta = inst
-        .get_real_by_name("steering.road_wheel_angle")
-        .expect("δ");
-    let k = inst
-        .get_real_by_name("handling.understeer_gradient")
-        .expect("K");
-    let p = logan();
-    assert!((k - p.understeer_gradient()).abs() < 1e-15);
-    let oracle = u / (p.wheelbase + k * u * u);
-    assert!(
-        (r / delta / oracle - 1.0).abs() < 1e-4,
-        "{} vs {oracle}",
-        r / delta
-    );
-    let ay = inst
-        .get_real_by_name("handling.lateral_acceleration")
-        .expect("ay");
-    assert!((ay - u * r).abs() < 1e-4 * ay.abs(), "steady a_y = u r");
 }

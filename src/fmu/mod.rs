@@ -1,15 +1,24 @@
-//! The FMU adapter: the variable table ([`variables`]) and [`KingpinFmu`], which maps FMU variables
-//! onto the plain-Rust model and implements `fmi::export::Model`.
+//! The FMU adapter: the variable table ([`variables`]) and [`KingpinFmu`], which reads FMU variables
+//! into the plain-Rust coupled model (`crate::model::vehicle`), advances it with fixed RK4 sub-steps,
+//! and writes the outputs back. No physics lives here.
 
 pub mod variables;
 
 use fmi::export::{Model, StepFailure, Store, sub_steps};
 use fmi::variables::{DefaultExperiment, EnumerationType, ModelInfo, Unit};
-use nalgebra::Vector4;
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use crate::model::linear_handling::{LinearParams, LinearSystem, lateral_acceleration, system};
-use variables::{I, MANOEUVRES, R, integer_variables, real_variables};
+use crate::model::kingpin::KingpinAxis;
+use crate::model::linear_handling::G;
+use crate::model::macpherson::MacphersonGeometry;
+use crate::model::road::{RoadProfile, class_psd};
+use crate::model::steering::Steering;
+use crate::model::tyre::{TyreLateral, TyreModel};
+use crate::model::vehicle::{
+    self, Aux, Inputs, STATES, Statics, SteerInput, VehicleParams, derivative, divergence,
+};
+use variables::{ENUMERATIONS, I, R, integer_variables, real_variables};
 
 /// The model identifier: the FMU's binary is `binaries/linux64/kingpin.so`.
 pub const MODEL_IDENTIFIER: &str = "kingpin";
@@ -30,14 +39,13 @@ fn units() -> Vec<Unit> {
         u("m", [0, 1, 0, 0, 0, 0, 0, 0], &[("mm", 1000.0)]),
         u("kg", [1, 0, 0, 0, 0, 0, 0, 0], &[]),
         u("kg.m2", [1, 2, 0, 0, 0, 0, 0, 0], &[]),
+        u("N", [1, 1, -2, 0, 0, 0, 0, 0], &[]),
+        u("N.m", [1, 2, -2, 0, 0, 0, 0, 0], &[]),
         u("rad", [0, 0, 0, 0, 0, 0, 0, 1], &[("deg", deg)]),
         u("rad/s", [0, 0, -1, 0, 0, 0, 0, 1], &[("deg/s", deg)]),
+        u("rad/s2", [0, 0, -2, 0, 0, 0, 0, 1], &[("deg/s2", deg)]),
         u("m/s", [0, 1, -1, 0, 0, 0, 0, 0], &[("km/h", 3.6)]),
-        u(
-            "m/s2",
-            [0, 1, -2, 0, 0, 0, 0, 0],
-            &[("g", 1.0 / crate::model::linear_handling::G)],
-        ),
+        u("m/s2", [0, 1, -2, 0, 0, 0, 0, 0], &[("g", 1.0 / G)]),
         u("N/m", [1, 0, -2, 0, 0, 0, 0, 0], &[]),
         u("N.s/m", [1, 0, -1, 0, 0, 0, 0, 0], &[]),
         u("N/rad", [1, 1, -2, 0, 0, 0, 0, -1], &[("N/deg", 1.0 / deg)]),
@@ -46,11 +54,8 @@ fn units() -> Vec<Unit> {
             [1, 2, -2, 0, 0, 0, 0, -1],
             &[("N.m/deg", 1.0 / deg)],
         ),
-        u(
-            "rad.s2/m",
-            [0, -1, 2, 0, 0, 0, 0, 1],
-            &[("deg/g", deg * crate::model::linear_handling::G)],
-        ),
+        u("N.m.s/rad", [1, 2, -1, 0, 0, 0, 0, -1], &[]),
+        u("rad.s2/m", [0, -1, 2, 0, 0, 0, 0, 1], &[("deg/g", deg * G)]),
     ]
 }
 
@@ -61,22 +66,33 @@ pub fn model_info() -> ModelInfo {
     ModelInfo {
         model_name: "kingpin".into(),
         model_identifier: MODEL_IDENTIFIER.into(),
-        description: "Vehicle handling model (seed paper Appendix 4: linear 3-DOF yaw-roll) with Renault Logan I defaults".into(),
+        description: "Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)".into(),
         author: "kingpin developers".into(),
         version: env!("CARGO_PKG_VERSION").into(),
         generation_tool: format!("kingpin {}", env!("CARGO_PKG_VERSION")),
         units: units(),
-        enumerations: vec![EnumerationType {
-            name: "Manoeuvre".into(),
-            items: MANOEUVRES.iter().map(|(v, n, d)| ((*n).to_string(), *v, (*d).to_string())).collect(),
-        }],
+        enumerations: ENUMERATIONS
+            .iter()
+            .map(|(name, items)| EnumerationType {
+                name: (*name).into(),
+                items: items.iter().map(|(v, n, d)| ((*n).to_string(), *v, (*d).to_string())).collect(),
+            })
+            .collect(),
         log_categories: Vec::new(),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 5.0, step_size: 0.01, tolerance: 1e-6 },
         variables,
     }
 }
 
-/// Which steering input drives the model.
+/// How the steering and the road are driven (read from the store with the parameters).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Settings {
+    manoeuvre: Manoeuvre,
+    torque_control: bool,
+    road: RoadMode,
+    dt: f64,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 enum Manoeuvre {
     External,
@@ -87,127 +103,337 @@ enum Manoeuvre {
     },
 }
 
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+enum RoadMode {
+    Smooth,
+    Iso8608,
+    External,
+}
+
 impl Manoeuvre {
-    /// Steering-wheel angle at time `t`; `held` is the input value for `External`.
-    fn wheel_angle(self, t: f64, held: f64) -> f64 {
+    /// Steering-wheel angle and rate at `t`; `held` is the input for `External`.
+    fn wheel_angle(self, t: f64, held: f64) -> (f64, f64) {
         match self {
-            Manoeuvre::External => held,
+            Manoeuvre::External => (held, 0.0),
             Manoeuvre::StepSteer {
                 amplitude,
                 start,
                 rate,
             } => {
-                let ramp = ((t - start) * rate).clamp(0.0, amplitude.abs());
-                ramp.copysign(amplitude)
+                let ramp = (t - start) * rate;
+                if ramp <= 0.0 {
+                    (0.0, 0.0)
+                } else if ramp >= amplitude.abs() {
+                    (amplitude, 0.0)
+                } else {
+                    (ramp.copysign(amplitude), rate.copysign(amplitude))
+                }
             }
         }
     }
 }
 
-/// Parameters read from the store, plus the system matrices they give.
-#[derive(Debug, Clone)]
-struct Derived {
-    sys: LinearSystem,
-    speed: f64,
-}
-
-/// The kingpin FMU model: state vector plus the parameters last read from the store.
+/// The kingpin FMU model: the coupled model's state plus what it was last read with.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct KingpinFmu {
-    x: [f64; 4],
-    params: Option<LinearParams>,
-    manoeuvre: Option<Manoeuvre>,
-    ratio: f64,
-    dt: f64,
+    x: Vec<f64>,
+    params: Option<VehicleParams>,
+    settings: Option<Settings>,
+    road: Option<RoadProfile>,
+    start_time: f64,
     /// Rebuilt from `params` after deserialization (deterministically, so bit-identical).
     #[serde(skip)]
-    derived: Option<Derived>,
+    statics: Option<Statics>,
 }
 
-fn read_params(s: &Store) -> LinearParams {
+fn read_params(s: &Store) -> VehicleParams {
     let r = |v: R| s.real[v as usize];
-    LinearParams {
+    let tyre = |c: R, camber: R| TyreLateral {
+        cornering_stiffness: r(c),
+        nominal_load: 0.0,
+        load_sensitivity: r(R::LoadSensitivity),
+        friction: r(R::Friction),
+        shape: r(R::MfShape),
+        curvature: r(R::MfCurvature),
+        camber_stiffness: r(camber),
+    };
+    let mut p = VehicleParams {
         mass: r(R::Mass),
-        sprung_mass: r(R::SprungMass),
+        unsprung_front: r(R::UnsprungFront),
+        unsprung_rear: r(R::UnsprungRear),
+        seat_mass: r(R::SeatMass),
         wheelbase: r(R::Wheelbase),
         cg_to_front: r(R::CgToFront),
         roll_arm: r(R::RollArm),
-        yaw_inertia: r(R::YawInertia),
+        pitch_inertia: r(R::PitchInertia),
         roll_inertia: r(R::RollInertia),
+        yaw_inertia: r(R::YawInertia),
         roll_yaw_product: r(R::RollYawProduct),
         track_front: r(R::TrackFront),
         track_rear: r(R::TrackRear),
-        wheel_rate_front: r(R::WheelRateFront),
-        wheel_rate_rear: r(R::WheelRateRear),
-        damping_front: r(R::DampingFront),
-        damping_rear: r(R::DampingRear),
+        wheel_roll_inertia: r(R::WheelRollInertia),
+        macpherson: MacphersonGeometry {
+            lambda_a: r(R::LambdaA),
+            lambda_b: r(R::LambdaB),
+            phi: r(R::Phi),
+            omega0: r(R::Omega0),
+            lambda_c: r(R::LambdaC),
+            kappa: r(R::KnuckleAngle),
+            wheel_radius: r(R::WheelRadius),
+        },
+        strut_stiffness: r(R::StrutStiffness),
+        strut_damping: r(R::StrutDamping),
         arb_front: r(R::ArbFront),
+        rear_wheel_rate: r(R::WheelRateRear),
+        rear_damping: r(R::DampingRear),
         arb_rear: r(R::ArbRear),
-        cornering_front: r(R::CorneringFront),
-        cornering_rear: r(R::CorneringRear),
-        roll_steer_front: r(R::RollSteerFront),
-        roll_steer_rear: r(R::RollSteerRear),
-        roll_rate_slip_front: r(R::RollRateSlipFront),
-        roll_rate_slip_rear: r(R::RollRateSlipRear),
-        camber_thrust_front: r(R::CamberThrustFront),
-        camber_thrust_rear: r(R::CamberThrustRear),
-        overturning_front: r(R::OverturningFront),
-        overturning_rear: r(R::OverturningRear),
+        tyre_stiffness: r(R::TyreStiffness),
+        tyre_damping: r(R::TyreDamping),
+        tyre_front: tyre(R::CorneringFront, R::CamberFront),
+        tyre_rear: tyre(R::CorneringRear, R::CamberRear),
+        tyre_model: if s.integer[I::TyreModelSel as usize] == 2 {
+            TyreModel::MagicFormula
+        } else {
+            TyreModel::Linear
+        },
+        pneumatic_trail: r(R::PneumaticTrail),
+        overturning: [r(R::OverturningFront), r(R::OverturningRear)],
+        roll_steer: [r(R::RollSteerFront), r(R::RollSteerRear)],
+        roll_rate_slip: [r(R::RollRateSlipFront), r(R::RollRateSlipRear)],
+        seat_position: [r(R::SeatX), r(R::SeatY)],
+        seat_stiffness: r(R::SeatStiffness),
+        seat_damping: r(R::SeatDamping),
+        kingpin: KingpinAxis {
+            inclination: r(R::KingpinInclination),
+            caster: r(R::Caster),
+            caster_trail: r(R::CasterTrail),
+            scrub_radius: r(R::ScrubRadius),
+            wheel_radius: r(R::WheelRadius),
+        },
+        steering: Steering {
+            ratio: r(R::SteeringRatio),
+            ackermann: r(R::Ackermann),
+            track: r(R::TrackFront),
+            wheelbase: r(R::Wheelbase),
+            inertia: r(R::SteeringInertia),
+            damping: r(R::SteeringDamping),
+            friction: r(R::SteeringFriction),
+            friction_speed: 0.02,
+        },
+    };
+    p.set_nominal_tyre_loads();
+    p
+}
+
+fn read_settings(s: &Store) -> Settings {
+    let r = |v: R| s.real[v as usize];
+    Settings {
+        manoeuvre: match s.integer[I::Manoeuvre as usize] {
+            1 => Manoeuvre::External,
+            _ => Manoeuvre::StepSteer {
+                amplitude: r(R::StepAmplitude),
+                start: r(R::StepStart),
+                rate: r(R::StepRate),
+            },
+        },
+        torque_control: s.integer[I::SteeringControl as usize] == 2,
+        road: match s.integer[I::RoadProfileMode as usize] {
+            2 => RoadMode::Iso8608,
+            3 => RoadMode::External,
+            _ => RoadMode::Smooth,
+        },
+        dt: r(R::SolverStep),
     }
 }
 
 impl KingpinFmu {
-    /// Re-read parameters if any changed (tunable ones take effect at the next communication point).
+    /// Re-read parameters when any changed (tunable ones take effect at the next communication point).
     fn refresh(&mut self, store: &mut Store) -> Result<(), String> {
-        if !store.parameters_changed && self.derived.is_some() {
-            return Ok(());
-        }
-        if store.parameters_changed {
-            let params = read_params(store);
-            params.check()?;
-            let manoeuvre = match store.integer[I::Manoeuvre as usize] {
-                1 => Manoeuvre::External,
-                _ => Manoeuvre::StepSteer {
-                    amplitude: store.real[R::StepAmplitude as usize],
-                    start: store.real[R::StepStart as usize],
-                    rate: store.real[R::StepRate as usize],
-                },
-            };
+        if store.parameters_changed || self.params.is_none() {
+            let mut params = read_params(store);
+            if let Some(old) = &self.params {
+                // Only tunable parameters can change after initialization: keep the rest bit-identical.
+                let ratio = params.steering.ratio;
+                params = old.clone();
+                params.steering.ratio = ratio;
+            }
+            let statics = params.statics()?;
+            store.real[R::SprungMass as usize] = statics.sprung_mass;
+            store.real[R::FrontWheelRate as usize] =
+                params.front_corner(statics.loads[0]).wheel_rate();
+            store.real[R::RollStiffness as usize] = params.roll_stiffness_with_tyres();
+            let (l, a) = (params.wheelbase, params.cg_to_front);
+            store.real[R::UndersteerGradient as usize] = params.mass * (l - a)
+                / (l * 2.0 * params.tyre_front.cornering_stiffness)
+                - params.mass * a / (l * 2.0 * params.tyre_rear.cornering_stiffness);
             self.params = Some(params);
-            self.manoeuvre = Some(manoeuvre);
-            self.ratio = store.real[R::SteeringRatio as usize];
-            self.dt = store.real[R::SolverStep as usize];
-            store.real[R::UndersteerGradient as usize] = self
+            self.statics = Some(statics);
+            if self.settings.is_none() {
+                self.settings = Some(read_settings(store));
+            }
+            store.parameters_changed = false;
+        } else if self.statics.is_none() {
+            self.statics = self
                 .params
                 .as_ref()
-                .map_or(0.0, |p| p.understeer_gradient());
-            store.real[R::RollStiffness as usize] =
-                self.params.as_ref().map_or(0.0, |p| p.roll_stiffness());
-            store.parameters_changed = false;
+                .map(VehicleParams::statics)
+                .transpose()?;
         }
-        let params = self.params.as_ref().ok_or("parameters were never read")?;
-        let speed = store.real[R::Speed as usize];
-        let sys = system(params, speed)
-            .ok_or("the mass matrix is singular (check inertias and vehicle.roll_arm)")?;
-        self.derived = Some(Derived { sys, speed });
         Ok(())
     }
 
-    fn write_outputs(&self, store: &mut Store, t: f64) {
-        let Some(d) = &self.derived else { return };
-        let x = Vector4::from(self.x);
+    fn road_now(&self, store: &Store) -> [f64; 4] {
+        match (self.settings.map(|s| s.road), &self.road) {
+            (Some(RoadMode::Iso8608), Some(road)) => road.heights(),
+            (Some(RoadMode::External), _) => {
+                [R::RoadZfl, R::RoadZfr, R::RoadZrl, R::RoadZrr].map(|v| store.real[v as usize])
+            }
+            _ => [0.0; 4],
+        }
+    }
+
+    fn steer_at(&self, store: &Store, t: f64) -> SteerInput {
         let held = store.real[R::SteeringWheelAngle as usize];
-        let wheel = self.manoeuvre.map_or(held, |m| m.wheel_angle(t, held));
-        let delta = wheel / self.ratio;
+        match self.settings {
+            Some(s) if s.torque_control => {
+                SteerInput::Torque(store.real[R::SteeringTorque as usize])
+            }
+            Some(s) => {
+                let (a, rate) = s.manoeuvre.wheel_angle(t, held);
+                SteerInput::Angle(a, rate)
+            }
+            None => SteerInput::Angle(held, 0.0),
+        }
+    }
+
+    fn write_outputs(&self, store: &mut Store, t: f64) {
+        let (Some(p), Some(s)) = (&self.params, &self.statics) else {
+            return;
+        };
+        let x = SVector::<f64, STATES>::from_column_slice(&self.x);
+        let u = store.real[R::Speed as usize];
+        let road = self.road_now(store);
+        let steer = self.steer_at(store, t);
+        let mut aux = Aux::default();
+        derivative(
+            p,
+            s,
+            &x,
+            &Inputs {
+                speed: u,
+                road,
+                road_rate: [0.0; 4],
+                steer,
+            },
+            &mut aux,
+        );
+        let elapsed = t - self.start_time;
+        let rms = |i: f64| {
+            if elapsed > 0.0 {
+                (i / elapsed).max(0.0).sqrt()
+            } else {
+                0.0
+            }
+        };
+        let (sw, sw_rate) = match steer {
+            SteerInput::Angle(a, rate) => (a, rate),
+            SteerInput::Torque(_) => (x[vehicle::SW], x[vehicle::SW + 1]),
+        };
         let out = &mut store.real;
-        out[R::YawRate as usize] = x[1];
-        out[R::LateralAcceleration as usize] = lateral_acceleration(&d.sys, d.speed, &x, delta);
-        out[R::LateralVelocity as usize] = x[0];
-        out[R::Sideslip as usize] = x[0].atan2(d.speed);
-        out[R::RollAngle as usize] = x[2];
-        out[R::RollRate as usize] = x[3];
-        out[R::RoadWheelAngle as usize] = delta;
-        out[R::AppliedWheelAngle as usize] = wheel;
+        let mut set = |v: R, value: f64| out[v as usize] = value;
+        set(R::BodyHeave, x[0]);
+        set(R::BodyPitch, x[1]);
+        set(R::BodyHeaveAcc, aux.accel[0]);
+        set(R::BodyPitchAcc, aux.accel[1]);
+        set(R::BodyRollAcc, aux.accel[2]);
+        set(R::SeatAcc, aux.accel[7]);
+        set(R::SprungRms, rms(x[23]));
+        set(R::SeatRms, rms(x[24]));
+        for (i, (fz, (def, (slip, fy)))) in [
+            (R::FzFl, (R::DefFl, (R::SlipFl, R::FyFl))),
+            (R::FzFr, (R::DefFr, (R::SlipFr, R::FyFr))),
+            (R::FzRl, (R::DefRl, (R::SlipRl, R::FyRl))),
+            (R::FzRr, (R::DefRr, (R::SlipRr, R::FyRr))),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            set(fz, aux.fz[i]);
+            set(def, aux.tyre_deflection[i]);
+            set(slip, aux.slip[i]);
+            set(fy, aux.fy[i]);
+        }
+        let rest = p.macpherson.at(0.0);
+        let front = [
+            (
+                R::ArmFl,
+                R::StrutFl,
+                R::StrutRateFl,
+                R::TravelFl,
+                R::CamberFl,
+                R::TrackFl,
+                R::MrFl,
+            ),
+            (
+                R::ArmFr,
+                R::StrutFr,
+                R::StrutRateFr,
+                R::TravelFr,
+                R::CamberFr,
+                R::TrackFr,
+                R::MrFr,
+            ),
+        ];
+        for (i, (arm, strut, strut_rate, travel, camber, track, mr)) in
+            front.into_iter().enumerate()
+        {
+            if let Some(k) = aux.front[i] {
+                set(arm, x[3 + i]);
+                set(strut, rest.strut_length - k.strut_length);
+                set(strut_rate, -k.strut_length_rate * x[11 + i]);
+                set(travel, k.wheel_centre[1] - rest.wheel_centre[1]);
+                set(camber, -k.knuckle_rotation);
+                set(track, k.contact[0] - rest.contact[0]);
+                set(mr, p.macpherson.motion_ratio(&k));
+            }
+        }
+        set(R::TravelRl, aux.rear_travel[0]);
+        set(R::TravelRr, aux.rear_travel[1]);
+        set(R::DeltaFl, aux.delta[0]);
+        set(R::DeltaFr, aux.delta[1]);
+        set(R::AppliedWheelAngle, sw);
+        set(R::WheelRate, sw_rate);
+        set(R::KingpinFl, aux.kingpin_moment[0]);
+        set(R::KingpinFr, aux.kingpin_moment[1]);
+        set(R::WheelTorque, aux.steering_torque);
+        set(R::CamberSteerFl, aux.camber_from_steer[0]);
+        set(R::CamberSteerFr, aux.camber_from_steer[1]);
+        set(R::Lift, aux.lift);
+        set(R::YawRate, x[vehicle::R]);
+        set(R::LateralAcceleration, aux.lateral_acceleration);
+        set(R::LateralVelocity, x[vehicle::V]);
+        set(R::Sideslip, x[vehicle::V].atan2(u));
+        set(R::RollAngle, x[2]);
+        set(R::RollRate, x[10]);
+        set(R::OverturningFrontOut, aux.overturning[0]);
+        set(R::OverturningRearOut, aux.overturning[1]);
+        let total: f64 = aux.fz.iter().sum();
+        let right = aux.fz[1] + aux.fz[3];
+        set(
+            R::LoadTransferRatio,
+            if total > 0.0 {
+                (2.0 * right - total) / total
+            } else {
+                0.0
+            },
+        );
+        set(R::PathX, x[18]);
+        set(R::PathY, x[19]);
+        set(R::PathYaw, x[20]);
+        set(R::RoadFl, road[0]);
+        set(R::RoadFr, road[1]);
+        set(R::RoadRl, road[2]);
+        set(R::RoadRr, road[3]);
     }
 }
 
@@ -218,36 +444,70 @@ impl Model for KingpinFmu {
 
     fn new() -> Self {
         KingpinFmu {
-            x: [0.0; 4],
+            x: vec![0.0; STATES],
             params: None,
-            manoeuvre: None,
-            ratio: 1.0,
-            dt: 0.001,
-            derived: None,
+            settings: None,
+            road: None,
+            start_time: 0.0,
+            statics: None,
         }
     }
 
     fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), String> {
         store.parameters_changed = true;
+        self.params = None;
+        self.settings = None;
         self.refresh(store)?;
-        self.x = [0.0; 4];
+        let settings = read_settings(store);
+        self.settings = Some(settings);
+        self.x = vec![0.0; STATES];
+        if settings.torque_control {
+            self.x[vehicle::SW] = store.real[R::SteeringWheelAngle as usize];
+        }
+        self.road = match settings.road {
+            RoadMode::Iso8608 => {
+                let class = (store.integer[I::RoadClass as usize] - 1).clamp(0, 7) as u32;
+                let seed = store.integer[I::RoadSeed as usize].max(0) as u64;
+                Some(RoadProfile::new(
+                    class_psd(class),
+                    seed,
+                    store.real[R::Wheelbase as usize],
+                ))
+            }
+            _ => None,
+        };
+        self.start_time = start_time;
         self.write_outputs(store, start_time);
         Ok(())
     }
 
     fn step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), StepFailure> {
         self.refresh(store).map_err(StepFailure::Error)?;
-        let (Some(d), Some(manoeuvre)) = (&self.derived, self.manoeuvre) else {
+        let (Some(p), Some(s), Some(settings)) =
+            (self.params.clone(), self.statics.clone(), self.settings)
+        else {
             return Err(StepFailure::Error("the model was not initialized".into()));
         };
-        let held = store.real[R::SteeringWheelAngle as usize];
-        let ratio = self.ratio;
-        let delta = |time: f64| manoeuvre.wheel_angle(time, held) / ratio;
-        let mut x = Vector4::from(self.x);
-        for (ts, dt) in sub_steps(t, h, self.dt) {
-            let next = d.sys.rk4(&x, ts, dt, delta);
-            if let Some(reason) = divergence(&next) {
-                self.x = x.into();
+        let u = store.real[R::Speed as usize];
+        let mut x = SVector::<f64, STATES>::from_column_slice(&self.x);
+        let mut aux = Aux::default();
+        for (ts, dt) in sub_steps(t, h, settings.dt) {
+            let road0 = self.road_now(store);
+            if let Some(road) = &mut self.road {
+                road.advance(u * dt);
+            }
+            let road1 = self.road_now(store);
+            let rate = [0, 1, 2, 3].map(|i| (road1[i] - road0[i]) / dt);
+            let this = &*self;
+            let inputs = |frac: f64| Inputs {
+                speed: u,
+                road: [0, 1, 2, 3].map(|i| road0[i] + frac * (road1[i] - road0[i])),
+                road_rate: rate,
+                steer: this.steer_at(store, ts + frac * dt),
+            };
+            let next = vehicle::rk4(&p, &s, &x, dt, inputs, &mut aux);
+            if let Some(reason) = divergence(&next, &aux) {
+                self.x = x.as_slice().to_vec();
                 self.write_outputs(store, ts);
                 return Err(StepFailure::Diverged {
                     last_time: ts,
@@ -256,38 +516,23 @@ impl Model for KingpinFmu {
             }
             x = next;
         }
-        self.x = x.into();
+        self.x = x.as_slice().to_vec();
         self.write_outputs(store, t + h);
         Ok(())
     }
 }
 
-/// Why a state is unphysical for a linear handling model, naming the quantity.
-fn divergence(x: &Vector4<f64>) -> Option<String> {
-    let names = ["lateral velocity", "yaw rate", "roll angle", "roll rate"];
-    if let Some(i) = (0..4).find(|&i| !x[i].is_finite()) {
-        return Some(format!("{} is not finite", names[i]));
-    }
-    if x[2].abs() > 0.5 {
-        return Some(format!(
-            "roll angle {:.1} deg exceeds 28.6 deg: the body rolled over",
-            x[2].to_degrees()
-        ));
-    }
-    if x[1].abs() > 10.0 {
-        return Some(format!(
-            "yaw rate {:.1} rad/s exceeds 10 rad/s: the vehicle spun",
-            x[1]
-        ));
-    }
-    None
-}
-
 /// Extra HTML for the FMU's documentation page.
-pub const DOCUMENTATION: &str = r#"<h2>Manoeuvres</h2>
+pub const DOCUMENTATION: &str = r#"<h2>Model</h2>
+<p>Coupled full-vehicle model: body heave, pitch and roll; Macpherson front corners with the control-arm
+rotation as coordinate (seed Appendix 1); twist-beam rear; driver seat; lateral and yaw motion on the same
+roll (seed Appendix 4); kingpin-axis geometry lifting the car and returning the wheel (seed Appendix 3);
+Ackermann steering in angle or torque control; ISO 8608 road.</p>
+<h2>Manoeuvres</h2>
 <p><code>manoeuvre = 2</code> (step_steer, the default) ramps the steering wheel to
 <code>manoeuvre.step.amplitude</code>; <code>manoeuvre = 1</code> (external) reads the input
 <code>steering.wheel_angle</code>, held constant over each communication step.</p>
-<pre>fmpy simulate kingpin.fmu --start-values manoeuvre 2 manoeuvre.step.amplitude 0.5 --show-plot</pre>
-<p>The model diverging (roll over, spin, non-finite state) makes fmi2DoStep return fmi2Discard with a
-message naming the quantity and the time.</p>"#;
+<pre>fmpy simulate kingpin.fmu --start-values manoeuvre 2 manoeuvre.step.amplitude 0.5 --show-plot
+fmpy simulate kingpin.fmu --start-values road.profile 2 road.class 4 manoeuvre 1</pre>
+<p>The model diverging (roll over, spin, a wheel far into the ground, non-finite state) makes fmi2DoStep
+return fmi2Discard with a message naming the quantity and the time.</p>"#;

@@ -76,87 +76,272 @@ fn real(
 }
 
 use Start::{None as NoStart, Preset as P, Value as V};
+use logan::*;
 
 reals! {
     Time: "time", Independent Continuous, NoStart, "s" "", [-INF, INF], "Simulation time";
-    SteeringWheelAngle: "steering.wheel_angle", Input Continuous, V(0.0), "rad" "deg", [-720.0 * DEG, 720.0 * DEG], "Steering-wheel angle input (manoeuvre = external); positive turns left";
-    Speed: "vehicle.speed", Parameter Tunable, V(80.0 / 3.6), "m/s" "km/h", [1.0, 70.0], "Constant forward speed u";
-    Mass: "vehicle.mass", Parameter Fixed, P(logan::MASS), "kg" "", [300.0, 5000.0], "Total mass m";
-    SprungMass: "vehicle.sprung_mass", Parameter Fixed, P(logan::SPRUNG_MASS), "kg" "", [200.0, 5000.0], "Sprung mass m_s";
-    Wheelbase: "vehicle.wheelbase", Parameter Fixed, P(logan::WHEELBASE), "m" "", [1.5, 5.0], "Wheelbase L";
-    CgToFront: "vehicle.cg_to_front_axle", Parameter Fixed, P(logan::CG_TO_FRONT), "m" "", [0.3, 4.0], "CG to front axle a";
-    RollArm: "vehicle.roll_arm", Parameter Fixed, P(logan::ROLL_ARM), "m" "", [0.0, 1.5], "Sprung CG height above the roll axis h";
-    YawInertia: "vehicle.yaw_inertia", Parameter Fixed, P(logan::YAW_INERTIA), "kg.m2" "", [100.0, 20000.0], "Yaw moment of inertia I_z";
-    RollInertia: "vehicle.roll_inertia", Parameter Fixed, P(logan::ROLL_INERTIA), "kg.m2" "", [10.0, 5000.0], "Sprung roll inertia about its CG I_xs";
+    // Inputs
+    SteeringWheelAngle: "steering.wheel_angle", Input Continuous, V(0.0), "rad" "deg", [-720.0 * DEG, 720.0 * DEG], "Steering-wheel angle (manoeuvre = external, angle control; the initial angle in torque control); positive turns left";
+    SteeringTorque: "steering.torque", Input Continuous, V(0.0), "N.m" "", [-100.0, 100.0], "Driver torque on the steering wheel (steering.control = torque)";
+    Speed: "vehicle.speed", Input Continuous, V(80.0 / 3.6), "m/s" "km/h", [1.0, 70.0], "Forward speed u (held constant over each communication step)";
+    RoadZfl: "road.z_fl", Input Continuous, V(0.0), "m" "mm", [-0.5, 0.5], "Road height under the front-left wheel (road.profile = external)";
+    RoadZfr: "road.z_fr", Input Continuous, V(0.0), "m" "mm", [-0.5, 0.5], "Road height under the front-right wheel (road.profile = external)";
+    RoadZrl: "road.z_rl", Input Continuous, V(0.0), "m" "mm", [-0.5, 0.5], "Road height under the rear-left wheel (road.profile = external)";
+    RoadZrr: "road.z_rr", Input Continuous, V(0.0), "m" "mm", [-0.5, 0.5], "Road height under the rear-right wheel (road.profile = external)";
+    // Vehicle
+    Mass: "vehicle.mass", Parameter Fixed, P(MASS), "kg" "", [300.0, 5000.0], "Total mass m";
+    Wheelbase: "vehicle.wheelbase", Parameter Fixed, P(WHEELBASE), "m" "", [1.5, 5.0], "Wheelbase L";
+    CgToFront: "vehicle.cg_to_front_axle", Parameter Fixed, P(CG_TO_FRONT), "m" "", [0.3, 4.0], "Vehicle CG to front axle a";
+    RollArm: "vehicle.roll_arm", Parameter Fixed, P(ROLL_ARM), "m" "", [0.0, 1.5], "Sprung CG height above the roll axis h";
+    PitchInertia: "vehicle.pitch_inertia", Parameter Fixed, P(PITCH_INERTIA), "kg.m2" "", [100.0, 20000.0], "Sprung pitch inertia";
+    RollInertia: "vehicle.roll_inertia", Parameter Fixed, P(ROLL_INERTIA), "kg.m2" "", [10.0, 5000.0], "Sprung roll inertia about its CG I_xs";
+    YawInertia: "vehicle.yaw_inertia", Parameter Fixed, P(YAW_INERTIA), "kg.m2" "", [100.0, 20000.0], "Yaw inertia I_z";
     RollYawProduct: "vehicle.roll_yaw_product", Parameter Fixed, V(0.0), "kg.m2" "", [-1000.0, 1000.0], "Roll-yaw product of inertia I_xz";
-    TrackFront: "vehicle.track_front", Parameter Fixed, P(logan::TRACK_FRONT), "m" "", [0.8, 2.5], "Front track";
-    TrackRear: "vehicle.track_rear", Parameter Fixed, P(logan::TRACK_REAR), "m" "", [0.8, 2.5], "Rear track";
-    WheelRateFront: "suspension.front.wheel_rate", Parameter Fixed, P(logan::WHEEL_RATE_FRONT), "N/m" "", [1000.0, 500000.0], "Front vertical wheel rate per wheel";
-    WheelRateRear: "suspension.rear.wheel_rate", Parameter Fixed, P(logan::WHEEL_RATE_REAR), "N/m" "", [1000.0, 500000.0], "Rear vertical wheel rate per wheel";
-    DampingFront: "suspension.front.damping", Parameter Fixed, P(logan::DAMPING_FRONT), "N.s/m" "", [0.0, 50000.0], "Front damping per wheel, at the wheel";
-    DampingRear: "suspension.rear.damping", Parameter Fixed, P(logan::DAMPING_REAR), "N.s/m" "", [0.0, 50000.0], "Rear damping per wheel, at the wheel";
-    ArbFront: "suspension.front.anti_roll_bar", Parameter Fixed, P(logan::ARB_FRONT), "N.m/rad" "", [0.0, 500000.0], "Front anti-roll bar roll stiffness";
-    ArbRear: "suspension.rear.anti_roll_bar", Parameter Fixed, P(logan::ARB_REAR), "N.m/rad" "", [0.0, 500000.0], "Rear anti-roll bar roll stiffness";
-    CorneringFront: "tyre.front.cornering_stiffness", Parameter Fixed, P(logan::CORNERING_FRONT), "N/rad" "", [1000.0, 1000000.0], "Front axle cornering stiffness C_af (both tyres)";
-    CorneringRear: "tyre.rear.cornering_stiffness", Parameter Fixed, P(logan::CORNERING_REAR), "N/rad" "", [1000.0, 1000000.0], "Rear axle cornering stiffness C_ar (both tyres)";
-    RollSteerFront: "suspension.front.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Front roll steer C_dphi_f (road-wheel angle per roll angle; seed eq 46)";
-    RollSteerRear: "suspension.rear.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Rear roll steer C_dphi_r";
-    RollRateSlipFront: "suspension.front.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Front roll-rate slip coefficient C_beta_f (seed eq 46)";
-    RollRateSlipRear: "suspension.rear.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Rear roll-rate slip coefficient C_beta_r";
-    CamberThrustFront: "tyre.front.camber_thrust", Parameter Fixed, V(0.0), "N/rad" "", [-1000000.0, 1000000.0], "Front camber thrust per roll angle C_phi_f (seed eq 46)";
-    CamberThrustRear: "tyre.rear.camber_thrust", Parameter Fixed, V(0.0), "N/rad" "", [-1000000.0, 1000000.0], "Rear camber thrust per roll angle C_phi_r";
-    OverturningFront: "tyre.front.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-1.0, 1.0], "Front tyre overturning moment per lateral force C_Tf (seed eq 49)";
-    OverturningRear: "tyre.rear.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-1.0, 1.0], "Rear tyre overturning moment per lateral force C_Tr";
-    SteeringRatio: "steering.ratio", Parameter Tunable, P(logan::STEERING_RATIO), "" "", [5.0, 40.0], "Overall steering ratio (steering-wheel angle / road-wheel angle)";
+    TrackFront: "vehicle.track_front", Parameter Fixed, P(TRACK_FRONT), "m" "", [0.8, 2.5], "Front track";
+    TrackRear: "vehicle.track_rear", Parameter Fixed, P(TRACK_REAR), "m" "", [0.8, 2.5], "Rear track";
+    // Front suspension (seed Appendix 1 symbols)
+    LambdaA: "suspension.front.lambda_a", Parameter Fixed, P(LAMBDA_A), "m" "mm", [0.1, 0.6], "Control-arm length lambda_A = |OW| (seed eq 24)";
+    LambdaB: "suspension.front.lambda_b", Parameter Fixed, P(LAMBDA_B), "m" "mm", [0.2, 1.2], "Arm pivot to strut top mount lambda_B = |OF| (seed eq 24)";
+    Phi: "suspension.front.phi", Parameter Fixed, P(PHI), "rad" "deg", [40.0 * DEG, 120.0 * DEG], "Angle Phi of line OF to the y axis (seed eq 25)";
+    Omega0: "suspension.front.omega0", Parameter Fixed, P(OMEGA0), "rad" "deg", [-40.0 * DEG, 30.0 * DEG], "Static control-arm angle Omega0 (seed eq 25)";
+    LambdaC: "suspension.front.lambda_c", Parameter Fixed, P(LAMBDA_C), "m" "mm", [0.02, 0.5], "Knuckle lever lambda_C = |WC| from the ball joint to the wheel centre";
+    KnuckleAngle: "suspension.front.knuckle_angle", Parameter Fixed, P(KNUCKLE_ANGLE), "rad" "deg", [0.0, 150.0 * DEG], "Angle kappa between the strut line WF and WC, fixed on the knuckle";
+    StrutStiffness: "suspension.front.strut_stiffness", Parameter Fixed, P(STRUT_STIFFNESS), "N/m" "", [2000.0, 300000.0], "Strut spring stiffness along the strut k_s";
+    StrutDamping: "suspension.front.strut_damping", Parameter Fixed, P(STRUT_DAMPING), "N.s/m" "", [0.0, 50000.0], "Strut damping along the strut c_s";
+    ArbFront: "suspension.front.anti_roll_bar", Parameter Fixed, P(ARB_FRONT), "N.m/rad" "", [0.0, 500000.0], "Front anti-roll bar roll stiffness";
+    UnsprungFront: "suspension.front.unsprung_mass", Parameter Fixed, P(UNSPRUNG_FRONT), "kg" "", [5.0, 200.0], "Unsprung mass per front corner";
+    WheelRollInertia: "suspension.front.wheel_roll_inertia", Parameter Fixed, P(WHEEL_ROLL_INERTIA), "kg.m2" "", [0.0, 10.0], "Knuckle + wheel inertia about the longitudinal axis";
+    RollSteerFront: "suspension.front.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Front roll steer C_dphi_f (seed eq 46)";
+    RollRateSlipFront: "suspension.front.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Front roll-rate slip C_beta_f (seed eq 46)";
+    // Rear suspension (twist beam)
+    WheelRateRear: "suspension.rear.wheel_rate", Parameter Fixed, P(WHEEL_RATE_REAR), "N/m" "", [1000.0, 500000.0], "Rear vertical wheel rate per wheel";
+    DampingRear: "suspension.rear.damping", Parameter Fixed, P(DAMPING_REAR), "N.s/m" "", [0.0, 50000.0], "Rear damping per wheel, at the wheel";
+    ArbRear: "suspension.rear.anti_roll_bar", Parameter Fixed, P(ARB_REAR), "N.m/rad" "", [0.0, 500000.0], "Rear anti-roll (twist-beam) roll stiffness";
+    UnsprungRear: "suspension.rear.unsprung_mass", Parameter Fixed, P(UNSPRUNG_REAR), "kg" "", [5.0, 200.0], "Unsprung mass per rear corner";
+    RollSteerRear: "suspension.rear.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Rear roll steer C_dphi_r (seed eq 46)";
+    RollRateSlipRear: "suspension.rear.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Rear roll-rate slip C_beta_r (seed eq 46)";
+    // Tyres
+    TyreStiffness: "tyre.vertical_stiffness", Parameter Fixed, P(TYRE_STIFFNESS), "N/m" "", [20000.0, 2000000.0], "Tyre vertical stiffness k_t";
+    TyreDamping: "tyre.vertical_damping", Parameter Fixed, P(TYRE_DAMPING), "N.s/m" "", [0.0, 10000.0], "Tyre vertical damping c_t";
+    WheelRadius: "tyre.wheel_radius", Parameter Fixed, P(WHEEL_RADIUS), "m" "mm", [0.15, 0.6], "Loaded wheel radius R_w";
+    CorneringFront: "tyre.front.cornering_stiffness", Parameter Fixed, P(CORNERING_FRONT_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Front cornering stiffness per tyre at the static load";
+    CorneringRear: "tyre.rear.cornering_stiffness", Parameter Fixed, P(CORNERING_REAR_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Rear cornering stiffness per tyre at the static load";
+    CamberFront: "tyre.front.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Front camber stiffness per tyre";
+    CamberRear: "tyre.rear.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Rear camber stiffness per tyre";
+    OverturningFront: "tyre.front.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Front overturning moment per lateral force C_Tf (seed eq 49)";
+    OverturningRear: "tyre.rear.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Rear overturning moment per lateral force C_Tr (seed eq 49)";
+    LoadSensitivity: "tyre.load_sensitivity", Parameter Fixed, P(LOAD_SENSITIVITY), "" "", [-1.0, 1.0], "Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0))";
+    Friction: "tyre.friction", Parameter Fixed, V(1.0), "" "", [0.05, 2.0], "Tyre-road friction coefficient (Magic Formula peak)";
+    MfShape: "tyre.mf_shape", Parameter Fixed, V(1.3), "" "", [1.0, 2.0], "Magic Formula shape factor C";
+    MfCurvature: "tyre.mf_curvature", Parameter Fixed, V(-0.5), "" "", [-10.0, 1.0], "Magic Formula curvature factor E";
+    PneumaticTrail: "tyre.pneumatic_trail", Parameter Fixed, P(PNEUMATIC_TRAIL), "m" "mm", [0.0, 0.2], "Pneumatic trail";
+    // Steering
+    SteeringRatio: "steering.ratio", Parameter Tunable, P(STEERING_RATIO), "" "", [5.0, 40.0], "Overall steering ratio";
+    Ackermann: "steering.ackermann", Parameter Fixed, P(ACKERMANN), "" "", [-1.0, 2.0], "Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l)";
+    KingpinInclination: "steering.kingpin_inclination", Parameter Fixed, P(KINGPIN_INCLINATION), "rad" "deg", [-5.0 * DEG, 25.0 * DEG], "Kingpin inclination (seed theta)";
+    Caster: "steering.caster", Parameter Fixed, P(CASTER), "rad" "deg", [-5.0 * DEG, 15.0 * DEG], "Caster angle (seed beta)";
+    CasterTrail: "steering.caster_trail", Parameter Fixed, P(CASTER_TRAIL), "m" "mm", [-0.1, 0.15], "Caster trail at the ground s_a";
+    ScrubRadius: "steering.scrub_radius", Parameter Fixed, P(SCRUB_RADIUS), "m" "mm", [-0.1, 0.1], "Scrub radius s_b (positive: axis meets the ground inboard)";
+    SteeringInertia: "steering.inertia", Parameter Fixed, P(STEERING_INERTIA), "kg.m2" "", [0.001, 1.0], "Inertia at the steering wheel (torque control)";
+    SteeringDamping: "steering.damping", Parameter Fixed, P(STEERING_DAMPING), "N.m.s/rad" "", [0.0, 20.0], "Damping at the steering wheel (torque control)";
+    SteeringFriction: "steering.friction", Parameter Fixed, P(STEERING_FRICTION), "N.m" "", [0.0, 20.0], "Coulomb friction at the steering wheel, smoothed (torque control)";
+    // Seat
+    SeatMass: "seat.mass", Parameter Fixed, P(SEAT_MASS), "kg" "", [1.0, 200.0], "Seat + driver mass on the seat spring (part of the sprung mass)";
+    SeatStiffness: "seat.stiffness", Parameter Fixed, P(SEAT_STIFFNESS), "N/m" "", [1000.0, 500000.0], "Seat stiffness";
+    SeatDamping: "seat.damping", Parameter Fixed, P(SEAT_DAMPING), "N.s/m" "", [0.0, 20000.0], "Seat damping";
+    SeatX: "seat.x", Parameter Fixed, P(SEAT_X), "m" "", [-3.0, 3.0], "Seat position ahead of the sprung CG";
+    SeatY: "seat.y", Parameter Fixed, P(SEAT_Y), "m" "", [-1.0, 1.0], "Seat position left of the sprung CG";
+    // Manoeuvre and solver
     StepAmplitude: "manoeuvre.step.amplitude", Parameter Fixed, V(30.0 * DEG), "rad" "deg", [-720.0 * DEG, 720.0 * DEG], "Step steer: final steering-wheel angle";
     StepStart: "manoeuvre.step.start_time", Parameter Fixed, V(1.0), "s" "", [0.0, 1.0e6], "Step steer: time the ramp starts";
-    StepRate: "manoeuvre.step.rate", Parameter Fixed, V(400.0 * DEG), "rad/s" "deg/s", [1.0 * DEG, 5000.0 * DEG], "Step steer: steering-wheel ramp rate (ISO 7401: 200-500 deg/s)";
-    SolverStep: "solver.step", Parameter Fixed, V(0.001), "s" "", [1.0e-5, 0.01], "Fixed internal integration step (RK4)";
+    StepRate: "manoeuvre.step.rate", Parameter Fixed, V(400.0 * DEG), "rad/s" "deg/s", [1.0 * DEG, 5000.0 * DEG], "Step steer: ramp rate (ISO 7401: 200-500 deg/s)";
+    SolverStep: "solver.step", Parameter Fixed, V(0.001), "s" "", [1.0e-5, 0.005], "Fixed internal integration step (RK4)";
+    // Outputs: body and ride
+    BodyHeave: "body.heave", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Body heave at the sprung CG from static";
+    BodyPitch: "body.pitch", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Body pitch (nose down positive)";
+    BodyHeaveAcc: "body.heave_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Vertical acceleration of the sprung CG";
+    BodyPitchAcc: "body.pitch_acceleration", Output Continuous, NoStart, "rad/s2" "", [-INF, INF], "Pitch acceleration";
+    BodyRollAcc: "body.roll_acceleration", Output Continuous, NoStart, "rad/s2" "", [-INF, INF], "Roll acceleration";
+    SeatAcc: "seat.acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Vertical acceleration of the seat (driver)";
+    SprungRms: "ride.sprung_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the sprung-mass vertical acceleration since the start";
+    SeatRms: "ride.seat_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the seat vertical acceleration since the start";
+    // Outputs: tyres
+    FzFl: "tyre.fl.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-left wheel load";
+    FzFr: "tyre.fr.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-right wheel load";
+    FzRl: "tyre.rl.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-left wheel load";
+    FzRr: "tyre.rr.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-right wheel load";
+    DefFl: "tyre.fl.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left tyre deflection";
+    DefFr: "tyre.fr.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right tyre deflection";
+    DefRl: "tyre.rl.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-left tyre deflection";
+    DefRr: "tyre.rr.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-right tyre deflection";
+    SlipFl: "tyre.fl.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left slip angle";
+    SlipFr: "tyre.fr.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right slip angle";
+    SlipRl: "tyre.rl.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-left slip angle";
+    SlipRr: "tyre.rr.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-right slip angle";
+    FyFl: "tyre.fl.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-left lateral force";
+    FyFr: "tyre.fr.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-right lateral force";
+    FyRl: "tyre.rl.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-left lateral force";
+    FyRr: "tyre.rr.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-right lateral force";
+    // Outputs: suspension
+    ArmFl: "suspension.fl.arm_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left control-arm rotation Omega";
+    ArmFr: "suspension.fr.arm_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right control-arm rotation Omega";
+    StrutFl: "suspension.fl.strut_deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left strut compression from static";
+    StrutFr: "suspension.fr.strut_deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right strut compression from static";
+    StrutRateFl: "suspension.fl.strut_rate", Output Continuous, NoStart, "m/s" "", [-INF, INF], "Front-left strut compression rate";
+    StrutRateFr: "suspension.fr.strut_rate", Output Continuous, NoStart, "m/s" "", [-INF, INF], "Front-right strut compression rate";
+    TravelFl: "suspension.fl.wheel_travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left wheel-centre travel relative to the body (up)";
+    TravelFr: "suspension.fr.wheel_travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right wheel-centre travel relative to the body (up)";
+    CamberFl: "suspension.fl.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left camber change from wheel travel (top outboard positive)";
+    CamberFr: "suspension.fr.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right camber change from wheel travel";
+    TrackFl: "suspension.fl.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left contact-point lateral movement (outboard positive)";
+    TrackFr: "suspension.fr.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right contact-point lateral movement (outboard positive)";
+    MrFl: "suspension.fl.motion_ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Front-left motion ratio (strut compression per wheel travel)";
+    MrFr: "suspension.fr.motion_ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Front-right motion ratio";
+    TravelRl: "suspension.rl.travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-left wheel travel relative to the body (up)";
+    TravelRr: "suspension.rr.travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-right wheel travel relative to the body (up)";
+    // Outputs: steering
+    DeltaFl: "steering.road_wheel_angle_fl", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left road-wheel angle";
+    DeltaFr: "steering.road_wheel_angle_fr", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right road-wheel angle";
+    AppliedWheelAngle: "steering.wheel_angle_applied", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Steering-wheel angle acting (imposed, or integrated in torque control)";
+    WheelRate: "steering.wheel_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Steering-wheel angular rate";
+    KingpinFl: "steering.kingpin_moment_fl", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front-left kingpin moment (weight-returning + lateral force x trails; positive steers left)";
+    KingpinFr: "steering.kingpin_moment_fr", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front-right kingpin moment";
+    WheelTorque: "steering.wheel_torque", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Steering-wheel torque needed to hold the wheels";
+    CamberSteerFl: "steering.camber_from_steer_fl", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left camber change from steering about the kingpin axis";
+    CamberSteerFr: "steering.camber_from_steer_fr", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right camber change from steering";
+    Lift: "vehicle.lift", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-axle lift from steering geometry (mean of the contact drops)";
+    // Outputs: handling
     YawRate: "handling.yaw_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Yaw rate r";
     LateralAcceleration: "handling.lateral_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Lateral acceleration of the CG a_y = dv/dt + u r";
     LateralVelocity: "handling.lateral_velocity", Output Continuous, NoStart, "m/s" "", [-INF, INF], "Lateral velocity of the CG v";
     Sideslip: "handling.sideslip", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Sideslip angle at the CG beta = atan(v/u)";
-    RollAngle: "handling.roll_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Body roll angle phi (positive: right side down)";
-    RollRate: "handling.roll_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Body roll rate p";
-    RoadWheelAngle: "steering.road_wheel_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Road-wheel angle delta = steering-wheel angle / ratio";
-    AppliedWheelAngle: "steering.wheel_angle_applied", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Steering-wheel angle the manoeuvre applied";
-    UndersteerGradient: "handling.understeer_gradient", CalculatedParameter Fixed, NoStart, "rad.s2/m" "", [-INF, INF], "Understeer gradient K = m b/(L C_af) - m a/(L C_ar) (road wheel)";
-    RollStiffness: "handling.roll_stiffness", CalculatedParameter Fixed, NoStart, "N.m/rad" "", [-INF, INF], "Total roll stiffness K_phi = t_f^2 k_f/2 + t_r^2 k_r/2 + bars";
+    RollAngle: "handling.roll_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Body roll angle (positive: right side down, as in a left turn)";
+    RollRate: "handling.roll_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Body roll rate";
+    OverturningFrontOut: "handling.overturning_moment_front", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front tyres' overturning moment C_Tf F_yf (seed eq 49)";
+    OverturningRearOut: "handling.overturning_moment_rear", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Rear tyres' overturning moment C_Tr F_yr (seed eq 49)";
+    LoadTransferRatio: "handling.load_transfer_ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Lateral load transfer ratio (right - left)/total wheel load";
+    PathX: "path.x", Output Continuous, NoStart, "m" "", [-INF, INF], "CG position x in the ground frame";
+    PathY: "path.y", Output Continuous, NoStart, "m" "", [-INF, INF], "CG position y in the ground frame";
+    PathYaw: "path.yaw", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Heading angle";
+    RoadFl: "road.height_fl", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the front-left wheel";
+    RoadFr: "road.height_fr", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the front-right wheel";
+    RoadRl: "road.height_rl", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the rear-left wheel";
+    RoadRr: "road.height_rr", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the rear-right wheel";
+    // Calculated parameters
+    SprungMass: "vehicle.sprung_mass", CalculatedParameter Fixed, NoStart, "kg" "", [-INF, INF], "Sprung mass m - 2 m_uf - 2 m_ur (seat included)";
+    FrontWheelRate: "suspension.front.wheel_rate", CalculatedParameter Fixed, NoStart, "N/m" "", [-INF, INF], "Linearised front wheel rate at the contact point";
+    RollStiffness: "handling.roll_stiffness", CalculatedParameter Fixed, NoStart, "N.m/rad" "", [-INF, INF], "Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres";
+    UndersteerGradient: "handling.understeer_gradient", CalculatedParameter Fixed, NoStart, "rad.s2/m" "deg/g", [-INF, INF], "Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)";
 }
 
-/// Integer and Enumeration variables; the discriminant is the value reference.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum I {
-    /// The manoeuvre selector.
-    Manoeuvre,
+macro_rules! integers {
+    ($( $id:ident: $name:literal, $kind:expr, $desc:literal; )*) => {
+        /// Integer and Enumeration variables; the discriminant is the value reference.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        #[allow(missing_docs)]
+        pub enum I { $($id),* }
+
+        /// Every Integer/Enumeration variable, in value-reference order.
+        pub fn integer_variables() -> Vec<Variable> {
+            vec![$( Variable {
+                name: $name.into(),
+                vr: I::$id as u32,
+                causality: Causality::Parameter,
+                variability: Variability::Fixed,
+                initial: Some(Initial::Exact),
+                kind: $kind,
+                description: $desc.into(),
+            } ),*]
+        }
+    };
 }
 
-/// Manoeuvre items (value, name, description).
-pub const MANOEUVRES: [(i32, &str, &str); 2] = [
+fn enumeration(declared: &str, start: i32) -> Kind {
+    Kind::Enumeration {
+        declared_type: declared.into(),
+        start: Some(start),
+    }
+}
+
+integers! {
+    Manoeuvre: "manoeuvre", enumeration("Manoeuvre", 2), "Which manoeuvre drives the steering";
+    SteeringControl: "steering.control", enumeration("SteeringControl", 1), "Steering-wheel angle imposed, or driver torque with the column integrated";
+    RoadProfileMode: "road.profile", enumeration("RoadProfile", 1), "Road under the wheels";
+    RoadClass: "road.class", enumeration("RoadClass", 3), "ISO 8608 road class (road.profile = iso8608)";
+    RoadSeed: "road.seed", Kind::Integer { start: Some(1), min: Some(0), max: None }, "Seed of the ISO 8608 road generator";
+    TyreModelSel: "tyre.model", enumeration("TyreModel", 1), "Lateral tyre force law";
+}
+
+/// The Enumeration types: (name, items (value, name, description)).
+pub const ENUMERATIONS: [(&str, &[(i32, &str, &str)]); 5] = [
     (
-        1,
-        "external",
-        "Steering-wheel angle from the input steering.wheel_angle",
+        "Manoeuvre",
+        &[
+            (
+                1,
+                "external",
+                "Steering from the input steering.wheel_angle (or steering.torque)",
+            ),
+            (
+                2,
+                "step_steer",
+                "Ramp to manoeuvre.step.amplitude at manoeuvre.step.rate from manoeuvre.step.start_time",
+            ),
+        ],
     ),
     (
-        2,
-        "step_steer",
-        "Ramp to manoeuvre.step.amplitude at manoeuvre.step.rate from manoeuvre.step.start_time",
+        "SteeringControl",
+        &[
+            (1, "angle", "The steering-wheel angle is imposed"),
+            (
+                2,
+                "torque",
+                "The driver torque steering.torque acts on the column (inertia, damping, friction)",
+            ),
+        ],
+    ),
+    (
+        "RoadProfile",
+        &[
+            (1, "smooth", "Flat road"),
+            (
+                2,
+                "iso8608",
+                "ISO 8608 random road of class road.class, seed road.seed; rear wheels follow the front tracks",
+            ),
+            (
+                3,
+                "external",
+                "Heights from the inputs road.z_fl ... road.z_rr",
+            ),
+        ],
+    ),
+    (
+        "RoadClass",
+        &[
+            (1, "A", "Gd(n0) = 16e-6 m3"),
+            (2, "B", "Gd(n0) = 64e-6 m3"),
+            (3, "C", "Gd(n0) = 256e-6 m3"),
+            (4, "D", "Gd(n0) = 1024e-6 m3"),
+            (5, "E", "Gd(n0) = 4096e-6 m3"),
+            (6, "F", "Gd(n0) = 16384e-6 m3"),
+            (7, "G", "Gd(n0) = 65536e-6 m3"),
+            (8, "H", "Gd(n0) = 262144e-6 m3"),
+        ],
+    ),
+    (
+        "TyreModel",
+        &[
+            (
+                1,
+                "linear",
+                "Linear in slip with load-sensitive cornering stiffness",
+            ),
+            (
+                2,
+                "magic_formula",
+                "Magic Formula (Bakker & Pacejka 1989) with the same small-slip stiffness",
+            ),
+        ],
     ),
 ];
-
-/// Every Integer/Enumeration variable.
-pub fn integer_variables() -> Vec<Variable> {
-    vec![Variable {
-        name: "manoeuvre".into(),
-        vr: I::Manoeuvre as u32,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        kind: Kind::Enumeration {
-            declared_type: "Manoeuvre".into(),
-            start: Some(2),
-        },
-        description: "Which manoeuvre drives the steering".into(),
-    }]
-}

@@ -126,3 +126,103 @@ mod tests {
         }
     }
 }
+
+/// Spatial step used to pre-fill the road behind the front axle, m.
+const PREFILL_STEP: f64 = 0.05;
+
+/// Left and right tracks under the front axle, with the rear wheels following the same tracks one
+/// wheelbase later (a history of the profile covering the wheelbase, interpolated linearly).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct RoadProfile {
+    left: RoadTrack,
+    right: RoadTrack,
+    travelled: f64,
+    wheelbase: f64,
+    history: std::collections::VecDeque<[f64; 3]>,
+}
+
+impl RoadProfile {
+    /// Independent left/right tracks of class PSD `gd_n0` from `seed`; the profile already exists one
+    /// wheelbase behind the front axle at the start.
+    pub fn new(gd_n0: f64, seed: u64, wheelbase: f64) -> RoadProfile {
+        let mut road = RoadProfile {
+            left: RoadTrack::new(gd_n0, seed.wrapping_mul(2).wrapping_add(1)),
+            right: RoadTrack::new(gd_n0, seed.wrapping_mul(2).wrapping_add(2)),
+            travelled: -(wheelbase + 1.0),
+            wheelbase,
+            history: std::collections::VecDeque::new(),
+        };
+        road.record();
+        while road.travelled < 0.0 {
+            road.advance(PREFILL_STEP.min(-road.travelled));
+        }
+        road
+    }
+
+    fn record(&mut self) {
+        self.history
+            .push_back([self.travelled, self.left.height(), self.right.height()]);
+        let behind = self.travelled - self.wheelbase;
+        while self.history.len() > 2 && self.history[1][0] <= behind {
+            self.history.pop_front();
+        }
+    }
+
+    /// Move the front axle forward by `ds` ≥ 0.
+    pub fn advance(&mut self, ds: f64) {
+        if ds <= 0.0 {
+            return;
+        }
+        self.left.advance(ds);
+        self.right.advance(ds);
+        self.travelled += ds;
+        self.record();
+    }
+
+    /// Road heights under fl, fr, rl, rr, m.
+    pub fn heights(&self) -> [f64; 4] {
+        let behind = self.travelled - self.wheelbase;
+        let i = self
+            .history
+            .iter()
+            .rposition(|h| h[0] <= behind)
+            .unwrap_or(0);
+        let a = self.history[i];
+        let b = self.history.get(i + 1).copied().unwrap_or(a);
+        let w = if b[0] > a[0] {
+            ((behind - a[0]) / (b[0] - a[0])).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        [
+            self.left.height(),
+            self.right.height(),
+            a[1] + w * (b[1] - a[1]),
+            a[2] + w * (b[2] - a[2]),
+        ]
+    }
+}
+
+#[cfg(test)]
+mod profile_tests {
+    use super::*;
+
+    #[test]
+    fn rear_wheels_see_the_front_track_one_wheelbase_later() {
+        let mut road = RoadProfile::new(class_psd(2), 3, 2.63);
+        let mut front = Vec::new();
+        let ds = 0.0137;
+        for k in 0..2000 {
+            let h = road.heights();
+            front.push((k as f64 * ds, h[0], h[1]));
+            if k as f64 * ds >= 2.63 + 0.5 {
+                let back = k as f64 * ds - 2.63;
+                let j = (back / ds).floor() as usize;
+                let w = back / ds - j as f64;
+                let want_l = front[j].1 + w * (front[j + 1].1 - front[j].1);
+                assert!((h[2] - want_l).abs() < 1e-12, "at {}", k as f64 * ds);
+            }
+            road.advance(ds);
+        }
+    }
+}
