@@ -272,8 +272,11 @@ integers! {
     TyreModelSel: "tyre.model", enumeration("TyreModel", 1), "Lateral tyre force law";
 }
 
-/// The Enumeration types: (name, items (value, name, description)).
-pub const ENUMERATIONS: [(&str, &[(i32, &str, &str)]); 5] = [
+/// One Enumeration item: (value, name, description).
+pub type Item = (i32, &'static str, &'static str);
+
+/// The Enumeration types: (name, items).
+pub const ENUMERATIONS: [(&str, &[Item]); 5] = [
     (
         "Manoeuvre",
         &[
