@@ -1,4 +1,4 @@
-//! Cost of the FMI layer: one 10 s step-steer run at 1 ms communication steps, (1) calling the model
+//! Cost of the FMI layer: one 10 s step-steer run at the communication step given (default 1 ms), (1) calling the model
 //! through the `Model` trait in process and (2) through `fmi::import` and the C API of the packaged
 //! FMU, reading every output after every step in both. Prints seconds per run; `scripts/bench-fmi`
 //! adds FMPy and the ratios.
@@ -10,17 +10,20 @@ use fmi::export::{Model, Store};
 use fmi::import::Fmu;
 use kingpin::fmu::{KingpinFmu, model_info};
 
-const H: f64 = 0.001;
-const STEPS: usize = 10_000;
+const STOP: f64 = 10.0;
 
 fn best_of(n: usize, mut f: impl FnMut() -> f64) -> f64 {
     (0..n).map(|_| f()).fold(f64::INFINITY, f64::min)
 }
 
 fn main() {
-    let fmu_path = std::env::args()
-        .nth(1)
+    let args: Vec<String> = std::env::args().collect();
+    let fmu_path = args
+        .get(1)
+        .cloned()
         .unwrap_or_else(|| "target/fmu/kingpin.fmu".into());
+    let h: f64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(0.001);
+    let steps = (STOP / h).round() as usize;
     let info = model_info();
     let outputs: Vec<usize> = info
         .variables
@@ -37,8 +40,8 @@ fn main() {
             return f64::NAN;
         }
         let mut sum = 0.0;
-        for k in 0..STEPS {
-            if model.step(&mut store, k as f64 * H, H).is_err() {
+        for k in 0..steps {
+            if model.step(&mut store, k as f64 * h, h).is_err() {
                 return f64::NAN;
             }
             sum += outputs.iter().map(|&i| store.real[i]).sum::<f64>();
@@ -66,8 +69,8 @@ fn main() {
             return f64::NAN;
         }
         let mut sum = 0.0;
-        for k in 0..STEPS {
-            if inst.do_step(k as f64 * H, H).is_err() || inst.get_real(&vrs, &mut values).is_err() {
+        for k in 0..steps {
+            if inst.do_step(k as f64 * h, h).is_err() || inst.get_real(&vrs, &mut values).is_err() {
                 return f64::NAN;
             }
             sum += values.iter().sum::<f64>();

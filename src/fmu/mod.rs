@@ -144,6 +144,10 @@ pub struct KingpinFmu {
     /// Rebuilt from `params` after deserialization (deterministically, so bit-identical).
     #[serde(skip)]
     statics: Option<Statics>,
+    /// Scratch for the derivative; carries the steering-geometry cache between steps. Only a cache:
+    /// every value in it is recomputed from the state when its key differs.
+    #[serde(skip)]
+    scratch: Aux,
 }
 
 fn read_params(s: &Store) -> VehicleParams {
@@ -268,6 +272,8 @@ impl KingpinFmu {
                 - params.mass * a / (l * 2.0 * params.tyre_rear.cornering_stiffness);
             self.params = Some(params);
             self.statics = Some(statics);
+            // The steering cache is keyed on the wheel angle only: new parameters invalidate it.
+            self.scratch = Aux::default();
             if self.settings.is_none() {
                 self.settings = Some(read_settings(store));
             }
@@ -282,38 +288,16 @@ impl KingpinFmu {
         Ok(())
     }
 
-    fn road_now(&self, store: &Store) -> [f64; 4] {
-        match (self.settings.map(|s| s.road), &self.road) {
-            (Some(RoadMode::Iso8608), Some(road)) => road.heights(),
-            (Some(RoadMode::External), _) => {
-                [R::RoadZfl, R::RoadZfr, R::RoadZrl, R::RoadZrr].map(|v| store.real[v as usize])
-            }
-            _ => [0.0; 4],
-        }
-    }
-
-    fn steer_at(&self, store: &Store, t: f64) -> SteerInput {
-        let held = store.real[R::SteeringWheelAngle as usize];
-        match self.settings {
-            Some(s) if s.torque_control => {
-                SteerInput::Torque(store.real[R::SteeringTorque as usize])
-            }
-            Some(s) => {
-                let (a, rate) = s.manoeuvre.wheel_angle(t, held);
-                SteerInput::Angle(a, rate)
-            }
-            None => SteerInput::Angle(held, 0.0),
-        }
-    }
-
     fn write_outputs(&self, store: &mut Store, t: f64) {
         let (Some(p), Some(s)) = (&self.params, &self.statics) else {
             return;
         };
         let x = SVector::<f64, STATES>::from_column_slice(&self.x);
         let u = store.real[R::Speed as usize];
-        let road = self.road_now(store);
-        let steer = self.steer_at(store, t);
+        let road = self.settings.map_or([0.0; 4], |st| {
+            road_heights(st.road, self.road.as_ref(), store)
+        });
+        let steer = steer_at(self.settings, store, x[vehicle::SW], t);
         let mut aux = Aux::default();
         derivative(
             p,
@@ -450,6 +434,7 @@ impl Model for KingpinFmu {
             road: None,
             start_time: 0.0,
             statics: None,
+            scratch: Aux::default(),
         }
     }
 
@@ -483,42 +468,71 @@ impl Model for KingpinFmu {
 
     fn step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), StepFailure> {
         self.refresh(store).map_err(StepFailure::Error)?;
-        let (Some(p), Some(s), Some(settings)) =
-            (self.params.clone(), self.statics.clone(), self.settings)
+        let (Some(p), Some(s), Some(settings)) = (&self.params, &self.statics, self.settings)
         else {
             return Err(StepFailure::Error("the model was not initialized".into()));
         };
         let u = store.real[R::Speed as usize];
+        let mut road = self.road.take();
         let mut x = SVector::<f64, STATES>::from_column_slice(&self.x);
-        let mut aux = Aux::default();
+        let mut aux = std::mem::take(&mut self.scratch);
+        let mut failure = None;
         for (ts, dt) in sub_steps(t, h, settings.dt) {
-            let road0 = self.road_now(store);
-            if let Some(road) = &mut self.road {
+            let road0 = road_heights(settings.road, road.as_ref(), store);
+            if let Some(road) = &mut road {
                 road.advance(u * dt);
             }
-            let road1 = self.road_now(store);
+            let road1 = road_heights(settings.road, road.as_ref(), store);
             let rate = [0, 1, 2, 3].map(|i| (road1[i] - road0[i]) / dt);
-            let this = &*self;
             let inputs = |frac: f64| Inputs {
                 speed: u,
                 road: [0, 1, 2, 3].map(|i| road0[i] + frac * (road1[i] - road0[i])),
                 road_rate: rate,
-                steer: this.steer_at(store, ts + frac * dt),
+                steer: steer_at(Some(settings), store, x[vehicle::SW], ts + frac * dt),
             };
-            let next = vehicle::rk4(&p, &s, &x, dt, inputs, &mut aux);
+            let next = vehicle::rk4(p, s, &x, dt, inputs, &mut aux);
             if let Some(reason) = divergence(&next, &aux) {
-                self.x = x.as_slice().to_vec();
-                self.write_outputs(store, ts);
-                return Err(StepFailure::Diverged {
+                failure = Some(StepFailure::Diverged {
                     last_time: ts,
                     reason,
                 });
+                break;
             }
             x = next;
         }
-        self.x = x.as_slice().to_vec();
-        self.write_outputs(store, t + h);
-        Ok(())
+        self.road = road;
+        self.scratch = aux;
+        self.x.copy_from_slice(x.as_slice());
+        let end = match &failure {
+            Some(StepFailure::Diverged { last_time, .. }) => *last_time,
+            _ => t + h,
+        };
+        self.write_outputs(store, end);
+        failure.map_or(Ok(()), Err)
+    }
+}
+
+/// Road heights under fl, fr, rl, rr for the road mode.
+fn road_heights(mode: RoadMode, road: Option<&RoadProfile>, store: &Store) -> [f64; 4] {
+    match (mode, road) {
+        (RoadMode::Iso8608, Some(road)) => road.heights(),
+        (RoadMode::External, _) => {
+            [R::RoadZfl, R::RoadZfr, R::RoadZrl, R::RoadZrr].map(|v| store.real[v as usize])
+        }
+        _ => [0.0; 4],
+    }
+}
+
+/// The steering input at time `t` (the integrated wheel angle is unused in angle control).
+fn steer_at(settings: Option<Settings>, store: &Store, _integrated: f64, t: f64) -> SteerInput {
+    let held = store.real[R::SteeringWheelAngle as usize];
+    match settings {
+        Some(s) if s.torque_control => SteerInput::Torque(store.real[R::SteeringTorque as usize]),
+        Some(s) => {
+            let (a, rate) = s.manoeuvre.wheel_angle(t, held);
+            SteerInput::Angle(a, rate)
+        }
+        None => SteerInput::Angle(held, 0.0),
     }
 }
 

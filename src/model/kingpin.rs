@@ -28,6 +28,17 @@ pub struct KingpinAxis {
 
 type V3 = [f64; 3];
 
+/// The steer-dependent quantities of one wheel (see [`KingpinAxis::steer`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteerGeometry {
+    /// Height of the lowest point of the turned wheel, m (negative: the corner is lifted).
+    pub drop: f64,
+    /// d drop/dδ, m/rad.
+    pub drop_rate: f64,
+    /// Camber change from steer, rad (top outboard positive).
+    pub camber: f64,
+}
+
 impl KingpinAxis {
     fn norm(&self) -> f64 {
         (1.0 + self.caster.tan().powi(2) + self.inclination.tan().powi(2)).sqrt()
@@ -83,10 +94,27 @@ impl KingpinAxis {
         self.wheel_centre(delta)[2] - self.wheel_radius * (1.0 - a[2] * a[2]).max(0.0).sqrt()
     }
 
-    /// d z_low / dδ by a central difference (z_low is smooth; error O(1e-12) m/rad).
-    pub fn lowest_point_rate(&self, delta: f64) -> f64 {
-        const E: f64 = 1e-6;
-        (self.lowest_point(delta + E) - self.lowest_point(delta - E)) / (2.0 * E)
+    /// Everything the vehicle model needs at steer δ in one pass: the lowest point z_low, its
+    /// derivative dz_low/dδ (analytic: dR/dδ v = −v sin δ + sin δ (u·v) u + cos δ (u × v)), and the
+    /// camber from steer.
+    pub fn steer(&self, delta: f64) -> SteerGeometry {
+        let u = self.axis();
+        let (s, c) = delta.sin_cos();
+        // Wheel centre relative to the axis' ground point, and the spin axis e_y.
+        let r = [-self.caster_trail, self.scrub_radius, self.wheel_radius];
+        let ur = u[0] * r[0] + u[1] * r[1] + u[2] * r[2];
+        let cross_r_z = u[0] * r[1] - u[1] * r[0];
+        let centre_z = r[2] * c + (1.0 - c) * ur * u[2] + s * cross_r_z;
+        let centre_rate = -r[2] * s + s * ur * u[2] + c * cross_r_z;
+        // e_y: u·e_y = u_y, (u × e_y)_z = u_x.
+        let a_z = (1.0 - c) * u[1] * u[2] + s * u[0];
+        let a_rate = s * u[1] * u[2] + c * u[0];
+        let root = (1.0 - a_z * a_z).max(1e-300).sqrt();
+        SteerGeometry {
+            drop: centre_z - self.wheel_radius * root,
+            drop_rate: centre_rate + self.wheel_radius * a_z * a_rate / root,
+            camber: (-a_z).asin(),
+        }
     }
 
     /// Camber change of the wheel from steering, rad (spin-axis tilt; positive: top outboard).
@@ -108,6 +136,20 @@ mod tests {
             caster_trail: 0.02,
             scrub_radius: 0.01,
             wheel_radius: 0.295,
+        }
+    }
+
+    #[test]
+    fn single_pass_steer_geometry_matches_the_rotation() {
+        let k = logan();
+        for i in -40..=40 {
+            let d = f64::from(i).to_radians();
+            let g = k.steer(d);
+            assert!((g.drop - k.lowest_point(d)).abs() < 1e-12);
+            assert!((g.camber - k.camber_from_steer(d)).abs() < 1e-12);
+            let e = 1e-6;
+            let fd = (k.lowest_point(d + e) - k.lowest_point(d - e)) / (2.0 * e);
+            assert!((g.drop_rate - fd).abs() < 1e-8, "δ = {i}°");
         }
     }
 
@@ -142,7 +184,7 @@ mod tests {
             let lift = |d: f64| -(k.lowest_point(d) + k.lowest_point(-d)) / 2.0;
             assert!(lift(d) > 0.0 && lift(-d) > 0.0, "{deg}°");
             // Weight moment of equal loads on both kingpins, F_z (dz_L/dδ(δ) − dz_L/dδ(−δ)), opposes δ.
-            let moment = k.lowest_point_rate(d) - k.lowest_point_rate(-d);
+            let moment = k.steer(d).drop_rate - k.steer(-d).drop_rate;
             assert!(
                 moment < 0.0,
                 "{deg}°: returning moment must oppose the steer"

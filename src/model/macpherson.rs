@@ -55,6 +55,10 @@ pub struct CornerKinematics {
     pub contact: [f64; 2],
     /// d(contact)/dΩ.
     pub contact_rate: [f64; 2],
+    /// d²(wheel centre)/dΩ².
+    pub wheel_centre_curvature: [f64; 2],
+    /// d²ψ/dΩ².
+    pub knuckle_curvature: f64,
 }
 
 impl MacphersonGeometry {
@@ -81,66 +85,91 @@ impl MacphersonGeometry {
         }
     }
 
-    fn strut_angle(&self, alpha: f64) -> f64 {
-        (self.lambda_b * self.phi.sin() - self.lambda_a * alpha.sin())
-            .atan2(self.lambda_b * self.phi.cos() - self.lambda_a * alpha.cos())
-    }
-
-    /// Kinematics at arm rotation `omega` (closed form).
-    pub fn at(&self, omega: f64) -> CornerKinematics {
-        let alpha = self.omega0 + omega;
-        let (sa, ca) = alpha.sin_cos();
-        let w = [self.lambda_a * ca, self.lambda_a * sa];
-        let dw = [-self.lambda_a * sa, self.lambda_a * ca];
-        let gap = self.phi - alpha;
-        let l2 = self.lambda_a.powi(2) + self.lambda_b.powi(2)
-            - 2.0 * self.lambda_a * self.lambda_b * gap.cos();
-        let lambda = l2.sqrt();
-        let dlambda = -self.lambda_a * self.lambda_b * gap.sin() / lambda;
-        let d = [
-            self.lambda_b * self.phi.cos() - w[0],
-            self.lambda_b * self.phi.sin() - w[1],
+    /// The geometry with its fixed trigonometry evaluated, for repeated [`Linkage::at`] calls.
+    pub fn linkage(&self) -> Linkage {
+        let f = [
+            self.lambda_b * self.phi.cos(),
+            self.lambda_b * self.phi.sin(),
         ];
-        let psi = d[1].atan2(d[0]);
-        let dpsi = (-d[0] * dw[1] + d[1] * dw[0]) / l2;
-        let rot = psi - self.strut_angle(self.omega0);
-        let (sk, ck) = (psi - self.kappa).sin_cos();
-        let centre = [w[0] + self.lambda_c * ck, w[1] + self.lambda_c * sk];
-        let dcentre = [
-            dw[0] - self.lambda_c * dpsi * sk,
-            dw[1] + self.lambda_c * dpsi * ck,
-        ];
-        let (sr, cr) = rot.sin_cos();
-        let r = self.wheel_radius;
-        CornerKinematics {
-            strut_length: lambda,
-            strut_length_rate: dlambda,
-            knuckle_rotation: rot,
-            knuckle_rate: dpsi,
-            wheel_centre: centre,
-            wheel_centre_rate: dcentre,
-            contact: [centre[0] + r * sr, centre[1] - r * cr],
-            contact_rate: [dcentre[0] + r * dpsi * cr, dcentre[1] + r * dpsi * sr],
+        let (sa, ca) = self.omega0.sin_cos();
+        let d = [f[0] - self.lambda_a * ca, f[1] - self.lambda_a * sa];
+        let l = d[0].hypot(d[1]);
+        let (sk, ck) = self.kappa.sin_cos();
+        Linkage {
+            g: *self,
+            top: f,
+            rest_direction: [d[0] / l, d[1] / l],
+            kappa: [ck, sk],
         }
     }
 
-    /// Second derivatives (d²C/dΩ², d²ψ/dΩ²) for the velocity-squared terms of the equations of
-    /// motion, by a central difference of the exact first derivatives (error O(1e-12)).
-    pub fn curvature(&self, omega: f64) -> ([f64; 2], f64) {
-        const E: f64 = 1e-6;
-        let (a, b) = (self.at(omega + E), self.at(omega - E));
-        (
-            [
-                (a.wheel_centre_rate[0] - b.wheel_centre_rate[0]) / (2.0 * E),
-                (a.wheel_centre_rate[1] - b.wheel_centre_rate[1]) / (2.0 * E),
-            ],
-            (a.knuckle_rate - b.knuckle_rate) / (2.0 * E),
-        )
+    /// Kinematics at arm rotation `omega` (see [`Linkage::at`]).
+    pub fn at(&self, omega: f64) -> CornerKinematics {
+        self.linkage().at(omega)
     }
 
     /// Motion ratio −dλ/dz_C: strut compression per unit of wheel-centre rise.
     pub fn motion_ratio(&self, k: &CornerKinematics) -> f64 {
         -k.strut_length_rate / k.wheel_centre_rate[1]
+    }
+}
+
+/// A [`MacphersonGeometry`] with its fixed points and angles evaluated once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Linkage {
+    g: MacphersonGeometry,
+    top: [f64; 2],
+    rest_direction: [f64; 2],
+    kappa: [f64; 2],
+}
+
+impl Linkage {
+    /// Kinematics at arm rotation `omega` (closed form, with first and second derivatives).
+    ///
+    /// With d = F − W (so d′ = −W′, d″ = W because W″ = −W): ψ′ = (d × d′)/λ²,
+    /// ψ″ = (d × d″)/λ² − 2 ψ′ (d·d′)/λ², and for C = W + λ_C e(ψ − κ), with e the unit vector and n its
+    /// normal, C′ = W′ + λ_C ψ′ n, C″ = −W + λ_C (ψ″ n − ψ′² e).
+    pub fn at(&self, omega: f64) -> CornerKinematics {
+        let g = &self.g;
+        let (sa, ca) = (g.omega0 + omega).sin_cos();
+        let w = [g.lambda_a * ca, g.lambda_a * sa];
+        let dw = [-w[1], w[0]];
+        let d = [self.top[0] - w[0], self.top[1] - w[1]];
+        let dd = [-dw[0], -dw[1]];
+        let l2 = d[0] * d[0] + d[1] * d[1];
+        let lambda = l2.sqrt();
+        // Seed eq 28: dλ/dΩ = −λ_A λ_B sin(Φ − Ω0 − Ω)/λ, here as (d·d′)/λ.
+        let dot = d[0] * dd[0] + d[1] * dd[1];
+        let dlambda = dot / lambda;
+        let dpsi = (d[0] * dd[1] - d[1] * dd[0]) / l2;
+        let ddpsi = (d[0] * w[1] - d[1] * w[0]) / l2 - 2.0 * dpsi * dot / l2;
+        // Directions of the strut and of the knuckle lever, without an atan2 on the hot path.
+        let (cpsi, spsi) = (d[0] / lambda, d[1] / lambda);
+        let [ck, sk] = self.kappa;
+        let e = [cpsi * ck + spsi * sk, spsi * ck - cpsi * sk];
+        let n = [-e[1], e[0]];
+        let centre = [w[0] + g.lambda_c * e[0], w[1] + g.lambda_c * e[1]];
+        let dcentre = [
+            dw[0] + g.lambda_c * dpsi * n[0],
+            dw[1] + g.lambda_c * dpsi * n[1],
+        ];
+        let ddcentre = [0, 1].map(|j| -w[j] + g.lambda_c * (ddpsi * n[j] - dpsi * dpsi * e[j]));
+        // Knuckle rotation from static: the angle from the static to the current strut direction.
+        let [c0, s0] = self.rest_direction;
+        let (sr, cr) = (spsi * c0 - cpsi * s0, cpsi * c0 + spsi * s0);
+        let r = g.wheel_radius;
+        CornerKinematics {
+            strut_length: lambda,
+            strut_length_rate: dlambda,
+            knuckle_rotation: sr.atan2(cr),
+            knuckle_rate: dpsi,
+            wheel_centre: centre,
+            wheel_centre_rate: dcentre,
+            contact: [centre[0] + r * sr, centre[1] - r * cr],
+            contact_rate: [dcentre[0] + r * dpsi * cr, dcentre[1] + r * dpsi * sr],
+            wheel_centre_curvature: ddcentre,
+            knuckle_curvature: ddpsi,
+        }
     }
 }
 
@@ -219,12 +248,19 @@ mod tests {
             let fd = |x: f64, y: f64| (x - y) / (2.0 * e);
             assert!((k.strut_length_rate - fd(a.strut_length, b.strut_length)).abs() < 1e-8);
             assert!((k.knuckle_rate - fd(a.knuckle_rotation, b.knuckle_rotation)).abs() < 1e-8);
+            assert!((k.knuckle_curvature - fd(a.knuckle_rate, b.knuckle_rate)).abs() < 1e-7);
             for j in 0..2 {
                 assert!(
                     (k.wheel_centre_rate[j] - fd(a.wheel_centre[j], b.wheel_centre[j])).abs()
                         < 1e-8
                 );
                 assert!((k.contact_rate[j] - fd(a.contact[j], b.contact[j])).abs() < 1e-8);
+                assert!(
+                    (k.wheel_centre_curvature[j]
+                        - fd(a.wheel_centre_rate[j], b.wheel_centre_rate[j]))
+                    .abs()
+                        < 1e-7
+                );
             }
         }
     }
@@ -283,7 +319,7 @@ impl CornerDynamics {
                 / (self.strut_stiffness * k.strut_length_rate)
     }
 
-    /// Rows at arm rotation `omega`, its rate, the body point's height and rate (from static), the
+    /// Rows (with `linkage` = `self.geometry.linkage()`, evaluated once) at arm rotation `omega`, its rate, the body point's height and rate (from static), the
     /// road height and rate under the tyre, and the kingpin drop of the contact point.
     ///
     /// With T = ½ m_u |ż_b e_z + C′ Ω̇|² + ½ I_u (ψ′ Ω̇)², V = ½ k_s (λ − λ_free)² + m_u g (z_b + C_z)
@@ -297,6 +333,7 @@ impl CornerDynamics {
     #[allow(clippy::too_many_arguments)]
     pub fn rows(
         &self,
+        linkage: &Linkage,
         lambda_free: f64,
         rest: &CornerKinematics,
         omega: f64,
@@ -307,8 +344,8 @@ impl CornerDynamics {
         road_rate: f64,
         drop: f64,
     ) -> CornerRows {
-        let k = self.geometry.at(omega);
-        let (cc, psi_cc) = self.geometry.curvature(omega);
+        let k = linkage.at(omega);
+        let (cc, psi_cc) = (k.wheel_centre_curvature, k.knuckle_curvature);
         let j = k.wheel_centre_rate;
         let mu = self.unsprung_mass;
         let contact = body + (k.contact[1] - rest.contact[1]) + drop;

@@ -29,9 +29,18 @@ impl QuarterCar {
     /// [ż_s, Ω̇, z̈_s, Ω̈] with the road at height `road` (rate `road_rate`).
     pub fn derivative(&self, x: &QuarterState, road: f64, road_rate: f64) -> QuarterState {
         let (free, rest) = self.rest();
-        let rows = self
-            .corner
-            .rows(free, &rest, x[1], x[3], x[0], x[2], road, road_rate, 0.0);
+        let rows = self.corner.rows(
+            &self.corner.geometry.linkage(),
+            free,
+            &rest,
+            x[1],
+            x[3],
+            x[0],
+            x[2],
+            road,
+            road_rate,
+            0.0,
+        );
         let mu = self.corner.unsprung_mass;
         let m = Matrix2::new(
             self.sprung_mass + mu,

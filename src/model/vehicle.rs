@@ -31,9 +31,9 @@
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
-use crate::model::kingpin::KingpinAxis;
+use crate::model::kingpin::{KingpinAxis, SteerGeometry};
 use crate::model::linear_handling::G;
-use crate::model::macpherson::{CornerDynamics, CornerKinematics, MacphersonGeometry};
+use crate::model::macpherson::{CornerDynamics, CornerKinematics, Linkage, MacphersonGeometry};
 use crate::model::steering::Steering;
 use crate::model::tyre::{TyreLateral, TyreModel};
 
@@ -138,6 +138,8 @@ pub struct Statics {
     body_cg: [f64; 2],
     lambda_free: f64,
     rest: CornerKinematics,
+    front: [CornerDynamics; 2],
+    linkage: Linkage,
 }
 
 /// Where the steering comes from.
@@ -193,6 +195,38 @@ pub struct Aux {
     pub accel: [f64; NA],
     /// Lateral acceleration of the CG a_y = v̇ + u r, m/s².
     pub lateral_acceleration: f64,
+    /// Steering geometry of the last steering-wheel angle (bits), reused while it is unchanged.
+    pub steer_cache: Option<(u64, SteerState)>,
+}
+
+/// Road-wheel angles and kingpin geometry of both front wheels at one steering-wheel angle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteerState {
+    /// δ_fl, δ_fr.
+    pub delta: [f64; 2],
+    /// dδ/dθ_sw for fl, fr.
+    pub delta_rate: [f64; 2],
+    /// Kingpin geometry fl, fr (drop rates with respect to each wheel's own δ).
+    pub wheel: [SteerGeometry; 2],
+}
+
+impl SteerState {
+    fn at(p: &VehicleParams, theta_sw: f64) -> SteerState {
+        let (delta, delta_rate) = p.steering.wheel_angles(theta_sw);
+        // The right wheel is the mirror of the left: its geometry at δ is the left one's at −δ.
+        let left = p.kingpin.steer(delta[0]);
+        let mirrored = p.kingpin.steer(-delta[1]);
+        let right = SteerGeometry {
+            drop: mirrored.drop,
+            drop_rate: -mirrored.drop_rate,
+            camber: mirrored.camber,
+        };
+        SteerState {
+            delta,
+            delta_rate,
+            wheel: [left, right],
+        }
+    }
 }
 
 impl VehicleParams {
@@ -251,6 +285,8 @@ impl VehicleParams {
             body_cg,
             lambda_free,
             rest,
+            front: [self.front_corner(wf), self.front_corner(wf)],
+            linkage: self.macpherson.linkage(),
         })
     }
 
@@ -312,18 +348,19 @@ pub fn derivative(
         SteerInput::Angle(a, rate) => (a, rate),
         SteerInput::Torque(_) => (x[SW], x[SW + 1]),
     };
-    let ([dl, dr], [dl_d, dr_d]) = p.steering.wheel_angles(theta_sw);
-    aux.delta = [dl, dr];
-    // The right wheel is the mirror of the left: its geometry at δ is the left one's at −δ.
-    let kp_drop = [p.kingpin.lowest_point(dl), p.kingpin.lowest_point(-dr)];
-    let kp_rate = [
-        p.kingpin.lowest_point_rate(dl),
-        -p.kingpin.lowest_point_rate(-dr),
-    ];
-    aux.camber_from_steer = [
-        p.kingpin.camber_from_steer(dl),
-        p.kingpin.camber_from_steer(-dr),
-    ];
+    let steer = match aux.steer_cache {
+        Some((key, geometry)) if key == theta_sw.to_bits() => geometry,
+        _ => {
+            let geometry = SteerState::at(p, theta_sw);
+            aux.steer_cache = Some((theta_sw.to_bits(), geometry));
+            geometry
+        }
+    };
+    let ([dl, dr], [dl_d, dr_d]) = (steer.delta, steer.delta_rate);
+    aux.delta = steer.delta;
+    let kp_drop = [steer.wheel[0].drop, steer.wheel[1].drop];
+    let kp_rate = [steer.wheel[0].drop_rate, steer.wheel[1].drop_rate];
+    aux.camber_from_steer = [steer.wheel[0].camber, steer.wheel[1].camber];
     aux.lift = -(kp_drop[0] + kp_drop[1]) / 2.0;
 
     // Body inertia (about the sprung CG; roll about the roll axis) and the lateral/yaw coupling.
@@ -355,8 +392,8 @@ pub fn derivative(
     let mut jz = [0.0; 2];
     for i in 0..2 {
         let g = lever(s.corners[i]);
-        let corner = p.front_corner(s.loads[i]);
-        let rows = corner.rows(
+        let rows = s.front[i].rows(
+            &s.linkage,
             s.lambda_free,
             &s.rest,
             x[3 + i],
@@ -485,10 +522,7 @@ pub fn derivative(
     let reflected = aux.kingpin_moment[0] * dl_d + aux.kingpin_moment[1] * dr_d;
     aux.steering_torque = -reflected;
 
-    let a = m
-        .lu()
-        .solve(&q)
-        .unwrap_or_else(|| SVector::repeat(f64::NAN));
+    let a = solve_arrow(&m, &q);
     let mut dx = SVector::<f64, STATES>::zeros();
     for k in 0..NQ {
         dx[k] = x[NQ + k];
@@ -509,6 +543,39 @@ pub fn derivative(
     aux.accel.copy_from_slice(a.as_slice());
     aux.lateral_acceleration = a[8] + u * x[R];
     dx
+}
+
+/// Solve M a = Q for this model's mass matrix, which has an arrow shape: the arm rows (3, 4) and the
+/// lateral and yaw rows (8, 9) couple only to the body rows (0–2); the rear wheels and the seat (5–7)
+/// are diagonal. Eliminating them leaves a 3×3 Schur complement for the body (far cheaper than a
+/// 10×10 LU on the hot path; `solve_arrow_matches_lu` checks it).
+fn solve_arrow(m: &SMatrix<f64, NA, NA>, q: &SVector<f64, NA>) -> SVector<f64, NA> {
+    const COUPLED: [usize; 4] = [3, 4, 8, 9];
+    let mut schur = m.fixed_view::<3, 3>(0, 0).into_owned();
+    let mut rhs = q.fixed_rows::<3>(0).into_owned();
+    for &k in &COUPLED {
+        let d = m[(k, k)];
+        for i in 0..3 {
+            rhs[i] -= m[(i, k)] * q[k] / d;
+            for j in 0..3 {
+                schur[(i, j)] -= m[(i, k)] * m[(k, j)] / d;
+            }
+        }
+    }
+    // nalgebra inverts 3×3 matrices in closed form; the Schur complement of a mass matrix is SPD.
+    let body = schur
+        .try_inverse()
+        .map_or_else(|| nalgebra::Vector3::repeat(f64::NAN), |inv| inv * rhs);
+    let mut a = SVector::<f64, NA>::zeros();
+    a.fixed_rows_mut::<3>(0).copy_from(&body);
+    for &k in &COUPLED {
+        let coupling: f64 = (0..3).map(|j| m[(k, j)] * body[j]).sum();
+        a[k] = (q[k] - coupling) / m[(k, k)];
+    }
+    for k in 5..8 {
+        a[k] = q[k] / m[(k, k)];
+    }
+    a
 }
 
 /// Tyre vertical force: spring–damper in compression only, never pulling (lift-off).
@@ -590,4 +657,32 @@ pub fn divergence(x: &SVector<f64, STATES>, aux: &Aux) -> Option<String> {
         return Some(format!("yaw rate {:.1} rad/s: the vehicle spun", x[R]));
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solve_arrow_matches_lu() {
+        // A symmetric matrix with this model's sparsity: body block, arms/lateral/yaw coupled to it,
+        // rear wheels and seat diagonal.
+        let coupled = [3, 4, 8, 9];
+        let m = SMatrix::<f64, NA, NA>::from_fn(|i, j| {
+            if i == j {
+                2.0 + i as f64
+            } else if (i < 3 && j < 3)
+                || (i < 3 && coupled.contains(&j))
+                || (j < 3 && coupled.contains(&i))
+            {
+                0.3 / (1.0 + (i + j) as f64)
+            } else {
+                0.0
+            }
+        });
+        let q = SVector::<f64, NA>::from_fn(|i, _| (i as f64 + 1.0).sin());
+        let lu = m.lu().solve(&q).unwrap_or_else(|| panic!("singular"));
+        let arrow = solve_arrow(&m, &q);
+        assert!((lu - arrow).norm() < 1e-12, "{lu} vs {arrow}");
+    }
 }

@@ -265,11 +265,18 @@ impl<M: Model> Instance<M> {
         if status != Status::Ok {
             return status;
         }
+        // Reads need only the bounds check (every value reference below the count is a variable).
+        let values = &self.snap.store.real;
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.variable(BaseType::Real, *vr) {
-                return s;
+            match values.get(*vr as usize) {
+                Some(v) => *slot = *v,
+                None => {
+                    return self
+                        .variable(BaseType::Real, *vr)
+                        .err()
+                        .unwrap_or(Status::Error);
+                }
             }
-            *slot = self.snap.store.real[*vr as usize];
         }
         Status::Ok
     }
@@ -280,11 +287,18 @@ impl<M: Model> Instance<M> {
         if status != Status::Ok {
             return status;
         }
+        // Reads need only the bounds check (every value reference below the count is a variable).
+        let values = &self.snap.store.integer;
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.variable(BaseType::Integer, *vr) {
-                return s;
+            match values.get(*vr as usize) {
+                Some(v) => *slot = *v,
+                None => {
+                    return self
+                        .variable(BaseType::Integer, *vr)
+                        .err()
+                        .unwrap_or(Status::Error);
+                }
             }
-            *slot = self.snap.store.integer[*vr as usize];
         }
         Status::Ok
     }
@@ -295,11 +309,18 @@ impl<M: Model> Instance<M> {
         if status != Status::Ok {
             return status;
         }
+        // Reads need only the bounds check (every value reference below the count is a variable).
+        let values = &self.snap.store.boolean;
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.variable(BaseType::Boolean, *vr) {
-                return s;
+            match values.get(*vr as usize) {
+                Some(v) => *slot = *v,
+                None => {
+                    return self
+                        .variable(BaseType::Boolean, *vr)
+                        .err()
+                        .unwrap_or(Status::Error);
+                }
             }
-            *slot = self.snap.store.boolean[*vr as usize];
         }
         Status::Ok
     }
