@@ -671,9 +671,7 @@ mod tests {
         let m = SMatrix::<f64, NA, NA>::from_fn(|i, j| {
             if i == j {
                 2.0 + i as f64
-            } else if (i < 3 && j < 3)
-                || (i < 3 && coupled.contains(&j))
-                || (j < 3 && coupled.contains(&i))
+            } else if (i < 3 && (j < 3 || coupled.contains(&j))) || (j < 3 && coupled.contains(&i))
             {
                 0.3 / (1.0 + (i + j) as f64)
             } else {
