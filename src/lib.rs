@@ -1,12 +1,14 @@
 //! kingpin — a suspension–steering–handling vehicle model exported as an FMI 2.0 Co-Simulation FMU.
 //!
 //! - [`model`]: the physics in plain Rust (no FMI types);
-//! - [`fmu`]: the variable table and the adapter that makes the model an FMU.
+//! - [`fmu`]: the variable table and the adapter that makes the model an FMU;
+//! - [`analysis`]: signal analysis shared by tests, the validation report and the metrics.
 //!
 //! Built as a `cdylib`, this crate is `binaries/linux64/kingpin.so`: it exports exactly the 34 FMI 2.0
 //! Co-Simulation functions. The `kingpin` command-line tool (`src/bin/kingpin`) packages it and drives
 //! it through `fmi::import`.
 
+pub mod analysis;
 pub mod fmu;
 pub mod model;
 

@@ -7,6 +7,7 @@
 
 mod common;
 
+use kingpin::analysis::crossing_frequency;
 use kingpin::model::linear_handling::G;
 use kingpin::model::logan;
 use kingpin::model::quarter_car::{QuarterCar, rk4};
@@ -42,18 +43,6 @@ fn undamped_quarter_car_conserves_energy_over_ten_seconds() {
     }
     assert!(e0 > 0.5, "the release must store energy: {e0} J");
     assert!(worst < 1e-6, "relative energy drift {worst:e}");
-}
-
-/// Dominant frequency of `signal` (spacing `dt`) by zero crossings of its mean-removed values.
-fn crossing_frequency(signal: &[f64], dt: f64) -> f64 {
-    let mean = signal.iter().sum::<f64>() / signal.len() as f64;
-    let times: Vec<f64> = signal
-        .windows(2)
-        .enumerate()
-        .filter(|(_, w)| (w[0] - mean) <= 0.0 && (w[1] - mean) > 0.0)
-        .map(|(i, w)| (i as f64 + (mean - w[0]) / (w[1] - w[0])) * dt)
-        .collect();
-    (times.len() - 1) as f64 / (times[times.len() - 1] - times[0])
 }
 
 #[test]
@@ -224,4 +213,52 @@ fn fmu_step_steer_settles_on_the_oracle_gain() {
         .get_real_by_name("handling.lateral_acceleration")
         .expect("ay");
     assert!((ay - u * r).abs() < 1e-3 * ay.abs(), "steady a_y = u r");
+}
+
+#[test]
+fn steering_at_walking_pace_lifts_the_body_and_the_kingpins_return_the_wheel() {
+    let fmu = common::load();
+    let heave_of = |amplitude: f64| {
+        let mut inst = common::start(
+            &fmu,
+            "lift",
+            &[
+                ("vehicle.speed", 1.0),
+                ("manoeuvre.step.amplitude", amplitude),
+                ("manoeuvre.step.start_time", 0.0),
+            ],
+            2,
+        );
+        for k in 0..300 {
+            inst.do_step(k as f64 * 0.01, 0.01).expect("step");
+        }
+        let get = |inst: &mut fmi::import::Instance, n: &str| inst.get_real_by_name(n).expect(n);
+        let moment = get(&mut inst, "steering.kingpin_moment_fl")
+            + get(&mut inst, "steering.kingpin_moment_fr");
+        (
+            get(&mut inst, "body.heave"),
+            get(&mut inst, "vehicle.lift"),
+            moment,
+            get(&mut inst, "steering.wheel_torque"),
+        )
+    };
+    for amplitude in [8.0, -8.0] {
+        let (heave, lift, moment, torque) = heave_of(amplitude);
+        assert!(
+            lift > 2e-4,
+            "steering {amplitude} rad lifts the front axle geometry: {lift}"
+        );
+        assert!(
+            heave > 0.2 * lift,
+            "the body rises: heave {heave} m for lift {lift} m"
+        );
+        assert!(
+            moment * amplitude < 0.0,
+            "the kingpin moments turn the wheel back: {moment} N m"
+        );
+        assert!(
+            torque * amplitude > 0.0,
+            "the driver must hold against them: {torque} N m"
+        );
+    }
 }

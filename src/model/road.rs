@@ -73,29 +73,6 @@ impl RoadTrack {
 mod tests {
     use super::*;
 
-    /// One-sided PSD estimate of `z` (spacing `ds`) at `n`: Hann-windowed periodograms averaged over
-    /// segments (Welch without overlap). The window keeps the steep n⁻² spectrum from leaking upward.
-    fn psd(z: &[f64], ds: f64, n: f64, segment: usize) -> f64 {
-        let tau = 2.0 * std::f64::consts::PI;
-        let window: Vec<f64> = (0..segment)
-            .map(|k| 0.5 - 0.5 * (tau * k as f64 / segment as f64).cos())
-            .collect();
-        let power = window.iter().map(|w| w * w).sum::<f64>();
-        let mut sum = 0.0;
-        let count = z.len() / segment;
-        for seg in z.chunks_exact(segment) {
-            let mean = seg.iter().sum::<f64>() / segment as f64;
-            let (mut re, mut im) = (0.0, 0.0);
-            for (k, (&x, &w)) in seg.iter().zip(&window).enumerate() {
-                let a = tau * n * k as f64 * ds;
-                re += (x - mean) * w * a.cos();
-                im -= (x - mean) * w * a.sin();
-            }
-            sum += 2.0 * ds * (re * re + im * im) / power;
-        }
-        sum / count as f64
-    }
-
     #[test]
     fn generated_psd_and_variance_match_iso_8608() {
         for (class, seed) in [(2u32, 7u64), (4, 11)] {
@@ -111,12 +88,7 @@ mod tests {
             // ±15 % of the class G_d(n) over 0.05–2 cycles/m; each point averages a band of bins.
             let segment = 16_384;
             for &n in &[0.05, 0.1, 0.2, 0.5, 1.0, 2.0] {
-                let band: Vec<f64> = (-3..=3).map(|j| n * (1.0 + 0.01 * f64::from(j))).collect();
-                let measured = band
-                    .iter()
-                    .map(|&f| psd(&z[..1_600_000], ds, f, segment))
-                    .sum::<f64>()
-                    / band.len() as f64;
+                let measured = crate::analysis::band_psd(&z[..1_600_000], ds, n, segment);
                 let iso = gd * (n / N0).powi(-2);
                 assert!(
                     (measured / iso - 1.0).abs() < 0.15,

@@ -114,3 +114,15 @@ def test_binary_loads_on_old_linux_and_exports_only_fmi(fmu, tmp_path):
     exported = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True).stdout.split("\n")
     symbols = [line.split()[-1] for line in exported if line.strip()]
     assert len(symbols) == 34 and all(s.startswith("fmi2") for s in symbols), symbols
+
+
+def test_more_caster_gives_a_larger_returning_moment(fmu):
+    def hold_torque(**start):
+        r = simulate_fmu(fmu, start_values={"vehicle.speed": 10.0, "manoeuvre.step.amplitude": 1.5, **start},
+                         stop_time=4.0, step_size=0.01)
+        return r[-1]["steering.wheel_torque"]
+
+    base = hold_torque()
+    more = hold_torque(**{"steering.caster": math.radians(6.0), "steering.caster_trail": 0.045})
+    assert base > 0, "a left turn needs a positive holding torque"
+    assert more > 1.2 * base, (base, more)

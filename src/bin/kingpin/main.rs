@@ -2,7 +2,9 @@
 //! 2.0 Co-Simulation FMU through `fmi::import`.
 
 mod build_fmu;
+mod plot;
 mod simulate;
+mod validation_report;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -35,6 +37,12 @@ enum Command {
     Describe,
     /// Simulate an FMU (default: target/fmu/kingpin.fmu) and write the outputs as CSV.
     Simulate(simulate::Args),
+    /// Compare the model with its independent oracles and write a Markdown report with SVG plots.
+    ValidationReport {
+        /// Output folder.
+        #[arg(long, default_value = "tests/validation")]
+        out: PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
@@ -43,6 +51,7 @@ fn main() -> ExitCode {
         Command::BuildFmu { out, library } => build_fmu::run(&out, library),
         Command::Describe => build_fmu::describe(),
         Command::Simulate(args) => simulate::run(&args),
+        Command::ValidationReport { out } => validation_report::run(&out),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
