@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{96749a29-6ce9-0bef-e459-36bdb81f0bf2}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T11:01:45Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{595cac0b-70a0-e25e-5510-34c7a4cafa70}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T11:17:10Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -253,13 +253,13 @@
     <ScalarVariable name="tyre.load_sensitivity" valueReference="46" description="Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0)) [estimated: degressive cornering stiffness of passenger tyres]" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.3" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.friction" valueReference="47" description="Tyre-road friction coefficient (Magic Formula peak)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.friction" valueReference="47" description="Tyre-road friction coefficient (Magic Formula peak) [estimated: dry asphalt]" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" min="0.05" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.mf_shape" valueReference="48" description="Magic Formula shape factor C" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.mf_shape" valueReference="48" description="Magic Formula shape factor C [estimated: the usual lateral-force shape factor, Bakker &amp; Pacejka 1989]" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.3" min="1" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.mf_curvature" valueReference="49" description="Magic Formula curvature factor E" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.mf_curvature" valueReference="49" description="Magic Formula curvature factor E [estimated: moderate fall-off beyond the peak]" causality="parameter" variability="fixed" initial="exact">
       <Real start="-0.5" min="-10" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="tyre.pneumatic_trail" valueReference="50" description="Pneumatic trail [estimated: 20-40 mm at small slip, vehicle-notes §6.1]" causality="parameter" variability="fixed" initial="exact">

@@ -262,3 +262,44 @@ fn steering_at_walking_pace_lifts_the_body_and_the_kingpins_return_the_wheel() {
         );
     }
 }
+
+#[test]
+fn released_steering_wheel_returns_and_returns_less_without_axis_offsets() {
+    let fmu = common::load();
+    let residual = |extra: &[(&str, f64)]| {
+        let mut starts = vec![("vehicle.speed", 4.0), ("steering.wheel_angle", 2.0)];
+        starts.extend_from_slice(extra);
+        let mut inst = fmu.instantiate("release", false).expect("instantiate");
+        inst.setup_experiment(0.0, None).expect("setup");
+        for (n, v) in &starts {
+            inst.set_real_by_name(n, *v).expect(n);
+        }
+        let (control, _) = inst.lookup("steering.control").expect("control");
+        let (manoeuvre, _) = inst.lookup("manoeuvre").expect("manoeuvre");
+        inst.set_integer(&[control, manoeuvre], &[2, 1])
+            .expect("torque control, external");
+        inst.enter_initialization_mode().expect("init");
+        inst.exit_initialization_mode().expect("exit");
+        for k in 0..400 {
+            inst.do_step(k as f64 * 0.01, 0.01).expect("step");
+        }
+        inst.get_real_by_name("steering.wheel_angle_applied")
+            .expect("angle")
+    };
+    let with_geometry = residual(&[]);
+    let without = residual(&[
+        ("steering.kingpin_inclination", 0.0),
+        ("steering.caster", 0.0),
+        ("steering.caster_trail", 0.0),
+        ("steering.scrub_radius", 0.0),
+        ("tyre.pneumatic_trail", 0.0),
+    ]);
+    assert!(
+        with_geometry < 2.0 * 0.5,
+        "the released wheel returns towards centre: {with_geometry} rad"
+    );
+    assert!(
+        without > 2.0 * 0.9,
+        "without axis offsets or trails nothing returns it: {without} rad"
+    );
+}

@@ -147,8 +147,36 @@ fn resident_kib() -> u64 {
     pages * 4
 }
 
+const SOAK_CHILD: &str = "KINGPIN_SOAK_CHILD";
+
+/// Resident memory is per process, and the other tests of this binary allocate in parallel threads:
+/// the soak runs alone in a child process so that only its own growth is measured.
 #[test]
 fn ten_thousand_instantiate_free_cycles_and_a_hundred_reloads_do_not_leak() {
+    let exe = std::env::current_exe().expect("exe");
+    let out = std::process::Command::new(exe)
+        .args(["--exact", "soak_child", "--nocapture", "--test-threads=1"])
+        .env(SOAK_CHILD, "1")
+        .output()
+        .expect("spawn child");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        out.status.success(),
+        "soak failed or crashed ({:?}):\n{text}",
+        out.status
+    );
+    assert!(text.contains("soak passed"), "{text}");
+}
+
+#[test]
+fn soak_child() {
+    if std::env::var_os(SOAK_CHILD).is_none() {
+        return;
+    }
     let fmu = common::load();
     for k in 0..200 {
         drop(
@@ -189,6 +217,9 @@ fn ten_thousand_instantiate_free_cycles_and_a_hundred_reloads_do_not_leak() {
         "load/unload grew RSS by {} KiB",
         after_reloads.saturating_sub(after_instances)
     );
+    println!(
+        "soak passed: RSS {before} KiB, after 10,000 instances {after_instances} KiB, after 100 reloads {after_reloads} KiB"
+    );
 }
 
 #[test]
@@ -218,15 +249,19 @@ fn tunable_parameter_takes_effect_at_the_next_communication_point() {
         a.do_step(k as f64 * 0.01, 0.01).expect("step");
         b.do_step(k as f64 * 0.01, 0.01).expect("step");
     }
-    b.set_real_by_name("vehicle.speed", 15.0)
-        .expect("speed is tunable");
+    b.set_real_by_name("steering.ratio", 12.0)
+        .expect("the steering ratio is tunable");
     a.do_step(2.0, 0.01).expect("step");
     b.do_step(2.0, 0.01).expect("step");
-    let ra = a.get_real_by_name("handling.sideslip").expect("beta");
-    let rb = b.get_real_by_name("handling.sideslip").expect("beta");
+    let ra = a
+        .get_real_by_name("steering.road_wheel_angle_fl")
+        .expect("delta");
+    let rb = b
+        .get_real_by_name("steering.road_wheel_angle_fl")
+        .expect("delta");
     assert!(
         (ra - rb).abs() > 1e-4,
-        "the new speed must act within the very next step: {ra} vs {rb}"
+        "the new ratio must act within the very next step: {ra} vs {rb}"
     );
     let err = b
         .set_real_by_name("vehicle.mass", 1300.0)

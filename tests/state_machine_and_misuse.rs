@@ -535,6 +535,15 @@ fn instantiation_failures_are_logged() {
     assert!(text.contains("this FMU's GUID is"), "{text}");
     drop(fmu);
     let _ = std::fs::remove_dir_all(&dir);
+    let fmu = common::load();
+    let err = fmu
+        .instantiate("", false)
+        .err()
+        .expect("an empty instance name must fail");
+    assert!(
+        err.to_string().contains("instanceName is NULL or empty"),
+        "{err}"
+    );
 }
 
 #[test]

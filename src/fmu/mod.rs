@@ -222,7 +222,7 @@ fn read_params(s: &Store) -> VehicleParams {
             inertia: r(R::SteeringInertia),
             damping: r(R::SteeringDamping),
             friction: r(R::SteeringFriction),
-            friction_speed: 0.02,
+            friction_speed: crate::model::steering::FRICTION_SPEED,
         },
     };
     p.set_nominal_tyre_loads();

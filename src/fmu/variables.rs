@@ -131,9 +131,9 @@ reals! {
     OverturningFront: "tyre.front.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Front overturning moment per lateral force C_Tf (seed eq 49)";
     OverturningRear: "tyre.rear.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Rear overturning moment per lateral force C_Tr (seed eq 49)";
     LoadSensitivity: "tyre.load_sensitivity", Parameter Fixed, P(LOAD_SENSITIVITY), "" "", [-1.0, 1.0], "Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0))";
-    Friction: "tyre.friction", Parameter Fixed, V(1.0), "" "", [0.05, 2.0], "Tyre-road friction coefficient (Magic Formula peak)";
-    MfShape: "tyre.mf_shape", Parameter Fixed, V(1.3), "" "", [1.0, 2.0], "Magic Formula shape factor C";
-    MfCurvature: "tyre.mf_curvature", Parameter Fixed, V(-0.5), "" "", [-10.0, 1.0], "Magic Formula curvature factor E";
+    Friction: "tyre.friction", Parameter Fixed, P(FRICTION), "" "", [0.05, 2.0], "Tyre-road friction coefficient (Magic Formula peak)";
+    MfShape: "tyre.mf_shape", Parameter Fixed, P(MF_SHAPE), "" "", [1.0, 2.0], "Magic Formula shape factor C";
+    MfCurvature: "tyre.mf_curvature", Parameter Fixed, P(MF_CURVATURE), "" "", [-10.0, 1.0], "Magic Formula curvature factor E";
     PneumaticTrail: "tyre.pneumatic_trail", Parameter Fixed, P(PNEUMATIC_TRAIL), "m" "mm", [0.0, 0.2], "Pneumatic trail";
     // Steering
     SteeringRatio: "steering.ratio", Parameter Tunable, P(STEERING_RATIO), "" "", [5.0, 40.0], "Overall steering ratio";

@@ -201,6 +201,15 @@ pub const LOAD_SENSITIVITY: Preset =
 /// Camber stiffness per tyre, N/rad.
 pub const CAMBER_STIFFNESS: Preset =
     estimated(3_000.0, "about a fifteenth of the cornering stiffness");
+/// Tyre-road friction coefficient (dry asphalt).
+pub const FRICTION: Preset = estimated(1.0, "dry asphalt");
+/// Magic Formula shape factor C for lateral force.
+pub const MF_SHAPE: Preset = estimated(
+    1.3,
+    "the usual lateral-force shape factor, Bakker & Pacejka 1989",
+);
+/// Magic Formula curvature factor E.
+pub const MF_CURVATURE: Preset = estimated(-0.5, "moderate fall-off beyond the peak");
 /// Pneumatic trail, m.
 pub const PNEUMATIC_TRAIL: Preset = estimated(0.03, "20-40 mm at small slip, vehicle-notes §6.1");
 /// Kingpin inclination, rad.
@@ -238,9 +247,9 @@ pub fn vehicle() -> crate::model::vehicle::VehicleParams {
         cornering_stiffness: c.value,
         nominal_load: 0.0,
         load_sensitivity: LOAD_SENSITIVITY.value,
-        friction: 1.0,
-        shape: 1.3,
-        curvature: -0.5,
+        friction: FRICTION.value,
+        shape: MF_SHAPE.value,
+        curvature: MF_CURVATURE.value,
         camber_stiffness: CAMBER_STIFFNESS.value,
     };
     let mut p = crate::model::vehicle::VehicleParams {
@@ -300,7 +309,7 @@ pub fn vehicle() -> crate::model::vehicle::VehicleParams {
             inertia: STEERING_INERTIA.value,
             damping: STEERING_DAMPING.value,
             friction: STEERING_FRICTION.value,
-            friction_speed: 0.02,
+            friction_speed: crate::model::steering::FRICTION_SPEED,
         },
     };
     p.set_nominal_tyre_loads();

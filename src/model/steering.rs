@@ -8,6 +8,10 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Speed scale of the Coulomb-friction smoothing tanh(ω/ω_s), rad/s: small against steering rates of
+/// interest, large enough to keep the column equation smooth for a fixed-step integrator.
+pub const FRICTION_SPEED: f64 = 0.02;
+
 /// Steering parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Steering {
