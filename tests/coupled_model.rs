@@ -15,18 +15,7 @@ use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, derivative}
 use nalgebra::SVector;
 
 fn quarter(damped: bool) -> QuarterCar {
-    let p = logan::vehicle();
-    let ms =
-        p.mass * G * (p.wheelbase - p.cg_to_front) / (2.0 * p.wheelbase) / G - p.unsprung_front;
-    let mut corner = p.front_corner(p.front_static_load());
-    if !damped {
-        corner.strut_damping = 0.0;
-        corner.tyre_damping = 0.0;
-    }
-    QuarterCar {
-        corner,
-        sprung_mass: ms,
-    }
+    QuarterCar::front_of(&logan::vehicle(), damped)
 }
 
 #[test]

@@ -153,22 +153,7 @@ const SOAK_CHILD: &str = "KINGPIN_SOAK_CHILD";
 /// the soak runs alone in a child process so that only its own growth is measured.
 #[test]
 fn ten_thousand_instantiate_free_cycles_and_a_hundred_reloads_do_not_leak() {
-    let exe = std::env::current_exe().expect("exe");
-    let out = std::process::Command::new(exe)
-        .args(["--exact", "soak_child", "--nocapture", "--test-threads=1"])
-        .env(SOAK_CHILD, "1")
-        .output()
-        .expect("spawn child");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(
-        out.status.success(),
-        "soak failed or crashed ({:?}):\n{text}",
-        out.status
-    );
+    let text = common::run_in_child("soak_child", SOAK_CHILD);
     assert!(text.contains("soak passed"), "{text}");
 }
 

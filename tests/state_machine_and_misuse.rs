@@ -16,22 +16,7 @@ const CHILD_ENV: &str = "KINGPIN_MISUSE_CHILD";
 
 #[test]
 fn misuse_suite_runs_without_crashing_in_a_child_process() {
-    let exe = std::env::current_exe().expect("exe");
-    let out = std::process::Command::new(exe)
-        .args(["--exact", "misuse_child", "--nocapture", "--test-threads=1"])
-        .env(CHILD_ENV, "1")
-        .output()
-        .expect("spawn child");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(
-        out.status.success(),
-        "child failed or crashed ({:?}):\n{text}",
-        out.status
-    );
+    let text = common::run_in_child("misuse_child", CHILD_ENV);
     assert!(text.contains("misuse checks passed"), "{text}");
 }
 

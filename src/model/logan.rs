@@ -315,3 +315,36 @@ pub fn vehicle() -> crate::model::vehicle::VehicleParams {
     p.set_nominal_tyre_loads();
     p
 }
+
+/// The linear 3-DOF oracle's parameters for the Logan preset (axle cornering stiffnesses, no roll
+/// steer, camber thrust or overturning terms).
+pub fn linear_handling() -> crate::model::linear_handling::LinearParams {
+    crate::model::linear_handling::LinearParams {
+        mass: MASS.value,
+        sprung_mass: SPRUNG_MASS.value,
+        wheelbase: WHEELBASE.value,
+        cg_to_front: CG_TO_FRONT.value,
+        roll_arm: ROLL_ARM.value,
+        yaw_inertia: YAW_INERTIA.value,
+        roll_inertia: ROLL_INERTIA.value,
+        roll_yaw_product: 0.0,
+        track_front: TRACK_FRONT.value,
+        track_rear: TRACK_REAR.value,
+        wheel_rate_front: WHEEL_RATE_FRONT.value,
+        wheel_rate_rear: WHEEL_RATE_REAR.value,
+        damping_front: DAMPING_FRONT.value,
+        damping_rear: DAMPING_REAR.value,
+        arb_front: ARB_FRONT.value,
+        arb_rear: ARB_REAR.value,
+        cornering_front: CORNERING_FRONT.value,
+        cornering_rear: CORNERING_REAR.value,
+        roll_steer_front: 0.0,
+        roll_steer_rear: 0.0,
+        roll_rate_slip_front: 0.0,
+        roll_rate_slip_rear: 0.0,
+        camber_thrust_front: 0.0,
+        camber_thrust_rear: 0.0,
+        overturning_front: 0.0,
+        overturning_rear: 0.0,
+    }
+}

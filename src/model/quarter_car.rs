@@ -22,6 +22,21 @@ pub struct QuarterCar {
 pub type QuarterState = [f64; 4];
 
 impl QuarterCar {
+    /// The front corner of `vehicle` with its share of the sprung mass; `damped = false` turns the strut
+    /// and tyre damping off (for the energy check).
+    pub fn front_of(vehicle: &crate::model::vehicle::VehicleParams, damped: bool) -> QuarterCar {
+        let load = vehicle.front_static_load();
+        let mut corner = vehicle.front_corner(load);
+        if !damped {
+            corner.strut_damping = 0.0;
+            corner.tyre_damping = 0.0;
+        }
+        QuarterCar {
+            corner,
+            sprung_mass: load / G - vehicle.unsprung_front,
+        }
+    }
+
     fn rest(&self) -> (f64, CornerKinematics) {
         (self.corner.free_length(), self.corner.geometry.at(0.0))
     }

@@ -8,7 +8,7 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use kingpin::analysis::{band_psd, crossing_frequency};
 use kingpin::model::kingpin::KingpinAxis;
-use kingpin::model::linear_handling::{G, LinearParams, system};
+use kingpin::model::linear_handling::{G, system};
 use kingpin::model::logan;
 use kingpin::model::macpherson::{MacphersonGeometry, from_hardpoints_by_vectors};
 use kingpin::model::quarter_car::{QuarterCar, rk4 as quarter_rk4};
@@ -133,16 +133,7 @@ fn macpherson(dir: &Path) -> Result<Section> {
 }
 
 fn quarter_car(damped: bool) -> QuarterCar {
-    let p = logan::vehicle();
-    let mut corner = p.front_corner(p.front_static_load());
-    if !damped {
-        corner.strut_damping = 0.0;
-        corner.tyre_damping = 0.0;
-    }
-    QuarterCar {
-        corner,
-        sprung_mass: p.front_static_load() / G - p.unsprung_front,
-    }
+    QuarterCar::front_of(&logan::vehicle(), damped)
 }
 
 fn energy(dir: &Path) -> Result<Section> {
@@ -455,35 +446,8 @@ fn handling(dir: &Path) -> Result<Section> {
 }
 
 fn bicycle() -> Section {
-    let v = logan::vehicle();
-    let p = LinearParams {
-        mass: v.mass,
-        sprung_mass: 1110.0,
-        wheelbase: v.wheelbase,
-        cg_to_front: v.cg_to_front,
-        roll_arm: 0.0,
-        yaw_inertia: v.yaw_inertia,
-        roll_inertia: v.roll_inertia,
-        roll_yaw_product: 0.0,
-        track_front: v.track_front,
-        track_rear: v.track_rear,
-        wheel_rate_front: 25_600.0,
-        wheel_rate_rear: v.rear_wheel_rate,
-        damping_front: 1770.0,
-        damping_rear: v.rear_damping,
-        arb_front: v.arb_front,
-        arb_rear: v.arb_rear,
-        cornering_front: 2.0 * v.tyre_front.cornering_stiffness,
-        cornering_rear: 2.0 * v.tyre_rear.cornering_stiffness,
-        roll_steer_front: 0.0,
-        roll_steer_rear: 0.0,
-        roll_rate_slip_front: 0.0,
-        roll_rate_slip_rear: 0.0,
-        camber_thrust_front: 0.0,
-        camber_thrust_rear: 0.0,
-        overturning_front: 0.0,
-        overturning_rear: 0.0,
-    };
+    let mut p = logan::linear_handling();
+    p.roll_arm = 0.0;
     let mut rows = Vec::new();
     for u in [15.0, 22.2, 35.0] {
         let Some(sys) = system(&p, u) else { continue };
