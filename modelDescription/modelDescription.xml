@@ -1,9 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{595cac0b-70a0-e25e-5510-34c7a4cafa70}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T11:17:10Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{db3a0d86-8c22-fcc1-4124-42b3d69babfc}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T11:28:08Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -66,8 +69,14 @@
   <TypeDefinitions>
     <SimpleType name="Manoeuvre">
       <Enumeration>
-        <Item name="external" value="1" description="Steering from the input steering.wheel_angle (or steering.torque)"/>
-        <Item name="step_steer" value="2" description="Ramp to manoeuvre.step.amplitude at manoeuvre.step.rate from manoeuvre.step.start_time"/>
+        <Item name="external" value="1" description="Steering from the input steering.wheel_angle (or steering.torque); speed from vehicle.speed"/>
+        <Item name="iso4138_constant_radius" value="2" description="ISO 4138 constant radius: preview driver on a left circle of manoeuvre.radius, slow speed ramp"/>
+        <Item name="iso4138_constant_steer" value="3" description="ISO 4138 constant steering-wheel angle, slow speed ramp"/>
+        <Item name="iso7401_step" value="4" description="ISO 7401 step steer at vehicle.speed (t0 at 50 % of the ramp)"/>
+        <Item name="iso7401_sine" value="5" description="ISO 7401 one period of a sine at manoeuvre.sine_frequency"/>
+        <Item name="iso3888_1_double_lane_change" value="6" description="ISO 3888-1 double lane change with the preview driver; cones counted"/>
+        <Item name="steering_release" value="7" description="Returnability: hold manoeuvre.release_angle at low speed, release at manoeuvre.release_time"/>
+        <Item name="straight_rough_road" value="8" description="Straight ahead on the ISO 8608 road of road.class"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SteeringControl">
@@ -307,230 +316,287 @@
     <ScalarVariable name="seat.y" valueReference="64" description="Seat position left of the sprung CG [estimated: left-hand-drive driver seat]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.35" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.step.amplitude" valueReference="65" description="Step steer: final steering-wheel angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.5235987755982988" min="-12.566370614359172" max="12.566370614359172"/>
+    <ScalarVariable name="manoeuvre.steering_amplitude" valueReference="65" description="Steering-wheel amplitude of iso7401_step/sine and iso4138_constant_steer; 0 = from manoeuvre.target_lateral_acceleration (or the radius)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0" min="-12.566370614359172" max="12.566370614359172"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.step.start_time" valueReference="66" description="Step steer: time the ramp starts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.target_lateral_acceleration" valueReference="66" description="ISO 7401 reference steady-state lateral acceleration for the automatic amplitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="4" min="0.1" max="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.start_time" valueReference="67" description="ISO 7401: time the steering input starts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1" min="0" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.step.rate" valueReference="67" description="Step steer: ramp rate (ISO 7401: 200-500 deg/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.steering_rate" valueReference="68" description="ISO 7401 step: steering-wheel ramp rate (200-500 deg/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="6.981317007977318" min="0.017453292519943295" max="87.26646259971648"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="68" description="Fixed internal integration step (RK4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.sine_frequency" valueReference="69" description="ISO 7401 sine: frequency of the single period" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="0.5" min="0.05" max="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.radius" valueReference="70" description="ISO 4138 constant radius (and the automatic constant-steer angle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="100" min="10" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.initial_speed" valueReference="71" description="ISO 4138: speed at the start of the slow speed ramp" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" start="5" min="1" max="70"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.speed_ramp" valueReference="72" description="ISO 4138: speed ramp (quasi-steady: keeps a_y increments small)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0.25" min="0" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.lane_offset" valueReference="73" description="ISO 3888-1: lateral offset of lane 3 (centreline to centreline)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="3.5" min="0.5" max="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.approach" valueReference="74" description="ISO 3888-1: distance from the start to the first gate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="20" min="0" max="500"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.driver_preview" valueReference="75" description="Preview driver: look-ahead time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.45" min="0.1" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.driver_gain" valueReference="76" description="Preview driver: gain on the curvature to the preview point" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1" min="0" max="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.release_angle" valueReference="77" description="Steering release: steering-wheel angle held before the release" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966" min="-12.566370614359172" max="12.566370614359172"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.release_time" valueReference="78" description="Steering release: time the wheel is let go" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="3" min="1" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="manoeuvre.release_speed" valueReference="79" description="Steering release: constant low speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" start="2.7777777777777777" min="0.5" max="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.width" valueReference="80" description="Overall width b (sets the ISO 3888-1 gates) [published: 4288 x 1740 x 1534 mm, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.74" min="1" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.length" valueReference="81" description="Overall length (footprint for cone hits) [published: 4288 x 1740 x 1534 mm, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="4.288" min="2" max="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.step" valueReference="82" description="Fixed internal integration step (RK4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001" min="0.00001" max="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="body.heave" valueReference="69" description="Body heave at the sprung CG from static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.heave" valueReference="83" description="Body heave at the sprung CG from static" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="70" description="Body pitch (nose down positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="84" description="Body pitch (nose down positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.heave_acceleration" valueReference="71" description="Vertical acceleration of the sprung CG" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.heave_acceleration" valueReference="85" description="Vertical acceleration of the sprung CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch_acceleration" valueReference="72" description="Pitch acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_acceleration" valueReference="86" description="Pitch acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll_acceleration" valueReference="73" description="Roll acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll_acceleration" valueReference="87" description="Roll acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="seat.acceleration" valueReference="74" description="Vertical acceleration of the seat (driver)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="seat.acceleration" valueReference="88" description="Vertical acceleration of the seat (driver)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ride.sprung_accel_rms" valueReference="75" description="Running RMS of the sprung-mass vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ride.sprung_accel_rms" valueReference="89" description="Running RMS of the sprung-mass vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ride.seat_accel_rms" valueReference="76" description="Running RMS of the seat vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ride.seat_accel_rms" valueReference="90" description="Running RMS of the seat vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fl.vertical_force" valueReference="77" description="Front-left wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fl.vertical_force" valueReference="91" description="Front-left wheel load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fr.vertical_force" valueReference="78" description="Front-right wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.vertical_force" valueReference="92" description="Front-right wheel load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rl.vertical_force" valueReference="79" description="Rear-left wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rl.vertical_force" valueReference="93" description="Rear-left wheel load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rr.vertical_force" valueReference="80" description="Rear-right wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rr.vertical_force" valueReference="94" description="Rear-right wheel load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fl.deflection" valueReference="81" description="Front-left tyre deflection" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fl.deflection" valueReference="95" description="Front-left tyre deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fr.deflection" valueReference="82" description="Front-right tyre deflection" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.deflection" valueReference="96" description="Front-right tyre deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rl.deflection" valueReference="83" description="Rear-left tyre deflection" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rl.deflection" valueReference="97" description="Rear-left tyre deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rr.deflection" valueReference="84" description="Rear-right tyre deflection" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rr.deflection" valueReference="98" description="Rear-right tyre deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fl.slip_angle" valueReference="85" description="Front-left slip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fl.slip_angle" valueReference="99" description="Front-left slip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fr.slip_angle" valueReference="86" description="Front-right slip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.slip_angle" valueReference="100" description="Front-right slip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rl.slip_angle" valueReference="87" description="Rear-left slip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rl.slip_angle" valueReference="101" description="Rear-left slip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rr.slip_angle" valueReference="88" description="Rear-right slip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rr.slip_angle" valueReference="102" description="Rear-right slip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fl.lateral_force" valueReference="89" description="Front-left lateral force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fl.lateral_force" valueReference="103" description="Front-left lateral force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fr.lateral_force" valueReference="90" description="Front-right lateral force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.lateral_force" valueReference="104" description="Front-right lateral force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rl.lateral_force" valueReference="91" description="Rear-left lateral force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rl.lateral_force" valueReference="105" description="Rear-left lateral force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rr.lateral_force" valueReference="92" description="Rear-right lateral force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rr.lateral_force" valueReference="106" description="Rear-right lateral force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.arm_angle" valueReference="93" description="Front-left control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.arm_angle" valueReference="107" description="Front-left control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.arm_angle" valueReference="94" description="Front-right control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.arm_angle" valueReference="108" description="Front-right control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.strut_deflection" valueReference="95" description="Front-left strut compression from static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.strut_deflection" valueReference="109" description="Front-left strut compression from static" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.strut_deflection" valueReference="96" description="Front-right strut compression from static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.strut_deflection" valueReference="110" description="Front-right strut compression from static" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.strut_rate" valueReference="97" description="Front-left strut compression rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.strut_rate" valueReference="111" description="Front-left strut compression rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.strut_rate" valueReference="98" description="Front-right strut compression rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.strut_rate" valueReference="112" description="Front-right strut compression rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.wheel_travel" valueReference="99" description="Front-left wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.wheel_travel" valueReference="113" description="Front-left wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.wheel_travel" valueReference="100" description="Front-right wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.wheel_travel" valueReference="114" description="Front-right wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.camber_change" valueReference="101" description="Front-left camber change from wheel travel (top outboard positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.camber_change" valueReference="115" description="Front-left camber change from wheel travel (top outboard positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.camber_change" valueReference="102" description="Front-right camber change from wheel travel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.camber_change" valueReference="116" description="Front-right camber change from wheel travel" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.track_change" valueReference="103" description="Front-left contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.track_change" valueReference="117" description="Front-left contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.track_change" valueReference="104" description="Front-right contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.track_change" valueReference="118" description="Front-right contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.motion_ratio" valueReference="105" description="Front-left motion ratio (strut compression per wheel travel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.motion_ratio" valueReference="119" description="Front-left motion ratio (strut compression per wheel travel)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.motion_ratio" valueReference="106" description="Front-right motion ratio" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.motion_ratio" valueReference="120" description="Front-right motion ratio" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rl.travel" valueReference="107" description="Rear-left wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.rl.travel" valueReference="121" description="Rear-left wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rr.travel" valueReference="108" description="Rear-right wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.rr.travel" valueReference="122" description="Rear-right wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.road_wheel_angle_fl" valueReference="109" description="Front-left road-wheel angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.road_wheel_angle_fl" valueReference="123" description="Front-left road-wheel angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.road_wheel_angle_fr" valueReference="110" description="Front-right road-wheel angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.road_wheel_angle_fr" valueReference="124" description="Front-right road-wheel angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.wheel_angle_applied" valueReference="111" description="Steering-wheel angle acting (imposed, or integrated in torque control)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.wheel_angle_applied" valueReference="125" description="Steering-wheel angle acting (imposed, or integrated in torque control)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.wheel_rate" valueReference="112" description="Steering-wheel angular rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.wheel_rate" valueReference="126" description="Steering-wheel angular rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.kingpin_moment_fl" valueReference="113" description="Front-left kingpin moment (weight-returning + lateral force x trails; positive steers left)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.kingpin_moment_fl" valueReference="127" description="Front-left kingpin moment (weight-returning + lateral force x trails; positive steers left)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.kingpin_moment_fr" valueReference="114" description="Front-right kingpin moment" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.kingpin_moment_fr" valueReference="128" description="Front-right kingpin moment" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.wheel_torque" valueReference="115" description="Steering-wheel torque needed to hold the wheels" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.wheel_torque" valueReference="129" description="Steering-wheel torque needed to hold the wheels" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.camber_from_steer_fl" valueReference="116" description="Front-left camber change from steering about the kingpin axis" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.camber_from_steer_fl" valueReference="130" description="Front-left camber change from steering about the kingpin axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.camber_from_steer_fr" valueReference="117" description="Front-right camber change from steering" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.camber_from_steer_fr" valueReference="131" description="Front-right camber change from steering" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.lift" valueReference="118" description="Front-axle lift from steering geometry (mean of the contact drops)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.lift" valueReference="132" description="Front-axle lift from steering geometry (mean of the contact drops)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.yaw_rate" valueReference="119" description="Yaw rate r" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.yaw_rate" valueReference="133" description="Yaw rate r" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.lateral_acceleration" valueReference="120" description="Lateral acceleration of the CG a_y = dv/dt + u r" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.lateral_acceleration" valueReference="134" description="Lateral acceleration of the CG a_y = dv/dt + u r" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.lateral_velocity" valueReference="121" description="Lateral velocity of the CG v" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.lateral_velocity" valueReference="135" description="Lateral velocity of the CG v" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.sideslip" valueReference="122" description="Sideslip angle at the CG beta = atan(v/u)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.sideslip" valueReference="136" description="Sideslip angle at the CG beta = atan(v/u)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.roll_angle" valueReference="123" description="Body roll angle (positive: right side down, as in a left turn)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.roll_angle" valueReference="137" description="Body roll angle (positive: right side down, as in a left turn)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.roll_rate" valueReference="124" description="Body roll rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.roll_rate" valueReference="138" description="Body roll rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.overturning_moment_front" valueReference="125" description="Front tyres' overturning moment C_Tf F_yf (seed eq 49)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.overturning_moment_front" valueReference="139" description="Front tyres' overturning moment C_Tf F_yf (seed eq 49)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.overturning_moment_rear" valueReference="126" description="Rear tyres' overturning moment C_Tr F_yr (seed eq 49)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.overturning_moment_rear" valueReference="140" description="Rear tyres' overturning moment C_Tr F_yr (seed eq 49)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.load_transfer_ratio" valueReference="127" description="Lateral load transfer ratio (right - left)/total wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.load_transfer_ratio" valueReference="141" description="Lateral load transfer ratio (right - left)/total wheel load" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="path.x" valueReference="128" description="CG position x in the ground frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.x" valueReference="142" description="CG position x in the ground frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="path.y" valueReference="129" description="CG position y in the ground frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.y" valueReference="143" description="CG position y in the ground frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="path.yaw" valueReference="130" description="Heading angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.yaw" valueReference="144" description="Heading angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="road.height_fl" valueReference="131" description="Road height under the front-left wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height_fl" valueReference="145" description="Road height under the front-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="road.height_fr" valueReference="132" description="Road height under the front-right wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height_fr" valueReference="146" description="Road height under the front-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="road.height_rl" valueReference="133" description="Road height under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height_rl" valueReference="147" description="Road height under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="road.height_rr" valueReference="134" description="Road height under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height_rr" valueReference="148" description="Road height under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.sprung_mass" valueReference="135" description="Sprung mass m - 2 m_uf - 2 m_ur (seat included)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="dlc.cones_hit" valueReference="149" description="ISO 3888-1: cones touched by the vehicle footprint so far" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="dlc.peak_lateral_acceleration" valueReference="150" description="Largest |a_y| so far (sampled each internal step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dlc.peak_load_transfer" valueReference="151" description="Largest |load transfer ratio| so far" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="release.residual_angle" valueReference="152" description="Steering release: steering-wheel angle now (after the release)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="release.return_time" valueReference="153" description="Steering release: time from the release to 10 % of the released angle (-1 until then)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.sprung_mass" valueReference="154" description="Sprung mass m - 2 m_uf - 2 m_ur (seat included)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.wheel_rate" valueReference="136" description="Linearised front wheel rate at the contact point" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="suspension.front.wheel_rate" valueReference="155" description="Linearised front wheel rate at the contact point" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.roll_stiffness" valueReference="137" description="Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="handling.roll_stiffness" valueReference="156" description="Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.understeer_gradient" valueReference="138" description="Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="handling.understeer_gradient" valueReference="157" description="Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Manoeuvre" start="2"/>
+    <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Manoeuvre" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="steering.control" valueReference="1" description="Steering-wheel angle imposed, or driver torque with the column integrated" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SteeringControl" start="1"/>
@@ -550,20 +616,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
@@ -616,22 +668,27 @@
       <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
       <Unknown index="86"/>
@@ -688,6 +745,25 @@
       <Unknown index="137"/>
       <Unknown index="138"/>
       <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,8 @@
 //!
 //! - [`model`]: the physics in plain Rust (no FMI types);
 //! - [`fmu`]: the variable table and the adapter that makes the model an FMU;
-//! - [`analysis`]: signal analysis shared by tests, the validation report and the metrics.
+//! - [`analysis`]: signal analysis shared by tests, the validation report and the metrics;
+//! - [`metrics`]: ISO test metrics from time histories (and the lane-change course).
 //!
 //! Built as a `cdylib`, this crate is `binaries/linux64/kingpin.so`: it exports exactly the 34 FMI 2.0
 //! Co-Simulation functions. The `kingpin` command-line tool (`src/bin/kingpin`) packages it and drives
@@ -10,6 +11,7 @@
 
 pub mod analysis;
 pub mod fmu;
+pub mod metrics;
 pub mod model;
 
 fmi::export_fmu!(crate::fmu::KingpinFmu);

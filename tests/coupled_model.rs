@@ -170,7 +170,7 @@ fn fmu_step_steer_settles_on_the_oracle_gain() {
     let u = 25.0;
     let flat = [
         ("vehicle.speed", u),
-        ("manoeuvre.step.amplitude", 0.2),
+        ("manoeuvre.steering_amplitude", 0.2),
         ("tyre.front.camber_stiffness", 0.0),
         ("tyre.rear.camber_stiffness", 0.0),
         ("steering.kingpin_inclination", 0.0),
@@ -179,7 +179,7 @@ fn fmu_step_steer_settles_on_the_oracle_gain() {
         ("steering.scrub_radius", 0.0),
         ("steering.ackermann", 0.0),
     ];
-    let mut inst = common::start(&fmu, "gain", &flat, 2);
+    let mut inst = common::start(&fmu, "gain", &flat, 4);
     for k in 0..1000 {
         inst.do_step(k as f64 * 0.01, 0.01).expect("step");
     }
@@ -213,10 +213,10 @@ fn steering_at_walking_pace_lifts_the_body_and_the_kingpins_return_the_wheel() {
             "lift",
             &[
                 ("vehicle.speed", 1.0),
-                ("manoeuvre.step.amplitude", amplitude),
-                ("manoeuvre.step.start_time", 0.0),
+                ("manoeuvre.steering_amplitude", amplitude),
+                ("manoeuvre.start_time", 0.0),
             ],
-            2,
+            4,
         );
         for k in 0..300 {
             inst.do_step(k as f64 * 0.01, 0.01).expect("step");

@@ -8,7 +8,10 @@ mod common;
 
 use fmi::import::{Fmu, StepOutcome};
 
-const STEER: [(&str, f64); 2] = [("vehicle.speed", 25.0), ("manoeuvre.step.amplitude", 0.6)];
+const STEER: [(&str, f64); 2] = [
+    ("vehicle.speed", 25.0),
+    ("manoeuvre.steering_amplitude", 0.6),
+];
 
 #[test]
 fn eight_threads_match_eight_serial_runs_bit_for_bit() {
@@ -16,7 +19,7 @@ fn eight_threads_match_eight_serial_runs_bit_for_bit() {
     let vrs = common::output_vrs(&fmu);
     let run_one = |k: usize| {
         let speed = 10.0 + 3.0 * k as f64;
-        let mut inst = common::start(&fmu, &format!("i{k}"), &[("vehicle.speed", speed)], 2);
+        let mut inst = common::start(&fmu, &format!("i{k}"), &[("vehicle.speed", speed)], 4);
         common::run(&mut inst, &vrs, 0.0, 0.01, 300)
     };
     let serial: Vec<_> = (0..8).map(run_one).collect();
@@ -42,7 +45,7 @@ fn eight_threads_match_eight_serial_runs_bit_for_bit() {
 fn restored_state_reproduces_the_rest_of_the_run_bit_for_bit() {
     let fmu = common::load();
     let vrs = common::output_vrs(&fmu);
-    let mut inst = common::start(&fmu, "a", &STEER, 2);
+    let mut inst = common::start(&fmu, "a", &STEER, 4);
     common::run(&mut inst, &vrs, 0.0, 0.01, 120);
     let saved = inst.get_state().expect("get state");
     let bytes = inst.serialize_state(&saved).expect("serialize");
@@ -81,8 +84,8 @@ fn variable_communication_steps_land_on_the_same_trajectory() {
         .variable("handling.yaw_rate")
         .expect("yaw")
         .value_reference;
-    let mut a = common::start(&fmu, "a", &STEER, 2);
-    let mut b = common::start(&fmu, "b", &STEER, 2);
+    let mut a = common::start(&fmu, "a", &STEER, 4);
+    let mut b = common::start(&fmu, "b", &STEER, 4);
     // One 2 s step vs. 0.0137 s steps (not a multiple of the 1 ms internal step) ending at 2 s.
     a.do_step(0.0, 2.0).expect("big step");
     let mut t = 0.0;
@@ -114,7 +117,7 @@ fn diverging_model_returns_discard_with_the_reason_and_last_good_time() {
             ("tyre.rear.cornering_stiffness", 2000.0),
             ("vehicle.speed", 40.0),
         ],
-        2,
+        4,
     );
     let out = inst.do_step(0.0, 20.0).expect("discard is not an error");
     let StepOutcome::Discarded {
@@ -214,22 +217,22 @@ fn unloading_after_a_foreign_thread_used_the_fmu_is_safe() {
     std::thread::scope(|s| {
         s.spawn(|| {
             let other = Fmu::load(&dir).expect("load");
-            let mut inst = common::start(&other, "thread", &STEER, 2);
+            let mut inst = common::start(&other, "thread", &STEER, 4);
             inst.do_step(0.0, 1.0).expect("step");
             drop(inst);
             drop(other);
         });
     });
     // The thread exited after the library was unloaded: reaching this line means no crash.
-    let mut inst = common::start(&fmu, "after", &STEER, 2);
+    let mut inst = common::start(&fmu, "after", &STEER, 4);
     inst.do_step(0.0, 0.1).expect("step");
 }
 
 #[test]
 fn tunable_parameter_takes_effect_at_the_next_communication_point() {
     let fmu = common::load();
-    let mut a = common::start(&fmu, "a", &STEER, 2);
-    let mut b = common::start(&fmu, "b", &STEER, 2);
+    let mut a = common::start(&fmu, "a", &STEER, 4);
+    let mut b = common::start(&fmu, "b", &STEER, 4);
     for k in 0..200 {
         a.do_step(k as f64 * 0.01, 0.01).expect("step");
         b.do_step(k as f64 * 0.01, 0.01).expect("step");

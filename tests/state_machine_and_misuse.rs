@@ -386,7 +386,7 @@ fn bad_arguments(fmu: &Fmu) {
             (api.fmi2DoStep)(c, 0.0, -0.1, 1),
             "must be a positive finite number",
         );
-        let inst = common::start(fmu, "t", &[], 2);
+        let inst = common::start(fmu, "t", &[], 4);
         let (c, api) = inst.raw();
         expect_error(
             &inst,

@@ -9,9 +9,11 @@ use fmi::variables::{DefaultExperiment, EnumerationType, ModelInfo, Unit};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+use crate::metrics::iso3888::{LaneChange, cones_touched};
 use crate::model::kingpin::KingpinAxis;
 use crate::model::linear_handling::G;
 use crate::model::macpherson::MacphersonGeometry;
+use crate::model::manoeuvres::{DriverView, Manoeuvre, Steer};
 use crate::model::road::{RoadProfile, class_psd};
 use crate::model::steering::Steering;
 use crate::model::tyre::{TyreLateral, TyreModel};
@@ -36,6 +38,7 @@ fn units() -> Vec<Unit> {
     };
     vec![
         u("s", [0, 0, 1, 0, 0, 0, 0, 0], &[]),
+        u("Hz", [0, 0, -1, 0, 0, 0, 0, 0], &[]),
         u("m", [0, 1, 0, 0, 0, 0, 0, 0], &[("mm", 1000.0)]),
         u("kg", [1, 0, 0, 0, 0, 0, 0, 0], &[]),
         u("kg.m2", [1, 2, 0, 0, 0, 0, 0, 0], &[]),
@@ -91,16 +94,7 @@ struct Settings {
     torque_control: bool,
     road: RoadMode,
     dt: f64,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-enum Manoeuvre {
-    External,
-    StepSteer {
-        amplitude: f64,
-        start: f64,
-        rate: f64,
-    },
+    footprint: [f64; 2],
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -110,27 +104,15 @@ enum RoadMode {
     External,
 }
 
-impl Manoeuvre {
-    /// Steering-wheel angle and rate at `t`; `held` is the input for `External`.
-    fn wheel_angle(self, t: f64, held: f64) -> (f64, f64) {
-        match self {
-            Manoeuvre::External => (held, 0.0),
-            Manoeuvre::StepSteer {
-                amplitude,
-                start,
-                rate,
-            } => {
-                let ramp = (t - start) * rate;
-                if ramp <= 0.0 {
-                    (0.0, 0.0)
-                } else if ramp >= amplitude.abs() {
-                    (amplitude, 0.0)
-                } else {
-                    (ramp.copysign(amplitude), rate.copysign(amplitude))
-                }
-            }
-        }
-    }
+/// Online metrics, updated after every internal step (they need the history, not just the state).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+struct Online {
+    cones_touched: Vec<bool>,
+    peak_lateral_acceleration: f64,
+    peak_load_transfer: f64,
+    /// (time, steering-wheel angle) at the release.
+    released: Option<(f64, f64)>,
+    return_time: Option<f64>,
 }
 
 /// The kingpin FMU model: the coupled model's state plus what it was last read with.
@@ -140,6 +122,7 @@ pub struct KingpinFmu {
     params: Option<VehicleParams>,
     settings: Option<Settings>,
     road: Option<RoadProfile>,
+    online: Online,
     start_time: f64,
     /// Rebuilt from `params` after deserialization (deterministically, so bit-identical).
     #[serde(skip)]
@@ -231,22 +214,70 @@ fn read_params(s: &Store) -> VehicleParams {
 
 fn read_settings(s: &Store) -> Settings {
     let r = |v: R| s.real[v as usize];
-    Settings {
-        manoeuvre: match s.integer[I::Manoeuvre as usize] {
-            1 => Manoeuvre::External,
-            _ => Manoeuvre::StepSteer {
-                amplitude: r(R::StepAmplitude),
-                start: r(R::StepStart),
-                rate: r(R::StepRate),
+    let ratio = r(R::SteeringRatio);
+    let (l, a) = (r(R::Wheelbase), r(R::CgToFront));
+    let k = r(R::Mass) * (l - a) / (l * 2.0 * r(R::CorneringFront))
+        - r(R::Mass) * a / (l * 2.0 * r(R::CorneringRear));
+    // ISO 7401's amplitude for the reference steady-state a_y at the test speed, from the tyre
+    // understeer gradient, unless given directly.
+    let given = r(R::SteeringAmplitude);
+    let u = r(R::Speed);
+    let for_target = ratio * r(R::TargetLateralAcceleration) * (l + k * u * u) / (u * u);
+    let amplitude = if given != 0.0 { given } else { for_target };
+    let manoeuvre = match s.integer[I::Manoeuvre as usize] {
+        2 => Manoeuvre::ConstantRadius {
+            radius: r(R::Radius),
+            speed: r(R::InitialSpeed),
+            accel: r(R::SpeedRamp),
+        },
+        3 => Manoeuvre::ConstantSteer {
+            angle: if given != 0.0 {
+                given
+            } else {
+                ratio * l / r(R::Radius)
             },
+            speed: r(R::InitialSpeed),
+            accel: r(R::SpeedRamp),
         },
+        4 => Manoeuvre::Step {
+            amplitude,
+            start: r(R::StartTime),
+            rate: r(R::SteeringRate),
+        },
+        5 => Manoeuvre::Sine {
+            amplitude,
+            start: r(R::StartTime),
+            frequency: r(R::SineFrequency),
+        },
+        6 => Manoeuvre::LaneChange {
+            course: LaneChange {
+                width: r(R::VehicleWidth),
+                offset: r(R::DlcOffset),
+                approach: r(R::DlcApproach),
+            },
+            preview: r(R::DriverPreview),
+            gain: r(R::DriverGain),
+        },
+        7 => Manoeuvre::SteeringRelease {
+            angle: r(R::ReleaseAngle),
+            release: r(R::ReleaseTime),
+            speed: r(R::ReleaseSpeed),
+        },
+        8 => Manoeuvre::StraightRoughRoad,
+        _ => Manoeuvre::External,
+    };
+    let road = match s.integer[I::RoadProfileMode as usize] {
+        _ if manoeuvre.forces_rough_road() => RoadMode::Iso8608,
+        2 => RoadMode::Iso8608,
+        3 => RoadMode::External,
+        _ => RoadMode::Smooth,
+    };
+    Settings {
+        manoeuvre,
         torque_control: s.integer[I::SteeringControl as usize] == 2,
-        road: match s.integer[I::RoadProfileMode as usize] {
-            2 => RoadMode::Iso8608,
-            3 => RoadMode::External,
-            _ => RoadMode::Smooth,
-        },
+        road,
         dt: r(R::SolverStep),
+        footprint: [r(R::VehicleLength), r(R::VehicleWidth)],
     }
 }
 
@@ -292,12 +323,19 @@ impl KingpinFmu {
         let (Some(p), Some(s)) = (&self.params, &self.statics) else {
             return;
         };
+        let Some(settings) = self.settings else {
+            return;
+        };
         let x = SVector::<f64, STATES>::from_column_slice(&self.x);
-        let u = store.real[R::Speed as usize];
-        let road = self.settings.map_or([0.0; 4], |st| {
-            road_heights(st.road, self.road.as_ref(), store)
-        });
-        let steer = steer_at(self.settings, store, x[vehicle::SW], t);
+        let road = road_heights(settings.road, self.road.as_ref(), store);
+        let u = settings.manoeuvre.speed(t, store.real[R::Speed as usize]);
+        let steer = steer_input(
+            &settings,
+            store,
+            t,
+            &driver_view(&x, u, p),
+            self.online.released.is_some(),
+        );
         let mut aux = Aux::default();
         derivative(
             p,
@@ -414,6 +452,21 @@ impl KingpinFmu {
         set(R::PathX, x[18]);
         set(R::PathY, x[19]);
         set(R::PathYaw, x[20]);
+        set(
+            R::ConesHit,
+            self.online.cones_touched.iter().filter(|c| **c).count() as f64,
+        );
+        set(R::PeakAy, self.online.peak_lateral_acceleration);
+        set(R::PeakLtr, self.online.peak_load_transfer);
+        set(
+            R::ResidualAngle,
+            if self.online.released.is_some() {
+                sw
+            } else {
+                0.0
+            },
+        );
+        set(R::ReturnTime, self.online.return_time.unwrap_or(-1.0));
         set(R::RoadFl, road[0]);
         set(R::RoadFr, road[1]);
         set(R::RoadRl, road[2]);
@@ -432,6 +485,7 @@ impl Model for KingpinFmu {
             params: None,
             settings: None,
             road: None,
+            online: Online::default(),
             start_time: 0.0,
             statics: None,
             scratch: Aux::default(),
@@ -461,6 +515,7 @@ impl Model for KingpinFmu {
             }
             _ => None,
         };
+        self.online = Online::default();
         self.start_time = start_time;
         self.write_outputs(store, start_time);
         Ok(())
@@ -472,23 +527,33 @@ impl Model for KingpinFmu {
         else {
             return Err(StepFailure::Error("the model was not initialized".into()));
         };
-        let u = store.real[R::Speed as usize];
         let mut road = self.road.take();
+        let mut online = std::mem::take(&mut self.online);
         let mut x = SVector::<f64, STATES>::from_column_slice(&self.x);
         let mut aux = std::mem::take(&mut self.scratch);
         let mut failure = None;
         for (ts, dt) in sub_steps(t, h, settings.dt) {
+            let u = settings.manoeuvre.speed(ts, store.real[R::Speed as usize]);
+            // Steering release: from now on the column is integrated, starting where it was held.
+            if online.released.is_none() && settings.manoeuvre.released(ts) {
+                let held = steering_wheel(&settings, store, &x, ts, u, p);
+                x[vehicle::SW] = held;
+                x[vehicle::SW + 1] = 0.0;
+                online.released = Some((ts, held));
+            }
             let road0 = road_heights(settings.road, road.as_ref(), store);
             if let Some(road) = &mut road {
                 road.advance(u * dt);
             }
             let road1 = road_heights(settings.road, road.as_ref(), store);
             let rate = [0, 1, 2, 3].map(|i| (road1[i] - road0[i]) / dt);
+            let view = driver_view(&x, u, p);
+            let released = online.released.is_some();
             let inputs = |frac: f64| Inputs {
                 speed: u,
                 road: [0, 1, 2, 3].map(|i| road0[i] + frac * (road1[i] - road0[i])),
                 road_rate: rate,
-                steer: steer_at(Some(settings), store, x[vehicle::SW], ts + frac * dt),
+                steer: steer_input(&settings, store, ts + frac * dt, &view, released),
             };
             let next = vehicle::rk4(p, s, &x, dt, inputs, &mut aux);
             if let Some(reason) = divergence(&next, &aux) {
@@ -499,8 +564,10 @@ impl Model for KingpinFmu {
                 break;
             }
             x = next;
+            update_online(&mut online, &settings, &x, &aux, ts + dt);
         }
         self.road = road;
+        self.online = online;
         self.scratch = aux;
         self.x.copy_from_slice(x.as_slice());
         let end = match &failure {
@@ -509,6 +576,88 @@ impl Model for KingpinFmu {
         };
         self.write_outputs(store, end);
         failure.map_or(Ok(()), Err)
+    }
+}
+
+/// What the preview driver sees.
+fn driver_view(x: &SVector<f64, STATES>, u: f64, p: &VehicleParams) -> DriverView {
+    let (l, a) = (p.wheelbase, p.cg_to_front);
+    let understeer = p.mass * (l - a) / (l * 2.0 * p.tyre_front.cornering_stiffness)
+        - p.mass * a / (l * 2.0 * p.tyre_rear.cornering_stiffness);
+    DriverView {
+        pose: [x[18], x[19], x[20]],
+        speed: u,
+        wheelbase: l,
+        ratio: p.steering.ratio,
+        understeer,
+    }
+}
+
+/// The steering input at `t`: the manoeuvre's angle, or the free column in torque control or after a
+/// release (driven by the `steering.torque` input, 0 by default).
+fn steer_input(
+    settings: &Settings,
+    store: &Store,
+    t: f64,
+    view: &DriverView,
+    released: bool,
+) -> SteerInput {
+    let torque = SteerInput::Torque(store.real[R::SteeringTorque as usize]);
+    if settings.torque_control || released {
+        return torque;
+    }
+    match settings
+        .manoeuvre
+        .steer(t, store.real[R::SteeringWheelAngle as usize], view)
+    {
+        Steer::Angle(a, rate) => SteerInput::Angle(a, rate),
+        Steer::Released => torque,
+    }
+}
+
+/// The steering-wheel angle acting at `t` (imposed, or the integrated column).
+fn steering_wheel(
+    settings: &Settings,
+    store: &Store,
+    x: &SVector<f64, STATES>,
+    t: f64,
+    u: f64,
+    p: &VehicleParams,
+) -> f64 {
+    match steer_input(settings, store, t, &driver_view(x, u, p), false) {
+        SteerInput::Angle(a, _) => a,
+        SteerInput::Torque(_) => x[vehicle::SW],
+    }
+}
+
+/// Peaks, cones touched, and the returnability clock (ISO 3888-1 and release metrics online).
+fn update_online(
+    online: &mut Online,
+    settings: &Settings,
+    x: &SVector<f64, STATES>,
+    aux: &Aux,
+    t: f64,
+) {
+    online.peak_lateral_acceleration = online
+        .peak_lateral_acceleration
+        .max(aux.lateral_acceleration.abs());
+    let total: f64 = aux.fz.iter().sum();
+    if total > 0.0 {
+        let ltr = (2.0 * (aux.fz[1] + aux.fz[3]) - total) / total;
+        online.peak_load_transfer = online.peak_load_transfer.max(ltr.abs());
+    }
+    if let Manoeuvre::LaneChange { course, .. } = settings.manoeuvre {
+        let cones = course.cones();
+        online.cones_touched.resize(cones.len(), false);
+        let [length, width] = settings.footprint;
+        for i in cones_touched(&cones, x[18], x[19], x[20], length, width) {
+            online.cones_touched[i] = true;
+        }
+    }
+    if let (Some((at, angle)), None) = (online.released, online.return_time) {
+        if x[vehicle::SW].abs() <= 0.1 * angle.abs() {
+            online.return_time = Some(t - at);
+        }
     }
 }
 
@@ -523,19 +672,6 @@ fn road_heights(mode: RoadMode, road: Option<&RoadProfile>, store: &Store) -> [f
     }
 }
 
-/// The steering input at time `t` (the integrated wheel angle is unused in angle control).
-fn steer_at(settings: Option<Settings>, store: &Store, _integrated: f64, t: f64) -> SteerInput {
-    let held = store.real[R::SteeringWheelAngle as usize];
-    match settings {
-        Some(s) if s.torque_control => SteerInput::Torque(store.real[R::SteeringTorque as usize]),
-        Some(s) => {
-            let (a, rate) = s.manoeuvre.wheel_angle(t, held);
-            SteerInput::Angle(a, rate)
-        }
-        None => SteerInput::Angle(held, 0.0),
-    }
-}
-
 /// Extra HTML for the FMU's documentation page.
 pub const DOCUMENTATION: &str = r#"<h2>Model</h2>
 <p>Coupled full-vehicle model: body heave, pitch and roll; Macpherson front corners with the control-arm
@@ -543,10 +679,12 @@ rotation as coordinate (seed Appendix 1); twist-beam rear; driver seat; lateral 
 roll (seed Appendix 4); kingpin-axis geometry lifting the car and returning the wheel (seed Appendix 3);
 Ackermann steering in angle or torque control; ISO 8608 road.</p>
 <h2>Manoeuvres</h2>
-<p><code>manoeuvre = 2</code> (step_steer, the default) ramps the steering wheel to
-<code>manoeuvre.step.amplitude</code>; <code>manoeuvre = 1</code> (external) reads the input
-<code>steering.wheel_angle</code>, held constant over each communication step.</p>
-<pre>fmpy simulate kingpin.fmu --start-values manoeuvre 2 manoeuvre.step.amplitude 0.5 --show-plot
-fmpy simulate kingpin.fmu --start-values road.profile 2 road.class 4 manoeuvre 1</pre>
+<p><code>manoeuvre</code> selects: 1 external (input <code>steering.wheel_angle</code>, held over each
+communication step), 2 iso4138_constant_radius, 3 iso4138_constant_steer, 4 iso7401_step (the default),
+5 iso7401_sine, 6 iso3888_1_double_lane_change, 7 steering_release, 8 straight_rough_road. Their
+settings are the <code>manoeuvre.*</code> parameters; closed-loop ones use a preview driver
+(<code>manoeuvre.driver_preview</code>, <code>manoeuvre.driver_gain</code>).</p>
+<pre>fmpy simulate kingpin.fmu --start-values manoeuvre 6 --stop-time 9 --show-plot
+fmpy simulate kingpin.fmu --start-values manoeuvre 8 road.class 4 --stop-time 10</pre>
 <p>The model diverging (roll over, spin, a wheel far into the ground, non-finite state) makes fmi2DoStep
 return fmi2Discard with a message naming the quantity and the time.</p>"#;

@@ -152,9 +152,23 @@ reals! {
     SeatX: "seat.x", Parameter Fixed, P(SEAT_X), "m" "", [-3.0, 3.0], "Seat position ahead of the sprung CG";
     SeatY: "seat.y", Parameter Fixed, P(SEAT_Y), "m" "", [-1.0, 1.0], "Seat position left of the sprung CG";
     // Manoeuvre and solver
-    StepAmplitude: "manoeuvre.step.amplitude", Parameter Fixed, V(30.0 * DEG), "rad" "deg", [-720.0 * DEG, 720.0 * DEG], "Step steer: final steering-wheel angle";
-    StepStart: "manoeuvre.step.start_time", Parameter Fixed, V(1.0), "s" "", [0.0, 1.0e6], "Step steer: time the ramp starts";
-    StepRate: "manoeuvre.step.rate", Parameter Fixed, V(400.0 * DEG), "rad/s" "deg/s", [1.0 * DEG, 5000.0 * DEG], "Step steer: ramp rate (ISO 7401: 200-500 deg/s)";
+    SteeringAmplitude: "manoeuvre.steering_amplitude", Parameter Fixed, V(0.0), "rad" "deg", [-720.0 * DEG, 720.0 * DEG], "Steering-wheel amplitude of iso7401_step/sine and iso4138_constant_steer; 0 = from manoeuvre.target_lateral_acceleration (or the radius)";
+    TargetLateralAcceleration: "manoeuvre.target_lateral_acceleration", Parameter Fixed, V(4.0), "m/s2" "", [0.1, 12.0], "ISO 7401 reference steady-state lateral acceleration for the automatic amplitude";
+    StartTime: "manoeuvre.start_time", Parameter Fixed, V(1.0), "s" "", [0.0, 1.0e6], "ISO 7401: time the steering input starts";
+    SteeringRate: "manoeuvre.steering_rate", Parameter Fixed, V(400.0 * DEG), "rad/s" "deg/s", [1.0 * DEG, 5000.0 * DEG], "ISO 7401 step: steering-wheel ramp rate (200-500 deg/s)";
+    SineFrequency: "manoeuvre.sine_frequency", Parameter Fixed, V(0.5), "Hz" "", [0.05, 5.0], "ISO 7401 sine: frequency of the single period";
+    Radius: "manoeuvre.radius", Parameter Fixed, V(100.0), "m" "", [10.0, 1000.0], "ISO 4138 constant radius (and the automatic constant-steer angle)";
+    InitialSpeed: "manoeuvre.initial_speed", Parameter Fixed, V(5.0), "m/s" "km/h", [1.0, 70.0], "ISO 4138: speed at the start of the slow speed ramp";
+    SpeedRamp: "manoeuvre.speed_ramp", Parameter Fixed, V(0.25), "m/s2" "", [0.0, 2.0], "ISO 4138: speed ramp (quasi-steady: keeps a_y increments small)";
+    DlcOffset: "manoeuvre.lane_offset", Parameter Fixed, V(3.5), "m" "", [0.5, 6.0], "ISO 3888-1: lateral offset of lane 3 (centreline to centreline)";
+    DlcApproach: "manoeuvre.approach", Parameter Fixed, V(20.0), "m" "", [0.0, 500.0], "ISO 3888-1: distance from the start to the first gate";
+    DriverPreview: "manoeuvre.driver_preview", Parameter Fixed, V(0.45), "s" "", [0.1, 3.0], "Preview driver: look-ahead time";
+    DriverGain: "manoeuvre.driver_gain", Parameter Fixed, V(1.0), "" "", [0.0, 5.0], "Preview driver: gain on the curvature to the preview point";
+    ReleaseAngle: "manoeuvre.release_angle", Parameter Fixed, V(90.0 * DEG), "rad" "deg", [-720.0 * DEG, 720.0 * DEG], "Steering release: steering-wheel angle held before the release";
+    ReleaseTime: "manoeuvre.release_time", Parameter Fixed, V(3.0), "s" "", [1.0, 1.0e6], "Steering release: time the wheel is let go";
+    ReleaseSpeed: "manoeuvre.release_speed", Parameter Fixed, V(10.0 / 3.6), "m/s" "km/h", [0.5, 30.0], "Steering release: constant low speed";
+    VehicleWidth: "vehicle.width", Parameter Fixed, P(WIDTH), "m" "", [1.0, 3.0], "Overall width b (sets the ISO 3888-1 gates)";
+    VehicleLength: "vehicle.length", Parameter Fixed, P(LENGTH), "m" "", [2.0, 8.0], "Overall length (footprint for cone hits)";
     SolverStep: "solver.step", Parameter Fixed, V(0.001), "s" "", [1.0e-5, 0.005], "Fixed internal integration step (RK4)";
     // Outputs: body and ride
     BodyHeave: "body.heave", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Body heave at the sprung CG from static";
@@ -227,6 +241,12 @@ reals! {
     RoadFr: "road.height_fr", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the front-right wheel";
     RoadRl: "road.height_rl", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the rear-left wheel";
     RoadRr: "road.height_rr", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the rear-right wheel";
+    // Outputs: online metrics
+    ConesHit: "dlc.cones_hit", Output Continuous, NoStart, "" "", [-INF, INF], "ISO 3888-1: cones touched by the vehicle footprint so far";
+    PeakAy: "dlc.peak_lateral_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Largest |a_y| so far (sampled each internal step)";
+    PeakLtr: "dlc.peak_load_transfer", Output Continuous, NoStart, "" "", [-INF, INF], "Largest |load transfer ratio| so far";
+    ResidualAngle: "release.residual_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Steering release: steering-wheel angle now (after the release)";
+    ReturnTime: "release.return_time", Output Continuous, NoStart, "s" "", [-INF, INF], "Steering release: time from the release to 10 % of the released angle (-1 until then)";
     // Calculated parameters
     SprungMass: "vehicle.sprung_mass", CalculatedParameter Fixed, NoStart, "kg" "", [-INF, INF], "Sprung mass m - 2 m_uf - 2 m_ur (seat included)";
     FrontWheelRate: "suspension.front.wheel_rate", CalculatedParameter Fixed, NoStart, "N/m" "", [-INF, INF], "Linearised front wheel rate at the contact point";
@@ -264,7 +284,7 @@ fn enumeration(declared: &str, start: i32) -> Kind {
 }
 
 integers! {
-    Manoeuvre: "manoeuvre", enumeration("Manoeuvre", 2), "Which manoeuvre drives the steering";
+    Manoeuvre: "manoeuvre", enumeration("Manoeuvre", 4), "Which manoeuvre drives the steering, speed and road";
     SteeringControl: "steering.control", enumeration("SteeringControl", 1), "Steering-wheel angle imposed, or driver torque with the column integrated";
     RoadProfileMode: "road.profile", enumeration("RoadProfile", 1), "Road under the wheels";
     RoadClass: "road.class", enumeration("RoadClass", 3), "ISO 8608 road class (road.profile = iso8608)";
@@ -283,12 +303,42 @@ pub const ENUMERATIONS: [(&str, &[Item]); 5] = [
             (
                 1,
                 "external",
-                "Steering from the input steering.wheel_angle (or steering.torque)",
+                "Steering from the input steering.wheel_angle (or steering.torque); speed from vehicle.speed",
             ),
             (
                 2,
-                "step_steer",
-                "Ramp to manoeuvre.step.amplitude at manoeuvre.step.rate from manoeuvre.step.start_time",
+                "iso4138_constant_radius",
+                "ISO 4138 constant radius: preview driver on a left circle of manoeuvre.radius, slow speed ramp",
+            ),
+            (
+                3,
+                "iso4138_constant_steer",
+                "ISO 4138 constant steering-wheel angle, slow speed ramp",
+            ),
+            (
+                4,
+                "iso7401_step",
+                "ISO 7401 step steer at vehicle.speed (t0 at 50 % of the ramp)",
+            ),
+            (
+                5,
+                "iso7401_sine",
+                "ISO 7401 one period of a sine at manoeuvre.sine_frequency",
+            ),
+            (
+                6,
+                "iso3888_1_double_lane_change",
+                "ISO 3888-1 double lane change with the preview driver; cones counted",
+            ),
+            (
+                7,
+                "steering_release",
+                "Returnability: hold manoeuvre.release_angle at low speed, release at manoeuvre.release_time",
+            ),
+            (
+                8,
+                "straight_rough_road",
+                "Straight ahead on the ISO 8608 road of road.class",
             ),
         ],
     ),

@@ -65,6 +65,10 @@ pub const ROLL_ARM: Preset = estimated(0.45, "vehicle-notes §2");
 pub const YAW_INERTIA: Preset = estimated(2000.0, "about m·a·b, vehicle-notes §2");
 /// Sprung-mass roll inertia about its CG, kg m².
 pub const ROLL_INERTIA: Preset = estimated(400.0, "vehicle-notes §2");
+/// Overall width, m.
+pub const WIDTH: Preset = published(1.740, "4288 x 1740 x 1534 mm, vehicle-notes §2");
+/// Overall length, m.
+pub const LENGTH: Preset = published(4.288, "4288 x 1740 x 1534 mm, vehicle-notes §2");
 /// Front track, m.
 pub const TRACK_FRONT: Preset = published(1.466, "14-inch wheels, DESIGN §3.5 / vehicle-notes §2");
 /// Rear track, m.

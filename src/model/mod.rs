@@ -5,6 +5,7 @@ pub mod kingpin;
 pub mod linear_handling;
 pub mod logan;
 pub mod macpherson;
+pub mod manoeuvres;
 pub mod quarter_car;
 pub mod road;
 pub mod steering;

@@ -83,8 +83,9 @@ def test_parameters_set_through_fmpy_move_results_the_expected_way(fmu):
     stiffer_bar = final(fmu, **{"suspension.front.anti_roll_bar": 40000.0})
     assert 0 < stiffer_bar["handling.roll_angle"] < base["handling.roll_angle"] * 0.9
     # A quicker steering ratio: more road-wheel angle and yaw for the same steering-wheel step.
-    quick = final(fmu, **{"steering.ratio": 12.0})
-    assert quick["handling.yaw_rate"] > base["handling.yaw_rate"] * 1.3
+    fixed = {"manoeuvre.steering_amplitude": 0.5}
+    slow, quick = final(fmu, **fixed), final(fmu, **fixed, **{"steering.ratio": 12.0})
+    assert quick["handling.yaw_rate"] > slow["handling.yaw_rate"] * 1.3
 
 
 def test_out_of_range_start_value_is_refused_with_the_variable_named(fmu):
@@ -118,7 +119,7 @@ def test_binary_loads_on_old_linux_and_exports_only_fmi(fmu, tmp_path):
 
 def test_more_caster_gives_a_larger_returning_moment(fmu):
     def hold_torque(**start):
-        r = simulate_fmu(fmu, start_values={"vehicle.speed": 10.0, "manoeuvre.step.amplitude": 1.5, **start},
+        r = simulate_fmu(fmu, start_values={"vehicle.speed": 10.0, "manoeuvre.steering_amplitude": 1.5, **start},
                          stop_time=4.0, step_size=0.01)
         return r[-1]["steering.wheel_torque"]
 

@@ -1,0 +1,222 @@
+//! The built-in manoeuvres (DESIGN §4): what each one does to the steering, the speed and the road.
+//!
+//! Closed-loop manoeuvres use a single-point preview driver ("pure pursuit"): it looks L_p = T_p · u
+//! ahead along the heading, measures the lateral error e of that point from the reference path, and
+//! asks for the curvature κ = gain · 2 e / L_p² of the arc that reaches a point on the path (which
+//! already includes the path's own curvature: a point on a curve lies ½ κ L_p² off the tangent). Like
+//! a driver who knows the car, it steers the road wheels by δ = (L + K u²) κ, K the car's understeer
+//! gradient, so that the steady response matches. It is sampled at the internal step and holds its
+//! command over it. Defaults: preview 0.6 s on the ISO 4138 circle, 0.45 s (`manoeuvre.driver_preview`) in
+//! the lane change; gain 1.
+
+use serde::{Deserialize, Serialize};
+
+use crate::metrics::iso3888::LaneChange;
+
+/// A manoeuvre and its settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Manoeuvre {
+    /// Steering-wheel angle (or torque) from the inputs, speed from `vehicle.speed`.
+    External,
+    /// ISO 4138 constant radius: circle of `radius` to the left, speed ramped from `speed` at `accel`.
+    ConstantRadius {
+        /// Circle radius, m.
+        radius: f64,
+        /// Initial speed, m/s.
+        speed: f64,
+        /// Speed ramp, m/s².
+        accel: f64,
+    },
+    /// ISO 4138 constant steering-wheel angle, speed ramped from `speed` at `accel`.
+    ConstantSteer {
+        /// Steering-wheel angle, rad (reached by a 1 s ramp).
+        angle: f64,
+        /// Initial speed, m/s.
+        speed: f64,
+        /// Speed ramp, m/s².
+        accel: f64,
+    },
+    /// ISO 7401 step: ramp to `amplitude` at `rate` from `start`.
+    Step {
+        /// Final steering-wheel angle, rad.
+        amplitude: f64,
+        /// Ramp start, s.
+        start: f64,
+        /// Ramp rate, rad/s.
+        rate: f64,
+    },
+    /// ISO 7401 one period of a sine of `frequency` from `start`.
+    Sine {
+        /// Amplitude, rad.
+        amplitude: f64,
+        /// Start, s.
+        start: f64,
+        /// Frequency, Hz.
+        frequency: f64,
+    },
+    /// ISO 3888-1 double lane change with the preview driver.
+    LaneChange {
+        /// The course.
+        course: LaneChange,
+        /// Preview time, s.
+        preview: f64,
+        /// Driver gain.
+        gain: f64,
+    },
+    /// Returnability: ramp to `angle` over 1 s, hold, release the wheel at `release`.
+    SteeringRelease {
+        /// Held steering-wheel angle, rad.
+        angle: f64,
+        /// Release time, s.
+        release: f64,
+        /// Speed, m/s.
+        speed: f64,
+    },
+    /// Straight ahead on an ISO 8608 road.
+    StraightRoughRoad,
+}
+
+/// What the driver sees at the start of a sub-step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DriverView {
+    /// Path position x, y (m) and heading (rad).
+    pub pose: [f64; 3],
+    /// Forward speed, m/s.
+    pub speed: f64,
+    /// Wheelbase, m.
+    pub wheelbase: f64,
+    /// Steering ratio.
+    pub ratio: f64,
+    /// The driver's idea of the understeer gradient K, rad/(m/s²).
+    pub understeer: f64,
+}
+
+/// What the manoeuvre asks of the steering.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Steer {
+    /// Steering-wheel angle and rate.
+    Angle(f64, f64),
+    /// Released: the column is free (driver torque as given by the input).
+    Released,
+}
+
+/// Item values of the FMU's `Manoeuvre` enumeration, in declaration order.
+pub const NAMES: [&str; 8] = [
+    "external",
+    "iso4138_constant_radius",
+    "iso4138_constant_steer",
+    "iso7401_step",
+    "iso7401_sine",
+    "iso3888_1_double_lane_change",
+    "steering_release",
+    "straight_rough_road",
+];
+
+/// Default stop time of each manoeuvre (same order as [`NAMES`]), s.
+pub const STOP_TIMES: [f64; 8] = [10.0, 90.0, 80.0, 6.0, 5.0, 9.0, 8.0, 10.0];
+
+fn ramp(t: f64, start: f64, rate: f64, to: f64) -> (f64, f64) {
+    let x = (t - start) * rate;
+    if x <= 0.0 {
+        (0.0, 0.0)
+    } else if x >= to.abs() {
+        (to, 0.0)
+    } else {
+        (x.copysign(to), rate.copysign(to))
+    }
+}
+
+impl Manoeuvre {
+    /// Forward speed at `t`, given the `vehicle.speed` input.
+    pub fn speed(&self, t: f64, input: f64) -> f64 {
+        match *self {
+            Manoeuvre::ConstantRadius { speed, accel, .. }
+            | Manoeuvre::ConstantSteer { speed, accel, .. } => speed + accel * t.max(0.0),
+            Manoeuvre::SteeringRelease { speed, .. } => speed,
+            _ => input,
+        }
+    }
+
+    /// Whether the manoeuvre needs the ISO 8608 road regardless of `road.profile`.
+    pub fn forces_rough_road(&self) -> bool {
+        matches!(self, Manoeuvre::StraightRoughRoad)
+    }
+
+    /// Whether the steering wheel is released at `t`.
+    pub fn released(&self, t: f64) -> bool {
+        matches!(*self, Manoeuvre::SteeringRelease { release, .. } if t >= release)
+    }
+
+    /// Steering at `t`; `held` is the steering-wheel input, `view` what the driver sees (sampled).
+    pub fn steer(&self, t: f64, held: f64, view: &DriverView) -> Steer {
+        match *self {
+            Manoeuvre::External => Steer::Angle(held, 0.0),
+            Manoeuvre::StraightRoughRoad => Steer::Angle(0.0, 0.0),
+            Manoeuvre::Step {
+                amplitude,
+                start,
+                rate,
+            } => {
+                let (a, r) = ramp(t, start, rate, amplitude);
+                Steer::Angle(a, r)
+            }
+            Manoeuvre::ConstantSteer { angle, .. } => {
+                let (a, r) = ramp(t, 0.0, angle.abs(), angle);
+                Steer::Angle(a, r)
+            }
+            Manoeuvre::Sine {
+                amplitude,
+                start,
+                frequency,
+            } => {
+                let w = 2.0 * std::f64::consts::PI * frequency;
+                let s = t - start;
+                if s <= 0.0 || s >= 1.0 / frequency {
+                    Steer::Angle(0.0, 0.0)
+                } else {
+                    Steer::Angle(amplitude * (w * s).sin(), amplitude * w * (w * s).cos())
+                }
+            }
+            Manoeuvre::SteeringRelease { angle, release, .. } => {
+                if t >= release {
+                    Steer::Released
+                } else {
+                    let (a, r) = ramp(t, 0.0, angle.abs(), angle);
+                    Steer::Angle(a, r)
+                }
+            }
+            Manoeuvre::ConstantRadius { radius, .. } => {
+                // Circle to the left through the origin, centre (0, R); error positive when the
+                // preview point is outside the circle.
+                let p = preview_point(view, 0.6);
+                let error = p[0].hypot(p[1] - radius) - radius;
+                Steer::Angle(pursuit(view, error, 0.6, 1.0), 0.0)
+            }
+            Manoeuvre::LaneChange {
+                course,
+                preview,
+                gain,
+            } => {
+                let p = preview_point(view, preview);
+                let error = course.reference(p[0]) - p[1];
+                Steer::Angle(pursuit(view, error, preview, gain), 0.0)
+            }
+        }
+    }
+}
+
+fn preview_point(view: &DriverView, preview: f64) -> [f64; 2] {
+    let lp = (view.speed * preview).max(2.0);
+    let [x, y, psi] = view.pose;
+    [x + lp * psi.cos(), y + lp * psi.sin()]
+}
+
+/// Steering-wheel angle of the preview driver: δ = (L + K u²) · gain · 2 e / L_p².
+fn pursuit(view: &DriverView, error: f64, preview: f64, gain: f64) -> f64 {
+    let lp = (view.speed * preview).max(2.0);
+    let kappa = gain * 2.0 * error / (lp * lp);
+    let delta = (view.wheelbase + view.understeer * view.speed * view.speed)
+        .max(0.1 * view.wheelbase)
+        * kappa;
+    (delta * view.ratio).clamp(-12.0, 12.0)
+}
