@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{db3a0d86-8c22-fcc1-4124-42b3d69babfc}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T11:28:08Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{4e582f6d-ab26-f1c6-1810-087418578574}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T11:33:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -353,7 +353,7 @@
       <Real start="1" min="0" max="5"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre.release_angle" valueReference="77" description="Steering release: steering-wheel angle held before the release" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.5707963267948966" min="-12.566370614359172" max="12.566370614359172"/>
+      <Real unit="rad" displayUnit="deg" start="4.71238898038469" min="-12.566370614359172" max="12.566370614359172"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre.release_time" valueReference="78" description="Steering release: time the wheel is let go" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3" min="1" max="1000000"/>

@@ -13,7 +13,7 @@ use crate::metrics::iso3888::{LaneChange, cones_touched};
 use crate::model::kingpin::KingpinAxis;
 use crate::model::linear_handling::G;
 use crate::model::macpherson::MacphersonGeometry;
-use crate::model::manoeuvres::{DriverView, Manoeuvre, Steer};
+use crate::model::manoeuvres::{DriverView, Manoeuvre};
 use crate::model::road::{RoadProfile, class_psd};
 use crate::model::steering::Steering;
 use crate::model::tyre::{TyreLateral, TyreModel};
@@ -606,13 +606,10 @@ fn steer_input(
     if settings.torque_control || released {
         return torque;
     }
-    match settings
+    let (a, rate) = settings
         .manoeuvre
-        .steer(t, store.real[R::SteeringWheelAngle as usize], view)
-    {
-        Steer::Angle(a, rate) => SteerInput::Angle(a, rate),
-        Steer::Released => torque,
-    }
+        .steer(t, store.real[R::SteeringWheelAngle as usize], view);
+    SteerInput::Angle(a, rate)
 }
 
 /// The steering-wheel angle acting at `t` (imposed, or the integrated column).

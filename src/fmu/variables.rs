@@ -164,7 +164,7 @@ reals! {
     DlcApproach: "manoeuvre.approach", Parameter Fixed, V(20.0), "m" "", [0.0, 500.0], "ISO 3888-1: distance from the start to the first gate";
     DriverPreview: "manoeuvre.driver_preview", Parameter Fixed, V(0.45), "s" "", [0.1, 3.0], "Preview driver: look-ahead time";
     DriverGain: "manoeuvre.driver_gain", Parameter Fixed, V(1.0), "" "", [0.0, 5.0], "Preview driver: gain on the curvature to the preview point";
-    ReleaseAngle: "manoeuvre.release_angle", Parameter Fixed, V(90.0 * DEG), "rad" "deg", [-720.0 * DEG, 720.0 * DEG], "Steering release: steering-wheel angle held before the release";
+    ReleaseAngle: "manoeuvre.release_angle", Parameter Fixed, V(270.0 * DEG), "rad" "deg", [-720.0 * DEG, 720.0 * DEG], "Steering release: steering-wheel angle held before the release";
     ReleaseTime: "manoeuvre.release_time", Parameter Fixed, V(3.0), "s" "", [1.0, 1.0e6], "Steering release: time the wheel is let go";
     ReleaseSpeed: "manoeuvre.release_speed", Parameter Fixed, V(10.0 / 3.6), "m/s" "km/h", [0.5, 30.0], "Steering release: constant low speed";
     VehicleWidth: "vehicle.width", Parameter Fixed, P(WIDTH), "m" "", [1.0, 3.0], "Overall width b (sets the ISO 3888-1 gates)";

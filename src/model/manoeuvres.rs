@@ -91,15 +91,6 @@ pub struct DriverView {
     pub understeer: f64,
 }
 
-/// What the manoeuvre asks of the steering.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Steer {
-    /// Steering-wheel angle and rate.
-    Angle(f64, f64),
-    /// Released: the column is free (driver torque as given by the input).
-    Released,
-}
-
 /// Item values of the FMU's `Manoeuvre` enumeration, in declaration order.
 pub const NAMES: [&str; 8] = [
     "external",
@@ -147,22 +138,21 @@ impl Manoeuvre {
         matches!(*self, Manoeuvre::SteeringRelease { release, .. } if t >= release)
     }
 
-    /// Steering at `t`; `held` is the steering-wheel input, `view` what the driver sees (sampled).
-    pub fn steer(&self, t: f64, held: f64, view: &DriverView) -> Steer {
+    /// Steering-wheel angle and rate at `t`; `held` is the steering-wheel input, `view` what the
+    /// driver sees (sampled). After a [`Manoeuvre::released`] instant the FMU integrates the free
+    /// column instead.
+    pub fn steer(&self, t: f64, held: f64, view: &DriverView) -> (f64, f64) {
         match *self {
-            Manoeuvre::External => Steer::Angle(held, 0.0),
-            Manoeuvre::StraightRoughRoad => Steer::Angle(0.0, 0.0),
+            Manoeuvre::External => (held, 0.0),
+            Manoeuvre::StraightRoughRoad => (0.0, 0.0),
             Manoeuvre::Step {
                 amplitude,
                 start,
                 rate,
-            } => {
-                let (a, r) = ramp(t, start, rate, amplitude);
-                Steer::Angle(a, r)
-            }
-            Manoeuvre::ConstantSteer { angle, .. } => {
-                let (a, r) = ramp(t, 0.0, angle.abs(), angle);
-                Steer::Angle(a, r)
+            } => ramp(t, start, rate, amplitude),
+            Manoeuvre::ConstantSteer { angle, .. } | Manoeuvre::SteeringRelease { angle, .. } => {
+                // Reached by a 1 s ramp (held before a release).
+                ramp(t, 0.0, angle.abs(), angle)
             }
             Manoeuvre::Sine {
                 amplitude,
@@ -172,17 +162,9 @@ impl Manoeuvre {
                 let w = 2.0 * std::f64::consts::PI * frequency;
                 let s = t - start;
                 if s <= 0.0 || s >= 1.0 / frequency {
-                    Steer::Angle(0.0, 0.0)
+                    (0.0, 0.0)
                 } else {
-                    Steer::Angle(amplitude * (w * s).sin(), amplitude * w * (w * s).cos())
-                }
-            }
-            Manoeuvre::SteeringRelease { angle, release, .. } => {
-                if t >= release {
-                    Steer::Released
-                } else {
-                    let (a, r) = ramp(t, 0.0, angle.abs(), angle);
-                    Steer::Angle(a, r)
+                    (amplitude * (w * s).sin(), amplitude * w * (w * s).cos())
                 }
             }
             Manoeuvre::ConstantRadius { radius, .. } => {
@@ -190,7 +172,7 @@ impl Manoeuvre {
                 // preview point is outside the circle.
                 let p = preview_point(view, 0.6);
                 let error = p[0].hypot(p[1] - radius) - radius;
-                Steer::Angle(pursuit(view, error, 0.6, 1.0), 0.0)
+                (pursuit(view, error, 0.6, 1.0), 0.0)
             }
             Manoeuvre::LaneChange {
                 course,
@@ -199,7 +181,7 @@ impl Manoeuvre {
             } => {
                 let p = preview_point(view, preview);
                 let error = course.reference(p[0]) - p[1];
-                Steer::Angle(pursuit(view, error, preview, gain), 0.0)
+                (pursuit(view, error, preview, gain), 0.0)
             }
         }
     }

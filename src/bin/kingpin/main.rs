@@ -2,6 +2,7 @@
 //! 2.0 Co-Simulation FMU through `fmi::import`.
 
 mod build_fmu;
+mod manoeuvre_report;
 mod plot;
 mod simulate;
 mod validation_report;

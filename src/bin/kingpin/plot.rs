@@ -83,9 +83,26 @@ const COLOURS: [RGBColor; 6] = [
 
 /// Write a line chart of `series` to `path` (SVG).
 pub fn line_chart(path: &Path, axes: &Axes<'_>, series: &[Series]) -> Result<()> {
+    panels(path, &[(axes, series)], (760, 440))
+}
+
+/// Write several charts stacked vertically into one SVG of `size` (width, height per panel).
+pub fn panels(path: &Path, charts: &[(&Axes<'_>, &[Series])], size: (u32, u32)) -> Result<()> {
     let err = |e: &dyn std::fmt::Display| anyhow!("{}: {e}", path.display());
-    let root = SVGBackend::new(path, (760, 440)).into_drawing_area();
+    let rows = charts.len().max(1);
+    let root = SVGBackend::new(path, (size.0, size.1 * rows as u32)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
+    for (area, (axes, series)) in root.split_evenly((rows, 1)).iter().zip(charts) {
+        draw(area, axes, series).map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+
+fn draw(area: &Area<'_>, axes: &Axes<'_>, series: &[Series]) -> Result<(), String> {
+    let err = |e: &dyn std::fmt::Display| e.to_string();
     let (x0, x1) = range(
         series.iter().flat_map(|s| s.points.iter().map(|p| p.0)),
         axes.log_x,
@@ -94,7 +111,7 @@ pub fn line_chart(path: &Path, axes: &Axes<'_>, series: &[Series]) -> Result<()>
         series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
         axes.log_y,
     );
-    let mut builder = ChartBuilder::on(&root);
+    let mut builder = ChartBuilder::on(area);
     builder
         .caption(axes.title, ("sans-serif", 18))
         .margin(12)
@@ -145,6 +162,5 @@ pub fn line_chart(path: &Path, axes: &Axes<'_>, series: &[Series]) -> Result<()>
         (true, false) => draw!(builder.build_cartesian_2d((x0..x1).log_scale(), y0..y1)),
         (false, true) => draw!(builder.build_cartesian_2d(x0..x1, (y0..y1).log_scale())),
     }
-    root.present().map_err(|e| err(&e))?;
     Ok(())
 }

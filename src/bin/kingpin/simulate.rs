@@ -1,5 +1,6 @@
 //! `kingpin simulate`: run an FMU through `fmi::import` with start values, an optional input table, and
-//! fixed communication steps, and write every output to CSV (units in the header).
+//! fixed communication steps; write every output to CSV (units in the header), and for kingpin's
+//! manoeuvres the ISO metrics (JSON) and a plot (SVG).
 
 use std::path::PathBuf;
 
@@ -14,6 +15,9 @@ pub struct Args {
     /// The FMU to simulate.
     #[arg(default_value = "target/fmu/kingpin.fmu")]
     fmu: PathBuf,
+    /// A built-in manoeuvre of the kingpin FMU (sets `manoeuvre` and its default stop time).
+    #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(kingpin::model::manoeuvres::NAMES))]
+    manoeuvre: Option<String>,
     /// Start values, e.g. `--set vehicle.speed=25 --set manoeuvre=external`.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
@@ -29,9 +33,37 @@ pub struct Args {
     /// Communication step in s (default: the FMU's DefaultExperiment).
     #[arg(long)]
     step: Option<f64>,
-    /// Output CSV (default: standard output).
+    /// Output CSV (default: standard output, unless --plot or --metrics is given).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// SVG with the time histories (for the lane change: also the path between the cones).
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// JSON with the metrics of the manoeuvre.
+    #[arg(long)]
+    metrics: Option<PathBuf>,
+}
+
+/// A finished run: the output names with units, and one row per communication point.
+pub struct Table {
+    /// Output names, in column order (time first is implicit).
+    pub names: Vec<String>,
+    /// Units, in column order.
+    pub units: Vec<String>,
+    /// Times, s.
+    pub time: Vec<f64>,
+    /// Rows of output values.
+    pub rows: Vec<Vec<f64>>,
+    /// Start values given with --set, by name, as numbers where they are numbers.
+    pub parameters: Vec<(String, f64)>,
+}
+
+impl Table {
+    /// The column of output `name`, if present.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let i = self.names.iter().position(|n| n == name)?;
+        Some(self.rows.iter().map(|r| r[i]).collect())
+    }
 }
 
 /// A value for `--set`, converted to the variable's type.
@@ -168,14 +200,62 @@ impl InputTable {
     }
 }
 
-/// Run the simulation.
+/// Run the simulation and write what was asked for.
 pub fn run(args: &Args) -> Result<()> {
+    let table = simulate(args)?;
+    if args.out.is_some() || (args.plot.is_none() && args.metrics.is_none()) {
+        let sink: Box<dyn std::io::Write> = match &args.out {
+            Some(p) => {
+                Box::new(std::fs::File::create(p).with_context(|| format!("{}", p.display()))?)
+            }
+            None => Box::new(std::io::stdout()),
+        };
+        let mut csv = csv::Writer::from_writer(sink);
+        let mut header = vec!["time [s]".to_string()];
+        header.extend(
+            table
+                .names
+                .iter()
+                .zip(&table.units)
+                .map(|(n, u)| format!("{n} [{u}]")),
+        );
+        csv.write_record(&header)?;
+        for (t, row) in table.time.iter().zip(&table.rows) {
+            let mut record = vec![format!("{t}")];
+            record.extend(row.iter().map(|v| format!("{v:e}")));
+            csv.write_record(&record)?;
+        }
+        csv.flush()?;
+    }
+    if let Some(path) = &args.metrics {
+        let metrics = crate::manoeuvre_report::metrics(args.manoeuvre.as_deref(), &table)?;
+        std::fs::write(path, serde_json::to_string_pretty(&metrics)?)
+            .with_context(|| format!("{}", path.display()))?;
+    }
+    if let Some(path) = &args.plot {
+        crate::manoeuvre_report::plot(args.manoeuvre.as_deref(), &table, path)?;
+    }
+    Ok(())
+}
+
+/// Run the FMU and collect every Real output at every communication point.
+pub fn simulate(args: &Args) -> Result<Table> {
     let fmu =
         Fmu::load(&args.fmu).with_context(|| format!("cannot load {}", args.fmu.display()))?;
     let md = fmu.model_description().clone();
     let de = md.default_experiment.clone().unwrap_or_default();
+    let manoeuvre_stop = args.manoeuvre.as_deref().and_then(|m| {
+        let i = kingpin::model::manoeuvres::NAMES
+            .iter()
+            .position(|n| *n == m)?;
+        Some(kingpin::model::manoeuvres::STOP_TIMES[i])
+    });
     let start = args.start_time.or(de.start_time).unwrap_or(0.0);
-    let stop = args.stop_time.or(de.stop_time).unwrap_or(start + 1.0);
+    let stop = args
+        .stop_time
+        .or(manoeuvre_stop)
+        .or(de.stop_time)
+        .unwrap_or(start + 1.0);
     let step = args.step.or(de.step_size).unwrap_or((stop - start) / 500.0);
     if !(step.is_finite() && step > 0.0 && stop.is_finite() && stop > start) {
         bail!(
@@ -183,17 +263,33 @@ pub fn run(args: &Args) -> Result<()> {
         );
     }
     let mut inst = fmu.instantiate("kingpin-simulate", false)?;
-    let starts: Vec<Start> = args
-        .set
+    let mut assignments: Vec<String> = args
+        .manoeuvre
+        .iter()
+        .map(|m| format!("manoeuvre={m}"))
+        .collect();
+    assignments.extend(args.set.iter().cloned());
+    let starts: Vec<Start> = assignments
         .iter()
         .map(|a| parse_start(&md, &inst, a))
         .collect::<Result<_>>()?;
+    let parameters = assignments
+        .iter()
+        .filter_map(|a| {
+            a.split_once('=').and_then(|(n, v)| {
+                v.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .map(|v| (n.trim().to_string(), v))
+            })
+        })
+        .collect();
     let inputs = args
         .input
         .as_ref()
         .map(|p| InputTable::read(p, &inst))
         .transpose()?;
-    let outputs: Vec<(u32, String)> = md
+    let outputs: Vec<(u32, String, String)> = md
         .model_variables
         .variables
         .iter()
@@ -206,7 +302,11 @@ pub fn run(args: &Args) -> Result<()> {
                 .as_ref()
                 .and_then(|r| r.unit.clone())
                 .unwrap_or_else(|| "1".into());
-            (v.value_reference, format!("{} [{unit}]", v.name))
+            (
+                v.value_reference,
+                v.name.clone(),
+                if unit.is_empty() { "1".into() } else { unit },
+            )
         })
         .collect();
     let vrs: Vec<u32> = outputs.iter().map(|o| o.0).collect();
@@ -221,26 +321,25 @@ pub fn run(args: &Args) -> Result<()> {
     }
     inst.exit_initialization_mode()?;
 
-    let sink: Box<dyn std::io::Write> = match &args.out {
-        Some(p) => Box::new(std::fs::File::create(p).with_context(|| format!("{}", p.display()))?),
-        None => Box::new(std::io::stdout()),
+    let mut table = Table {
+        names: outputs.iter().map(|o| o.1.clone()).collect(),
+        units: outputs.iter().map(|o| o.2.clone()).collect(),
+        time: Vec::new(),
+        rows: Vec::new(),
+        parameters,
     };
-    let mut csv = csv::Writer::from_writer(sink);
-    let mut header = vec!["time [s]".to_string()];
-    header.extend(outputs.iter().map(|o| o.1.clone()));
-    csv.write_record(&header)?;
     let mut values = vec![0.0; vrs.len()];
-    let record =
-        |csv: &mut csv::Writer<Box<dyn std::io::Write>>, t: f64, values: &[f64]| -> Result<()> {
-            let mut row = vec![format!("{t}")];
-            row.extend(values.iter().map(|v| format!("{v:e}")));
-            csv.write_record(&row)?;
-            Ok(())
-        };
     inst.get_real(&vrs, &mut values)?;
-    record(&mut csv, start, &values)?;
+    table.time.push(start);
+    table.rows.push(values.clone());
     // Communication points as start + n·h: no accumulated rounding, the same grid FMPy uses.
     let n = ((stop - start) / step - 1e-9).ceil() as u64;
+    let progress = indicatif::ProgressBar::new(n).with_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} simulating [{bar:30}] {percent}% t = {msg} s, ETA {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
     for k in 0..n {
         let t = start + k as f64 * step;
         let h = (start + (k + 1) as f64 * step).min(stop) - t;
@@ -252,8 +351,8 @@ pub fn run(args: &Args) -> Result<()> {
             StepOutcome::Discarded {
                 last_successful_time,
             } => {
+                progress.finish_and_clear();
                 let why: Vec<String> = inst.take_log().into_iter().map(|m| m.message).collect();
-                csv.flush()?;
                 bail!(
                     "the FMU stopped at t = {last_successful_time} s: {}",
                     why.join("; ")
@@ -261,9 +360,14 @@ pub fn run(args: &Args) -> Result<()> {
             }
         }
         inst.get_real(&vrs, &mut values)?;
-        record(&mut csv, t + h, &values)?;
+        table.time.push(t + h);
+        table.rows.push(values.clone());
+        if k % 256 == 0 {
+            progress.set_position(k);
+            progress.set_message(format!("{:.1}", t + h));
+        }
     }
-    csv.flush()?;
+    progress.finish_and_clear();
     inst.terminate()?;
-    Ok(())
+    Ok(table)
 }
