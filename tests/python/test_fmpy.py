@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
@@ -127,3 +128,35 @@ def test_more_caster_gives_a_larger_returning_moment(fmu):
     more = hold_torque(**{"steering.caster": math.radians(6.0), "steering.caster_trail": 0.045})
     assert base > 0, "a left turn needs a positive holding torque"
     assert more > 1.2 * base, (base, more)
+
+
+MANOEUVRES = [
+    (2, "iso4138_constant_radius", 90.0),
+    (3, "iso4138_constant_steer", 80.0),
+    (4, "iso7401_step", 6.0),
+    (5, "iso7401_sine", 5.0),
+    (6, "iso3888_1_double_lane_change", 9.0),
+    (7, "steering_release", 8.0),
+    (8, "straight_rough_road", 10.0),
+    (1, "external", 10.0),
+]
+KEY_OUTPUTS = ["handling.yaw_rate", "handling.lateral_acceleration", "handling.roll_angle", "steering.wheel_angle_applied",
+               "path.x", "path.y", "body.heave_acceleration", "dlc.cones_hit", "ride.sprung_accel_rms"]
+
+
+@pytest.mark.parametrize("value,name,stop", MANOEUVRES)
+def test_every_manoeuvre_in_fmpy_equals_kingpin_simulate(fmu, kingpin_bin, tmp_path, value, name, stop):
+    fmpy_csv = tmp_path / "fmpy.csv"
+    out = subprocess.run([FMPY, "simulate", fmu, "--start-values", "manoeuvre", str(value), "--stop-time", str(stop),
+                          "--output-interval", "0.01", "--output-file", str(fmpy_csv)], capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    ours_csv = tmp_path / "ours.csv"
+    subprocess.run([kingpin_bin, "simulate", fmu, "--manoeuvre", name, "--step", "0.01", "--out", str(ours_csv)], check=True)
+    theirs = list(csv.DictReader(open(fmpy_csv)))
+    ours = list(csv.reader(open(ours_csv)))
+    header = [h.split(" [")[0] for h in ours[0]]
+    body = np.array(ours[1:], dtype=float)
+    assert len(body) == len(theirs), (len(body), len(theirs))
+    for key in KEY_OUTPUTS:
+        fmpy_values = np.array([float(r[key]) for r in theirs])
+        np.testing.assert_allclose(body[:, header.index(key)], fmpy_values, rtol=1e-9, atol=1e-9, err_msg=f"{name}: {key}")

@@ -173,6 +173,10 @@ pub fn plot(manoeuvre: Option<&str>, table: &Table, path: &Path) -> Result<()> {
         log_x: false,
         log_y: false,
     };
+    let axes_steer_plain = Axes {
+        title: "Steering",
+        ..axes_steer
+    };
     let axes_yaw = Axes {
         title: "Yaw rate",
         x: "time [s]",
@@ -243,6 +247,7 @@ pub fn plot(manoeuvre: Option<&str>, table: &Table, path: &Path) -> Result<()> {
                     style: Style::Points,
                 },
             ];
+            charts[0].0 = &axes_steer_plain;
             charts.insert(0, (&axes_path, &path_series));
         }
         _ => {}
