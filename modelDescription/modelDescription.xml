@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{4e582f6d-ab26-f1c6-1810-087418578574}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T11:33:06Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{c07e247a-665c-4bfd-9e93-7321586d8670}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T11:36:29Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -69,14 +69,14 @@
   <TypeDefinitions>
     <SimpleType name="Manoeuvre">
       <Enumeration>
-        <Item name="external" value="1" description="Steering from the input steering.wheel_angle (or steering.torque); speed from vehicle.speed"/>
-        <Item name="iso4138_constant_radius" value="2" description="ISO 4138 constant radius: preview driver on a left circle of manoeuvre.radius, slow speed ramp"/>
-        <Item name="iso4138_constant_steer" value="3" description="ISO 4138 constant steering-wheel angle, slow speed ramp"/>
-        <Item name="iso7401_step" value="4" description="ISO 7401 step steer at vehicle.speed (t0 at 50 % of the ramp)"/>
-        <Item name="iso7401_sine" value="5" description="ISO 7401 one period of a sine at manoeuvre.sine_frequency"/>
-        <Item name="iso3888_1_double_lane_change" value="6" description="ISO 3888-1 double lane change with the preview driver; cones counted"/>
-        <Item name="steering_release" value="7" description="Returnability: hold manoeuvre.release_angle at low speed, release at manoeuvre.release_time"/>
-        <Item name="straight_rough_road" value="8" description="Straight ahead on the ISO 8608 road of road.class"/>
+        <Item name="external" value="1" description="Steering from the input steering.wheel_angle (or steering.torque); speed from vehicle.speed; default stop time 10 s"/>
+        <Item name="iso4138_constant_radius" value="2" description="ISO 4138 constant radius: preview driver on a left circle of manoeuvre.radius, slow speed ramp; default stop time 90 s"/>
+        <Item name="iso4138_constant_steer" value="3" description="ISO 4138 constant steering-wheel angle, slow speed ramp; default stop time 80 s"/>
+        <Item name="iso7401_step" value="4" description="ISO 7401 step steer at vehicle.speed (t0 at 50 % of the ramp); default stop time 6 s"/>
+        <Item name="iso7401_sine" value="5" description="ISO 7401 one period of a sine at manoeuvre.sine_frequency; default stop time 5 s"/>
+        <Item name="iso3888_1_double_lane_change" value="6" description="ISO 3888-1 double lane change with the preview driver; cones counted; default stop time 9 s"/>
+        <Item name="steering_release" value="7" description="Returnability: hold manoeuvre.release_angle at low speed, release at manoeuvre.release_time; default stop time 8 s"/>
+        <Item name="straight_rough_road" value="8" description="Straight ahead on the ISO 8608 road of road.class; default stop time 10 s"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SteeringControl">

@@ -185,3 +185,36 @@ fn ride_rms_rises_with_road_class_and_with_damping_beyond_the_optimum() {
     // Quadrupling the front damping is beyond the comfort optimum: the body is shaken harder.
     assert!(rms("C", 4.0 * c) > cc, "harder damping must raise the RMS");
 }
+
+#[test]
+fn unknown_names_and_bad_values_give_clear_errors() {
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .arg("simulate")
+            .arg(common::fmu_path())
+            .args(args)
+            .output()
+            .expect("run");
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let (code, err) = run(&["--set", "vehicle.mas=1300"]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("unknown variable \"vehicle.mas\"") && err.contains("vehicle.mass"),
+        "{err}"
+    );
+    let (code, err) = run(&["--set", "vehicle.mass=-3"]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("vehicle.mass: -3 kg is below its minimum 300 kg"),
+        "{err}"
+    );
+    let (code, err) = run(&["--set", "road.class=Z"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("\"Z\" is not one of A, B, C"), "{err}");
+    let (code, _) = run(&["--manoeuvre", "moose_test"]);
+    assert_eq!(code, Some(2), "clap rejects an unknown manoeuvre");
+}

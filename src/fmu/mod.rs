@@ -74,16 +74,33 @@ pub fn model_info() -> ModelInfo {
         version: env!("CARGO_PKG_VERSION").into(),
         generation_tool: format!("kingpin {}", env!("CARGO_PKG_VERSION")),
         units: units(),
-        enumerations: ENUMERATIONS
-            .iter()
-            .map(|(name, items)| EnumerationType {
+        enumerations: std::iter::once(manoeuvre_enumeration())
+            .chain(ENUMERATIONS.iter().map(|(name, items)| EnumerationType {
                 name: (*name).into(),
                 items: items.iter().map(|(v, n, d)| ((*n).to_string(), *v, (*d).to_string())).collect(),
-            })
+            }))
             .collect(),
         log_categories: Vec::new(),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 5.0, step_size: 0.01, tolerance: 1e-6 },
         variables,
+    }
+}
+
+/// The `Manoeuvre` enumeration: items 1… in the order of `model::manoeuvres::NAMES`, each with its
+/// description and default stop time.
+fn manoeuvre_enumeration() -> EnumerationType {
+    use crate::model::manoeuvres::{DESCRIPTIONS, NAMES, STOP_TIMES};
+    EnumerationType {
+        name: "Manoeuvre".into(),
+        items: (0..NAMES.len())
+            .map(|i| {
+                (
+                    NAMES[i].to_string(),
+                    i as i32 + 1,
+                    format!("{}; default stop time {} s", DESCRIPTIONS[i], STOP_TIMES[i]),
+                )
+            })
+            .collect(),
     }
 }
 

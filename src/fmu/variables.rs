@@ -295,53 +295,8 @@ integers! {
 /// One Enumeration item: (value, name, description).
 pub type Item = (i32, &'static str, &'static str);
 
-/// The Enumeration types: (name, items).
-pub const ENUMERATIONS: [(&str, &[Item]); 5] = [
-    (
-        "Manoeuvre",
-        &[
-            (
-                1,
-                "external",
-                "Steering from the input steering.wheel_angle (or steering.torque); speed from vehicle.speed",
-            ),
-            (
-                2,
-                "iso4138_constant_radius",
-                "ISO 4138 constant radius: preview driver on a left circle of manoeuvre.radius, slow speed ramp",
-            ),
-            (
-                3,
-                "iso4138_constant_steer",
-                "ISO 4138 constant steering-wheel angle, slow speed ramp",
-            ),
-            (
-                4,
-                "iso7401_step",
-                "ISO 7401 step steer at vehicle.speed (t0 at 50 % of the ramp)",
-            ),
-            (
-                5,
-                "iso7401_sine",
-                "ISO 7401 one period of a sine at manoeuvre.sine_frequency",
-            ),
-            (
-                6,
-                "iso3888_1_double_lane_change",
-                "ISO 3888-1 double lane change with the preview driver; cones counted",
-            ),
-            (
-                7,
-                "steering_release",
-                "Returnability: hold manoeuvre.release_angle at low speed, release at manoeuvre.release_time",
-            ),
-            (
-                8,
-                "straight_rough_road",
-                "Straight ahead on the ISO 8608 road of road.class",
-            ),
-        ],
-    ),
+/// The Enumeration types other than `Manoeuvre` (built from `model::manoeuvres`): (name, items).
+pub const ENUMERATIONS: [(&str, &[Item]); 4] = [
     (
         "SteeringControl",
         &[
