@@ -3,6 +3,7 @@
 
 mod build_fmu;
 mod manoeuvre_report;
+mod optimise;
 mod plot;
 mod simulate;
 mod validation_report;
@@ -38,6 +39,8 @@ enum Command {
     Describe,
     /// Simulate an FMU (default: target/fmu/kingpin.fmu) and write the outputs as CSV.
     Simulate(simulate::Args),
+    /// Run NSGA-II (today on a benchmark problem: --problem zdt1 … dtlz2).
+    Optimise(optimise::run::Args),
     /// Compare the model with its independent oracles and write a Markdown report with SVG plots.
     ValidationReport {
         /// Output folder.
@@ -53,6 +56,7 @@ fn main() -> ExitCode {
         Command::Describe => build_fmu::describe(),
         Command::Simulate(args) => simulate::run(&args),
         Command::ValidationReport { out } => validation_report::run(&out),
+        Command::Optimise(args) => optimise::run::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
