@@ -88,6 +88,14 @@ pub struct StepMetrics {
     pub tb: f64,
 }
 
+/// t0 of a step: when the steering reaches 50 % of its final value.
+pub fn t0(t: &[f64], steering: &[f64]) -> Option<f64> {
+    let last = *steering.last()?;
+    (last != 0.0)
+        .then(|| first_crossing(t, steering, 0.5 * last, 1, last.signum()))
+        .flatten()
+}
+
 /// Metrics of a step-steer run from its time histories.
 pub fn step(
     t: &[f64],

@@ -3,7 +3,13 @@
 //! algorithm, operators, indicators.
 
 pub mod benchmarks;
+pub mod fmu_study;
 pub mod hypervolume;
 pub mod nsga2;
 pub mod problem;
 pub mod run;
+pub mod sampling;
+pub mod statistics;
+pub mod study;
+pub mod study_run;
+pub mod units;

@@ -1,6 +1,6 @@
-//! `kingpin optimise --problem NAME`: NSGA-II on a benchmark problem, with the hypervolume per
-//! generation and the final front written to an output folder. (The FMU study is the next step of
-//! issue 5; see the README.)
+//! `kingpin optimise [STUDY.toml]` (the embedded default study without one) or `--problem NAME` (a
+//! benchmark): NSGA-II with the hypervolume per generation, the front and every evaluation written to
+//! an output folder.
 
 use std::path::PathBuf;
 
@@ -15,18 +15,26 @@ use super::problem::Problem;
 /// Arguments of `kingpin optimise`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Benchmark problem: zdt1, zdt2, zdt3, zdt4, zdt6 or dtlz2.
+    /// Study file (TOML); without it and without --problem, the embedded default study.
+    study: Option<PathBuf>,
+    /// Benchmark problem instead of a study: zdt1, zdt2, zdt3, zdt4, zdt6 or dtlz2.
     #[arg(long)]
-    problem: String,
-    /// Random seed (every random choice flows from it).
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Population size (a multiple of 4).
-    #[arg(long, default_value_t = 100)]
-    population: usize,
-    /// Generations.
-    #[arg(long, default_value_t = 250)]
-    generations: usize,
+    problem: Option<String>,
+    /// Random seed (default: the study's; 1 for benchmarks). Every random choice flows from it.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Population size (a multiple of 4; default: the study's, 100 for benchmarks).
+    #[arg(long)]
+    population: Option<usize>,
+    /// Generations (default: the study's, 250 for benchmarks).
+    #[arg(long)]
+    generations: Option<usize>,
+    /// Worker threads, each with its own FMU instance (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// `paper`: the full-size study (population 100, 100 generations, 32 samples, 256 for validation).
+    #[arg(long)]
+    budget: Option<String>,
     /// Output folder (pareto.csv, summary.json).
     #[arg(long, default_value = "target/optimise")]
     out: PathBuf,
@@ -66,28 +74,42 @@ pub fn benchmark(benchmark: Benchmark, settings: Settings, seed: u64) -> Result<
 
 /// The command.
 pub fn run(args: &Args) -> Result<()> {
-    let kind = Benchmark::parse(&args.problem).ok_or_else(|| {
+    match &args.problem {
+        Some(name) => run_benchmark(args, name),
+        None => super::study_run::run(
+            args.study.as_deref(),
+            args.seed,
+            args.population,
+            args.generations,
+            args.threads,
+            args.budget.as_deref(),
+            &args.out,
+        ),
+    }
+}
+
+fn run_benchmark(args: &Args, name: &str) -> Result<()> {
+    let kind = Benchmark::parse(name).ok_or_else(|| {
         let names: Vec<&str> = Benchmark::ALL.iter().map(|b| b.name()).collect();
         anyhow!(
-            "--problem {}: not a benchmark; choose one of {}",
-            args.problem,
+            "--problem {name}: not a benchmark; choose one of {}",
             names.join(", ")
         )
     })?;
     let settings = Settings {
-        population: args.population,
-        generations: args.generations,
+        population: args.population.unwrap_or(100),
+        generations: args.generations.unwrap_or(250),
         ..Settings::default()
     };
+    let seed = args.seed.unwrap_or(1);
     println!(
-        "NSGA-II on {} (N = {}, {} generations), seed {}",
+        "NSGA-II on {} (N = {}, {} generations), seed {seed}",
         kind.name(),
         settings.population,
-        settings.generations,
-        args.seed
+        settings.generations
     );
     let started = std::time::Instant::now();
-    let outcome = benchmark(kind, settings, args.seed).map_err(anyhow::Error::msg)?;
+    let outcome = benchmark(kind, settings, seed).map_err(anyhow::Error::msg)?;
     let seconds = started.elapsed().as_secs_f64();
     let hv = outcome.hypervolume.last().copied().unwrap_or(0.0);
     std::fs::create_dir_all(&args.out).with_context(|| format!("{}", args.out.display()))?;
@@ -115,7 +137,7 @@ pub fn run(args: &Args) -> Result<()> {
     }
     csv.flush()?;
     let summary = json!({
-        "problem": kind.problem().name(), "seed": args.seed, "population": settings.population, "generations": settings.generations,
+        "problem": kind.problem().name(), "seed": seed, "population": settings.population, "generations": settings.generations,
         "crossover": {"probability": settings.crossover_probability, "eta": settings.crossover_eta},
         "mutation": {"probability_per_variable": settings.mutation_probability.unwrap_or(1.0 / n.max(1) as f64), "eta": settings.mutation_eta},
         "reference_point": vec![1.1; m], "hypervolume": hv, "true_front_hypervolume": kind.true_hypervolume(),

@@ -1,0 +1,182 @@
+//! `kingpin optimise` on FMU studies end to end (issue 5 acceptance): study errors name the field and
+//! exit with code 2 before any simulation; the same seed gives byte-identical `pareto.csv` with 1 and
+//! 2 threads; a design that makes the FMU diverge is recorded infeasible with its reason and the run
+//! completes; every output file is written.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use std::path::PathBuf;
+
+fn study(body: &str) -> String {
+    format!(
+        "fmu = \"{}\"\nseed = 7\n{body}",
+        common::fmu_path().display()
+    )
+}
+
+const SMALL: &str = r#"
+[nsga2]
+population = 8
+generations = 3
+[sampling]
+method = "lhs"
+samples = 3
+validation_samples = 4
+[[design]]
+name = "steering.caster"
+min = "0 deg"
+max = "6 deg"
+[[design]]
+name = "suspension.front.strut_damping"
+min = 1500
+max = 5000
+[[uncertain]]
+name = "steering.caster"
+normal = { sd = "0.25 deg" }
+[[uncertain]]
+name = "vehicle.mass"
+uniform = { min = 1200, max = 1300 }
+[[load_case]]
+name = "step"
+manoeuvre = "iso7401_step"
+stop_time = 2.5
+[[objective]]
+load_case = "step"
+output = "handling.yaw_rate"
+reduce = "response_time"
+statistic = "mean"
+[[objective]]
+load_case = "step"
+output = "steering.wheel_torque"
+reduce = "final"
+statistic = "mean+1std"
+sense = "max"
+[[constraint]]
+load_case = "step"
+output = "handling.roll_angle"
+reduce = "max_abs"
+statistic = { probability_above = 0.2 }
+max = 0.5
+"#;
+
+fn run(name: &str, text: &str, extra: &[&str]) -> (Option<i32>, String, PathBuf) {
+    let dir = std::env::temp_dir().join(format!("kingpin-opt-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let file = dir.join("study.toml");
+    std::fs::write(&file, text).expect("write study");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .args(extra)
+        .output()
+        .expect("run kingpin optimise");
+    (
+        out.status.code(),
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        ),
+        dir.join("out"),
+    )
+}
+
+#[test]
+fn bad_studies_fail_before_any_simulation_naming_the_field() {
+    for (name, text, needle) in [
+        (
+            "unknown",
+            study(&SMALL.replace("name = \"vehicle.mass\"", "name = \"vehicle.mas\"")),
+            "uncertain[1].name: the FMU has no variable \"vehicle.mas\"; did you mean vehicle.mass",
+        ),
+        (
+            "missing",
+            study(&SMALL.replace("stop_time = 2.5\n", "")),
+            "missing field `stop_time`",
+        ),
+        (
+            "minmax",
+            study(&SMALL.replace("min = 1500\nmax = 5000", "min = 5000\nmax = 1500")),
+            "design[1] (suspension.front.strut_damping): min 5000 is not below max 1500",
+        ),
+        (
+            "unit",
+            study(&SMALL.replace("\"6 deg\"", "\"6 furlong\"")),
+            "unknown unit \"furlong\"",
+        ),
+        (
+            "field",
+            study(&format!("{SMALL}\n[extra]\nx = 1\n")),
+            "unknown field `extra`",
+        ),
+    ] {
+        let (code, text, out) = run(name, &text, &[]);
+        assert_eq!(code, Some(2), "{name}: {text}");
+        assert!(
+            text.contains(needle),
+            "{name}: expected {needle:?} in\n{text}"
+        );
+        assert!(!out.exists(), "{name}: nothing may be written");
+    }
+}
+
+#[test]
+fn same_seed_same_front_with_one_and_two_threads_and_all_outputs() {
+    let text = study(SMALL);
+    let (c1, t1, o1) = run("t1", &text, &["--threads", "1"]);
+    let (c2, t2, o2) = run("t2", &text, &["--threads", "2"]);
+    assert_eq!((c1, c2), (Some(0), Some(0)), "{t1}\n{t2}");
+    assert!(t1.contains("seed 7"), "the seed is printed: {t1}");
+    let a = std::fs::read(o1.join("pareto.csv")).expect("pareto.csv");
+    let b = std::fs::read(o2.join("pareto.csv")).expect("pareto.csv");
+    assert!(!a.is_empty());
+    assert_eq!(a, b, "byte-identical pareto.csv with 1 and 2 threads");
+    for f in [
+        "evaluations.csv",
+        "summary.json",
+        "pareto.svg",
+        "convergence.svg",
+    ] {
+        assert!(
+            o1.join(f).metadata().is_ok_and(|m| m.len() > 100),
+            "{f} written"
+        );
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(o1.join("summary.json")).expect("summary"))
+            .expect("json");
+    assert_eq!(
+        summary["hypervolume_per_generation"]
+            .as_array()
+            .map(Vec::len),
+        Some(3)
+    );
+    assert!(
+        summary["validation"]["front_objectives_validation"]
+            .as_array()
+            .is_some_and(|v| !v.is_empty())
+    );
+}
+
+#[test]
+fn diverging_designs_are_infeasible_with_their_reason_and_the_run_completes() {
+    // Rear tyres far softer than the front make the car spin in the step at 80 km/h for part of the
+    // range of this design variable.
+    let text = study(&SMALL.replace(
+        "[[design]]\nname = \"suspension.front.strut_damping\"\nmin = 1500\nmax = 5000",
+        "[[design]]\nname = \"tyre.rear.cornering_stiffness\"\nmin = 2000\nmax = 60000",
+    ));
+    let (code, out_text, out) = run("diverge", &text, &["--generations", "2"]);
+    assert_eq!(code, Some(0), "{out_text}");
+    let evaluations = std::fs::read_to_string(out.join("evaluations.csv")).expect("evaluations");
+    assert!(
+        evaluations.contains("stopped at t ="),
+        "a failure reason is recorded:\n{}",
+        &evaluations[..evaluations.len().min(2000)]
+    );
+}
