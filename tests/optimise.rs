@@ -180,3 +180,72 @@ fn diverging_designs_are_infeasible_with_their_reason_and_the_run_completes() {
         &evaluations[..evaluations.len().min(2000)]
     );
 }
+
+#[test]
+fn killed_and_resumed_run_ends_byte_identical_to_an_uninterrupted_one() {
+    let text = study(
+        &SMALL
+            .replace("generations = 3", "generations = 30")
+            .replace("samples = 3", "samples = 2"),
+    );
+    let (code, log, whole) = run("whole", &text, &[]);
+    assert_eq!(code, Some(0), "{log}");
+    // The same run, killed with SIGKILL once its checkpoint has reached generation 5, then resumed.
+    let dir = std::env::temp_dir().join(format!("kingpin-opt-{}-killed", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let file = dir.join("study.toml");
+    std::fs::write(&file, &text).expect("study");
+    let out = dir.join("out");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawn");
+    let checkpoint = out.join("checkpoint.json");
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    loop {
+        let generation = std::fs::read(&checkpoint)
+            .ok()
+            .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
+            .and_then(|v| v["algorithm"]["generation"].as_u64())
+            .unwrap_or(0);
+        if generation >= 5 {
+            break;
+        }
+        assert!(
+            child.try_wait().expect("wait").is_none(),
+            "the run finished before it could be killed"
+        );
+        assert!(std::time::Instant::now() < deadline, "no checkpoint");
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    child.kill().expect("SIGKILL");
+    let _ = child.wait();
+    assert!(!out.join("pareto.csv").exists(), "killed before the end");
+    let resumed = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .arg("--resume")
+        .output()
+        .expect("resume");
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    assert!(String::from_utf8_lossy(&resumed.stdout).contains("resuming after generation"));
+    for f in ["pareto.csv", "evaluations.csv"] {
+        assert_eq!(
+            std::fs::read(out.join(f)).expect(f),
+            std::fs::read(whole.join(f)).expect(f),
+            "{f} differs after kill and resume"
+        );
+    }
+}

@@ -513,6 +513,18 @@ impl FmuStudy {
     }
 }
 
+impl FmuStudy {
+    /// Batches evaluated so far (the common-random-number stream counter), for checkpoints.
+    pub fn batches(&self) -> u64 {
+        self.batch.load(Ordering::Relaxed)
+    }
+
+    /// Continue the stream counter of a resumed run.
+    pub fn set_batches(&self, n: u64) {
+        self.batch.store(n, Ordering::Relaxed);
+    }
+}
+
 impl Problem for FmuStudy {
     fn name(&self) -> &str {
         "fmu-study"

@@ -142,6 +142,55 @@ pub fn crowding(front: &[&Evaluation]) -> Vec<f64> {
     distance.iter().map(|d| d / m.max(1) as f64).collect()
 }
 
+/// An individual with every float as its bit pattern (bit-exact, and JSON cannot hold the infinities
+/// of failed designs).
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct Saved {
+    x: Vec<u64>,
+    objectives: Vec<u64>,
+    violation: u64,
+    failure: Option<String>,
+    rank: usize,
+    crowding: u64,
+}
+
+impl Saved {
+    fn from(i: &Individual) -> Saved {
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect();
+        Saved {
+            x: bits(&i.x),
+            objectives: bits(&i.eval.objectives),
+            violation: i.eval.violation.to_bits(),
+            failure: i.eval.failure.clone(),
+            rank: i.rank,
+            crowding: i.crowding.to_bits(),
+        }
+    }
+
+    fn into_individual(self) -> Individual {
+        let floats = |v: Vec<u64>| v.into_iter().map(f64::from_bits).collect();
+        Individual {
+            x: floats(self.x),
+            eval: Evaluation {
+                objectives: floats(self.objectives),
+                violation: f64::from_bits(self.violation),
+                failure: self.failure,
+            },
+            rank: self.rank,
+            crowding: f64::from_bits(self.crowding),
+        }
+    }
+}
+
+/// The state of a run between generations.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct Checkpoint {
+    /// Generations done.
+    pub generation: usize,
+    rng: Xoshiro256PlusPlus,
+    population: Vec<Saved>,
+}
+
 /// The running algorithm: population, generation count and random stream.
 pub struct Nsga2 {
     settings: Settings,
@@ -356,12 +405,47 @@ impl Nsga2 {
     }
 
     /// Run to the configured number of generations, calling `after` after each one (the initial
-    /// population included).
-    pub fn run(&mut self, problem: &dyn Problem, mut after: impl FnMut(&Nsga2)) {
-        after(self);
+    /// population included, unless `skip_first`: a resumed run has reported it already); `after`
+    /// returning false stops the run there.
+    pub fn run(
+        &mut self,
+        problem: &dyn Problem,
+        skip_first: bool,
+        mut after: impl FnMut(&Nsga2) -> bool,
+    ) {
+        if !skip_first && !after(self) {
+            return;
+        }
         while self.generation < self.settings.generations {
             self.step(problem);
-            after(self);
+            if !after(self) {
+                return;
+            }
+        }
+    }
+
+    /// Everything needed to continue this run exactly: the population, the generation and the
+    /// random stream's state.
+    pub fn checkpoint(&self) -> Checkpoint {
+        Checkpoint {
+            generation: self.generation,
+            rng: self.rng.clone(),
+            population: self.population.iter().map(Saved::from).collect(),
+        }
+    }
+
+    /// Continue from `checkpoint` (made with the same problem and settings).
+    pub fn resume(problem: &dyn Problem, settings: Settings, checkpoint: Checkpoint) -> Nsga2 {
+        Nsga2 {
+            settings,
+            bounds: problem.bounds().to_vec(),
+            rng: checkpoint.rng,
+            population: checkpoint
+                .population
+                .into_iter()
+                .map(Saved::into_individual)
+                .collect(),
+            generation: checkpoint.generation,
         }
     }
 
@@ -447,7 +531,7 @@ mod tests {
         };
         let run = |seed| {
             let mut a = Nsga2::new(&problem, settings, seed).unwrap_or_else(|e| panic!("{e}"));
-            a.run(&problem, |_| {});
+            a.run(&problem, false, |_| true);
             a.population
                 .iter()
                 .flat_map(|i| i.x.clone())
@@ -457,12 +541,13 @@ mod tests {
         assert_eq!(run(3), run(3));
         assert_ne!(run(3), run(4));
         let mut a = Nsga2::new(&problem, settings, 1).unwrap_or_else(|e| panic!("{e}"));
-        a.run(&problem, |alg| {
+        a.run(&problem, false, |alg| {
             for ind in &alg.population {
                 for (v, (lo, hi)) in ind.x.iter().zip(problem.bounds()) {
                     assert!(v >= lo && v <= hi);
                 }
             }
+            true
         });
         assert!(
             Nsga2::new(

@@ -32,6 +32,9 @@ pub struct Args {
     /// Worker threads, each with its own FMU instance (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
+    /// Continue the run whose checkpoint is in the output folder (same study and settings).
+    #[arg(long)]
+    resume: bool,
     /// `paper`: the full-size study (population 100, 100 generations, 32 samples, 256 for validation).
     #[arg(long)]
     budget: Option<String>,
@@ -56,13 +59,14 @@ pub fn benchmark(benchmark: Benchmark, settings: Settings, seed: u64) -> Result<
     let reference = vec![1.1; problem.objectives()];
     let mut algorithm = Nsga2::new(&problem, settings, seed)?;
     let mut history = Vec::with_capacity(settings.generations);
-    algorithm.run(&problem, |a| {
+    algorithm.run(&problem, false, |a| {
         let front: Vec<Vec<f64>> = a
             .front()
             .iter()
             .map(|i| i.eval.objectives.clone())
             .collect();
         history.push(hypervolume(&front, &reference));
+        true
     });
     let front = algorithm.front();
     Ok(Outcome {
@@ -76,15 +80,16 @@ pub fn benchmark(benchmark: Benchmark, settings: Settings, seed: u64) -> Result<
 pub fn run(args: &Args) -> Result<()> {
     match &args.problem {
         Some(name) => run_benchmark(args, name),
-        None => super::study_run::run(
-            args.study.as_deref(),
-            args.seed,
-            args.population,
-            args.generations,
-            args.threads,
-            args.budget.as_deref(),
-            &args.out,
-        ),
+        None => super::study_run::run(&super::study_run::Options {
+            path: args.study.as_deref(),
+            seed: args.seed,
+            population: args.population,
+            generations: args.generations,
+            threads: args.threads,
+            budget: args.budget.as_deref(),
+            out: &args.out,
+            resume: args.resume,
+        }),
     }
 }
 

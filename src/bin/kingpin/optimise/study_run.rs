@@ -3,6 +3,7 @@
 //! `evaluations.csv`, `summary.json`, `pareto.svg` and `convergence.svg`.
 
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::{Context, Result, anyhow, bail};
 use fmi::import::Fmu;
@@ -17,17 +18,67 @@ use crate::plot::{Axes, Series, Style, panels};
 /// The embedded default study (the README's main command runs it).
 pub const DEFAULT_STUDY: &str = include_str!("default_study.toml");
 
+/// What `kingpin optimise` was asked to do with a study.
+pub struct Options<'a> {
+    /// Study file (None: the default study).
+    pub path: Option<&'a Path>,
+    /// Seed override.
+    pub seed: Option<u64>,
+    /// Population override.
+    pub population: Option<usize>,
+    /// Generations override.
+    pub generations: Option<usize>,
+    /// Worker threads (None: all cores).
+    pub threads: Option<usize>,
+    /// `paper` for the full-size study.
+    pub budget: Option<&'a str>,
+    /// Output folder (also holds the checkpoint).
+    pub out: &'a Path,
+    /// Continue from the checkpoint in `out`.
+    pub resume: bool,
+}
+
+/// Set by SIGINT; the run stops after the generation in progress, once its checkpoint is written.
+static STOP: AtomicBool = AtomicBool::new(false);
+
+extern "C" fn on_interrupt(_signal: libc::c_int) {
+    STOP.store(true, Ordering::SeqCst);
+}
+
+/// A population member with floats as bit patterns (exact, and JSON cannot hold infinities).
+type SavedEvaluation = (usize, Vec<u64>, Vec<u64>, u64, Option<String>);
+
+/// Everything a resumed run needs to end exactly where an uninterrupted one would.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct RunState {
+    /// Hash of the study text and the settings in force: a checkpoint only resumes its own run.
+    fingerprint: u64,
+    algorithm: super::nsga2::Checkpoint,
+    batches: u64,
+    history: Vec<u64>,
+    reference: Option<Vec<u64>>,
+    evaluations: Vec<SavedEvaluation>,
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+fn floats(v: &[u64]) -> Vec<f64> {
+    v.iter().map(|x| f64::from_bits(*x)).collect()
+}
+
+/// Write `bytes` to `path` atomically (a killed run never leaves a half-written checkpoint).
+fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let tmp = path.with_extension("json.tmp");
+    std::fs::write(&tmp, bytes).with_context(|| format!("{}", tmp.display()))?;
+    std::fs::rename(&tmp, path).with_context(|| format!("{}", path.display()))?;
+    Ok(())
+}
+
 /// Run a study file (or the default study).
-pub fn run(
-    path: Option<&Path>,
-    seed: Option<u64>,
-    population: Option<usize>,
-    generations: Option<usize>,
-    threads: Option<usize>,
-    budget: Option<&str>,
-    out: &Path,
-) -> Result<()> {
-    let (text, origin) = match path {
+pub fn run(o: &Options<'_>) -> Result<()> {
+    let (text, origin) = match o.path {
         Some(p) => (
             std::fs::read_to_string(p)
                 .with_context(|| format!("cannot read the study {}", p.display()))?,
@@ -36,7 +87,7 @@ pub fn run(
         None => (DEFAULT_STUDY.to_string(), "the default study".to_string()),
     };
     let mut study = Study::parse(&text, &origin).map_err(|e| anyhow!(e))?;
-    match budget {
+    match o.budget {
         None => {}
         Some("paper") => {
             study.nsga2.population = 100;
@@ -46,13 +97,13 @@ pub fn run(
         }
         Some(other) => bail!("--budget {other}: the only budget is \"paper\""),
     }
-    if let Some(s) = seed {
+    if let Some(s) = o.seed {
         study.seed = s;
     }
-    if let Some(p) = population {
+    if let Some(p) = o.population {
         study.nsga2.population = p;
     }
-    if let Some(g) = generations {
+    if let Some(g) = o.generations {
         study.nsga2.generations = g;
     }
     let fmu_path = Path::new(&study.fmu);
@@ -63,8 +114,9 @@ pub fn run(
         );
     }
     let fmu = Fmu::load(fmu_path).with_context(|| format!("cannot load {}", study.fmu))?;
-    let threads =
-        threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let threads = o
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let problem = FmuStudy::new(&study, &fmu, threads).map_err(|e| anyhow!("{origin}: {e}"))?;
     let settings = Settings {
         population: study.nsga2.population,
@@ -74,6 +126,15 @@ pub fn run(
         mutation_probability: None,
         mutation_eta: study.nsga2.mutation_eta,
     };
+    let fingerprint = fmi::guid::fnv1a64(
+        0xcbf2_9ce4_8422_2325,
+        format!(
+            "{text}|{}|{:?}|{}|{}",
+            study.seed, settings, study.sampling.samples, study.sampling.validation_samples
+        )
+        .as_bytes(),
+    );
+    let checkpoint_path = o.out.join("checkpoint.json");
     let runs =
         settings.population * settings.generations * study.sampling.samples * study.load_case.len();
     println!(
@@ -85,18 +146,68 @@ pub fn run(
         study.sampling.method,
         study.load_case.len()
     );
+    std::fs::create_dir_all(o.out).with_context(|| format!("{}", o.out.display()))?;
     let started = std::time::Instant::now();
-    let mut algorithm = Nsga2::new(&problem, settings, study.seed).map_err(|e| anyhow!(e))?;
+    let mut reference = study.nsga2.reference_point.clone();
+    let mut history: Vec<f64> = Vec::new();
+    let mut evaluations: Vec<(usize, Vec<f64>, super::problem::Evaluation)> = Vec::new();
+    STOP.store(false, Ordering::SeqCst);
+    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+    unsafe {
+        libc::signal(
+            libc::SIGINT,
+            on_interrupt as *const () as libc::sighandler_t,
+        )
+    };
+    let (mut algorithm, resumed) = if o.resume {
+        let bytes = std::fs::read(&checkpoint_path)
+            .with_context(|| format!("--resume: no checkpoint {}", checkpoint_path.display()))?;
+        let state: RunState = serde_json::from_slice(&bytes).map_err(|e| {
+            anyhow!(
+                "{}: not a kingpin checkpoint ({e})",
+                checkpoint_path.display()
+            )
+        })?;
+        if state.fingerprint != fingerprint {
+            bail!(
+                "--resume: {} belongs to another study or other settings",
+                checkpoint_path.display()
+            );
+        }
+        println!("resuming after generation {}", state.algorithm.generation);
+        problem.set_batches(state.batches);
+        history = floats(&state.history);
+        reference = state.reference.as_deref().map(floats);
+        evaluations = state
+            .evaluations
+            .iter()
+            .map(|(g, x, obj, v, f)| {
+                (
+                    *g,
+                    floats(x),
+                    super::problem::Evaluation {
+                        objectives: floats(obj),
+                        violation: f64::from_bits(*v),
+                        failure: f.clone(),
+                    },
+                )
+            })
+            .collect();
+        (Nsga2::resume(&problem, settings, state.algorithm), true)
+    } else {
+        (
+            Nsga2::new(&problem, settings, study.seed).map_err(|e| anyhow!(e))?,
+            false,
+        )
+    };
     let progress = indicatif::ProgressBar::new(settings.generations as u64).with_style(
         indicatif::ProgressStyle::with_template(
             "{spinner} generation {pos}/{len} [{bar:30}] ETA {eta}  {msg}",
         )
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let mut reference = study.nsga2.reference_point.clone();
-    let mut history: Vec<f64> = Vec::new();
-    let mut evaluations: Vec<(usize, Vec<f64>, super::problem::Evaluation)> = Vec::new();
-    algorithm.run(&problem, |a| {
+    let mut failure: Option<anyhow::Error> = None;
+    algorithm.run(&problem, resumed, |a| {
         // The population after each generation (survivors, with their objectives and any failure).
         for ind in &a.population {
             evaluations.push((a.generation, ind.x.clone(), ind.eval.clone()));
@@ -125,13 +236,50 @@ pub fn run(
         }
         let hv = reference.as_ref().map_or(0.0, |r| hypervolume(&front, r));
         history.push(hv);
+        let state = RunState {
+            fingerprint,
+            algorithm: a.checkpoint(),
+            batches: problem.batches(),
+            history: bits(&history),
+            reference: reference.as_deref().map(bits),
+            evaluations: evaluations
+                .iter()
+                .map(|(g, x, e)| {
+                    (
+                        *g,
+                        bits(x),
+                        bits(&e.objectives),
+                        e.violation.to_bits(),
+                        e.failure.clone(),
+                    )
+                })
+                .collect(),
+        };
+        if let Err(e) = serde_json::to_vec(&state)
+            .map_err(anyhow::Error::from)
+            .and_then(|b| write_atomic(&checkpoint_path, &b))
+        {
+            failure = Some(e);
+            return false;
+        }
         progress.set_position(a.generation as u64);
         progress.set_message(format!(
             "hypervolume {hv:.4e}, {} on the front",
             front.len()
         ));
+        !STOP.load(Ordering::SeqCst)
     });
     progress.finish_and_clear();
+    if let Some(e) = failure {
+        return Err(e.context("writing the checkpoint"));
+    }
+    if algorithm.generation < settings.generations {
+        bail!(
+            "interrupted after generation {}: the checkpoint is in {}; continue with --resume",
+            algorithm.generation,
+            checkpoint_path.display()
+        );
+    }
     let optimise_seconds = started.elapsed().as_secs_f64();
     let front: Vec<&super::nsga2::Individual> = algorithm.front();
     let designs: Vec<Vec<f64>> = front.iter().map(|i| i.x.clone()).collect();
@@ -139,7 +287,7 @@ pub fn run(
         u64::MAX / 2 + i as u64
     });
     write_outputs(
-        out,
+        o.out,
         &study,
         &problem,
         &front,
@@ -156,7 +304,7 @@ pub fn run(
         front.len(),
         history.last().copied().unwrap_or(0.0),
         started.elapsed().as_secs_f64(),
-        out.display()
+        o.out.display()
     );
     Ok(())
 }
@@ -183,7 +331,6 @@ fn write_outputs(
     total_seconds: f64,
     threads: usize,
 ) -> Result<()> {
-    std::fs::create_dir_all(out).with_context(|| format!("{}", out.display()))?;
     let (design_labels, objective_labels, _) = &problem.labels;
     let sign = signs(study);
     let mut pareto = csv::Writer::from_path(out.join("pareto.csv"))?;
