@@ -249,3 +249,41 @@ fn killed_and_resumed_run_ends_byte_identical_to_an_uninterrupted_one() {
         );
     }
 }
+
+#[test]
+fn sensitivity_writes_the_table_and_the_chart() {
+    let dir = std::env::temp_dir().join(format!("kingpin-sens-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    std::fs::write(dir.join("study.toml"), study(SMALL)).expect("study");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("sensitivity")
+        .arg(dir.join("study.toml"))
+        .args(["--samples", "24", "--out"])
+        .arg(dir.join("out"))
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let table = std::fs::read_to_string(dir.join("out/sensitivity.csv")).expect("csv");
+    assert!(
+        table
+            .lines()
+            .next()
+            .is_some_and(|h| h.contains("R2") && h.contains("vehicle.mass")),
+        "{table}"
+    );
+    assert_eq!(
+        table.lines().count(),
+        1 + 2 * 3,
+        "SRC and SRRC for each of the three outputs"
+    );
+    assert!(
+        dir.join("out/sensitivity.svg")
+            .metadata()
+            .is_ok_and(|m| m.len() > 500)
+    );
+}

@@ -5,6 +5,7 @@ mod build_fmu;
 mod manoeuvre_report;
 mod optimise;
 mod plot;
+mod sensitivity;
 mod simulate;
 mod validation_report;
 
@@ -41,6 +42,8 @@ enum Command {
     Simulate(simulate::Args),
     /// Run NSGA-II (today on a benchmark problem: --problem zdt1 … dtlz2).
     Optimise(optimise::run::Args),
+    /// Standardized regression coefficients (SRC, SRRC) with R² of a study's outputs.
+    Sensitivity(sensitivity::Args),
     /// Compare the model with its independent oracles and write a Markdown report with SVG plots.
     ValidationReport {
         /// Output folder.
@@ -57,6 +60,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => simulate::run(&args),
         Command::ValidationReport { out } => validation_report::run(&out),
         Command::Optimise(args) => optimise::run::run(&args),
+        Command::Sensitivity(args) => sensitivity::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

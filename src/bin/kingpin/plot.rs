@@ -164,3 +164,58 @@ fn draw(area: &Area<'_>, axes: &Axes<'_>, series: &[Series]) -> Result<(), Strin
     }
     Ok(())
 }
+
+/// A grouped bar chart: one group per label, one bar per series (values may be negative).
+pub fn bar_chart(
+    path: &Path,
+    title: &str,
+    y: &str,
+    labels: &[String],
+    series: &[(String, Vec<f64>)],
+) -> Result<()> {
+    let err = |e: &dyn std::fmt::Display| anyhow!("{}: {e}", path.display());
+    let root = SVGBackend::new(path, (880, 460)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let (lo, hi) = series
+        .iter()
+        .flat_map(|s| s.1.iter().copied())
+        .fold((0.0f64, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+    let pad = 0.1 * (hi - lo).max(1e-9);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(60)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0f64..labels.len() as f64, (lo - pad)..(hi + pad))
+        .map_err(|e| err(&e))?;
+    let names = labels.to_vec();
+    chart
+        .configure_mesh()
+        .y_desc(y)
+        .x_labels(labels.len().max(1))
+        .x_label_formatter(&move |x| names.get(x.floor() as usize).cloned().unwrap_or_default())
+        .y_label_formatter(&tick)
+        .disable_x_mesh()
+        .draw()
+        .map_err(|e| err(&e))?;
+    let width = 0.8 / series.len().max(1) as f64;
+    for (k, (name, values)) in series.iter().enumerate() {
+        let colour = COLOURS[k % COLOURS.len()];
+        chart
+            .draw_series(values.iter().enumerate().map(|(i, v)| {
+                let x0 = i as f64 + 0.1 + k as f64 * width;
+                Rectangle::new([(x0, 0.0), (x0 + width, *v)], colour.filled())
+            }))
+            .map_err(|e| err(&e))?
+            .label(name.clone())
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], colour.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}

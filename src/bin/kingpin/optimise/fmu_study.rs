@@ -316,7 +316,7 @@ impl FmuStudy {
     }
 
     /// Parameter values of the uncertain variables for `design` at unit point `u`.
-    fn uncertain_values(&self, design: &[f64], u: &[f64]) -> Vec<(u32, f64)> {
+    pub fn uncertain_values(&self, design: &[f64], u: &[f64]) -> Vec<(u32, f64)> {
         self.uncertain
             .iter()
             .zip(u)
@@ -419,6 +419,55 @@ impl FmuStudy {
             .collect()
     }
 
+    /// Run every (design, unit point of the uncertain parameters, load case) on the instance pool:
+    /// task k goes to worker k mod W and its result to slot k, whatever the thread timing.
+    pub fn run_all(&self, runs: &[(&[f64], &[f64], usize)]) -> Vec<RunResult> {
+        let results: Vec<Mutex<Option<RunResult>>> =
+            runs.iter().map(|_| Mutex::new(None)).collect();
+        std::thread::scope(|scope| {
+            for (w, worker) in self.workers.iter().enumerate() {
+                let results = &results;
+                scope.spawn(move || {
+                    let Ok(mut inst) = worker.lock() else { return };
+                    for k in (w..runs.len()).step_by(self.workers.len()) {
+                        let (design, u, case) = runs[k];
+                        let r = self.run_one(&mut inst, design, u, case);
+                        if let Ok(mut slot) = results[k].lock() {
+                            *slot = Some(r);
+                        }
+                    }
+                });
+            }
+        });
+        results
+            .into_iter()
+            .map(|slot| {
+                slot.into_inner()
+                    .ok()
+                    .flatten()
+                    .unwrap_or_else(|| Err("a worker failed".into()))
+            })
+            .collect()
+    }
+
+    /// Number of uncertain parameters, and for each the design variable it is a tolerance on.
+    pub fn uncertain_designs(&self) -> Vec<Option<usize>> {
+        self.uncertain.iter().map(|u| u.design).collect()
+    }
+
+    /// Number of load cases.
+    pub fn case_count(&self) -> usize {
+        self.cases.len()
+    }
+
+    /// Number of objective and constraint terms, and which are objectives (in order).
+    pub fn terms(&self) -> Vec<(String, bool)> {
+        self.terms
+            .iter()
+            .map(|t| (t.label.clone(), t.limits.is_none()))
+            .collect()
+    }
+
     /// Evaluate `designs` on `samples` unit points each, design i's points from stream `stream(i)`.
     pub fn evaluate_with(
         &self,
@@ -435,37 +484,22 @@ impl FmuStudy {
                 (0..samples).flat_map(move |s| (0..self.cases.len()).map(move |c| (i, s, c)))
             })
             .collect();
-        let results: Vec<Mutex<Option<RunResult>>> =
-            tasks.iter().map(|_| Mutex::new(None)).collect();
-        std::thread::scope(|scope| {
-            for (w, worker) in self.workers.iter().enumerate() {
-                let (tasks, results, points) = (&tasks, &results, &points);
-                scope.spawn(move || {
-                    let Ok(mut inst) = worker.lock() else { return };
-                    for k in (w..tasks.len()).step_by(self.workers.len()) {
-                        let (i, s, c) = tasks[k];
-                        let r = self.run_one(&mut inst, &designs[i], &points[i][s], c);
-                        if let Ok(mut slot) = results[k].lock() {
-                            *slot = Some(r);
-                        }
-                    }
-                });
-            }
-        });
+        let runs: Vec<(&[f64], &[f64], usize)> = tasks
+            .iter()
+            .map(|&(i, s, c)| (designs[i].as_slice(), points[i][s].as_slice(), c))
+            .collect();
+        let results = self.run_all(&runs);
         let mut per_design: Vec<(Vec<Vec<f64>>, Option<String>)> = designs
             .iter()
             .map(|_| (vec![Vec::new(); self.terms.len()], None))
             .collect();
-        for ((i, _, _), slot) in tasks.iter().zip(results) {
-            match slot.into_inner().ok().flatten() {
-                Some(Ok(values)) => values
+        for ((i, _, _), result) in tasks.iter().zip(results) {
+            match result {
+                Ok(values) => values
                     .into_iter()
                     .for_each(|(k, v)| per_design[*i].0[k].push(v)),
-                Some(Err(e)) => {
+                Err(e) => {
                     per_design[*i].1.get_or_insert(e);
-                }
-                None => {
-                    per_design[*i].1.get_or_insert("a worker failed".into());
                 }
             }
         }
