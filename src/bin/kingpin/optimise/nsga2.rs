@@ -74,8 +74,49 @@ pub fn dominates(a: &Evaluation, b: &Evaluation) -> bool {
     }
 }
 
-/// Fast non-dominated sort: the fronts as lists of indices into `evals`.
+/// Non-dominated sort: the fronts as lists of indices into `evals` (each in index order).
+///
+/// Efficient non-dominated sort, sequential search (ENS-SS, Zhang et al. 2015): visit the designs in
+/// lexicographic order of (violation, objectives) — a design that constrained-dominates another always
+/// comes first — and put each into the first front none of whose members dominates it. The fronts are
+/// exactly those of Deb's fast non-dominated sort, at a fraction of its O(M N²) cost on typical
+/// populations.
 pub fn non_dominated_sort(evals: &[&Evaluation]) -> Vec<Vec<usize>> {
+    let mut order: Vec<usize> = (0..evals.len()).collect();
+    order.sort_by(|&a, &b| {
+        let (x, y) = (evals[a], evals[b]);
+        let infeasible = |e: &Evaluation| if e.violation > 0.0 { e.violation } else { 0.0 };
+        infeasible(x)
+            .total_cmp(&infeasible(y))
+            .then_with(|| {
+                x.objectives
+                    .iter()
+                    .zip(&y.objectives)
+                    .map(|(p, q)| p.total_cmp(q))
+                    .find(|o| o.is_ne())
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            })
+            .then(a.cmp(&b))
+    });
+    let mut fronts: Vec<Vec<usize>> = Vec::new();
+    for i in order {
+        match fronts
+            .iter_mut()
+            .find(|front| !front.iter().rev().any(|&j| dominates(evals[j], evals[i])))
+        {
+            Some(front) => front.push(i),
+            None => fronts.push(vec![i]),
+        }
+    }
+    for front in &mut fronts {
+        front.sort_unstable();
+    }
+    fronts
+}
+
+/// Deb's fast non-dominated sort (2002 §III-A), kept as the reference the faster sort is tested against.
+#[cfg(test)]
+fn fast_non_dominated_sort(evals: &[&Evaluation]) -> Vec<Vec<usize>> {
     let n = evals.len();
     let mut dominated_by = vec![0usize; n];
     let mut dominates_list: Vec<Vec<usize>> = vec![Vec::new(); n];
@@ -519,6 +560,32 @@ mod tests {
         assert!(c[0].is_infinite() && c[2].is_infinite());
         // Middle point: (4 − 1)/3 + (4 − 1)/3, divided by 2 objectives = 1.
         assert!((c[1] - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn efficient_sort_equals_deb_fast_sort() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(11);
+        for m in [2, 3] {
+            for _ in 0..50 {
+                let evals: Vec<Evaluation> = (0..60)
+                    .map(|_| {
+                        // Coarse values give ties and duplicates; some designs infeasible.
+                        let o = (0..m)
+                            .map(|_| (rng.random::<f64>() * 6.0).floor())
+                            .collect::<Vec<_>>();
+                        let v = if rng.random::<f64>() < 0.2 {
+                            (rng.random::<f64>() * 3.0).floor()
+                        } else {
+                            0.0
+                        };
+                        e(&o, v)
+                    })
+                    .collect();
+                let refs: Vec<&Evaluation> = evals.iter().collect();
+                assert_eq!(non_dominated_sort(&refs), fast_non_dominated_sort(&refs));
+            }
+        }
     }
 
     #[test]
