@@ -287,3 +287,74 @@ fn sensitivity_writes_the_table_and_the_chart() {
             .is_ok_and(|m| m.len() > 500)
     );
 }
+
+/// The study of issue 5's description, as written there (plus the `dlc` load case its constraint
+/// names), scaled down for the test with the command-line overrides and smaller samples.
+const ISSUE_EXAMPLE: &str = r#"
+[nsga2]
+population = 48          # plus SBX/PM eta and probabilities
+generations = 40
+
+[sampling]
+method = "sobol"         # mc | lhs | sobol
+samples = 16
+common_random_numbers = "generation"
+validation_samples = 256
+
+[[design]]
+name = "steering.kingpin_inclination"
+min = "8 deg"
+max = "16 deg"
+
+[[uncertain]]            # a manufacturing tolerance on a design value
+name = "steering.kingpin_inclination"
+normal = { sd = "0.25 deg" }
+
+[[uncertain]]
+name = "vehicle.mass"
+normal = { mean = 1250, sd = 40 }
+
+[[load_case]]
+name = "ride"
+manoeuvre = "straight_rough_road"
+stop_time = 5
+set = { "road.class" = "C" }
+
+[[load_case]]
+name = "dlc"
+manoeuvre = "iso3888_1_double_lane_change"
+stop_time = 9
+
+[[objective]]
+load_case = "ride"
+output = "ride.sprung_accel_rms"
+reduce = "final"
+statistic = "mean+3std"
+sense = "min"
+
+[[constraint]]
+load_case = "dlc"
+output = "dlc.cones_hit"
+reduce = "final"
+statistic = { probability_above = 0 }
+max = 0.05
+"#;
+
+#[test]
+fn the_issue_example_study_runs_with_sobol_sampling() {
+    let text = study(
+        &ISSUE_EXAMPLE
+            .replace("samples = 16", "samples = 4")
+            .replace("validation_samples = 256", "validation_samples = 8"),
+    );
+    let (code, log, out) = run("issue", &text, &["--population", "8", "--generations", "2"]);
+    assert_eq!(code, Some(0), "{log}");
+    let pareto = std::fs::read_to_string(out.join("pareto.csv")).expect("pareto");
+    assert!(
+        pareto.lines().next().is_some_and(
+            |h| h.starts_with("steering.kingpin_inclination,min ride.sprung_accel_rms")
+        ),
+        "{pareto}"
+    );
+    assert!(pareto.lines().count() >= 2, "a front: {pareto}");
+}

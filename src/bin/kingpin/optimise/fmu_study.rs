@@ -298,10 +298,10 @@ impl FmuStudy {
             cases,
             objectives: study.objective.len(),
             terms,
-            method: if study.sampling.method == "mc" {
-                Method::MonteCarlo
-            } else {
-                Method::LatinHypercube
+            method: match study.sampling.method.as_str() {
+                "mc" => Method::MonteCarlo,
+                "sobol" => Method::Sobol,
+                _ => Method::LatinHypercube,
             },
             samples: study.sampling.samples,
             crn: study.sampling.common_random_numbers.clone(),

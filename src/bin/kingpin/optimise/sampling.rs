@@ -1,7 +1,9 @@
-//! Samples of the uncertain parameters: points in the unit hypercube by plain Monte Carlo or Latin
-//! hypercube (McKay et al. 1979), mapped through each distribution's inverse CDF. No coordinate is ever
-//! 0 or 1 (which would map to ±∞). Every stream is seeded, so a (seed, stream) pair gives the same
-//! points every time.
+//! Samples of the uncertain parameters: points in the unit hypercube by plain Monte Carlo, Latin
+//! hypercube (McKay et al. 1979) or scrambled Sobol' (Joe–Kuo D6 direction numbers from the `sobol`
+//! crate, randomised by Matoušek's linear matrix scrambling with a digital shift, which keeps the
+//! (t, m, s)-net stratification), mapped through each distribution's inverse CDF. No coordinate is
+//! ever 0 or 1 (which would map to ±∞: the unscrambled sequence starts at the origin). Every stream
+//! is seeded, so a (seed, stream) pair gives the same points every time.
 
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -13,6 +15,8 @@ pub enum Method {
     MonteCarlo,
     /// One point per stratum in every dimension, strata paired at random.
     LatinHypercube,
+    /// Scrambled Sobol' low-discrepancy points.
+    Sobol,
 }
 
 /// `n` points in `[0, 1)^d` from the stream (`seed`, `stream`).
@@ -25,6 +29,38 @@ pub fn unit_points(method: Method, n: usize, d: usize, seed: u64, stream: u64) -
         Method::MonteCarlo => (0..n)
             .map(|_| (0..d).map(|_| open(&mut rng)).collect())
             .collect(),
+        Method::Sobol => {
+            // Per dimension: a random lower-triangular binary matrix with unit diagonal (row k keeps
+            // digit k and mixes in the more significant ones) and a random digital shift.
+            let scrambles: Vec<([u32; 32], u32)> = (0..d)
+                .map(|_| {
+                    let mut rows = [0u32; 32];
+                    for (k, row) in rows.iter_mut().enumerate() {
+                        let digit = 1u32 << (31 - k);
+                        let above = if k == 0 { 0 } else { !0u32 << (32 - k) };
+                        *row = digit | (rng.random::<u32>() & above);
+                    }
+                    (rows, rng.random::<u32>())
+                })
+                .collect();
+            let params = sobol::params::JoeKuoD6::minimal();
+            sobol::Sobol::<u32>::new(d.max(1), &params)
+                .take(n)
+                .map(|point| {
+                    point
+                        .iter()
+                        .zip(&scrambles)
+                        .take(d)
+                        .map(|(&x, (rows, shift))| {
+                            let y = rows.iter().enumerate().fold(0u32, |y, (k, row)| {
+                                y | (((x & row).count_ones() & 1) << (31 - k))
+                            }) ^ shift;
+                            (f64::from(y) + 0.5) / 4_294_967_296.0
+                        })
+                        .collect()
+                })
+                .collect()
+        }
         Method::LatinHypercube => {
             let mut points = vec![vec![0.0; d]; n];
             for j in 0..d {

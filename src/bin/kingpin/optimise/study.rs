@@ -9,7 +9,7 @@
 //! population = 48
 //! generations = 40
 //! [sampling]
-//! method = "lhs"                      # mc | lhs
+//! method = "sobol"                    # mc | lhs | sobol
 //! samples = 16
 //! common_random_numbers = "generation" # generation | run | none
 //! validation_samples = 64
@@ -134,7 +134,7 @@ impl Default for Nsga2Section {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SamplingSection {
-    /// "mc" or "lhs".
+    /// "mc", "lhs" or "sobol".
     #[serde(default = "default_method")]
     pub method: String,
     /// Samples per design.
@@ -412,9 +412,9 @@ impl Study {
                 return Err(format!("constraint[{i}]: give max, min or both"));
             }
         }
-        if !["mc", "lhs"].contains(&self.sampling.method.as_str()) {
+        if !["mc", "lhs", "sobol"].contains(&self.sampling.method.as_str()) {
             return Err(format!(
-                "sampling.method: \"{}\" is not mc or lhs",
+                "sampling.method: \"{}\" is not mc, lhs or sobol",
                 self.sampling.method
             ));
         }
