@@ -510,6 +510,7 @@ impl FmuStudy {
                     return Evaluation {
                         objectives: vec![f64::INFINITY; self.objectives],
                         violation: f64::INFINITY,
+                        constraints: vec![f64::NAN; self.terms.len() - self.objectives],
                         failure: Some(f),
                     };
                 }
@@ -540,6 +541,13 @@ impl FmuStudy {
                 Evaluation {
                     objectives,
                     violation,
+                    constraints: self
+                        .terms
+                        .iter()
+                        .zip(&stats)
+                        .filter(|(t, _)| t.limits.is_some())
+                        .map(|(_, s)| *s)
+                        .collect(),
                     failure: None,
                 }
             })

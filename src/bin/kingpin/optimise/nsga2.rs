@@ -190,6 +190,7 @@ pub struct Saved {
     x: Vec<u64>,
     objectives: Vec<u64>,
     violation: u64,
+    constraints: Vec<u64>,
     failure: Option<String>,
     rank: usize,
     crowding: u64,
@@ -202,6 +203,7 @@ impl Saved {
             x: bits(&i.x),
             objectives: bits(&i.eval.objectives),
             violation: i.eval.violation.to_bits(),
+            constraints: bits(&i.eval.constraints),
             failure: i.eval.failure.clone(),
             rank: i.rank,
             crowding: i.crowding.to_bits(),
@@ -215,6 +217,7 @@ impl Saved {
             eval: Evaluation {
                 objectives: floats(self.objectives),
                 violation: f64::from_bits(self.violation),
+                constraints: floats(self.constraints),
                 failure: self.failure,
             },
             rank: self.rank,
@@ -528,6 +531,7 @@ mod tests {
         Evaluation {
             objectives: o.to_vec(),
             violation: v,
+            constraints: Vec::new(),
             failure: None,
         }
     }

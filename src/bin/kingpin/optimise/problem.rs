@@ -8,6 +8,8 @@ pub struct Evaluation {
     pub objectives: Vec<f64>,
     /// Total constraint violation, ≥ 0 (0 = feasible).
     pub violation: f64,
+    /// The statistic of each constraint (for the reports; NSGA-II uses only `violation`).
+    pub constraints: Vec<f64>,
     /// Why the evaluation failed (the design is then infeasible), if it did.
     pub failure: Option<String>,
 }
@@ -18,6 +20,7 @@ impl Evaluation {
         Evaluation {
             objectives,
             violation: 0.0,
+            constraints: Vec::new(),
             failure: None,
         }
     }

@@ -46,7 +46,7 @@ extern "C" fn on_interrupt(_signal: libc::c_int) {
 }
 
 /// A population member with floats as bit patterns (exact, and JSON cannot hold infinities).
-type SavedEvaluation = (usize, Vec<u64>, Vec<u64>, u64, Option<String>);
+type SavedEvaluation = (usize, Vec<u64>, Vec<u64>, u64, Vec<u64>, Option<String>);
 
 /// Everything a resumed run needs to end exactly where an uninterrupted one would.
 #[derive(serde::Serialize, serde::Deserialize)]
@@ -181,16 +181,14 @@ pub fn run(o: &Options<'_>) -> Result<()> {
         evaluations = state
             .evaluations
             .iter()
-            .map(|(g, x, obj, v, f)| {
-                (
-                    *g,
-                    floats(x),
-                    super::problem::Evaluation {
-                        objectives: floats(obj),
-                        violation: f64::from_bits(*v),
-                        failure: f.clone(),
-                    },
-                )
+            .map(|(g, x, obj, v, c, f)| {
+                let eval = super::problem::Evaluation {
+                    objectives: floats(obj),
+                    violation: f64::from_bits(*v),
+                    constraints: floats(c),
+                    failure: f.clone(),
+                };
+                (*g, floats(x), eval)
             })
             .collect();
         (Nsga2::resume(&problem, settings, state.algorithm), true)
@@ -250,6 +248,7 @@ pub fn run(o: &Options<'_>) -> Result<()> {
                         bits(x),
                         bits(&e.objectives),
                         e.violation.to_bits(),
+                        bits(&e.constraints),
                         e.failure.clone(),
                     )
                 })
@@ -331,13 +330,15 @@ fn write_outputs(
     total_seconds: f64,
     threads: usize,
 ) -> Result<()> {
-    let (design_labels, objective_labels, _) = &problem.labels;
+    let (design_labels, objective_labels, constraint_labels) = &problem.labels;
     let sign = signs(study);
     let mut pareto = csv::Writer::from_path(out.join("pareto.csv"))?;
     let mut header: Vec<String> = design_labels.clone();
     header.extend(objective_labels.iter().cloned());
+    header.extend(constraint_labels.iter().cloned());
     header.push("constraint violation".into());
     header.extend(objective_labels.iter().map(|l| format!("validation: {l}")));
+    header.extend(constraint_labels.iter().map(|l| format!("validation: {l}")));
     header.push("validation: constraint violation".into());
     pareto.write_record(&header)?;
     let mut order: Vec<usize> = (0..front.len()).collect();
@@ -361,6 +362,7 @@ fn write_outputs(
                 .zip(&sign)
                 .map(|(v, s)| format!("{:e}", v * s)),
         );
+        row.extend(ind.eval.constraints.iter().map(|v| format!("{v:e}")));
         row.push(format!("{:e}", ind.eval.violation));
         row.extend(
             validation[i]
@@ -369,6 +371,7 @@ fn write_outputs(
                 .zip(&sign)
                 .map(|(v, s)| format!("{:e}", v * s)),
         );
+        row.extend(validation[i].constraints.iter().map(|v| format!("{v:e}")));
         row.push(format!("{:e}", validation[i].violation));
         pareto.write_record(&row)?;
     }
@@ -377,6 +380,7 @@ fn write_outputs(
     let mut header = vec!["generation".to_string()];
     header.extend(design_labels.iter().cloned());
     header.extend(objective_labels.iter().cloned());
+    header.extend(constraint_labels.iter().cloned());
     header.extend(["constraint violation".to_string(), "failure".to_string()]);
     all.write_record(&header)?;
     for (generation, x, eval) in evaluations {
@@ -388,6 +392,7 @@ fn write_outputs(
                 .zip(&sign)
                 .map(|(v, s)| format!("{:e}", v * s)),
         );
+        row.extend(eval.constraints.iter().map(|v| format!("{v:e}")));
         row.push(format!("{:e}", eval.violation));
         row.push(eval.failure.clone().unwrap_or_default());
         all.write_record(&row)?;
