@@ -232,9 +232,8 @@ fn read_params(s: &Store) -> VehicleParams {
 fn read_settings(s: &Store) -> Settings {
     let r = |v: R| s.real[v as usize];
     let ratio = r(R::SteeringRatio);
-    let (l, a) = (r(R::Wheelbase), r(R::CgToFront));
-    let k = r(R::Mass) * (l - a) / (l * 2.0 * r(R::CorneringFront))
-        - r(R::Mass) * a / (l * 2.0 * r(R::CorneringRear));
+    let l = r(R::Wheelbase);
+    let k = read_params(s).understeer_gradient();
     // ISO 7401's amplitude for the reference steady-state a_y at the test speed, from the tyre
     // understeer gradient, unless given directly.
     let given = r(R::SteeringAmplitude);
@@ -314,10 +313,7 @@ impl KingpinFmu {
             store.real[R::FrontWheelRate as usize] =
                 params.front_corner(statics.loads[0]).wheel_rate();
             store.real[R::RollStiffness as usize] = params.roll_stiffness_with_tyres();
-            let (l, a) = (params.wheelbase, params.cg_to_front);
-            store.real[R::UndersteerGradient as usize] = params.mass * (l - a)
-                / (l * 2.0 * params.tyre_front.cornering_stiffness)
-                - params.mass * a / (l * 2.0 * params.tyre_rear.cornering_stiffness);
+            store.real[R::UndersteerGradient as usize] = params.understeer_gradient();
             self.params = Some(params);
             self.statics = Some(statics);
             // The steering cache is keyed on the wheel angle only: new parameters invalidate it.
@@ -598,9 +594,7 @@ impl Model for KingpinFmu {
 
 /// What the preview driver sees.
 fn driver_view(x: &SVector<f64, STATES>, u: f64, p: &VehicleParams) -> DriverView {
-    let (l, a) = (p.wheelbase, p.cg_to_front);
-    let understeer = p.mass * (l - a) / (l * 2.0 * p.tyre_front.cornering_stiffness)
-        - p.mass * a / (l * 2.0 * p.tyre_rear.cornering_stiffness);
+    let (l, understeer) = (p.wheelbase, p.understeer_gradient());
     DriverView {
         pose: [x[18], x[19], x[20]],
         speed: u,

@@ -311,6 +311,15 @@ impl VehicleParams {
         self.tyre_rear.nominal_load = self.mass * G * self.cg_to_front / (2.0 * self.wheelbase);
     }
 
+    /// Tyre understeer gradient K = m b/(L C_f) − m a/(L C_r) at the static loads, axle stiffness
+    /// C = 2 × per-tyre (road wheel), rad/(m/s²). Camber, roll steer and the steering axis are left
+    /// out: this is the closed form the manoeuvres' automatic amplitudes and driver use.
+    pub fn understeer_gradient(&self) -> f64 {
+        let (l, a) = (self.wheelbase, self.cg_to_front);
+        self.mass * (l - a) / (l * 2.0 * self.tyre_front.cornering_stiffness)
+            - self.mass * a / (l * 2.0 * self.tyre_rear.cornering_stiffness)
+    }
+
     /// Static load of each front tyre, N.
     pub fn front_static_load(&self) -> f64 {
         self.mass * G * (self.wheelbase - self.cg_to_front) / (2.0 * self.wheelbase)
