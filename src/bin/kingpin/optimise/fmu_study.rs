@@ -89,6 +89,8 @@ pub struct FmuStudy {
     seed: u64,
     steering_vr: Option<u32>,
     batch: AtomicU64,
+    /// Every design evaluated by NSGA-II since the last `take_evaluated`, in order.
+    evaluated: Mutex<Vec<(Vec<f64>, Evaluation)>>,
     workers: Vec<Mutex<Instance>>,
     /// Labels of the design variables, objectives and constraints, for the output files.
     pub labels: (Vec<String>, Vec<String>, Vec<String>),
@@ -310,6 +312,7 @@ impl FmuStudy {
                 .variable("steering.wheel_angle_applied")
                 .map(|v| v.value_reference),
             batch: AtomicU64::new(0),
+            evaluated: Mutex::new(Vec::new()),
             workers,
             labels,
         })
@@ -561,6 +564,14 @@ impl FmuStudy {
         self.batch.load(Ordering::Relaxed)
     }
 
+    /// The designs evaluated since the last call, with their evaluations (for evaluations.csv).
+    pub fn take_evaluated(&self) -> Vec<(Vec<f64>, Evaluation)> {
+        self.evaluated
+            .lock()
+            .map(|mut v| std::mem::take(&mut *v))
+            .unwrap_or_default()
+    }
+
     /// Continue the stream counter of a resumed run.
     pub fn set_batches(&self, n: u64) {
         self.batch.store(n, Ordering::Relaxed);
@@ -586,10 +597,14 @@ impl Problem for FmuStudy {
         let n = designs.len() as u64;
         // Common random numbers: the same points for every design of a batch (generation) or of the
         // whole run; "none": every design its own stream.
-        self.evaluate_with(designs, self.samples, move |i| match crn.as_str() {
+        let evaluations = self.evaluate_with(designs, self.samples, move |i| match crn.as_str() {
             "run" => 1,
             "generation" => 2 + batch,
             _ => 1_000_000 + batch * n + i as u64,
-        })
+        });
+        if let Ok(mut log) = self.evaluated.lock() {
+            log.extend(designs.iter().cloned().zip(evaluations.iter().cloned()));
+        }
+        evaluations
     }
 }

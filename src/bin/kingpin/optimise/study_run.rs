@@ -206,9 +206,9 @@ pub fn run(o: &Options<'_>) -> Result<()> {
     );
     let mut failure: Option<anyhow::Error> = None;
     algorithm.run(&problem, resumed, |a| {
-        // The population after each generation (survivors, with their objectives and any failure).
-        for ind in &a.population {
-            evaluations.push((a.generation, ind.x.clone(), ind.eval.clone()));
+        // Every design evaluated in this generation (the initial population, then the offspring).
+        for (x, eval) in problem.take_evaluated() {
+            evaluations.push((a.generation, x, eval));
         }
         let front: Vec<Vec<f64>> = a
             .front()
