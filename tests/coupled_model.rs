@@ -168,17 +168,8 @@ fn linear_range_yaw_gain_and_roll_gradient_match_the_closed_forms() {
 fn fmu_step_steer_settles_on_the_oracle_gain() {
     let fmu = common::load();
     let u = 25.0;
-    let flat = [
-        ("vehicle.speed", u),
-        ("manoeuvre.steering_amplitude", 0.2),
-        ("tyre.front.camber_stiffness", 0.0),
-        ("tyre.rear.camber_stiffness", 0.0),
-        ("steering.kingpin_inclination", 0.0),
-        ("steering.caster", 0.0),
-        ("steering.caster_trail", 0.0),
-        ("steering.scrub_radius", 0.0),
-        ("steering.ackermann", 0.0),
-    ];
+    let mut flat = common::LIKE_THE_CLOSED_FORMS.to_vec();
+    flat.extend([("vehicle.speed", u), ("manoeuvre.steering_amplitude", 0.2)]);
     let mut inst = common::start(&fmu, "gain", &flat, 4);
     for k in 0..1000 {
         inst.do_step(k as f64 * 0.01, 0.01).expect("step");

@@ -48,20 +48,9 @@ fn num(v: &Value, path: &[&str]) -> f64 {
         .unwrap_or(f64::NAN)
 }
 
-/// The closed forms have no camber thrust, steering-axis offsets or Ackermann.
-const LIKE_THE_ORACLE: [(&str, f64); 7] = [
-    ("tyre.front.camber_stiffness", 0.0),
-    ("tyre.rear.camber_stiffness", 0.0),
-    ("steering.kingpin_inclination", 0.0),
-    ("steering.caster", 0.0),
-    ("steering.caster_trail", 0.0),
-    ("steering.scrub_radius", 0.0),
-    ("steering.ackermann", 0.0),
-];
-
 #[test]
 fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
-    let mut set = LIKE_THE_ORACLE.to_vec();
+    let mut set = common::LIKE_THE_CLOSED_FORMS.to_vec();
     set.push(("manoeuvre.target_lateral_acceleration", 1.0));
     let m = metrics("iso7401_step", &set, &[]);
     let u = 80.0 / 3.6;
@@ -95,7 +84,11 @@ fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
 
 #[test]
 fn iso4138_understeer_gradient_matches_the_closed_form() {
-    let m = metrics("iso4138_constant_radius", &LIKE_THE_ORACLE, &[]);
+    let m = metrics(
+        "iso4138_constant_radius",
+        &common::LIKE_THE_CLOSED_FORMS,
+        &[],
+    );
     let v = logan::vehicle();
     let (l, a) = (v.wheelbase, v.cg_to_front);
     let k = v.mass * (l - a) / (l * 2.0 * v.tyre_front.cornering_stiffness)

@@ -39,6 +39,18 @@ pub fn library() -> PathBuf {
     .clone()
 }
 
+/// FMU start values that take out what the handling closed forms (u/(L + K u²), the bicycle model)
+/// do not have: camber thrust, steering-axis offsets and Ackermann.
+pub const LIKE_THE_CLOSED_FORMS: [(&str, f64); 7] = [
+    ("tyre.front.camber_stiffness", 0.0),
+    ("tyre.rear.camber_stiffness", 0.0),
+    ("steering.kingpin_inclination", 0.0),
+    ("steering.caster", 0.0),
+    ("steering.caster_trail", 0.0),
+    ("steering.scrub_radius", 0.0),
+    ("steering.ackermann", 0.0),
+];
+
 /// The kingpin FMU packaged from the current build (one per test binary).
 pub fn fmu_path() -> PathBuf {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
