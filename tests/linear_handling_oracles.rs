@@ -41,27 +41,14 @@ fn steady_state_matches_the_closed_forms() {
 fn without_roll_coupling_the_yaw_modes_are_the_bicycle_ones() {
     let mut p = logan();
     p.roll_arm = 0.0;
-    let (m, iz, a, b, cf, cr) = (
-        p.mass,
-        p.yaw_inertia,
-        p.cg_to_front,
-        p.cg_to_rear(),
-        p.cornering_front,
-        p.cornering_rear,
-    );
     for u in [15.0, 22.2, 35.0] {
         let sys = system(&p, u).expect("system");
         let yaw = Matrix2::new(sys.a[(0, 0)], sys.a[(0, 1)], sys.a[(1, 0)], sys.a[(1, 1)]);
         let (tr, det) = (yaw.trace(), yaw.determinant());
         let (wn, zeta) = (det.sqrt(), -tr / (2.0 * det.sqrt()));
-        let l = a + b;
-        let wn2 = cf * cr * l * l / (m * iz * u * u) + (b * cr - a * cf) / iz;
-        let two_zeta_wn = (cf + cr) / (m * u) + (a * a * cf + b * b * cr) / (iz * u);
-        assert!((wn / wn2.sqrt() - 1.0).abs() < 1e-3, "ω_n at {u}");
-        assert!(
-            (zeta / (two_zeta_wn / (2.0 * wn2.sqrt())) - 1.0).abs() < 1e-3,
-            "ζ at {u}"
-        );
+        let (wn_oracle, zeta_oracle) = p.bicycle_modes(u);
+        assert!((wn / wn_oracle - 1.0).abs() < 1e-3, "ω_n at {u}");
+        assert!((zeta / zeta_oracle - 1.0).abs() < 1e-3, "ζ at {u}");
         // The roll block is decoupled: the yaw–sideslip rows take nothing from φ or p.
         assert_eq!(sys.a[(0, 2)], 0.0);
         assert_eq!(sys.a[(1, 3)], 0.0);

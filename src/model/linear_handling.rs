@@ -118,6 +118,23 @@ impl LinearParams {
         msh / (self.roll_stiffness() - msh * G)
     }
 
+    /// Natural frequency (rad/s) and damping ratio of the 2-DOF bicycle model at speed `u`, in closed
+    /// form (vehicle-notes §4.4): ω_n² = C_f C_r L²/(m I_z u²) + (b C_r − a C_f)/I_z,
+    /// 2 ζ ω_n = (C_f + C_r)/(m u) + (a² C_f + b² C_r)/(I_z u). The oracle for the yaw modes.
+    pub fn bicycle_modes(&self, u: f64) -> (f64, f64) {
+        let (m, iz, a, b) = (
+            self.mass,
+            self.yaw_inertia,
+            self.cg_to_front,
+            self.cg_to_rear(),
+        );
+        let (cf, cr) = (self.cornering_front, self.cornering_rear);
+        let wn =
+            (cf * cr * self.wheelbase.powi(2) / (m * iz * u * u) + (b * cr - a * cf) / iz).sqrt();
+        let two_zeta_wn = (cf + cr) / (m * u) + (a * a * cf + b * b * cr) / (iz * u);
+        (wn, two_zeta_wn / (2.0 * wn))
+    }
+
     /// Physical consistency: every problem names the parameter.
     pub fn check(&self) -> Result<(), String> {
         if self.cg_to_front >= self.wheelbase {

@@ -454,17 +454,8 @@ fn bicycle() -> Section {
         let (a11, a12, a21, a22) = (sys.a[(0, 0)], sys.a[(0, 1)], sys.a[(1, 0)], sys.a[(1, 1)]);
         let det = a11 * a22 - a12 * a21;
         let (wn, zeta) = (det.sqrt(), -(a11 + a22) / (2.0 * det.sqrt()));
-        let (m, iz, a, b, cf, cr) = (
-            p.mass,
-            p.yaw_inertia,
-            p.cg_to_front,
-            p.cg_to_rear(),
-            p.cornering_front,
-            p.cornering_rear,
-        );
-        let wn2 = cf * cr * p.wheelbase.powi(2) / (m * iz * u * u) + (b * cr - a * cf) / iz;
-        let z2 = ((cf + cr) / (m * u) + (a * a * cf + b * b * cr) / (iz * u)) / (2.0 * wn2.sqrt());
-        let e = ((wn / wn2.sqrt() - 1.0).abs()).max((zeta / z2 - 1.0).abs());
+        let (wn_oracle, zeta_oracle) = p.bicycle_modes(u);
+        let e = ((wn / wn_oracle - 1.0).abs()).max((zeta / zeta_oracle - 1.0).abs());
         rows.push(row(
             &format!(
                 "{:.0} km/h: ω_n {:.3} Hz, ζ {:.3}",
