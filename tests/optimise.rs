@@ -358,3 +358,17 @@ fn the_issue_example_study_runs_with_sobol_sampling() {
     );
     assert!(pareto.lines().count() >= 2, "a front: {pareto}");
 }
+
+#[test]
+fn bad_execution_options_are_refused_with_exit_code_2() {
+    let text = study(SMALL);
+    let (code, log, out) = run("threads0", &text, &["--threads", "0"]);
+    assert_eq!(code, Some(2), "{log}");
+    assert!(log.contains("--threads"), "{log}");
+    assert!(!out.join("checkpoint.json").exists());
+    if !cfg!(feature = "mpi") {
+        let (code, log, _) = run("nompi", &text, &["--mpi"]);
+        assert_eq!(code, Some(2), "{log}");
+        assert!(log.contains("--features mpi"), "{log}");
+    }
+}

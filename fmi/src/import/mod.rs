@@ -133,15 +133,29 @@ impl Fmu {
         }
         let file = std::fs::File::open(path)
             .map_err(|e| ImportError::Io(format!("{}: {e}", path.display())))?;
-        let archive_err = |reason: String| ImportError::Archive {
-            path: path.display().to_string(),
-            reason,
-        };
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| archive_err(e.to_string()))?;
         let stem = path
             .file_stem()
             .map_or("fmu".into(), |s| s.to_string_lossy().into_owned());
-        let temp = TempDir::new(&stem)?;
+        Fmu::from_archive(file, &path.display().to_string(), &stem)
+    }
+
+    /// Load a `.fmu` held in memory (received from another process, say); `name` labels it in
+    /// errors and names its temporary directory.
+    pub fn from_bytes(bytes: &[u8], name: &str) -> Result<Fmu, ImportError> {
+        Fmu::from_archive(std::io::Cursor::new(bytes), name, name)
+    }
+
+    fn from_archive<R: std::io::Read + std::io::Seek>(
+        reader: R,
+        label: &str,
+        stem: &str,
+    ) -> Result<Fmu, ImportError> {
+        let archive_err = |reason: String| ImportError::Archive {
+            path: label.to_string(),
+            reason,
+        };
+        let mut zip = zip::ZipArchive::new(reader).map_err(|e| archive_err(e.to_string()))?;
+        let temp = TempDir::new(stem)?;
         // `extract` refuses entries that would escape the directory.
         zip.extract(&temp.0)
             .map_err(|e| archive_err(e.to_string()))?;

@@ -40,7 +40,7 @@ enum Command {
     Describe,
     /// Simulate an FMU (default: target/fmu/kingpin.fmu) and write the outputs as CSV.
     Simulate(simulate::Args),
-    /// Run NSGA-II (today on a benchmark problem: --problem zdt1 … dtlz2).
+    /// Robust NSGA-II over an FMU study (or a benchmark with --problem), on threads or MPI ranks.
     Optimise(optimise::run::Args),
     /// Standardized regression coefficients (SRC, SRRC) with R² of a study's outputs.
     Sensitivity(sensitivity::Args),

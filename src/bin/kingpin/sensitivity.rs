@@ -138,7 +138,14 @@ pub fn run(args: &Args) -> Result<()> {
         .flat_map(|i| (0..cases).map(move |c| (i, c)))
         .map(|(i, c)| (designs[i].as_slice(), &points[i][d..], c))
         .collect();
-    let results = problem.run_all(&runs);
+    let results = problem
+        .run_all(&runs, &|k| {
+            (
+                format!("sample {}", k / cases),
+                format!("load case {}", k % cases),
+            )
+        })
+        .map_err(|e| anyhow!(e))?;
     let terms = problem.terms();
     let (design_names, _, _) = &problem.labels;
     let mut inputs: Vec<String> = design_names.clone();

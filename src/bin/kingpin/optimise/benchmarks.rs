@@ -146,11 +146,11 @@ impl Problem for BenchmarkProblem {
         if self.kind == Benchmark::Dtlz2 { 3 } else { 2 }
     }
 
-    fn evaluate(&self, designs: &[Vec<f64>]) -> Vec<Evaluation> {
-        designs
+    fn evaluate(&self, designs: &[Vec<f64>]) -> Result<Vec<Evaluation>, String> {
+        Ok(designs
             .iter()
             .map(|x| Evaluation::feasible(objectives(self.kind, x)))
-            .collect()
+            .collect())
     }
 }
 

@@ -1,15 +1,18 @@
 //! The FMU study as an NSGA-II [`Problem`]: every design is run on every uncertainty sample and load
-//! case by a pool of FMU instances (one per worker thread, reused with `fmi2Reset`); each run's output
-//! histories are reduced over time, then over the samples to the robust objectives and constraints.
-//! Tasks are assigned to workers by index and results stored by index, so the outcome does not depend
-//! on the number of threads. A failing or diverging run makes its design infeasible, with the reason.
+//! case, each run a [`Task`] executed by a pool of FMU instances (one per worker thread, reused with
+//! `fmi2Reset`) here or on MPI worker ranks (see [`super::farm`]); each run's output histories are
+//! reduced over time, then over the samples to the robust objectives and constraints. Results are
+//! stored by task index, so the outcome does not depend on the number of threads or ranks. A failing
+//! or diverging run makes its design infeasible, with the reason.
 
-use std::sync::Mutex;
+use std::ops::Range;
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 use fmi::import::{Fmu, Instance, StepOutcome};
 use fmi::model_description::{ModelDescription, VariableType};
 
+use super::farm::{Dispatch, Task, TaskResult, Tasks, Threads};
 use super::problem::{Evaluation, Problem};
 use super::sampling::{Method, normal_cdf, normal_quantile, unit_points};
 use super::statistics::{Statistic, reduce};
@@ -50,7 +53,7 @@ struct UncertainParam {
 }
 
 /// The reduced values of one run (term index, value), or why it failed.
-type RunResult = Result<Vec<(usize, f64)>, String>;
+pub type RunResult = Result<Vec<(usize, f64)>, String>;
 
 enum SetValue {
     Real(u32, f64),
@@ -92,6 +95,7 @@ pub struct FmuStudy {
     /// Every design evaluated by NSGA-II since the last `take_evaluated`, in order.
     evaluated: Mutex<Vec<(Vec<f64>, Evaluation)>>,
     workers: Vec<Mutex<Instance>>,
+    dispatch: Arc<dyn Dispatch>,
     /// Labels of the design variables, objectives and constraints, for the output files.
     pub labels: (Vec<String>, Vec<String>, Vec<String>),
 }
@@ -147,7 +151,8 @@ fn dist(d: &Distribution, kind: &str, field: &str) -> Result<Dist, String> {
 }
 
 impl FmuStudy {
-    /// Prepare `study` for `fmu` with `threads` FMU instances.
+    /// Prepare `study` for `fmu` with `threads` FMU instances (none on an MPI master, whose runs are
+    /// dispatched to the worker ranks).
     pub fn new(study: &Study, fmu: &Fmu, threads: usize) -> Result<FmuStudy, String> {
         let md = fmu.model_description();
         study.check(md)?;
@@ -273,7 +278,7 @@ impl FmuStudy {
                 label: format!("{} {} ({})", c.output, c.reduce, c.load_case),
             });
         }
-        let workers = (0..threads.max(1))
+        let workers = (0..threads)
             .map(|k| {
                 fmu.instantiate(&format!("worker{k}"), false)
                     .map(Mutex::new)
@@ -314,8 +319,32 @@ impl FmuStudy {
             batch: AtomicU64::new(0),
             evaluated: Mutex::new(Vec::new()),
             workers,
+            dispatch: Arc::new(Threads),
             labels,
         })
+    }
+
+    /// Run the study's FMU runs through `dispatch` instead of this process's threads.
+    pub fn with_dispatch(mut self, dispatch: Arc<dyn Dispatch>) -> FmuStudy {
+        self.dispatch = dispatch;
+        self
+    }
+
+    /// What executed the runs, for `summary.json`.
+    pub fn execution(&self) -> serde_json::Value {
+        self.dispatch.report()
+    }
+
+    /// "design 3 (steering.caster = 0.05, …)", for messages.
+    fn design_label(&self, index: usize, design: &[f64]) -> String {
+        let values: Vec<String> = self
+            .labels
+            .0
+            .iter()
+            .zip(design)
+            .map(|(name, v)| format!("{name} = {v}"))
+            .collect();
+        format!("design {index} ({})", values.join(", "))
     }
 
     /// Parameter values of the uncertain variables for `design` at unit point `u`.
@@ -422,35 +451,45 @@ impl FmuStudy {
             .collect()
     }
 
-    /// Run every (design, unit point of the uncertain parameters, load case) on the instance pool:
-    /// task k goes to worker k mod W and its result to slot k, whatever the thread timing.
-    pub fn run_all(&self, runs: &[(&[f64], &[f64], usize)]) -> Vec<RunResult> {
-        let results: Vec<Mutex<Option<RunResult>>> =
-            runs.iter().map(|_| Mutex::new(None)).collect();
-        std::thread::scope(|scope| {
-            for (w, worker) in self.workers.iter().enumerate() {
-                let results = &results;
-                scope.spawn(move || {
-                    let Ok(mut inst) = worker.lock() else { return };
-                    for k in (w..runs.len()).step_by(self.workers.len()) {
-                        let (design, u, case) = runs[k];
-                        let r = self.run_one(&mut inst, design, u, case);
-                        if let Ok(mut slot) = results[k].lock() {
-                            *slot = Some(r);
-                        }
-                    }
-                });
-            }
-        });
-        results
-            .into_iter()
-            .map(|slot| {
-                slot.into_inner()
-                    .ok()
-                    .flatten()
-                    .unwrap_or_else(|| Err("a worker failed".into()))
+    /// Run every (design, unit point of the uncertain parameters, load case) through the dispatch
+    /// (this process's instance pool, or the MPI worker ranks); `label(k)` names run k's design and
+    /// the run itself, for error messages. `Err`: the execution itself broke, not a run.
+    pub fn run_all(
+        &self,
+        runs: &[(&[f64], &[f64], usize)],
+        label: &dyn Fn(usize) -> (String, String),
+    ) -> Result<Vec<RunResult>, String> {
+        // Task layout: [load case, design…, unit point…]; result layout: [term, value, term, value…].
+        let list: Vec<Task> = runs
+            .iter()
+            .map(|(design, u, case)| {
+                let mut task = Vec::with_capacity(1 + design.len() + u.len());
+                task.push(*case as f64);
+                task.extend_from_slice(design);
+                task.extend_from_slice(u);
+                task
             })
-            .collect()
+            .collect();
+        let describe = |r: Range<usize>| {
+            let (first, last) = (label(r.start), label(r.end.saturating_sub(1)));
+            match (first.0 == last.0, first.1 == last.1) {
+                (true, true) => format!("{}, {}", first.0, first.1),
+                (true, false) => format!("{}, {} to {}", first.0, first.1, last.1),
+                _ => format!("{}, {} to {}, {}", first.0, first.1, last.0, last.1),
+            }
+        };
+        let results = self.dispatch.run(self, &list, &describe)?;
+        Ok(results
+            .into_iter()
+            .map(|r| {
+                r.map(|pairs| {
+                    pairs
+                        .chunks_exact(2)
+                        .map(|p| (p[0] as usize, p[1]))
+                        .collect()
+                })
+            })
+            .collect())
     }
 
     /// Number of uncertain parameters, and for each the design variable it is a tolerance on.
@@ -477,7 +516,7 @@ impl FmuStudy {
         designs: &[Vec<f64>],
         samples: usize,
         stream: impl Fn(usize) -> u64,
-    ) -> Vec<Evaluation> {
+    ) -> Result<Vec<Evaluation>, String> {
         let d = self.uncertain.len();
         let points: Vec<Vec<Vec<f64>>> = (0..designs.len())
             .map(|i| unit_points(self.method, samples, d, self.seed, stream(i)))
@@ -491,7 +530,14 @@ impl FmuStudy {
             .iter()
             .map(|&(i, s, c)| (designs[i].as_slice(), points[i][s].as_slice(), c))
             .collect();
-        let results = self.run_all(&runs);
+        let label = |k: usize| {
+            let (i, s, c) = tasks[k];
+            (
+                self.design_label(i, &designs[i]),
+                format!("sample {s} in load case {}", self.cases[c].name),
+            )
+        };
+        let results = self.run_all(&runs, &label)?;
         let mut per_design: Vec<(Vec<Vec<f64>>, Option<String>)> = designs
             .iter()
             .map(|_| (vec![Vec::new(); self.terms.len()], None))
@@ -506,7 +552,7 @@ impl FmuStudy {
                 }
             }
         }
-        per_design
+        Ok(per_design
             .into_iter()
             .map(|(values, failure)| {
                 if let Some(f) = failure {
@@ -554,7 +600,7 @@ impl FmuStudy {
                     failure: None,
                 }
             })
-            .collect()
+            .collect())
     }
 }
 
@@ -591,20 +637,46 @@ impl Problem for FmuStudy {
         self.objectives
     }
 
-    fn evaluate(&self, designs: &[Vec<f64>]) -> Vec<Evaluation> {
+    fn evaluate(&self, designs: &[Vec<f64>]) -> Result<Vec<Evaluation>, String> {
         let batch = self.batch.fetch_add(1, Ordering::Relaxed);
         let crn = self.crn.clone();
         let n = designs.len() as u64;
         // Common random numbers: the same points for every design of a batch (generation) or of the
         // whole run; "none": every design its own stream.
-        let evaluations = self.evaluate_with(designs, self.samples, move |i| match crn.as_str() {
-            "run" => 1,
-            "generation" => 2 + batch,
-            _ => 1_000_000 + batch * n + i as u64,
-        });
+        let evaluations =
+            self.evaluate_with(designs, self.samples, move |i| match crn.as_str() {
+                "run" => 1,
+                "generation" => 2 + batch,
+                _ => 1_000_000 + batch * n + i as u64,
+            })?;
         if let Ok(mut log) = self.evaluated.lock() {
             log.extend(designs.iter().cloned().zip(evaluations.iter().cloned()));
         }
-        evaluations
+        Ok(evaluations)
+    }
+}
+
+impl Tasks for FmuStudy {
+    fn slots(&self) -> usize {
+        self.workers.len()
+    }
+
+    fn run_task(&self, slot: usize, task: &[f64]) -> TaskResult {
+        let n = self.bounds.len();
+        if task.len() != 1 + n + self.uncertain.len() || task[0] as usize >= self.cases.len() {
+            return Err(format!("a malformed run of {} numbers", task.len()));
+        }
+        let (design, u) = task[1..].split_at(n);
+        let mut inst = self
+            .workers
+            .get(slot)
+            .ok_or_else(|| format!("no FMU instance {slot} in this process"))?
+            .lock()
+            .map_err(|_| format!("FMU instance {slot} was poisoned by an earlier failure"))?;
+        let values = self.run_one(&mut inst, design, u, task[0] as usize)?;
+        Ok(values
+            .into_iter()
+            .flat_map(|(k, v)| [k as f64, v])
+            .collect())
     }
 }

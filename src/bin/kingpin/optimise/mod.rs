@@ -3,8 +3,12 @@
 //! algorithm, operators, indicators.
 
 pub mod benchmarks;
+pub mod farm;
 pub mod fmu_study;
 pub mod hypervolume;
+pub mod interrupt;
+#[cfg(feature = "mpi")]
+pub mod mpi;
 pub mod nsga2;
 pub mod problem;
 pub mod run;

@@ -291,7 +291,7 @@ impl Nsga2 {
                     .collect()
             })
             .collect();
-        let population = evaluate(problem, designs);
+        let population = evaluate(problem, designs)?;
         let mut algorithm = Nsga2 {
             settings,
             bounds,
@@ -396,7 +396,8 @@ impl Nsga2 {
     }
 
     /// One generation: offspring by tournament, SBX and mutation; survival of the best N of 2N.
-    pub fn step(&mut self, problem: &dyn Problem) {
+    /// On an evaluation error the population is left as it was.
+    pub fn step(&mut self, problem: &dyn Problem) -> Result<(), String> {
         let n = self.population.len();
         let mut children = Vec::with_capacity(n);
         for _ in 0..2 {
@@ -412,8 +413,9 @@ impl Nsga2 {
                 children.push(c2);
             }
         }
+        let offspring = evaluate(problem, children)?;
         let mut combined = std::mem::take(&mut self.population);
-        combined.extend(evaluate(problem, children));
+        combined.extend(offspring);
         let evals: Vec<&Evaluation> = combined.iter().map(|i| &i.eval).collect();
         let fronts = non_dominated_sort(&evals);
         let mut keep: Vec<(usize, usize, f64)> = Vec::with_capacity(n);
@@ -446,26 +448,28 @@ impl Nsga2 {
             })
             .collect();
         self.generation += 1;
+        Ok(())
     }
 
     /// Run to the configured number of generations, calling `after` after each one (the initial
     /// population included, unless `skip_first`: a resumed run has reported it already); `after`
-    /// returning false stops the run there.
+    /// returning false stops the run there. An evaluation error stops it before `after`.
     pub fn run(
         &mut self,
         problem: &dyn Problem,
         skip_first: bool,
         mut after: impl FnMut(&Nsga2) -> bool,
-    ) {
+    ) -> Result<(), String> {
         if !skip_first && !after(self) {
-            return;
+            return Ok(());
         }
         while self.generation < self.settings.generations {
-            self.step(problem);
+            self.step(problem)?;
             if !after(self) {
-                return;
+                return Ok(());
             }
         }
+        Ok(())
     }
 
     /// Everything needed to continue this run exactly: the population, the generation and the
@@ -502,9 +506,9 @@ impl Nsga2 {
     }
 }
 
-fn evaluate(problem: &dyn Problem, designs: Vec<Vec<f64>>) -> Vec<Individual> {
-    let evals = problem.evaluate(&designs);
-    designs
+fn evaluate(problem: &dyn Problem, designs: Vec<Vec<f64>>) -> Result<Vec<Individual>, String> {
+    let evals = problem.evaluate(&designs)?;
+    Ok(designs
         .into_iter()
         .zip(evals)
         .map(|(x, mut eval)| {
@@ -520,7 +524,7 @@ fn evaluate(problem: &dyn Problem, designs: Vec<Vec<f64>>) -> Vec<Individual> {
                 crowding: 0.0,
             }
         })
-        .collect()
+        .collect())
 }
 
 #[cfg(test)]
@@ -602,7 +606,7 @@ mod tests {
         };
         let run = |seed| {
             let mut a = Nsga2::new(&problem, settings, seed).unwrap_or_else(|e| panic!("{e}"));
-            a.run(&problem, false, |_| true);
+            a.run(&problem, false, |_| true).unwrap();
             a.population
                 .iter()
                 .flat_map(|i| i.x.clone())
@@ -619,7 +623,8 @@ mod tests {
                 }
             }
             true
-        });
+        })
+        .unwrap();
         assert!(
             Nsga2::new(
                 &problem,

@@ -34,6 +34,8 @@ pub trait Problem: Sync {
     fn bounds(&self) -> &[(f64, f64)];
     /// Number of objectives.
     fn objectives(&self) -> usize;
-    /// Evaluate a batch of designs (one result per design, in order).
-    fn evaluate(&self, designs: &[Vec<f64>]) -> Vec<Evaluation>;
+    /// Evaluate a batch of designs (one result per design, in order). A design that fails is an
+    /// `Evaluation` with its `failure`; `Err` means the evaluation machinery itself broke (a worker
+    /// rank died, say) and the run must stop.
+    fn evaluate(&self, designs: &[Vec<f64>]) -> Result<Vec<Evaluation>, String>;
 }

@@ -3,11 +3,13 @@
 //! an output folder.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use anyhow::{Context, Result, anyhow};
 use serde_json::json;
 
 use super::benchmarks::Benchmark;
+use super::farm::Dispatch;
 use super::hypervolume::hypervolume;
 use super::nsga2::{Nsga2, Settings};
 use super::problem::Problem;
@@ -16,10 +18,10 @@ use super::problem::Problem;
 #[derive(clap::Args)]
 pub struct Args {
     /// Study file (TOML); without it and without --problem, the embedded default study.
-    study: Option<PathBuf>,
+    pub study: Option<PathBuf>,
     /// Benchmark problem instead of a study: zdt1, zdt2, zdt3, zdt4, zdt6 or dtlz2.
     #[arg(long)]
-    problem: Option<String>,
+    pub problem: Option<String>,
     /// Random seed (default: the study's; 1 for benchmarks). Every random choice flows from it.
     #[arg(long)]
     seed: Option<u64>,
@@ -29,9 +31,10 @@ pub struct Args {
     /// Generations (default: the study's, 250 for benchmarks).
     #[arg(long)]
     generations: Option<usize>,
-    /// Worker threads, each with its own FMU instance (default: all cores).
+    /// Worker threads, each with its own FMU instance (default: all cores; with --mpi, per worker
+    /// rank, default 1).
     #[arg(long)]
-    threads: Option<usize>,
+    pub threads: Option<usize>,
     /// Continue the run whose checkpoint is in the output folder (same study and settings).
     #[arg(long)]
     resume: bool,
@@ -41,6 +44,14 @@ pub struct Args {
     /// Output folder (pareto.csv, summary.json).
     #[arg(long, default_value = "target/optimise")]
     out: PathBuf,
+    /// Run under MPI (`mpirun -n K kingpin optimise … --mpi`): rank 0 runs NSGA-II, ranks 1…K−1
+    /// evaluate. Needs a kingpin built with `--features mpi`.
+    #[arg(long)]
+    pub mpi: bool,
+    /// With --mpi: runs per message to a worker (default: about 1/16 of a generation's runs per
+    /// worker, at least the worker's threads).
+    #[arg(long, requires = "mpi")]
+    pub mpi_batch: Option<usize>,
 }
 
 /// Final front and the hypervolume per generation of one benchmark run.
@@ -53,13 +64,18 @@ pub struct Outcome {
     pub hypervolume: Vec<f64>,
 }
 
-/// Run NSGA-II on `benchmark`.
+/// Run NSGA-II on `benchmark` (the tests' entry point).
+#[cfg(test)]
 pub fn benchmark(benchmark: Benchmark, settings: Settings, seed: u64) -> Result<Outcome, String> {
-    let problem = benchmark.problem();
+    solve(&benchmark.problem(), settings, seed)
+}
+
+/// Run NSGA-II on a benchmark `problem` (evaluated here, or on MPI ranks).
+fn solve(problem: &dyn Problem, settings: Settings, seed: u64) -> Result<Outcome, String> {
     let reference = vec![1.1; problem.objectives()];
-    let mut algorithm = Nsga2::new(&problem, settings, seed)?;
+    let mut algorithm = Nsga2::new(problem, settings, seed)?;
     let mut history = Vec::with_capacity(settings.generations);
-    algorithm.run(&problem, false, |a| {
+    algorithm.run(problem, false, |a| {
         let front: Vec<Vec<f64>> = a
             .front()
             .iter()
@@ -67,7 +83,7 @@ pub fn benchmark(benchmark: Benchmark, settings: Settings, seed: u64) -> Result<
             .collect();
         history.push(hypervolume(&front, &reference));
         true
-    });
+    })?;
     let front = algorithm.front();
     Ok(Outcome {
         front: front.iter().map(|i| i.eval.objectives.clone()).collect(),
@@ -78,8 +94,29 @@ pub fn benchmark(benchmark: Benchmark, settings: Settings, seed: u64) -> Result<
 
 /// The command.
 pub fn run(args: &Args) -> Result<()> {
+    if args.threads == Some(0) || args.mpi_batch == Some(0) {
+        anyhow::bail!("--threads and --mpi-batch take at least 1");
+    }
+    if args.mpi {
+        #[cfg(feature = "mpi")]
+        return super::mpi::run(args);
+        #[cfg(not(feature = "mpi"))]
+        anyhow::bail!(
+            "--mpi: this kingpin was built without MPI; build it with `cargo build --release --features mpi` (needs an MPI library and libclang, e.g. Debian's libopenmpi-dev and libclang-dev)"
+        );
+    }
+    run_here(args, None)
+}
+
+/// Run on this process: a benchmark (evaluated here), or the study with its FMU runs on `dispatch`
+/// (None: this process's threads).
+pub fn run_here(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
     match &args.problem {
-        Some(name) => run_benchmark(args, name),
+        Some(name) => run_benchmark(
+            args,
+            &parse_benchmark(name)?.problem(),
+            &|| json!({"kind": "this process"}),
+        ),
         None => super::study_run::run(&super::study_run::Options {
             path: args.study.as_deref(),
             seed: args.seed,
@@ -89,24 +126,35 @@ pub fn run(args: &Args) -> Result<()> {
             budget: args.budget.as_deref(),
             out: &args.out,
             resume: args.resume,
+            dispatch,
         }),
     }
 }
 
-fn run_benchmark(args: &Args, name: &str) -> Result<()> {
-    let kind = Benchmark::parse(name).ok_or_else(|| {
+/// The benchmark named by `--problem`.
+pub fn parse_benchmark(name: &str) -> Result<Benchmark> {
+    Benchmark::parse(name).ok_or_else(|| {
         let names: Vec<&str> = Benchmark::ALL.iter().map(|b| b.name()).collect();
         anyhow!(
             "--problem {name}: not a benchmark; choose one of {}",
             names.join(", ")
         )
-    })?;
+    })
+}
+
+/// NSGA-II on a benchmark `problem`; `execution` says where it was evaluated (for summary.json).
+pub fn run_benchmark(
+    args: &Args,
+    problem: &dyn Problem,
+    execution: &dyn Fn() -> serde_json::Value,
+) -> Result<()> {
     let settings = Settings {
         population: args.population.unwrap_or(100),
         generations: args.generations.unwrap_or(250),
         ..Settings::default()
     };
     let seed = args.seed.unwrap_or(1);
+    let kind = parse_benchmark(problem.name())?;
     println!(
         "NSGA-II on {} (N = {}, {} generations), seed {seed}",
         kind.name(),
@@ -114,7 +162,7 @@ fn run_benchmark(args: &Args, name: &str) -> Result<()> {
         settings.generations
     );
     let started = std::time::Instant::now();
-    let outcome = benchmark(kind, settings, seed).map_err(anyhow::Error::msg)?;
+    let outcome = solve(problem, settings, seed).map_err(anyhow::Error::msg)?;
     let seconds = started.elapsed().as_secs_f64();
     let hv = outcome.hypervolume.last().copied().unwrap_or(0.0);
     std::fs::create_dir_all(&args.out).with_context(|| format!("{}", args.out.display()))?;
@@ -146,7 +194,7 @@ fn run_benchmark(args: &Args, name: &str) -> Result<()> {
         "crossover": {"probability": settings.crossover_probability, "eta": settings.crossover_eta},
         "mutation": {"probability_per_variable": settings.mutation_probability.unwrap_or(1.0 / n.max(1) as f64), "eta": settings.mutation_eta},
         "reference_point": vec![1.1; m], "hypervolume": hv, "true_front_hypervolume": kind.true_hypervolume(),
-        "hypervolume_per_generation": outcome.hypervolume, "seconds": seconds, "kingpin": env!("CARGO_PKG_VERSION"),
+        "hypervolume_per_generation": outcome.hypervolume, "seconds": seconds, "kingpin": env!("CARGO_PKG_VERSION"), "execution": execution(),
     });
     std::fs::write(
         args.out.join("summary.json"),

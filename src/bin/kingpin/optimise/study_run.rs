@@ -3,12 +3,13 @@
 //! `evaluations.csv`, `summary.json`, `pareto.svg` and `convergence.svg`.
 
 use std::path::Path;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 use anyhow::{Context, Result, anyhow, bail};
 use fmi::import::Fmu;
 use serde_json::json;
 
+use super::farm::Dispatch;
 use super::fmu_study::FmuStudy;
 use super::hypervolume::hypervolume;
 use super::nsga2::{Nsga2, Settings};
@@ -36,13 +37,8 @@ pub struct Options<'a> {
     pub out: &'a Path,
     /// Continue from the checkpoint in `out`.
     pub resume: bool,
-}
-
-/// Set by SIGINT; the run stops after the generation in progress, once its checkpoint is written.
-static STOP: AtomicBool = AtomicBool::new(false);
-
-extern "C" fn on_interrupt(_signal: libc::c_int) {
-    STOP.store(true, Ordering::SeqCst);
+    /// Where the FMU runs execute (None: `threads` FMU instances in this process).
+    pub dispatch: Option<Arc<dyn Dispatch>>,
 }
 
 /// A population member with floats as bit patterns (exact, and JSON cannot hold infinities).
@@ -76,16 +72,21 @@ fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     Ok(())
 }
 
-/// Run a study file (or the default study).
-pub fn run(o: &Options<'_>) -> Result<()> {
-    let (text, origin) = match o.path {
+/// The text of the study file at `path` (None: the default study) and how to name it.
+pub fn study_text(path: Option<&Path>) -> Result<(String, String)> {
+    Ok(match path {
         Some(p) => (
             std::fs::read_to_string(p)
                 .with_context(|| format!("cannot read the study {}", p.display()))?,
             p.display().to_string(),
         ),
         None => (DEFAULT_STUDY.to_string(), "the default study".to_string()),
-    };
+    })
+}
+
+/// Run a study file (or the default study).
+pub fn run(o: &Options<'_>) -> Result<()> {
+    let (text, origin) = study_text(o.path)?;
     let mut study = Study::parse(&text, &origin).map_err(|e| anyhow!(e))?;
     match o.budget {
         None => {}
@@ -117,7 +118,18 @@ pub fn run(o: &Options<'_>) -> Result<()> {
     let threads = o
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let problem = FmuStudy::new(&study, &fmu, threads).map_err(|e| anyhow!("{origin}: {e}"))?;
+    let problem = match &o.dispatch {
+        Some(d) => FmuStudy::new(&study, &fmu, 0).map(|p| p.with_dispatch(d.clone())),
+        None => FmuStudy::new(&study, &fmu, threads),
+    }
+    .map_err(|e| anyhow!("{origin}: {e}"))?;
+    let execution = match &o.dispatch {
+        Some(d) => d.report()["summary"]
+            .as_str()
+            .unwrap_or("dispatched")
+            .to_string(),
+        None => format!("{threads} threads"),
+    };
     let settings = Settings {
         population: study.nsga2.population,
         generations: study.nsga2.generations,
@@ -138,7 +150,7 @@ pub fn run(o: &Options<'_>) -> Result<()> {
     let runs =
         settings.population * settings.generations * study.sampling.samples * study.load_case.len();
     println!(
-        "kingpin optimise: {origin}, seed {}, N = {}, {} generations, {} samples ({}), {} load cases, {threads} threads: about {runs} FMU runs",
+        "kingpin optimise: {origin}, seed {}, N = {}, {} generations, {} samples ({}), {} load cases, {execution}: about {runs} FMU runs",
         study.seed,
         settings.population,
         settings.generations,
@@ -151,14 +163,7 @@ pub fn run(o: &Options<'_>) -> Result<()> {
     let mut reference = study.nsga2.reference_point.clone();
     let mut history: Vec<f64> = Vec::new();
     let mut evaluations: Vec<(usize, Vec<f64>, super::problem::Evaluation)> = Vec::new();
-    STOP.store(false, Ordering::SeqCst);
-    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-    unsafe {
-        libc::signal(
-            libc::SIGINT,
-            on_interrupt as *const () as libc::sighandler_t,
-        )
-    };
+    super::interrupt::install();
     let (mut algorithm, resumed) = if o.resume {
         let bytes = std::fs::read(&checkpoint_path)
             .with_context(|| format!("--resume: no checkpoint {}", checkpoint_path.display()))?;
@@ -205,7 +210,7 @@ pub fn run(o: &Options<'_>) -> Result<()> {
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     let mut failure: Option<anyhow::Error> = None;
-    algorithm.run(&problem, resumed, |a| {
+    let outcome = algorithm.run(&problem, resumed, |a| {
         // Every design evaluated in this generation (the initial population, then the offspring).
         for (x, eval) in problem.take_evaluated() {
             evaluations.push((a.generation, x, eval));
@@ -266,25 +271,50 @@ pub fn run(o: &Options<'_>) -> Result<()> {
             "hypervolume {hv:.4e}, {} on the front",
             front.len()
         ));
-        !STOP.load(Ordering::SeqCst)
+        super::interrupt::received().is_none()
     });
     progress.finish_and_clear();
+    if let Err(e) = outcome {
+        let kept = if checkpoint_path.exists() {
+            format!(
+                "the checkpoint of generation {} in {} is intact: continue with --resume (with or without --mpi)",
+                algorithm.generation,
+                checkpoint_path.display()
+            )
+        } else {
+            "no generation was complete, so there is no checkpoint".to_string()
+        };
+        bail!(
+            "generation {}: {e}; {kept}",
+            algorithm.generation + usize::from(resumed || checkpoint_path.exists())
+        );
+    }
     if let Some(e) = failure {
         return Err(e.context("writing the checkpoint"));
     }
     if algorithm.generation < settings.generations {
         bail!(
-            "interrupted after generation {}: the checkpoint is in {}; continue with --resume",
+            "interrupted ({}) after generation {}: the checkpoint is in {}; continue with --resume",
+            super::interrupt::received().unwrap_or("stopped"),
             algorithm.generation,
             checkpoint_path.display()
         );
     }
     let optimise_seconds = started.elapsed().as_secs_f64();
+    // Taken before the validation runs, so that its timings are the optimisation's.
+    let execution = problem.execution();
     let front: Vec<&super::nsga2::Individual> = algorithm.front();
     let designs: Vec<Vec<f64>> = front.iter().map(|i| i.x.clone()).collect();
-    let validation = problem.evaluate_with(&designs, study.sampling.validation_samples, |i| {
-        u64::MAX / 2 + i as u64
-    });
+    let validation = problem
+        .evaluate_with(&designs, study.sampling.validation_samples, |i| {
+            u64::MAX / 2 + i as u64
+        })
+        .map_err(|e| {
+            anyhow!(
+                "validating the front: {e}; the checkpoint in {} is intact",
+                checkpoint_path.display()
+            )
+        })?;
     write_outputs(
         o.out,
         &study,
@@ -296,7 +326,7 @@ pub fn run(o: &Options<'_>) -> Result<()> {
         reference.as_deref(),
         optimise_seconds,
         started.elapsed().as_secs_f64(),
-        threads,
+        (threads, execution),
     )?;
     println!(
         "{} designs on the front, final hypervolume {:.4e}, {:.1} s; wrote {}",
@@ -328,7 +358,7 @@ fn write_outputs(
     reference: Option<&[f64]>,
     optimise_seconds: f64,
     total_seconds: f64,
-    threads: usize,
+    (threads, execution): (usize, serde_json::Value),
 ) -> Result<()> {
     let (design_labels, objective_labels, constraint_labels) = &problem.labels;
     let sign = signs(study);
@@ -405,6 +435,7 @@ fn write_outputs(
                   "design": design_labels, "objectives": objective_labels, "fmu": study.fmu},
         "versions": {"kingpin": env!("CARGO_PKG_VERSION")},
         "threads": threads,
+        "execution": execution,
         "seconds": {"optimisation": optimise_seconds, "total": total_seconds},
         "hypervolume_reference_point": reference,
         "hypervolume_per_generation": history,

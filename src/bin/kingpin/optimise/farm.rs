@@ -1,0 +1,120 @@
+//! Where the independent runs of a generation execute. A problem describes each run as a [`Task`] (a
+//! vector of numbers) that its [`Tasks`] implementation can execute on a local slot (one FMU instance
+//! per slot); a [`Dispatch`] decides where the tasks run: on this process's threads ([`Threads`]) or,
+//! with the `mpi` feature, on worker ranks (`super::mpi::Master`). Results come back in task order
+//! whatever ran them, so the outcome does not depend on the number of threads or ranks.
+
+use std::ops::Range;
+
+/// One run, encoded as numbers (the problem decides the layout).
+pub type Task = Vec<f64>;
+
+/// What a run produced (encoded as numbers), or why it failed. A failure is a property of the design
+/// (a diverging simulation, say), recorded and carried on with.
+pub type TaskResult = Result<Vec<f64>, String>;
+
+/// A problem's runs, executable on a local slot.
+pub trait Tasks: Sync {
+    /// Number of local slots (FMU instances); each is used by one thread at a time.
+    fn slots(&self) -> usize;
+    /// Execute `task` on `slot` (< `slots()`).
+    fn run_task(&self, slot: usize, task: &[f64]) -> TaskResult;
+}
+
+/// Runs a list of tasks somewhere and returns their results in order. An `Err` means the execution
+/// itself broke (a worker rank died, say), not a run: the optimisation must stop.
+pub trait Dispatch: Send + Sync {
+    /// Run `list` with `tasks` (used where the work is done locally). `describe` names the design(s)
+    /// behind a range of tasks for error messages.
+    fn run(
+        &self,
+        tasks: &dyn Tasks,
+        list: &[Task],
+        describe: &dyn Fn(Range<usize>) -> String,
+    ) -> Result<Vec<TaskResult>, String>;
+    /// What executed the runs, for `summary.json`.
+    fn report(&self) -> serde_json::Value;
+}
+
+/// This process's threads, one per slot: task k runs on slot k mod S, whatever the timing.
+pub struct Threads;
+
+/// Run `list` on one thread per slot of `tasks`.
+pub fn run_local(tasks: &dyn Tasks, list: &[Task]) -> Vec<TaskResult> {
+    let slots = tasks.slots().max(1);
+    if slots == 1 || list.len() <= 1 {
+        return list.iter().map(|t| tasks.run_task(0, t)).collect();
+    }
+    let mut results: Vec<Option<TaskResult>> = (0..list.len()).map(|_| None).collect();
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..slots)
+            .map(|w| {
+                scope.spawn(move || {
+                    (w..list.len())
+                        .step_by(slots)
+                        .map(|k| (k, tasks.run_task(w, &list[k])))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for handle in handles {
+            // A worker thread that panicked leaves its slots empty: reported per task below.
+            if let Ok(done) = handle.join() {
+                for (k, r) in done {
+                    results[k] = Some(r);
+                }
+            }
+        }
+    });
+    results
+        .into_iter()
+        .map(|r| r.unwrap_or_else(|| Err("the worker thread running it failed".into())))
+        .collect()
+}
+
+impl Dispatch for Threads {
+    fn run(
+        &self,
+        tasks: &dyn Tasks,
+        list: &[Task],
+        _describe: &dyn Fn(Range<usize>) -> String,
+    ) -> Result<Vec<TaskResult>, String> {
+        Ok(run_local(tasks, list))
+    }
+
+    fn report(&self) -> serde_json::Value {
+        serde_json::json!({"kind": "threads"})
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Squares on three slots, the slot recorded: every result in its task's place, each slot used.
+    struct Squares;
+
+    impl Tasks for Squares {
+        fn slots(&self) -> usize {
+            3
+        }
+        fn run_task(&self, slot: usize, task: &[f64]) -> TaskResult {
+            if task[0] < 0.0 {
+                return Err(format!("negative {}", task[0]));
+            }
+            Ok(vec![task[0] * task[0], slot as f64])
+        }
+    }
+
+    #[test]
+    fn local_results_come_back_in_task_order_on_slot_k_mod_s() {
+        let list: Vec<Task> = (0..10).map(|k| vec![k as f64 - 1.0]).collect();
+        let results = run_local(&Squares, &list);
+        assert_eq!(results[0], Err("negative -1".into()));
+        for (k, r) in results.iter().enumerate().skip(1) {
+            let v = r.as_ref().unwrap();
+            assert_eq!(v[0], (k as f64 - 1.0).powi(2));
+            assert_eq!(v[1], (k % 3) as f64);
+        }
+    }
+}
