@@ -5,6 +5,7 @@
 //! whatever ran them, so the outcome does not depend on the number of threads or ranks.
 
 use std::ops::Range;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// One run, encoded as numbers (the problem decides the layout).
 pub type Task = Vec<f64>;
@@ -36,24 +37,29 @@ pub trait Dispatch: Send + Sync {
     fn report(&self) -> serde_json::Value;
 }
 
-/// This process's threads, one per slot: task k runs on slot k mod S, whatever the timing.
+/// This process's threads, one per slot.
 pub struct Threads;
 
-/// Run `list` on one thread per slot of `tasks`.
+/// Run `list` on one thread per slot of `tasks`. Each thread takes the next task not yet taken, so
+/// the threads finish together however the run times differ; which slot ran a task does not change
+/// its result (every run starts from `fmi2Reset`).
 pub fn run_local(tasks: &dyn Tasks, list: &[Task]) -> Vec<TaskResult> {
     let slots = tasks.slots().max(1);
     if slots == 1 || list.len() <= 1 {
         return list.iter().map(|t| tasks.run_task(0, t)).collect();
     }
+    let next = AtomicUsize::new(0);
     let mut results: Vec<Option<TaskResult>> = (0..list.len()).map(|_| None).collect();
     std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..slots)
+        let handles: Vec<_> = (0..slots.min(list.len()))
             .map(|w| {
+                let next = &next;
                 scope.spawn(move || {
-                    (w..list.len())
-                        .step_by(slots)
-                        .map(|k| (k, tasks.run_task(w, &list[k])))
-                        .collect::<Vec<_>>()
+                    std::iter::from_fn(|| {
+                        let k = next.fetch_add(1, Ordering::Relaxed);
+                        (k < list.len()).then(|| (k, tasks.run_task(w, &list[k])))
+                    })
+                    .collect::<Vec<_>>()
                 })
             })
             .collect();
@@ -91,14 +97,19 @@ impl Dispatch for Threads {
 mod tests {
     use super::*;
 
-    /// Squares on three slots, the slot recorded: every result in its task's place, each slot used.
-    struct Squares;
+    /// Squares on three slots: every result in its task's place, every slot used, none twice at once.
+    #[derive(Default)]
+    struct Squares {
+        busy: [std::sync::Mutex<()>; 3],
+    }
 
     impl Tasks for Squares {
         fn slots(&self) -> usize {
             3
         }
         fn run_task(&self, slot: usize, task: &[f64]) -> TaskResult {
+            let _only_user = self.busy[slot].try_lock().unwrap();
+            std::thread::sleep(std::time::Duration::from_micros(200));
             if task[0] < 0.0 {
                 return Err(format!("negative {}", task[0]));
             }
@@ -107,14 +118,16 @@ mod tests {
     }
 
     #[test]
-    fn local_results_come_back_in_task_order_on_slot_k_mod_s() {
-        let list: Vec<Task> = (0..10).map(|k| vec![k as f64 - 1.0]).collect();
-        let results = run_local(&Squares, &list);
+    fn local_results_come_back_in_task_order() {
+        let list: Vec<Task> = (0..60).map(|k| vec![k as f64 - 1.0]).collect();
+        let results = run_local(&Squares::default(), &list);
         assert_eq!(results[0], Err("negative -1".into()));
+        let mut used = [false; 3];
         for (k, r) in results.iter().enumerate().skip(1) {
             let v = r.as_ref().unwrap();
             assert_eq!(v[0], (k as f64 - 1.0).powi(2));
-            assert_eq!(v[1], (k % 3) as f64);
+            used[v[1] as usize] = true;
         }
+        assert_eq!(used, [true; 3]);
     }
 }
