@@ -644,9 +644,7 @@ pub fn run(args: &super::run::Args) -> Result<()> {
         return Ok(());
     }
     if world.size() == 1 {
-        println!(
-            "--mpi with a single rank: there are no workers, so the runs execute on this rank's {threads} threads"
-        );
+        println!("--mpi with a single rank: there are no workers, so the runs execute here");
         return super::run::run_here(args, None);
     }
     let (setup, fmu) = match setup(args) {
