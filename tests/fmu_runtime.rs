@@ -307,3 +307,25 @@ fn documentation_page_lists_every_variable() {
         "provenance of preset values is shown"
     );
 }
+
+#[test]
+fn an_fmu_loaded_from_bytes_runs_like_one_loaded_from_its_file() {
+    // What an MPI worker does with the FMU that rank 0 sends it.
+    let bytes = std::fs::read(common::fmu_path()).expect("read the FMU");
+    let from_bytes = Fmu::from_bytes(&bytes, "sent").expect("load from bytes");
+    let from_file = common::load();
+    assert_eq!(
+        from_bytes.model_description().guid,
+        from_file.model_description().guid
+    );
+    let vrs = common::output_vrs(&from_file);
+    let run = |fmu: &Fmu| {
+        let mut inst = common::start(fmu, "i", &STEER, 4);
+        common::run(&mut inst, &vrs, 0.0, 0.01, 100)
+    };
+    assert_eq!(run(&from_bytes), run(&from_file));
+    let broken = Fmu::from_bytes(&bytes[..bytes.len() / 2], "half an FMU")
+        .err()
+        .expect("a truncated FMU is refused");
+    assert!(broken.to_string().contains("half an FMU"), "{broken}");
+}
