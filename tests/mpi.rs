@@ -141,7 +141,7 @@ fn write_study(d: &Path, body: &str) -> String {
 }
 
 #[test]
-fn a_benchmark_front_is_byte_identical_with_threads_and_with_2_and_3_ranks() {
+fn a_benchmark_front_is_byte_identical_with_threads_and_with_1_2_and_3_ranks() {
     let d = dir("zdt");
     let args = |out: &str| {
         [
@@ -162,6 +162,10 @@ fn a_benchmark_front_is_byte_identical_with_threads_and_with_2_and_3_ranks() {
     };
     let path = |name: &str| d.join(name).display().to_string();
     ok(threaded(), &args(&path("threads")));
+    let mut one = args(&path("mpi1"));
+    one.push("--mpi".into());
+    let alone = ok(mpi(1), &one);
+    assert!(alone.contains("no workers"), "{alone}");
     let mut two = args(&path("mpi2"));
     two.push("--mpi".into());
     ok(mpi(2), &two);
@@ -169,7 +173,7 @@ fn a_benchmark_front_is_byte_identical_with_threads_and_with_2_and_3_ranks() {
     three.extend(["--mpi", "--mpi-batch", "1"].map(String::from));
     let text = ok(mpi(3), &three);
     assert!(text.contains("seed 3"), "{text}");
-    for other in ["mpi2", "mpi3"] {
+    for other in ["mpi1", "mpi2", "mpi3"] {
         same_files(&d.join("threads"), &d.join(other), &["pareto.csv"]);
     }
     let summary: serde_json::Value =

@@ -239,6 +239,14 @@ fn host() -> String {
 impl Master {
     /// Collect every worker's hello; if one cannot serve, stop them all and say which and why.
     fn connect(world: &SimpleCommunicator, batch: Option<usize>) -> Result<Master, String> {
+        Master::greet(world, batch).inspect_err(|_| {
+            if super::interrupt::received().is_none() {
+                stop_workers(world);
+            }
+        })
+    }
+
+    fn greet(world: &SimpleCommunicator, batch: Option<usize>) -> Result<Master, String> {
         let mut hellos: Vec<Option<Hello>> = (1..world.size()).map(|_| None).collect();
         while hellos.iter().any(Option::is_none) {
             let (bytes, rank, _) = wait(world, None, Some(TAG_HELLO), &|signal| {
@@ -266,8 +274,7 @@ impl Master {
                     threads: h.threads,
                 })
             })
-            .collect::<Result<_, String>>()
-            .inspect_err(|_| stop_workers(world))?;
+            .collect::<Result<_, String>>()?;
         Ok(Master {
             workers,
             host: host(),
@@ -655,7 +662,15 @@ pub fn run(args: &super::run::Args) -> Result<()> {
         }
     };
     broadcast(&world, &setup, &fmu)?;
-    let master = Arc::new(Master::connect(&world, args.mpi_batch).map_err(|e| anyhow!(e))?);
+    let master = match Master::connect(&world, args.mpi_batch) {
+        Ok(m) => Arc::new(m),
+        Err(e) if super::interrupt::received().is_some() => {
+            // A rank died while starting: MPI_Finalize would wait for it.
+            eprintln!("kingpin: error: {e}");
+            std::process::exit(2);
+        }
+        Err(e) => return Err(anyhow!(e)),
+    };
     let result = match &setup {
         Setup::Benchmark(name) => {
             let problem = Farmed {
