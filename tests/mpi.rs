@@ -11,8 +11,7 @@
 mod common;
 
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
-use std::time::{Duration, Instant};
+use std::process::{Command, Output, Stdio};
 
 const KINGPIN: &str = env!("CARGO_BIN_EXE_kingpin");
 
@@ -257,32 +256,6 @@ fn a_run_failing_on_a_worker_is_reported_with_its_rank_and_design() {
     );
 }
 
-/// The generation in `out`'s checkpoint (0 if there is none yet).
-fn checkpoint_generation(out: &Path) -> u64 {
-    std::fs::read(out.join("checkpoint.json"))
-        .ok()
-        .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
-        .and_then(|v| v["algorithm"]["generation"].as_u64())
-        .unwrap_or(0)
-}
-
-/// Wait until `out`'s checkpoint reaches generation 2.
-fn wait_for_generation_2(child: &mut Child, out: &Path) -> u64 {
-    let deadline = Instant::now() + Duration::from_secs(120);
-    loop {
-        let g = checkpoint_generation(out);
-        if g >= 2 {
-            return g;
-        }
-        assert!(
-            child.try_wait().expect("wait").is_none(),
-            "the run finished before it could be killed"
-        );
-        assert!(Instant::now() < deadline, "no checkpoint");
-        std::thread::sleep(Duration::from_millis(5));
-    }
-}
-
 /// The pid of the MPI rank `rank` whose command line mentions `marker`.
 fn rank_pid(rank: usize, marker: &str) -> Option<i32> {
     std::fs::read_dir("/proc").ok()?.flatten().find_map(|e| {
@@ -322,7 +295,7 @@ fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
         .stderr(Stdio::piped())
         .spawn()
         .expect("mpirun");
-    let before = wait_for_generation_2(&mut child, &killed);
+    let before = common::wait_for_checkpoint(&mut child, &killed, 2);
     let pid = rank_pid(2, &killed.display().to_string()).expect("rank 2's pid");
     // SAFETY: signalling a process of this test.
     assert_eq!(unsafe { libc::kill(pid, libc::SIGKILL) }, 0);
@@ -336,7 +309,7 @@ fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
         "rank 0 names the dead rank and its design:\n{text}"
     );
     assert!(text.contains("is intact: continue with --resume"), "{text}");
-    let kept = checkpoint_generation(&killed);
+    let kept = common::checkpoint_generation(&killed);
     assert!(
         kept >= before,
         "the checkpoint is intact (generation {kept})"
@@ -364,7 +337,7 @@ fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
         .stderr(Stdio::null())
         .spawn()
         .expect("kingpin");
-    wait_for_generation_2(&mut child, &killed);
+    common::wait_for_checkpoint(&mut child, &killed, 2);
     child.kill().expect("SIGKILL");
     let _ = child.wait();
     ok(

@@ -206,24 +206,7 @@ fn killed_and_resumed_run_ends_byte_identical_to_an_uninterrupted_one() {
         .stderr(std::process::Stdio::null())
         .spawn()
         .expect("spawn");
-    let checkpoint = out.join("checkpoint.json");
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
-    loop {
-        let generation = std::fs::read(&checkpoint)
-            .ok()
-            .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
-            .and_then(|v| v["algorithm"]["generation"].as_u64())
-            .unwrap_or(0);
-        if generation >= 5 {
-            break;
-        }
-        assert!(
-            child.try_wait().expect("wait").is_none(),
-            "the run finished before it could be killed"
-        );
-        assert!(std::time::Instant::now() < deadline, "no checkpoint");
-        std::thread::sleep(std::time::Duration::from_millis(2));
-    }
+    common::wait_for_checkpoint(&mut child, &out, 5);
     child.kill().expect("SIGKILL");
     let _ = child.wait();
     assert!(!out.join("pareto.csv").exists(), "killed before the end");

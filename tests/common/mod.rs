@@ -2,8 +2,10 @@
 //! `.fmu` once per test binary, and run an instance to a given point.
 #![allow(dead_code)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::process::Child;
 use std::sync::OnceLock;
+use std::time::{Duration, Instant};
 
 use fmi::import::{Fmu, Instance};
 
@@ -139,4 +141,30 @@ pub fn run_in_child(name: &str, env: &str) -> String {
         out.status
     );
     text
+}
+
+/// The generation in the `kingpin optimise` checkpoint in `out` (0 before the first is written).
+pub fn checkpoint_generation(out: &Path) -> u64 {
+    std::fs::read(out.join("checkpoint.json"))
+        .ok()
+        .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
+        .and_then(|v| v["algorithm"]["generation"].as_u64())
+        .unwrap_or(0)
+}
+
+/// Wait while `child` runs until its checkpoint in `out` reaches `generation`; the generation seen.
+pub fn wait_for_checkpoint(child: &mut Child, out: &Path, generation: u64) -> u64 {
+    let deadline = Instant::now() + Duration::from_secs(120);
+    loop {
+        let g = checkpoint_generation(out);
+        if g >= generation {
+            return g;
+        }
+        assert!(
+            child.try_wait().expect("wait").is_none(),
+            "the run finished before it could be killed"
+        );
+        assert!(Instant::now() < deadline, "no checkpoint");
+        std::thread::sleep(Duration::from_millis(2));
+    }
 }
