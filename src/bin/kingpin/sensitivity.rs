@@ -107,7 +107,8 @@ pub fn run(args: &Args) -> Result<()> {
     })?;
     let threads = args
         .threads
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1);
     let problem = FmuStudy::new(&study, &fmu, threads).map_err(|e| anyhow!("{origin}: {e}"))?;
     let bounds = crate::optimise::problem::Problem::bounds(&problem).to_vec();
     let tolerance_of = problem.uncertain_designs();

@@ -673,11 +673,12 @@ pub fn run(args: &super::run::Args) -> Result<()> {
     };
     let result = match &setup {
         Setup::Benchmark(name) => {
+            let kind = super::run::parse_benchmark(name)?;
             let problem = Farmed {
-                problem: super::run::parse_benchmark(name)?.problem(),
+                problem: kind.problem(),
                 master: &master,
             };
-            super::run::run_benchmark(args, &problem, &|| master.report())
+            super::run::run_benchmark(args, kind, &problem, &|| master.report())
         }
         _ => super::run::run_here(args, Some(master.clone())),
     };

@@ -112,11 +112,15 @@ pub fn run(args: &Args) -> Result<()> {
 /// (None: this process's threads).
 pub fn run_here(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
     match &args.problem {
-        Some(name) => run_benchmark(
-            args,
-            &parse_benchmark(name)?.problem(),
-            &|| json!({"kind": "this process"}),
-        ),
+        Some(name) => {
+            let kind = parse_benchmark(name)?;
+            run_benchmark(
+                args,
+                kind,
+                &kind.problem(),
+                &|| json!({"kind": "this process"}),
+            )
+        }
         None => super::study_run::run(&super::study_run::Options {
             path: args.study.as_deref(),
             seed: args.seed,
@@ -142,9 +146,11 @@ pub fn parse_benchmark(name: &str) -> Result<Benchmark> {
     })
 }
 
-/// NSGA-II on a benchmark `problem`; `execution` says where it was evaluated (for summary.json).
+/// NSGA-II on the benchmark `kind` as `problem` (evaluated here, or on MPI ranks); `execution` says
+/// where, for summary.json.
 pub fn run_benchmark(
     args: &Args,
+    kind: Benchmark,
     problem: &dyn Problem,
     execution: &dyn Fn() -> serde_json::Value,
 ) -> Result<()> {
@@ -154,7 +160,6 @@ pub fn run_benchmark(
         ..Settings::default()
     };
     let seed = args.seed.unwrap_or(1);
-    let kind = parse_benchmark(problem.name())?;
     println!(
         "NSGA-II on {} (N = {}, {} generations), seed {seed}",
         kind.name(),

@@ -275,22 +275,13 @@ pub fn run(o: &Options<'_>) -> Result<()> {
     });
     progress.finish_and_clear();
     if let Err(e) = outcome {
-        let kept = if checkpoint_path.exists() {
-            format!(
-                "the checkpoint of generation {} in {} is intact: continue with --resume (with or without --mpi)",
-                algorithm.generation,
-                checkpoint_path.display()
-            )
-        } else {
-            "no generation was complete, so there is no checkpoint".to_string()
-        };
+        // Generation 1 (the initial population) always has its checkpoint by now.
         bail!(
-            "generation {}: {e}; {kept}",
-            algorithm.generation + usize::from(resumed || checkpoint_path.exists())
+            "generation {}: {e}; the checkpoint of generation {} in {} is intact: continue with --resume (with or without --mpi)",
+            algorithm.generation + 1,
+            algorithm.generation,
+            checkpoint_path.display()
         );
-    }
-    if let Some(e) = failure {
-        return Err(e.context("writing the checkpoint"));
     }
     if algorithm.generation < settings.generations {
         bail!(
