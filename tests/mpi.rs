@@ -80,62 +80,9 @@ fn same_files(a: &Path, b: &Path, files: &[&str]) {
     }
 }
 
-const STUDY: &str = r#"
-seed = 11
-[nsga2]
-population = 8
-generations = 3
-[sampling]
-method = "lhs"
-samples = 3
-validation_samples = 4
-[[design]]
-name = "steering.caster"
-min = "0 deg"
-max = "6 deg"
-[[design]]
-name = "suspension.front.strut_damping"
-min = 1500
-max = 5000
-[[uncertain]]
-name = "steering.caster"
-normal = { sd = "0.25 deg" }
-[[uncertain]]
-name = "vehicle.mass"
-uniform = { min = 1200, max = 1300 }
-[[load_case]]
-name = "step"
-manoeuvre = "iso7401_step"
-stop_time = 2.5
-[[load_case]]
-name = "release"
-manoeuvre = "steering_release"
-stop_time = 2
-[[objective]]
-load_case = "step"
-output = "handling.yaw_rate"
-reduce = "response_time"
-statistic = "mean"
-[[objective]]
-load_case = "release"
-output = "release.residual_angle"
-reduce = "final"
-statistic = "mean+1std"
-[[constraint]]
-load_case = "step"
-output = "handling.roll_angle"
-reduce = "max_abs"
-statistic = { probability_above = 0.2 }
-max = 0.5
-"#;
-
 fn write_study(d: &Path, body: &str) -> String {
     let file = d.join("study.toml");
-    std::fs::write(
-        &file,
-        format!("fmu = \"{}\"\n{body}", common::fmu_path().display()),
-    )
-    .expect("study");
+    std::fs::write(&file, common::study(body)).expect("study");
     file.display().to_string()
 }
 
@@ -187,7 +134,7 @@ fn a_benchmark_front_is_byte_identical_with_threads_and_with_1_2_and_3_ranks() {
 #[test]
 fn an_fmu_study_is_byte_identical_with_threads_and_under_mpi() {
     let d = dir("study");
-    let file = write_study(&d, STUDY);
+    let file = write_study(&d, common::SMALL_STUDY);
     let out = |name: &str| d.join(name).display().to_string();
     ok(
         threaded(),
@@ -235,7 +182,7 @@ fn a_run_failing_on_a_worker_is_reported_with_its_rank_and_design() {
     let d = dir("diverge");
     let file = write_study(
         &d,
-        &STUDY.replace(
+        &common::SMALL_STUDY.replace(
             "name = \"suspension.front.strut_damping\"\nmin = 1500\nmax = 5000",
             "name = \"tyre.rear.cornering_stiffness\"\nmin = 2000\nmax = 60000",
         ),
@@ -278,7 +225,7 @@ fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
     let d = dir("killed");
     let file = write_study(
         &d,
-        &STUDY
+        &common::SMALL_STUDY
             .replace("generations = 3", "generations = 30")
             .replace("samples = 3", "samples = 2"),
     );
@@ -357,7 +304,7 @@ fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
 #[test]
 fn a_rank_whose_fmu_does_not_load_is_named() {
     let d = dir("noload");
-    let file = write_study(&d, STUDY);
+    let file = write_study(&d, common::SMALL_STUDY);
     let out = d.join("out").display().to_string();
     let args = ["optimise", file.as_str(), "--mpi", "--out", out.as_str()];
     // MPMD: rank 2 gets a temporary directory that cannot exist, so it cannot unpack the FMU.

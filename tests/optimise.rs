@@ -9,57 +9,7 @@ mod common;
 
 use std::path::PathBuf;
 
-fn study(body: &str) -> String {
-    format!(
-        "fmu = \"{}\"\nseed = 7\n{body}",
-        common::fmu_path().display()
-    )
-}
-
-const SMALL: &str = r#"
-[nsga2]
-population = 8
-generations = 3
-[sampling]
-method = "lhs"
-samples = 3
-validation_samples = 4
-[[design]]
-name = "steering.caster"
-min = "0 deg"
-max = "6 deg"
-[[design]]
-name = "suspension.front.strut_damping"
-min = 1500
-max = 5000
-[[uncertain]]
-name = "steering.caster"
-normal = { sd = "0.25 deg" }
-[[uncertain]]
-name = "vehicle.mass"
-uniform = { min = 1200, max = 1300 }
-[[load_case]]
-name = "step"
-manoeuvre = "iso7401_step"
-stop_time = 2.5
-[[objective]]
-load_case = "step"
-output = "handling.yaw_rate"
-reduce = "response_time"
-statistic = "mean"
-[[objective]]
-load_case = "step"
-output = "steering.wheel_torque"
-reduce = "final"
-statistic = "mean+1std"
-sense = "max"
-[[constraint]]
-load_case = "step"
-output = "handling.roll_angle"
-reduce = "max_abs"
-statistic = { probability_above = 0.2 }
-max = 0.5
-"#;
+use common::{SMALL_STUDY as SMALL, study};
 
 fn run(name: &str, text: &str, extra: &[&str]) -> (Option<i32>, String, PathBuf) {
     let dir = std::env::temp_dir().join(format!("kingpin-opt-{}-{name}", std::process::id()));

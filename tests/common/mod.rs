@@ -168,3 +168,54 @@ pub fn wait_for_checkpoint(child: &mut Child, out: &Path, generation: u64) -> u6
         std::thread::sleep(Duration::from_millis(2));
     }
 }
+
+/// `body` with the packaged FMU and seed 7 in front: a study file's text.
+pub fn study(body: &str) -> String {
+    format!("fmu = \"{}\"\nseed = 7\n{body}", fmu_path().display())
+}
+
+/// A small study for the optimiser tests: 8 designs, 3 generations, 3 samples, one ISO 7401 step.
+pub const SMALL_STUDY: &str = r#"
+[nsga2]
+population = 8
+generations = 3
+[sampling]
+method = "lhs"
+samples = 3
+validation_samples = 4
+[[design]]
+name = "steering.caster"
+min = "0 deg"
+max = "6 deg"
+[[design]]
+name = "suspension.front.strut_damping"
+min = 1500
+max = 5000
+[[uncertain]]
+name = "steering.caster"
+normal = { sd = "0.25 deg" }
+[[uncertain]]
+name = "vehicle.mass"
+uniform = { min = 1200, max = 1300 }
+[[load_case]]
+name = "step"
+manoeuvre = "iso7401_step"
+stop_time = 2.5
+[[objective]]
+load_case = "step"
+output = "handling.yaw_rate"
+reduce = "response_time"
+statistic = "mean"
+[[objective]]
+load_case = "step"
+output = "steering.wheel_torque"
+reduce = "final"
+statistic = "mean+1std"
+sense = "max"
+[[constraint]]
+load_case = "step"
+output = "handling.roll_angle"
+reduce = "max_abs"
+statistic = { probability_above = 0.2 }
+max = 0.5
+"#;
