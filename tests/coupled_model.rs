@@ -7,11 +7,11 @@
 
 mod common;
 
-use kingpin::analysis::crossing_frequency;
 use kingpin::model::linear_handling::G;
 use kingpin::model::logan;
 use kingpin::model::quarter_car::{QuarterCar, rk4};
 use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, derivative};
+use metrics::analysis::crossing_frequency;
 use nalgebra::SVector;
 
 fn quarter(damped: bool) -> QuarterCar {

@@ -9,7 +9,6 @@ use fmi::variables::{DefaultExperiment, EnumerationType, ModelInfo, Unit};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use crate::metrics::iso3888::{LaneChange, cones_touched};
 use crate::model::kingpin::KingpinAxis;
 use crate::model::linear_handling::G;
 use crate::model::macpherson::MacphersonGeometry;
@@ -20,6 +19,7 @@ use crate::model::tyre::{TyreLateral, TyreModel};
 use crate::model::vehicle::{
     self, Aux, Inputs, STATES, Statics, SteerInput, VehicleParams, derivative, divergence,
 };
+use metrics::iso3888::{LaneChange, cones_touched};
 use variables::{ENUMERATIONS, I, R, integer_variables, real_variables};
 
 /// The model identifier: the FMU's binary is `binaries/linux64/kingpin.so`.

@@ -5,7 +5,7 @@
 //! δ = 0. Axis direction u = (−tan ν, −tan σ, 1)/N with caster ν, inclination σ and
 //! N = √(1 + tan²ν + tan²σ); it meets the ground at s = (s_a, −s_b, 0) (s_a caster trail ahead,
 //! s_b scrub radius inboard). A point r turns to R(δ)(r − s) + s with the Rodrigues matrix
-//! R = I cos δ + (1 − cos δ) u uᵀ + sin δ [u]×. The seed's printed closed forms have typos; the closed
+//! R = I cos δ + (1 − cos δ) u uᵀ + sin δ \[u\]×. The seed's printed closed forms have typos; the closed
 //! form used here is re-derived (vehicle-notes §6.1) and tested against the rotation. The right wheel
 //! is the mirror image: its values at δ are the left wheel's at −δ.
 

@@ -11,7 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::metrics::iso3888::LaneChange;
+use metrics::iso3888::LaneChange;
 
 /// A manoeuvre and its settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -88,7 +88,7 @@ mod tests {
             // ±15 % of the class G_d(n) over 0.05–2 cycles/m; each point averages a band of bins.
             let segment = 16_384;
             for &n in &[0.05, 0.1, 0.2, 0.5, 1.0, 2.0] {
-                let measured = crate::analysis::band_psd(&z[..1_600_000], ds, n, segment);
+                let measured = metrics::analysis::band_psd(&z[..1_600_000], ds, n, segment);
                 let iso = gd * (n / N0).powi(-2);
                 assert!(
                     (measured / iso - 1.0).abs() < 0.15,

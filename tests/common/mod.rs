@@ -22,13 +22,10 @@ pub fn library() -> PathBuf {
             .expect("target/<profile>");
         let mut build =
             std::process::Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-        build.args([
-            "build",
-            "--quiet",
-            "--lib",
-            "--manifest-path",
-            concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml"),
-        ]);
+        // From this package's directory cargo finds the workspace; `-p kingpin` is the FMU package.
+        build
+            .args(["build", "--quiet", "-p", "kingpin", "--lib"])
+            .current_dir(env!("CARGO_MANIFEST_DIR"));
         if dir.file_name().is_some_and(|n| n == "release") {
             build.arg("--release");
         }
@@ -205,6 +202,7 @@ stop_time = 2.5
 load_case = "step"
 output = "handling.yaw_rate"
 reduce = "response_time"
+reference = "steering.wheel_angle_applied"
 statistic = "mean"
 [[objective]]
 load_case = "step"

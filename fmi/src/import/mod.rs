@@ -5,6 +5,7 @@
 mod instance;
 pub mod library;
 mod names;
+pub mod simulation;
 
 pub use instance::{FmuState, Instance, LogMessage, StepOutcome};
 pub use names::close_matches;

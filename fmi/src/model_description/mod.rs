@@ -480,4 +480,53 @@ impl ModelDescription {
             .iter()
             .find(|v| v.name == name)
     }
+
+    /// The items of the enumeration type an Enumeration variable declares (None for any other
+    /// variable, or when its type is not defined).
+    pub fn enumeration_items(&self, variable: &ScalarVariable) -> Option<&[ItemXml]> {
+        let declared = &variable.enumeration.as_ref()?.declared_type;
+        self.type_definitions
+            .iter()
+            .flat_map(|t| &t.simple_types)
+            .find(|t| &t.name == declared)
+            .and_then(|t| t.enumeration.as_ref())
+            .map(|e| e.items.as_slice())
+    }
+
+    /// The value of item `item` of the Enumeration variable `variable`, looked up by name.
+    pub fn enumeration_value(&self, variable: &str, item: &str) -> Result<i32, EnumerationError> {
+        let v = self
+            .variable(variable)
+            .ok_or_else(|| EnumerationError::NoVariable(variable.to_string()))?;
+        let items = self
+            .enumeration_items(v)
+            .ok_or_else(|| EnumerationError::NotEnumeration(variable.to_string()))?;
+        items
+            .iter()
+            .find(|i| i.name == item)
+            .map(|i| i.value)
+            .ok_or_else(|| EnumerationError::NoItem {
+                item: item.to_string(),
+                items: items.iter().map(|i| i.name.clone()).collect(),
+            })
+    }
+}
+
+/// Why an enumeration item could not be looked up.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EnumerationError {
+    /// No variable of that name.
+    #[error("no variable \"{0}\"")]
+    NoVariable(String),
+    /// The variable is not an Enumeration with a defined type.
+    #[error("\"{0}\" is not an Enumeration variable with a declared type")]
+    NotEnumeration(String),
+    /// No item of that name.
+    #[error("\"{item}\" is not one of {}", .items.join(", "))]
+    NoItem {
+        /// The name asked for.
+        item: String,
+        /// The items there are.
+        items: Vec<String>,
+    },
 }

@@ -1,0 +1,75 @@
+//! The `kingpin` command-line tool, a thin layer over the packages: clap commands, plots and progress
+//! bars. `build-fmu` and `describe` use the vehicle package's FMU; `simulate` drives any FMI 2.0
+//! Co-Simulation FMU through `fmi::import`; `optimise` and `sensitivity` call the `optimise` library.
+
+mod build_fmu;
+mod manoeuvre_report;
+mod optimise;
+#[cfg(feature = "mpi")]
+mod optimise_mpi;
+mod plot;
+mod sensitivity;
+mod simulate;
+mod validation_report;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "kingpin",
+    version,
+    about = "Suspension-steering-handling FMU and robust optimiser"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Package target/<profile>/libkingpin.so as an FMI 2.0 Co-Simulation FMU.
+    BuildFmu {
+        /// Where to write the FMU.
+        #[arg(long, default_value = "target/fmu/kingpin.fmu")]
+        out: PathBuf,
+        /// The compiled FMU library (default: libkingpin.so next to this executable).
+        #[arg(long)]
+        library: Option<PathBuf>,
+    },
+    /// Print the modelDescription.xml of the kingpin FMU.
+    Describe,
+    /// Simulate an FMU (default: target/fmu/kingpin.fmu) and write the outputs as CSV.
+    Simulate(simulate::Args),
+    /// Robust NSGA-II over an FMU study (or a benchmark with --problem), on threads or MPI ranks.
+    Optimise(optimise::Args),
+    /// Standardized regression coefficients (SRC, SRRC) with R² of a study's outputs.
+    Sensitivity(sensitivity::Args),
+    /// Compare the model with its independent oracles and write a Markdown report with SVG plots.
+    ValidationReport {
+        /// Output folder.
+        #[arg(long, default_value = "tests/validation")]
+        out: PathBuf,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::BuildFmu { out, library } => build_fmu::run(&out, library),
+        Command::Describe => build_fmu::describe(),
+        Command::Simulate(args) => simulate::run(&args),
+        Command::ValidationReport { out } => validation_report::run(&out),
+        Command::Optimise(args) => optimise::run(&args),
+        Command::Sensitivity(args) => sensitivity::run(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("kingpin: error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

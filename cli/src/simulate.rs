@@ -1,0 +1,385 @@
+//! `kingpin simulate`: run an FMU through `fmi::import` with start values, an optional input table, and
+//! fixed communication steps; write every output to CSV (units in the header), and for kingpin's
+//! manoeuvres the ISO metrics (JSON) and a plot (SVG).
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use fmi::import::simulation::{self, Grid, Hooks, SimulationError};
+use fmi::import::{Fmu, Instance};
+use fmi::model_description::{ModelDescription, VariableType};
+use fmi::variables::Causality;
+
+/// Arguments of `kingpin simulate`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The FMU to simulate.
+    #[arg(default_value = "target/fmu/kingpin.fmu")]
+    fmu: PathBuf,
+    /// A manoeuvre by name: an item of the FMU's `manoeuvre` Enumeration (sets `manoeuvre` and, where
+    /// the item's description says "default stop time N s", that stop time).
+    #[arg(long)]
+    manoeuvre: Option<String>,
+    /// Start values, e.g. `--set vehicle.speed=25 --set manoeuvre=external`.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Input table: CSV with a `time` column and one column per input (linearly interpolated).
+    #[arg(long)]
+    input: Option<PathBuf>,
+    /// Start time in s (default: the FMU's DefaultExperiment).
+    #[arg(long)]
+    start_time: Option<f64>,
+    /// Stop time in s (default: the FMU's DefaultExperiment).
+    #[arg(long)]
+    stop_time: Option<f64>,
+    /// Communication step in s (default: the FMU's DefaultExperiment).
+    #[arg(long)]
+    step: Option<f64>,
+    /// Output CSV (default: standard output, unless --plot or --metrics is given).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// SVG with the time histories (for the lane change: also the path between the cones).
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// JSON with the metrics of the manoeuvre.
+    #[arg(long)]
+    metrics: Option<PathBuf>,
+}
+
+/// A finished run: the output names with units, and one row per communication point.
+pub struct Table {
+    /// Output names, in column order (time first is implicit).
+    pub names: Vec<String>,
+    /// Units, in column order.
+    pub units: Vec<String>,
+    /// Times, s.
+    pub time: Vec<f64>,
+    /// Rows of output values.
+    pub rows: Vec<Vec<f64>>,
+    /// Start values given with --set, by name, as numbers where they are numbers.
+    pub parameters: Vec<(String, f64)>,
+}
+
+impl Table {
+    /// The column of output `name`, if present.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let i = self.names.iter().position(|n| n == name)?;
+        Some(self.rows.iter().map(|r| r[i]).collect())
+    }
+}
+
+/// A value for `--set`, converted to the variable's type.
+enum Start {
+    Real(u32, f64),
+    Integer(u32, i32),
+    Boolean(u32, bool),
+    Text(u32, String),
+}
+
+fn parse_start(md: &ModelDescription, inst: &Instance, assignment: &str) -> Result<Start> {
+    let (name, value) = assignment
+        .split_once('=')
+        .with_context(|| format!("--set {assignment}: expected NAME=VALUE"))?;
+    let (vr, ty) = inst.lookup(name.trim())?;
+    let value = value.trim();
+    let bad = |what: &str| anyhow::anyhow!("--set {name}: \"{value}\" is not {what}");
+    Ok(match ty {
+        VariableType::Real => Start::Real(vr, value.parse().map_err(|_| bad("a number"))?),
+        VariableType::Integer => Start::Integer(vr, value.parse().map_err(|_| bad("an integer"))?),
+        VariableType::Boolean => Start::Boolean(vr, matches!(value, "true" | "1")),
+        VariableType::String => Start::Text(vr, value.to_string()),
+        VariableType::Enumeration => match value.parse() {
+            Ok(i) => Start::Integer(vr, i),
+            Err(_) => Start::Integer(
+                vr,
+                md.enumeration_value(name.trim(), value)
+                    .map_err(|e| anyhow::anyhow!("--set {name}: {e}"))?,
+            ),
+        },
+    })
+}
+
+/// The stop time a manoeuvre's Enumeration item documents ("…; default stop time 6 s"), checking
+/// that the FMU has such a manoeuvre.
+fn manoeuvre_stop_time(md: &ModelDescription, manoeuvre: &str) -> Result<Option<f64>> {
+    let variable = md
+        .variable("manoeuvre")
+        .context("--manoeuvre: this FMU has no `manoeuvre` variable")?;
+    let items = md
+        .enumeration_items(variable)
+        .context("--manoeuvre: the FMU's `manoeuvre` is not an Enumeration")?;
+    let item = items
+        .iter()
+        .find(|i| i.name == manoeuvre)
+        .with_context(|| {
+            let names: Vec<&str> = items.iter().map(|i| i.name.as_str()).collect();
+            format!(
+                "--manoeuvre {manoeuvre}: the FMU has no such manoeuvre; choose one of {}",
+                names.join(", ")
+            )
+        })?;
+    Ok(item.description.as_deref().and_then(|d| {
+        d.rsplit_once("default stop time ")
+            .and_then(|(_, rest)| rest.trim_end_matches(" s").trim().parse().ok())
+    }))
+}
+
+fn apply(inst: &mut Instance, start: &Start) -> Result<()> {
+    match start {
+        Start::Real(vr, v) => inst.set_real(&[*vr], &[*v])?,
+        Start::Integer(vr, v) => inst.set_integer(&[*vr], &[*v])?,
+        Start::Boolean(vr, v) => inst.set_boolean(&[*vr], &[*v])?,
+        Start::Text(vr, v) => inst.set_string(&[*vr], &[v.as_str()])?,
+    }
+    Ok(())
+}
+
+/// A time table of Real inputs, linearly interpolated and held beyond its ends.
+struct InputTable {
+    vrs: Vec<u32>,
+    times: Vec<f64>,
+    rows: Vec<Vec<f64>>,
+}
+
+impl InputTable {
+    fn read(path: &PathBuf, inst: &Instance) -> Result<InputTable> {
+        let mut reader =
+            csv::Reader::from_path(path).with_context(|| format!("{}", path.display()))?;
+        let headers = reader.headers()?.clone();
+        if headers.get(0).map(|h| h.trim()) != Some("time") {
+            bail!("{}: the first column must be named time", path.display());
+        }
+        let mut vrs = Vec::new();
+        for h in headers.iter().skip(1) {
+            let name = h.split(" [").next().unwrap_or(h).trim();
+            match inst.lookup(name)? {
+                (vr, VariableType::Real) => vrs.push(vr),
+                (_, t) => bail!(
+                    "{}: input {name} is {t:?}; only Real inputs can be tabulated",
+                    path.display()
+                ),
+            }
+        }
+        let (mut times, mut rows) = (Vec::new(), Vec::new());
+        for (line, record) in reader.records().enumerate() {
+            let record = record?;
+            let values: Vec<f64> = record
+                .iter()
+                .map(|v| v.trim().parse::<f64>())
+                .collect::<Result<_, _>>()
+                .with_context(|| {
+                    format!(
+                        "{}: row {} has a value that is not a number",
+                        path.display(),
+                        line + 2
+                    )
+                })?;
+            times.push(values[0]);
+            rows.push(values[1..].to_vec());
+        }
+        if times.is_empty() || times.windows(2).any(|w| w[1] < w[0]) {
+            bail!(
+                "{}: needs at least one row and non-decreasing times",
+                path.display()
+            );
+        }
+        Ok(InputTable { vrs, times, rows })
+    }
+
+    fn at(&self, t: f64) -> Vec<f64> {
+        let n = self.times.len();
+        if t <= self.times[0] {
+            return self.rows[0].clone();
+        }
+        if t >= self.times[n - 1] {
+            return self.rows[n - 1].clone();
+        }
+        let i = self.times.partition_point(|&x| x <= t) - 1;
+        let (t0, t1) = (self.times[i], self.times[i + 1]);
+        if t == t0 || t1 == t0 {
+            return self.rows[i].clone();
+        }
+        let w = (t - t0) / (t1 - t0);
+        self.rows[i]
+            .iter()
+            .zip(&self.rows[i + 1])
+            .map(|(a, b)| a + w * (b - a))
+            .collect()
+    }
+}
+
+/// Run the simulation and write what was asked for.
+pub fn run(args: &Args) -> Result<()> {
+    let table = simulate(args)?;
+    if args.out.is_some() || (args.plot.is_none() && args.metrics.is_none()) {
+        let sink: Box<dyn std::io::Write> = match &args.out {
+            Some(p) => {
+                Box::new(std::fs::File::create(p).with_context(|| format!("{}", p.display()))?)
+            }
+            None => Box::new(std::io::stdout()),
+        };
+        let mut csv = csv::Writer::from_writer(sink);
+        let mut header = vec!["time [s]".to_string()];
+        header.extend(
+            table
+                .names
+                .iter()
+                .zip(&table.units)
+                .map(|(n, u)| format!("{n} [{u}]")),
+        );
+        csv.write_record(&header)?;
+        for (t, row) in table.time.iter().zip(&table.rows) {
+            let mut record = vec![format!("{t}")];
+            record.extend(row.iter().map(|v| format!("{v:e}")));
+            csv.write_record(&record)?;
+        }
+        csv.flush()?;
+    }
+    if let Some(path) = &args.metrics {
+        let metrics = crate::manoeuvre_report::metrics(args.manoeuvre.as_deref(), &table)?;
+        std::fs::write(path, serde_json::to_string_pretty(&metrics)?)
+            .with_context(|| format!("{}", path.display()))?;
+    }
+    if let Some(path) = &args.plot {
+        crate::manoeuvre_report::plot(args.manoeuvre.as_deref(), &table, path)?;
+    }
+    Ok(())
+}
+
+/// Run the FMU and collect every Real output at every communication point.
+pub fn simulate(args: &Args) -> Result<Table> {
+    let fmu =
+        Fmu::load(&args.fmu).with_context(|| format!("cannot load {}", args.fmu.display()))?;
+    let md = fmu.model_description().clone();
+    let de = md.default_experiment.clone().unwrap_or_default();
+    let manoeuvre_stop = match args.manoeuvre.as_deref() {
+        Some(m) => manoeuvre_stop_time(&md, m)?,
+        None => None,
+    };
+    let start = args.start_time.or(de.start_time).unwrap_or(0.0);
+    let stop = args
+        .stop_time
+        .or(manoeuvre_stop)
+        .or(de.stop_time)
+        .unwrap_or(start + 1.0);
+    let step = args.step.or(de.step_size).unwrap_or((stop - start) / 500.0);
+    if !(step.is_finite() && step > 0.0 && stop.is_finite() && stop > start) {
+        bail!(
+            "need stop time > start time and a positive step (got start {start}, stop {stop}, step {step})"
+        );
+    }
+    let mut inst = fmu.instantiate("kingpin-simulate", false)?;
+    let mut assignments: Vec<String> = args
+        .manoeuvre
+        .iter()
+        .map(|m| format!("manoeuvre={m}"))
+        .collect();
+    assignments.extend(args.set.iter().cloned());
+    let starts: Vec<Start> = assignments
+        .iter()
+        .map(|a| parse_start(&md, &inst, a))
+        .collect::<Result<_>>()?;
+    let parameters = assignments
+        .iter()
+        .filter_map(|a| {
+            a.split_once('=').and_then(|(n, v)| {
+                v.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .map(|v| (n.trim().to_string(), v))
+            })
+        })
+        .collect();
+    let inputs = args
+        .input
+        .as_ref()
+        .map(|p| InputTable::read(p, &inst))
+        .transpose()?;
+    let outputs: Vec<(u32, String, String)> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| {
+            v.causality == Causality::Output && v.variable_type() == Some(VariableType::Real)
+        })
+        .map(|v| {
+            let unit = v
+                .real
+                .as_ref()
+                .and_then(|r| r.unit.clone())
+                .unwrap_or_else(|| "1".into());
+            (
+                v.value_reference,
+                v.name.clone(),
+                if unit.is_empty() { "1".into() } else { unit },
+            )
+        })
+        .collect();
+    let vrs: Vec<u32> = outputs.iter().map(|o| o.0).collect();
+
+    inst.setup_experiment(start, Some(stop))?;
+    for s in &starts {
+        apply(&mut inst, s)?;
+    }
+    inst.enter_initialization_mode()?;
+    if let Some(table) = &inputs {
+        inst.set_real(&table.vrs, &table.at(start))?;
+    }
+    inst.exit_initialization_mode()?;
+
+    let mut table = Table {
+        names: outputs.iter().map(|o| o.1.clone()).collect(),
+        units: outputs.iter().map(|o| o.2.clone()).collect(),
+        time: Vec::new(),
+        rows: Vec::new(),
+        parameters,
+    };
+    let grid = Grid { start, stop, step };
+    let progress = indicatif::ProgressBar::new(grid.steps()).with_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} simulating [{bar:30}] {percent}% t = {msg} s, ETA {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let mut hooks = Collect {
+        inputs: inputs.as_ref(),
+        vrs: &vrs,
+        values: vec![0.0; vrs.len()],
+        table: &mut table,
+        progress: &progress,
+    };
+    let outcome = simulation::run(&mut inst, &grid, &mut hooks);
+    progress.finish_and_clear();
+    outcome?;
+    inst.terminate()?;
+    Ok(table)
+}
+
+/// Sets the tabulated inputs before each step and collects the outputs after it.
+struct Collect<'a> {
+    inputs: Option<&'a InputTable>,
+    vrs: &'a [u32],
+    values: Vec<f64>,
+    table: &'a mut Table,
+    progress: &'a indicatif::ProgressBar,
+}
+
+impl Hooks for Collect<'_> {
+    fn before_step(&mut self, inst: &mut Instance, t: f64) -> Result<(), SimulationError> {
+        if let Some(table) = self.inputs {
+            inst.set_real(&table.vrs, &table.at(t))?;
+        }
+        Ok(())
+    }
+
+    fn sample(&mut self, inst: &mut Instance, k: u64, t: f64) -> Result<(), SimulationError> {
+        inst.get_real(self.vrs, &mut self.values)?;
+        self.table.time.push(t);
+        self.table.rows.push(self.values.clone());
+        if k % 256 == 1 {
+            self.progress.set_position(k);
+            self.progress.set_message(format!("{t:.1}"));
+        }
+        Ok(())
+    }
+}

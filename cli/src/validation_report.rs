@@ -1,0 +1,573 @@
+//! `kingpin validation-report`: runs the model against its independent oracles (DESIGN §6) and writes a
+//! Markdown page with the figures and SVG plots of model vs oracle, so a user can see why to trust the
+//! model without reading the tests. Uses the current default (Logan) parameters.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use kingpin::model::kingpin::KingpinAxis;
+use kingpin::model::linear_handling::{G, system};
+use kingpin::model::logan;
+use kingpin::model::macpherson::{MacphersonGeometry, from_hardpoints_by_vectors};
+use kingpin::model::quarter_car::{QuarterCar, rk4 as quarter_rk4};
+use kingpin::model::road::{N0, RoadTrack, class_psd, stationary_variance};
+use kingpin::model::tyre::TyreModel;
+use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehicleParams};
+use metrics::analysis::{band_psd, crossing_frequency};
+use nalgebra::SVector;
+
+use crate::plot::{Axes, Series, Style, line_chart};
+
+/// One comparison: what it checks, its figures, and whether each meets its target.
+struct Section {
+    title: &'static str,
+    text: String,
+    rows: Vec<(String, String, String, bool)>,
+    plot: Option<&'static str>,
+}
+
+fn row(what: &str, value: String, target: &str, pass: bool) -> (String, String, String, bool) {
+    (what.to_string(), value, target.to_string(), pass)
+}
+
+fn line(name: &str, points: Vec<(f64, f64)>) -> Series {
+    Series {
+        name: name.into(),
+        points,
+        style: Style::Line,
+    }
+}
+
+fn dots(name: &str, points: Vec<(f64, f64)>) -> Series {
+    Series {
+        name: name.into(),
+        points,
+        style: Style::Points,
+    }
+}
+
+fn axes<'a>(title: &'a str, x: &'a str, y: &'a str) -> Axes<'a> {
+    Axes {
+        title,
+        x,
+        y,
+        log_x: false,
+        log_y: false,
+    }
+}
+
+/// Hurel et al. (2013) hardpoints, vehicle-notes §1.2.
+const HUREL: [[f64; 2]; 4] = [
+    [0.0, 0.0],
+    [0.2490, -0.0608],
+    [0.1074, 0.5825],
+    [0.3721, 0.0275],
+];
+
+fn macpherson(dir: &Path) -> Result<Section> {
+    let [o, w, f, c] = HUREL;
+    let g = MacphersonGeometry::from_hardpoints(o, w, f, c, 0.29);
+    let (mut err_len, mut err_cam, mut err_travel) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut closed, mut vectors) = (Vec::new(), Vec::new());
+    for i in -40..=40 {
+        let om = f64::from(i) * 0.005;
+        let k = g.at(om);
+        let (len, centre, camber) = from_hardpoints_by_vectors(o, w, f, c, om);
+        err_len = err_len.max((k.strut_length - len).abs());
+        err_cam = err_cam.max((-k.knuckle_rotation - camber).abs());
+        err_travel = err_travel.max((k.wheel_centre[1] - centre[1]).abs());
+        let travel = (k.wheel_centre[1] - g.at(0.0).wheel_centre[1]) * 1000.0;
+        closed.push((travel, (-k.knuckle_rotation).to_degrees()));
+        if i % 5 == 0 {
+            vectors.push(((centre[1] - c[1]) * 1000.0, camber.to_degrees()));
+        }
+    }
+    line_chart(
+        &dir.join("macpherson_camber.svg"),
+        &axes(
+            "Macpherson camber change vs wheel travel (Hurel hardpoints)",
+            "wheel-centre travel [mm]",
+            "camber change [deg]",
+        ),
+        &[
+            line("closed form (seed eqs 24-29, knuckle rigid)", closed),
+            dots("direct vector computation", vectors),
+        ],
+    )?;
+    let k0 = g.at(0.0);
+    Ok(Section {
+        title: "Macpherson kinematics",
+        text: format!(
+            "Closed-form kinematics from the seed's symbols (λ_A = {:.4} m, λ_B = {:.4} m, Φ = {:.2}°, Ω0 = {:.2}°) against a direct vector computation from the Hurel et al. hardpoints, for arm rotations of ±0.2 rad. Static strut length {:.4} m, dz_C/dΩ = {:.3} m/rad, motion ratio {:.3} (vehicle-notes §1.2: 0.6587 m, 0.270 m/rad, 0.852).",
+            g.lambda_a,
+            g.lambda_b,
+            g.phi.to_degrees(),
+            g.omega0.to_degrees(),
+            k0.strut_length,
+            k0.wheel_centre_rate[1],
+            g.motion_ratio(&k0)
+        ),
+        rows: vec![
+            row(
+                "strut length, max difference",
+                format!("{err_len:.1e} m"),
+                "≤ 1e-9 m",
+                err_len <= 1e-9,
+            ),
+            row(
+                "wheel travel, max difference",
+                format!("{err_travel:.1e} m"),
+                "≤ 1e-9 m",
+                err_travel <= 1e-9,
+            ),
+            row(
+                "camber, max difference",
+                format!("{err_cam:.1e} rad"),
+                "≤ 1e-9 rad",
+                err_cam <= 1e-9,
+            ),
+        ],
+        plot: Some("macpherson_camber.svg"),
+    })
+}
+
+fn quarter_car(damped: bool) -> QuarterCar {
+    QuarterCar::front_of(&logan::vehicle(), damped)
+}
+
+fn energy(dir: &Path) -> Result<Section> {
+    let car = quarter_car(false);
+    let mut x = [0.003, 0.012, 0.0, 0.0];
+    let e0 = car.energy(&x);
+    let dt = 2.5e-4;
+    let (mut worst, mut points) = (0.0f64, Vec::new());
+    for k in 1..=40_000 {
+        x = quarter_rk4(&car, &x, dt);
+        let e = (car.energy(&x) - e0) / e0;
+        worst = worst.max(e.abs());
+        if k % 100 == 0 {
+            points.push((k as f64 * dt, e * 1e6));
+        }
+    }
+    line_chart(
+        &dir.join("energy.svg"),
+        &axes(
+            "Undamped Macpherson quarter car released from 6 mm: energy",
+            "time [s]",
+            "(E - E0)/E0 [ppm]",
+        ),
+        &[line("relative energy error", points)],
+    )?;
+    Ok(Section {
+        title: "Energy of the undamped Macpherson corner",
+        text: format!(
+            "The seed's quarter car (sprung heave and arm rotation Ω, equations from the Lagrangian) with strut and tyre damping off, released from rest; E0 = {e0:.3} J, RK4 at 0.25 ms for 10 s."
+        ),
+        rows: vec![row(
+            "max relative energy error",
+            format!("{worst:.1e}"),
+            "≤ 1e-6",
+            worst <= 1e-6,
+        )],
+        plot: Some("energy.svg"),
+    })
+}
+
+fn frequencies() -> Section {
+    let car = quarter_car(false);
+    let (fb, fh) = car.linear_frequencies();
+    let kp = car.corner.geometry.at(0.0).contact_rate[1];
+    let (ms, kw) = (car.sprung_mass, car.corner.wheel_rate());
+    let dt = 2e-4;
+    let mut rows = Vec::new();
+    for (f, name) in [(fb, "body"), (fh, "wheel hop")] {
+        let ratio = (kw - (2.0 * std::f64::consts::PI * f).powi(2) * ms) / kw;
+        let (zs, zw) = if ratio.abs() < 1.0 {
+            (1e-4, 1e-4 * ratio)
+        } else {
+            (1e-4 / ratio, 1e-4)
+        };
+        let mut x = [zs, (zw - zs) / kp, 0.0, 0.0];
+        let mut signal = Vec::new();
+        for _ in 0..50_000 {
+            x = quarter_rk4(&car, &x, dt);
+            signal.push(if f < 5.0 { x[0] } else { x[0] + x[1] * kp });
+        }
+        let measured = crossing_frequency(&signal, dt);
+        rows.push(row(
+            &format!("{name}: simulated {measured:.3} Hz vs linearised {f:.3} Hz"),
+            format!("{:+.2} %", (measured / f - 1.0) * 100.0),
+            "within 2 %",
+            (measured / f - 1.0).abs() < 0.02,
+        ));
+    }
+    Section {
+        title: "Ride frequencies of the front corner",
+        text: format!(
+            "Free small-amplitude response of each mode (started on its eigenvector) against the 2-DOF values from the linearised wheel rate {kw:.0} N/m and effective unsprung mass {:.1} kg at the contact point.",
+            car.corner.effective_unsprung_mass()
+        ),
+        rows,
+        plot: None,
+    }
+}
+
+fn kingpin_axis(dir: &Path) -> Result<Section> {
+    let p = logan::vehicle();
+    let k: KingpinAxis = p.kingpin;
+    let mut worst = 0.0f64;
+    let (mut lift, mut moment) = (Vec::new(), Vec::new());
+    let load = p.front_static_load();
+    for i in -40..=40 {
+        let d = f64::from(i).to_radians();
+        worst = worst.max((k.contact_point(d)[2] - k.contact_height_closed_form(d)).abs());
+        lift.push((
+            f64::from(i),
+            -(k.steer(d).drop + k.steer(-d).drop) / 2.0 * 1000.0,
+        ));
+        moment.push((
+            f64::from(i),
+            load * (k.steer(d).drop_rate - k.steer(-d).drop_rate),
+        ));
+    }
+    line_chart(
+        &dir.join("kingpin_lift.svg"),
+        &axes(
+            "Front-axle lift from the kingpin geometry (Logan defaults)",
+            "road-wheel angle [deg]",
+            "lift [mm]",
+        ),
+        &[line(
+            "axle lift (lowest point of the turned wheels)",
+            lift.clone(),
+        )],
+    )?;
+    line_chart(
+        &dir.join("kingpin_moment.svg"),
+        &axes(
+            "Weight-returning moment of both kingpins at the static load",
+            "road-wheel angle [deg]",
+            "moment [N m]",
+        ),
+        &[line("F_z (dz/dδ left + right)", moment.clone())],
+    )?;
+    let rises = lift
+        .iter()
+        .filter(|(d, _)| *d != 0.0)
+        .all(|(_, l)| *l > 0.0);
+    let returns = moment.iter().all(|(d, m)| *d == 0.0 || m * d < 0.0);
+    Ok(Section {
+        title: "Steering axis (kingpin) geometry",
+        text: format!(
+            "Contact-point height from the re-derived closed form (vehicle-notes §6.1; the seed's eqs 40–45 have typos) against the Rodrigues rotation, KPI {:.1}°, caster {:.1}°, trail {:.0} mm, scrub {:.0} mm, R_w {:.3} m. Plots: the lift and the weight-returning moment for both front wheels steered together.",
+            k.inclination.to_degrees(),
+            k.caster.to_degrees(),
+            k.caster_trail * 1000.0,
+            k.scrub_radius * 1000.0,
+            k.wheel_radius
+        ),
+        rows: vec![
+            row(
+                "closed form vs Rodrigues, max difference over ±40°",
+                format!("{worst:.1e} m"),
+                "≤ 1e-9 m",
+                worst <= 1e-9,
+            ),
+            row(
+                "the axle rises when steered either way",
+                rises.to_string(),
+                "true",
+                rises,
+            ),
+            row(
+                "the weight moment returns the wheels towards centre",
+                returns.to_string(),
+                "true",
+                returns,
+            ),
+        ],
+        plot: Some("kingpin_lift.svg\n\n![moment](kingpin_moment.svg)"),
+    })
+}
+
+fn road(dir: &Path) -> Result<Section> {
+    let mut rows = Vec::new();
+    let mut series = Vec::new();
+    for (class, name) in [(2u32, "C"), (4, "E")] {
+        let gd = class_psd(class);
+        let ds = 0.02;
+        let mut track = RoadTrack::new(gd, 7 + u64::from(class));
+        let z: Vec<f64> = (0..3_000_000).map(|_| track.advance(ds)).collect();
+        let var = z.iter().map(|v| v * v).sum::<f64>() / z.len() as f64;
+        let ratio = var / stationary_variance(gd);
+        rows.push(row(
+            &format!("class {name}: variance / closed form π n0² Gd(n0)/(2 n00)"),
+            format!("{ratio:.3}"),
+            "1 ± 0.05",
+            (ratio - 1.0).abs() < 0.05,
+        ));
+        let freqs: Vec<f64> = (0..=12)
+            .map(|i| 0.05 * 40f64.powf(f64::from(i) / 12.0))
+            .collect();
+        let measured: Vec<(f64, f64)> = freqs
+            .iter()
+            .map(|&n| (n, band_psd(&z[..1_600_000], ds, n, 16_384)))
+            .collect();
+        let worst = measured
+            .iter()
+            .map(|&(n, g)| (g / (gd * (n / N0).powi(-2)) - 1.0).abs())
+            .fold(0.0, f64::max);
+        rows.push(row(
+            &format!("class {name}: PSD vs Gd(n) over 0.05–2 cycles/m, worst"),
+            format!("{:.1} %", worst * 100.0),
+            "within ±15 %",
+            worst < 0.15,
+        ));
+        series.push(dots(
+            &format!("class {name} generated (Welch, ±3 % band)"),
+            measured,
+        ));
+        series.push(line(
+            &format!("class {name} ISO 8608 Gd(n)"),
+            freqs.iter().map(|&n| (n, gd * (n / N0).powi(-2))).collect(),
+        ));
+    }
+    line_chart(
+        &dir.join("road_psd.svg"),
+        &Axes {
+            title: "ISO 8608 road: generated PSD vs class",
+            x: "spatial frequency n [cycles/m]",
+            y: "Gd(n) [m^3]",
+            log_x: true,
+            log_y: true,
+        },
+        &series,
+    )?;
+    Ok(Section {
+        title: "ISO 8608 road profile",
+        text: "Shaping filter in distance with the one-sided white-noise scaling (vehicle-notes §5's factor-of-two pitfall avoided), exact Ornstein–Uhlenbeck steps, 60 km of profile per class at 20 mm spacing.".into(),
+        rows,
+        plot: Some("road_psd.svg"),
+    })
+}
+
+fn settle(p: &VehicleParams, u: f64, steer: f64) -> Result<(SVector<f64, STATES>, Aux)> {
+    let s = p.statics().map_err(anyhow::Error::msg)?;
+    let inputs = |_: f64| Inputs {
+        speed: u,
+        road: [0.0; 4],
+        road_rate: [0.0; 4],
+        steer: SteerInput::Angle(steer, 0.0),
+    };
+    let mut x = SVector::zeros();
+    let mut aux = Aux::default();
+    for _ in 0..12_000 {
+        x = vehicle::rk4(p, &s, &x, 1e-3, inputs, &mut aux);
+    }
+    vehicle::derivative(p, &s, &x, &inputs(0.0), &mut aux);
+    Ok((x, aux))
+}
+
+fn handling(dir: &Path) -> Result<Section> {
+    let mut p = logan::vehicle();
+    p.tyre_front.camber_stiffness = 0.0;
+    p.tyre_rear.camber_stiffness = 0.0;
+    p.kingpin = KingpinAxis {
+        inclination: 0.0,
+        caster: 0.0,
+        caster_trail: 0.0,
+        scrub_radius: 0.0,
+        ..p.kingpin
+    };
+    p.steering.ackermann = 0.0;
+    let (l, a) = (p.wheelbase, p.cg_to_front);
+    let k = p.mass * (l - a) / (l * 2.0 * p.tyre_front.cornering_stiffness)
+        - p.mass * a / (l * 2.0 * p.tyre_rear.cornering_stiffness);
+    let s = p.statics().map_err(anyhow::Error::msg)?;
+    let msh = s.sprung_mass * p.roll_arm;
+    let roll_oracle = msh / (p.roll_stiffness_with_tyres() - msh * G);
+    let (mut model, mut worst_gain, mut worst_roll) = (Vec::new(), 0.0f64, 0.0f64);
+    for u in [10.0, 15.0, 20.0, 25.0, 30.0, 35.0] {
+        let delta = 1.5 / (u * u / (l + k * u * u));
+        let (x, aux) = settle(&p, u, delta * p.steering.ratio)?;
+        let gain = x[vehicle::R] / delta;
+        model.push((u * 3.6, gain));
+        if (20.0..=30.0).contains(&u) {
+            worst_gain = worst_gain.max((gain / (u / (l + k * u * u)) - 1.0).abs());
+            worst_roll =
+                worst_roll.max((x[2] / aux.lateral_acceleration / roll_oracle - 1.0).abs());
+        }
+    }
+    let oracle: Vec<(f64, f64)> = (5..=40)
+        .map(|u| {
+            (
+                f64::from(u) * 3.6,
+                f64::from(u) / (l + k * f64::from(u).powi(2)),
+            )
+        })
+        .collect();
+    line_chart(
+        &dir.join("yaw_gain.svg"),
+        &axes(
+            "Steady yaw-rate gain: coupled model vs u/(L + K u²)",
+            "speed [km/h]",
+            "yaw rate / road-wheel angle [1/s]",
+        ),
+        &[
+            line("u/(L + K u²), K from the tyre stiffnesses", oracle),
+            dots("coupled model (a_y ≈ 1.5 m/s²)", model),
+        ],
+    )?;
+    Ok(Section {
+        title: "Handling in the linear range",
+        text: format!(
+            "The coupled model settled on a smooth road at a_y ≈ 1.5 m/s², camber thrust and steering-axis offsets off (the closed forms have neither). K = {:.2} deg/g at the road wheel; K_φ = {:.0} N m/rad (suspension and bars in series with the tyres); oracle roll gradient {:.2} deg/g.",
+            k.to_degrees() * G,
+            p.roll_stiffness_with_tyres(),
+            roll_oracle.to_degrees() * G
+        ),
+        rows: vec![
+            row(
+                "yaw-rate gain vs u/(L + K u²), 20–30 m/s, worst",
+                format!("{:.2} %", worst_gain * 100.0),
+                "within 2 %",
+                worst_gain < 0.02,
+            ),
+            row(
+                "roll gradient vs m_s h/(K_φ − m_s g h), 20–30 m/s, worst",
+                format!("{:.2} %", worst_roll * 100.0),
+                "within 3 %",
+                worst_roll < 0.03,
+            ),
+        ],
+        plot: Some("yaw_gain.svg"),
+    })
+}
+
+fn bicycle() -> Section {
+    let mut p = logan::linear_handling();
+    p.roll_arm = 0.0;
+    let mut rows = Vec::new();
+    for u in [15.0, 22.2, 35.0] {
+        let Some(sys) = system(&p, u) else { continue };
+        let (a11, a12, a21, a22) = (sys.a[(0, 0)], sys.a[(0, 1)], sys.a[(1, 0)], sys.a[(1, 1)]);
+        let det = a11 * a22 - a12 * a21;
+        let (wn, zeta) = (det.sqrt(), -(a11 + a22) / (2.0 * det.sqrt()));
+        let (wn_oracle, zeta_oracle) = p.bicycle_modes(u);
+        let e = ((wn / wn_oracle - 1.0).abs()).max((zeta / zeta_oracle - 1.0).abs());
+        rows.push(row(
+            &format!(
+                "{:.0} km/h: ω_n {:.3} Hz, ζ {:.3}",
+                u * 3.6,
+                wn / (2.0 * std::f64::consts::PI),
+                zeta
+            ),
+            format!("{:.1e}", e),
+            "≤ 0.1 %",
+            e < 1e-3,
+        ));
+    }
+    Section { title: "Linear 3-DOF module vs the 2-DOF bicycle", text: "The seed's linear yaw–roll module (Appendix 4) with its roll terms zero reproduces the bicycle model's natural frequency and damping (vehicle-notes §4.4).".into(), rows, plot: None }
+}
+
+fn tyre(dir: &Path) -> Result<Section> {
+    let t = logan::vehicle().tyre_front;
+    let fz = t.nominal_load;
+    let (mut lin, mut mf, mut worst) = (Vec::new(), Vec::new(), 0.0f64);
+    for i in 0..=60 {
+        let alpha = f64::from(i) * 0.002;
+        lin.push((alpha.to_degrees(), t.force(TyreModel::Linear, alpha, fz)));
+        mf.push((
+            alpha.to_degrees(),
+            t.force(TyreModel::MagicFormula, alpha, fz),
+        ));
+        if i > 0 && alpha <= 0.002 {
+            worst = worst.max(
+                (t.force(TyreModel::MagicFormula, alpha, fz)
+                    / t.force(TyreModel::Linear, alpha, fz)
+                    - 1.0)
+                    .abs(),
+            );
+        }
+    }
+    line_chart(
+        &dir.join("tyre.svg"),
+        &axes(
+            "Front tyre lateral force at the static load",
+            "slip angle [deg]",
+            "lateral force [N]",
+        ),
+        &[
+            line(
+                "linear (load-sensitive stiffness)",
+                lin.into_iter().take(12).collect(),
+            ),
+            line("Magic Formula", mf),
+        ],
+    )?;
+    Ok(Section {
+        title: "Tyre: Magic Formula vs linear at small slip",
+        text: format!(
+            "Per-tyre cornering stiffness {:.0} N/rad at F_z = {fz:.0} N; Magic Formula with B C D equal to it.",
+            t.cornering_stiffness
+        ),
+        rows: vec![row(
+            "MF / linear − 1 at α ≤ 0.002 rad",
+            format!("{:.2} %", worst * 100.0),
+            "within 1 %",
+            worst < 0.01,
+        )],
+        plot: Some("tyre.svg"),
+    })
+}
+
+/// Run every comparison and write `report.md` and the SVGs into `dir`.
+pub fn run(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("{}", dir.display()))?;
+    let sections = vec![
+        macpherson(dir)?,
+        energy(dir)?,
+        frequencies(),
+        kingpin_axis(dir)?,
+        road(dir)?,
+        handling(dir)?,
+        bicycle(),
+        tyre(dir)?,
+    ];
+    let mut md = String::from(
+        "# kingpin model validation\n\nGenerated by `kingpin validation-report` (re-run it with `scripts/validation-report`) from the default Renault Logan I parameters. Each section compares the model with something independent of it: a closed form, a second computation, or a standard. The same comparisons run as tests (`tests/coupled_model.rs`, `src/model/*`).\n\n",
+    );
+    let (mut passed, mut total) = (0, 0);
+    for s in &sections {
+        let _ = write!(
+            md,
+            "## {}\n\n{}\n\n| check | result | target | |\n|---|---|---|---|\n",
+            s.title, s.text
+        );
+        for (what, value, target, pass) in &s.rows {
+            total += 1;
+            passed += usize::from(*pass);
+            let _ = writeln!(
+                md,
+                "| {what} | {value} | {target} | {} |",
+                if *pass { "pass" } else { "**FAIL**" }
+            );
+        }
+        if let Some(plot) = s.plot {
+            let _ = write!(md, "\n![{}]({plot})\n", s.title);
+        }
+        md.push('\n');
+    }
+    let _ = writeln!(md, "**{passed} of {total} checks pass.**");
+    std::fs::write(dir.join("report.md"), md)
+        .with_context(|| format!("{}", dir.join("report.md").display()))?;
+    println!(
+        "wrote {} ({passed} of {total} checks pass)",
+        dir.join("report.md").display()
+    );
+    if passed != total {
+        anyhow::bail!("{} validation checks failed", total - passed);
+    }
+    Ok(())
+}

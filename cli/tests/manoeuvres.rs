@@ -1,0 +1,214 @@
+//! The ISO manoeuvres end to end through `kingpin simulate --metrics` on the packaged FMU (issue 4
+//! acceptance): ISO 7401 gains against the linear oracle, the ISO 4138 understeer gradient against the
+//! closed form, ISO 3888-1 cone detection both ways, returnability with and without the steering-axis
+//! offsets, and ride RMS against road class and damping.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+
+use kingpin::model::linear_handling::system;
+use kingpin::model::logan;
+use serde_json::Value;
+
+/// Run `kingpin simulate --manoeuvre NAME --set …` and return its metrics JSON.
+fn metrics(manoeuvre: &str, set: &[(&str, f64)], strings: &[&str]) -> Value {
+    let out = std::env::temp_dir().join(format!(
+        "kingpin-m-{}-{manoeuvre}-{}.json",
+        std::process::id(),
+        set.len() + 7 * strings.len()
+    ));
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.args(["simulate"])
+        .arg(common::fmu_path())
+        .args(["--manoeuvre", manoeuvre, "--metrics"])
+        .arg(&out);
+    for (n, v) in set {
+        cmd.args(["--set", &format!("{n}={v}")]);
+    }
+    for s in strings {
+        cmd.args(["--set", s]);
+    }
+    let status = cmd.output().expect("run kingpin simulate");
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let json: Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("metrics file")).expect("JSON");
+    let _ = std::fs::remove_file(&out);
+    json
+}
+
+fn num(v: &Value, path: &[&str]) -> f64 {
+    path.iter()
+        .fold(v, |v, k| &v[*k])
+        .as_f64()
+        .unwrap_or(f64::NAN)
+}
+
+#[test]
+fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
+    let mut set = common::LIKE_THE_CLOSED_FORMS.to_vec();
+    set.push(("manoeuvre.target_lateral_acceleration", 1.0));
+    let m = metrics("iso7401_step", &set, &[]);
+    let u = 80.0 / 3.6;
+    let p = logan::linear_handling();
+    let oracle = system(&p, u)
+        .expect("system")
+        .steady_state(1.0)
+        .expect("steady")[1];
+    let gain = num(&m, &["metrics", "yaw_rate_gain"]) * logan::STEERING_RATIO.value;
+    assert!(
+        (gain / oracle - 1.0).abs() < 0.01,
+        "yaw-rate gain {gain} vs linear oracle {oracle} (per rad road wheel)"
+    );
+    // Default car at the ISO 4 m/s²: passenger-car magnitudes (vehicle-notes §3.2: 0.17 s, 0.33 s, 5 %).
+    let d = metrics("iso7401_step", &[], &[]);
+    let (tr, tp, os) = (
+        num(&d, &["metrics", "yaw_rate", "response_time"]),
+        num(&d, &["metrics", "yaw_rate", "peak_time"]),
+        num(&d, &["metrics", "yaw_rate", "overshoot"]),
+    );
+    assert!(
+        (0.08..0.35).contains(&tr) && (0.15..0.7).contains(&tp) && (0.0..0.3).contains(&os),
+        "T_r {tr}, T_peak {tp}, overshoot {os}"
+    );
+    assert!(
+        (num(&d, &["metrics", "lateral_acceleration", "steady"]) - 4.0).abs() < 0.4,
+        "reference a_y of 4 m/s²"
+    );
+    assert!(num(&d, &["metrics", "tb"]) > 0.0);
+}
+
+#[test]
+fn iso4138_understeer_gradient_matches_the_closed_form() {
+    let m = metrics(
+        "iso4138_constant_radius",
+        &common::LIKE_THE_CLOSED_FORMS,
+        &[],
+    );
+    let v = logan::vehicle();
+    let (l, a) = (v.wheelbase, v.cg_to_front);
+    let k = v.mass * (l - a) / (l * 2.0 * v.tyre_front.cornering_stiffness)
+        - v.mass * a / (l * 2.0 * v.tyre_rear.cornering_stiffness);
+    let measured = num(&m, &["metrics", "understeer"]);
+    assert!(
+        (measured / k - 1.0).abs() < 0.03,
+        "understeer gradient {measured} vs analytic {k} rad/(m/s²)"
+    );
+    for g in ["steering_wheel_angle", "sideslip", "roll"] {
+        assert!(
+            num(&m, &["metrics", g]).is_finite(),
+            "{g} gradient reported"
+        );
+    }
+    assert!(
+        num(&m, &["metrics", "roll"]) > 0.0,
+        "the car rolls out of the turn"
+    );
+}
+
+#[test]
+fn iso3888_detects_cones_both_ways() {
+    let pass = metrics("iso3888_1_double_lane_change", &[], &[]);
+    assert_eq!(num(&pass, &["metrics", "cones_hit"]), 0.0, "{pass}");
+    assert_eq!(pass["metrics"]["passed"], Value::Bool(true));
+    let fast = metrics(
+        "iso3888_1_double_lane_change",
+        &[("vehicle.speed", 36.0)],
+        &[],
+    );
+    assert!(num(&fast, &["metrics", "cones_hit"]) > 0.0, "{fast}");
+    let slippery = metrics(
+        "iso3888_1_double_lane_change",
+        &[("tyre.friction", 0.35)],
+        &["tyre.model=magic_formula"],
+    );
+    assert!(
+        num(&slippery, &["metrics", "cones_hit"]) > 0.0,
+        "{slippery}"
+    );
+}
+
+#[test]
+fn released_wheel_returns_less_without_the_steering_axis_geometry() {
+    let with = metrics("steering_release", &[], &[]);
+    let without = metrics(
+        "steering_release",
+        &[
+            ("steering.kingpin_inclination", 0.0),
+            ("steering.caster", 0.0),
+            ("steering.caster_trail", 0.0),
+            ("steering.scrub_radius", 0.0),
+            ("tyre.pneumatic_trail", 0.0),
+        ],
+        &[],
+    );
+    let (a, b) = (
+        num(&with, &["metrics", "residual_fraction"]),
+        num(&without, &["metrics", "residual_fraction"]),
+    );
+    assert!(
+        a < 0.6,
+        "the default geometry returns the wheel towards centre: {a}"
+    );
+    assert!(
+        b > a + 0.3,
+        "without inclination, caster, scrub and trails it returns clearly less: {b} vs {a}"
+    );
+}
+
+#[test]
+fn ride_rms_rises_with_road_class_and_with_damping_beyond_the_optimum() {
+    let rms = |class: &str, damping: f64| {
+        num(
+            &metrics(
+                "straight_rough_road",
+                &[("suspension.front.strut_damping", damping)],
+                &[&format!("road.class={class}")],
+            ),
+            &["ride", "sprung_rms"],
+        )
+    };
+    let c = logan::STRUT_DAMPING.value;
+    let (a, cc, e) = (rms("A", c), rms("C", c), rms("E", c));
+    assert!(a < cc && cc < e, "A {a} < C {cc} < E {e}");
+    // Quadrupling the front damping is beyond the comfort optimum: the body is shaken harder.
+    assert!(rms("C", 4.0 * c) > cc, "harder damping must raise the RMS");
+}
+
+#[test]
+fn unknown_names_and_bad_values_give_clear_errors() {
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .arg("simulate")
+            .arg(common::fmu_path())
+            .args(args)
+            .output()
+            .expect("run");
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let (code, err) = run(&["--set", "vehicle.mas=1300"]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("unknown variable \"vehicle.mas\"") && err.contains("vehicle.mass"),
+        "{err}"
+    );
+    let (code, err) = run(&["--set", "vehicle.mass=-3"]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("vehicle.mass: -3 kg is below its minimum 300 kg"),
+        "{err}"
+    );
+    let (code, err) = run(&["--set", "road.class=Z"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("\"Z\" is not one of A, B, C"), "{err}");
+    let (code, _) = run(&["--manoeuvre", "moose_test"]);
+    assert_eq!(code, Some(2), "clap rejects an unknown manoeuvre");
+}

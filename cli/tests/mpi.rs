@@ -1,0 +1,325 @@
+//! MPI scale-out of `kingpin optimise` (issue 6 acceptance): `mpirun -n K kingpin optimise … --mpi`
+//! writes the same `pareto.csv` bytes as the threaded run, for a benchmark problem and for an FMU
+//! study, whatever K and the batch size; a worker rank killed mid-run gives an error on rank 0 naming
+//! the rank and the design, the checkpoint stays intact and `--resume` continues it with threads or
+//! with MPI; a rank whose FMU does not load is named. Needs `mpirun` on PATH (`.ci/run` installs Open
+//! MPI); built only with `--features mpi`.
+#![cfg(feature = "mpi")]
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+const KINGPIN: &str = env!("CARGO_BIN_EXE_kingpin");
+
+/// `mpirun -n ranks`, with `--oversubscribe` under Open MPI (3 ranks on 2 cores) and root allowed
+/// (CI runs as root) through Open MPI's environment variables, which MPICH ignores.
+fn mpirun(ranks: usize) -> Command {
+    static OPEN_MPI: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let open_mpi = *OPEN_MPI.get_or_init(|| {
+        Command::new("mpirun")
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains("Open MPI"))
+    });
+    let mut c = Command::new("mpirun");
+    if open_mpi {
+        c.arg("--oversubscribe");
+    }
+    c.args(["-n", &ranks.to_string()])
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
+    c
+}
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("kingpin-mpi-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("dir");
+    d
+}
+
+fn log(out: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    )
+}
+
+/// Run `command` (kingpin's arguments appended) and require success.
+fn ok<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(mut command: Command, args: &[S]) -> String {
+    let out = command.args(args).output().expect("run");
+    let text = log(&out);
+    assert!(out.status.success(), "{args:?} failed:\n{text}");
+    text
+}
+
+fn threaded() -> Command {
+    Command::new(KINGPIN)
+}
+
+fn mpi(ranks: usize) -> Command {
+    let mut c = mpirun(ranks);
+    c.arg(KINGPIN);
+    c
+}
+
+fn same_files(a: &Path, b: &Path, files: &[&str]) {
+    for f in files {
+        assert_eq!(
+            std::fs::read(a.join(f)).expect(f),
+            std::fs::read(b.join(f)).expect(f),
+            "{f} differs between {} and {}",
+            a.display(),
+            b.display()
+        );
+    }
+}
+
+fn write_study(d: &Path, body: &str) -> String {
+    let file = d.join("study.toml");
+    std::fs::write(&file, common::study(body)).expect("study");
+    file.display().to_string()
+}
+
+#[test]
+fn a_benchmark_front_is_byte_identical_with_threads_and_with_1_2_and_3_ranks() {
+    let d = dir("zdt");
+    let args = |out: &str| {
+        [
+            "optimise",
+            "--problem",
+            "zdt1",
+            "--population",
+            "40",
+            "--generations",
+            "40",
+            "--seed",
+            "3",
+            "--out",
+            out,
+        ]
+        .map(String::from)
+        .to_vec()
+    };
+    let path = |name: &str| d.join(name).display().to_string();
+    ok(threaded(), &args(&path("threads")));
+    let mut one = args(&path("mpi1"));
+    one.push("--mpi".into());
+    let alone = ok(mpi(1), &one);
+    assert!(alone.contains("no workers"), "{alone}");
+    let mut two = args(&path("mpi2"));
+    two.push("--mpi".into());
+    ok(mpi(2), &two);
+    let mut three = args(&path("mpi3"));
+    three.extend(["--mpi", "--mpi-batch", "1"].map(String::from));
+    let text = ok(mpi(3), &three);
+    assert!(text.contains("seed 3"), "{text}");
+    for other in ["mpi1", "mpi2", "mpi3"] {
+        same_files(&d.join("threads"), &d.join(other), &["pareto.csv"]);
+    }
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(d.join("mpi3/summary.json")).expect("summary"))
+            .expect("json");
+    // One design per message: 40 initial designs and 40 offspring in each of 39 generations.
+    assert_eq!(summary["execution"]["ranks"], 3);
+    assert_eq!(summary["execution"]["stats"]["runs"], 40 * 40);
+    assert_eq!(summary["execution"]["stats"]["batches"], 40 * 40);
+}
+
+#[test]
+fn an_fmu_study_is_byte_identical_with_threads_and_under_mpi() {
+    let d = dir("study");
+    let file = write_study(&d, common::SMALL_STUDY);
+    let out = |name: &str| d.join(name).display().to_string();
+    ok(
+        threaded(),
+        &[
+            "optimise",
+            &file,
+            "--threads",
+            "2",
+            "--out",
+            &out("threads"),
+        ],
+    );
+    let text = ok(mpi(3), &["optimise", &file, "--mpi", "--out", &out("mpi3")]);
+    assert!(
+        text.contains("MPI: 2 worker ranks"),
+        "rank 0 says how the runs execute: {text}"
+    );
+    // One worker with two threads (two FMU instances), two tasks per message.
+    ok(
+        mpi(2),
+        &[
+            "optimise",
+            &file,
+            "--mpi",
+            "--threads",
+            "2",
+            "--mpi-batch",
+            "2",
+            "--out",
+            &out("mpi2"),
+        ],
+    );
+    for other in ["mpi3", "mpi2"] {
+        same_files(
+            &d.join("threads"),
+            &d.join(other),
+            &["pareto.csv", "evaluations.csv"],
+        );
+    }
+}
+
+#[test]
+fn a_run_failing_on_a_worker_is_reported_with_its_rank_and_design() {
+    // Rear tyres far softer than the front make the car spin in the step for part of this range.
+    let d = dir("diverge");
+    let file = write_study(
+        &d,
+        &common::SMALL_STUDY.replace(
+            "name = \"suspension.front.strut_damping\"\nmin = 1500\nmax = 5000",
+            "name = \"tyre.rear.cornering_stiffness\"\nmin = 2000\nmax = 60000",
+        ),
+    );
+    let out = |name: &str| d.join(name).display().to_string();
+    ok(threaded(), &["optimise", &file, "--out", &out("threads")]);
+    let text = ok(mpi(3), &["optimise", &file, "--mpi", "--out", &out("mpi")]);
+    assert!(
+        text.contains("kingpin: rank ")
+            && text.contains("failed: load case step stopped at t =")
+            && text.contains("tyre.rear.cornering_stiffness = "),
+        "each failed run is reported with its rank and design:\n{text}"
+    );
+    same_files(
+        &d.join("threads"),
+        &d.join("mpi"),
+        &["pareto.csv", "evaluations.csv"],
+    );
+}
+
+/// The pid of the MPI rank `rank` whose command line mentions `marker`.
+fn rank_pid(rank: usize, marker: &str) -> Option<i32> {
+    std::fs::read_dir("/proc").ok()?.flatten().find_map(|e| {
+        let pid: i32 = e.file_name().to_str()?.parse().ok()?;
+        let cmdline = std::fs::read(e.path().join("cmdline")).ok()?;
+        let environ = std::fs::read(e.path().join("environ")).ok()?;
+        let has =
+            |hay: &[u8], needle: &str| hay.windows(needle.len()).any(|w| w == needle.as_bytes());
+        (has(&cmdline, marker)
+            && has(&cmdline, "kingpin")
+            && !has(&cmdline, "mpirun")
+            && (has(&environ, &format!("OMPI_COMM_WORLD_RANK={rank}\0"))
+                || has(&environ, &format!("PMI_RANK={rank}\0"))))
+        .then_some(pid)
+    })
+}
+
+#[test]
+fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
+    let d = dir("killed");
+    let file = write_study(
+        &d,
+        &common::SMALL_STUDY
+            .replace("generations = 3", "generations = 30")
+            .replace("samples = 3", "samples = 2"),
+    );
+    let out = |name: &str| d.join(name);
+    let whole = out("whole").display().to_string();
+    ok(threaded(), &["optimise", &file, "--out", &whole]);
+
+    // MPI run, rank 2 killed with SIGKILL after generation 2; then resumed with threads.
+    let killed = out("mpi-killed");
+    let mut child = mpi(3)
+        .args(["optimise", &file, "--mpi", "--out"])
+        .arg(&killed)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("mpirun");
+    let before = common::wait_for_checkpoint(&mut child, &killed, 2);
+    let pid = rank_pid(2, &killed.display().to_string()).expect("rank 2's pid");
+    // SAFETY: signalling a process of this test.
+    assert_eq!(unsafe { libc::kill(pid, libc::SIGKILL) }, 0);
+    let result = child.wait_with_output().expect("mpirun output");
+    let text = log(&result);
+    assert!(!result.status.success(), "the job fails:\n{text}");
+    assert!(
+        text.contains(&format!("rank 2 (pid {pid} on "))
+            && text.contains("died while running design ")
+            && text.contains("steering.caster = "),
+        "rank 0 names the dead rank and its design:\n{text}"
+    );
+    assert!(text.contains("is intact: continue with --resume"), "{text}");
+    let kept = common::checkpoint_generation(&killed);
+    assert!(
+        kept >= before,
+        "the checkpoint is intact (generation {kept})"
+    );
+    assert!(!killed.join("pareto.csv").exists());
+    let resumed = ok(
+        threaded(),
+        &[
+            "optimise",
+            &file,
+            "--resume",
+            "--out",
+            &killed.display().to_string(),
+        ],
+    );
+    assert!(resumed.contains(&format!("resuming after generation {kept}")));
+    same_files(&out("whole"), &killed, &["pareto.csv", "evaluations.csv"]);
+
+    // Threaded run killed after generation 2; then resumed under MPI.
+    let killed = out("threads-killed");
+    let mut child = threaded()
+        .args(["optimise", &file, "--out"])
+        .arg(&killed)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("kingpin");
+    common::wait_for_checkpoint(&mut child, &killed, 2);
+    child.kill().expect("SIGKILL");
+    let _ = child.wait();
+    ok(
+        mpi(3),
+        &[
+            "optimise",
+            &file,
+            "--mpi",
+            "--resume",
+            "--out",
+            &killed.display().to_string(),
+        ],
+    );
+    same_files(&out("whole"), &killed, &["pareto.csv", "evaluations.csv"]);
+}
+
+#[test]
+fn a_rank_whose_fmu_does_not_load_is_named() {
+    let d = dir("noload");
+    let file = write_study(&d, common::SMALL_STUDY);
+    let out = d.join("out").display().to_string();
+    let args = ["optimise", file.as_str(), "--mpi", "--out", out.as_str()];
+    // MPMD: rank 2 gets a temporary directory that cannot exist, so it cannot unpack the FMU.
+    let mut command = mpirun(2);
+    command
+        .arg(KINGPIN)
+        .args(args)
+        .args([":", "-n", "1", "env", "TMPDIR=/proc/kingpin-none", KINGPIN])
+        .args(args);
+    let result = command.output().expect("mpirun");
+    let text = log(&result);
+    assert!(!result.status.success(), "{text}");
+    assert!(
+        text.contains("rank 2 (pid ") && text.contains("cannot load the FMU"),
+        "{text}"
+    );
+}

@@ -1,0 +1,308 @@
+//! `kingpin optimise` on FMU studies end to end (issue 5 acceptance): study errors name the field and
+//! exit with code 2 before any simulation; the same seed gives byte-identical `pareto.csv` with 1 and
+//! 2 threads; a design that makes the FMU diverge is recorded infeasible with its reason and the run
+//! completes; every output file is written.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+
+use std::path::PathBuf;
+
+use common::{SMALL_STUDY as SMALL, study};
+
+fn run(name: &str, text: &str, extra: &[&str]) -> (Option<i32>, String, PathBuf) {
+    let dir = std::env::temp_dir().join(format!("kingpin-opt-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let file = dir.join("study.toml");
+    std::fs::write(&file, text).expect("write study");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .args(extra)
+        .output()
+        .expect("run kingpin optimise");
+    (
+        out.status.code(),
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        ),
+        dir.join("out"),
+    )
+}
+
+#[test]
+fn bad_studies_fail_before_any_simulation_naming_the_field() {
+    for (name, text, needle) in [
+        (
+            "unknown",
+            study(&SMALL.replace("name = \"vehicle.mass\"", "name = \"vehicle.mas\"")),
+            "uncertain[1].name: the FMU has no variable \"vehicle.mas\"; did you mean vehicle.mass",
+        ),
+        (
+            "missing",
+            study(&SMALL.replace("stop_time = 2.5\n", "")),
+            "missing field `stop_time`",
+        ),
+        (
+            "minmax",
+            study(&SMALL.replace("min = 1500\nmax = 5000", "min = 5000\nmax = 1500")),
+            "design[1] (suspension.front.strut_damping): min 5000 is not below max 1500",
+        ),
+        (
+            "unit",
+            study(&SMALL.replace("\"6 deg\"", "\"6 furlong\"")),
+            "unknown unit \"furlong\"",
+        ),
+        (
+            "field",
+            study(&format!("{SMALL}\n[extra]\nx = 1\n")),
+            "unknown field `extra`",
+        ),
+    ] {
+        let (code, text, out) = run(name, &text, &[]);
+        assert_eq!(code, Some(2), "{name}: {text}");
+        assert!(
+            text.contains(needle),
+            "{name}: expected {needle:?} in\n{text}"
+        );
+        assert!(!out.exists(), "{name}: nothing may be written");
+    }
+}
+
+#[test]
+fn same_seed_same_front_with_one_and_two_threads_and_all_outputs() {
+    let text = study(SMALL);
+    let (c1, t1, o1) = run("t1", &text, &["--threads", "1"]);
+    let (c2, t2, o2) = run("t2", &text, &["--threads", "2"]);
+    assert_eq!((c1, c2), (Some(0), Some(0)), "{t1}\n{t2}");
+    assert!(t1.contains("seed 7"), "the seed is printed: {t1}");
+    let a = std::fs::read(o1.join("pareto.csv")).expect("pareto.csv");
+    let b = std::fs::read(o2.join("pareto.csv")).expect("pareto.csv");
+    assert!(!a.is_empty());
+    assert_eq!(a, b, "byte-identical pareto.csv with 1 and 2 threads");
+    for f in [
+        "evaluations.csv",
+        "summary.json",
+        "pareto.svg",
+        "convergence.svg",
+    ] {
+        assert!(
+            o1.join(f).metadata().is_ok_and(|m| m.len() > 100),
+            "{f} written"
+        );
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(o1.join("summary.json")).expect("summary"))
+            .expect("json");
+    assert_eq!(
+        summary["hypervolume_per_generation"]
+            .as_array()
+            .map(Vec::len),
+        Some(3)
+    );
+    assert!(
+        summary["validation"]["front_objectives_validation"]
+            .as_array()
+            .is_some_and(|v| !v.is_empty())
+    );
+}
+
+#[test]
+fn diverging_designs_are_infeasible_with_their_reason_and_the_run_completes() {
+    // Rear tyres far softer than the front make the car spin in the step at 80 km/h for part of the
+    // range of this design variable.
+    let text = study(&SMALL.replace(
+        "[[design]]\nname = \"suspension.front.strut_damping\"\nmin = 1500\nmax = 5000",
+        "[[design]]\nname = \"tyre.rear.cornering_stiffness\"\nmin = 2000\nmax = 60000",
+    ));
+    let (code, out_text, out) = run("diverge", &text, &["--generations", "2"]);
+    assert_eq!(code, Some(0), "{out_text}");
+    let evaluations = std::fs::read_to_string(out.join("evaluations.csv")).expect("evaluations");
+    assert!(
+        evaluations.contains("stopped at t ="),
+        "a failure reason is recorded:\n{}",
+        &evaluations[..evaluations.len().min(2000)]
+    );
+}
+
+#[test]
+fn killed_and_resumed_run_ends_byte_identical_to_an_uninterrupted_one() {
+    let text = study(
+        &SMALL
+            .replace("generations = 3", "generations = 30")
+            .replace("samples = 3", "samples = 2"),
+    );
+    let (code, log, whole) = run("whole", &text, &[]);
+    assert_eq!(code, Some(0), "{log}");
+    // The same run, killed with SIGKILL once its checkpoint has reached generation 5, then resumed.
+    let dir = std::env::temp_dir().join(format!("kingpin-opt-{}-killed", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let file = dir.join("study.toml");
+    std::fs::write(&file, &text).expect("study");
+    let out = dir.join("out");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawn");
+    common::wait_for_checkpoint(&mut child, &out, 5);
+    child.kill().expect("SIGKILL");
+    let _ = child.wait();
+    assert!(!out.join("pareto.csv").exists(), "killed before the end");
+    let resumed = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .arg("--resume")
+        .output()
+        .expect("resume");
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    assert!(String::from_utf8_lossy(&resumed.stdout).contains("resuming after generation"));
+    for f in ["pareto.csv", "evaluations.csv"] {
+        assert_eq!(
+            std::fs::read(out.join(f)).expect(f),
+            std::fs::read(whole.join(f)).expect(f),
+            "{f} differs after kill and resume"
+        );
+    }
+}
+
+#[test]
+fn sensitivity_writes_the_table_and_the_chart() {
+    let dir = std::env::temp_dir().join(format!("kingpin-sens-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    std::fs::write(dir.join("study.toml"), study(SMALL)).expect("study");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("sensitivity")
+        .arg(dir.join("study.toml"))
+        .args(["--samples", "24", "--out"])
+        .arg(dir.join("out"))
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let table = std::fs::read_to_string(dir.join("out/sensitivity.csv")).expect("csv");
+    assert!(
+        table
+            .lines()
+            .next()
+            .is_some_and(|h| h.contains("R2") && h.contains("vehicle.mass")),
+        "{table}"
+    );
+    assert_eq!(
+        table.lines().count(),
+        1 + 2 * 3,
+        "SRC and SRRC for each of the three outputs"
+    );
+    assert!(
+        dir.join("out/sensitivity.svg")
+            .metadata()
+            .is_ok_and(|m| m.len() > 500)
+    );
+}
+
+/// The study of issue 5's description, as written there (plus the `dlc` load case its constraint
+/// names), scaled down for the test with the command-line overrides and smaller samples.
+const ISSUE_EXAMPLE: &str = r#"
+[nsga2]
+population = 48          # plus SBX/PM eta and probabilities
+generations = 40
+
+[sampling]
+method = "sobol"         # mc | lhs | sobol
+samples = 16
+common_random_numbers = "generation"
+validation_samples = 256
+
+[[design]]
+name = "steering.kingpin_inclination"
+min = "8 deg"
+max = "16 deg"
+
+[[uncertain]]            # a manufacturing tolerance on a design value
+name = "steering.kingpin_inclination"
+normal = { sd = "0.25 deg" }
+
+[[uncertain]]
+name = "vehicle.mass"
+normal = { mean = 1250, sd = 40 }
+
+[[load_case]]
+name = "ride"
+manoeuvre = "straight_rough_road"
+stop_time = 5
+set = { "road.class" = "C" }
+
+[[load_case]]
+name = "dlc"
+manoeuvre = "iso3888_1_double_lane_change"
+stop_time = 9
+
+[[objective]]
+load_case = "ride"
+output = "ride.sprung_accel_rms"
+reduce = "final"
+statistic = "mean+3std"
+sense = "min"
+
+[[constraint]]
+load_case = "dlc"
+output = "dlc.cones_hit"
+reduce = "final"
+statistic = { probability_above = 0 }
+max = 0.05
+"#;
+
+#[test]
+fn the_issue_example_study_runs_with_sobol_sampling() {
+    let text = study(
+        &ISSUE_EXAMPLE
+            .replace("samples = 16", "samples = 4")
+            .replace("validation_samples = 256", "validation_samples = 8"),
+    );
+    let (code, log, out) = run("issue", &text, &["--population", "8", "--generations", "2"]);
+    assert_eq!(code, Some(0), "{log}");
+    let pareto = std::fs::read_to_string(out.join("pareto.csv")).expect("pareto");
+    assert!(
+        pareto.lines().next().is_some_and(
+            |h| h.starts_with("steering.kingpin_inclination,min ride.sprung_accel_rms")
+        ),
+        "{pareto}"
+    );
+    assert!(pareto.lines().count() >= 2, "a front: {pareto}");
+}
+
+#[test]
+fn bad_execution_options_are_refused_with_exit_code_2() {
+    let text = study(SMALL);
+    let (code, log, out) = run("threads0", &text, &["--threads", "0"]);
+    assert_eq!(code, Some(2), "{log}");
+    assert!(log.contains("--threads"), "{log}");
+    assert!(!out.join("checkpoint.json").exists());
+    if !cfg!(feature = "mpi") {
+        let (code, log, _) = run("nompi", &text, &["--mpi"]);
+        assert_eq!(code, Some(2), "{log}");
+        assert!(log.contains("--features mpi"), "{log}");
+    }
+}

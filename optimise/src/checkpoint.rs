@@ -1,0 +1,156 @@
+//! The one codec for a run's saved state: the algorithm's population, generation and random stream
+//! ([`AlgorithmState`]) and a study run's record around it ([`StudyState`]). Every float is stored as
+//! its bit pattern, so a resumed run continues bit for bit (and JSON, which cannot hold the infinities
+//! of failed designs, never sees one). Files are written atomically: a run killed mid-write leaves
+//! the previous checkpoint intact.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::Error;
+use crate::nsga2::Individual;
+use crate::operators::Rng;
+use crate::problem::Evaluation;
+
+/// Bit patterns of `v`.
+pub fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+/// Floats from their bit patterns.
+pub fn floats(v: &[u64]) -> Vec<f64> {
+    v.iter().map(|x| f64::from_bits(*x)).collect()
+}
+
+/// A population member.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SavedIndividual {
+    x: Vec<u64>,
+    objectives: Vec<u64>,
+    violation: u64,
+    constraints: Vec<u64>,
+    failure: Option<String>,
+    rank: usize,
+    crowding: u64,
+}
+
+impl SavedIndividual {
+    /// Save `i`.
+    pub fn from(i: &Individual) -> SavedIndividual {
+        SavedIndividual {
+            x: bits(&i.x),
+            objectives: bits(&i.eval.objectives),
+            violation: i.eval.violation.to_bits(),
+            constraints: bits(&i.eval.constraints),
+            failure: i.eval.failure.clone(),
+            rank: i.rank,
+            crowding: i.crowding.to_bits(),
+        }
+    }
+
+    /// The member as it was saved.
+    pub fn into_individual(self) -> Individual {
+        Individual {
+            x: floats(&self.x),
+            eval: Evaluation {
+                objectives: floats(&self.objectives),
+                violation: f64::from_bits(self.violation),
+                constraints: floats(&self.constraints),
+                failure: self.failure,
+            },
+            rank: self.rank,
+            crowding: f64::from_bits(self.crowding),
+        }
+    }
+}
+
+/// NSGA-II between generations.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct AlgorithmState {
+    /// Generations done.
+    pub generation: usize,
+    /// The random stream, where the next generation continues it.
+    pub rng: Rng,
+    /// The ranked population.
+    pub population: Vec<SavedIndividual>,
+}
+
+/// One evaluated design of a study run: (generation, design, objectives, violation, constraints,
+/// failure), floats as bits.
+pub type SavedEvaluation = (usize, Vec<u64>, Vec<u64>, u64, Vec<u64>, Option<String>);
+
+/// Everything a resumed study run needs to end exactly where an uninterrupted one would.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct StudyState {
+    /// Hash of the study text and the settings in force: a checkpoint only resumes its own run.
+    pub fingerprint: u64,
+    /// The algorithm.
+    pub algorithm: AlgorithmState,
+    /// Batches evaluated so far (the common-random-number stream counter).
+    pub batches: u64,
+    /// Hypervolume after each generation.
+    pub history: Vec<u64>,
+    /// The hypervolume reference point, once fixed.
+    pub reference: Option<Vec<u64>>,
+    /// Every design evaluated so far, in order.
+    pub evaluations: Vec<SavedEvaluation>,
+}
+
+/// An evaluated design with the generation it was evaluated in.
+pub type Evaluated = (usize, Vec<f64>, Evaluation);
+
+/// Save evaluations.
+pub fn save_evaluations(evaluations: &[Evaluated]) -> Vec<SavedEvaluation> {
+    evaluations
+        .iter()
+        .map(|(g, x, e)| {
+            (
+                *g,
+                bits(x),
+                bits(&e.objectives),
+                e.violation.to_bits(),
+                bits(&e.constraints),
+                e.failure.clone(),
+            )
+        })
+        .collect()
+}
+
+/// Evaluations as saved.
+pub fn load_evaluations(saved: &[SavedEvaluation]) -> Vec<Evaluated> {
+    saved
+        .iter()
+        .map(|(g, x, obj, v, c, f)| {
+            let eval = Evaluation {
+                objectives: floats(obj),
+                violation: f64::from_bits(*v),
+                constraints: floats(c),
+                failure: f.clone(),
+            };
+            (*g, floats(x), eval)
+        })
+        .collect()
+}
+
+/// Write `state` to `path` atomically (a temporary file renamed over it).
+pub fn write<T: Serialize>(path: &Path, state: &T) -> Result<(), Error> {
+    let bytes = serde_json::to_vec(state)?;
+    let tmp = path.with_extension("json.tmp");
+    std::fs::write(&tmp, bytes).map_err(Error::io(&tmp))?;
+    std::fs::rename(&tmp, path).map_err(Error::io(path))?;
+    Ok(())
+}
+
+/// Read a state written by [`write()`].
+pub fn read<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, Error> {
+    let bytes = std::fs::read(path).map_err(|e| {
+        Error::Checkpoint(format!("--resume: no checkpoint {} ({e})", path.display()))
+    })?;
+    serde_json::from_slice(&bytes).map_err(|e| {
+        Error::Checkpoint(format!(
+            "{}: not a kingpin checkpoint ({e})",
+            path.display()
+        ))
+    })
+}

@@ -1,0 +1,367 @@
+//! Compiling a study against an FMU's modelDescription: every name becomes a value reference, every
+//! quantity an SI number, every distribution a map from u ∈ (0, 1), every load-case setting a typed
+//! value, every objective and constraint a term on one load case's output. Nothing here runs the FMU;
+//! whatever is wrong is refused here, naming the study field.
+
+use fmi::model_description::{ModelDescription, VariableType};
+
+use super::StudyError;
+use super::reducers::Reducer;
+use super::schema::{CommonRandomNumbers, Distribution, Law, Study};
+use super::statistics::Statistic;
+use super::units::Quantity;
+use crate::sampling::{Method, normal_cdf, normal_quantile};
+
+/// A distribution mapped from u ∈ (0, 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Dist {
+    /// Normal around `mean` (None: the design value or the FMU default).
+    Normal {
+        /// Mean.
+        mean: Option<f64>,
+        /// Standard deviation.
+        sd: f64,
+    },
+    /// Uniform on [lo, hi].
+    Uniform {
+        /// Lower end.
+        lo: f64,
+        /// Upper end.
+        hi: f64,
+    },
+    /// Uniform within ± half around the design value or the FMU default.
+    UniformAround {
+        /// Half width.
+        half: f64,
+    },
+    /// Lognormal: median · exp(σ z).
+    LogNormal {
+        /// Median (None: the design value or the FMU default).
+        median: Option<f64>,
+        /// Log standard deviation.
+        sigma: f64,
+    },
+    /// Normal truncated to [lo, hi].
+    Truncated {
+        /// Mean of the parent normal.
+        mean: Option<f64>,
+        /// Its standard deviation.
+        sd: f64,
+        /// Lower end.
+        lo: f64,
+        /// Upper end.
+        hi: f64,
+    },
+}
+
+impl Dist {
+    /// The value at u ∈ (0, 1), `centre` giving the mean where none is stated.
+    pub fn at(self, u: f64, centre: impl Fn(Option<f64>) -> f64) -> f64 {
+        match self {
+            Dist::Normal { mean, sd } => centre(mean) + sd * normal_quantile(u),
+            Dist::Uniform { lo, hi } => lo + u * (hi - lo),
+            Dist::UniformAround { half } => centre(None) + (2.0 * u - 1.0) * half,
+            Dist::LogNormal { median, sigma } => {
+                centre(median) * (sigma * normal_quantile(u)).exp()
+            }
+            Dist::Truncated { mean, sd, lo, hi } => {
+                let m = centre(mean);
+                let (a, b) = (normal_cdf((lo - m) / sd), normal_cdf((hi - m) / sd));
+                m + sd * normal_quantile(a + u * (b - a))
+            }
+        }
+    }
+}
+
+/// An uncertain parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UncertainParam {
+    /// Its value reference.
+    pub vr: u32,
+    /// Its law.
+    pub dist: Dist,
+    /// The design variable it perturbs (its mean is the design value), if any.
+    pub design: Option<usize>,
+    /// The FMU's start value.
+    pub default: f64,
+}
+
+/// A start value of a load case.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SetValue {
+    /// A Real.
+    Real(u32, f64),
+    /// An Integer or Enumeration.
+    Integer(u32, i32),
+}
+
+/// A load case: its settings and communication grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// Its name.
+    pub name: String,
+    /// Stop time, s.
+    pub stop: f64,
+    /// Communication step, s.
+    pub step: f64,
+    /// Start values, in order (the manoeuvre first).
+    pub sets: Vec<SetValue>,
+}
+
+/// An objective or constraint: a reducer over one output of one load case, then a statistic over
+/// the samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Term {
+    /// Index of its load case.
+    pub case: usize,
+    /// Value reference of the output.
+    pub output: u32,
+    /// The reducer over time.
+    pub reduce: Reducer,
+    /// Value reference of the reducer's reference signal, if it needs one.
+    pub reference: Option<u32>,
+    /// The statistic over the samples.
+    pub statistic: Statistic,
+    /// +1 minimise, −1 maximise (objectives; +1 for constraints).
+    pub sign: f64,
+    /// Lower and upper limits (constraints only).
+    pub limits: Option<(Option<f64>, Option<f64>)>,
+    /// Label for the output files.
+    pub label: String,
+}
+
+/// A study ready to run on the FMU it was compiled against.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompiledStudy {
+    /// Bounds of the design variables.
+    pub bounds: Vec<(f64, f64)>,
+    /// Their value references.
+    pub design_vrs: Vec<u32>,
+    /// The uncertain parameters.
+    pub uncertain: Vec<UncertainParam>,
+    /// The load cases.
+    pub cases: Vec<Case>,
+    /// Objectives first, then constraints.
+    pub terms: Vec<Term>,
+    /// Number of objectives.
+    pub objectives: usize,
+    /// How samples fill the unit hypercube.
+    pub method: Method,
+    /// Samples per design.
+    pub samples: usize,
+    /// Which designs share samples.
+    pub crn: CommonRandomNumbers,
+    /// The study's seed.
+    pub seed: u64,
+    /// Labels of the design variables, objectives and constraints, for the output files.
+    pub labels: (Vec<String>, Vec<String>, Vec<String>),
+}
+
+fn real_vr(md: &ModelDescription, name: &str, field: &str) -> Result<(u32, f64), StudyError> {
+    let v = md
+        .variable(name)
+        .ok_or_else(|| StudyError::new(format!("{field}: no variable {name}")))?;
+    let real = v
+        .real
+        .as_ref()
+        .ok_or_else(|| StudyError::new(format!("{field}: {name} is not a Real variable")))?;
+    Ok((v.value_reference, real.start.unwrap_or(0.0)))
+}
+
+fn dist(d: &Distribution, law: Law, field: &str) -> Result<Dist, StudyError> {
+    let q = |x: &Option<Quantity>, what: &str| {
+        x.as_ref()
+            .map(|v| v.si(&format!("{field}.{what}")))
+            .transpose()
+    };
+    let kind = law.name();
+    let need = |x: Option<f64>, what: &str| {
+        x.ok_or_else(|| StudyError::new(format!("{field}: {kind} needs {what}")))
+    };
+    Ok(match law {
+        Law::Normal => Dist::Normal {
+            mean: q(&d.mean, "mean")?,
+            sd: need(q(&d.sd, "sd")?, "sd")?,
+        },
+        Law::Lognormal => Dist::LogNormal {
+            median: q(&d.mean, "mean")?,
+            sigma: need(q(&d.sd, "sd")?, "sd")?,
+        },
+        Law::TruncatedNormal => Dist::Truncated {
+            mean: q(&d.mean, "mean")?,
+            sd: need(q(&d.sd, "sd")?, "sd")?,
+            lo: need(q(&d.min, "min")?, "min")?,
+            hi: need(q(&d.max, "max")?, "max")?,
+        },
+        Law::Uniform => match (
+            q(&d.min, "min")?,
+            q(&d.max, "max")?,
+            q(&d.half_width, "half_width")?,
+        ) {
+            (Some(lo), Some(hi), None) => Dist::Uniform { lo, hi },
+            (None, None, Some(half)) => Dist::UniformAround { half },
+            _ => {
+                return Err(StudyError::new(format!(
+                    "{field}: uniform needs min and max, or half_width around the design value"
+                )));
+            }
+        },
+    })
+}
+
+fn set_value(
+    md: &ModelDescription,
+    name: &str,
+    value: &toml::Value,
+    field: &str,
+) -> Result<SetValue, StudyError> {
+    let v = md
+        .variable(name)
+        .ok_or_else(|| StudyError::new(format!("{field}: no such variable")))?;
+    let vr = v.value_reference;
+    Ok(match (v.variable_type(), value) {
+        (Some(VariableType::Real), toml::Value::Float(x)) => SetValue::Real(vr, *x),
+        (Some(VariableType::Real), toml::Value::Integer(x)) => SetValue::Real(vr, *x as f64),
+        (Some(VariableType::Real), toml::Value::String(s)) => {
+            SetValue::Real(vr, Quantity::Text(s.clone()).si(field)?)
+        }
+        (Some(VariableType::Integer | VariableType::Enumeration), toml::Value::Integer(x)) => {
+            SetValue::Integer(vr, *x as i32)
+        }
+        (Some(VariableType::Enumeration), toml::Value::String(s)) => SetValue::Integer(
+            vr,
+            md.enumeration_value(name, s)
+                .map_err(|e| StudyError::new(format!("{field}: {e}")))?,
+        ),
+        _ => {
+            return Err(StudyError::new(format!(
+                "{field}: {value} does not fit a variable of type {:?}",
+                v.variable_type()
+            )));
+        }
+    })
+}
+
+impl CompiledStudy {
+    /// Check `study` against `md` and compile it.
+    pub fn new(study: &Study, md: &ModelDescription) -> Result<CompiledStudy, StudyError> {
+        study.check(md)?;
+        let mut bounds = Vec::new();
+        let mut design_vrs = Vec::new();
+        for (i, d) in study.design.iter().enumerate() {
+            let (vr, _) = real_vr(md, &d.name, &format!("design[{i}]"))?;
+            bounds.push((d.min.si("min")?, d.max.si("max")?));
+            design_vrs.push(vr);
+        }
+        let mut uncertain = Vec::new();
+        for (i, u) in study.uncertain.iter().enumerate() {
+            let field = format!("uncertain[{i}] ({})", u.name);
+            let (vr, default) = real_vr(md, &u.name, &field)?;
+            let (law, d) = u.law(&field)?;
+            uncertain.push(UncertainParam {
+                vr,
+                dist: dist(d, law, &field)?,
+                design: study.design.iter().position(|x| x.name == u.name),
+                default,
+            });
+        }
+        let mut cases = Vec::new();
+        for (i, c) in study.load_case.iter().enumerate() {
+            let mut entries: Vec<(String, toml::Value)> =
+                c.set.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+            if let Some(m) = &c.manoeuvre {
+                entries.insert(0, ("manoeuvre".into(), toml::Value::String(m.clone())));
+            }
+            let sets = entries
+                .iter()
+                .map(|(name, value)| {
+                    let field = format!("load_case[{i}] ({}).set.{name}", c.name);
+                    set_value(md, name, value, &field)
+                })
+                .collect::<Result<_, _>>()?;
+            cases.push(Case {
+                name: c.name.clone(),
+                stop: c.stop_time,
+                step: c.step,
+                sets,
+            });
+        }
+        let case_index = |name: &str, field: &str| {
+            cases
+                .iter()
+                .position(|c| c.name == name)
+                .ok_or_else(|| StudyError::new(format!("{field}: no load case \"{name}\"")))
+        };
+        let reference_vr = |name: &Option<String>, field: &str| {
+            name.as_ref()
+                .map(|r| real_vr(md, r, field).map(|(vr, _)| vr))
+                .transpose()
+        };
+        let mut terms = Vec::new();
+        for (i, o) in study.objective.iter().enumerate() {
+            let (vr, _) = real_vr(md, &o.output, &format!("objective[{i}].output"))?;
+            terms.push(Term {
+                case: case_index(&o.load_case, &format!("objective[{i}].load_case"))?,
+                output: vr,
+                reduce: o.reduce,
+                reference: reference_vr(&o.reference, &format!("objective[{i}].reference"))?,
+                statistic: o.statistic,
+                sign: o.sense.sign(),
+                limits: None,
+                label: format!("{} {} {} ({})", o.sense, o.output, o.reduce, o.load_case),
+            });
+        }
+        for (i, c) in study.constraint.iter().enumerate() {
+            let (vr, _) = real_vr(md, &c.output, &format!("constraint[{i}].output"))?;
+            terms.push(Term {
+                case: case_index(&c.load_case, &format!("constraint[{i}].load_case"))?,
+                output: vr,
+                reduce: c.reduce,
+                reference: reference_vr(&c.reference, &format!("constraint[{i}].reference"))?,
+                statistic: c.statistic,
+                sign: 1.0,
+                limits: Some((c.min, c.max)),
+                label: format!("{} {} ({})", c.output, c.reduce, c.load_case),
+            });
+        }
+        let labels = (
+            study.design.iter().map(|d| d.name.clone()).collect(),
+            terms
+                .iter()
+                .filter(|t| t.limits.is_none())
+                .map(|t| t.label.clone())
+                .collect(),
+            terms
+                .iter()
+                .filter(|t| t.limits.is_some())
+                .map(|t| t.label.clone())
+                .collect(),
+        );
+        Ok(CompiledStudy {
+            bounds,
+            design_vrs,
+            uncertain,
+            cases,
+            objectives: study.objective.len(),
+            terms,
+            method: study.sampling.method,
+            samples: study.sampling.samples,
+            crn: study.sampling.common_random_numbers,
+            seed: study.seed,
+            labels,
+        })
+    }
+
+    /// Parameter values of the uncertain variables for `design` at unit point `u`.
+    pub fn uncertain_values(&self, design: &[f64], u: &[f64]) -> Vec<(u32, f64)> {
+        self.uncertain
+            .iter()
+            .zip(u)
+            .map(|(p, &u)| {
+                let centre =
+                    |given: Option<f64>| given.or(p.design.map(|d| design[d])).unwrap_or(p.default);
+                (p.vr, p.dist.at(u, centre))
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,136 @@
+//! Reducers: one number from a run's time history of an output — rms, max, max_abs, min, mean, final,
+//! integral (trapezoid) — or a step-response metric of ISO 7401:2011 §10 (response time, peak response
+//! time, overshoot), whose t0 comes from the reference (input) signal the study names.
+
+use serde::Deserialize;
+
+/// How a time history becomes one number.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Reducer {
+    /// Root mean square over the samples.
+    Rms,
+    /// Largest value.
+    Max,
+    /// Largest magnitude.
+    MaxAbs,
+    /// Smallest value.
+    Min,
+    /// Mean over the samples.
+    Mean,
+    /// The value at the stop time.
+    Final,
+    /// Time integral (trapezoid rule).
+    Integral,
+    /// ISO 7401 response time: from t0 to 90 % of the steady-state value.
+    ResponseTime,
+    /// ISO 7401 peak response time: from t0 to the first peak.
+    PeakTime,
+    /// ISO 7401 overshoot of the first peak over the steady state, as a fraction.
+    Overshoot,
+}
+
+impl Reducer {
+    /// Whether it measures a response to the reference signal.
+    pub fn needs_reference(self) -> bool {
+        matches!(
+            self,
+            Reducer::ResponseTime | Reducer::PeakTime | Reducer::Overshoot
+        )
+    }
+
+    /// The reducer's name in a study.
+    pub fn name(self) -> &'static str {
+        match self {
+            Reducer::Rms => "rms",
+            Reducer::Max => "max",
+            Reducer::MaxAbs => "max_abs",
+            Reducer::Min => "min",
+            Reducer::Mean => "mean",
+            Reducer::Final => "final",
+            Reducer::Integral => "integral",
+            Reducer::ResponseTime => "response_time",
+            Reducer::PeakTime => "peak_time",
+            Reducer::Overshoot => "overshoot",
+        }
+    }
+
+    /// Reduce `y(t)`; `reference` is the input signal a step-response reducer times from.
+    pub fn apply(self, t: &[f64], y: &[f64], reference: Option<&[f64]>) -> Result<f64, String> {
+        if y.is_empty() {
+            return Err("no samples".into());
+        }
+        let n = y.len() as f64;
+        Ok(match self {
+            Reducer::Rms => (y.iter().map(|v| v * v).sum::<f64>() / n).sqrt(),
+            Reducer::Max => y.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            Reducer::MaxAbs => y.iter().map(|v| v.abs()).fold(0.0, f64::max),
+            Reducer::Min => y.iter().copied().fold(f64::INFINITY, f64::min),
+            Reducer::Mean => y.iter().sum::<f64>() / n,
+            Reducer::Final => y[y.len() - 1],
+            Reducer::Integral => t
+                .windows(2)
+                .zip(y.windows(2))
+                .map(|(tt, yy)| 0.5 * (yy[0] + yy[1]) * (tt[1] - tt[0]))
+                .sum(),
+            Reducer::ResponseTime | Reducer::PeakTime | Reducer::Overshoot => {
+                let reference =
+                    reference.ok_or(format!("{self} needs the reference input signal"))?;
+                let t0 = metrics::iso7401::t0(t, reference)
+                    .ok_or("the reference signal is not a step")?;
+                let r = metrics::iso7401::response(t, y, t0);
+                match self {
+                    Reducer::ResponseTime => r.response_time,
+                    Reducer::PeakTime => r.peak_time,
+                    _ => r.overshoot,
+                }
+            }
+        })
+    }
+}
+
+impl std::fmt::Display for Reducer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reducers_of_a_known_history() {
+        let (t, y) = ([0.0, 1.0, 2.0], [0.0, 2.0, 2.0]);
+        assert_eq!(Reducer::Integral.apply(&t, &y, None), Ok(3.0));
+        assert_eq!(Reducer::Rms.apply(&t, &y, None), Ok((8.0f64 / 3.0).sqrt()));
+        assert_eq!(Reducer::Final.apply(&t, &[1.0, -3.0], None), Ok(-3.0));
+        assert_eq!(Reducer::MaxAbs.apply(&t, &[1.0, -3.0], None), Ok(3.0));
+        assert!(Reducer::ResponseTime.apply(&t, &y, None).is_err());
+    }
+
+    #[test]
+    fn response_time_of_a_first_order_lag() {
+        // y = 1 − e^(−t/τ) after a step at t0 = 1 s: 90 % at t0 + τ ln 10.
+        let tau = 0.2;
+        let t: Vec<f64> = (0..=4000).map(|k| k as f64 * 1e-3).collect();
+        let input: Vec<f64> = t
+            .iter()
+            .map(|&t| if t >= 1.0 { 1.0 } else { 0.0 })
+            .collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&t| {
+                if t >= 1.0 {
+                    1.0 - (-(t - 1.0) / tau).exp()
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let rt = Reducer::ResponseTime
+            .apply(&t, &y, Some(&input))
+            .unwrap_or(f64::NAN);
+        assert!((rt - tau * 10f64.ln()).abs() < 2e-3, "{rt}");
+    }
+}

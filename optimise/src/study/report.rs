@@ -1,0 +1,130 @@
+//! A study run's files: `pareto.csv` (the front with its objectives, constraints and validation
+//! figures), `evaluations.csv` (every design evaluated, in order) and `summary.json` (the settings,
+//! timings, execution and hypervolume history). Objectives are written in the user's sense (a
+//! maximised objective positive), every number in `{:e}` form, which reads back to the same bits.
+
+use std::path::Path;
+
+use serde_json::json;
+
+use super::run::StudyOutcome;
+use super::schema::Study;
+use crate::Error;
+
+/// Labels of the design variables, objectives and constraints.
+pub type Labels = (Vec<String>, Vec<String>, Vec<String>);
+
+/// +1 for minimised objectives, −1 for maximised ones (NSGA-II minimises `sign × value`).
+pub fn signs(study: &Study) -> Vec<f64> {
+    study.objective.iter().map(|o| o.sense.sign()).collect()
+}
+
+/// Write `pareto.csv`, `evaluations.csv` and `summary.json` of `outcome` into `out`; `threads` is
+/// the worker threads of this process, `version` the front end's, for the summary.
+pub fn write(
+    out: &Path,
+    study: &Study,
+    labels: &Labels,
+    outcome: &StudyOutcome,
+    threads: usize,
+    version: &str,
+) -> Result<(), Error> {
+    let (design_labels, objective_labels, constraint_labels) = labels;
+    let StudyOutcome {
+        front,
+        validation,
+        evaluations,
+        hypervolume,
+        ..
+    } = outcome;
+    let (history, reference) = (&hypervolume.history, hypervolume.reference.as_deref());
+    let sign = signs(study);
+    let mut pareto = csv::Writer::from_path(out.join("pareto.csv"))?;
+    let mut header: Vec<String> = design_labels.clone();
+    header.extend(objective_labels.iter().cloned());
+    header.extend(constraint_labels.iter().cloned());
+    header.push("constraint violation".into());
+    header.extend(objective_labels.iter().map(|l| format!("validation: {l}")));
+    header.extend(constraint_labels.iter().map(|l| format!("validation: {l}")));
+    header.push("validation: constraint violation".into());
+    pareto.write_record(&header)?;
+    let mut order: Vec<usize> = (0..front.len()).collect();
+    order.sort_by(|&a, &b| {
+        front[a]
+            .eval
+            .objectives
+            .iter()
+            .zip(&front[b].eval.objectives)
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    for &i in &order {
+        let ind = &front[i];
+        let mut row: Vec<String> = ind.x.iter().map(|v| format!("{v:e}")).collect();
+        row.extend(
+            ind.eval
+                .objectives
+                .iter()
+                .zip(&sign)
+                .map(|(v, s)| format!("{:e}", v * s)),
+        );
+        row.extend(ind.eval.constraints.iter().map(|v| format!("{v:e}")));
+        row.push(format!("{:e}", ind.eval.violation));
+        row.extend(
+            validation[i]
+                .objectives
+                .iter()
+                .zip(&sign)
+                .map(|(v, s)| format!("{:e}", v * s)),
+        );
+        row.extend(validation[i].constraints.iter().map(|v| format!("{v:e}")));
+        row.push(format!("{:e}", validation[i].violation));
+        pareto.write_record(&row)?;
+    }
+    pareto.flush().map_err(Error::io(out.join("pareto.csv")))?;
+    let mut all = csv::Writer::from_path(out.join("evaluations.csv"))?;
+    let mut header = vec!["generation".to_string()];
+    header.extend(design_labels.iter().cloned());
+    header.extend(objective_labels.iter().cloned());
+    header.extend(constraint_labels.iter().cloned());
+    header.extend(["constraint violation".to_string(), "failure".to_string()]);
+    all.write_record(&header)?;
+    for (generation, x, eval) in evaluations {
+        let mut row = vec![generation.to_string()];
+        row.extend(x.iter().map(|v| format!("{v:e}")));
+        row.extend(
+            eval.objectives
+                .iter()
+                .zip(&sign)
+                .map(|(v, s)| format!("{:e}", v * s)),
+        );
+        row.extend(eval.constraints.iter().map(|v| format!("{v:e}")));
+        row.push(format!("{:e}", eval.violation));
+        row.push(eval.failure.clone().unwrap_or_default());
+        all.write_record(&row)?;
+    }
+    all.flush()
+        .map_err(Error::io(out.join("evaluations.csv")))?;
+    let failures = evaluations.iter().filter(|e| e.2.failure.is_some()).count();
+    let summary = json!({
+        "study": {"seed": study.seed, "population": study.nsga2.population, "generations": study.nsga2.generations,
+                  "sampling": {"method": study.sampling.method, "samples": study.sampling.samples, "common_random_numbers": study.sampling.common_random_numbers, "validation_samples": study.sampling.validation_samples},
+                  "design": design_labels, "objectives": objective_labels, "fmu": study.fmu},
+        "versions": {"kingpin": version},
+        "threads": threads,
+        "execution": outcome.execution,
+        "seconds": {"optimisation": outcome.optimise_seconds, "total": outcome.total_seconds},
+        "hypervolume_reference_point": reference,
+        "hypervolume_per_generation": history,
+        "front_size": front.len(),
+        "failed_evaluations": failures,
+        "validation": {"samples": study.sampling.validation_samples,
+                       "front_objectives_optimisation": front.iter().map(|i| i.eval.objectives.iter().zip(&sign).map(|(v, s)| v * s).collect::<Vec<f64>>()).collect::<Vec<_>>(),
+                       "front_objectives_validation": validation.iter().map(|e| e.objectives.iter().zip(&sign).map(|(v, s)| v * s).collect::<Vec<f64>>()).collect::<Vec<_>>(),
+                       "feasible_on_validation": validation.iter().filter(|e| e.violation == 0.0).count()},
+    });
+    let path = out.join("summary.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&summary)?).map_err(Error::io(&path))?;
+    Ok(())
+}

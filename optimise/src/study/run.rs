@@ -1,0 +1,191 @@
+//! Optimising a study: NSGA-II over the [`FmuStudy`] with its observers attached — the record of every
+//! evaluation, the hypervolume history, the checkpoint after every generation (so `resume` continues
+//! to the same bytes), a progress display and the interrupt check — then the final front re-evaluated
+//! on a fresh, larger sample.
+
+use std::cell::RefCell;
+use std::path::{Path, PathBuf};
+
+use super::runner::FmuStudy;
+use super::schema::Study;
+use crate::Error;
+use crate::checkpoint::{self, Evaluated, StudyState, bits, floats};
+use crate::nsga2::{Individual, Nsga2, Settings};
+use crate::observe::{Control, HypervolumeHistory, Interrupt, Observer, Progress};
+use crate::problem::Evaluation;
+
+/// How to run.
+pub struct Options<'a> {
+    /// The study's text (with the settings in force, it fingerprints the checkpoint: a checkpoint
+    /// only resumes its own run).
+    pub text: &'a str,
+    /// Output folder; holds `checkpoint.json`.
+    pub out: &'a Path,
+    /// Continue from the checkpoint in `out`.
+    pub resume: bool,
+}
+
+/// What a finished study run produced.
+pub struct StudyOutcome {
+    /// The feasible first front.
+    pub front: Vec<Individual>,
+    /// Its re-evaluation on the validation sample, member by member.
+    pub validation: Vec<Evaluation>,
+    /// Every design evaluated, with its generation, in order.
+    pub evaluations: Vec<Evaluated>,
+    /// The hypervolume per generation and its reference point.
+    pub hypervolume: HypervolumeHistory,
+    /// Seconds spent optimising (without the validation).
+    pub optimise_seconds: f64,
+    /// Seconds in all.
+    pub total_seconds: f64,
+    /// What executed the runs (taken before the validation, so its timings are the optimisation's).
+    pub execution: serde_json::Value,
+}
+
+/// The NSGA-II settings of `study`.
+pub fn settings(study: &Study) -> Settings {
+    Settings {
+        population: study.nsga2.population,
+        generations: study.nsga2.generations,
+        crossover_probability: study.nsga2.crossover_probability,
+        crossover_eta: study.nsga2.crossover_eta,
+        mutation_probability: None,
+        mutation_eta: study.nsga2.mutation_eta,
+    }
+}
+
+/// The checkpoint file in `out`.
+pub fn checkpoint_path(out: &Path) -> PathBuf {
+    out.join("checkpoint.json")
+}
+
+fn fingerprint(text: &str, study: &Study, settings: &Settings) -> u64 {
+    fmi::guid::fnv1a64(
+        0xcbf2_9ce4_8422_2325,
+        format!(
+            "{text}|{}|{:?}|{}|{}",
+            study.seed, settings, study.sampling.samples, study.sampling.validation_samples
+        )
+        .as_bytes(),
+    )
+}
+
+/// Optimise `study` (with any overrides already applied) on `problem`, compiled from it.
+pub fn optimise(
+    study: &Study,
+    problem: &FmuStudy,
+    options: &Options<'_>,
+    progress: &mut dyn Progress,
+) -> Result<StudyOutcome, Error> {
+    let settings = settings(study);
+    let fingerprint = fingerprint(options.text, study, &settings);
+    let path = checkpoint_path(options.out);
+    std::fs::create_dir_all(options.out).map_err(Error::io(options.out))?;
+    let started = std::time::Instant::now();
+    let evaluations: RefCell<Vec<Evaluated>> = RefCell::new(Vec::new());
+    let hypervolume = RefCell::new(HypervolumeHistory::new(study.nsga2.reference_point.clone()));
+    crate::interrupt::install();
+    let (mut algorithm, resumed) = if options.resume {
+        let state: StudyState = checkpoint::read(&path)?;
+        if state.fingerprint != fingerprint {
+            return Err(Error::Checkpoint(format!(
+                "--resume: {} belongs to another study or other settings",
+                path.display()
+            )));
+        }
+        progress.resumed(state.algorithm.generation);
+        problem.set_batches(state.batches);
+        *hypervolume.borrow_mut() = HypervolumeHistory {
+            reference: state.reference.as_deref().map(floats),
+            history: floats(&state.history),
+        };
+        *evaluations.borrow_mut() = checkpoint::load_evaluations(&state.evaluations);
+        (Nsga2::resume(problem, settings, state.algorithm), true)
+    } else {
+        (Nsga2::new(problem, settings, study.seed)?, false)
+    };
+    // The observers, in order: record the generation's evaluations, its hypervolume, checkpoint
+    // both, show the progress, stop after this generation on a signal.
+    let mut record = |a: &Nsga2| {
+        let mut log = evaluations.borrow_mut();
+        for (x, eval) in problem.take_evaluated() {
+            log.push((a.generation, x, eval));
+        }
+        Ok(Control::Continue)
+    };
+    let mut history = |a: &Nsga2| hypervolume.borrow_mut().observe(a);
+    let mut save = |a: &Nsga2| {
+        let hv = hypervolume.borrow();
+        let state = StudyState {
+            fingerprint,
+            algorithm: a.checkpoint(),
+            batches: problem.batches(),
+            history: bits(&hv.history),
+            reference: hv.reference.as_deref().map(bits),
+            evaluations: checkpoint::save_evaluations(&evaluations.borrow()),
+        };
+        checkpoint::write(&path, &state).map(|()| Control::Continue)
+    };
+    let mut show = |a: &Nsga2| {
+        let hv = hypervolume.borrow().last();
+        progress.generation(a.generation, settings.generations, hv, a.front().len());
+        Ok(Control::Continue)
+    };
+    let outcome = algorithm.run(
+        problem,
+        resumed,
+        &mut [
+            &mut record,
+            &mut history,
+            &mut save,
+            &mut show,
+            &mut Interrupt,
+        ],
+    );
+    progress.finish();
+    match outcome {
+        Ok(()) => {}
+        // The runs could not be executed (a worker rank died): generation 1 (the initial
+        // population) always has its checkpoint by now.
+        Err(Error::Execution(e)) => {
+            return Err(Error::Execution(format!(
+                "generation {}: {e}; the checkpoint of generation {} in {} is intact: continue with --resume (with or without --mpi)",
+                algorithm.generation + 1,
+                algorithm.generation,
+                path.display()
+            )));
+        }
+        Err(e) => return Err(e),
+    }
+    if algorithm.generation < settings.generations {
+        return Err(Error::Interrupted {
+            signal: crate::interrupt::received().unwrap_or("stopped"),
+            generation: algorithm.generation,
+            checkpoint: path,
+        });
+    }
+    let optimise_seconds = started.elapsed().as_secs_f64();
+    let execution = problem.execution();
+    let front: Vec<Individual> = algorithm.front().into_iter().cloned().collect();
+    let designs: Vec<Vec<f64>> = front.iter().map(|i| i.x.clone()).collect();
+    let validation = problem
+        .evaluate_with(&designs, study.sampling.validation_samples, |i| {
+            u64::MAX / 2 + i as u64
+        })
+        .map_err(|e| {
+            Error::Execution(format!(
+                "validating the front: {e}; the checkpoint in {} is intact",
+                path.display()
+            ))
+        })?;
+    Ok(StudyOutcome {
+        front,
+        validation,
+        evaluations: evaluations.into_inner(),
+        hypervolume: hypervolume.into_inner(),
+        optimise_seconds,
+        total_seconds: started.elapsed().as_secs_f64(),
+        execution,
+    })
+}

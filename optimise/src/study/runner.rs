@@ -1,0 +1,417 @@
+//! The compiled study as an NSGA-II [`Problem`]: every design is run on every uncertainty sample and
+//! load case, each run a [`Task`] executed by a pool of FMU instances (one per worker thread, reused
+//! with `fmi2Reset`) here or on MPI worker ranks (see [`crate::dispatch`]); each run's output
+//! histories are reduced over time, then over the samples to the robust objectives and constraints.
+//! Results are stored by task index, so the outcome does not depend on the number of threads or
+//! ranks. A failing or diverging run makes its design infeasible, with the reason.
+
+use std::ops::Range;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
+
+use fmi::import::simulation::{self, Grid, Hooks, SimulationError};
+use fmi::import::{Fmu, Instance};
+
+use super::compile::{CompiledStudy, SetValue};
+use super::schema::CommonRandomNumbers;
+use crate::Error;
+use crate::dispatch::{Dispatch, Task, TaskResult, Tasks, Threads};
+use crate::problem::{Evaluation, Problem};
+use crate::sampling::unit_points;
+
+/// The reduced values of one run (term index, value), or why it failed.
+pub type RunResult = Result<Vec<(usize, f64)>, String>;
+
+/// The study with its FMU instances and where its runs execute.
+pub struct FmuStudy {
+    study: CompiledStudy,
+    batch: AtomicU64,
+    /// Every design evaluated by NSGA-II since the last `take_evaluated`, in order.
+    evaluated: Mutex<Vec<(Vec<f64>, Evaluation)>>,
+    workers: Vec<Mutex<Instance>>,
+    dispatch: Arc<dyn Dispatch>,
+}
+
+/// Collects the histories of the outputs a run's terms read.
+struct Recorder<'a> {
+    vrs: &'a [u32],
+    values: Vec<f64>,
+    time: Vec<f64>,
+    history: Vec<Vec<f64>>,
+}
+
+impl Hooks for Recorder<'_> {
+    fn sample(&mut self, inst: &mut Instance, _k: u64, t: f64) -> Result<(), SimulationError> {
+        inst.get_real(self.vrs, &mut self.values)?;
+        self.time.push(t);
+        for (h, v) in self.history.iter_mut().zip(&self.values) {
+            h.push(*v);
+        }
+        Ok(())
+    }
+}
+
+impl FmuStudy {
+    /// Prepare the compiled `study` on `fmu` with `threads` FMU instances (none on an MPI master,
+    /// whose runs are dispatched to the worker ranks).
+    pub fn new(study: CompiledStudy, fmu: &Fmu, threads: usize) -> Result<FmuStudy, Error> {
+        let workers = (0..threads)
+            .map(|k| {
+                fmu.instantiate(&format!("worker{k}"), false)
+                    .map(Mutex::new)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(FmuStudy {
+            study,
+            batch: AtomicU64::new(0),
+            evaluated: Mutex::new(Vec::new()),
+            workers,
+            dispatch: Arc::new(Threads),
+        })
+    }
+
+    /// The compiled study.
+    pub fn study(&self) -> &CompiledStudy {
+        &self.study
+    }
+
+    /// Labels of the design variables, objectives and constraints, for the output files.
+    pub fn labels(&self) -> &(Vec<String>, Vec<String>, Vec<String>) {
+        &self.study.labels
+    }
+
+    /// Run the study's FMU runs through `dispatch` instead of this process's threads.
+    pub fn with_dispatch(mut self, dispatch: Arc<dyn Dispatch>) -> FmuStudy {
+        self.dispatch = dispatch;
+        self
+    }
+
+    /// What executed the runs, for `summary.json`.
+    pub fn execution(&self) -> serde_json::Value {
+        self.dispatch.report()
+    }
+
+    /// "design 3 (steering.caster = 0.05, …)", for messages.
+    fn design_label(&self, index: usize, design: &[f64]) -> String {
+        let values: Vec<String> = self
+            .study
+            .labels
+            .0
+            .iter()
+            .zip(design)
+            .map(|(name, v)| format!("{name} = {v}"))
+            .collect();
+        format!("design {index} ({})", values.join(", "))
+    }
+
+    /// One FMU run: the reduced value of every term of the case, or why it failed.
+    fn run_one(
+        &self,
+        inst: &mut Instance,
+        design: &[f64],
+        u: &[f64],
+        case: usize,
+    ) -> Result<Vec<(usize, f64)>, String> {
+        let s = &self.study;
+        let c = &s.cases[case];
+        inst.reset().map_err(|e| e.to_string())?;
+        inst.setup_experiment(0.0, Some(c.stop))
+            .map_err(|e| e.to_string())?;
+        for set in &c.sets {
+            match *set {
+                SetValue::Real(vr, v) => inst.set_real(&[vr], &[v]),
+                SetValue::Integer(vr, v) => inst.set_integer(&[vr], &[v]),
+            }
+            .map_err(|e| format!("load case {}: {e}", c.name))?;
+        }
+        inst.set_real(&s.design_vrs, design)
+            .map_err(|e| e.to_string())?;
+        for (vr, v) in s.uncertain_values(design, u) {
+            inst.set_real(&[vr], &[v])
+                .map_err(|e| format!("an uncertain sample was rejected: {e}"))?;
+        }
+        inst.enter_initialization_mode()
+            .map_err(|e| e.to_string())?;
+        inst.exit_initialization_mode().map_err(|e| e.to_string())?;
+        let terms: Vec<usize> = (0..s.terms.len())
+            .filter(|&k| s.terms[k].case == case)
+            .collect();
+        // The outputs of the case's terms, then their reference signals.
+        let mut vrs: Vec<u32> = terms.iter().map(|&k| s.terms[k].output).collect();
+        for &k in &terms {
+            if let Some(r) = s.terms[k].reference {
+                if !vrs.contains(&r) {
+                    vrs.push(r);
+                }
+            }
+        }
+        let mut recorder = Recorder {
+            vrs: &vrs,
+            values: vec![0.0; vrs.len()],
+            time: Vec::new(),
+            history: vec![Vec::new(); vrs.len()],
+        };
+        let grid = Grid {
+            start: 0.0,
+            stop: c.stop,
+            step: c.step,
+        };
+        simulation::run(inst, &grid, &mut recorder).map_err(|e| match e {
+            SimulationError::Discarded { time, messages } => format!(
+                "load case {} stopped at t = {time} s: {}",
+                c.name,
+                messages.join("; ")
+            ),
+            other => other.to_string(),
+        })?;
+        let column = |vr: u32| {
+            vrs.iter()
+                .position(|&v| v == vr)
+                .map(|i| recorder.history[i].as_slice())
+        };
+        terms
+            .iter()
+            .enumerate()
+            .map(|(j, &k)| {
+                let term = &s.terms[k];
+                let reference = term.reference.and_then(column);
+                term.reduce
+                    .apply(&recorder.time, &recorder.history[j], reference)
+                    .map(|v| (k, v))
+                    .map_err(|e| format!("{}: {e}", term.label))
+            })
+            .collect()
+    }
+
+    /// Run every (design, unit point of the uncertain parameters, load case) through the dispatch
+    /// (this process's instance pool, or the MPI worker ranks); `label(k)` names run k's design and
+    /// the run itself, for error messages. `Err`: the execution itself broke, not a run.
+    pub fn run_all(
+        &self,
+        runs: &[(&[f64], &[f64], usize)],
+        label: &dyn Fn(usize) -> (String, String),
+    ) -> Result<Vec<RunResult>, Error> {
+        // Task layout: [load case, design…, unit point…]; result layout: [term, value, term, value…].
+        let list: Vec<Task> = runs
+            .iter()
+            .map(|(design, u, case)| {
+                let mut task = Vec::with_capacity(1 + design.len() + u.len());
+                task.push(*case as f64);
+                task.extend_from_slice(design);
+                task.extend_from_slice(u);
+                task
+            })
+            .collect();
+        let describe = |r: Range<usize>| {
+            let (first, last) = (label(r.start), label(r.end.saturating_sub(1)));
+            match (first.0 == last.0, first.1 == last.1) {
+                (true, true) => format!("{}, {}", first.0, first.1),
+                (true, false) => format!("{}, {} to {}", first.0, first.1, last.1),
+                _ => format!("{}, {} to {}, {}", first.0, first.1, last.0, last.1),
+            }
+        };
+        let results = self.dispatch.run(self, &list, &describe)?;
+        Ok(results
+            .into_iter()
+            .map(|r| {
+                r.map(|pairs| {
+                    pairs
+                        .chunks_exact(2)
+                        .map(|p| (p[0] as usize, p[1]))
+                        .collect()
+                })
+            })
+            .collect())
+    }
+
+    /// Number of uncertain parameters, and for each the design variable it is a tolerance on.
+    pub fn uncertain_designs(&self) -> Vec<Option<usize>> {
+        self.study.uncertain.iter().map(|u| u.design).collect()
+    }
+
+    /// Number of load cases.
+    pub fn case_count(&self) -> usize {
+        self.study.cases.len()
+    }
+
+    /// Number of objective and constraint terms, and which are objectives (in order).
+    pub fn terms(&self) -> Vec<(String, bool)> {
+        self.study
+            .terms
+            .iter()
+            .map(|t| (t.label.clone(), t.limits.is_none()))
+            .collect()
+    }
+
+    /// Evaluate `designs` on `samples` unit points each, design i's points from stream `stream(i)`.
+    pub fn evaluate_with(
+        &self,
+        designs: &[Vec<f64>],
+        samples: usize,
+        stream: impl Fn(usize) -> u64,
+    ) -> Result<Vec<Evaluation>, Error> {
+        let s = &self.study;
+        let d = s.uncertain.len();
+        let points: Vec<Vec<Vec<f64>>> = (0..designs.len())
+            .map(|i| unit_points(s.method, samples, d, s.seed, stream(i)))
+            .collect();
+        let tasks: Vec<(usize, usize, usize)> = (0..designs.len())
+            .flat_map(|i| {
+                (0..samples).flat_map(move |k| (0..s.cases.len()).map(move |c| (i, k, c)))
+            })
+            .collect();
+        let runs: Vec<(&[f64], &[f64], usize)> = tasks
+            .iter()
+            .map(|&(i, s, c)| (designs[i].as_slice(), points[i][s].as_slice(), c))
+            .collect();
+        let label = |k: usize| {
+            let (i, sample, c) = tasks[k];
+            (
+                self.design_label(i, &designs[i]),
+                format!("sample {sample} in load case {}", s.cases[c].name),
+            )
+        };
+        let results = self.run_all(&runs, &label)?;
+        let mut per_design: Vec<(Vec<Vec<f64>>, Option<String>)> = designs
+            .iter()
+            .map(|_| (vec![Vec::new(); s.terms.len()], None))
+            .collect();
+        for ((i, _, _), result) in tasks.iter().zip(results) {
+            match result {
+                Ok(values) => values
+                    .into_iter()
+                    .for_each(|(k, v)| per_design[*i].0[k].push(v)),
+                Err(e) => {
+                    per_design[*i].1.get_or_insert(e);
+                }
+            }
+        }
+        Ok(per_design
+            .into_iter()
+            .map(|(values, failure)| {
+                if let Some(f) = failure {
+                    return Evaluation {
+                        objectives: vec![f64::INFINITY; s.objectives],
+                        violation: f64::INFINITY,
+                        constraints: vec![f64::NAN; s.terms.len() - s.objectives],
+                        failure: Some(f),
+                    };
+                }
+                let stats: Vec<f64> = s
+                    .terms
+                    .iter()
+                    .zip(&values)
+                    .map(|(t, v)| t.statistic.of(v))
+                    .collect();
+                let objectives = s
+                    .terms
+                    .iter()
+                    .zip(&stats)
+                    .filter(|(t, _)| t.limits.is_none())
+                    .map(|(t, s)| t.sign * s)
+                    .collect();
+                let violation = s
+                    .terms
+                    .iter()
+                    .zip(&stats)
+                    .filter_map(|(t, s)| {
+                        t.limits.map(|(lo, hi)| {
+                            lo.map_or(0.0, |l| (l - s).max(0.0))
+                                + hi.map_or(0.0, |h| (s - h).max(0.0))
+                        })
+                    })
+                    .sum();
+                Evaluation {
+                    objectives,
+                    violation,
+                    constraints: s
+                        .terms
+                        .iter()
+                        .zip(&stats)
+                        .filter(|(t, _)| t.limits.is_some())
+                        .map(|(_, s)| *s)
+                        .collect(),
+                    failure: None,
+                }
+            })
+            .collect())
+    }
+}
+
+impl FmuStudy {
+    /// Batches evaluated so far (the common-random-number stream counter), for checkpoints.
+    pub fn batches(&self) -> u64 {
+        self.batch.load(Ordering::Relaxed)
+    }
+
+    /// The designs evaluated since the last call, with their evaluations (for evaluations.csv).
+    pub fn take_evaluated(&self) -> Vec<(Vec<f64>, Evaluation)> {
+        self.evaluated
+            .lock()
+            .map(|mut v| std::mem::take(&mut *v))
+            .unwrap_or_default()
+    }
+
+    /// Continue the stream counter of a resumed run.
+    pub fn set_batches(&self, n: u64) {
+        self.batch.store(n, Ordering::Relaxed);
+    }
+}
+
+impl Problem for FmuStudy {
+    fn name(&self) -> &str {
+        "fmu-study"
+    }
+
+    fn bounds(&self) -> &[(f64, f64)] {
+        &self.study.bounds
+    }
+
+    fn objectives(&self) -> usize {
+        self.study.objectives
+    }
+
+    fn evaluate(&self, designs: &[Vec<f64>]) -> Result<Vec<Evaluation>, Error> {
+        let batch = self.batch.fetch_add(1, Ordering::Relaxed);
+        let crn = self.study.crn;
+        let n = designs.len() as u64;
+        // Common random numbers: the same points for every design of a batch (generation) or of the
+        // whole run; "none": every design its own stream.
+        let evaluations = self.evaluate_with(designs, self.study.samples, move |i| match crn {
+            CommonRandomNumbers::Run => 1,
+            CommonRandomNumbers::Generation => 2 + batch,
+            CommonRandomNumbers::None => 1_000_000 + batch * n + i as u64,
+        })?;
+        if let Ok(mut log) = self.evaluated.lock() {
+            log.extend(designs.iter().cloned().zip(evaluations.iter().cloned()));
+        }
+        Ok(evaluations)
+    }
+}
+
+impl Tasks for FmuStudy {
+    fn slots(&self) -> usize {
+        self.workers.len()
+    }
+
+    fn run_task(&self, slot: usize, task: &[f64]) -> TaskResult {
+        let n = self.study.bounds.len();
+        if task.len() != 1 + n + self.study.uncertain.len()
+            || task[0] as usize >= self.study.cases.len()
+        {
+            return Err(format!("a malformed run of {} numbers", task.len()));
+        }
+        let (design, u) = task[1..].split_at(n);
+        let mut inst = self
+            .workers
+            .get(slot)
+            .ok_or_else(|| format!("no FMU instance {slot} in this process"))?
+            .lock()
+            .map_err(|_| format!("FMU instance {slot} was poisoned by an earlier failure"))?;
+        let values = self.run_one(&mut inst, design, u, task[0] as usize)?;
+        Ok(values
+            .into_iter()
+            .flat_map(|(k, v)| [k as f64, v])
+            .collect())
+    }
+}

@@ -1,0 +1,139 @@
+//! Statistics over the uncertainty samples: mean, standard deviation, mean ± kσ, quantile, probability
+//! above or below a limit — the robust measures of a design (Beyer & Sendhoff 2007 survey them).
+
+use std::collections::BTreeMap;
+
+/// A statistic as written in a study.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[serde(untagged)]
+pub enum StatisticSpec {
+    /// "mean", "std", "mean+3std", "mean-2std".
+    Name(String),
+    /// { quantile = q } or { probability_above = x } or { probability_below = x }.
+    Table(BTreeMap<String, f64>),
+}
+
+/// A statistic over samples.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize)]
+#[serde(try_from = "StatisticSpec")]
+pub enum Statistic {
+    /// Mean.
+    Mean,
+    /// Sample standard deviation (n − 1).
+    Std,
+    /// Mean + k · std (k may be negative).
+    MeanPlusK(f64),
+    /// Quantile q (linear interpolation between order statistics).
+    Quantile(f64),
+    /// Fraction of samples above x.
+    ProbabilityAbove(f64),
+    /// Fraction of samples below x.
+    ProbabilityBelow(f64),
+}
+
+impl TryFrom<StatisticSpec> for Statistic {
+    type Error = String;
+
+    fn try_from(spec: StatisticSpec) -> Result<Statistic, String> {
+        Statistic::parse(&spec, "statistic")
+    }
+}
+
+impl Statistic {
+    /// From the study's spelling; `field` names it in errors.
+    pub fn parse(spec: &StatisticSpec, field: &str) -> Result<Statistic, String> {
+        match spec {
+            StatisticSpec::Name(name) => {
+                let n = name.replace(' ', "");
+                match n.as_str() {
+                    "mean" => Ok(Statistic::Mean),
+                    "std" => Ok(Statistic::Std),
+                    _ => {
+                        let (sign, rest) = if let Some(r) = n.strip_prefix("mean+") {
+                            (1.0, r)
+                        } else if let Some(r) = n.strip_prefix("mean-") {
+                            (-1.0, r)
+                        } else {
+                            return Err(format!(
+                                "{field}: \"{name}\" is not mean, std, mean+kstd or mean-kstd"
+                            ));
+                        };
+                        let k: f64 = rest
+                            .strip_suffix("std")
+                            .and_then(|k| {
+                                if k.is_empty() {
+                                    Some(1.0)
+                                } else {
+                                    k.parse().ok()
+                                }
+                            })
+                            .ok_or_else(|| format!("{field}: \"{name}\" is not mean±kstd"))?;
+                        Ok(Statistic::MeanPlusK(sign * k))
+                    }
+                }
+            }
+            StatisticSpec::Table(t) => match t.iter().next() {
+                Some((k, v)) if t.len() == 1 && k == "quantile" && (0.0..=1.0).contains(v) => {
+                    Ok(Statistic::Quantile(*v))
+                }
+                Some((k, v)) if t.len() == 1 && k == "probability_above" => {
+                    Ok(Statistic::ProbabilityAbove(*v))
+                }
+                Some((k, v)) if t.len() == 1 && k == "probability_below" => {
+                    Ok(Statistic::ProbabilityBelow(*v))
+                }
+                _ => Err(format!(
+                    "{field}: give one of {{ quantile = q }}, {{ probability_above = x }}, {{ probability_below = x }}"
+                )),
+            },
+        }
+    }
+
+    /// The statistic of `values`.
+    pub fn of(self, values: &[f64]) -> f64 {
+        let n = values.len() as f64;
+        let mean = values.iter().sum::<f64>() / n;
+        let std = if values.len() > 1 {
+            (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+        } else {
+            0.0
+        };
+        match self {
+            Statistic::Mean => mean,
+            Statistic::Std => std,
+            Statistic::MeanPlusK(k) => mean + k * std,
+            Statistic::Quantile(q) => {
+                let mut sorted = values.to_vec();
+                sorted.sort_by(f64::total_cmp);
+                let pos = q * (n - 1.0);
+                let (i, w) = (pos.floor() as usize, pos - pos.floor());
+                sorted[i] + w * (sorted[(i + 1).min(sorted.len() - 1)] - sorted[i])
+            }
+            Statistic::ProbabilityAbove(x) => values.iter().filter(|v| **v > x).count() as f64 / n,
+            Statistic::ProbabilityBelow(x) => values.iter().filter(|v| **v < x).count() as f64 / n,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn statistics() {
+        let v = [1.0, 2.0, 3.0, 4.0];
+        assert_eq!(Statistic::Mean.of(&v), 2.5);
+        assert!((Statistic::Std.of(&v) - (5.0f64 / 3.0).sqrt()).abs() < 1e-12);
+        assert_eq!(Statistic::Quantile(0.5).of(&v), 2.5);
+        assert_eq!(Statistic::ProbabilityAbove(2.5).of(&v), 0.5);
+        let spec = StatisticSpec::Name("mean+3std".into());
+        assert_eq!(Statistic::parse(&spec, "x"), Ok(Statistic::MeanPlusK(3.0)));
+        assert!(
+            Statistic::parse(
+                &StatisticSpec::Name("median".into()),
+                "objective[0].statistic"
+            )
+            .is_err_and(|e| e.contains("objective[0].statistic"))
+        );
+    }
+}
