@@ -1,4 +1,4 @@
-//! The importer on an FMU that kingpin did not build: a first-order lag written in C
+//! The importer on an FMU that the fmi crate did not build: a first-order lag written in C
 //! (`tests/foreign_fmu/first_order_lag.c`), compiled with the system C compiler, zipped with a
 //! hand-written modelDescription, and checked against the analytic step response.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
@@ -11,7 +11,7 @@ use fmi::import::Fmu;
 
 fn build_foreign_fmu() -> PathBuf {
     let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/foreign_fmu");
-    let work = std::env::temp_dir().join(format!("kingpin-foreign-{}", std::process::id()));
+    let work = std::env::temp_dir().join(format!("fmi-foreign-{}", std::process::id()));
     std::fs::create_dir_all(&work).expect("dir");
     let so = work.join("lag.so");
     let status = std::process::Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))

@@ -1,6 +1,7 @@
-//! FMI 2.0 §4.2.4 walked call by call, and every kind of misuse: each forbidden call must return
-//! fmi2Error with a log message, each allowed one must not be refused — and nothing may crash. The
-//! calls run in a child process, so a crash fails the test instead of killing the runner.
+//! The export layer's conformance on the crate's own tiny model (the oscillator): FMI 2.0 §4.2.4
+//! walked call by call, and every kind of misuse — each forbidden call must return fmi2Error with a
+//! log message, each allowed one must not be refused, and nothing may crash. The calls run in a child
+//! process, so a crash fails the test instead of killing the runner.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -12,7 +13,7 @@ use std::ptr::{null, null_mut};
 use fmi::import::{Fmu, Instance};
 use fmi::types::*;
 
-const CHILD_ENV: &str = "KINGPIN_MISUSE_CHILD";
+const CHILD_ENV: &str = "FMI_MISUSE_CHILD";
 
 #[test]
 fn misuse_suite_runs_without_crashing_in_a_child_process() {
@@ -40,7 +41,8 @@ const STATES: [S; 6] = [
     S::Error,
 ];
 
-/// The §4.2.4 table, transcribed from the standard (fmi2-notes §1.4), independent of the FMU's own.
+/// The §4.2.4 table (FMI 2.0.4, Table in §4.2.4), transcribed from the standard independently of the
+/// export layer's own (`fmi/src/export/state_machine.rs`).
 fn allowed(function: &str, s: S) -> bool {
     use S::*;
     let states: &[S] = match function {
@@ -85,11 +87,8 @@ const UNSUPPORTED: [&str; 3] = [
     "fmi2GetRealOutputDerivatives",
 ];
 
-const UNSTABLE: [(&str, f64); 3] = [
-    ("tyre.front.cornering_stiffness", 1.0e6),
-    ("tyre.rear.cornering_stiffness", 2000.0),
-    ("vehicle.speed", 40.0),
-];
+/// Negative damping: the oscillation grows until the FMU reports a divergence.
+const UNSTABLE: [(&str, f64); 1] = [("damping", -50.0)];
 
 fn drive_to(fmu: &Fmu, s: S) -> (Instance, fmi2FMUstate) {
     let mut inst = fmu.instantiate("walk", false).expect("instantiate");
@@ -121,7 +120,7 @@ fn drive_to(fmu: &Fmu, s: S) -> (Instance, fmi2FMUstate) {
             let out = inst.do_step(0.0, 20.0).expect("step");
             assert!(
                 matches!(out, fmi::import::StepOutcome::Discarded { .. }),
-                "unstable car must diverge: {out:?}"
+                "negative damping must diverge: {out:?}"
             );
         }
         S::Terminated => inst.terminate().expect("terminate"),
@@ -138,12 +137,12 @@ fn call(inst: &Instance, function: &str, s: S, saved: fmi2FMUstate) -> fmi2Statu
     let vr_of = |n: &str| md.variable(n).expect(n).value_reference;
     // A variable that is settable in the state, if any: an exact parameter before init, an input after.
     let set_vr = if matches!(s, S::Instantiated | S::Init) {
-        vr_of("vehicle.mass")
+        vr_of("stiffness")
     } else {
-        vr_of("steering.wheel_angle")
+        vr_of("force")
     };
-    let value = if set_vr == vr_of("vehicle.mass") {
-        1300.0
+    let value = if set_vr == vr_of("stiffness") {
+        120.0
     } else {
         0.1
     };
@@ -266,7 +265,7 @@ fn bad_arguments(fmu: &Fmu) {
         let (c, api) = inst.raw();
         expect_error(
             &inst,
-            (api.fmi2SetReal)(c, &vr("vehicle.mass"), 1, null()),
+            (api.fmi2SetReal)(c, &vr("mass"), 1, null()),
             "value is NULL",
         );
         let inst = fresh();
@@ -285,29 +284,29 @@ fn bad_arguments(fmu: &Fmu) {
         let (c, api) = inst.raw();
         expect_error(
             &inst,
-            (api.fmi2SetReal)(c, &vr("vehicle.mass"), 1, &f64::NAN),
-            "vehicle.mass",
+            (api.fmi2SetReal)(c, &vr("mass"), 1, &f64::NAN),
+            "mass",
         );
         let inst = fresh();
         let (c, api) = inst.raw();
         expect_error(
             &inst,
-            (api.fmi2SetReal)(c, &vr("vehicle.mass"), 1, &f64::INFINITY),
+            (api.fmi2SetReal)(c, &vr("mass"), 1, &f64::INFINITY),
             "not a finite number",
         );
         let inst = fresh();
         let (c, api) = inst.raw();
         expect_error(
             &inst,
-            (api.fmi2SetReal)(c, &vr("vehicle.mass"), 1, &-5.0),
-            "vehicle.mass: -5 kg is below its minimum",
+            (api.fmi2SetReal)(c, &vr("mass"), 1, &-5.0),
+            "mass: -5 kg is below its minimum",
         );
         let inst = fresh();
         let (c, api) = inst.raw();
         expect_error(
             &inst,
-            (api.fmi2SetReal)(c, &vr("handling.yaw_rate"), 1, &0.0),
-            "handling.yaw_rate (causality Output",
+            (api.fmi2SetReal)(c, &vr("position"), 1, &0.0),
+            "position (causality Output",
         );
         let inst = fresh();
         let (c, api) = inst.raw();
@@ -316,8 +315,8 @@ fn bad_arguments(fmu: &Fmu) {
         let (c, api) = inst.raw();
         expect_error(
             &inst,
-            (api.fmi2SetInteger)(c, &vr("manoeuvre"), 1, &99),
-            "manoeuvre: 99 is not an item of Manoeuvre",
+            (api.fmi2SetInteger)(c, &vr("excitation"), 1, &99),
+            "excitation: 99 is not an item of Excitation",
         );
         let inst = fresh();
         let (c, api) = inst.raw();
@@ -365,19 +364,19 @@ fn bad_arguments(fmu: &Fmu) {
         // A rejected set changes nothing (checked before anything is applied).
         let mut inst = fresh();
         let (c, api) = inst.raw();
-        let vrs = [vr("vehicle.mass"), vr("vehicle.wheelbase")];
-        let vals = [1400.0, -1.0];
+        let vrs = [vr("mass"), vr("stiffness")];
+        let vals = [3.0, -1.0];
         expect_error(
             &inst,
             (api.fmi2SetReal)(c, vrs.as_ptr(), 2, vals.as_ptr()),
-            "vehicle.wheelbase",
+            "stiffness",
         );
         inst.reset().expect("reset recovers from the error state");
         inst.setup_experiment(0.0, None).expect("setup");
         inst.enter_initialization_mode().expect("init");
         let (c, api) = inst.raw();
         assert_eq!((api.fmi2GetReal)(c, vrs.as_ptr(), 2, out.as_mut_ptr()), 0);
-        assert_eq!(out, [1250.0, 2.63]);
+        assert_eq!(out, [1.0, 100.0], "the start values, untouched");
         // Step-size and time checks.
         inst.exit_initialization_mode().expect("exit");
         let (c, api) = inst.raw();
@@ -386,7 +385,7 @@ fn bad_arguments(fmu: &Fmu) {
             (api.fmi2DoStep)(c, 0.0, -0.1, 1),
             "must be a positive finite number",
         );
-        let inst = common::start(fmu, "t", &[], 4);
+        let inst = common::start(fmu, "t", &[], oscillator::FREE);
         let (c, api) = inst.raw();
         expect_error(
             &inst,
@@ -493,8 +492,8 @@ fn bad_instantiation(fmu: &Fmu) {
 fn instantiation_failures_are_logged() {
     // Through a wrapper FMU whose modelDescription carries a wrong GUID: the importer's error must
     // carry the FMU's message.
-    let dir = std::env::temp_dir().join(format!("kingpin-wrong-guid-{}", std::process::id()));
-    let fmu_path = common::fmu_path();
+    let dir = std::env::temp_dir().join(format!("fmi-wrong-guid-{}", std::process::id()));
+    let fmu_path = oscillator::fmu().expect("oscillator FMU");
     let file = std::fs::File::open(&fmu_path).unwrap();
     zip::ZipArchive::new(file).unwrap().extract(&dir).unwrap();
     let md_path = dir.join("modelDescription.xml");
