@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{c07e247a-665c-4bfd-9e93-7321586d8670}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-13T12:13:07Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{44247366-13df-71ac-d86c-9790db1e6398}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T07:59:51Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -145,52 +145,52 @@
     <ScalarVariable name="road.z_rr" valueReference="7" description="Road height under the rear-right wheel (road.profile = external)" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="0" min="-0.5" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.mass" valueReference="8" description="Total mass m [estimated: curb 1090-1165 kg plus driver and kit, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.mass" valueReference="8" description="Total mass m [estimated: curb 1090-1165 kg plus driver and kit]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1250" min="300" max="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.wheelbase" valueReference="9" description="Wheelbase L [published: saloon wheelbase 2630 mm, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.wheelbase" valueReference="9" description="Wheelbase L [published: saloon wheelbase 2630 mm (Wikipedia, Renault Logan; Za Rulem 2011/04)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.63" min="1.5" max="5"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.cg_to_front_axle" valueReference="10" description="Vehicle CG to front axle a [estimated: 61 % front static load, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.cg_to_front_axle" valueReference="10" description="Vehicle CG to front axle a [estimated: 61 % front static load]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.026" min="0.3" max="4"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.roll_arm" valueReference="11" description="Sprung CG height above the roll axis h [estimated: vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.roll_arm" valueReference="11" description="Sprung CG height above the roll axis h [estimated: class value for a B-segment saloon]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.45" min="0" max="1.5"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.pitch_inertia" valueReference="12" description="Sprung pitch inertia [estimated: pitch radius of gyration about 1.2 m]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1700" min="100" max="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.roll_inertia" valueReference="13" description="Sprung roll inertia about its CG I_xs [estimated: vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.roll_inertia" valueReference="13" description="Sprung roll inertia about its CG I_xs [estimated: class value for a B-segment saloon]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="400" min="10" max="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.yaw_inertia" valueReference="14" description="Yaw inertia I_z [estimated: about m·a·b, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.yaw_inertia" valueReference="14" description="Yaw inertia I_z [estimated: about m·a·b]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="2000" min="100" max="20000"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.roll_yaw_product" valueReference="15" description="Roll-yaw product of inertia I_xz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0" min="-1000" max="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.track_front" valueReference="16" description="Front track [published: 14-inch wheels, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.track_front" valueReference="16" description="Front track [published: 14-inch wheels, the commonly quoted figure (Za Rulem 2011/04 gives 1481/1470 mm on 15-inch)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.466" min="0.8" max="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.track_rear" valueReference="17" description="Rear track [published: 14-inch wheels, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.track_rear" valueReference="17" description="Rear track [published: 14-inch wheels, the commonly quoted figure (Za Rulem 2011/04 gives 1481/1470 mm on 15-inch)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.456" min="0.8" max="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.lambda_a" valueReference="18" description="Control-arm length lambda_A = |OW| (seed eq 24) [estimated: Hurel et al. 2013 hardpoints O, W (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.lambda_a" valueReference="18" description="Control-arm length lambda_A = |OW| (seed eq 24) [estimated: Hurel et al. 2013 hardpoints O, W]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.256316" min="0.1" max="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.lambda_b" valueReference="19" description="Arm pivot to strut top mount lambda_B = |OF| (seed eq 24) [estimated: Hurel et al. 2013 hardpoints O, F (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.lambda_b" valueReference="19" description="Arm pivot to strut top mount lambda_B = |OF| (seed eq 24) [estimated: Hurel et al. 2013 hardpoints O, F]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.592318" min="0.2" max="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.phi" valueReference="20" description="Angle Phi of line OF to the y axis (seed eq 25) [estimated: Hurel et al. 2013 hardpoints: 79.55 deg (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.phi" valueReference="20" description="Angle Phi of line OF to the y axis (seed eq 25) [estimated: Hurel et al. 2013 hardpoints: 79.55 deg]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.388466" min="0.6981317007977318" max="2.0943951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.omega0" valueReference="21" description="Static control-arm angle Omega0 (seed eq 25) [estimated: Hurel et al. 2013 hardpoints: -13.72 deg (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.omega0" valueReference="21" description="Static control-arm angle Omega0 (seed eq 25) [estimated: Hurel et al. 2013 hardpoints: -13.72 deg]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.23949" min="-0.6981317007977318" max="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.lambda_c" valueReference="22" description="Knuckle lever lambda_C = |WC| from the ball joint to the wheel centre [estimated: Hurel et al. 2013 hardpoints W, C (vehicle-notes §1.2-1.3)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.lambda_c" valueReference="22" description="Knuckle lever lambda_C = |WC| from the ball joint to the wheel centre [estimated: Hurel et al. 2013 hardpoints W, C]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.151494" min="0.02" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.knuckle_angle" valueReference="23" description="Angle kappa between the strut line WF and WC, fixed on the knuckle [estimated: Hurel et al. 2013 hardpoints: 66.76 deg (vehicle-notes §1.2)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.knuckle_angle" valueReference="23" description="Angle kappa between the strut line WF and WC, fixed on the knuckle [estimated: Hurel et al. 2013 hardpoints: 66.76 deg]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.165212" min="0" max="2.6179938779914944"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.front.strut_stiffness" valueReference="24" description="Strut spring stiffness along the strut k_s [estimated: 25.6 kN/m wheel rate over motion ratio 0.852 squared]" causality="parameter" variability="fixed" initial="exact">
@@ -199,10 +199,10 @@
     <ScalarVariable name="suspension.front.strut_damping" valueReference="25" description="Strut damping along the strut c_s [estimated: 1770 N s/m at the wheel over motion ratio 0.852 squared]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="2440" min="0" max="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.anti_roll_bar" valueReference="26" description="Front anti-roll bar roll stiffness [estimated: 24.5 mm bar (published diameter), stiffness estimated]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.anti_roll_bar" valueReference="26" description="Front anti-roll bar roll stiffness [estimated: 24.5 mm bar (published diameter, auto55.be), stiffness estimated]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="12000" min="0" max="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.unsprung_mass" valueReference="27" description="Unsprung mass per front corner [estimated: 35-40 kg per front corner, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.unsprung_mass" valueReference="27" description="Unsprung mass per front corner [estimated: 35-40 kg per front corner]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="37" min="5" max="200"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.front.wheel_roll_inertia" valueReference="28" description="Knuckle + wheel inertia about the longitudinal axis [estimated: 15 kg wheel and tyre about a diameter, plus knuckle]" causality="parameter" variability="fixed" initial="exact">
@@ -214,16 +214,16 @@
     <ScalarVariable name="suspension.front.roll_rate_slip" valueReference="30" description="Front roll-rate slip C_beta_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0" min="-2" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.wheel_rate" valueReference="31" description="Rear vertical wheel rate per wheel [estimated: 1.5 Hz rear ride frequency, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rear.wheel_rate" valueReference="31" description="Rear vertical wheel rate per wheel [estimated: 1.5 Hz rear ride frequency]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="21000" min="1000" max="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.damping" valueReference="32" description="Rear damping per wheel, at the wheel [estimated: damping ratio 0.3 on the rear quarter, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rear.damping" valueReference="32" description="Rear damping per wheel, at the wheel [estimated: damping ratio 0.3 on the rear quarter]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1280" min="0" max="50000"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.rear.anti_roll_bar" valueReference="33" description="Rear anti-roll (twist-beam) roll stiffness [estimated: twist-beam roll stiffness folded into the rear wheel rate]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="0" min="0" max="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.unsprung_mass" valueReference="34" description="Unsprung mass per rear corner [estimated: 30-35 kg per rear corner, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rear.unsprung_mass" valueReference="34" description="Unsprung mass per rear corner [estimated: 30-35 kg per rear corner]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="32" min="5" max="200"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.rear.roll_steer" valueReference="35" description="Rear roll steer C_dphi_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
@@ -232,19 +232,19 @@
     <ScalarVariable name="suspension.rear.roll_rate_slip" valueReference="36" description="Rear roll-rate slip C_beta_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0" min="-2" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.vertical_stiffness" valueReference="37" description="Tyre vertical stiffness k_t [estimated: 180-220 kN/m for 185/65 R15, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.vertical_stiffness" valueReference="37" description="Tyre vertical stiffness k_t [estimated: 180-220 kN/m for 185/65 R15]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="200000" min="20000" max="2000000"/>
     </ScalarVariable>
     <ScalarVariable name="tyre.vertical_damping" valueReference="38" description="Tyre vertical damping c_t [estimated: small tyre damping, typical for passenger tyres]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="150" min="0" max="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.wheel_radius" valueReference="39" description="Loaded wheel radius R_w [estimated: 185/65 R15 loaded (0.311 m unloaded), vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.wheel_radius" valueReference="39" description="Loaded wheel radius R_w [estimated: 185/65 R15 loaded (0.311 m unloaded)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.295" min="0.15" max="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.front.cornering_stiffness" valueReference="40" description="Front cornering stiffness per tyre at the static load [estimated: half the 90 kN/rad effective axle value, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.front.cornering_stiffness" valueReference="40" description="Front cornering stiffness per tyre at the static load [estimated: half the 90 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" displayUnit="N/deg" start="45000" min="1000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rear.cornering_stiffness" valueReference="41" description="Rear cornering stiffness per tyre at the static load [estimated: half the 95 kN/rad effective axle value, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rear.cornering_stiffness" valueReference="41" description="Rear cornering stiffness per tyre at the static load [estimated: half the 95 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" displayUnit="N/deg" start="47500" min="1000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="tyre.front.camber_stiffness" valueReference="42" description="Front camber stiffness per tyre [estimated: about a fifteenth of the cornering stiffness]" causality="parameter" variability="fixed" initial="exact">
@@ -271,34 +271,34 @@
     <ScalarVariable name="tyre.mf_curvature" valueReference="49" description="Magic Formula curvature factor E [estimated: moderate fall-off beyond the peak]" causality="parameter" variability="fixed" initial="exact">
       <Real start="-0.5" min="-10" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.pneumatic_trail" valueReference="50" description="Pneumatic trail [estimated: 20-40 mm at small slip, vehicle-notes §6.1]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.pneumatic_trail" valueReference="50" description="Pneumatic trail [estimated: 20-40 mm at small slip]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.03" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.ratio" valueReference="51" description="Overall steering ratio [estimated: 16-18:1 rack and pinion, DESIGN §3.5]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="steering.ratio" valueReference="51" description="Overall steering ratio [estimated: 16-18:1 for rack-and-pinion steering of the class]" causality="parameter" variability="tunable" initial="exact">
       <Real start="17" min="5" max="40"/>
     </ScalarVariable>
     <ScalarVariable name="steering.ackermann" valueReference="52" description="Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l) [estimated: partial Ackermann, common on passenger cars]" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.6" min="-1" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.kingpin_inclination" valueReference="53" description="Kingpin inclination (seed theta) [estimated: 12.5 deg, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.kingpin_inclination" valueReference="53" description="Kingpin inclination (seed theta) [estimated: 12.5 deg, within 12-13 deg for the class]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.218166" min="-0.08726646259971647" max="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.caster" valueReference="54" description="Caster angle (seed beta) [estimated: 2 deg, DESIGN §3.5 / vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.caster" valueReference="54" description="Caster angle (seed beta) [estimated: 2 deg, within 1.5-2.5 deg for the class]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.034907" min="-0.08726646259971647" max="0.2617993877991494"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.caster_trail" valueReference="55" description="Caster trail at the ground s_a [estimated: 15-25 mm, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.caster_trail" valueReference="55" description="Caster trail at the ground s_a [estimated: 15-25 mm]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.018" min="-0.1" max="0.15"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.scrub_radius" valueReference="56" description="Scrub radius s_b (positive: axis meets the ground inboard) [estimated: small positive scrub (&lt;= 10 mm), vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.scrub_radius" valueReference="56" description="Scrub radius s_b (positive: axis meets the ground inboard) [estimated: small positive scrub (&lt;= 10 mm)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.008" min="-0.1" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.inertia" valueReference="57" description="Inertia at the steering wheel (torque control) [estimated: wheel + column 0.04 kg m² plus reflected rack and road wheels, vehicle-notes §6.2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.inertia" valueReference="57" description="Inertia at the steering wheel (torque control) [estimated: wheel + column 0.04 kg m² plus reflected rack and road wheels]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.05" min="0.001" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.damping" valueReference="58" description="Damping at the steering wheel (torque control) [estimated: column damping, vehicle-notes §6.2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.damping" valueReference="58" description="Damping at the steering wheel (torque control) [estimated: column damping]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0.2" min="0" max="20"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.friction" valueReference="59" description="Coulomb friction at the steering wheel, smoothed (torque control) [estimated: rack friction ~150 N at a 7 mm pinion radius, vehicle-notes §6.2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.friction" valueReference="59" description="Coulomb friction at the steering wheel, smoothed (torque control) [estimated: rack friction ~150 N at a 7 mm pinion radius]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="1.2" min="0" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="seat.mass" valueReference="60" description="Seat + driver mass on the seat spring (part of the sprung mass) [estimated: driver's trunk and cushion carried by the seat spring]" causality="parameter" variability="fixed" initial="exact">
@@ -361,10 +361,10 @@
     <ScalarVariable name="manoeuvre.release_speed" valueReference="79" description="Steering release: constant low speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" start="2.7777777777777777" min="0.5" max="30"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.width" valueReference="80" description="Overall width b (sets the ISO 3888-1 gates) [published: 4288 x 1740 x 1534 mm, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.width" valueReference="80" description="Overall width b (sets the ISO 3888-1 gates) [published: 4288 x 1740 x 1534 mm (Wikipedia, Renault Logan; Za Rulem 2011/04)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.74" min="1" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.length" valueReference="81" description="Overall length (footprint for cone hits) [published: 4288 x 1740 x 1534 mm, vehicle-notes §2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.length" valueReference="81" description="Overall length (footprint for cone hits) [published: 4288 x 1740 x 1534 mm (Wikipedia, Renault Logan; Za Rulem 2011/04)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="4.288" min="2" max="8"/>
     </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="82" description="Fixed internal integration step (RK4)" causality="parameter" variability="fixed" initial="exact">

@@ -1,4 +1,4 @@
-//! The coupled model against independent results (DESIGN §6, issue 3 acceptance): energy of the
+//! The coupled model against independent results (docs/model.md, issue 3 acceptance): energy of the
 //! undamped Macpherson quarter car, its natural frequencies vs the linearised 2-DOF values, static
 //! equilibrium of the full vehicle, and the linear-range handling against the closed forms
 //! u/(L + K u²) and m_s h/(K_φ − m_s g h).

@@ -89,7 +89,7 @@ fn committed_model_description_is_current() {
         .expect("xml");
     assert!(
         strip_date(&committed) == strip_date(&generated),
-        "modelDescription/modelDescription.xml is stale: regenerate it with\n  cargo run -q -- describe > modelDescription/modelDescription.xml"
+        "modelDescription/modelDescription.xml is stale: regenerate it with\n  cargo run -q -p kingpin-cli -- describe > modelDescription/modelDescription.xml"
     );
 }
 

@@ -1,4 +1,4 @@
-//! The linear 3-DOF model against closed forms (vehicle-notes §4.4): the steady yaw-rate gain
+//! The linear 3-DOF model against closed forms (docs/model.md §4): the steady yaw-rate gain
 //! u/(L + K u²), the roll gradient m_s h/(K_φ − m_s g h), and — with the roll coupling removed — the
 //! 2-DOF bicycle's natural frequency and damping.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
@@ -33,7 +33,7 @@ fn steady_state_matches_the_closed_forms() {
             "{roll_gradient} vs {oracle}"
         );
     }
-    // The notes' Logan figures: K = 3.34e-3 rad/(m/s²), 5.19 1/s at 80 km/h (vehicle-notes §2, §3.2).
+    // The notes' Logan figures: K = 3.34e-3 rad/(m/s²), 5.19 1/s at 80 km/h (docs/logan.md, §3.2).
     assert!((k - 3.34e-3).abs() < 0.01e-3, "{k}");
 }
 

@@ -1,4 +1,4 @@
-//! `kingpin validation-report`: runs the model against its independent oracles (DESIGN §6) and writes a
+//! `kingpin validation-report`: runs the model against its independent oracles (docs/model.md) and writes a
 //! Markdown page with the figures and SVG plots of model vs oracle, so a user can see why to trust the
 //! model without reading the tests. Uses the current default (Logan) parameters.
 
@@ -24,7 +24,7 @@ struct Section {
     title: &'static str,
     text: String,
     rows: Vec<(String, String, String, bool)>,
-    plot: Option<&'static str>,
+    plots: &'static [&'static str],
 }
 
 fn row(what: &str, value: String, target: &str, pass: bool) -> (String, String, String, bool) {
@@ -57,7 +57,7 @@ fn axes<'a>(title: &'a str, x: &'a str, y: &'a str) -> Axes<'a> {
     }
 }
 
-/// Hurel et al. (2013) hardpoints, vehicle-notes §1.2.
+/// Hurel et al. (2013) hardpoints, docs/model.md §1.
 const HUREL: [[f64; 2]; 4] = [
     [0.0, 0.0],
     [0.2490, -0.0608],
@@ -99,7 +99,7 @@ fn macpherson(dir: &Path) -> Result<Section> {
     Ok(Section {
         title: "Macpherson kinematics",
         text: format!(
-            "Closed-form kinematics from the seed's symbols (λ_A = {:.4} m, λ_B = {:.4} m, Φ = {:.2}°, Ω0 = {:.2}°) against a direct vector computation from the Hurel et al. hardpoints, for arm rotations of ±0.2 rad. Static strut length {:.4} m, dz_C/dΩ = {:.3} m/rad, motion ratio {:.3} (vehicle-notes §1.2: 0.6587 m, 0.270 m/rad, 0.852).",
+            "Closed-form kinematics from the seed's symbols (λ_A = {:.4} m, λ_B = {:.4} m, Φ = {:.2}°, Ω0 = {:.2}°) against a direct vector computation from the Hurel et al. hardpoints, for arm rotations of ±0.2 rad. Static strut length {:.4} m, dz_C/dΩ = {:.3} m/rad, motion ratio {:.3} (docs/model.md §1: 0.6587 m, 0.270 m/rad, 0.852).",
             g.lambda_a,
             g.lambda_b,
             g.phi.to_degrees(),
@@ -128,7 +128,7 @@ fn macpherson(dir: &Path) -> Result<Section> {
                 err_cam <= 1e-9,
             ),
         ],
-        plot: Some("macpherson_camber.svg"),
+        plots: &["macpherson_camber.svg"],
     })
 }
 
@@ -170,7 +170,7 @@ fn energy(dir: &Path) -> Result<Section> {
             "≤ 1e-6",
             worst <= 1e-6,
         )],
-        plot: Some("energy.svg"),
+        plots: &["energy.svg"],
     })
 }
 
@@ -209,7 +209,7 @@ fn frequencies() -> Section {
             car.corner.effective_unsprung_mass()
         ),
         rows,
-        plot: None,
+        plots: &[],
     }
 }
 
@@ -260,7 +260,7 @@ fn kingpin_axis(dir: &Path) -> Result<Section> {
     Ok(Section {
         title: "Steering axis (kingpin) geometry",
         text: format!(
-            "Contact-point height from the re-derived closed form (vehicle-notes §6.1; the seed's eqs 40–45 have typos) against the Rodrigues rotation, KPI {:.1}°, caster {:.1}°, trail {:.0} mm, scrub {:.0} mm, R_w {:.3} m. Plots: the lift and the weight-returning moment for both front wheels steered together.",
+            "Contact-point height from the re-derived closed form (docs/model.md §3; the seed's eqs 40–45 have typos) against the Rodrigues rotation, KPI {:.1}°, caster {:.1}°, trail {:.0} mm, scrub {:.0} mm, R_w {:.3} m. Plots: the lift and the weight-returning moment for both front wheels steered together.",
             k.inclination.to_degrees(),
             k.caster.to_degrees(),
             k.caster_trail * 1000.0,
@@ -287,7 +287,7 @@ fn kingpin_axis(dir: &Path) -> Result<Section> {
                 returns,
             ),
         ],
-        plot: Some("kingpin_lift.svg\n\n![moment](kingpin_moment.svg)"),
+        plots: &["kingpin_lift.svg", "kingpin_moment.svg"],
     })
 }
 
@@ -346,9 +346,9 @@ fn road(dir: &Path) -> Result<Section> {
     )?;
     Ok(Section {
         title: "ISO 8608 road profile",
-        text: "Shaping filter in distance with the one-sided white-noise scaling (vehicle-notes §5's factor-of-two pitfall avoided), exact Ornstein–Uhlenbeck steps, 60 km of profile per class at 20 mm spacing.".into(),
+        text: "Shaping filter in distance with the one-sided white-noise scaling (docs/model.md §6's factor-of-two pitfall avoided), exact Ornstein–Uhlenbeck steps, 60 km of profile per class at 20 mm spacing.".into(),
         rows,
-        plot: Some("road_psd.svg"),
+        plots: &["road_psd.svg"],
     })
 }
 
@@ -441,7 +441,7 @@ fn handling(dir: &Path) -> Result<Section> {
                 worst_roll < 0.03,
             ),
         ],
-        plot: Some("yaw_gain.svg"),
+        plots: &["yaw_gain.svg"],
     })
 }
 
@@ -468,7 +468,7 @@ fn bicycle() -> Section {
             e < 1e-3,
         ));
     }
-    Section { title: "Linear 3-DOF module vs the 2-DOF bicycle", text: "The seed's linear yaw–roll module (Appendix 4) with its roll terms zero reproduces the bicycle model's natural frequency and damping (vehicle-notes §4.4).".into(), rows, plot: None }
+    Section { title: "Linear 3-DOF module vs the 2-DOF bicycle", text: "The seed's linear yaw–roll module (Appendix 4) with its roll terms zero reproduces the bicycle model's natural frequency and damping (docs/model.md §4).".into(), rows, plots: &[] }
 }
 
 fn tyre(dir: &Path) -> Result<Section> {
@@ -518,7 +518,7 @@ fn tyre(dir: &Path) -> Result<Section> {
             "within 1 %",
             worst < 0.01,
         )],
-        plot: Some("tyre.svg"),
+        plots: &["tyre.svg"],
     })
 }
 
@@ -554,7 +554,7 @@ pub fn run(dir: &Path) -> Result<()> {
                 if *pass { "pass" } else { "**FAIL**" }
             );
         }
-        if let Some(plot) = s.plot {
+        for plot in s.plots {
             let _ = write!(md, "\n![{}]({plot})\n", s.title);
         }
         md.push('\n');

@@ -65,7 +65,7 @@ fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
         (gain / oracle - 1.0).abs() < 0.01,
         "yaw-rate gain {gain} vs linear oracle {oracle} (per rad road wheel)"
     );
-    // Default car at the ISO 4 m/s²: passenger-car magnitudes (vehicle-notes §3.2: 0.17 s, 0.33 s, 5 %).
+    // Default car at the ISO 4 m/s²: passenger-car magnitudes (docs/manoeuvres.md: 0.17 s, 0.33 s, 5 %).
     let d = metrics("iso7401_step", &[], &[]);
     let (tr, tp, os) = (
         num(&d, &["metrics", "yaw_rate", "response_time"]),

@@ -1,10 +1,10 @@
 //! ISO 3888-1 double lane change course: gate layout from the vehicle width, the reference path the
-//! preview driver follows, and the cone-hit test (vehicle-notes §3.3).
+//! preview driver follows, and the cone-hit test (docs/manoeuvres.md).
 //!
 //! Sections (b = vehicle width, lengths in m): 1 entry 15 long, 1.1 b + 0.25 wide; 2 free, 30; 3 offset
 //! lane 25 long, 1.2 b + 0.25 wide, its centreline `offset` to the left of lane 1's; 4 free, 25; 5 exit
 //! 15 long, 1.3 b + 0.25 wide; then 15 m of run-out. Implementations disagree on where the 3.5 m is
-//! measured (vehicle-notes §3.3); here it is centreline to centreline, a parameter. The course starts
+//! measured (docs/manoeuvres.md); here it is centreline to centreline, a parameter. The course starts
 //! `approach` metres ahead of the vehicle's start. Cones stand on both edges of sections 1, 3 and 5 at
 //! most 2.5 m apart.
 

@@ -1,4 +1,4 @@
-//! ISO 7401 lateral transient response metrics (vehicle-notes §3.2).
+//! ISO 7401 lateral transient response metrics (docs/manoeuvres.md).
 //!
 //! Step: t0 is the instant the steering-wheel angle reaches 50 % of its final value; steady state is
 //! the mean over the last second; response time is from t0 to 90 % of the steady state; peak response

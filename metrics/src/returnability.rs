@@ -1,4 +1,4 @@
-//! Steering returnability (ISO 17288-style release test, vehicle-notes §6): after the wheel is let go,
+//! Steering returnability (ISO 17288-style release test, docs/manoeuvres.md): after the wheel is let go,
 //! the residual angle at the end and the time to come back to 10 % of the released angle.
 
 use serde::Serialize;

@@ -1,4 +1,4 @@
-//! Benchmark problems with known Pareto fronts (nsga2-robust-notes §3): ZDT1–4, ZDT6 (Zitzler, Deb &
+//! Benchmark problems with known Pareto fronts (docs/optimiser.md): ZDT1–4, ZDT6 (Zitzler, Deb &
 //! Thiele 2000) and DTLZ2 with three objectives (Deb et al. 2002), with the true hypervolume at the
 //! reference point 1.1 per objective.
 
@@ -61,7 +61,7 @@ impl Benchmark {
         }
     }
 
-    /// Hypervolume of the true front at the reference point 1.1 per objective (notes §3.1).
+    /// Hypervolume of the true front at the reference point 1.1 per objective (closed forms in docs/optimiser.md).
     pub fn true_hypervolume(self) -> f64 {
         match self {
             Benchmark::Zdt1 | Benchmark::Zdt4 => 1.21 - 1.0 / 3.0,

@@ -2,7 +2,7 @@
 //! 2-D, slicing along the last objective down to the 2-D sweep in 3-D and beyond (the HSO recursion:
 //! exact, O(n^(d−1) log n), fine for NSGA-II fronts of a few hundred points in 3-D). Points that do not
 //! strictly dominate the reference point contribute nothing; dominated and duplicate points are
-//! harmless (nsga2-robust-notes §3.3).
+//! harmless (docs/optimiser.md).
 
 /// Hypervolume dominated by `points` and bounded by `reference`.
 pub fn hypervolume(points: &[Vec<f64>], reference: &[f64]) -> f64 {

@@ -1,5 +1,5 @@
 //! NSGA-II exactly as Deb, Pratap, Agarwal & Meyarivan (2002) and their reference C code define it
-//! (nsga2-robust-notes §1.1): fast non-dominated sort with constrained domination, crowding distance
+//! (docs/optimiser.md): fast non-dominated sort with constrained domination, crowding distance
 //! (both ends infinite, normalised by the front's range, divided by the number of objectives), binary
 //! tournaments on two shuffled permutations (constrained domination, then crowding, then a coin),
 //! bounded SBX (per variable with probability 0.5, children swapped with probability 0.5) and bounded

@@ -1,4 +1,4 @@
-//! Steering-axis geometry (seed Appendix 3, eqs 40–45; vehicle-notes §6.1): the wheel turns by δ about
+//! Steering-axis geometry (seed Appendix 3, eqs 40–45; docs/model.md §3): the wheel turns by δ about
 //! the kingpin axis, which moves the contact point and the wheel centre and so lifts the vehicle.
 //!
 //! Left-wheel frame (ISO 8855: x forward, y left = outboard, z up), origin at the contact centre at
@@ -6,7 +6,7 @@
 //! N = √(1 + tan²ν + tan²σ); it meets the ground at s = (s_a, −s_b, 0) (s_a caster trail ahead,
 //! s_b scrub radius inboard). A point r turns to R(δ)(r − s) + s with the Rodrigues matrix
 //! R = I cos δ + (1 − cos δ) u uᵀ + sin δ \[u\]×. The seed's printed closed forms have typos; the closed
-//! form used here is re-derived (vehicle-notes §6.1) and tested against the rotation. The right wheel
+//! form used here is re-derived (docs/model.md §3) and tested against the rotation. The right wheel
 //! is the mirror image: its values at δ are the left wheel's at −δ.
 
 use serde::{Deserialize, Serialize};
@@ -73,7 +73,7 @@ impl KingpinAxis {
         self.about_axis([0.0; 3], delta)
     }
 
-    /// Closed-form height of that point (vehicle-notes §6.1):
+    /// Closed-form height of that point (docs/model.md §3):
     /// z = (1 − cos δ)(s_a tan ν − s_b tan σ)/N² − sin δ (s_b tan ν + s_a tan σ)/N.
     pub fn contact_height_closed_form(&self, delta: f64) -> f64 {
         let (tn, ts, n) = (self.caster.tan(), self.inclination.tan(), self.norm());

@@ -12,7 +12,7 @@
 //! Axle lateral forces, seed eq 46 split per axle (δ road-wheel angle, u forward speed):
 //! F_yf = C_αf (δ − (v + a r)/u + C_βf p/u + C_δφf φ) − C_φf φ,
 //! F_yr = C_αr (  − (v − b r)/u + C_βr p/u + C_δφr φ) − C_φr φ.
-//! Equations of motion (the standard yaw–roll form, vehicle-notes §4.4; the seed's eqs 46–48 give the
+//! Equations of motion (the standard yaw–roll form, docs/model.md §4; the seed's eqs 46–48 give the
 //! force and moment sums but omit the inertial coupling):
 //! m (v̇ + u r) − m_s h ṗ = F_yf + F_yr,
 //! I_z ṙ − I_xz ṗ = a F_yf − b F_yr,
@@ -119,7 +119,7 @@ impl LinearParams {
     }
 
     /// Natural frequency (rad/s) and damping ratio of the 2-DOF bicycle model at speed `u`, in closed
-    /// form (vehicle-notes §4.4): ω_n² = C_f C_r L²/(m I_z u²) + (b C_r − a C_f)/I_z,
+    /// form (docs/model.md §4): ω_n² = C_f C_r L²/(m I_z u²) + (b C_r − a C_f)/I_z,
     /// 2 ζ ω_n = (C_f + C_r)/(m u) + (a² C_f + b² C_r)/(I_z u). The oracle for the yaw modes.
     pub fn bicycle_modes(&self, u: f64) -> (f64, f64) {
         let (m, iz, a, b) = (

@@ -1,4 +1,4 @@
-//! Macpherson front-corner kinematics in the front-view plane (seed Appendix 1, eqs 24–29; DESIGN §3.1).
+//! Macpherson front-corner kinematics in the front-view plane (seed Appendix 1, eqs 24–29; docs/model.md §1).
 //!
 //! Points, in a corner frame with y outboard and z up, origin at the control-arm inner pivot O (body):
 //! W the ball joint at the arm's outer end, F the strut top mount (body), C the wheel centre, P the
@@ -203,7 +203,7 @@ pub fn from_hardpoints_by_vectors(
 mod tests {
     use super::*;
 
-    /// Hurel et al. (2013) planar McPherson hardpoints, vehicle-notes §1.2.
+    /// Hurel et al. (2013) planar McPherson hardpoints, docs/model.md §1.
     const O: [f64; 2] = [0.0, 0.0];
     const W: [f64; 2] = [0.2490, -0.0608];
     const F: [f64; 2] = [0.1074, 0.5825];

@@ -1,4 +1,4 @@
-//! The built-in manoeuvres (DESIGN §4): what each one does to the steering, the speed and the road.
+//! The built-in manoeuvres (docs/manoeuvres.md): what each one does to the steering, the speed and the road.
 //!
 //! Closed-loop manoeuvres use a single-point preview driver ("pure pursuit"): it looks L_p = T_p · u
 //! ahead along the heading, measures the lateral error e of that point from the reference path, and

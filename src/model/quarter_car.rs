@@ -1,6 +1,6 @@
 //! The seed's Macpherson quarter car (Appendix 1, eqs 30–32): sprung-mass heave z_s and arm rotation Ω,
 //! built from the same corner rows as the full vehicle. Used for the energy and natural-frequency
-//! checks of DESIGN §6.
+//! checks of docs/model.md.
 
 use nalgebra::{Matrix2, Vector2};
 

@@ -1,4 +1,4 @@
-//! ISO 8608 road profiles generated in the space domain (DESIGN §3.2, vehicle-notes §5).
+//! ISO 8608 road profiles generated in the space domain (docs/model.md §2, docs/model.md §6).
 //!
 //! Displacement PSD G_d(n) = G_d(n0) (n/n0)^−2, n0 = 0.1 cycles/m, G_d(n0) = 16·4^k ×10⁻⁶ m³ for classes
 //! A (k = 0) … H (k = 7). A first-order shaping filter in distance s,

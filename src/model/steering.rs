@@ -1,4 +1,4 @@
-//! Steering system (DESIGN §3.3): steering-wheel angle → rack → left/right road-wheel angles with an
+//! Steering system (docs/model.md §3): steering-wheel angle → rack → left/right road-wheel angles with an
 //! Ackermann percentage, and the torque-controlled column used by the release test.
 //!
 //! With mean road-wheel angle δ = θ_sw / i_s and k = P·w/2 (P the Ackermann fraction, w the track,

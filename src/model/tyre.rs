@@ -1,4 +1,4 @@
-//! Tyre lateral force (DESIGN §3.4): linear in slip with load-sensitive cornering stiffness by default,
+//! Tyre lateral force (docs/model.md §5): linear in slip with load-sensitive cornering stiffness by default,
 //! or the Magic Formula (Bakker & Pacejka 1989, seed ref 5) with the same small-slip stiffness.
 
 use serde::{Deserialize, Serialize};

@@ -1,4 +1,4 @@
-//! The coupled suspension–steering–handling model (DESIGN §3): one derivative function over one state
+//! The coupled suspension–steering–handling model (docs/model.md): one derivative function over one state
 //! vector. Body heave, pitch and roll; Macpherson arm rotations front (seed App. 1) and twist-beam
 //! wheel travels rear; the driver seat; lateral velocity and yaw rate on the **same** roll as the ride
 //! (seed App. 4); path; the steering column in torque control; running ride integrals.
@@ -23,7 +23,7 @@
 //! Equations: M(q) a = Q(q, q̇) for the accelerations a of coordinates 0–7 and of v, r. The front-corner
 //! rows come from the Lagrangian of each corner, T = ½ m_u |ż_i e_z + C′ Ω̇|² + ½ I_u (ψ′Ω̇)²,
 //! V = ½ k_s (λ − λ_free)² + m_u g (z_i + C_z) + tyre, D = ½ c_s (λ′Ω̇)² (seed eq 31), with z_i the body
-//! point above the corner; the lateral/roll rows are the yaw–roll equations (vehicle-notes §4.4) with
+//! point above the corner; the lateral/roll rows are the yaw–roll equations (docs/model.md §4) with
 //! the roll restoring moment coming from the suspension forces instead of a lumped K_φ. Tyre loads
 //! come from the tyre deflections (lift-off: no pulling force); the kingpin geometry lowers each front
 //! contact point by its steer (lift) and gives the weight-returning moment.

@@ -1,6 +1,6 @@
 //! `fmuResourceLocation` → a directory path. Importers send `file:///p` (FMPy, FMI Library, encoded),
 //! `file:////p` (fmi4c/OMSimulator, raw), `file:/p`, or odd things; an FMU that needs no resources must
-//! not fail on any of them (fmi2-notes §5.6).
+//! not fail on any of them (docs/fmi.md).
 
 use std::path::PathBuf;
 

@@ -1,5 +1,5 @@
 //! The Co-Simulation state machine of FMI 2.0 §4.2.4: the states, and for every function the bit-mask
-//! of states in which it may be called (the table in `fmi2-notes` §1.4).
+//! of states in which it may be called (FMI 2.0.4 §4.2.4; docs/fmi.md).
 
 use serde::{Deserialize, Serialize};
 
