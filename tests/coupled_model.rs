@@ -8,14 +8,13 @@
 mod common;
 
 use kingpin::model::linear_handling::G;
-use kingpin::model::logan;
 use kingpin::model::quarter_car::{QuarterCar, rk4};
 use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, derivative};
 use metrics::analysis::crossing_frequency;
 use nalgebra::SVector;
 
 fn quarter(damped: bool) -> QuarterCar {
-    QuarterCar::front_of(&logan::vehicle(), damped)
+    QuarterCar::front_of(&kingpin::fmu::default_vehicle(), damped)
 }
 
 #[test]
@@ -92,7 +91,7 @@ fn inputs(u: f64, steer: f64) -> Inputs {
 
 #[test]
 fn the_static_state_is_an_equilibrium() {
-    let p = logan::vehicle();
+    let p = kingpin::fmu::default_vehicle();
     let s = p.statics().unwrap();
     let mut aux = Aux::default();
     let dx = derivative(&p, &s, &SVector::zeros(), &inputs(20.0, 0.0), &mut aux);
@@ -127,7 +126,7 @@ fn settle(
 
 #[test]
 fn linear_range_yaw_gain_and_roll_gradient_match_the_closed_forms() {
-    let mut p = logan::vehicle();
+    let mut p = kingpin::fmu::default_vehicle();
     // The closed forms have no camber thrust, roll steer, or steer-dependent geometry.
     p.tyre_front.camber_stiffness = 0.0;
     p.tyre_rear.camber_stiffness = 0.0;

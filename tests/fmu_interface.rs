@@ -175,3 +175,50 @@ fn model_structure_lists_every_output_and_exactly_the_initial_unknowns() {
         .collect();
     assert_eq!(initial, want);
 }
+
+/// Every variable the table declares tunable is honoured in Step mode: set mid-run to another valid
+/// value, it changes the very next step's outputs (and a run without the change does not).
+#[test]
+fn every_tunable_parameter_changes_the_next_step() {
+    use fmi::variables::Variability;
+    let fmu = common::load();
+    let md = fmu.model_description().clone();
+    let vrs = common::output_vrs(&fmu);
+    let tunable: Vec<_> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| v.variability == Variability::Tunable)
+        .collect();
+    assert!(
+        !tunable.is_empty(),
+        "the table declares no tunable variable"
+    );
+    for v in tunable {
+        let real = v.real.as_ref().expect("tunable parameters are Real");
+        let start = real.start.expect("start value");
+        let changed = if real.max.is_none_or(|m| start * 1.2 <= m) {
+            start * 1.2
+        } else {
+            start * 0.8
+        };
+        let run = |change: bool| {
+            let step = kingpin::fmu::variables::manoeuvre::ISO7401_STEP;
+            let mut inst = common::start(&fmu, "tune", &[("vehicle.speed", 20.0)], step);
+            let mut rows = common::run(&mut inst, &vrs, 0.0, 0.01, 150);
+            if change {
+                inst.set_real(&[v.value_reference], &[changed])
+                    .expect("set a tunable parameter mid-run");
+            }
+            rows.extend(common::run(&mut inst, &vrs, 1.5, 0.01, 1));
+            rows
+        };
+        let (same, tuned) = (run(false), run(true));
+        assert_eq!(same[..150], tuned[..150]);
+        assert_ne!(
+            same[150], tuned[150],
+            "{}: changed from {start} to {changed} at t = 1.5 s, the next step did not change",
+            v.name
+        );
+    }
+}

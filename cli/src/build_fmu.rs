@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use fmi::model_description::{from_info, utc_timestamp};
-use kingpin::fmu::{DOCUMENTATION, model_info};
+use kingpin::fmu::{documentation, model_info};
 
 /// The compiled cdylib next to the running executable (cargo puts both in target/<profile>/).
 fn default_library() -> Result<PathBuf> {
@@ -25,7 +25,7 @@ pub fn run(out: &Path, library: Option<PathBuf>) -> Result<()> {
             library.display()
         );
     }
-    fmi::package::package(&model_info(), &library, DOCUMENTATION, out)?;
+    fmi::package::package(&model_info(), &library, &documentation(), out)?;
     println!("wrote {} (from {})", out.display(), library.display());
     Ok(())
 }

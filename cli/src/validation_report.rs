@@ -133,7 +133,7 @@ fn macpherson(dir: &Path) -> Result<Section> {
 }
 
 fn quarter_car(damped: bool) -> QuarterCar {
-    QuarterCar::front_of(&logan::vehicle(), damped)
+    QuarterCar::front_of(&kingpin::fmu::default_vehicle(), damped)
 }
 
 fn energy(dir: &Path) -> Result<Section> {
@@ -214,7 +214,7 @@ fn frequencies() -> Section {
 }
 
 fn kingpin_axis(dir: &Path) -> Result<Section> {
-    let p = logan::vehicle();
+    let p = kingpin::fmu::default_vehicle();
     let k: KingpinAxis = p.kingpin;
     let mut worst = 0.0f64;
     let (mut lift, mut moment) = (Vec::new(), Vec::new());
@@ -370,7 +370,7 @@ fn settle(p: &VehicleParams, u: f64, steer: f64) -> Result<(SVector<f64, STATES>
 }
 
 fn handling(dir: &Path) -> Result<Section> {
-    let mut p = logan::vehicle();
+    let mut p = kingpin::fmu::default_vehicle();
     p.tyre_front.camber_stiffness = 0.0;
     p.tyre_rear.camber_stiffness = 0.0;
     p.kingpin = KingpinAxis {
@@ -472,7 +472,7 @@ fn bicycle() -> Section {
 }
 
 fn tyre(dir: &Path) -> Result<Section> {
-    let t = logan::vehicle().tyre_front;
+    let t = kingpin::fmu::default_vehicle().tyre_front;
     let fz = t.nominal_load;
     let (mut lin, mut mf, mut worst) = (Vec::new(), Vec::new(), 0.0f64);
     for i in 0..=60 {

@@ -90,7 +90,7 @@ fn iso4138_understeer_gradient_matches_the_closed_form() {
         &common::LIKE_THE_CLOSED_FORMS,
         &[],
     );
-    let v = logan::vehicle();
+    let v = kingpin::fmu::default_vehicle();
     let (l, a) = (v.wheelbase, v.cg_to_front);
     let k = v.mass * (l - a) / (l * 2.0 * v.tyre_front.cornering_stiffness)
         - v.mass * a / (l * 2.0 * v.tyre_rear.cornering_stiffness);
@@ -209,6 +209,48 @@ fn unknown_names_and_bad_values_give_clear_errors() {
     let (code, err) = run(&["--set", "road.class=Z"]);
     assert_eq!(code, Some(2));
     assert!(err.contains("\"Z\" is not one of A, B, C"), "{err}");
-    let (code, _) = run(&["--manoeuvre", "moose_test"]);
-    assert_eq!(code, Some(2), "clap rejects an unknown manoeuvre");
+    let (code, err) = run(&["--manoeuvre", "moose_test"]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("--manoeuvre moose_test: the FMU has no such manoeuvre")
+            && err.contains("iso7401_step, iso7401_sine"),
+        "the manoeuvres come from the FMU's enumeration: {err}"
+    );
+}
+
+/// `--manoeuvre` takes its stop time from the FMU's modelDescription (the Enumeration item's
+/// description), not from a table compiled into the tool.
+#[test]
+fn a_manoeuvre_runs_to_the_stop_time_its_enumeration_item_documents() {
+    let fmu = fmi::import::Fmu::load(&common::fmu_path()).expect("load");
+    let md = fmu.model_description();
+    let items = md
+        .enumeration_items(md.variable("manoeuvre").expect("manoeuvre"))
+        .expect("items");
+    for (name, stop) in [("iso7401_sine", "5"), ("steering_release", "8")] {
+        let item = items.iter().find(|i| i.name == name).expect(name);
+        let description = item.description.as_deref().unwrap_or("");
+        assert!(
+            description.ends_with(&format!("default stop time {stop} s")),
+            "{description}"
+        );
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .arg("simulate")
+            .arg(common::fmu_path())
+            .args(["--manoeuvre", name, "--step", "0.5"])
+            .output()
+            .expect("run");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let csv = String::from_utf8_lossy(&out.stdout);
+        let last = csv
+            .lines()
+            .last()
+            .and_then(|l| l.split(',').next())
+            .unwrap_or("");
+        assert_eq!(last, stop, "{name}: the last time in the CSV");
+    }
 }

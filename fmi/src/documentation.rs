@@ -3,7 +3,8 @@
 
 use crate::variables::{Causality, Kind, ModelInfo};
 
-fn escape(s: &str) -> String {
+/// `s` with &, <, > and " escaped for HTML.
+pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")

@@ -4,23 +4,24 @@
 
 pub mod variables;
 
+use fmi::documentation::escape;
 use fmi::export::{Model, StepFailure, Store, sub_steps};
-use fmi::variables::{DefaultExperiment, EnumerationType, ModelInfo, Unit};
+use fmi::variables::{DefaultExperiment, ModelInfo, Unit};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use crate::model::kingpin::KingpinAxis;
 use crate::model::linear_handling::G;
-use crate::model::macpherson::MacphersonGeometry;
 use crate::model::manoeuvres::{DriverView, Manoeuvre};
 use crate::model::road::{RoadProfile, class_psd};
-use crate::model::steering::Steering;
-use crate::model::tyre::{TyreLateral, TyreModel};
+use crate::model::tyre::TyreModel;
 use crate::model::vehicle::{
     self, Aux, Inputs, STATES, Statics, SteerInput, VehicleParams, derivative, divergence,
 };
 use metrics::iso3888::{LaneChange, cones_touched};
-use variables::{ENUMERATIONS, I, R, integer_variables, real_variables};
+use variables::{
+    I, R, apply_parameters, enumeration_types, integer_variables, manoeuvre, real_variables,
+    road_class, road_profile, steering_control, tyre_model,
+};
 
 /// The model identifier: the FMU's binary is `binaries/linux64/kingpin.so`.
 pub const MODEL_IDENTIFIER: &str = "kingpin";
@@ -74,33 +75,10 @@ pub fn model_info() -> ModelInfo {
         version: env!("CARGO_PKG_VERSION").into(),
         generation_tool: format!("kingpin {}", env!("CARGO_PKG_VERSION")),
         units: units(),
-        enumerations: std::iter::once(manoeuvre_enumeration())
-            .chain(ENUMERATIONS.iter().map(|(name, items)| EnumerationType {
-                name: (*name).into(),
-                items: items.iter().map(|(v, n, d)| ((*n).to_string(), *v, (*d).to_string())).collect(),
-            }))
-            .collect(),
+        enumerations: enumeration_types(),
         log_categories: Vec::new(),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 5.0, step_size: 0.01, tolerance: 1e-6 },
         variables,
-    }
-}
-
-/// The `Manoeuvre` enumeration: items 1… in the order of `model::manoeuvres::NAMES`, each with its
-/// description and default stop time.
-fn manoeuvre_enumeration() -> EnumerationType {
-    use crate::model::manoeuvres::{DESCRIPTIONS, NAMES, STOP_TIMES};
-    EnumerationType {
-        name: "Manoeuvre".into(),
-        items: (0..NAMES.len())
-            .map(|i| {
-                (
-                    NAMES[i].to_string(),
-                    i as i32 + 1,
-                    format!("{}; default stop time {} s", DESCRIPTIONS[i], STOP_TIMES[i]),
-                )
-            })
-            .collect(),
     }
 }
 
@@ -150,83 +128,24 @@ pub struct KingpinFmu {
     scratch: Aux,
 }
 
+/// The vehicle as the store's parameters describe it: every parameter row's fields
+/// (`variables::apply_parameters`), the tyre law from its enumeration, the nominal tyre loads.
 fn read_params(s: &Store) -> VehicleParams {
-    let r = |v: R| s.real[v as usize];
-    let tyre = |c: R, camber: R| TyreLateral {
-        cornering_stiffness: r(c),
-        nominal_load: 0.0,
-        load_sensitivity: r(R::LoadSensitivity),
-        friction: r(R::Friction),
-        shape: r(R::MfShape),
-        curvature: r(R::MfCurvature),
-        camber_stiffness: r(camber),
+    let mut p = VehicleParams::default();
+    apply_parameters(&mut p, &s.real, false);
+    p.tyre_model = if s.integer[I::TyreModelSel as usize] == tyre_model::MAGIC_FORMULA {
+        TyreModel::MagicFormula
+    } else {
+        TyreModel::Linear
     };
-    let mut p = VehicleParams {
-        mass: r(R::Mass),
-        unsprung_front: r(R::UnsprungFront),
-        unsprung_rear: r(R::UnsprungRear),
-        seat_mass: r(R::SeatMass),
-        wheelbase: r(R::Wheelbase),
-        cg_to_front: r(R::CgToFront),
-        roll_arm: r(R::RollArm),
-        pitch_inertia: r(R::PitchInertia),
-        roll_inertia: r(R::RollInertia),
-        yaw_inertia: r(R::YawInertia),
-        roll_yaw_product: r(R::RollYawProduct),
-        track_front: r(R::TrackFront),
-        track_rear: r(R::TrackRear),
-        wheel_roll_inertia: r(R::WheelRollInertia),
-        macpherson: MacphersonGeometry {
-            lambda_a: r(R::LambdaA),
-            lambda_b: r(R::LambdaB),
-            phi: r(R::Phi),
-            omega0: r(R::Omega0),
-            lambda_c: r(R::LambdaC),
-            kappa: r(R::KnuckleAngle),
-            wheel_radius: r(R::WheelRadius),
-        },
-        strut_stiffness: r(R::StrutStiffness),
-        strut_damping: r(R::StrutDamping),
-        arb_front: r(R::ArbFront),
-        rear_wheel_rate: r(R::WheelRateRear),
-        rear_damping: r(R::DampingRear),
-        arb_rear: r(R::ArbRear),
-        tyre_stiffness: r(R::TyreStiffness),
-        tyre_damping: r(R::TyreDamping),
-        tyre_front: tyre(R::CorneringFront, R::CamberFront),
-        tyre_rear: tyre(R::CorneringRear, R::CamberRear),
-        tyre_model: if s.integer[I::TyreModelSel as usize] == 2 {
-            TyreModel::MagicFormula
-        } else {
-            TyreModel::Linear
-        },
-        pneumatic_trail: r(R::PneumaticTrail),
-        overturning: [r(R::OverturningFront), r(R::OverturningRear)],
-        roll_steer: [r(R::RollSteerFront), r(R::RollSteerRear)],
-        roll_rate_slip: [r(R::RollRateSlipFront), r(R::RollRateSlipRear)],
-        seat_position: [r(R::SeatX), r(R::SeatY)],
-        seat_stiffness: r(R::SeatStiffness),
-        seat_damping: r(R::SeatDamping),
-        kingpin: KingpinAxis {
-            inclination: r(R::KingpinInclination),
-            caster: r(R::Caster),
-            caster_trail: r(R::CasterTrail),
-            scrub_radius: r(R::ScrubRadius),
-            wheel_radius: r(R::WheelRadius),
-        },
-        steering: Steering {
-            ratio: r(R::SteeringRatio),
-            ackermann: r(R::Ackermann),
-            track: r(R::TrackFront),
-            wheelbase: r(R::Wheelbase),
-            inertia: r(R::SteeringInertia),
-            damping: r(R::SteeringDamping),
-            friction: r(R::SteeringFriction),
-            friction_speed: crate::model::steering::FRICTION_SPEED,
-        },
-    };
+    p.steering.friction_speed = crate::model::steering::FRICTION_SPEED;
     p.set_nominal_tyre_loads();
     p
+}
+
+/// The default vehicle: the table's start values read as the FMU reads them.
+pub fn default_vehicle() -> VehicleParams {
+    read_params(&Store::from_start_values(&model_info()))
 }
 
 fn read_settings(s: &Store) -> Settings {
@@ -241,12 +160,12 @@ fn read_settings(s: &Store) -> Settings {
     let for_target = ratio * r(R::TargetLateralAcceleration) * (l + k * u * u) / (u * u);
     let amplitude = if given != 0.0 { given } else { for_target };
     let manoeuvre = match s.integer[I::Manoeuvre as usize] {
-        2 => Manoeuvre::ConstantRadius {
+        manoeuvre::ISO4138_CONSTANT_RADIUS => Manoeuvre::ConstantRadius {
             radius: r(R::Radius),
             speed: r(R::InitialSpeed),
             accel: r(R::SpeedRamp),
         },
-        3 => Manoeuvre::ConstantSteer {
+        manoeuvre::ISO4138_CONSTANT_STEER => Manoeuvre::ConstantSteer {
             angle: if given != 0.0 {
                 given
             } else {
@@ -255,17 +174,17 @@ fn read_settings(s: &Store) -> Settings {
             speed: r(R::InitialSpeed),
             accel: r(R::SpeedRamp),
         },
-        4 => Manoeuvre::Step {
+        manoeuvre::ISO7401_STEP => Manoeuvre::Step {
             amplitude,
             start: r(R::StartTime),
             rate: r(R::SteeringRate),
         },
-        5 => Manoeuvre::Sine {
+        manoeuvre::ISO7401_SINE => Manoeuvre::Sine {
             amplitude,
             start: r(R::StartTime),
             frequency: r(R::SineFrequency),
         },
-        6 => Manoeuvre::LaneChange {
+        manoeuvre::ISO3888_1_DOUBLE_LANE_CHANGE => Manoeuvre::LaneChange {
             course: LaneChange {
                 width: r(R::VehicleWidth),
                 offset: r(R::DlcOffset),
@@ -274,23 +193,24 @@ fn read_settings(s: &Store) -> Settings {
             preview: r(R::DriverPreview),
             gain: r(R::DriverGain),
         },
-        7 => Manoeuvre::SteeringRelease {
+        manoeuvre::STEERING_RELEASE => Manoeuvre::SteeringRelease {
             angle: r(R::ReleaseAngle),
             release: r(R::ReleaseTime),
             speed: r(R::ReleaseSpeed),
         },
-        8 => Manoeuvre::StraightRoughRoad,
+        manoeuvre::STRAIGHT_ROUGH_ROAD => Manoeuvre::StraightRoughRoad,
+        // manoeuvre::EXTERNAL; the setter admits only the declared items.
         _ => Manoeuvre::External,
     };
     let road = match s.integer[I::RoadProfileMode as usize] {
         _ if manoeuvre.forces_rough_road() => RoadMode::Iso8608,
-        2 => RoadMode::Iso8608,
-        3 => RoadMode::External,
+        road_profile::ISO8608 => RoadMode::Iso8608,
+        road_profile::EXTERNAL => RoadMode::External,
         _ => RoadMode::Smooth,
     };
     Settings {
         manoeuvre,
-        torque_control: s.integer[I::SteeringControl as usize] == 2,
+        torque_control: s.integer[I::SteeringControl as usize] == steering_control::TORQUE,
         road,
         dt: r(R::SolverStep),
         footprint: [r(R::VehicleLength), r(R::VehicleWidth)],
@@ -301,13 +221,15 @@ impl KingpinFmu {
     /// Re-read parameters when any changed (tunable ones take effect at the next communication point).
     fn refresh(&mut self, store: &mut Store) -> Result<(), String> {
         if store.parameters_changed || self.params.is_none() {
-            let mut params = read_params(store);
-            if let Some(old) = &self.params {
-                // Only tunable parameters can change after initialization: keep the rest bit-identical.
-                let ratio = params.steering.ratio;
-                params = old.clone();
-                params.steering.ratio = ratio;
-            }
+            let params = match self.params.take() {
+                // Only tunable parameters can change after initialization: the rest stay
+                // bit-identical.
+                Some(mut old) => {
+                    apply_parameters(&mut old, &store.real, true);
+                    old
+                }
+                None => read_params(store),
+            };
             let statics = params.statics()?;
             store.real[R::SprungMass as usize] = statics.sprung_mass;
             store.real[R::FrontWheelRate as usize] =
@@ -376,14 +298,14 @@ impl KingpinFmu {
         };
         let out = &mut store.real;
         let mut set = |v: R, value: f64| out[v as usize] = value;
-        set(R::BodyHeave, x[0]);
-        set(R::BodyPitch, x[1]);
+        set(R::BodyHeave, x[vehicle::HEAVE]);
+        set(R::BodyPitch, x[vehicle::PITCH]);
         set(R::BodyHeaveAcc, aux.accel[0]);
         set(R::BodyPitchAcc, aux.accel[1]);
         set(R::BodyRollAcc, aux.accel[2]);
         set(R::SeatAcc, aux.accel[7]);
-        set(R::SprungRms, rms(x[23]));
-        set(R::SeatRms, rms(x[24]));
+        set(R::SprungRms, rms(x[vehicle::RMS]));
+        set(R::SeatRms, rms(x[vehicle::RMS + 1]));
         for (i, (fz, (def, (slip, fy)))) in [
             (R::FzFl, (R::DefFl, (R::SlipFl, R::FyFl))),
             (R::FzFr, (R::DefFr, (R::SlipFr, R::FyFr))),
@@ -423,9 +345,12 @@ impl KingpinFmu {
             front.into_iter().enumerate()
         {
             if let Some(k) = aux.front[i] {
-                set(arm, x[3 + i]);
+                set(arm, x[vehicle::ARM + i]);
                 set(strut, rest.strut_length - k.strut_length);
-                set(strut_rate, -k.strut_length_rate * x[11 + i]);
+                set(
+                    strut_rate,
+                    -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i],
+                );
                 set(travel, k.wheel_centre[1] - rest.wheel_centre[1]);
                 set(camber, -k.knuckle_rotation);
                 set(track, k.contact[0] - rest.contact[0]);
@@ -448,8 +373,8 @@ impl KingpinFmu {
         set(R::LateralAcceleration, aux.lateral_acceleration);
         set(R::LateralVelocity, x[vehicle::V]);
         set(R::Sideslip, x[vehicle::V].atan2(u));
-        set(R::RollAngle, x[2]);
-        set(R::RollRate, x[10]);
+        set(R::RollAngle, x[vehicle::ROLL]);
+        set(R::RollRate, x[vehicle::NQ + vehicle::ROLL]);
         set(R::OverturningFrontOut, aux.overturning[0]);
         set(R::OverturningRearOut, aux.overturning[1]);
         let total: f64 = aux.fz.iter().sum();
@@ -462,9 +387,9 @@ impl KingpinFmu {
                 0.0
             },
         );
-        set(R::PathX, x[18]);
-        set(R::PathY, x[19]);
-        set(R::PathYaw, x[20]);
+        set(R::PathX, x[vehicle::PATH]);
+        set(R::PathY, x[vehicle::PATH + 1]);
+        set(R::PathYaw, x[vehicle::PATH + 2]);
         set(
             R::ConesHit,
             self.online.cones_touched.iter().filter(|c| **c).count() as f64,
@@ -518,7 +443,9 @@ impl Model for KingpinFmu {
         }
         self.road = match settings.road {
             RoadMode::Iso8608 => {
-                let class = (store.integer[I::RoadClass as usize] - 1).clamp(0, 7) as u32;
+                // Classes A…H are the consecutive codes from road_class::A: the PSD index k of 16·4^k.
+                let class =
+                    (store.integer[I::RoadClass as usize] - road_class::A).clamp(0, 7) as u32;
                 let seed = store.integer[I::RoadSeed as usize].max(0) as u64;
                 Some(RoadProfile::new(
                     class_psd(class),
@@ -596,7 +523,7 @@ impl Model for KingpinFmu {
 fn driver_view(x: &SVector<f64, STATES>, u: f64, p: &VehicleParams) -> DriverView {
     let (l, understeer) = (p.wheelbase, p.understeer_gradient());
     DriverView {
-        pose: [x[18], x[19], x[20]],
+        pose: [x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]],
         speed: u,
         wheelbase: l,
         ratio: p.steering.ratio,
@@ -658,7 +585,8 @@ fn update_online(
         let cones = course.cones();
         online.cones_touched.resize(cones.len(), false);
         let [length, width] = settings.footprint;
-        for i in cones_touched(&cones, x[18], x[19], x[20], length, width) {
+        let (px, py, yaw) = (x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]);
+        for i in cones_touched(&cones, px, py, yaw, length, width) {
             online.cones_touched[i] = true;
         }
     }
@@ -680,19 +608,103 @@ fn road_heights(mode: RoadMode, road: Option<&RoadProfile>, store: &Store) -> [f
     }
 }
 
-/// Extra HTML for the FMU's documentation page.
-pub const DOCUMENTATION: &str = r#"<h2>Model</h2>
+/// Extra HTML for the FMU's documentation page; the manoeuvre list comes from the enumeration.
+pub fn documentation() -> String {
+    let manoeuvres: Vec<String> = enumeration_types()
+        .into_iter()
+        .filter(|e| e.name == "Manoeuvre")
+        .flat_map(|e| e.items)
+        .map(|(name, value, description)| {
+            let (name, description) = (escape(&name), escape(&description));
+            format!("<li>{value} <code>{name}</code>: {description}</li>")
+        })
+        .collect();
+    format!(
+        r#"<h2>Model</h2>
 <p>Coupled full-vehicle model: body heave, pitch and roll; Macpherson front corners with the control-arm
 rotation as coordinate (seed Appendix 1); twist-beam rear; driver seat; lateral and yaw motion on the same
 roll (seed Appendix 4); kingpin-axis geometry lifting the car and returning the wheel (seed Appendix 3);
 Ackermann steering in angle or torque control; ISO 8608 road.</p>
 <h2>Manoeuvres</h2>
-<p><code>manoeuvre</code> selects: 1 external (input <code>steering.wheel_angle</code>, held over each
-communication step), 2 iso4138_constant_radius, 3 iso4138_constant_steer, 4 iso7401_step (the default),
-5 iso7401_sine, 6 iso3888_1_double_lane_change, 7 steering_release, 8 straight_rough_road. Their
-settings are the <code>manoeuvre.*</code> parameters; closed-loop ones use a preview driver
+<p><code>manoeuvre</code> selects (the default is iso7401_step):</p>
+<ul>
+{}
+</ul>
+<p>Their settings are the <code>manoeuvre.*</code> parameters; closed-loop ones use a preview driver
 (<code>manoeuvre.driver_preview</code>, <code>manoeuvre.driver_gain</code>).</p>
 <pre>fmpy simulate kingpin.fmu --start-values manoeuvre 6 --stop-time 9 --show-plot
 fmpy simulate kingpin.fmu --start-values manoeuvre 8 road.class 4 --stop-time 10</pre>
 <p>The model diverging (roll over, spin, a wheel far into the ground, non-finite state) makes fmi2DoStep
-return fmi2Discard with a message naming the quantity and the time.</p>"#;
+return fmi2Discard with a message naming the quantity and the time.</p>"#,
+        manoeuvres.join("\n")
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use fmi::variables::{Causality, Kind};
+
+    use super::*;
+    use crate::model::logan;
+
+    /// A valid value of a parameter other than `v` within `[min, max]`.
+    fn other(v: f64, min: Option<f64>, max: Option<f64>) -> f64 {
+        let (lo, hi) = (min.unwrap_or(f64::MIN), max.unwrap_or(f64::MAX));
+        let up = if v == 0.0 { 0.01 } else { v * 1.1 };
+        if up <= hi && up >= lo {
+            up
+        } else {
+            v - 0.1 * (v - lo)
+        }
+    }
+
+    /// Every Real parameter of the table reaches the model: changing it alone changes the vehicle
+    /// parameters, or the settings of at least one manoeuvre, as the FMU reads them.
+    #[test]
+    fn every_parameter_row_reaches_the_model() {
+        let info = model_info();
+        let base = Store::from_start_values(&info);
+        let read = |s: &Store| {
+            let p = read_params(s);
+            let settings: Vec<Settings> = (manoeuvre::EXTERNAL..=manoeuvre::STRAIGHT_ROUGH_ROAD)
+                .map(|m| {
+                    let mut s = s.clone();
+                    s.integer[I::Manoeuvre as usize] = m;
+                    read_settings(&s)
+                })
+                .collect();
+            (p, settings)
+        };
+        let reference = read(&base);
+        let mut checked = 0;
+        for v in &info.variables {
+            let Kind::Real {
+                start, min, max, ..
+            } = &v.kind
+            else {
+                continue;
+            };
+            if v.causality != Causality::Parameter {
+                continue;
+            }
+            let mut s = base.clone();
+            let value = start.unwrap_or(0.0);
+            s.real[v.vr as usize] = other(value, *min, *max);
+            assert_ne!(read(&s), reference, "{} does not reach the model", v.name);
+            checked += 1;
+        }
+        assert!(checked >= 75, "{checked} parameters");
+    }
+
+    /// The default vehicle is the table's start values, and its tyres carry their static loads.
+    #[test]
+    fn the_default_vehicle_is_the_table_s_start_values() {
+        let p = default_vehicle();
+        assert_eq!(p.mass, logan::MASS.value);
+        assert_eq!(p.macpherson.lambda_a, logan::LAMBDA_A.value);
+        assert_eq!(p.kingpin.wheel_radius, logan::WHEEL_RADIUS.value);
+        assert_eq!(p.macpherson.wheel_radius, logan::WHEEL_RADIUS.value);
+        assert_eq!(p.steering.track, logan::TRACK_FRONT.value);
+        assert!(p.tyre_front.nominal_load > 2000.0 && p.tyre_rear.nominal_load > 1000.0);
+    }
+}

@@ -1,11 +1,14 @@
 //! The FMU's variable table — declared once. Each row gives the value reference (the enum
-//! discriminant), name, causality, variability, start, unit, display unit, range and description; the
-//! modelDescription, the documentation page, the GUID and the setters' checks are generated from it,
-//! and the adapter reads values through the same enums.
+//! discriminant), name, causality, variability, start (with its provenance), unit, display unit, range
+//! and description, and a parameter row names the model fields it feeds (`=> p.macpherson.lambda_a`).
+//! The modelDescription, the documentation page, the GUID, the setters' checks, the parameter reading
+//! ([`apply_parameters`]), the defaults and the tunable handling all follow from it; the adapter reads
+//! inputs and writes outputs through the same enums.
 
-use fmi::variables::{Causality, Initial, Kind, Variability, Variable};
+use fmi::variables::{Causality, EnumerationType, Initial, Kind, Variability, Variable};
 
 use crate::model::logan::{self, Preset};
+use crate::model::vehicle::VehicleParams;
 
 /// A start value: plain, or from the Logan preset (its provenance goes into the description).
 pub enum Start {
@@ -18,7 +21,8 @@ pub enum Start {
 }
 
 macro_rules! reals {
-    ($( $id:ident: $name:literal, $caus:ident $var:ident, $start:expr, $unit:literal $disp:literal, [$min:expr, $max:expr], $desc:literal; )*) => {
+    ($( $id:ident: $name:literal, $caus:ident $var:ident, $start:expr, $unit:literal $disp:literal, [$min:expr, $max:expr], $desc:literal
+        $(=> $(p.$field:ident $(.$sub:ident)* $([$index:literal])?),+)?; )*) => {
         /// Real variables; the discriminant is the value reference.
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         #[allow(missing_docs)]
@@ -27,6 +31,17 @@ macro_rules! reals {
         /// Every Real variable, in value-reference order.
         pub fn real_variables() -> Vec<Variable> {
             vec![$( real(R::$id as u32, $name, Causality::$caus, Variability::$var, $start, $unit, $disp, $min, $max, $desc) ),*]
+        }
+
+        /// Copy every parameter row's value into the model fields it names (`=> p.…`); with
+        /// `tunable_only`, only the rows declared tunable (the ones that may change between steps).
+        pub fn apply_parameters(params: &mut VehicleParams, real: &[f64], tunable_only: bool) {
+            $( $(
+                if !tunable_only || Variability::$var == Variability::Tunable {
+                    let value = real[R::$id as usize];
+                    $( params.$field $(.$sub)* $([$index])? = value; )+
+                }
+            )? )*
         }
     };
 }
@@ -89,68 +104,68 @@ reals! {
     RoadZrl: "road.z_rl", Input Continuous, V(0.0), "m" "mm", [-0.5, 0.5], "Road height under the rear-left wheel (road.profile = external)";
     RoadZrr: "road.z_rr", Input Continuous, V(0.0), "m" "mm", [-0.5, 0.5], "Road height under the rear-right wheel (road.profile = external)";
     // Vehicle
-    Mass: "vehicle.mass", Parameter Fixed, P(MASS), "kg" "", [300.0, 5000.0], "Total mass m";
-    Wheelbase: "vehicle.wheelbase", Parameter Fixed, P(WHEELBASE), "m" "", [1.5, 5.0], "Wheelbase L";
-    CgToFront: "vehicle.cg_to_front_axle", Parameter Fixed, P(CG_TO_FRONT), "m" "", [0.3, 4.0], "Vehicle CG to front axle a";
-    RollArm: "vehicle.roll_arm", Parameter Fixed, P(ROLL_ARM), "m" "", [0.0, 1.5], "Sprung CG height above the roll axis h";
-    PitchInertia: "vehicle.pitch_inertia", Parameter Fixed, P(PITCH_INERTIA), "kg.m2" "", [100.0, 20000.0], "Sprung pitch inertia";
-    RollInertia: "vehicle.roll_inertia", Parameter Fixed, P(ROLL_INERTIA), "kg.m2" "", [10.0, 5000.0], "Sprung roll inertia about its CG I_xs";
-    YawInertia: "vehicle.yaw_inertia", Parameter Fixed, P(YAW_INERTIA), "kg.m2" "", [100.0, 20000.0], "Yaw inertia I_z";
-    RollYawProduct: "vehicle.roll_yaw_product", Parameter Fixed, V(0.0), "kg.m2" "", [-1000.0, 1000.0], "Roll-yaw product of inertia I_xz";
-    TrackFront: "vehicle.track_front", Parameter Fixed, P(TRACK_FRONT), "m" "", [0.8, 2.5], "Front track";
-    TrackRear: "vehicle.track_rear", Parameter Fixed, P(TRACK_REAR), "m" "", [0.8, 2.5], "Rear track";
+    Mass: "vehicle.mass", Parameter Fixed, P(MASS), "kg" "", [300.0, 5000.0], "Total mass m" => p.mass;
+    Wheelbase: "vehicle.wheelbase", Parameter Fixed, P(WHEELBASE), "m" "", [1.5, 5.0], "Wheelbase L" => p.wheelbase, p.steering.wheelbase;
+    CgToFront: "vehicle.cg_to_front_axle", Parameter Fixed, P(CG_TO_FRONT), "m" "", [0.3, 4.0], "Vehicle CG to front axle a" => p.cg_to_front;
+    RollArm: "vehicle.roll_arm", Parameter Fixed, P(ROLL_ARM), "m" "", [0.0, 1.5], "Sprung CG height above the roll axis h" => p.roll_arm;
+    PitchInertia: "vehicle.pitch_inertia", Parameter Fixed, P(PITCH_INERTIA), "kg.m2" "", [100.0, 20000.0], "Sprung pitch inertia" => p.pitch_inertia;
+    RollInertia: "vehicle.roll_inertia", Parameter Fixed, P(ROLL_INERTIA), "kg.m2" "", [10.0, 5000.0], "Sprung roll inertia about its CG I_xs" => p.roll_inertia;
+    YawInertia: "vehicle.yaw_inertia", Parameter Fixed, P(YAW_INERTIA), "kg.m2" "", [100.0, 20000.0], "Yaw inertia I_z" => p.yaw_inertia;
+    RollYawProduct: "vehicle.roll_yaw_product", Parameter Fixed, V(0.0), "kg.m2" "", [-1000.0, 1000.0], "Roll-yaw product of inertia I_xz" => p.roll_yaw_product;
+    TrackFront: "vehicle.track_front", Parameter Fixed, P(TRACK_FRONT), "m" "", [0.8, 2.5], "Front track" => p.track_front, p.steering.track;
+    TrackRear: "vehicle.track_rear", Parameter Fixed, P(TRACK_REAR), "m" "", [0.8, 2.5], "Rear track" => p.track_rear;
     // Front suspension (seed Appendix 1 symbols)
-    LambdaA: "suspension.front.lambda_a", Parameter Fixed, P(LAMBDA_A), "m" "mm", [0.1, 0.6], "Control-arm length lambda_A = |OW| (seed eq 24)";
-    LambdaB: "suspension.front.lambda_b", Parameter Fixed, P(LAMBDA_B), "m" "mm", [0.2, 1.2], "Arm pivot to strut top mount lambda_B = |OF| (seed eq 24)";
-    Phi: "suspension.front.phi", Parameter Fixed, P(PHI), "rad" "deg", [40.0 * DEG, 120.0 * DEG], "Angle Phi of line OF to the y axis (seed eq 25)";
-    Omega0: "suspension.front.omega0", Parameter Fixed, P(OMEGA0), "rad" "deg", [-40.0 * DEG, 30.0 * DEG], "Static control-arm angle Omega0 (seed eq 25)";
-    LambdaC: "suspension.front.lambda_c", Parameter Fixed, P(LAMBDA_C), "m" "mm", [0.02, 0.5], "Knuckle lever lambda_C = |WC| from the ball joint to the wheel centre";
-    KnuckleAngle: "suspension.front.knuckle_angle", Parameter Fixed, P(KNUCKLE_ANGLE), "rad" "deg", [0.0, 150.0 * DEG], "Angle kappa between the strut line WF and WC, fixed on the knuckle";
-    StrutStiffness: "suspension.front.strut_stiffness", Parameter Fixed, P(STRUT_STIFFNESS), "N/m" "", [2000.0, 300000.0], "Strut spring stiffness along the strut k_s";
-    StrutDamping: "suspension.front.strut_damping", Parameter Fixed, P(STRUT_DAMPING), "N.s/m" "", [0.0, 50000.0], "Strut damping along the strut c_s";
-    ArbFront: "suspension.front.anti_roll_bar", Parameter Fixed, P(ARB_FRONT), "N.m/rad" "", [0.0, 500000.0], "Front anti-roll bar roll stiffness";
-    UnsprungFront: "suspension.front.unsprung_mass", Parameter Fixed, P(UNSPRUNG_FRONT), "kg" "", [5.0, 200.0], "Unsprung mass per front corner";
-    WheelRollInertia: "suspension.front.wheel_roll_inertia", Parameter Fixed, P(WHEEL_ROLL_INERTIA), "kg.m2" "", [0.0, 10.0], "Knuckle + wheel inertia about the longitudinal axis";
-    RollSteerFront: "suspension.front.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Front roll steer C_dphi_f (seed eq 46)";
-    RollRateSlipFront: "suspension.front.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Front roll-rate slip C_beta_f (seed eq 46)";
+    LambdaA: "suspension.front.lambda_a", Parameter Fixed, P(LAMBDA_A), "m" "mm", [0.1, 0.6], "Control-arm length lambda_A = |OW| (seed eq 24)" => p.macpherson.lambda_a;
+    LambdaB: "suspension.front.lambda_b", Parameter Fixed, P(LAMBDA_B), "m" "mm", [0.2, 1.2], "Arm pivot to strut top mount lambda_B = |OF| (seed eq 24)" => p.macpherson.lambda_b;
+    Phi: "suspension.front.phi", Parameter Fixed, P(PHI), "rad" "deg", [40.0 * DEG, 120.0 * DEG], "Angle Phi of line OF to the y axis (seed eq 25)" => p.macpherson.phi;
+    Omega0: "suspension.front.omega0", Parameter Fixed, P(OMEGA0), "rad" "deg", [-40.0 * DEG, 30.0 * DEG], "Static control-arm angle Omega0 (seed eq 25)" => p.macpherson.omega0;
+    LambdaC: "suspension.front.lambda_c", Parameter Fixed, P(LAMBDA_C), "m" "mm", [0.02, 0.5], "Knuckle lever lambda_C = |WC| from the ball joint to the wheel centre" => p.macpherson.lambda_c;
+    KnuckleAngle: "suspension.front.knuckle_angle", Parameter Fixed, P(KNUCKLE_ANGLE), "rad" "deg", [0.0, 150.0 * DEG], "Angle kappa between the strut line WF and WC, fixed on the knuckle" => p.macpherson.kappa;
+    StrutStiffness: "suspension.front.strut_stiffness", Parameter Fixed, P(STRUT_STIFFNESS), "N/m" "", [2000.0, 300000.0], "Strut spring stiffness along the strut k_s" => p.strut_stiffness;
+    StrutDamping: "suspension.front.strut_damping", Parameter Fixed, P(STRUT_DAMPING), "N.s/m" "", [0.0, 50000.0], "Strut damping along the strut c_s" => p.strut_damping;
+    ArbFront: "suspension.front.anti_roll_bar", Parameter Fixed, P(ARB_FRONT), "N.m/rad" "", [0.0, 500000.0], "Front anti-roll bar roll stiffness" => p.arb_front;
+    UnsprungFront: "suspension.front.unsprung_mass", Parameter Fixed, P(UNSPRUNG_FRONT), "kg" "", [5.0, 200.0], "Unsprung mass per front corner" => p.unsprung_front;
+    WheelRollInertia: "suspension.front.wheel_roll_inertia", Parameter Fixed, P(WHEEL_ROLL_INERTIA), "kg.m2" "", [0.0, 10.0], "Knuckle + wheel inertia about the longitudinal axis" => p.wheel_roll_inertia;
+    RollSteerFront: "suspension.front.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Front roll steer C_dphi_f (seed eq 46)" => p.roll_steer[0];
+    RollRateSlipFront: "suspension.front.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Front roll-rate slip C_beta_f (seed eq 46)" => p.roll_rate_slip[0];
     // Rear suspension (twist beam)
-    WheelRateRear: "suspension.rear.wheel_rate", Parameter Fixed, P(WHEEL_RATE_REAR), "N/m" "", [1000.0, 500000.0], "Rear vertical wheel rate per wheel";
-    DampingRear: "suspension.rear.damping", Parameter Fixed, P(DAMPING_REAR), "N.s/m" "", [0.0, 50000.0], "Rear damping per wheel, at the wheel";
-    ArbRear: "suspension.rear.anti_roll_bar", Parameter Fixed, P(ARB_REAR), "N.m/rad" "", [0.0, 500000.0], "Rear anti-roll (twist-beam) roll stiffness";
-    UnsprungRear: "suspension.rear.unsprung_mass", Parameter Fixed, P(UNSPRUNG_REAR), "kg" "", [5.0, 200.0], "Unsprung mass per rear corner";
-    RollSteerRear: "suspension.rear.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Rear roll steer C_dphi_r (seed eq 46)";
-    RollRateSlipRear: "suspension.rear.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Rear roll-rate slip C_beta_r (seed eq 46)";
+    WheelRateRear: "suspension.rear.wheel_rate", Parameter Fixed, P(WHEEL_RATE_REAR), "N/m" "", [1000.0, 500000.0], "Rear vertical wheel rate per wheel" => p.rear_wheel_rate;
+    DampingRear: "suspension.rear.damping", Parameter Fixed, P(DAMPING_REAR), "N.s/m" "", [0.0, 50000.0], "Rear damping per wheel, at the wheel" => p.rear_damping;
+    ArbRear: "suspension.rear.anti_roll_bar", Parameter Fixed, P(ARB_REAR), "N.m/rad" "", [0.0, 500000.0], "Rear anti-roll (twist-beam) roll stiffness" => p.arb_rear;
+    UnsprungRear: "suspension.rear.unsprung_mass", Parameter Fixed, P(UNSPRUNG_REAR), "kg" "", [5.0, 200.0], "Unsprung mass per rear corner" => p.unsprung_rear;
+    RollSteerRear: "suspension.rear.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Rear roll steer C_dphi_r (seed eq 46)" => p.roll_steer[1];
+    RollRateSlipRear: "suspension.rear.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Rear roll-rate slip C_beta_r (seed eq 46)" => p.roll_rate_slip[1];
     // Tyres
-    TyreStiffness: "tyre.vertical_stiffness", Parameter Fixed, P(TYRE_STIFFNESS), "N/m" "", [20000.0, 2000000.0], "Tyre vertical stiffness k_t";
-    TyreDamping: "tyre.vertical_damping", Parameter Fixed, P(TYRE_DAMPING), "N.s/m" "", [0.0, 10000.0], "Tyre vertical damping c_t";
-    WheelRadius: "tyre.wheel_radius", Parameter Fixed, P(WHEEL_RADIUS), "m" "mm", [0.15, 0.6], "Loaded wheel radius R_w";
-    CorneringFront: "tyre.front.cornering_stiffness", Parameter Fixed, P(CORNERING_FRONT_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Front cornering stiffness per tyre at the static load";
-    CorneringRear: "tyre.rear.cornering_stiffness", Parameter Fixed, P(CORNERING_REAR_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Rear cornering stiffness per tyre at the static load";
-    CamberFront: "tyre.front.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Front camber stiffness per tyre";
-    CamberRear: "tyre.rear.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Rear camber stiffness per tyre";
-    OverturningFront: "tyre.front.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Front overturning moment per lateral force C_Tf (seed eq 49)";
-    OverturningRear: "tyre.rear.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Rear overturning moment per lateral force C_Tr (seed eq 49)";
-    LoadSensitivity: "tyre.load_sensitivity", Parameter Fixed, P(LOAD_SENSITIVITY), "" "", [-1.0, 1.0], "Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0))";
-    Friction: "tyre.friction", Parameter Fixed, P(FRICTION), "" "", [0.05, 2.0], "Tyre-road friction coefficient (Magic Formula peak)";
-    MfShape: "tyre.mf_shape", Parameter Fixed, P(MF_SHAPE), "" "", [1.0, 2.0], "Magic Formula shape factor C";
-    MfCurvature: "tyre.mf_curvature", Parameter Fixed, P(MF_CURVATURE), "" "", [-10.0, 1.0], "Magic Formula curvature factor E";
-    PneumaticTrail: "tyre.pneumatic_trail", Parameter Fixed, P(PNEUMATIC_TRAIL), "m" "mm", [0.0, 0.2], "Pneumatic trail";
+    TyreStiffness: "tyre.vertical_stiffness", Parameter Fixed, P(TYRE_STIFFNESS), "N/m" "", [20000.0, 2000000.0], "Tyre vertical stiffness k_t" => p.tyre_stiffness;
+    TyreDamping: "tyre.vertical_damping", Parameter Fixed, P(TYRE_DAMPING), "N.s/m" "", [0.0, 10000.0], "Tyre vertical damping c_t" => p.tyre_damping;
+    WheelRadius: "tyre.wheel_radius", Parameter Fixed, P(WHEEL_RADIUS), "m" "mm", [0.15, 0.6], "Loaded wheel radius R_w" => p.macpherson.wheel_radius, p.kingpin.wheel_radius;
+    CorneringFront: "tyre.front.cornering_stiffness", Parameter Fixed, P(CORNERING_FRONT_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Front cornering stiffness per tyre at the static load" => p.tyre_front.cornering_stiffness;
+    CorneringRear: "tyre.rear.cornering_stiffness", Parameter Fixed, P(CORNERING_REAR_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Rear cornering stiffness per tyre at the static load" => p.tyre_rear.cornering_stiffness;
+    CamberFront: "tyre.front.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Front camber stiffness per tyre" => p.tyre_front.camber_stiffness;
+    CamberRear: "tyre.rear.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Rear camber stiffness per tyre" => p.tyre_rear.camber_stiffness;
+    OverturningFront: "tyre.front.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Front overturning moment per lateral force C_Tf (seed eq 49)" => p.overturning[0];
+    OverturningRear: "tyre.rear.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Rear overturning moment per lateral force C_Tr (seed eq 49)" => p.overturning[1];
+    LoadSensitivity: "tyre.load_sensitivity", Parameter Fixed, P(LOAD_SENSITIVITY), "" "", [-1.0, 1.0], "Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0))" => p.tyre_front.load_sensitivity, p.tyre_rear.load_sensitivity;
+    Friction: "tyre.friction", Parameter Fixed, P(FRICTION), "" "", [0.05, 2.0], "Tyre-road friction coefficient (Magic Formula peak)" => p.tyre_front.friction, p.tyre_rear.friction;
+    MfShape: "tyre.mf_shape", Parameter Fixed, P(MF_SHAPE), "" "", [1.0, 2.0], "Magic Formula shape factor C" => p.tyre_front.shape, p.tyre_rear.shape;
+    MfCurvature: "tyre.mf_curvature", Parameter Fixed, P(MF_CURVATURE), "" "", [-10.0, 1.0], "Magic Formula curvature factor E" => p.tyre_front.curvature, p.tyre_rear.curvature;
+    PneumaticTrail: "tyre.pneumatic_trail", Parameter Fixed, P(PNEUMATIC_TRAIL), "m" "mm", [0.0, 0.2], "Pneumatic trail" => p.pneumatic_trail;
     // Steering
-    SteeringRatio: "steering.ratio", Parameter Tunable, P(STEERING_RATIO), "" "", [5.0, 40.0], "Overall steering ratio";
-    Ackermann: "steering.ackermann", Parameter Fixed, P(ACKERMANN), "" "", [-1.0, 2.0], "Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l)";
-    KingpinInclination: "steering.kingpin_inclination", Parameter Fixed, P(KINGPIN_INCLINATION), "rad" "deg", [-5.0 * DEG, 25.0 * DEG], "Kingpin inclination (seed theta)";
-    Caster: "steering.caster", Parameter Fixed, P(CASTER), "rad" "deg", [-5.0 * DEG, 15.0 * DEG], "Caster angle (seed beta)";
-    CasterTrail: "steering.caster_trail", Parameter Fixed, P(CASTER_TRAIL), "m" "mm", [-0.1, 0.15], "Caster trail at the ground s_a";
-    ScrubRadius: "steering.scrub_radius", Parameter Fixed, P(SCRUB_RADIUS), "m" "mm", [-0.1, 0.1], "Scrub radius s_b (positive: axis meets the ground inboard)";
-    SteeringInertia: "steering.inertia", Parameter Fixed, P(STEERING_INERTIA), "kg.m2" "", [0.001, 1.0], "Inertia at the steering wheel (torque control)";
-    SteeringDamping: "steering.damping", Parameter Fixed, P(STEERING_DAMPING), "N.m.s/rad" "", [0.0, 20.0], "Damping at the steering wheel (torque control)";
-    SteeringFriction: "steering.friction", Parameter Fixed, P(STEERING_FRICTION), "N.m" "", [0.0, 20.0], "Coulomb friction at the steering wheel, smoothed (torque control)";
+    SteeringRatio: "steering.ratio", Parameter Tunable, P(STEERING_RATIO), "" "", [5.0, 40.0], "Overall steering ratio" => p.steering.ratio;
+    Ackermann: "steering.ackermann", Parameter Fixed, P(ACKERMANN), "" "", [-1.0, 2.0], "Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l)" => p.steering.ackermann;
+    KingpinInclination: "steering.kingpin_inclination", Parameter Fixed, P(KINGPIN_INCLINATION), "rad" "deg", [-5.0 * DEG, 25.0 * DEG], "Kingpin inclination (seed theta)" => p.kingpin.inclination;
+    Caster: "steering.caster", Parameter Fixed, P(CASTER), "rad" "deg", [-5.0 * DEG, 15.0 * DEG], "Caster angle (seed beta)" => p.kingpin.caster;
+    CasterTrail: "steering.caster_trail", Parameter Fixed, P(CASTER_TRAIL), "m" "mm", [-0.1, 0.15], "Caster trail at the ground s_a" => p.kingpin.caster_trail;
+    ScrubRadius: "steering.scrub_radius", Parameter Fixed, P(SCRUB_RADIUS), "m" "mm", [-0.1, 0.1], "Scrub radius s_b (positive: axis meets the ground inboard)" => p.kingpin.scrub_radius;
+    SteeringInertia: "steering.inertia", Parameter Fixed, P(STEERING_INERTIA), "kg.m2" "", [0.001, 1.0], "Inertia at the steering wheel (torque control)" => p.steering.inertia;
+    SteeringDamping: "steering.damping", Parameter Fixed, P(STEERING_DAMPING), "N.m.s/rad" "", [0.0, 20.0], "Damping at the steering wheel (torque control)" => p.steering.damping;
+    SteeringFriction: "steering.friction", Parameter Fixed, P(STEERING_FRICTION), "N.m" "", [0.0, 20.0], "Coulomb friction at the steering wheel, smoothed (torque control)" => p.steering.friction;
     // Seat
-    SeatMass: "seat.mass", Parameter Fixed, P(SEAT_MASS), "kg" "", [1.0, 200.0], "Seat + driver mass on the seat spring (part of the sprung mass)";
-    SeatStiffness: "seat.stiffness", Parameter Fixed, P(SEAT_STIFFNESS), "N/m" "", [1000.0, 500000.0], "Seat stiffness";
-    SeatDamping: "seat.damping", Parameter Fixed, P(SEAT_DAMPING), "N.s/m" "", [0.0, 20000.0], "Seat damping";
-    SeatX: "seat.x", Parameter Fixed, P(SEAT_X), "m" "", [-3.0, 3.0], "Seat position ahead of the sprung CG";
-    SeatY: "seat.y", Parameter Fixed, P(SEAT_Y), "m" "", [-1.0, 1.0], "Seat position left of the sprung CG";
+    SeatMass: "seat.mass", Parameter Fixed, P(SEAT_MASS), "kg" "", [1.0, 200.0], "Seat + driver mass on the seat spring (part of the sprung mass)" => p.seat_mass;
+    SeatStiffness: "seat.stiffness", Parameter Fixed, P(SEAT_STIFFNESS), "N/m" "", [1000.0, 500000.0], "Seat stiffness" => p.seat_stiffness;
+    SeatDamping: "seat.damping", Parameter Fixed, P(SEAT_DAMPING), "N.s/m" "", [0.0, 20000.0], "Seat damping" => p.seat_damping;
+    SeatX: "seat.x", Parameter Fixed, P(SEAT_X), "m" "", [-3.0, 3.0], "Seat position ahead of the sprung CG" => p.seat_position[0];
+    SeatY: "seat.y", Parameter Fixed, P(SEAT_Y), "m" "", [-1.0, 1.0], "Seat position left of the sprung CG" => p.seat_position[1];
     // Manoeuvre and solver
     SteeringAmplitude: "manoeuvre.steering_amplitude", Parameter Fixed, V(0.0), "rad" "deg", [-720.0 * DEG, 720.0 * DEG], "Steering-wheel amplitude of iso7401_step/sine and iso4138_constant_steer; 0 = from manoeuvre.target_lateral_acceleration (or the radius)";
     TargetLateralAcceleration: "manoeuvre.target_lateral_acceleration", Parameter Fixed, V(4.0), "m/s2" "", [0.1, 12.0], "ISO 7401 reference steady-state lateral acceleration for the automatic amplitude";
@@ -284,72 +299,68 @@ fn enumeration(declared: &str, start: i32) -> Kind {
 }
 
 integers! {
-    Manoeuvre: "manoeuvre", enumeration("Manoeuvre", 4), "Which manoeuvre drives the steering, speed and road";
-    SteeringControl: "steering.control", enumeration("SteeringControl", 1), "Steering-wheel angle imposed, or driver torque with the column integrated";
-    RoadProfileMode: "road.profile", enumeration("RoadProfile", 1), "Road under the wheels";
-    RoadClass: "road.class", enumeration("RoadClass", 3), "ISO 8608 road class (road.profile = iso8608)";
+    Manoeuvre: "manoeuvre", enumeration("Manoeuvre", manoeuvre::ISO7401_STEP), "Which manoeuvre drives the steering, speed and road";
+    SteeringControl: "steering.control", enumeration("SteeringControl", steering_control::ANGLE), "Steering-wheel angle imposed, or driver torque with the column integrated";
+    RoadProfileMode: "road.profile", enumeration("RoadProfile", road_profile::SMOOTH), "Road under the wheels";
+    RoadClass: "road.class", enumeration("RoadClass", road_class::C), "ISO 8608 road class (road.profile = iso8608)";
     RoadSeed: "road.seed", Kind::Integer { start: Some(1), min: Some(0), max: None }, "Seed of the ISO 8608 road generator";
-    TyreModelSel: "tyre.model", enumeration("TyreModel", 1), "Lateral tyre force law";
+    TyreModelSel: "tyre.model", enumeration("TyreModel", tyre_model::LINEAR), "Lateral tyre force law";
 }
 
-/// One Enumeration item: (value, name, description).
-pub type Item = (i32, &'static str, &'static str);
+macro_rules! enumerations {
+    ($( $module:ident $type_name:literal { $( $item:ident = $value:literal: $name:literal, $desc:expr; )* } )*) => {
+        $(
+            #[doc = concat!("Item values of the `", $type_name, "` enumeration.")]
+            #[allow(missing_docs)]
+            pub mod $module {
+                $( pub const $item: i32 = $value; )*
+            }
+        )*
 
-/// The Enumeration types other than `Manoeuvre` (built from `model::manoeuvres`): (name, items).
-pub const ENUMERATIONS: [(&str, &[Item]); 4] = [
-    (
-        "SteeringControl",
-        &[
-            (1, "angle", "The steering-wheel angle is imposed"),
-            (
-                2,
-                "torque",
-                "The driver torque steering.torque acts on the column (inertia, damping, friction)",
-            ),
-        ],
-    ),
-    (
-        "RoadProfile",
-        &[
-            (1, "smooth", "Flat road"),
-            (
-                2,
-                "iso8608",
-                "ISO 8608 random road of class road.class, seed road.seed; rear wheels follow the front tracks",
-            ),
-            (
-                3,
-                "external",
-                "Heights from the inputs road.z_fl ... road.z_rr",
-            ),
-        ],
-    ),
-    (
-        "RoadClass",
-        &[
-            (1, "A", "Gd(n0) = 16e-6 m3"),
-            (2, "B", "Gd(n0) = 64e-6 m3"),
-            (3, "C", "Gd(n0) = 256e-6 m3"),
-            (4, "D", "Gd(n0) = 1024e-6 m3"),
-            (5, "E", "Gd(n0) = 4096e-6 m3"),
-            (6, "F", "Gd(n0) = 16384e-6 m3"),
-            (7, "G", "Gd(n0) = 65536e-6 m3"),
-            (8, "H", "Gd(n0) = 262144e-6 m3"),
-        ],
-    ),
-    (
-        "TyreModel",
-        &[
-            (
-                1,
-                "linear",
-                "Linear in slip with load-sensitive cornering stiffness",
-            ),
-            (
-                2,
-                "magic_formula",
-                "Magic Formula (Bakker & Pacejka 1989) with the same small-slip stiffness",
-            ),
-        ],
-    ),
-];
+        /// Every Enumeration type with its items (name, value, description).
+        pub fn enumeration_types() -> Vec<EnumerationType> {
+            vec![$( EnumerationType {
+                name: $type_name.into(),
+                items: vec![$( ($name.to_string(), $value, $desc.to_string()) ),*],
+            } ),*]
+        }
+    };
+}
+
+// Each item's value is written beside it: reordering items cannot miswire one. A manoeuvre's
+// description ends with its default stop time, which `kingpin simulate --manoeuvre` reads.
+enumerations! {
+    manoeuvre "Manoeuvre" {
+        EXTERNAL = 1: "external", "Steering from the input steering.wheel_angle (or steering.torque); speed from vehicle.speed; default stop time 10 s";
+        ISO4138_CONSTANT_RADIUS = 2: "iso4138_constant_radius", "ISO 4138 constant radius: preview driver on a left circle of manoeuvre.radius, slow speed ramp; default stop time 90 s";
+        ISO4138_CONSTANT_STEER = 3: "iso4138_constant_steer", "ISO 4138 constant steering-wheel angle, slow speed ramp; default stop time 80 s";
+        ISO7401_STEP = 4: "iso7401_step", "ISO 7401 step steer at vehicle.speed (t0 at 50 % of the ramp); default stop time 6 s";
+        ISO7401_SINE = 5: "iso7401_sine", "ISO 7401 one period of a sine at manoeuvre.sine_frequency; default stop time 5 s";
+        ISO3888_1_DOUBLE_LANE_CHANGE = 6: "iso3888_1_double_lane_change", "ISO 3888-1 double lane change with the preview driver; cones counted; default stop time 9 s";
+        STEERING_RELEASE = 7: "steering_release", "Returnability: hold manoeuvre.release_angle at low speed, release at manoeuvre.release_time; default stop time 8 s";
+        STRAIGHT_ROUGH_ROAD = 8: "straight_rough_road", "Straight ahead on the ISO 8608 road of road.class; default stop time 10 s";
+    }
+    steering_control "SteeringControl" {
+        ANGLE = 1: "angle", "The steering-wheel angle is imposed";
+        TORQUE = 2: "torque", "The driver torque steering.torque acts on the column (inertia, damping, friction)";
+    }
+    road_profile "RoadProfile" {
+        SMOOTH = 1: "smooth", "Flat road";
+        ISO8608 = 2: "iso8608", "ISO 8608 random road of class road.class, seed road.seed; rear wheels follow the front tracks";
+        EXTERNAL = 3: "external", "Heights from the inputs road.z_fl ... road.z_rr";
+    }
+    road_class "RoadClass" {
+        A = 1: "A", "Gd(n0) = 16e-6 m3";
+        B = 2: "B", "Gd(n0) = 64e-6 m3";
+        C = 3: "C", "Gd(n0) = 256e-6 m3";
+        D = 4: "D", "Gd(n0) = 1024e-6 m3";
+        E = 5: "E", "Gd(n0) = 4096e-6 m3";
+        F = 6: "F", "Gd(n0) = 16384e-6 m3";
+        G = 7: "G", "Gd(n0) = 65536e-6 m3";
+        H = 8: "H", "Gd(n0) = 262144e-6 m3";
+    }
+    tyre_model "TyreModel" {
+        LINEAR = 1: "linear", "Linear in slip with load-sensitive cornering stiffness";
+        MAGIC_FORMULA = 2: "magic_formula", "Magic Formula (Bakker & Pacejka 1989) with the same small-slip stiffness";
+    }
+}

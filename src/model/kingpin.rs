@@ -12,7 +12,7 @@
 use serde::{Deserialize, Serialize};
 
 /// Kingpin-axis geometry (m, rad).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct KingpinAxis {
     /// Kingpin inclination σ (ϑ in the seed).
     pub inclination: f64,

@@ -18,7 +18,7 @@
 use serde::{Deserialize, Serialize};
 
 /// Macpherson geometry in the seed's symbols (metres, radians).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct MacphersonGeometry {
     /// λ_A = |OW|, control arm length.
     pub lambda_a: f64,

@@ -91,33 +91,6 @@ pub struct DriverView {
     pub understeer: f64,
 }
 
-/// Item values of the FMU's `Manoeuvre` enumeration, in declaration order.
-pub const NAMES: [&str; 8] = [
-    "external",
-    "iso4138_constant_radius",
-    "iso4138_constant_steer",
-    "iso7401_step",
-    "iso7401_sine",
-    "iso3888_1_double_lane_change",
-    "steering_release",
-    "straight_rough_road",
-];
-
-/// What each manoeuvre does (same order as [`NAMES`]).
-pub const DESCRIPTIONS: [&str; 8] = [
-    "Steering from the input steering.wheel_angle (or steering.torque); speed from vehicle.speed",
-    "ISO 4138 constant radius: preview driver on a left circle of manoeuvre.radius, slow speed ramp",
-    "ISO 4138 constant steering-wheel angle, slow speed ramp",
-    "ISO 7401 step steer at vehicle.speed (t0 at 50 % of the ramp)",
-    "ISO 7401 one period of a sine at manoeuvre.sine_frequency",
-    "ISO 3888-1 double lane change with the preview driver; cones counted",
-    "Returnability: hold manoeuvre.release_angle at low speed, release at manoeuvre.release_time",
-    "Straight ahead on the ISO 8608 road of road.class",
-];
-
-/// Default stop time of each manoeuvre (same order as [`NAMES`]), s.
-pub const STOP_TIMES: [f64; 8] = [10.0, 90.0, 80.0, 6.0, 5.0, 9.0, 8.0, 10.0];
-
 fn ramp(t: f64, start: f64, rate: f64, to: f64) -> (f64, f64) {
     let x = (t - start) * rate;
     if x <= 0.0 {

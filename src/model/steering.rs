@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 pub const FRICTION_SPEED: f64 = 0.02;
 
 /// Steering parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Steering {
     /// Overall ratio i_s (steering-wheel angle / mean road-wheel angle).
     pub ratio: f64,

@@ -4,16 +4,17 @@
 use serde::{Deserialize, Serialize};
 
 /// Which lateral-force law.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TyreModel {
     /// F_y = C_α(F_z) α.
+    #[default]
     Linear,
     /// F_y = D sin(C atan(Bα − E(Bα − atan Bα))), D = μ F_z, B C D = C_α(F_z).
     MagicFormula,
 }
 
 /// Lateral tyre parameters of one tyre.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct TyreLateral {
     /// Cornering stiffness at the nominal load, N/rad.
     pub cornering_stiffness: f64,

@@ -39,19 +39,34 @@ use crate::model::tyre::{TyreLateral, TyreModel};
 
 /// Length of the state vector.
 pub const STATES: usize = 25;
-const NQ: usize = 8;
+/// Number of mechanical coordinates (heave … seat); their rates follow at `NQ + i`.
+pub const NQ: usize = 8;
 const NA: usize = 10;
+/// Body heave z.
+pub const HEAVE: usize = 0;
+/// Body pitch θ.
+pub const PITCH: usize = 1;
+/// Body roll φ.
+pub const ROLL: usize = 2;
+/// Front control-arm rotations Ω_fl, Ω_fr (`ARM + i`).
+pub const ARM: usize = 3;
+/// Rear wheel displacements z_rl, z_rr (`REAR + i`).
+pub const REAR: usize = 5;
+/// Seat displacement.
+pub const SEAT: usize = 7;
 /// Index of v in the state vector.
 pub const V: usize = 16;
 /// Index of r.
 pub const R: usize = 17;
-const XPOS: usize = 18;
-/// Index of the steering-wheel angle.
+/// Path X, Y and heading ψ (`PATH`, `PATH + 1`, `PATH + 2`).
+pub const PATH: usize = 18;
+/// Index of the steering-wheel angle (its rate follows).
 pub const SW: usize = 21;
-const RMS_BODY: usize = 23;
+/// Running integrals ∫z̈² (body) and ∫z̈_seat² (`RMS + 1`).
+pub const RMS: usize = 23;
 
 /// All parameters of the coupled model (SI units, radians).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct VehicleParams {
     /// Total mass, kg.
     pub mass: f64,
@@ -348,7 +363,7 @@ pub fn derivative(
     aux: &mut Aux,
 ) -> SVector<f64, STATES> {
     let u = inp.speed;
-    let (phi, roll_rate) = (x[2], x[NQ + 2]);
+    let (phi, roll_rate) = (x[ROLL], x[NQ + ROLL]);
     let mut m = SMatrix::<f64, NA, NA>::zeros();
     let mut q = SVector::<f64, NA>::zeros();
 
@@ -405,8 +420,8 @@ pub fn derivative(
             &s.linkage,
             s.lambda_free,
             &s.rest,
-            x[3 + i],
-            x[NQ + 3 + i],
+            x[ARM + i],
+            x[NQ + ARM + i],
             body_point(&g, 0),
             body_point(&g, NQ),
             inp.road[i],
@@ -438,22 +453,22 @@ pub fn derivative(
 
     // Rear corners: wheel travel against the body, tyre.
     let rear_rel = [
-        x[5] - body_point(&lever(s.corners[2]), 0),
-        x[6] - body_point(&lever(s.corners[3]), 0),
+        x[REAR] - body_point(&lever(s.corners[2]), 0),
+        x[REAR + 1] - body_point(&lever(s.corners[3]), 0),
     ];
     let rear_bar = p.arb_rear * (rear_rel[0] - rear_rel[1]) / p.track_rear.powi(2);
     for i in 0..2 {
         let c = 2 + i;
         let g = lever(s.corners[c]);
         m[(5 + i, 5 + i)] = p.unsprung_rear;
-        let rel_d = x[NQ + 5 + i] - body_point(&g, NQ);
+        let rel_d = x[NQ + REAR + i] - body_point(&g, NQ);
         let bar_force = if i == 0 { rear_bar } else { -rear_bar };
         let spring = s.loads[c] - p.unsprung_rear * G
             + p.rear_wheel_rate * rear_rel[i]
             + p.rear_damping * rel_d
             + bar_force;
-        let deflection = s.loads[c] / p.tyre_stiffness + inp.road[c] - x[5 + i];
-        let fz = tyre_load(p, deflection, inp.road_rate[c] - x[NQ + 5 + i]);
+        let deflection = s.loads[c] / p.tyre_stiffness + inp.road[c] - x[REAR + i];
+        let fz = tyre_load(p, deflection, inp.road_rate[c] - x[NQ + REAR + i]);
         q[5 + i] += fz - p.unsprung_rear * G - spring;
         for a in 0..3 {
             q[a] += spring * g[a];
@@ -467,8 +482,8 @@ pub fn derivative(
     let gs = lever(p.seat_position);
     m[(7, 7)] = p.seat_mass;
     let cushion = p.seat_mass * G
-        + p.seat_stiffness * (body_point(&gs, 0) - x[7])
-        + p.seat_damping * (body_point(&gs, NQ) - x[NQ + 7]);
+        + p.seat_stiffness * (body_point(&gs, 0) - x[SEAT])
+        + p.seat_damping * (body_point(&gs, NQ) - x[NQ + SEAT]);
     q[7] += cushion - p.seat_mass * G;
     for a in 0..3 {
         q[a] -= cushion * gs[a];
@@ -539,16 +554,16 @@ pub fn derivative(
     }
     dx[V] = a[8];
     dx[R] = a[9];
-    let psi = x[XPOS + 2];
-    dx[XPOS] = u * psi.cos() - x[V] * psi.sin();
-    dx[XPOS + 1] = u * psi.sin() + x[V] * psi.cos();
-    dx[XPOS + 2] = x[R];
+    let psi = x[PATH + 2];
+    dx[PATH] = u * psi.cos() - x[V] * psi.sin();
+    dx[PATH + 1] = u * psi.sin() + x[V] * psi.cos();
+    dx[PATH + 2] = x[R];
     if let SteerInput::Torque(t) = inp.steer {
         dx[SW] = omega_sw;
         dx[SW + 1] = p.steering.acceleration(t, reflected, omega_sw);
     }
-    dx[RMS_BODY] = a[0] * a[0];
-    dx[RMS_BODY + 1] = a[7] * a[7];
+    dx[RMS] = a[0] * a[0];
+    dx[RMS + 1] = a[7] * a[7];
     aux.accel.copy_from_slice(a.as_slice());
     aux.lateral_acceleration = a[8] + u * x[R];
     dx
@@ -651,13 +666,13 @@ pub fn divergence(x: &SVector<f64, STATES>, aux: &Aux) -> Option<String> {
             aux.tyre_deflection[i] * 1000.0
         ));
     }
-    if x[2].abs() > 0.5 {
+    if x[ROLL].abs() > 0.5 {
         return Some(format!(
             "roll angle {:.1} deg: the body rolled over",
-            x[2].to_degrees()
+            x[ROLL].to_degrees()
         ));
     }
-    if x[3].abs().max(x[4].abs()) > 0.6 {
+    if x[ARM].abs().max(x[ARM + 1].abs()) > 0.6 {
         return Some(
             "a front control arm rotated beyond ±34 deg: outside the linkage's range".into(),
         );

@@ -64,7 +64,7 @@ pub fn fmu_path() -> PathBuf {
         fmi::package::package(
             &kingpin::fmu::model_info(),
             &library(),
-            kingpin::fmu::DOCUMENTATION,
+            &kingpin::fmu::documentation(),
             &out,
         )
         .expect("package the FMU");
