@@ -72,10 +72,26 @@ pub fn study_text(path: Option<&Path>) -> Result<(String, String)> {
     })
 }
 
+/// The FMU a study runs when it names none: the one `scripts/build-fmu` writes.
+pub const DEFAULT_FMU: &str = "target/fmu/kingpin.fmu";
+
+/// The study file at `path` (None: the default study), parsed, with its text and how to name it;
+/// a study that names no FMU runs [`DEFAULT_FMU`].
+pub fn read_study(path: Option<&Path>) -> Result<(Study, String, String)> {
+    let (text, origin) = study_text(path)?;
+    let mut study = Study::parse(&text, &origin)?;
+    study.fmu.get_or_insert_with(|| DEFAULT_FMU.to_string());
+    Ok((study, text, origin))
+}
+
+/// The FMU of a study read by [`read_study`].
+pub fn study_fmu(study: &Study) -> &str {
+    study.fmu.as_deref().unwrap_or(DEFAULT_FMU)
+}
+
 /// The study of `args` with the command line's overrides applied.
 pub fn load_study(args: &Args) -> Result<(Study, String, String)> {
-    let (text, origin) = study_text(args.study.as_deref())?;
-    let mut study = Study::parse(&text, &origin)?;
+    let (mut study, text, origin) = read_study(args.study.as_deref())?;
     match args.budget.as_deref() {
         None => {}
         Some("paper") => {
@@ -233,14 +249,14 @@ impl Progress for Bar {
 /// Run a study file (or the default study) with its FMU runs on `dispatch` (None: threads here).
 fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
     let (study, text, origin) = load_study(args)?;
-    let fmu_path = Path::new(&study.fmu);
+    let fmu_path = Path::new(study_fmu(&study));
     if !fmu_path.exists() {
         bail!(
             "fmu: {} does not exist (build it with scripts/build-fmu, or set fmu in the study)",
-            study.fmu
+            fmu_path.display()
         );
     }
-    let fmu = Fmu::load(fmu_path).with_context(|| format!("cannot load {}", study.fmu))?;
+    let fmu = Fmu::load(fmu_path).with_context(|| format!("cannot load {}", fmu_path.display()))?;
     let threads = args
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use anyhow::{Result, anyhow, bail};
 use optimise::mpi::{self, Communicator, Farmed, Master, Setup};
 
-use crate::optimise::{Args, load_study, parse_benchmark, run_benchmark, run_here};
+use crate::optimise::{Args, load_study, parse_benchmark, run_benchmark, run_here, study_fmu};
 
 /// Rank 0: what to broadcast for `args`, with the FMU's bytes.
 fn setup(args: &Args) -> Result<(Setup, Vec<u8>)> {
@@ -16,10 +16,10 @@ fn setup(args: &Args) -> Result<(Setup, Vec<u8>)> {
         return Ok((Setup::Benchmark(name.to_string()), Vec::new()));
     }
     let (study, text, origin) = load_study(args)?;
-    let fmu = std::fs::read(&study.fmu).map_err(|e| {
+    let path = study_fmu(&study);
+    let fmu = std::fs::read(path).map_err(|e| {
         anyhow!(
-            "fmu: cannot read {} ({e}); build it with scripts/build-fmu, or set fmu in the study",
-            study.fmu
+            "fmu: cannot read {path} ({e}); build it with scripts/build-fmu, or set fmu in the study"
         )
     })?;
     Ok((Setup::Study { text, origin }, fmu))

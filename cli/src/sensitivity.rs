@@ -8,7 +8,7 @@ use anyhow::{Context, Result, anyhow};
 use fmi::import::Fmu;
 use optimise::study::{CompiledStudy, FmuStudy};
 
-use crate::optimise::study_text;
+use crate::optimise::{read_study, study_fmu};
 
 /// Arguments of `kingpin sensitivity`.
 #[derive(clap::Args)]
@@ -28,14 +28,10 @@ pub struct Args {
 
 /// The command.
 pub fn run(args: &Args) -> Result<()> {
-    let (text, origin) = study_text(args.study.as_deref())?;
-    let study = optimise::study::Study::parse(&text, &origin)?;
-    let fmu = Fmu::load(std::path::Path::new(&study.fmu)).with_context(|| {
-        format!(
-            "cannot load {} (build it with scripts/build-fmu)",
-            study.fmu
-        )
-    })?;
+    let (study, _, origin) = read_study(args.study.as_deref())?;
+    let path = study_fmu(&study);
+    let fmu = Fmu::load(std::path::Path::new(path))
+        .with_context(|| format!("cannot load {path} (build it with scripts/build-fmu)"))?;
     let threads = args
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))

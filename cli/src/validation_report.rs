@@ -353,7 +353,7 @@ fn road(dir: &Path) -> Result<Section> {
 }
 
 fn settle(p: &VehicleParams, u: f64, steer: f64) -> Result<(SVector<f64, STATES>, Aux)> {
-    let s = p.statics().map_err(anyhow::Error::msg)?;
+    let s = p.statics()?;
     let inputs = |_: f64| Inputs {
         speed: u,
         road: [0.0; 4],
@@ -384,7 +384,7 @@ fn handling(dir: &Path) -> Result<Section> {
     let (l, a) = (p.wheelbase, p.cg_to_front);
     let k = p.mass * (l - a) / (l * 2.0 * p.tyre_front.cornering_stiffness)
         - p.mass * a / (l * 2.0 * p.tyre_rear.cornering_stiffness);
-    let s = p.statics().map_err(anyhow::Error::msg)?;
+    let s = p.statics()?;
     let msh = s.sprung_mass * p.roll_arm;
     let roll_oracle = msh / (p.roll_stiffness_with_tyres() - msh * G);
     let (mut model, mut worst_gain, mut worst_roll) = (Vec::new(), 0.0f64, 0.0f64);

@@ -7,6 +7,8 @@
 
 use serde::Serialize;
 
+use crate::MetricError;
+
 /// Gradients from a quasi-steady circular run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Gradients {
@@ -45,17 +47,16 @@ pub fn gradients(
     speed: &[f64],
     ratio: f64,
     wheelbase: f64,
-) -> Result<Gradients, String> {
+) -> Result<Gradients, MetricError> {
     let keep: Vec<usize> = (0..ay.len())
         .filter(|&i| ay[i].abs() >= band[0] && ay[i].abs() <= band[1])
         .collect();
     if keep.len() < 10 {
-        return Err(format!(
-            "only {} samples with |a_y| in [{}, {}] m/s²: run longer or widen the band",
-            keep.len(),
-            band[0],
-            band[1]
-        ));
+        return Err(MetricError::TooFewSamples {
+            count: keep.len(),
+            low: band[0],
+            high: band[1],
+        });
     }
     let pick = |v: &[f64]| keep.iter().map(|&i| v[i]).collect::<Vec<f64>>();
     let a = pick(ay);

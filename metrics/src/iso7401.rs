@@ -8,6 +8,8 @@
 
 use serde::Serialize;
 
+use crate::MetricError;
+
 /// Linear interpolation of the time where `x` first reaches `level` going from below (in the sense of
 /// `sign`) at or after index `from`.
 fn first_crossing(t: &[f64], x: &[f64], level: f64, from: usize, sign: f64) -> Option<f64> {
@@ -103,14 +105,17 @@ pub fn step(
     yaw_rate: &[f64],
     lateral_acceleration: &[f64],
     sideslip: &[f64],
-) -> Result<StepMetrics, String> {
-    let last = *steering.last().ok_or("no samples")?;
+) -> Result<StepMetrics, MetricError> {
+    let last = *steering.last().ok_or(MetricError::NoSamples)?;
     if last == 0.0 {
-        return Err("the steering-wheel angle ends at zero: not a step".into());
+        return Err(MetricError::NotThisTest(
+            "the steering-wheel angle ends at zero: not a step".into(),
+        ));
     }
     let sign = last.signum();
-    let t0 = first_crossing(t, steering, 0.5 * last, 1, sign)
-        .ok_or("the steering never reaches 50 % of its final value")?;
+    let t0 = first_crossing(t, steering, 0.5 * last, 1, sign).ok_or_else(|| {
+        MetricError::NotThisTest("the steering never reaches 50 % of its final value".into())
+    })?;
     let yaw = response(t, yaw_rate, t0);
     let ay = response(t, lateral_acceleration, t0);
     let beta = tail_mean(t, sideslip, 1.0);
@@ -149,9 +154,9 @@ pub fn sine(
     steering: &[f64],
     yaw_rate: &[f64],
     lateral_acceleration: &[f64],
-) -> Result<SineMetrics, String> {
+) -> Result<SineMetrics, MetricError> {
     if t.is_empty() {
-        return Err("no samples".into());
+        return Err(MetricError::NoSamples);
     }
     let (s, r, a) = (
         argmax(steering),
@@ -159,7 +164,9 @@ pub fn sine(
         argmax(lateral_acceleration),
     );
     if steering[s] <= 0.0 {
-        return Err("the steering-wheel angle never goes positive".into());
+        return Err(MetricError::NotThisTest(
+            "the steering-wheel angle never goes positive".into(),
+        ));
     }
     Ok(SineMetrics {
         yaw_rate_lag: t[r] - t[s],

@@ -10,8 +10,11 @@
 //! - [`analysis`]: Welch PSD and zero-crossing frequency estimates.
 
 pub mod analysis;
+mod error;
 pub mod iso3888;
 pub mod iso4138;
 pub mod iso7401;
 pub mod returnability;
 pub mod ride;
+
+pub use error::MetricError;

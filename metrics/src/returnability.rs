@@ -3,6 +3,8 @@
 
 use serde::Serialize;
 
+use crate::MetricError;
+
 /// Release metrics.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Returnability {
@@ -17,10 +19,12 @@ pub struct Returnability {
 }
 
 /// Metrics of a release at `release` s from the steering-wheel angle history.
-pub fn release(t: &[f64], angle: &[f64], release: f64) -> Result<Returnability, String> {
+pub fn release(t: &[f64], angle: &[f64], release: f64) -> Result<Returnability, MetricError> {
     let i = t.partition_point(|&ti| ti < release);
-    let released = *angle.get(i).ok_or("the run ends before the release")?;
-    let residual = *angle.last().ok_or("no samples")?;
+    let released = *angle
+        .get(i)
+        .ok_or_else(|| MetricError::NotThisTest("the run ends before the release".into()))?;
+    let residual = *angle.last().ok_or(MetricError::NoSamples)?;
     let back = (i..angle.len())
         .find(|&j| angle[j].abs() <= 0.1 * released.abs())
         .map_or(f64::NAN, |j| t[j] - release);

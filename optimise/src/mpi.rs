@@ -594,7 +594,10 @@ pub fn serve(world: &SimpleCommunicator, threads: usize) -> Result<(), Error> {
             let study = Study::parse(&text, &origin).map_err(|e| e.to_string())?;
             let fmu =
                 fmi::import::Fmu::from_bytes(&fmu_bytes, &format!("kingpin-rank{}", world.rank()))
-                    .map_err(|e| format!("cannot load the FMU {} here: {e}", study.fmu))?;
+                    .map_err(|e| {
+                        let name = study.fmu.as_deref().unwrap_or("of the study");
+                        format!("cannot load the FMU {name} here: {e}")
+                    })?;
             let compiled = CompiledStudy::new(&study, fmu.model_description())
                 .map_err(|e| format!("{origin}: {e}"))?;
             let problem = FmuStudy::new(compiled, &fmu, threads).map_err(|e| e.to_string())?;

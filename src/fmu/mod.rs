@@ -10,6 +10,7 @@ use fmi::variables::{DefaultExperiment, ModelInfo, Unit};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+use crate::model::ParameterError;
 use crate::model::linear_handling::G;
 use crate::model::manoeuvres::{DriverView, Manoeuvre};
 use crate::model::road::{RoadProfile, class_psd};
@@ -219,7 +220,7 @@ fn read_settings(s: &Store) -> Settings {
 
 impl KingpinFmu {
     /// Re-read parameters when any changed (tunable ones take effect at the next communication point).
-    fn refresh(&mut self, store: &mut Store) -> Result<(), String> {
+    fn refresh(&mut self, store: &mut Store) -> Result<(), ParameterError> {
         if store.parameters_changed || self.params.is_none() {
             let params = match self.params.take() {
                 // Only tunable parameters can change after initialization: the rest stay
@@ -434,7 +435,7 @@ impl Model for KingpinFmu {
         store.parameters_changed = true;
         self.params = None;
         self.settings = None;
-        self.refresh(store)?;
+        self.refresh(store).map_err(|e| e.to_string())?;
         let settings = read_settings(store);
         self.settings = Some(settings);
         self.x = vec![0.0; STATES];
@@ -462,7 +463,8 @@ impl Model for KingpinFmu {
     }
 
     fn step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), StepFailure> {
-        self.refresh(store).map_err(StepFailure::Error)?;
+        self.refresh(store)
+            .map_err(|e| StepFailure::Error(e.to_string()))?;
         let (Some(p), Some(s), Some(settings)) = (&self.params, &self.statics, self.settings)
         else {
             return Err(StepFailure::Error("the model was not initialized".into()));

@@ -21,6 +21,7 @@
 //! dimensionally wrong; the roll stiffness used here is the physical one, ½ t² k per axle for wheel
 //! rate k per wheel, plus the anti-roll bars; roll damping likewise ½ t² c per axle.
 
+use crate::model::ParameterError;
 use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -136,7 +137,11 @@ impl LinearParams {
     }
 
     /// Physical consistency: every problem names the parameter.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ParameterError> {
+        self.consistency().map_err(ParameterError)
+    }
+
+    fn consistency(&self) -> Result<(), String> {
         if self.cg_to_front >= self.wheelbase {
             return Err(format!(
                 "vehicle.cg_to_front_axle ({} m) must be shorter than vehicle.wheelbase ({} m)",

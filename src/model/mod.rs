@@ -11,3 +11,8 @@ pub mod road;
 pub mod steering;
 pub mod tyre;
 pub mod vehicle;
+
+/// A parameter set the model cannot run with; the message names the parameters and their values.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct ParameterError(pub String);

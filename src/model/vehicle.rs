@@ -31,6 +31,7 @@
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
+use crate::model::ParameterError;
 use crate::model::kingpin::{KingpinAxis, SteerGeometry};
 use crate::model::linear_handling::G;
 use crate::model::macpherson::{CornerDynamics, CornerKinematics, Linkage, MacphersonGeometry};
@@ -246,7 +247,11 @@ impl SteerState {
 
 impl VehicleParams {
     /// Static loads, preloads and positions; errors name the offending parameter.
-    pub fn statics(&self) -> Result<Statics, String> {
+    pub fn statics(&self) -> Result<Statics, ParameterError> {
+        self.checked_statics().map_err(ParameterError)
+    }
+
+    fn checked_statics(&self) -> Result<Statics, String> {
         let l = self.wheelbase;
         if self.cg_to_front <= 0.0 || self.cg_to_front >= l {
             return Err(format!(

@@ -56,9 +56,14 @@ impl Reducer {
     }
 
     /// Reduce `y(t)`; `reference` is the input signal a step-response reducer times from.
-    pub fn apply(self, t: &[f64], y: &[f64], reference: Option<&[f64]>) -> Result<f64, String> {
+    pub fn apply(
+        self,
+        t: &[f64],
+        y: &[f64],
+        reference: Option<&[f64]>,
+    ) -> Result<f64, ReduceError> {
         if y.is_empty() {
-            return Err("no samples".into());
+            return Err(ReduceError::NoSamples);
         }
         let n = y.len() as f64;
         Ok(match self {
@@ -74,10 +79,8 @@ impl Reducer {
                 .map(|(tt, yy)| 0.5 * (yy[0] + yy[1]) * (tt[1] - tt[0]))
                 .sum(),
             Reducer::ResponseTime | Reducer::PeakTime | Reducer::Overshoot => {
-                let reference =
-                    reference.ok_or(format!("{self} needs the reference input signal"))?;
-                let t0 = metrics::iso7401::t0(t, reference)
-                    .ok_or("the reference signal is not a step")?;
+                let reference = reference.ok_or(ReduceError::NoReference(self))?;
+                let t0 = metrics::iso7401::t0(t, reference).ok_or(ReduceError::NotAStep)?;
                 let r = metrics::iso7401::response(t, y, t0);
                 match self {
                     Reducer::ResponseTime => r.response_time,
@@ -87,6 +90,20 @@ impl Reducer {
             }
         })
     }
+}
+
+/// Why a run's history cannot be reduced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum ReduceError {
+    /// The run recorded nothing.
+    #[error("no samples")]
+    NoSamples,
+    /// A step-response reducer without its reference signal.
+    #[error("{0} needs the reference input signal")]
+    NoReference(Reducer),
+    /// The reference signal has no step to time from.
+    #[error("the reference signal is not a step")]
+    NotAStep,
 }
 
 impl std::fmt::Display for Reducer {

@@ -58,9 +58,8 @@ use crate::sampling::Method;
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Study {
-    /// The FMU (relative to the working directory).
-    #[serde(default = "default_fmu")]
-    pub fmu: String,
+    /// The FMU (relative to the working directory); a front end may supply a default.
+    pub fmu: Option<String>,
     /// Seed of every random choice.
     #[serde(default)]
     pub seed: u64,
@@ -82,10 +81,6 @@ pub struct Study {
     /// Constraints.
     #[serde(default)]
     pub constraint: Vec<Constraint>,
-}
-
-fn default_fmu() -> String {
-    "target/fmu/kingpin.fmu".into()
 }
 
 /// `[nsga2]`.

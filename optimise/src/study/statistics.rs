@@ -3,6 +3,8 @@
 
 use std::collections::BTreeMap;
 
+use super::StudyError;
+
 /// A statistic as written in a study.
 #[derive(Debug, Clone, serde::Deserialize)]
 #[serde(untagged)]
@@ -32,16 +34,16 @@ pub enum Statistic {
 }
 
 impl TryFrom<StatisticSpec> for Statistic {
-    type Error = String;
+    type Error = StudyError;
 
-    fn try_from(spec: StatisticSpec) -> Result<Statistic, String> {
+    fn try_from(spec: StatisticSpec) -> Result<Statistic, StudyError> {
         Statistic::parse(&spec, "statistic")
     }
 }
 
 impl Statistic {
     /// From the study's spelling; `field` names it in errors.
-    pub fn parse(spec: &StatisticSpec, field: &str) -> Result<Statistic, String> {
+    pub fn parse(spec: &StatisticSpec, field: &str) -> Result<Statistic, StudyError> {
         match spec {
             StatisticSpec::Name(name) => {
                 let n = name.replace(' ', "");
@@ -54,9 +56,9 @@ impl Statistic {
                         } else if let Some(r) = n.strip_prefix("mean-") {
                             (-1.0, r)
                         } else {
-                            return Err(format!(
+                            return Err(StudyError::new(format!(
                                 "{field}: \"{name}\" is not mean, std, mean+kstd or mean-kstd"
-                            ));
+                            )));
                         };
                         let k: f64 = rest
                             .strip_suffix("std")
@@ -67,7 +69,9 @@ impl Statistic {
                                     k.parse().ok()
                                 }
                             })
-                            .ok_or_else(|| format!("{field}: \"{name}\" is not mean±kstd"))?;
+                            .ok_or_else(|| {
+                                StudyError::new(format!("{field}: \"{name}\" is not mean±kstd"))
+                            })?;
                         Ok(Statistic::MeanPlusK(sign * k))
                     }
                 }
@@ -82,9 +86,9 @@ impl Statistic {
                 Some((k, v)) if t.len() == 1 && k == "probability_below" => {
                     Ok(Statistic::ProbabilityBelow(*v))
                 }
-                _ => Err(format!(
+                _ => Err(StudyError::new(format!(
                     "{field}: give one of {{ quantile = q }}, {{ probability_above = x }}, {{ probability_below = x }}"
-                )),
+                ))),
             },
         }
     }
@@ -133,7 +137,7 @@ mod tests {
                 &StatisticSpec::Name("median".into()),
                 "objective[0].statistic"
             )
-            .is_err_and(|e| e.contains("objective[0].statistic"))
+            .is_err_and(|e| e.0.contains("objective[0].statistic"))
         );
     }
 }
