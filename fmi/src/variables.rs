@@ -52,6 +52,20 @@ pub enum Initial {
     Calculated,
 }
 
+impl Initial {
+    /// The `initial` a Real variable of `causality` takes by default: `exact` for parameters,
+    /// `calculated` for outputs and calculated parameters, none where the standard forbids it
+    /// (inputs, independent) or leaves it open (locals). FMI 2.0 §2.2.7, the table of allowed
+    /// combinations.
+    pub fn default_for(causality: Causality) -> Option<Initial> {
+        match causality {
+            Causality::Parameter => Some(Initial::Exact),
+            Causality::Output | Causality::CalculatedParameter => Some(Initial::Calculated),
+            Causality::Input | Causality::Independent | Causality::Local => None,
+        }
+    }
+}
+
 /// The four value-reference spaces of FMI 2.0 (Enumerations share the Integer space and API).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum BaseType {

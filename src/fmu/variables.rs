@@ -67,11 +67,7 @@ fn real(
         Start::Value(v) => (Some(v), desc.to_string()),
         Start::Preset(p) => (Some(p.value), format!("{desc} [{}]", p.source.label())),
     };
-    let initial = match causality {
-        Causality::Parameter => Some(Initial::Exact),
-        Causality::Output | Causality::CalculatedParameter => Some(Initial::Calculated),
-        _ => None,
-    };
+    let initial = Initial::default_for(causality);
     let opt = |s: &str| (!s.is_empty()).then(|| s.to_string());
     Variable {
         name: name.to_string(),

@@ -117,28 +117,10 @@ pub fn run(inst: &mut Instance, vrs: &[u32], t0: f64, h: f64, n: usize) -> Vec<V
     rows
 }
 
-/// Run the test `name` of this test binary alone in a child process with `env` set, and return what
-/// it printed; panics (failing the caller) if the child failed or crashed. Crashes then fail a test
-/// instead of killing the runner, and per-process measurements (RSS) see only that test.
-pub fn run_in_child(name: &str, env: &str) -> String {
-    let exe = std::env::current_exe().expect("exe");
-    let out = std::process::Command::new(exe)
-        .args(["--exact", name, "--nocapture", "--test-threads=1"])
-        .env(env, "1")
-        .output()
-        .expect("spawn child");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(
-        out.status.success(),
-        "{name} failed or crashed ({:?}):\n{text}",
-        out.status
-    );
-    text
-}
+#[path = "../../fmi/tests/common/child.rs"]
+mod child;
+#[allow(unused_imports)]
+pub use child::run_in_child;
 
 /// The generation in the `kingpin optimise` checkpoint in `out` (0 before the first is written).
 pub fn checkpoint_generation(out: &Path) -> u64 {

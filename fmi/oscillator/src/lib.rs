@@ -55,11 +55,7 @@ fn real(
     unit: &str,
     description: &str,
 ) -> Variable {
-    let initial = match causality {
-        Causality::Parameter => Some(Initial::Exact),
-        Causality::Output => Some(Initial::Calculated),
-        _ => None,
-    };
+    let initial = Initial::default_for(causality);
     Variable {
         name: name.into(),
         vr: vr as u32,

@@ -1,5 +1,5 @@
 //! Helpers of the `fmi` tests: the oscillator test FMU, a started instance, and running one test in
-//! a child process (so that a crash fails the test instead of killing the runner).
+//! a child process ([`child`]).
 #![allow(dead_code, clippy::expect_used)]
 
 use fmi::import::{Fmu, Instance};
@@ -24,24 +24,6 @@ pub fn start(fmu: &Fmu, name: &str, reals: &[(&str, f64)], excitation: i32) -> I
     inst
 }
 
-/// Run the test `name` of this test binary alone in a child process with `env` set, and return what
-/// it printed; panics (failing the caller) if the child failed or crashed.
-pub fn run_in_child(name: &str, env: &str) -> String {
-    let exe = std::env::current_exe().expect("exe");
-    let out = std::process::Command::new(exe)
-        .args(["--exact", name, "--nocapture", "--test-threads=1"])
-        .env(env, "1")
-        .output()
-        .expect("spawn child");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(
-        out.status.success(),
-        "{name} failed or crashed ({:?}):\n{text}",
-        out.status
-    );
-    text
-}
+mod child;
+#[allow(unused_imports)]
+pub use child::run_in_child;
