@@ -60,7 +60,7 @@ pub fn run(args: &Args) -> Result<()> {
             eprintln!("kingpin: error: {e}");
             std::process::exit(2);
         }
-        Err(e) => return Err(anyhow!(e)),
+        Err(e) => return Err(e.into()),
     };
     let result = match &setup {
         Setup::Benchmark(name) => {

@@ -241,14 +241,16 @@ fn host() -> String {
 }
 
 impl Master {
-    /// Collect every worker's hello; if one cannot serve, stop them all and say which and why.
-    /// Greet the workers (after [`broadcast`]); on any failure they are stopped.
-    pub fn connect(world: &SimpleCommunicator, batch: Option<usize>) -> Result<Master, String> {
-        Master::greet(world, batch).inspect_err(|_| {
-            if crate::interrupt::received().is_none() {
-                stop_workers(world);
-            }
-        })
+    /// Greet the workers (after [`broadcast`]): collect every worker's hello; if one cannot serve,
+    /// stop them all and say which and why.
+    pub fn connect(world: &SimpleCommunicator, batch: Option<usize>) -> Result<Master, Error> {
+        Master::greet(world, batch)
+            .inspect_err(|_| {
+                if crate::interrupt::received().is_none() {
+                    stop_workers(world);
+                }
+            })
+            .map_err(Error::Execution)
     }
 
     fn greet(world: &SimpleCommunicator, batch: Option<usize>) -> Result<Master, String> {
