@@ -90,6 +90,11 @@ fn suggest(s: &[String]) -> String {
     }
 }
 
+/// At most this many entries in an FMU archive.
+pub const MAX_ENTRIES: usize = 10_000;
+/// At most this many bytes unpacked from an FMU archive (kingpin's own unpacks to about 12 MiB).
+pub const MAX_UNPACKED_BYTES: u64 = 512 << 20;
+
 /// A directory removed when dropped.
 struct TempDir(PathBuf);
 
@@ -104,8 +109,10 @@ impl TempDir {
             std::process::id(),
             COUNTER.fetch_add(1, Ordering::Relaxed)
         ));
-        std::fs::create_dir_all(&dir)
-            .map_err(|e| ImportError::Io(format!("{}: {e}", dir.display())))?;
+        // Only the directory itself is created: a missing TMPDIR is an error, not made with its parents.
+        std::fs::create_dir(&dir).map_err(|e| {
+            ImportError::Io(format!("cannot unpack the FMU into {}: {e}", dir.display()))
+        })?;
         Ok(TempDir(dir))
     }
 }
@@ -156,10 +163,58 @@ impl Fmu {
             reason,
         };
         let mut zip = zip::ZipArchive::new(reader).map_err(|e| archive_err(e.to_string()))?;
+        if zip.len() > MAX_ENTRIES {
+            return Err(archive_err(format!(
+                "{} entries; an FMU may have at most {MAX_ENTRIES}",
+                zip.len()
+            )));
+        }
         let temp = TempDir::new(stem)?;
-        // `extract` refuses entries that would escape the directory.
-        zip.extract(&temp.0)
-            .map_err(|e| archive_err(e.to_string()))?;
+        let mut unpacked: u64 = 0;
+        for i in 0..zip.len() {
+            let mut entry = zip.by_index(i).map_err(|e| archive_err(e.to_string()))?;
+            let name = String::from_utf8_lossy(entry.name_raw()).into_owned();
+            // Only plain relative paths: no absolute paths, no `..`, no symlinks (an entry could
+            // otherwise write, or point, outside the directory).
+            let plain = !name.starts_with('/')
+                && !name.contains('\\')
+                && !name
+                    .split('/')
+                    .any(|part| part == ".." || part.contains(':'));
+            let Some(relative) = entry.enclosed_name().filter(|_| plain) else {
+                return Err(archive_err(format!(
+                    "entry \"{name}\" is an absolute path or leaves the archive with `..`"
+                )));
+            };
+            if entry.is_symlink() {
+                return Err(archive_err(format!(
+                    "entry \"{name}\" is a symbolic link; an FMU holds regular files only"
+                )));
+            }
+            let path = temp.0.join(&relative);
+            if entry.is_dir() {
+                std::fs::create_dir_all(&path)
+                    .map_err(|e| ImportError::Io(format!("{}: {e}", path.display())))?;
+                continue;
+            }
+            if let Some(dir) = path.parent() {
+                std::fs::create_dir_all(dir)
+                    .map_err(|e| ImportError::Io(format!("{}: {e}", dir.display())))?;
+            }
+            let mut file = std::fs::File::create(&path)
+                .map_err(|e| ImportError::Io(format!("{}: {e}", path.display())))?;
+            // Count what is really written, not what the header declares.
+            let room = MAX_UNPACKED_BYTES - unpacked;
+            let copied = std::io::copy(&mut std::io::Read::take(&mut entry, room + 1), &mut file)
+                .map_err(|e| archive_err(format!("entry \"{name}\": {e}")))?;
+            unpacked += copied;
+            if copied > room {
+                return Err(archive_err(format!(
+                    "it unpacks to more than {} MiB; an FMU may unpack to at most that",
+                    MAX_UNPACKED_BYTES >> 20
+                )));
+            }
+        }
         let root = temp.0.clone();
         Fmu::from_dir(root, Some(temp))
     }
@@ -176,11 +231,24 @@ impl Fmu {
                     .into(),
             ));
         };
+        // The identifier names the binary and prefixes C function names: a C identifier, so it can
+        // never be a path (FMI 2.0 §2.2.1).
+        let id = &cs.model_identifier;
+        let c_identifier = id
+            .chars()
+            .next()
+            .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+            && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        if !c_identifier {
+            return Err(ImportError::ModelDescription(format!(
+                "modelIdentifier \"{id}\" is not a C identifier (letters, digits and _, not starting with a digit)"
+            )));
+        }
         let so = root
             .join("binaries")
             .join("linux64")
-            .join(format!("{}.so", cs.model_identifier));
-        if !so.is_file() {
+            .join(format!("{id}.so"));
+        if !std::fs::symlink_metadata(&so).is_ok_and(|m| m.file_type().is_file()) {
             return Err(ImportError::Load(format!(
                 "{}: no such file (is there a linux64 binary?)",
                 so.display()
