@@ -306,3 +306,125 @@ fn bad_execution_options_are_refused_with_exit_code_2() {
         assert!(log.contains("--features mpi"), "{log}");
     }
 }
+
+/// Every output file of a run folder, by name, with its bytes.
+fn outputs(out: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(out)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_file())
+        .map(|p| {
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read(&p).unwrap())
+        })
+        .collect();
+    files.sort();
+    files
+}
+
+/// Re-seal an edited checkpoint state with a correct checksum (as other code might), so that the
+/// content checks rather than the checksum must refuse it.
+fn reseal(mut v: serde_json::Value) -> Vec<u8> {
+    let state = serde_json::to_vec(&v["state"]).unwrap();
+    v["checksum"] = format!("{:016x}", fmi::guid::checksum(&state)).into();
+    serde_json::to_vec(&v).unwrap()
+}
+
+#[test]
+fn damaged_or_foreign_checkpoints_are_refused_and_leave_every_output_untouched() {
+    let text = study(SMALL);
+    let (code, log, out) = run("damage", &text, &["--threads", "1"]);
+    assert_eq!(code, Some(0), "{log}");
+    let good = std::fs::read(out.join("checkpoint.json")).unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&good).unwrap();
+    let text_of = |b: &[u8]| String::from_utf8(b.to_vec()).unwrap();
+    // A checkpoint of another study (another seed) in the same folder.
+    let (code, log, other) = run("damage-other", &text.replace("seed = 7", "seed = 8"), &[]);
+    assert_eq!(code, Some(0), "{log}");
+    let foreign = std::fs::read(other.join("checkpoint.json")).unwrap();
+    let mut dropped = v.clone();
+    dropped["state"]["algorithm"]["population"]
+        .as_array_mut()
+        .unwrap()
+        .pop();
+    let mut generation = v.clone();
+    generation["state"]["algorithm"]["generation"] = 9_223_372_036_854_775_808u64.into();
+    let mut copied = v.clone();
+    let first = copied["state"]["algorithm"]["population"][0]["x"].clone();
+    copied["state"]["algorithm"]["population"][1]["x"] = first;
+    let mut outside = v.clone();
+    outside["state"]["algorithm"]["population"][0]["x"][0] = 4_700_000_000_000_000_000u64.into();
+    let digit = {
+        let s = text_of(&good);
+        let at = s.find("\"history\":[").unwrap() + 11;
+        let d = s.as_bytes()[at];
+        let swapped = if d == b'1' { '2' } else { '1' };
+        format!("{}{swapped}{}", &s[..at], &s[at + 1..]).into_bytes()
+    };
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        ("one digit changed", digit, "does not match its checksum"),
+        (
+            "a member dropped",
+            serde_json::to_vec(&dropped).unwrap(),
+            "does not match its checksum",
+        ),
+        (
+            "generation 2^63",
+            serde_json::to_vec(&generation).unwrap(),
+            "does not match its checksum",
+        ),
+        (
+            "a member's x copied",
+            serde_json::to_vec(&copied).unwrap(),
+            "does not match its checksum",
+        ),
+        (
+            "truncated",
+            good[..good.len() / 2].to_vec(),
+            "is not a kingpin checkpoint",
+        ),
+        ("another study's", foreign, "belongs to another study"),
+        (
+            "resealed without a member",
+            reseal(dropped),
+            "7 population members, the run has 8",
+        ),
+        (
+            "resealed with generation 2^63",
+            reseal(generation),
+            "is not within 1 … 3",
+        ),
+        (
+            "resealed outside the bounds",
+            reseal(outside),
+            "outside the design bounds",
+        ),
+        (
+            "not JSON",
+            b"\x00\xffgarbage".to_vec(),
+            "is not a kingpin checkpoint",
+        ),
+    ];
+    let before = outputs(&out);
+    for (what, bytes, needle) in cases {
+        std::fs::write(out.join("checkpoint.json"), &bytes).unwrap();
+        let resumed = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .arg("optimise")
+            .arg(out.parent().unwrap().join("study.toml"))
+            .arg("--out")
+            .arg(&out)
+            .arg("--resume")
+            .output()
+            .expect("resume");
+        let err = String::from_utf8_lossy(&resumed.stderr);
+        assert_eq!(resumed.status.code(), Some(2), "{what}: {err}");
+        assert!(err.contains(needle), "{what}: {needle:?} not in {err}");
+        assert!(err.contains("nothing was changed"), "{what}: {err}");
+        let mut after = outputs(&out);
+        after.retain(|(n, _)| n != "checkpoint.json");
+        let mut expected = before.clone();
+        expected.retain(|(n, _)| n != "checkpoint.json");
+        assert!(after == expected, "{what}: an output changed");
+        assert!(!out.join("checkpoint.json.tmp").exists());
+    }
+}

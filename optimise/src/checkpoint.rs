@@ -49,6 +49,11 @@ impl SavedIndividual {
         }
     }
 
+    /// The design variables as saved.
+    pub fn design(&self) -> Vec<f64> {
+        floats(&self.x)
+    }
+
     /// The member as it was saved.
     pub fn into_individual(self) -> Individual {
         Individual {
@@ -133,24 +138,65 @@ pub fn load_evaluations(saved: &[SavedEvaluation]) -> Vec<Evaluated> {
         .collect()
 }
 
-/// Write `state` to `path` atomically (a temporary file renamed over it).
+/// The file around a state: a format tag, the checksum of the state's JSON, and the state. Any
+/// changed byte of the state changes its checksum, so a damaged checkpoint is refused, never trusted.
+#[derive(Serialize, Deserialize)]
+struct Sealed<T> {
+    format: String,
+    checksum: String,
+    state: T,
+}
+
+/// The checkpoint format this build writes and reads.
+pub const FORMAT: &str = "kingpin-checkpoint-1";
+
+/// The checksum of a state: over its JSON with object keys sorted (`serde_json::Value`'s order), so
+/// that anyone who parses the file can recompute it.
+fn sum(state: &impl Serialize) -> Result<String, Error> {
+    let canonical = serde_json::to_vec(&serde_json::to_value(state)?)?;
+    Ok(format!("{:016x}", fmi::guid::checksum(&canonical)))
+}
+
+/// Write `state` to `path` atomically (a temporary file renamed over it; removed again if the
+/// write fails, so no partial file is left behind).
 pub fn write<T: Serialize>(path: &Path, state: &T) -> Result<(), Error> {
-    let bytes = serde_json::to_vec(state)?;
+    let sealed = Sealed {
+        format: FORMAT.to_string(),
+        checksum: sum(state)?,
+        state,
+    };
+    let bytes = serde_json::to_vec(&sealed)?;
     let tmp = path.with_extension("json.tmp");
-    std::fs::write(&tmp, bytes).map_err(Error::io(&tmp))?;
+    if let Err(e) = std::fs::write(&tmp, bytes) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(Error::io(&tmp)(e));
+    }
     std::fs::rename(&tmp, path).map_err(Error::io(path))?;
     Ok(())
 }
 
-/// Read a state written by [`write()`].
-pub fn read<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, Error> {
-    let bytes = std::fs::read(path).map_err(|e| {
-        Error::Checkpoint(format!("--resume: no checkpoint {} ({e})", path.display()))
-    })?;
-    serde_json::from_slice(&bytes).map_err(|e| {
+/// Read a state written by [`write()`], refusing a file of another format or whose state does not
+/// match its checksum.
+pub fn read<T: Serialize + for<'de> Deserialize<'de>>(path: &Path) -> Result<T, Error> {
+    let refuse = |why: String| {
         Error::Checkpoint(format!(
-            "{}: not a kingpin checkpoint ({e})",
+            "--resume: {} {why}; nothing was changed",
             path.display()
         ))
-    })
+    };
+    let bytes = std::fs::read(path).map_err(|e| refuse(format!("cannot be read ({e})")))?;
+    let sealed: Sealed<T> = serde_json::from_slice(&bytes)
+        .map_err(|e| refuse(format!("is not a kingpin checkpoint ({e})")))?;
+    if sealed.format != FORMAT {
+        return Err(refuse(format!(
+            "has format \"{}\"; this kingpin reads \"{FORMAT}\"",
+            sealed.format
+        )));
+    }
+    if sum(&sealed.state)? != sealed.checksum {
+        return Err(refuse(
+            "is damaged: its content does not match its checksum".to_string(),
+        ));
+    }
+    Ok(sealed.state)
 }

@@ -127,7 +127,7 @@ pub fn checkpoint_generation(out: &Path) -> u64 {
     std::fs::read(out.join("checkpoint.json"))
         .ok()
         .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
-        .and_then(|v| v["algorithm"]["generation"].as_u64())
+        .and_then(|v| v["state"]["algorithm"]["generation"].as_u64())
         .unwrap_or(0)
 }
 

@@ -60,15 +60,61 @@ pub fn checkpoint_path(out: &Path) -> PathBuf {
     out.join("checkpoint.json")
 }
 
-fn fingerprint(text: &str, study: &Study, settings: &Settings) -> u64 {
+/// What a checkpoint is bound to: the study text, the settings in force, the seed, this library's
+/// version and the FMU's GUID.
+fn fingerprint(text: &str, study: &Study, settings: &Settings, guid: &str) -> u64 {
     fmi::guid::fnv1a64(
         0xcbf2_9ce4_8422_2325,
         format!(
-            "{text}|{}|{:?}|{}|{}",
-            study.seed, settings, study.sampling.samples, study.sampling.validation_samples
+            "{text}|{}|{:?}|{}|{}|{}|{guid}",
+            study.seed,
+            settings,
+            study.sampling.samples,
+            study.sampling.validation_samples,
+            env!("CARGO_PKG_VERSION")
         )
         .as_bytes(),
     )
+}
+
+/// Checks of a checkpoint's content against the run it claims to continue (its checksum already
+/// matched: this catches a checkpoint sealed by other code).
+fn check_state(state: &StudyState, settings: &Settings, problem: &FmuStudy) -> Result<(), String> {
+    let g = state.algorithm.generation;
+    if !(1..=settings.generations).contains(&g) {
+        return Err(format!(
+            "generation {g} is not within 1 … {}",
+            settings.generations
+        ));
+    }
+    if state.algorithm.population.len() != settings.population {
+        return Err(format!(
+            "{} population members, the run has {}",
+            state.algorithm.population.len(),
+            settings.population
+        ));
+    }
+    if state.history.len() != g || state.evaluations.len() != g * settings.population {
+        return Err(format!(
+            "{} hypervolumes and {} evaluations for {g} generations",
+            state.history.len(),
+            state.evaluations.len()
+        ));
+    }
+    let bounds = crate::problem::Problem::bounds(problem);
+    for (i, member) in state.algorithm.population.iter().enumerate() {
+        let x = member.design();
+        if x.len() != bounds.len()
+            || x.iter()
+                .zip(bounds)
+                .any(|(v, (lo, hi))| !(lo <= v && v <= hi))
+        {
+            return Err(format!(
+                "population member {i} is outside the design bounds"
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Optimise `study` (with any overrides already applied) on `problem`, compiled from it.
@@ -79,7 +125,7 @@ pub fn optimise(
     progress: &mut dyn Progress,
 ) -> Result<StudyOutcome, Error> {
     let settings = settings(study);
-    let fingerprint = fingerprint(options.text, study, &settings);
+    let fingerprint = fingerprint(options.text, study, &settings, problem.guid());
     let path = checkpoint_path(options.out);
     std::fs::create_dir_all(options.out).map_err(Error::io(options.out))?;
     let started = std::time::Instant::now();
@@ -90,10 +136,16 @@ pub fn optimise(
         let state: StudyState = checkpoint::read(&path)?;
         if state.fingerprint != fingerprint {
             return Err(Error::Checkpoint(format!(
-                "--resume: {} belongs to another study or other settings",
+                "--resume: {} belongs to another study, other settings, another FMU or another version of kingpin; nothing was changed",
                 path.display()
             )));
         }
+        check_state(&state, &settings, problem).map_err(|why| {
+            Error::Checkpoint(format!(
+                "--resume: {} does not fit this run: {why}; nothing was changed",
+                path.display()
+            ))
+        })?;
         progress.resumed(state.algorithm.generation);
         problem.set_batches(state.batches);
         *hypervolume.borrow_mut() = HypervolumeHistory {

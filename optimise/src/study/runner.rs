@@ -25,6 +25,8 @@ pub type RunResult = Result<Vec<(usize, f64)>, String>;
 /// The study with its FMU instances and where its runs execute.
 pub struct FmuStudy {
     study: CompiledStudy,
+    /// The FMU's GUID (checkpoints are bound to it).
+    guid: String,
     batch: AtomicU64,
     /// Every design evaluated by NSGA-II since the last `take_evaluated`, in order.
     evaluated: Mutex<Vec<(Vec<f64>, Evaluation)>>,
@@ -63,11 +65,17 @@ impl FmuStudy {
             .collect::<Result<Vec<_>, _>>()?;
         Ok(FmuStudy {
             study,
+            guid: fmu.model_description().guid.clone(),
             batch: AtomicU64::new(0),
             evaluated: Mutex::new(Vec::new()),
             workers,
             dispatch: Arc::new(Threads),
         })
+    }
+
+    /// The GUID of the FMU it runs.
+    pub fn guid(&self) -> &str {
+        &self.guid
     }
 
     /// The compiled study.
