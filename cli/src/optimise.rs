@@ -9,6 +9,7 @@ use anyhow::{Context, Result, anyhow, bail};
 use fmi::import::Fmu;
 use optimise::benchmarks::{Benchmark, solve};
 use optimise::dispatch::Dispatch;
+use optimise::lock::OutputLock;
 use optimise::nsga2::Settings;
 use optimise::observe::Progress;
 use optimise::problem::Problem;
@@ -172,6 +173,7 @@ pub fn run_benchmark(
         ..Settings::default()
     };
     let seed = args.seed.unwrap_or(1);
+    let _lock = OutputLock::acquire(&args.out)?;
     println!(
         "NSGA-II on {} (N = {}, {} generations), seed {seed}",
         kind.name(),
@@ -262,6 +264,7 @@ fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let compiled = CompiledStudy::new(&study, fmu.model_description())
         .map_err(|e| anyhow!("{origin}: {e}"))?;
+    let _lock = OutputLock::acquire(&args.out)?;
     let problem = match &dispatch {
         Some(d) => FmuStudy::new(compiled, &fmu, 0)?.with_dispatch(d.clone()),
         None => FmuStudy::new(compiled, &fmu, threads)?,

@@ -312,7 +312,7 @@ fn outputs(out: &std::path::Path) -> Vec<(String, Vec<u8>)> {
     let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(out)
         .unwrap()
         .map(|e| e.unwrap().path())
-        .filter(|p| p.is_file())
+        .filter(|p| p.is_file() && !p.ends_with(".kingpin.lock"))
         .map(|p| {
             let name = p.file_name().unwrap().to_string_lossy().into_owned();
             (name, std::fs::read(&p).unwrap())
@@ -427,4 +427,51 @@ fn damaged_or_foreign_checkpoints_are_refused_and_leave_every_output_untouched()
         assert!(after == expected, "{what}: an output changed");
         assert!(!out.join("checkpoint.json.tmp").exists());
     }
+}
+
+#[test]
+fn a_second_run_on_the_same_folder_is_refused_naming_the_first() {
+    let text = study(&SMALL.replace("generations = 3", "generations = 40"));
+    let (_, _, out) = run("lock-setup", "not a study", &[]);
+    let file = out.parent().unwrap().join("study.toml");
+    std::fs::write(&file, &text).unwrap();
+    let mut first = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("first run");
+    common::wait_for_checkpoint(&mut first, &out, 1);
+    let second = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("second run");
+    let err = String::from_utf8_lossy(&second.stderr);
+    let _ = first.kill();
+    let _ = first.wait();
+    assert_eq!(second.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(&format!("process {} is writing this folder", first.id())),
+        "{err}"
+    );
+    // The lock goes with its holder, even when it is killed: the folder is free again.
+    std::fs::write(&file, study(SMALL)).unwrap();
+    let third = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("third run");
+    assert!(
+        third.status.success(),
+        "{}",
+        String::from_utf8_lossy(&third.stderr)
+    );
 }

@@ -30,6 +30,14 @@ pub enum Error {
         /// Where its checkpoint is.
         checkpoint: PathBuf,
     },
+    /// Another run holds the output folder.
+    #[error("{}: {holder} is writing this folder (its lock is {}/.kingpin.lock); wait for it, or choose another --out", .dir.display(), .dir.display())]
+    Locked {
+        /// The folder.
+        dir: PathBuf,
+        /// Who holds it ("process 1234").
+        holder: String,
+    },
     /// A checkpoint that cannot be read or belongs to another run.
     #[error("{0}")]
     Checkpoint(String),

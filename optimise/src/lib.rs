@@ -9,6 +9,7 @@
 //!   checkpoint, interrupt);
 //! - [`checkpoint`]: the one codec for a run's saved state;
 //! - [`hypervolume`], [`benchmarks`] (ZDT, DTLZ2) and [`sampling`] (MC, LHS, scrambled Sobol');
+//! - [`lock`]: the advisory lock on an output folder;
 //! - [`dispatch`]: where a generation's runs execute (threads; MPI ranks behind the `mpi` feature);
 //! - [`study`]: the robust study over an FMU — schema, compile, runner, reducers, statistics, run
 //!   and report;
@@ -41,6 +42,7 @@ pub mod dispatch;
 mod error;
 pub mod hypervolume;
 pub mod interrupt;
+pub mod lock;
 #[cfg(feature = "mpi")]
 pub mod mpi;
 pub mod nsga2;
