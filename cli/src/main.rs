@@ -55,6 +55,19 @@ enum Command {
     },
 }
 
+/// The most worker threads a command takes: each owns an FMU instance, and more threads than a
+/// few per core only add memory.
+pub fn check_threads(threads: Option<usize>) -> anyhow::Result<()> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    match threads {
+        Some(t) if t == 0 || t > 8 * cores => anyhow::bail!(
+            "--threads {t}: give 1 to {} (8 per core on this machine's {cores} cores)",
+            8 * cores
+        ),
+        _ => Ok(()),
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {

@@ -117,8 +117,9 @@ pub fn load_study(args: &Args) -> Result<(Study, String, String)> {
 
 /// The command.
 pub fn run(args: &Args) -> Result<()> {
-    if args.threads == Some(0) || args.mpi_batch == Some(0) {
-        bail!("--threads and --mpi-batch take at least 1");
+    crate::check_threads(args.threads)?;
+    if args.mpi_batch == Some(0) {
+        bail!("--mpi-batch 0: give at least 1 run per message");
     }
     if args.mpi {
         #[cfg(feature = "mpi")]
@@ -173,6 +174,7 @@ pub fn run_benchmark(
         ..Settings::default()
     };
     let seed = args.seed.unwrap_or(1);
+    settings.check()?;
     let _lock = OutputLock::acquire(&args.out)?;
     println!(
         "NSGA-II on {} (N = {}, {} generations), seed {seed}",

@@ -28,6 +28,11 @@ pub struct Args {
 
 /// The command.
 pub fn run(args: &Args) -> Result<()> {
+    crate::check_threads(args.threads)?;
+    let most = optimise::study::schema::limits::SAMPLES;
+    if !(4..=most).contains(&args.samples) {
+        anyhow::bail!("--samples {}: give 4 to {most}", args.samples);
+    }
     let (study, _, origin) = read_study(args.study.as_deref())?;
     let path = study_fmu(&study);
     let fmu = Fmu::load(std::path::Path::new(path))

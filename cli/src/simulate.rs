@@ -21,7 +21,7 @@ pub struct Args {
     #[arg(long)]
     manoeuvre: Option<String>,
     /// Start values, e.g. `--set vehicle.speed=25 --set manoeuvre=external`.
-    #[arg(long = "set", value_name = "NAME=VALUE")]
+    #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     set: Vec<String>,
     /// Input table: CSV with a `time` column and one column per input (linearly interpolated).
     #[arg(long)]
@@ -45,6 +45,9 @@ pub struct Args {
     #[arg(long)]
     metrics: Option<PathBuf>,
 }
+
+/// The most communication steps (rows) one simulation may have.
+const MAX_STEPS: f64 = 1e7;
 
 /// A finished run: the output names with units, and one row per communication point.
 pub struct Table {
@@ -174,6 +177,13 @@ impl InputTable {
                         line + 2
                     )
                 })?;
+            if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
+                bail!(
+                    "{}: row {} has {bad}; every value must be a finite number",
+                    path.display(),
+                    line + 2
+                );
+            }
             times.push(values[0]);
             rows.push(values[1..].to_vec());
         }
@@ -263,9 +273,15 @@ pub fn simulate(args: &Args) -> Result<Table> {
         .or(de.stop_time)
         .unwrap_or(start + 1.0);
     let step = args.step.or(de.step_size).unwrap_or((stop - start) / 500.0);
-    if !(step.is_finite() && step > 0.0 && stop.is_finite() && stop > start) {
+    if !(start.is_finite() && step.is_finite() && step > 0.0 && stop.is_finite() && stop > start) {
         bail!(
-            "need stop time > start time and a positive step (got start {start}, stop {stop}, step {step})"
+            "need finite times, stop time > start time and a positive step (got start {start}, stop {stop}, step {step})"
+        );
+    }
+    let steps = (stop - start) / step;
+    if steps > MAX_STEPS {
+        bail!(
+            "--step {step} from {start} s to {stop} s is {steps:.3e} communication steps; at most {MAX_STEPS:.0e} (each is a row of the output)"
         );
     }
     let mut inst = fmu.instantiate("kingpin-simulate", false)?;

@@ -35,6 +35,51 @@ pub struct Settings {
     pub mutation_eta: f64,
 }
 
+/// The largest population and number of generations a run may have.
+pub const MAX_POPULATION: usize = 10_000;
+/// See [`MAX_POPULATION`].
+pub const MAX_GENERATIONS: usize = 100_000;
+
+impl Settings {
+    /// Every setting within what the algorithm allows; the message names the setting, its value and
+    /// the allowed range.
+    pub fn check(&self) -> Result<(), Error> {
+        let fail = |m: String| Err(Error::Settings(m));
+        if self.population < 4 || self.population % 4 != 0 || self.population > MAX_POPULATION {
+            return fail(format!(
+                "population: {} is not a multiple of 4 from 4 to {MAX_POPULATION} (Deb's tournament takes four at a time)",
+                self.population
+            ));
+        }
+        if !(1..=MAX_GENERATIONS).contains(&self.generations) {
+            return fail(format!(
+                "generations: {} is not within 1 … {MAX_GENERATIONS} (the initial population is generation 1)",
+                self.generations
+            ));
+        }
+        let probability = |name: &str, p: f64| {
+            if p.is_finite() && (0.0..=1.0).contains(&p) {
+                Ok(())
+            } else {
+                fail(format!("{name}: {p} is not a probability in [0, 1]"))
+            }
+        };
+        probability("crossover_probability", self.crossover_probability)?;
+        if let Some(p) = self.mutation_probability {
+            probability("mutation_probability", p)?;
+        }
+        for (name, eta) in [
+            ("crossover_eta", self.crossover_eta),
+            ("mutation_eta", self.mutation_eta),
+        ] {
+            if !(eta.is_finite() && eta >= 0.0) {
+                return fail(format!("{name}: {eta} is not a distribution index ≥ 0"));
+            }
+        }
+        Ok(())
+    }
+}
+
 impl Default for Settings {
     fn default() -> Self {
         Settings {
@@ -91,12 +136,7 @@ fn rank_and_crowd(population: &mut [Individual]) {
 impl Nsga2 {
     /// A random initial population, evaluated and ranked.
     pub fn new(problem: &dyn Problem, settings: Settings, seed: u64) -> Result<Nsga2, Error> {
-        if settings.population < 4 || settings.population % 4 != 0 {
-            return Err(Error::Settings(format!(
-                "nsga2.population must be a positive multiple of 4 (Deb's tournament takes four at a time), not {}",
-                settings.population
-            )));
-        }
+        settings.check()?;
         let bounds = problem.bounds().to_vec();
         if let Some((i, b)) = bounds
             .iter()

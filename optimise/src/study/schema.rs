@@ -45,7 +45,8 @@
 use std::collections::BTreeMap;
 
 use fmi::import::close_matches;
-use fmi::model_description::ModelDescription;
+use fmi::model_description::{ModelDescription, RealXml, ScalarVariable};
+use fmi::variables::{Causality, Variability};
 use serde::{Deserialize, Serialize};
 
 use super::StudyError;
@@ -332,14 +333,48 @@ pub struct Constraint {
     pub min: Option<f64>,
 }
 
-fn known(md: &ModelDescription, field: &str, name: &str) -> Result<(), StudyError> {
-    if md.variable(name).is_some() {
-        return Ok(());
+/// Sizes a study may have. They bound memory (every evaluation is kept, and checkpointed, for
+/// `evaluations.csv`: about 200 bytes each) and time; a larger study is refused before it starts.
+pub mod limits {
+    /// Evaluated designs in all (population × generations): about 200 MB of checkpoint.
+    pub const EVALUATIONS: usize = 1_000_000;
+    /// Samples per design, in the optimisation or the validation.
+    pub const SAMPLES: usize = 100_000;
+    /// FMU runs in all (evaluations × samples × load cases).
+    pub const RUNS: f64 = 1e10;
+    /// Communication steps of one run.
+    pub const STEPS: f64 = 1e7;
+    /// Characters of a name shown in a message.
+    pub const NAME: usize = 80;
+}
+
+/// `name` for a message, cut to [`limits::NAME`] characters.
+fn shown(name: &str) -> String {
+    if name.chars().count() <= limits::NAME {
+        name.to_string()
+    } else {
+        format!("{}…", name.chars().take(limits::NAME).collect::<String>())
     }
-    let close = close_matches(
-        name,
-        md.model_variables.variables.iter().map(|v| v.name.as_str()),
-    );
+}
+
+fn known<'m>(
+    md: &'m ModelDescription,
+    field: &str,
+    name: &str,
+) -> Result<&'m ScalarVariable, StudyError> {
+    if let Some(v) = md.variable(name) {
+        return Ok(v);
+    }
+    // Suggestions only for names of a plausible length (the search is quadratic in it).
+    let close = if name.len() <= 200 {
+        close_matches(
+            name,
+            md.model_variables.variables.iter().map(|v| v.name.as_str()),
+        )
+    } else {
+        Vec::new()
+    };
+    let name = shown(name);
     Err(StudyError::new(if close.is_empty() {
         format!("{field}: the FMU has no variable \"{name}\"")
     } else {
@@ -350,15 +385,63 @@ fn known(md: &ModelDescription, field: &str, name: &str) -> Result<(), StudyErro
     }))
 }
 
+/// A Real parameter of the FMU that may be given a start value: the only kind a design variable or
+/// an uncertain parameter can be.
+fn real_parameter<'m>(
+    md: &'m ModelDescription,
+    field: &str,
+    name: &str,
+) -> Result<(&'m ScalarVariable, &'m RealXml), StudyError> {
+    let v = known(md, field, name)?;
+    let Some(real) = v.real.as_ref() else {
+        return Err(StudyError::new(format!(
+            "{field}: \"{name}\" is {:?}; it must be a Real parameter",
+            v.variable_type()
+        )));
+    };
+    if v.causality != Causality::Parameter || v.variability == Variability::Constant {
+        return Err(StudyError::new(format!(
+            "{field}: \"{name}\" has causality {:?} and variability {:?}; it must be a Real parameter (fixed or tunable) the FMU lets you set",
+            v.causality, v.variability
+        )));
+    }
+    Ok((v, real))
+}
+
+/// `value` is finite and within the variable's declared range.
+fn in_range(field: &str, value: f64, real: &RealXml) -> Result<(), StudyError> {
+    let (lo, hi) = (
+        real.min.unwrap_or(f64::NEG_INFINITY),
+        real.max.unwrap_or(f64::INFINITY),
+    );
+    if !value.is_finite() || value < lo || value > hi {
+        let unit = real.unit.as_deref().unwrap_or("");
+        return Err(StudyError::new(format!(
+            "{field}: {value} {unit} is outside the variable's range [{lo}, {hi}] {unit}"
+        )));
+    }
+    Ok(())
+}
+
+fn finite(field: &str, value: f64, what: &str, ok: bool) -> Result<(), StudyError> {
+    if value.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(StudyError::new(format!("{field}: {value} is not {what}")))
+    }
+}
+
 impl Study {
     /// Parse a study; errors name the field (toml reports line and column).
     pub fn parse(text: &str, origin: &str) -> Result<Study, StudyError> {
         toml::from_str(text).map_err(|e| StudyError::new(format!("{origin}: {e}")))
     }
 
-    /// Check names against the FMU and every range; nothing has been simulated yet.
+    /// Check names against the FMU and every number and size against what is allowed; nothing has
+    /// been simulated yet. The message names the field, its value and what is allowed.
     pub fn check(&self, md: &ModelDescription) -> Result<(), StudyError> {
         let fail = |m: String| Err(StudyError::new(m));
+        self.check_algorithm()?;
         if self.design.is_empty() {
             return fail("design: the study needs at least one [[design]] variable".into());
         }
@@ -366,8 +449,11 @@ impl Study {
             return fail("objective: the study needs at least one [[objective]]".into());
         }
         for (i, d) in self.design.iter().enumerate() {
-            let field = format!("design[{i}] ({})", d.name);
-            known(md, &format!("design[{i}].name"), &d.name)?;
+            let field = format!("design[{i}] ({})", shown(&d.name));
+            let (_, real) = real_parameter(md, &format!("design[{i}].name"), &d.name)?;
+            if self.design[..i].iter().any(|e| e.name == d.name) {
+                return fail(format!("{field}: listed twice"));
+            }
             let (lo, hi) = (
                 d.min.si(&format!("{field}.min"))?,
                 d.max.si(&format!("{field}.max"))?,
@@ -375,27 +461,84 @@ impl Study {
             if lo >= hi {
                 return fail(format!("{field}: min {lo} is not below max {hi}"));
             }
+            in_range(&format!("{field}.min"), lo, real)?;
+            in_range(&format!("{field}.max"), hi, real)?;
         }
         for (i, u) in self.uncertain.iter().enumerate() {
-            known(md, &format!("uncertain[{i}].name"), &u.name)?;
-            u.law(&format!("uncertain[{i}] ({})", u.name))?;
+            let field = format!("uncertain[{i}] ({})", shown(&u.name));
+            real_parameter(md, &format!("uncertain[{i}].name"), &u.name)?;
+            if self.uncertain[..i].iter().any(|e| e.name == u.name) {
+                return fail(format!("{field}: listed twice"));
+            }
+            let (law, d) = u.law(&field)?;
+            let q = |x: &Option<Quantity>, what: &str| {
+                x.as_ref()
+                    .map(|v| v.si(&format!("{field}.{}.{what}", law.name())))
+                    .transpose()
+            };
+            let (mean, sd, min, max, half) = (
+                q(&d.mean, "mean")?,
+                q(&d.sd, "sd")?,
+                q(&d.min, "min")?,
+                q(&d.max, "max")?,
+                q(&d.half_width, "half_width")?,
+            );
+            let at = |what: &str| format!("{field}.{}.{what}", law.name());
+            if let Some(sd) = sd {
+                finite(&at("sd"), sd, "a positive standard deviation", sd > 0.0)?;
+            }
+            if let Some(h) = half {
+                finite(&at("half_width"), h, "a positive half width", h > 0.0)?;
+            }
+            if let (Some(lo), Some(hi)) = (min, max) {
+                if lo >= hi {
+                    return fail(format!("{field}: min {lo} is not below max {hi}"));
+                }
+            }
+            if law == Law::Lognormal {
+                if let Some(m) = mean {
+                    finite(&at("mean"), m, "a positive median", m > 0.0)?;
+                }
+            }
         }
         let cases: Vec<&str> = self.load_case.iter().map(|c| c.name.as_str()).collect();
+        if cases.is_empty() {
+            return fail("load_case: the study needs at least one [[load_case]]".into());
+        }
         for (i, c) in self.load_case.iter().enumerate() {
-            if !(c.stop_time > 0.0 && c.step > 0.0 && c.step <= c.stop_time) {
+            let field = format!("load_case[{i}] ({})", shown(&c.name));
+            if c.name.trim().is_empty() {
+                return fail(format!("load_case[{i}].name: empty"));
+            }
+            if !(c.stop_time.is_finite() && c.stop_time > 0.0) {
                 return fail(format!(
-                    "load_case[{i}] ({}): need 0 < step ≤ stop_time",
-                    c.name
+                    "{field}.stop_time: {} is not a positive finite time",
+                    c.stop_time
+                ));
+            }
+            if !(c.step.is_finite() && c.step > 0.0 && c.step <= c.stop_time) {
+                return fail(format!(
+                    "{field}.step: {} is not within (0, stop_time = {}]",
+                    c.step, c.stop_time
+                ));
+            }
+            if c.stop_time / c.step > limits::STEPS {
+                return fail(format!(
+                    "{field}: stop_time / step = {:.3e} communication steps; at most {:.0e} per run",
+                    c.stop_time / c.step,
+                    limits::STEPS
                 ));
             }
             if cases[..i].contains(&c.name.as_str()) {
                 return fail(format!(
                     "load_case[{i}].name: \"{}\" names an earlier load case too",
-                    c.name
+                    shown(&c.name)
                 ));
             }
-            for name in c.set.keys() {
-                known(md, &format!("load_case[{i}].set"), name)?;
+            for (name, value) in &c.set {
+                let at = format!("load_case[{i}] ({}).set.{}", shown(&c.name), shown(name));
+                let v = known(md, &format!("load_case[{i}].set"), name)?;
+                settable_start(md, &at, v, value)?;
             }
         }
         let check_term = |kind: &str,
@@ -407,19 +550,27 @@ impl Study {
          -> Result<(), StudyError> {
             if !cases.contains(&case) {
                 return fail(format!(
-                    "{kind}[{i}].load_case: no load case \"{case}\" (the study has {})",
+                    "{kind}[{i}].load_case: no load case \"{}\" (the study has {})",
+                    shown(case),
                     cases.join(", ")
                 ));
             }
-            known(md, &format!("{kind}[{i}].output"), output)?;
+            let v = known(md, &format!("{kind}[{i}].output"), output)?;
+            if v.real.is_none() {
+                return fail(format!(
+                    "{kind}[{i}].output: \"{output}\" is {:?}; a reducer needs a Real variable",
+                    v.variable_type()
+                ));
+            }
             match (reduce.needs_reference(), reference) {
                 (true, None) => fail(format!(
                     "{kind}[{i}].reference: reduce = \"{reduce}\" measures a response to an input: name the input signal (e.g. reference = \"steering.wheel_angle_applied\")"
                 )),
                 (false, Some(r)) => fail(format!(
-                    "{kind}[{i}].reference: \"{r}\" is only used by response_time, peak_time and overshoot, not by \"{reduce}\""
+                    "{kind}[{i}].reference: \"{}\" is only used by response_time, peak_time and overshoot, not by \"{reduce}\"",
+                    shown(r)
                 )),
-                (true, Some(r)) => known(md, &format!("{kind}[{i}].reference"), r),
+                (true, Some(r)) => known(md, &format!("{kind}[{i}].reference"), r).map(|_| ()),
                 (false, None) => Ok(()),
             }
         };
@@ -432,6 +583,7 @@ impl Study {
                 o.reduce,
                 o.reference.as_deref(),
             )?;
+            o.statistic.check(&format!("objective[{i}].statistic"))?;
         }
         for (i, c) in self.constraint.iter().enumerate() {
             check_term(
@@ -442,13 +594,141 @@ impl Study {
                 c.reduce,
                 c.reference.as_deref(),
             )?;
-            if c.max.is_none() && c.min.is_none() {
-                return fail(format!("constraint[{i}]: give max, min or both"));
+            c.statistic.check(&format!("constraint[{i}].statistic"))?;
+            for (what, limit) in [("min", c.min), ("max", c.max)] {
+                if let Some(x) = limit {
+                    finite(
+                        &format!("constraint[{i}].{what}"),
+                        x,
+                        "a finite limit",
+                        true,
+                    )?;
+                }
+            }
+            match (c.min, c.max) {
+                (None, None) => return fail(format!("constraint[{i}]: give max, min or both")),
+                (Some(lo), Some(hi)) if lo > hi => {
+                    return fail(format!(
+                        "constraint[{i}]: min {lo} is above max {hi}: no design could satisfy it"
+                    ));
+                }
+                _ => {}
             }
         }
-        if self.sampling.samples == 0 {
-            return fail("sampling.samples: must be at least 1".into());
+        if let Some(r) = &self.nsga2.reference_point {
+            if r.len() != self.objective.len() {
+                return fail(format!(
+                    "nsga2.reference_point: {} values for {} objectives",
+                    r.len(),
+                    self.objective.len()
+                ));
+            }
+            for (k, x) in r.iter().enumerate() {
+                finite(&format!("nsga2.reference_point[{k}]"), *x, "finite", true)?;
+            }
+        }
+        let runs = self.nsga2.population as f64
+            * self.nsga2.generations as f64
+            * self.sampling.samples as f64
+            * self.load_case.len() as f64;
+        if runs > limits::RUNS {
+            return fail(format!(
+                "the study asks for {runs:.3e} FMU runs (population × generations × samples × load cases); at most {:.0e}",
+                limits::RUNS
+            ));
         }
         Ok(())
     }
+
+    /// The algorithm's and the sampling's settings, which need no FMU.
+    pub fn check_algorithm(&self) -> Result<(), StudyError> {
+        let fail = |m: String| Err(StudyError::new(m));
+        let n = &self.nsga2;
+        super::run::settings(self)
+            .check()
+            .map_err(|e| StudyError::new(format!("nsga2.{e}")))?;
+        if n.population.saturating_mul(n.generations) > limits::EVALUATIONS {
+            return fail(format!(
+                "nsga2: population × generations = {} evaluations; at most {} (each is kept for evaluations.csv and the checkpoint)",
+                n.population.saturating_mul(n.generations),
+                limits::EVALUATIONS
+            ));
+        }
+        let s = &self.sampling;
+        for (what, count) in [
+            ("sampling.samples", s.samples),
+            ("sampling.validation_samples", s.validation_samples),
+        ] {
+            if !(1..=limits::SAMPLES).contains(&count) {
+                return fail(format!(
+                    "{what}: {count} is not within 1 … {}",
+                    limits::SAMPLES
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A load case's start value: the variable may be given one before initialization, and the value
+/// fits its type and range.
+fn settable_start(
+    md: &ModelDescription,
+    field: &str,
+    v: &ScalarVariable,
+    value: &toml::Value,
+) -> Result<(), StudyError> {
+    let fail = |m: String| Err(StudyError::new(m));
+    let settable = matches!(v.causality, Causality::Parameter | Causality::Input)
+        && v.variability != Variability::Constant;
+    if !settable {
+        return fail(format!(
+            "{field}: the variable has causality {:?}; only parameters and inputs take start values",
+            v.causality
+        ));
+    }
+    if let Some(real) = &v.real {
+        let x = match value {
+            toml::Value::Float(x) => *x,
+            toml::Value::Integer(x) => *x as f64,
+            toml::Value::String(s) => Quantity::Text(s.clone()).si(field)?,
+            other => return fail(format!("{field}: {other} is not a number")),
+        };
+        return in_range(field, x, real);
+    }
+    if let Some(int) = &v.integer {
+        let toml::Value::Integer(x) = value else {
+            return fail(format!("{field}: {value} is not an integer"));
+        };
+        let (lo, hi) = (
+            int.min.map_or(i64::from(i32::MIN), i64::from),
+            int.max.map_or(i64::from(i32::MAX), i64::from),
+        );
+        if *x < lo || *x > hi {
+            return fail(format!(
+                "{field}: {x} is outside the variable's range [{lo}, {hi}]"
+            ));
+        }
+        return Ok(());
+    }
+    if v.enumeration.is_some() {
+        let items = md.enumeration_items(v).unwrap_or_default();
+        let ok = match value {
+            toml::Value::String(s) => items.iter().any(|i| &i.name == s),
+            toml::Value::Integer(x) => items.iter().any(|i| i64::from(i.value) == *x),
+            _ => false,
+        };
+        if !ok {
+            let names: Vec<&str> = items.iter().map(|i| i.name.as_str()).collect();
+            return fail(format!(
+                "{field}: {value} is not one of {}",
+                names.join(", ")
+            ));
+        }
+        return Ok(());
+    }
+    fail(format!(
+        "{field}: the variable is {:?}; a study can set Real, Integer and Enumeration variables",
+        v.variable_type()
+    ))
 }

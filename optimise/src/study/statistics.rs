@@ -93,8 +93,27 @@ impl Statistic {
         }
     }
 
-    /// The statistic of `values`.
+    /// Its numbers are finite (`field` names it in the error).
+    pub fn check(&self, field: &str) -> Result<(), StudyError> {
+        let x = match *self {
+            Statistic::Mean | Statistic::Std => return Ok(()),
+            Statistic::MeanPlusK(x)
+            | Statistic::Quantile(x)
+            | Statistic::ProbabilityAbove(x)
+            | Statistic::ProbabilityBelow(x) => x,
+        };
+        if x.is_finite() {
+            Ok(())
+        } else {
+            Err(StudyError::new(format!("{field}: {x} is not finite")))
+        }
+    }
+
+    /// The statistic of `values` (NaN of none).
     pub fn of(self, values: &[f64]) -> f64 {
+        if values.is_empty() {
+            return f64::NAN;
+        }
         let n = values.len() as f64;
         let mean = values.iter().sum::<f64>() / n;
         let std = if values.len() > 1 {

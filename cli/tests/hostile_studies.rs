@@ -1,0 +1,850 @@
+//! `kingpin optimise` on hostile study files: each case breaks one field of a valid study and must be
+//! refused before any simulation with exit code 2 and a message naming the field — never a panic, an
+//! abort, a hang or a run that "succeeds" on nonsense. Valid edge cases must run.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A valid study; each case replaces one piece of it.
+fn base() -> String {
+    format!(
+        r#"fmu = "{}"
+seed = 7
+[nsga2]
+population = 8
+generations = 2
+crossover_probability = 0.9
+crossover_eta = 20
+mutation_eta = 20
+[sampling]
+method = "lhs"
+samples = 2
+common_random_numbers = "generation"
+validation_samples = 2
+[[design]]
+name = "steering.caster"
+min = "0 deg"
+max = "6 deg"
+[[uncertain]]
+name = "vehicle.mass"
+normal = {{ mean = 1250, sd = 40 }}
+[[load_case]]
+name = "step"
+manoeuvre = "iso7401_step"
+stop_time = 2
+step = 0.01
+set = {{ "vehicle.speed" = 20 }}
+[[objective]]
+load_case = "step"
+output = "handling.yaw_rate"
+reduce = "max_abs"
+statistic = "mean"
+sense = "min"
+[[constraint]]
+load_case = "step"
+output = "handling.roll_angle"
+reduce = "max_abs"
+statistic = {{ quantile = 0.9 }}
+max = 0.5
+"#,
+        common::fmu_path().display()
+    )
+}
+
+/// (what, replace this, by this, a piece of the message); an empty "replace" appends.
+type Case = (&'static str, &'static str, String, &'static str);
+
+fn case(what: &'static str, from: &'static str, to: &str, needle: &'static str) -> Case {
+    (what, from, to.to_string(), needle)
+}
+
+fn cases() -> Vec<Case> {
+    let mut c: Vec<Case> = Vec::new();
+    // [nsga2]
+    for bad in ["0", "1", "3", "6", "-4", "10004", "4611686018427387904"] {
+        c.push(case(
+            "population",
+            "population = 8",
+            &format!("population = {bad}"),
+            "population",
+        ));
+    }
+    for bad in ["1e12", "\"eight\"", "8.5"] {
+        c.push(case(
+            "population type",
+            "population = 8",
+            &format!("population = {bad}"),
+            "population",
+        ));
+    }
+    for bad in ["0", "-1", "100001", "1.5"] {
+        c.push(case(
+            "generations",
+            "generations = 2",
+            &format!("generations = {bad}"),
+            "generations",
+        ));
+    }
+    c.push(case(
+        "population × generations",
+        "population = 8\ngenerations = 2",
+        "population = 16\ngenerations = 100000",
+        "evaluations",
+    ));
+    for bad in ["nan", "-0.5", "1.5", "inf", "-inf"] {
+        c.push(case(
+            "crossover probability",
+            "crossover_probability = 0.9",
+            &format!("crossover_probability = {bad}"),
+            "crossover_probability",
+        ));
+    }
+    for (field, from) in [
+        ("crossover_eta", "crossover_eta = 20"),
+        ("mutation_eta", "mutation_eta = 20"),
+    ] {
+        for bad in ["nan", "-1", "inf", "\"high\""] {
+            c.push(case("eta", from, &format!("{field} = {bad}"), field));
+        }
+    }
+    for bad in [
+        "[]",
+        "[1.0, 2.0]",
+        "[1.0, 2.0, 3.0]",
+        "[nan]",
+        "[inf]",
+        "\"far\"",
+    ] {
+        c.push(case(
+            "reference point",
+            "mutation_eta = 20",
+            &format!("mutation_eta = 20\nreference_point = {bad}"),
+            "reference_point",
+        ));
+    }
+    c.push(case(
+        "unknown nsga2 field",
+        "mutation_eta = 20",
+        "mutation_eta = 20\nelitism = true",
+        "elitism",
+    ));
+    // [sampling]
+    for bad in ["0", "-1", "100001", "2.5"] {
+        c.push(case(
+            "samples",
+            "samples = 2",
+            &format!("samples = {bad}"),
+            "samples",
+        ));
+    }
+    for bad in ["0", "100001"] {
+        c.push(case(
+            "validation samples",
+            "validation_samples = 2",
+            &format!("validation_samples = {bad}"),
+            "validation_samples",
+        ));
+    }
+    for bad in ["\"lhc\"", "\"\"", "3", "\"LHS\""] {
+        c.push(case(
+            "method",
+            "method = \"lhs\"",
+            &format!("method = {bad}"),
+            "method",
+        ));
+    }
+    for bad in ["\"always\"", "\"\"", "true"] {
+        c.push(case(
+            "common random numbers",
+            "common_random_numbers = \"generation\"",
+            &format!("common_random_numbers = {bad}"),
+            "common_random_numbers",
+        ));
+    }
+    c.push(case(
+        "FMU runs",
+        "population = 8\ngenerations = 2\ncrossover_probability = 0.9\ncrossover_eta = 20\nmutation_eta = 20\n[sampling]\nmethod = \"lhs\"\nsamples = 2",
+        "population = 10000\ngenerations = 100\ncrossover_probability = 0.9\ncrossover_eta = 20\nmutation_eta = 20\n[sampling]\nmethod = \"lhs\"\nsamples = 100000",
+        "FMU runs",
+    ));
+    // [[design]]
+    let design = "name = \"steering.caster\"\nmin = \"0 deg\"\nmax = \"6 deg\"";
+    for (what, to, needle) in [
+        (
+            "unknown",
+            "name = \"steering.castor\"\nmin = 0\nmax = 1",
+            "design[0].name",
+        ),
+        (
+            "output",
+            "name = \"handling.yaw_rate\"\nmin = 0\nmax = 1",
+            "design[0].name",
+        ),
+        (
+            "time",
+            "name = \"time\"\nmin = 0\nmax = 1",
+            "design[0].name",
+        ),
+        (
+            "input",
+            "name = \"steering.wheel_angle\"\nmin = 0\nmax = 1",
+            "design[0].name",
+        ),
+        (
+            "calculated",
+            "name = \"vehicle.sprung_mass\"\nmin = 900\nmax = 1000",
+            "design[0].name",
+        ),
+        (
+            "integer",
+            "name = \"road.seed\"\nmin = 1\nmax = 9",
+            "design[0].name",
+        ),
+        (
+            "enumeration",
+            "name = \"manoeuvre\"\nmin = 1\nmax = 3",
+            "design[0].name",
+        ),
+        (
+            "empty name",
+            "name = \"\"\nmin = 0\nmax = 1",
+            "design[0].name",
+        ),
+        (
+            "min above max",
+            "name = \"steering.caster\"\nmin = \"6 deg\"\nmax = \"0 deg\"",
+            "design[0] (steering.caster)",
+        ),
+        (
+            "min equals max",
+            "name = \"steering.caster\"\nmin = \"2 deg\"\nmax = \"2 deg\"",
+            "design[0] (steering.caster)",
+        ),
+        (
+            "nan",
+            "name = \"steering.caster\"\nmin = nan\nmax = 0.1",
+            "design[0] (steering.caster).min",
+        ),
+        (
+            "inf",
+            "name = \"steering.caster\"\nmin = 0\nmax = inf",
+            "design[0] (steering.caster).max",
+        ),
+        (
+            "outside the range",
+            "name = \"steering.caster\"\nmin = \"0 deg\"\nmax = \"60 deg\"",
+            "outside the variable's range",
+        ),
+        (
+            "below the range",
+            "name = \"steering.caster\"\nmin = \"-30 deg\"\nmax = \"0 deg\"",
+            "outside the variable's range",
+        ),
+        (
+            "unknown unit",
+            "name = \"steering.caster\"\nmin = \"0 furlong\"\nmax = \"1 deg\"",
+            "furlong",
+        ),
+        (
+            "unit alone",
+            "name = \"steering.caster\"\nmin = \"deg\"\nmax = \"1 deg\"",
+            "design[0] (steering.caster).min",
+        ),
+        (
+            "not a number",
+            "name = \"steering.caster\"\nmin = \"zero\"\nmax = \"1 deg\"",
+            "design[0] (steering.caster).min",
+        ),
+        ("missing max", "name = \"steering.caster\"\nmin = 0", "max"),
+        (
+            "unknown field",
+            "name = \"steering.caster\"\nmin = 0\nmax = 0.1\nstep = 0.01",
+            "step",
+        ),
+    ] {
+        c.push(case(what, design, to, needle));
+    }
+    c.push(case(
+        "design listed twice",
+        "[[uncertain]]",
+        "[[design]]\nname = \"steering.caster\"\nmin = 0\nmax = 0.1\n[[uncertain]]",
+        "listed twice",
+    ));
+    c.push(case("no design", design, "", "design"));
+    // [[uncertain]]
+    let uncertain = "name = \"vehicle.mass\"\nnormal = { mean = 1250, sd = 40 }";
+    for (what, to, needle) in [
+        (
+            "negative sd",
+            "name = \"vehicle.mass\"\nnormal = { mean = 1250, sd = -40 }",
+            "uncertain[0] (vehicle.mass).normal.sd",
+        ),
+        (
+            "zero sd",
+            "name = \"vehicle.mass\"\nnormal = { mean = 1250, sd = 0 }",
+            "normal.sd",
+        ),
+        (
+            "nan sd",
+            "name = \"vehicle.mass\"\nnormal = { mean = 1250, sd = nan }",
+            "normal.sd",
+        ),
+        (
+            "no sd",
+            "name = \"vehicle.mass\"\nnormal = { mean = 1250 }",
+            "normal needs sd",
+        ),
+        (
+            "nan mean",
+            "name = \"vehicle.mass\"\nnormal = { mean = nan, sd = 4 }",
+            "normal.mean",
+        ),
+        (
+            "uniform min > max",
+            "name = \"vehicle.mass\"\nuniform = { min = 1300, max = 1200 }",
+            "min 1300 is not below max 1200",
+        ),
+        (
+            "uniform only min",
+            "name = \"vehicle.mass\"\nuniform = { min = 1300 }",
+            "uniform needs",
+        ),
+        (
+            "uniform half width",
+            "name = \"vehicle.mass\"\nuniform = { half_width = -5 }",
+            "half_width",
+        ),
+        (
+            "truncated min > max",
+            "name = \"vehicle.mass\"\ntruncated_normal = { sd = 10, min = 1300, max = 1200 }",
+            "min 1300 is not below max 1200",
+        ),
+        (
+            "truncated no bounds",
+            "name = \"vehicle.mass\"\ntruncated_normal = { sd = 10 }",
+            "truncated_normal needs min",
+        ),
+        (
+            "lognormal negative median",
+            "name = \"vehicle.mass\"\nlognormal = { mean = -1250, sd = 0.1 }",
+            "positive median",
+        ),
+        (
+            "two laws",
+            "name = \"vehicle.mass\"\nnormal = { sd = 4 }\nuniform = { min = 1, max = 2 }",
+            "exactly one of",
+        ),
+        ("no law", "name = \"vehicle.mass\"", "exactly one of"),
+        (
+            "unknown law",
+            "name = \"vehicle.mass\"\nweibull = { sd = 4 }",
+            "weibull",
+        ),
+        (
+            "unknown parameter",
+            "name = \"vehicle.mas\"\nnormal = { sd = 4 }",
+            "uncertain[0].name",
+        ),
+        (
+            "an output",
+            "name = \"handling.yaw_rate\"\nnormal = { sd = 4 }",
+            "uncertain[0].name",
+        ),
+        (
+            "an integer",
+            "name = \"road.seed\"\nnormal = { sd = 4 }",
+            "uncertain[0].name",
+        ),
+        (
+            "bad unit",
+            "name = \"vehicle.mass\"\nnormal = { mean = \"1250 parsec\", sd = 4 }",
+            "parsec",
+        ),
+    ] {
+        c.push(case(what, uncertain, to, needle));
+    }
+    c.push(case(
+        "uncertain listed twice",
+        "[[load_case]]",
+        "[[uncertain]]\nname = \"vehicle.mass\"\nnormal = { sd = 3 }\n[[load_case]]",
+        "listed twice",
+    ));
+    // [[load_case]]
+    for bad in ["0", "-1", "inf", "nan", "1e300", "-inf"] {
+        c.push(case(
+            "stop time",
+            "stop_time = 2",
+            &format!("stop_time = {bad}"),
+            "stop_time",
+        ));
+    }
+    for bad in ["0", "-0.01", "1e-300", "3", "nan", "inf"] {
+        c.push(case(
+            "step",
+            "step = 0.01",
+            &format!("step = {bad}"),
+            "step",
+        ));
+    }
+    c.push(case(
+        "run length",
+        "step = 0.01",
+        "step = 1e-8",
+        "communication steps",
+    ));
+    for (what, to, needle) in [
+        (
+            "unknown variable",
+            "set = { \"vehicle.sped\" = 20 }",
+            "load_case[0].set",
+        ),
+        (
+            "an output",
+            "set = { \"handling.yaw_rate\" = 1 }",
+            "causality Output",
+        ),
+        (
+            "a calculated parameter",
+            "set = { \"vehicle.sprung_mass\" = 1000 }",
+            "causality CalculatedParameter",
+        ),
+        ("time", "set = { \"time\" = 1 }", "causality Independent"),
+        (
+            "nan",
+            "set = { \"vehicle.speed\" = nan }",
+            "set.vehicle.speed",
+        ),
+        (
+            "inf",
+            "set = { \"vehicle.speed\" = inf }",
+            "set.vehicle.speed",
+        ),
+        (
+            "above max",
+            "set = { \"vehicle.speed\" = 1e9 }",
+            "outside the variable's range",
+        ),
+        (
+            "below min",
+            "set = { \"vehicle.mass\" = -3 }",
+            "outside the variable's range",
+        ),
+        (
+            "unit above max",
+            "set = { \"vehicle.speed\" = \"900 km/h\" }",
+            "outside the variable's range",
+        ),
+        (
+            "bad unit",
+            "set = { \"vehicle.speed\" = \"20 knots\" }",
+            "knots",
+        ),
+        (
+            "a word for a Real",
+            "set = { \"vehicle.speed\" = \"fast\" }",
+            "set.vehicle.speed",
+        ),
+        (
+            "a boolean",
+            "set = { \"vehicle.speed\" = true }",
+            "set.vehicle.speed",
+        ),
+        (
+            "an array",
+            "set = { \"vehicle.speed\" = [1, 2] }",
+            "set.vehicle.speed",
+        ),
+        (
+            "bad enumeration item",
+            "set = { \"road.class\" = \"Z\" }",
+            "is not one of A, B, C",
+        ),
+        (
+            "bad enumeration code",
+            "set = { \"road.class\" = 99 }",
+            "is not one of A, B, C",
+        ),
+        (
+            "an integer beyond i32",
+            "set = { \"road.seed\" = 99999999999 }",
+            "outside the variable's range",
+        ),
+        (
+            "a negative seed",
+            "set = { \"road.seed\" = -1 }",
+            "outside the variable's range",
+        ),
+        (
+            "a float for an integer",
+            "set = { \"road.seed\" = 1.5 }",
+            "is not an integer",
+        ),
+    ] {
+        c.push(case(what, "set = { \"vehicle.speed\" = 20 }", to, needle));
+    }
+    c.push(case(
+        "unknown manoeuvre",
+        "manoeuvre = \"iso7401_step\"",
+        "manoeuvre = \"moose\"",
+        "moose",
+    ));
+    c.push(case(
+        "empty case name",
+        "name = \"step\"",
+        "name = \"\"",
+        "load_case[0].name",
+    ));
+    c.push(case(
+        "duplicate case",
+        "[[objective]]",
+        "[[load_case]]\nname = \"step\"\nstop_time = 1\n[[objective]]",
+        "names an earlier load case",
+    ));
+    c.push(case(
+        "unknown case field",
+        "step = 0.01",
+        "step = 0.01\nspeed = 3",
+        "speed",
+    ));
+    // [[objective]] and [[constraint]]
+    let objective = "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean\"\nsense = \"min\"";
+    for (what, to, needle) in [
+        (
+            "unknown load case",
+            "load_case = \"stp\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean\"",
+            "objective[0].load_case",
+        ),
+        (
+            "unknown output",
+            "load_case = \"step\"\noutput = \"handling.yaw\"\nreduce = \"max_abs\"\nstatistic = \"mean\"",
+            "objective[0].output",
+        ),
+        (
+            "integer output",
+            "load_case = \"step\"\noutput = \"road.seed\"\nreduce = \"max_abs\"\nstatistic = \"mean\"",
+            "objective[0].output",
+        ),
+        (
+            "unknown reducer",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"peak\"\nstatistic = \"mean\"",
+            "peak",
+        ),
+        (
+            "unknown statistic",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"median\"",
+            "median",
+        ),
+        (
+            "quantile above 1",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = { quantile = 1.5 }",
+            "quantile",
+        ),
+        (
+            "quantile nan",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = { quantile = nan }",
+            "quantile",
+        ),
+        (
+            "two statistics",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = { quantile = 0.5, probability_above = 1 }",
+            "statistic",
+        ),
+        (
+            "k nan",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean+nanstd\"",
+            "objective[0].statistic",
+        ),
+        (
+            "k inf",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean+infstd\"",
+            "objective[0].statistic",
+        ),
+        (
+            "probability nan",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = { probability_above = nan }",
+            "objective[0].statistic",
+        ),
+        (
+            "bad sense",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean\"\nsense = \"maximise\"",
+            "maximise",
+        ),
+        (
+            "no reference",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"response_time\"\nstatistic = \"mean\"",
+            "objective[0].reference",
+        ),
+        (
+            "needless reference",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nreference = \"steering.wheel_angle_applied\"\nstatistic = \"mean\"",
+            "objective[0].reference",
+        ),
+        (
+            "unknown reference",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"overshoot\"\nreference = \"steering.angle\"\nstatistic = \"mean\"",
+            "objective[0].reference",
+        ),
+        (
+            "unknown objective field",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean\"\nweight = 2",
+            "weight",
+        ),
+        (
+            "missing output",
+            "load_case = \"step\"\nreduce = \"max_abs\"\nstatistic = \"mean\"",
+            "output",
+        ),
+    ] {
+        c.push(case(what, objective, to, needle));
+    }
+    c.push(case("no objective", objective, "", "objective"));
+    for (what, from, to, needle) in [
+        (
+            "constraint max nan",
+            "max = 0.5",
+            "max = nan",
+            "constraint[0].max",
+        ),
+        (
+            "constraint max inf",
+            "max = 0.5",
+            "max = inf",
+            "constraint[0].max",
+        ),
+        (
+            "constraint min above max",
+            "max = 0.5",
+            "max = 0.5\nmin = 0.9",
+            "min 0.9 is above max 0.5",
+        ),
+        (
+            "constraint without limits",
+            "max = 0.5",
+            "",
+            "give max, min or both",
+        ),
+        (
+            "constraint unknown case",
+            "load_case = \"step\"\noutput = \"handling.roll_angle\"",
+            "load_case = \"slalom\"\noutput = \"handling.roll_angle\"",
+            "constraint[0].load_case",
+        ),
+        (
+            "constraint unknown output",
+            "output = \"handling.roll_angle\"",
+            "output = \"handling.roll\"",
+            "constraint[0].output",
+        ),
+        (
+            "constraint bad statistic",
+            "statistic = { quantile = 0.9 }",
+            "statistic = { probability_above = inf }",
+            "constraint[0].statistic",
+        ),
+        (
+            "constraint string limit",
+            "max = 0.5",
+            "max = \"0.5 rad\"",
+            "max",
+        ),
+    ] {
+        c.push(case(what, from, to, needle));
+    }
+    // The file as a whole.
+    c.push(case(
+        "unknown top-level field",
+        "seed = 7",
+        "seed = 7\nthreads = 4",
+        "threads",
+    ));
+    c.push(case("negative seed", "seed = 7", "seed = -7", "seed"));
+    c.push(case(
+        "seed too large",
+        "seed = 7",
+        "seed = 99999999999999999999999",
+        "seed",
+    ));
+    c.push(case(
+        "missing FMU",
+        "fmu = \"",
+        "fmu = \"/nonexistent/",
+        "does not exist",
+    ));
+    c.push(case("TOML syntax", "[nsga2]", "[nsga2", "expected"));
+    c.push(case(
+        "duplicate key",
+        "seed = 7",
+        "seed = 7\nseed = 8",
+        "duplicate key",
+    ));
+    c
+}
+
+fn refuse_one(dir: &Path, k: usize, (what, from, to, needle): &Case, text: &str) {
+    let study = if from.is_empty() {
+        format!("{text}{to}\n")
+    } else {
+        assert!(
+            text.contains(from),
+            "case {what}: the base study has no {from:?}"
+        );
+        text.replacen(from, to, 1)
+    };
+    let file = dir.join(format!("case{k}.toml"));
+    std::fs::write(&file, &study).unwrap();
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(dir.join(format!("out{k}")));
+    let out = within(cmd, 60).unwrap_or_else(|| panic!("case {k} ({what}) ran for a minute"));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "case {k} ({what}): {err}");
+    assert!(
+        err.contains(needle),
+        "case {k} ({what}): {needle:?} not in {err}"
+    );
+    assert!(!err.contains("panicked"), "case {k} ({what}): {err}");
+    assert!(
+        !dir.join(format!("out{k}")).join("checkpoint.json").exists(),
+        "case {k} ({what}) ran"
+    );
+}
+
+/// Run `cmd` to its end, or kill it after `seconds` (None): a refusal must come before any run.
+fn within(mut cmd: Command, seconds: u64) -> Option<std::process::Output> {
+    let mut child = cmd
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn kingpin");
+    let start = std::time::Instant::now();
+    while child.try_wait().expect("wait").is_none() {
+        if start.elapsed().as_secs() >= seconds {
+            let _ = child.kill();
+            let _ = child.wait();
+            return None;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    Some(child.wait_with_output().expect("output"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("kingpin-hostile-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn every_hostile_study_is_refused_before_any_simulation_naming_the_field() {
+    let dir = scratch("studies");
+    let text = base();
+    let all = cases();
+    assert!(all.len() >= 150, "only {} cases", all.len());
+    // Two at a time: each process loads the FMU.
+    std::thread::scope(|s| {
+        for half in [0, 1] {
+            let (dir, text, all) = (&dir, &text, &all);
+            s.spawn(move || {
+                for (k, c) in all.iter().enumerate().filter(|(k, _)| k % 2 == half) {
+                    refuse_one(dir, k, c, text);
+                }
+            });
+        }
+    });
+}
+
+#[test]
+fn valid_edge_cases_run() {
+    let dir = scratch("edges");
+    let edges = [
+        base()
+            .replace("population = 8", "population = 4")
+            .replace("generations = 2", "generations = 1")
+            .replace("samples = 2", "samples = 1")
+            .replace("validation_samples = 2", "validation_samples = 1"),
+        base()
+            .replace("crossover_probability = 0.9", "crossover_probability = 0")
+            .replace("mutation_eta = 20", "mutation_eta = 0"),
+        base().replace("step = 0.01", "step = 2"),
+    ];
+    for (k, study) in edges.iter().enumerate() {
+        let file = dir.join(format!("edge{k}.toml"));
+        std::fs::write(&file, study).unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .arg("optimise")
+            .arg(&file)
+            .arg("--out")
+            .arg(dir.join(format!("out{k}")))
+            .output()
+            .expect("run kingpin");
+        assert!(
+            out.status.success(),
+            "edge case {k}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}
+
+#[test]
+fn hostile_command_lines_are_refused_with_exit_code_2() {
+    let dir = scratch("cli");
+    let file = dir.join("study.toml");
+    std::fs::write(&file, base()).unwrap();
+    for (args, needle) in [
+        (vec!["--threads", "0"], "--threads 0"),
+        (vec!["--threads", "100000"], "--threads 100000"),
+        (vec!["--population", "6"], "nsga2.population"),
+        (vec!["--generations", "0"], "nsga2.generations"),
+        (vec!["--budget", "huge"], "--budget huge"),
+        (vec!["--mpi-batch", "0", "--mpi"], "mpi"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .arg("optimise")
+            .arg(&file)
+            .arg("--out")
+            .arg(dir.join("out"))
+            .args(&args)
+            .output()
+            .expect("run kingpin");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
+    }
+    for (args, needle) in [
+        (vec!["--step", "1e-300"], "communication steps"),
+        (vec!["--step", "nan"], "positive step"),
+        (vec!["--stop-time", "inf"], "finite times"),
+        (vec!["--step", "-1"], "'-1'"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .arg("simulate")
+            .arg(common::fmu_path())
+            .args(&args)
+            .output()
+            .expect("run kingpin");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
+    }
+    // A negative number is a value, not an option.
+    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("simulate")
+        .arg(common::fmu_path())
+        .args(["--set", "vehicle.speed=-1", "--stop-time", "0.1"])
+        .output()
+        .expect("run kingpin");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("vehicle.speed: -1 m/s is below its minimum"),
+        "{err}"
+    );
+}
