@@ -20,6 +20,9 @@ pub enum Error {
     /// The machinery executing the runs broke (a worker rank died, say): the run must stop.
     #[error("{0}")]
     Execution(String),
+    /// A signal stopped the runs in flight (the caller knows which checkpoint is intact).
+    #[error("stopped by {0}")]
+    Stopped(&'static str),
     /// Stopped by a signal (or an observer) before the last generation; the checkpoint is intact.
     #[error("interrupted ({signal}) after generation {generation}: the checkpoint is in {}; continue with --resume", .checkpoint.display())]
     Interrupted {

@@ -168,3 +168,30 @@ statistic = { quantile = 0.9 }
     assert_eq!(one, bits(2));
     assert!(one.iter().all(|b| f64::from_bits(*b).is_finite()));
 }
+
+#[test]
+fn a_run_past_its_wall_clock_limit_is_a_design_failure_with_that_reason() {
+    let fmu = fmu();
+    let text = study(&FREE_CASE.replace("stop_time = 1.3", "stop_time = 1.3\ntime_limit = 1e-9"));
+    let study = Study::parse(&text, "test").unwrap();
+    let compiled = CompiledStudy::new(&study, fmu.model_description()).unwrap();
+    let problem = FmuStudy::new(compiled, &fmu, 1).unwrap();
+    let evals = problem.evaluate(&[vec![3.0]]).unwrap();
+    let failure = evals[0].failure.clone().unwrap_or_default();
+    assert!(
+        failure.contains("wall-clock limit of 0.000000001 s"),
+        "{failure}"
+    );
+    assert!(evals[0].violation.is_infinite());
+    let refused = study_text_refused(
+        &FREE_CASE.replace("stop_time = 1.3", "stop_time = 1.3\ntime_limit = -1"),
+    );
+    assert!(
+        refused.contains("load_case[0] (free).time_limit"),
+        "{refused}"
+    );
+}
+
+fn study_text_refused(tail: &str) -> String {
+    compile(&study(tail)).expect_err(tail)
+}

@@ -106,6 +106,8 @@ pub struct Case {
     pub step: f64,
     /// Start values, in order (the manoeuvre first).
     pub sets: Vec<SetValue>,
+    /// Wall-clock limit of one run, s.
+    pub time_limit: f64,
 }
 
 /// An objective or constraint: a reducer over one output of one load case, then a statistic over
@@ -284,6 +286,7 @@ impl CompiledStudy {
                 stop: c.stop_time,
                 step: c.step,
                 sets,
+                time_limit: c.time_limit.unwrap_or_else(|| c.default_time_limit()),
             });
         }
         let case_index = |name: &str, field: &str| {

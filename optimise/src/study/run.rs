@@ -155,7 +155,15 @@ pub fn optimise(
         *evaluations.borrow_mut() = checkpoint::load_evaluations(&state.evaluations);
         (Nsga2::resume(problem, settings, state.algorithm), true)
     } else {
-        (Nsga2::new(problem, settings, study.seed)?, false)
+        match Nsga2::new(problem, settings, study.seed) {
+            Ok(a) => (a, false),
+            Err(Error::Stopped(signal)) => {
+                return Err(Error::Execution(format!(
+                    "interrupted ({signal}) during the first generation: there is no checkpoint yet; run again"
+                )));
+            }
+            Err(e) => return Err(e),
+        }
     };
     // The observers, in order: record the generation's evaluations, its hypervolume, checkpoint
     // both, show the progress, stop after this generation on a signal.
@@ -208,6 +216,13 @@ pub fn optimise(
                 path.display()
             )));
         }
+        Err(Error::Stopped(signal)) => {
+            return Err(Error::Interrupted {
+                signal,
+                generation: algorithm.generation,
+                checkpoint: path,
+            });
+        }
         Err(e) => return Err(e),
     }
     if algorithm.generation < settings.generations {
@@ -225,11 +240,16 @@ pub fn optimise(
         .evaluate_with(&designs, study.sampling.validation_samples, |i| {
             u64::MAX / 2 + i as u64
         })
-        .map_err(|e| {
-            Error::Execution(format!(
+        .map_err(|e| match e {
+            Error::Stopped(signal) => Error::Interrupted {
+                signal,
+                generation: algorithm.generation,
+                checkpoint: path.clone(),
+            },
+            e => Error::Execution(format!(
                 "validating the front: {e}; the checkpoint in {} is intact",
                 path.display()
-            ))
+            )),
         })?;
     Ok(StudyOutcome {
         front,

@@ -8,6 +8,7 @@
 use std::ops::Range;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
+use std::time::Instant;
 
 use fmi::import::simulation::{self, Grid, Hooks, SimulationError};
 use fmi::import::{Fmu, Instance};
@@ -34,16 +35,29 @@ pub struct FmuStudy {
     dispatch: Arc<dyn Dispatch>,
 }
 
-/// Collects the histories of the outputs a run's terms read.
+/// Collects the histories of the outputs a run's terms read, and stops the run on a signal or past
+/// its wall-clock limit.
 struct Recorder<'a> {
     vrs: &'a [u32],
     values: Vec<f64>,
     time: Vec<f64>,
     history: Vec<Vec<f64>>,
+    started: Instant,
+    limit: f64,
 }
 
 impl Hooks for Recorder<'_> {
     fn sample(&mut self, inst: &mut Instance, _k: u64, t: f64) -> Result<(), SimulationError> {
+        if let Some(signal) = crate::interrupt::received() {
+            return Err(SimulationError::Hook(format!("stopped by {signal}")));
+        }
+        let elapsed = self.started.elapsed().as_secs_f64();
+        if elapsed > self.limit {
+            return Err(SimulationError::Hook(format!(
+                "the run took longer than its wall-clock limit of {} s (time_limit) and was stopped at t = {t} s",
+                self.limit
+            )));
+        }
         inst.get_real(self.vrs, &mut self.values)?;
         self.time.push(t);
         for (h, v) in self.history.iter_mut().zip(&self.values) {
@@ -158,6 +172,8 @@ impl FmuStudy {
             values: vec![0.0; vrs.len()],
             time: Vec::new(),
             history: vec![Vec::new(); vrs.len()],
+            started: Instant::now(),
+            limit: c.time_limit,
         };
         let grid = Grid {
             start: 0.0,
@@ -219,6 +235,10 @@ impl FmuStudy {
             }
         };
         let results = self.dispatch.run(self, &list, &describe)?;
+        // Runs stopped by a signal are not design failures: the whole evaluation is abandoned.
+        if let Some(signal) = crate::interrupt::received() {
+            return Err(Error::Stopped(signal));
+        }
         Ok(results
             .into_iter()
             .map(|r| {
@@ -403,6 +423,9 @@ impl Tasks for FmuStudy {
     }
 
     fn run_task(&self, slot: usize, task: &[f64]) -> TaskResult {
+        if let Some(signal) = crate::interrupt::received() {
+            return Err(format!("stopped by {signal}"));
+        }
         let n = self.study.bounds.len();
         if task.len() != 1 + n + self.study.uncertain.len()
             || task[0] as usize >= self.study.cases.len()

@@ -258,6 +258,17 @@ pub struct LoadCase {
     /// Start values: numbers, unit strings or Enumeration item names.
     #[serde(default)]
     pub set: BTreeMap<String, toml::Value>,
+    /// Wall-clock limit of one run, s: a run past it is a design failure (default
+    /// [`LoadCase::default_time_limit`]).
+    pub time_limit: Option<f64>,
+}
+
+impl LoadCase {
+    /// 30 s plus 10 s per simulated second: a thousand times what a real-time-capable FMU needs,
+    /// and a bound on a run that hangs.
+    pub fn default_time_limit(&self) -> f64 {
+        30.0 + 10.0 * self.stop_time
+    }
 }
 
 fn default_step() -> f64 {
@@ -528,6 +539,14 @@ impl Study {
                     c.stop_time / c.step,
                     limits::STEPS
                 ));
+            }
+            if let Some(limit) = c.time_limit {
+                finite(
+                    &format!("{field}.time_limit"),
+                    limit,
+                    "a positive number of seconds",
+                    limit > 0.0,
+                )?;
             }
             if cases[..i].contains(&c.name.as_str()) {
                 return fail(format!(
