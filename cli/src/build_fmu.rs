@@ -26,7 +26,7 @@ pub fn run(out: &Path, library: Option<PathBuf>) -> Result<()> {
         );
     }
     fmi::package::package(&model_info(), &library, &documentation(), out)?;
-    println!("wrote {} (from {})", out.display(), library.display());
+    say!("wrote {} (from {})", out.display(), library.display())?;
     Ok(())
 }
 

@@ -2,6 +2,16 @@
 //! bars. `build-fmu` and `describe` use the vehicle package's FMU; `simulate` drives any FMI 2.0
 //! Co-Simulation FMU through `fmi::import`; `optimise` and `sensitivity` call the `optimise` library.
 
+/// `println!` that returns the write error instead of panicking (a full disk or a closed pipe on
+/// standard output is an error, reported with exit code 2, never a panic).
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout(), $($arg)*)
+            .map_err(|e| anyhow::anyhow!("cannot write to standard output: {e}"))
+    }};
+}
+
 mod build_fmu;
 mod manoeuvre_report;
 mod optimise;
@@ -69,6 +79,10 @@ pub fn check_threads(threads: Option<usize>) -> anyhow::Result<()> {
 }
 
 fn main() -> ExitCode {
+    // A reader that goes away (`kingpin … | head`) ends the process quietly, as for any Unix tool,
+    // instead of making every write fail.
+    // SAFETY: restoring the default disposition of SIGPIPE before any thread exists.
+    unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
         Command::BuildFmu { out, library } => build_fmu::run(&out, library),
@@ -81,7 +95,8 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("kingpin: error: {e:#}");
+            use std::io::Write as _;
+            let _ = writeln!(std::io::stderr(), "kingpin: error: {e:#}");
             ExitCode::from(2)
         }
     }

@@ -176,12 +176,12 @@ pub fn run_benchmark(
     let seed = args.seed.unwrap_or(1);
     settings.check()?;
     let _lock = OutputLock::acquire(&args.out)?;
-    println!(
+    say!(
         "NSGA-II on {} (N = {}, {} generations), seed {seed}",
         kind.name(),
         settings.population,
         settings.generations
-    );
+    )?;
     let started = std::time::Instant::now();
     let outcome = solve(problem, settings, seed)?;
     let seconds = started.elapsed().as_secs_f64();
@@ -221,12 +221,12 @@ pub fn run_benchmark(
         args.out.join("summary.json"),
         serde_json::to_string_pretty(&summary)?,
     )?;
-    println!(
+    say!(
         "hypervolume {hv:.6} (true front {:.6}), {} points on the front, {seconds:.2} s; wrote {}",
         kind.true_hypervolume(),
         outcome.front.len(),
         args.out.display()
-    );
+    )?;
     Ok(())
 }
 
@@ -242,7 +242,7 @@ impl Progress for Bar {
     }
 
     fn resumed(&mut self, generation: usize) {
-        println!("resuming after generation {generation}");
+        let _ = say!("resuming after generation {generation}");
     }
 
     fn finish(&mut self) {
@@ -281,7 +281,7 @@ fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
     let settings = optimise::study::run::settings(&study);
     let runs =
         settings.population * settings.generations * study.sampling.samples * study.load_case.len();
-    println!(
+    say!(
         "kingpin optimise: {origin}, seed {}, N = {}, {} generations, {} samples ({}), {} load cases, {execution}: about {runs} FMU runs",
         study.seed,
         settings.population,
@@ -289,7 +289,7 @@ fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
         study.sampling.samples,
         study.sampling.method,
         study.load_case.len()
-    );
+    )?;
     let bar = indicatif::ProgressBar::new(settings.generations as u64).with_style(
         indicatif::ProgressStyle::with_template(
             "{spinner} generation {pos}/{len} [{bar:30}] ETA {eta}  {msg}",
@@ -311,13 +311,13 @@ fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
         env!("CARGO_PKG_VERSION"),
     )?;
     plot_outcome(&args.out, &study, problem.labels(), &outcome)?;
-    println!(
+    say!(
         "{} designs on the front, final hypervolume {:.4e}, {:.1} s; wrote {}",
         outcome.front.len(),
         outcome.hypervolume.last(),
         outcome.total_seconds,
         args.out.display()
-    );
+    )?;
     Ok(())
 }
 

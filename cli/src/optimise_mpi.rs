@@ -5,6 +5,14 @@
 use std::sync::Arc;
 
 use anyhow::{Result, anyhow, bail};
+
+/// A line on standard error that cannot fail (the process is about to leave anyway).
+macro_rules! complain {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
 use optimise::mpi::{self, Communicator, Farmed, Master, Setup};
 
 use crate::optimise::{Args, load_study, parse_benchmark, run_benchmark, run_here, study_fmu};
@@ -36,13 +44,13 @@ pub fn run(args: &Args) -> Result<()> {
     if world.rank() != 0 {
         if let Err(e) = mpi::serve(&world, threads) {
             // Rank 0 may be gone: leave without MPI_Finalize, which would wait for it.
-            eprintln!("kingpin: rank {}: {e:#}", world.rank());
+            complain!("kingpin: rank {}: {e:#}", world.rank());
             std::process::exit(2);
         }
         return Ok(());
     }
     if world.size() == 1 {
-        println!("--mpi with a single rank: there are no workers, so the runs execute here");
+        say!("--mpi with a single rank: there are no workers, so the runs execute here")?;
         return run_here(args, None);
     }
     let (setup, fmu) = match setup(args) {
@@ -57,7 +65,7 @@ pub fn run(args: &Args) -> Result<()> {
         Ok(m) => Arc::new(m),
         Err(e) if optimise::interrupt::received().is_some() => {
             // A rank died while starting: MPI_Finalize would wait for it.
-            eprintln!("kingpin: error: {e}");
+            complain!("kingpin: error: {e}");
             std::process::exit(2);
         }
         Err(e) => return Err(e.into()),
@@ -76,7 +84,7 @@ pub fn run(args: &Args) -> Result<()> {
     if master.lost() {
         // A worker is gone: MPI_Finalize would wait for it. mpirun is ending the job anyway.
         if let Err(e) = &result {
-            eprintln!("kingpin: error: {e:#}");
+            complain!("kingpin: error: {e:#}");
         }
         std::process::exit(2);
     }

@@ -44,13 +44,13 @@ pub fn run(args: &Args) -> Result<()> {
     let compiled = CompiledStudy::new(&study, fmu.model_description())
         .map_err(|e| anyhow!("{origin}: {e}"))?;
     let problem = FmuStudy::new(compiled, &fmu, threads)?;
-    println!(
+    say!(
         "kingpin sensitivity: {origin}, {} Latin-hypercube samples of {} design and {} uncertain inputs, seed {}",
         args.samples,
         study.design.len(),
         study.uncertain.len(),
         study.seed
-    );
+    )?;
     let result = optimise::sensitivity::analyse(&study, &problem, args.samples)?;
     let inputs = &result.inputs;
     std::fs::create_dir_all(&args.out)?;
@@ -65,12 +65,14 @@ pub fn run(args: &Args) -> Result<()> {
     let mut bars = Vec::new();
     for o in &result.outputs {
         let (label, r2, rr2) = (&o.label, o.r2, o.rank_r2);
-        println!(
+        say!(
             "\n{label}\n  {:<44} {:>8} {:>8}   (R² {r2:.3}, rank R² {rr2:.3})",
-            "input", "SRC", "SRRC"
-        );
+            "input",
+            "SRC",
+            "SRRC"
+        )?;
         for (j, name) in inputs.iter().enumerate() {
-            println!("  {name:<44} {:>8.3} {:>8.3}", o.src[j], o.srrc[j]);
+            say!("  {name:<44} {:>8.3} {:>8.3}", o.src[j], o.srrc[j])?;
         }
         for (measure, c, r) in [("SRC", &o.src, r2), ("SRRC", &o.srrc, rr2)] {
             let mut record = vec![label.clone(), measure.to_string(), format!("{r:.6}")];
@@ -87,11 +89,11 @@ pub fn run(args: &Args) -> Result<()> {
         inputs,
         &bars,
     )?;
-    println!(
+    say!(
         "\n{} samples used ({} failed runs left out); wrote {}",
         result.used,
         result.failed,
         args.out.display()
-    );
+    )?;
     Ok(())
 }

@@ -562,10 +562,10 @@ pub fn run(dir: &Path) -> Result<()> {
     let _ = writeln!(md, "**{passed} of {total} checks pass.**");
     std::fs::write(dir.join("report.md"), md)
         .with_context(|| format!("{}", dir.join("report.md").display()))?;
-    println!(
+    say!(
         "wrote {} ({passed} of {total} checks pass)",
         dir.join("report.md").display()
-    );
+    )?;
     if passed != total {
         anyhow::bail!("{} validation checks failed", total - passed);
     }

@@ -848,3 +848,53 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
         "{err}"
     );
 }
+
+#[test]
+fn a_full_standard_output_or_a_closed_pipe_ends_without_a_panic() {
+    let dir = scratch("stdout");
+    let args = |out: &str| {
+        vec![
+            "optimise".to_string(),
+            "--problem".into(),
+            "zdt1".into(),
+            "--generations".into(),
+            "3".into(),
+            "--population".into(),
+            "8".into(),
+            "--out".into(),
+            dir.join(out).display().to_string(),
+        ]
+    };
+    let full = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .args(args("full"))
+        .stdout(std::fs::File::create("/dev/full").expect("/dev/full"))
+        .output()
+        .expect("run");
+    let err = String::from_utf8_lossy(&full.stderr);
+    assert_eq!(full.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("cannot write to standard output: No space left on device"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+    // A pipe whose reader is gone before kingpin starts (as `kingpin … | head -c0`).
+    let mut fds = [0; 2];
+    // SAFETY: pipe(2) fills the two descriptors; the read end is closed at once, and the write end
+    // becomes the child's standard output (owned by the Stdio from here on).
+    let stdout = unsafe {
+        assert_eq!(libc::pipe(fds.as_mut_ptr()), 0);
+        libc::close(fds[0]);
+        <std::process::Stdio as std::os::fd::FromRawFd>::from_raw_fd(fds[1])
+    };
+    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .args(args("pipe"))
+        .stdout(stdout)
+        .output()
+        .expect("run");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success(),
+        "a closed pipe must not look like success"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+}

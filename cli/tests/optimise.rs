@@ -475,3 +475,170 @@ fn a_second_run_on_the_same_folder_is_refused_naming_the_first() {
         String::from_utf8_lossy(&third.stderr)
     );
 }
+
+/// Send SIGTERM to `child` and return how long it took to exit, and its stderr.
+fn terminate(child: std::process::Child) -> (std::time::Duration, String) {
+    let pid = child.id() as i32;
+    let sent = std::time::Instant::now();
+    // SAFETY: kill(2) on our own child's pid.
+    assert_eq!(unsafe { libc::kill(pid, libc::SIGTERM) }, 0);
+    let out = child.wait_with_output().expect("wait");
+    (
+        sent.elapsed(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn sigterm_in_every_phase_stops_within_two_seconds_with_the_last_checkpoint_intact() {
+    // Runs of about 0.1 s each on one thread, so every phase lasts long enough to be hit.
+    let text = study(
+        &SMALL
+            .replace("generations = 3", "generations = 4")
+            .replace("stop_time = 2.5", "stop_time = 60")
+            .replace("validation_samples = 4", "validation_samples = 12"),
+    );
+    let (_, _, out) = run("sigterm", "not a study", &[]);
+    let file = out.parent().unwrap().join("study.toml");
+    std::fs::write(&file, &text).unwrap();
+    let spawn = || {
+        std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .arg("optimise")
+            .arg(&file)
+            .arg("--out")
+            .arg(&out)
+            .args(["--threads", "1"])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("spawn")
+    };
+    // During the first generation: nothing to resume yet, and it says so.
+    let _ = std::fs::remove_dir_all(&out);
+    let child = spawn();
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    let (took, err) = terminate(child);
+    assert!(took.as_secs_f64() < 2.0, "first generation: {took:?}");
+    assert!(err.contains("during the first generation"), "{err}");
+    // During a later generation: the last complete generation's checkpoint is intact.
+    let _ = std::fs::remove_dir_all(&out);
+    let mut child = spawn();
+    let reached = common::wait_for_checkpoint(&mut child, &out, 2);
+    assert!(reached < 4, "the run ended before it could be interrupted");
+    let (took, err) = terminate(child);
+    assert!(took.as_secs_f64() < 2.0, "generations: {took:?}");
+    assert!(
+        err.contains("interrupted (SIGTERM) after generation"),
+        "{err}"
+    );
+    assert!(common::checkpoint_generation(&out) >= 2);
+    // During the validation of the front: the final checkpoint is intact.
+    let _ = std::fs::remove_dir_all(&out);
+    let mut child = spawn();
+    common::wait_for_checkpoint(&mut child, &out, 4);
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let (took, err) = terminate(child);
+    assert!(took.as_secs_f64() < 2.0, "validation: {took:?}");
+    assert!(
+        err.contains("interrupted (SIGTERM) after generation 4"),
+        "{err}"
+    );
+    assert!(
+        !out.join("pareto.csv").exists(),
+        "no output before the validation is complete"
+    );
+    // And the run continues from there.
+    let resumed = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .arg("--resume")
+        .output()
+        .expect("resume");
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    assert!(out.join("pareto.csv").exists());
+}
+
+/// A tmpfs of `options` mounted at a fresh directory, unmounted on drop; None where this process
+/// may not mount (not root): the caller skips, except under CI, where it must work.
+struct Tmpfs(PathBuf);
+
+impl Tmpfs {
+    fn mount(name: &str, options: &str) -> Option<Tmpfs> {
+        let dir = std::env::temp_dir().join(format!("kingpin-tmpfs-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let ok = std::process::Command::new("mount")
+            .args(["-t", "tmpfs", "-o", options, "tmpfs"])
+            .arg(&dir)
+            .status()
+            .is_ok_and(|s| s.success());
+        if !ok {
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "CI runs as root and must be able to mount a tmpfs"
+            );
+            eprintln!("skipped: cannot mount a tmpfs here (not root)");
+            return None;
+        }
+        Some(Tmpfs(dir))
+    }
+}
+
+impl Drop for Tmpfs {
+    fn drop(&mut self) {
+        let _ = std::process::Command::new("umount").arg(&self.0).status();
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+#[test]
+fn a_full_disk_or_a_read_only_folder_is_named_with_its_cause_and_leaves_no_partial_file() {
+    let text = study(&SMALL.replace("generations = 3", "generations = 40"));
+    let (_, _, scratch) = run("disk", "not a study", &[]);
+    let file = scratch.parent().unwrap().join("study.toml");
+    std::fs::write(&file, &text).unwrap();
+    let optimise = |out: &std::path::Path| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .arg("optimise")
+            .arg(&file)
+            .arg("--out")
+            .arg(out)
+            .output()
+            .expect("run")
+    };
+    if let Some(full) = Tmpfs::mount("full", "size=16k") {
+        let out = full.0.join("out");
+        let run = optimise(&out);
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(2), "{err}");
+        assert!(err.contains("No space left on device"), "{err}");
+        assert!(
+            err.contains("checkpoint.json.tmp"),
+            "the message names the file: {err}"
+        );
+        assert!(
+            !out.join("checkpoint.json.tmp").exists(),
+            "a partial file was left behind"
+        );
+        assert!(
+            common::checkpoint_generation(&out) >= 1,
+            "the last complete checkpoint is intact"
+        );
+    }
+    if let Some(read_only) = Tmpfs::mount("ro", "ro,size=16k") {
+        let out = read_only.0.join("out");
+        let run = optimise(&out);
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(2), "{err}");
+        assert!(err.contains("Read-only file system"), "{err}");
+        assert!(
+            err.contains(&out.display().to_string()),
+            "the message names the folder: {err}"
+        );
+    }
+}

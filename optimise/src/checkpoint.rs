@@ -157,22 +157,36 @@ fn sum(state: &impl Serialize) -> Result<String, Error> {
     Ok(format!("{:016x}", fmi::guid::checksum(&canonical)))
 }
 
-/// Write `state` to `path` atomically (a temporary file renamed over it; removed again if the
-/// write fails, so no partial file is left behind).
+/// Write `state` to `path` atomically ([`write_atomic`]).
 pub fn write<T: Serialize>(path: &Path, state: &T) -> Result<(), Error> {
     let sealed = Sealed {
         format: FORMAT.to_string(),
         checksum: sum(state)?,
         state,
     };
-    let bytes = serde_json::to_vec(&sealed)?;
-    let tmp = path.with_extension("json.tmp");
-    if let Err(e) = std::fs::write(&tmp, bytes) {
+    write_atomic(path, &serde_json::to_vec(&sealed)?)
+}
+
+/// Write `bytes` to `path` atomically: into `path.tmp` first, renamed over `path` once complete,
+/// removed again if anything fails (a full disk, a read-only folder), so that `path` is either the
+/// old file or the whole new one and no partial file is left behind. The error names the file and
+/// the operating system's cause.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = std::path::PathBuf::from(tmp);
+    let written = std::fs::File::create(&tmp).and_then(|mut f| {
+        std::io::Write::write_all(&mut f, bytes)?;
+        f.sync_all()
+    });
+    if let Err(e) = written {
         let _ = std::fs::remove_file(&tmp);
         return Err(Error::io(&tmp)(e));
     }
-    std::fs::rename(&tmp, path).map_err(Error::io(path))?;
-    Ok(())
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error::io(path)(e)
+    })
 }
 
 /// Read a state written by [`write()`], refusing a file of another format or whose state does not

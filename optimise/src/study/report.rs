@@ -10,6 +10,7 @@ use serde_json::json;
 use super::run::StudyOutcome;
 use super::schema::Study;
 use crate::Error;
+use crate::checkpoint::write_atomic;
 
 /// Labels of the design variables, objectives and constraints.
 pub type Labels = (Vec<String>, Vec<String>, Vec<String>);
@@ -39,7 +40,7 @@ pub fn write(
     } = outcome;
     let (history, reference) = (&hypervolume.history, hypervolume.reference.as_deref());
     let sign = signs(study);
-    let mut pareto = csv::Writer::from_path(out.join("pareto.csv"))?;
+    let mut pareto = csv::Writer::from_writer(Vec::new());
     let mut header: Vec<String> = design_labels.clone();
     header.extend(objective_labels.iter().cloned());
     header.extend(constraint_labels.iter().cloned());
@@ -82,8 +83,10 @@ pub fn write(
         row.push(format!("{:e}", validation[i].violation));
         pareto.write_record(&row)?;
     }
-    pareto.flush().map_err(Error::io(out.join("pareto.csv")))?;
-    let mut all = csv::Writer::from_path(out.join("evaluations.csv"))?;
+    let pareto = pareto
+        .into_inner()
+        .map_err(|e| Error::io(out.join("pareto.csv"))(e.into_error()))?;
+    let mut all = csv::Writer::from_writer(Vec::new());
     let mut header = vec!["generation".to_string()];
     header.extend(design_labels.iter().cloned());
     header.extend(objective_labels.iter().cloned());
@@ -104,8 +107,9 @@ pub fn write(
         row.push(eval.failure.clone().unwrap_or_default());
         all.write_record(&row)?;
     }
-    all.flush()
-        .map_err(Error::io(out.join("evaluations.csv")))?;
+    let all = all
+        .into_inner()
+        .map_err(|e| Error::io(out.join("evaluations.csv"))(e.into_error()))?;
     let failures = evaluations.iter().filter(|e| e.2.failure.is_some()).count();
     let summary = json!({
         "study": {"seed": study.seed, "population": study.nsga2.population, "generations": study.nsga2.generations,
@@ -125,6 +129,9 @@ pub fn write(
                        "feasible_on_validation": validation.iter().filter(|e| e.violation == 0.0).count()},
     });
     let path = out.join("summary.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&summary)?).map_err(Error::io(&path))?;
+    // Each file appears whole or not at all.
+    write_atomic(&out.join("pareto.csv"), &pareto)?;
+    write_atomic(&out.join("evaluations.csv"), &all)?;
+    write_atomic(&path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
     Ok(())
 }
