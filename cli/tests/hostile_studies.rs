@@ -834,6 +834,18 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
     }
+    // A TMPDIR that does not exist is an error, not created with its parents.
+    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("simulate")
+        .arg(common::fmu_path())
+        .args(["--stop-time", "0.1"])
+        .env("TMPDIR", "/nonexistent/kingpin-tmp")
+        .output()
+        .expect("run kingpin");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("cannot unpack the FMU into /nonexistent/kingpin-tmp/"), "{err}");
+    assert!(!Path::new("/nonexistent").exists());
     // A negative number is a value, not an option.
     let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
         .arg("simulate")

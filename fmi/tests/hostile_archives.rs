@@ -188,3 +188,42 @@ fn a_zip_bomb_is_stopped_at_the_unpacked_size_limit() {
     assert!(std::fs::metadata(&path).unwrap().len() < 4 << 20);
     refused(&path, &["unpacks to more than 512 MiB"]);
 }
+
+#[test]
+fn a_foreign_binary_is_refused_with_the_loader_s_reason() {
+    let (md, _) = parts();
+    let dir = scratch("foreign");
+    let path = archive(
+        &dir,
+        &[
+            ("modelDescription.xml", md.as_bytes()),
+            (
+                "binaries/linux64/oscillator.so",
+                b"MZ\x90\x00 not an ELF shared object",
+            ),
+        ],
+        |_| {},
+    );
+    refused(
+        &path,
+        &["cannot load the FMU's shared library", "oscillator.so"],
+    );
+}
+
+#[test]
+fn unpacked_copies_of_killed_processes_are_removed_and_live_ones_kept() {
+    // A copy named as the importer names them, for a pid that cannot exist, and one of this process.
+    let stale = std::env::temp_dir().join("fmi-someone-2147483646-0-123");
+    let live = std::env::temp_dir().join(format!("fmi-mine-{}-999-456", std::process::id()));
+    std::fs::create_dir_all(stale.join("binaries")).unwrap();
+    std::fs::create_dir_all(&live).unwrap();
+    // The sweep runs once per process, before the first unpacking: in a child, to see it.
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "the_oscillator_itself_loads", "--test-threads=1"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert!(!stale.exists(), "a dead process's copy is left");
+    assert!(live.exists(), "a live process's copy was removed");
+    std::fs::remove_dir_all(&live).unwrap();
+}

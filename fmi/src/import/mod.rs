@@ -101,6 +101,8 @@ struct TempDir(PathBuf);
 impl TempDir {
     fn new(stem: &str) -> Result<TempDir, ImportError> {
         static COUNTER: AtomicU64 = AtomicU64::new(0);
+        static SWEPT: std::sync::Once = std::sync::Once::new();
+        SWEPT.call_once(remove_stale_copies);
         let nanos = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0, |d| d.subsec_nanos());
@@ -114,6 +116,38 @@ impl TempDir {
             ImportError::Io(format!("cannot unpack the FMU into {}: {e}", dir.display()))
         })?;
         Ok(TempDir(dir))
+    }
+}
+
+/// Remove the unpacked FMU copies (`fmi-<stem>-<pid>-<n>-<nanos>` in TMPDIR) of processes that no
+/// longer exist: a killed run cannot remove its own.
+fn remove_stale_copies() {
+    let Ok(entries) = std::fs::read_dir(std::env::temp_dir()) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let Some(rest) = name.strip_prefix("fmi-") else {
+            continue;
+        };
+        let parts: Vec<&str> = rest.rsplitn(4, '-').collect();
+        let [nanos, counter, pid, _] = parts.as_slice() else {
+            continue;
+        };
+        let (Ok(_), Ok(_), Ok(pid)) = (
+            nanos.parse::<u32>(),
+            counter.parse::<u64>(),
+            pid.parse::<libc::pid_t>(),
+        ) else {
+            continue;
+        };
+        // SAFETY: kill with signal 0 only asks whether the process exists.
+        let gone = pid > 0
+            && unsafe { libc::kill(pid, 0) } != 0
+            && std::io::Error::last_os_error().raw_os_error() == Some(libc::ESRCH);
+        if gone && entry.path().is_dir() {
+            let _ = std::fs::remove_dir_all(entry.path());
+        }
     }
 }
 
