@@ -117,6 +117,8 @@ pub fn load_study(args: &Args) -> Result<(Study, String, String)> {
 
 /// The command.
 pub fn run(args: &Args) -> Result<()> {
+    // From the start: a signal while the FMU loads still ends the run in order.
+    optimise::interrupt::install();
     crate::check_threads(args.threads)?;
     if args.mpi_batch == Some(0) {
         bail!("--mpi-batch 0: give at least 1 run per message");

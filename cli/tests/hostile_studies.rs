@@ -844,7 +844,10 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
         .expect("run kingpin");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("cannot unpack the FMU into /nonexistent/kingpin-tmp/"), "{err}");
+    assert!(
+        err.contains("cannot unpack the FMU into /nonexistent/kingpin-tmp/"),
+        "{err}"
+    );
     assert!(!Path::new("/nonexistent").exists());
     // A negative number is a value, not an option.
     let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))

@@ -18,11 +18,7 @@ fn run(name: &str, text: &str, extra: &[&str]) -> (Option<i32>, String, PathBuf)
     std::fs::create_dir_all(&dir).expect("dir");
     let file = dir.join("study.toml");
     std::fs::write(&file, text).expect("write study");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("optimise")
-        .arg(&file)
-        .arg("--out")
-        .arg(dir.join("out"))
+    let out = optimise_cmd(&file, &dir.join("out"))
         .args(extra)
         .output()
         .expect("run kingpin optimise");
@@ -35,6 +31,22 @@ fn run(name: &str, text: &str, extra: &[&str]) -> (Option<i32>, String, PathBuf)
         ),
         dir.join("out"),
     )
+}
+
+/// `kingpin optimise STUDY --out OUT`, to which a test adds its own arguments.
+fn optimise_cmd(study: &std::path::Path, out: &std::path::Path) -> std::process::Command {
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("optimise").arg(study).arg("--out").arg(out);
+    cmd
+}
+
+/// Assert that a finished command succeeded, showing its standard error otherwise.
+fn succeeded(out: &std::process::Output) {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
@@ -148,11 +160,7 @@ fn killed_and_resumed_run_ends_byte_identical_to_an_uninterrupted_one() {
     let file = dir.join("study.toml");
     std::fs::write(&file, &text).expect("study");
     let out = dir.join("out");
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("optimise")
-        .arg(&file)
-        .arg("--out")
-        .arg(&out)
+    let mut child = optimise_cmd(&file, &out)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
         .spawn()
@@ -161,19 +169,11 @@ fn killed_and_resumed_run_ends_byte_identical_to_an_uninterrupted_one() {
     child.kill().expect("SIGKILL");
     let _ = child.wait();
     assert!(!out.join("pareto.csv").exists(), "killed before the end");
-    let resumed = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("optimise")
-        .arg(&file)
-        .arg("--out")
-        .arg(&out)
+    let resumed = optimise_cmd(&file, &out)
         .arg("--resume")
         .output()
         .expect("resume");
-    assert!(
-        resumed.status.success(),
-        "{}",
-        String::from_utf8_lossy(&resumed.stderr)
-    );
+    succeeded(&resumed);
     assert!(String::from_utf8_lossy(&resumed.stdout).contains("resuming after generation"));
     for f in ["pareto.csv", "evaluations.csv"] {
         assert_eq!(
@@ -197,11 +197,7 @@ fn sensitivity_writes_the_table_and_the_chart() {
         .arg(dir.join("out"))
         .output()
         .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    succeeded(&out);
     let table = std::fs::read_to_string(dir.join("out/sensitivity.csv")).expect("csv");
     assert!(
         table
@@ -408,11 +404,7 @@ fn damaged_or_foreign_checkpoints_are_refused_and_leave_every_output_untouched()
     let before = outputs(&out);
     for (what, bytes, needle) in cases {
         std::fs::write(out.join("checkpoint.json"), &bytes).unwrap();
-        let resumed = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-            .arg("optimise")
-            .arg(out.parent().unwrap().join("study.toml"))
-            .arg("--out")
-            .arg(&out)
+        let resumed = optimise_cmd(&out.parent().unwrap().join("study.toml"), &out)
             .arg("--resume")
             .output()
             .expect("resume");
@@ -435,23 +427,13 @@ fn a_second_run_on_the_same_folder_is_refused_naming_the_first() {
     let (_, _, out) = run("lock-setup", "not a study", &[]);
     let file = out.parent().unwrap().join("study.toml");
     std::fs::write(&file, &text).unwrap();
-    let mut first = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("optimise")
-        .arg(&file)
-        .arg("--out")
-        .arg(&out)
+    let mut first = optimise_cmd(&file, &out)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
         .spawn()
         .expect("first run");
     common::wait_for_checkpoint(&mut first, &out, 1);
-    let second = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("optimise")
-        .arg(&file)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .expect("second run");
+    let second = optimise_cmd(&file, &out).output().expect("second run");
     let err = String::from_utf8_lossy(&second.stderr);
     let _ = first.kill();
     let _ = first.wait();
@@ -462,18 +444,8 @@ fn a_second_run_on_the_same_folder_is_refused_naming_the_first() {
     );
     // The lock goes with its holder, even when it is killed: the folder is free again.
     std::fs::write(&file, study(SMALL)).unwrap();
-    let third = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("optimise")
-        .arg(&file)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .expect("third run");
-    assert!(
-        third.status.success(),
-        "{}",
-        String::from_utf8_lossy(&third.stderr)
-    );
+    let third = optimise_cmd(&file, &out).output().expect("third run");
+    succeeded(&third);
 }
 
 /// Send SIGTERM to `child` and return how long it took to exit, and its stderr.
@@ -502,11 +474,7 @@ fn sigterm_in_every_phase_stops_within_two_seconds_with_the_last_checkpoint_inta
     let file = out.parent().unwrap().join("study.toml");
     std::fs::write(&file, &text).unwrap();
     let spawn = || {
-        std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-            .arg("optimise")
-            .arg(&file)
-            .arg("--out")
-            .arg(&out)
+        optimise_cmd(&file, &out)
             .args(["--threads", "1"])
             .stdout(std::process::Stdio::null())
             .stderr(std::process::Stdio::piped())
@@ -516,7 +484,11 @@ fn sigterm_in_every_phase_stops_within_two_seconds_with_the_last_checkpoint_inta
     // During the first generation: nothing to resume yet, and it says so.
     let _ = std::fs::remove_dir_all(&out);
     let child = spawn();
-    std::thread::sleep(std::time::Duration::from_millis(700));
+    let started = std::time::Instant::now();
+    while !out.join(".kingpin.lock").exists() && started.elapsed().as_secs() < 30 {
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(300));
     let (took, err) = terminate(child);
     assert!(took.as_secs_f64() < 2.0, "first generation: {took:?}");
     assert!(err.contains("during the first generation"), "{err}");
@@ -548,19 +520,11 @@ fn sigterm_in_every_phase_stops_within_two_seconds_with_the_last_checkpoint_inta
         "no output before the validation is complete"
     );
     // And the run continues from there.
-    let resumed = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("optimise")
-        .arg(&file)
-        .arg("--out")
-        .arg(&out)
+    let resumed = optimise_cmd(&file, &out)
         .arg("--resume")
         .output()
         .expect("resume");
-    assert!(
-        resumed.status.success(),
-        "{}",
-        String::from_utf8_lossy(&resumed.stderr)
-    );
+    succeeded(&resumed);
     assert!(out.join("pareto.csv").exists());
 }
 
@@ -602,15 +566,7 @@ fn a_full_disk_or_a_read_only_folder_is_named_with_its_cause_and_leaves_no_parti
     let (_, _, scratch) = run("disk", "not a study", &[]);
     let file = scratch.parent().unwrap().join("study.toml");
     std::fs::write(&file, &text).unwrap();
-    let optimise = |out: &std::path::Path| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
-            .arg("optimise")
-            .arg(&file)
-            .arg("--out")
-            .arg(out)
-            .output()
-            .expect("run")
-    };
+    let optimise = |out: &std::path::Path| optimise_cmd(&file, out).output().expect("run");
     if let Some(full) = Tmpfs::mount("full", "size=16k") {
         let out = full.0.join("out");
         let run = optimise(&out);
