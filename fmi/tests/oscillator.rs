@@ -187,10 +187,13 @@ fn enumeration_items_are_looked_up_by_name() {
         err,
         EnumerationError::NoItem {
             item: "sine".into(),
-            items: vec!["free".into(), "step".into(), "input".into()],
+            items: vec!["free".into(), "step".into(), "input".into(), "hang".into()],
         }
     );
-    assert_eq!(err.to_string(), "\"sine\" is not one of free, step, input");
+    assert_eq!(
+        err.to_string(),
+        "\"sine\" is not one of free, step, input, hang"
+    );
     assert!(matches!(
         md.enumeration_value("mass", "x"),
         Err(EnumerationError::NotEnumeration(_))

@@ -20,6 +20,11 @@ pub trait Tasks: Sync {
     fn slots(&self) -> usize;
     /// Execute `task` on `slot` (< `slots()`).
     fn run_task(&self, slot: usize, task: &[f64]) -> TaskResult;
+    /// Execute `list` here, results in task order. The default runs one scoped thread per slot
+    /// ([`run_local`]); a problem whose runs can hang overrides it.
+    fn run_list(&self, list: &[Task]) -> Vec<TaskResult> {
+        run_local(self, list)
+    }
 }
 
 /// Runs a list of tasks somewhere and returns their results in order. An `Err` means the execution
@@ -43,7 +48,7 @@ pub struct Threads;
 /// Run `list` on one thread per slot of `tasks`. Each thread takes the next task not yet taken, so
 /// the threads finish together however the run times differ; which slot ran a task does not change
 /// its result (every run starts from `fmi2Reset`).
-pub fn run_local(tasks: &dyn Tasks, list: &[Task]) -> Vec<TaskResult> {
+pub fn run_local<T: Tasks + ?Sized>(tasks: &T, list: &[Task]) -> Vec<TaskResult> {
     let slots = tasks.slots().max(1);
     if slots == 1 || list.len() <= 1 {
         return list.iter().map(|t| tasks.run_task(0, t)).collect();
@@ -85,7 +90,7 @@ impl Dispatch for Threads {
         list: &[Task],
         _describe: &dyn Fn(Range<usize>) -> String,
     ) -> Result<Vec<TaskResult>, crate::Error> {
-        Ok(run_local(tasks, list))
+        Ok(tasks.run_list(list))
     }
 
     fn report(&self) -> serde_json::Value {

@@ -25,7 +25,7 @@ use mpi::traits::{Destination, Root, Source};
 
 use crate::Error;
 use crate::benchmarks::{Benchmark, BenchmarkProblem};
-use crate::dispatch::{Dispatch, Task, TaskResult, Tasks, run_local};
+use crate::dispatch::{Dispatch, Task, TaskResult, Tasks};
 use crate::problem::{Evaluation, Problem};
 use crate::study::{CompiledStudy, FmuStudy, Study};
 
@@ -636,7 +636,7 @@ pub fn serve(world: &SimpleCommunicator, threads: usize) -> Result<(), Error> {
         };
         let (id, list) = decode_batch(&bytes)
             .map_err(|e| Error::Execution(format!("rank {}: {e}", world.rank())))?;
-        let results = run_local(tasks.as_ref(), &list);
+        let results = tasks.run_list(&list);
         world
             .process_at_rank(0)
             .send_with_tag(&encode_results(id, &results)[..], TAG_RESULT);
@@ -655,6 +655,9 @@ impl Tasks for Loaded {
     }
     fn run_task(&self, slot: usize, task: &[f64]) -> TaskResult {
         self.study.run_task(slot, task)
+    }
+    fn run_list(&self, list: &[Task]) -> Vec<TaskResult> {
+        self.study.run_list(list)
     }
 }
 

@@ -117,7 +117,7 @@ fn the_typed_schema_refuses_what_is_not_allowed_naming_the_field() {
         &FREE_CASE.replace("excitation = \"free\"", "excitation = \"sine\""),
         &[
             "load_case[0] (free).set.excitation",
-            "\"sine\" is not one of free, step, input",
+            "\"sine\" is not one of free, step, input, hang",
         ],
     );
     let with_sense = FREE_CASE.replace(
@@ -194,4 +194,58 @@ fn a_run_past_its_wall_clock_limit_is_a_design_failure_with_that_reason() {
 
 fn study_text_refused(tail: &str) -> String {
     compile(&study(tail)).expect_err(tail)
+}
+
+#[test]
+fn a_run_that_never_returns_from_the_fmu_is_a_design_failure_and_the_others_go_on() {
+    let fmu = fmu();
+    // The design is the step time: the FMU hangs once it is reached, so designs below the stop
+    // time hang and the others do not.
+    let text = format!(
+        r#"
+fmu = "{}"
+seed = 5
+[nsga2]
+population = 8
+generations = 3
+[sampling]
+samples = 1
+[[design]]
+name = "step_time"
+min = 0.5
+max = 5
+[[load_case]]
+name = "hang"
+stop_time = 2
+time_limit = 0.2
+set = {{ excitation = "hang" }}
+[[objective]]
+load_case = "hang"
+output = "position"
+reduce = "final"
+statistic = "mean"
+"#,
+        oscillator::fmu().unwrap().display()
+    );
+    let study = Study::parse(&text, "test").unwrap();
+    let compiled = CompiledStudy::new(&study, fmu.model_description()).unwrap();
+    let problem = FmuStudy::new(compiled, &fmu, 2).unwrap();
+    let started = std::time::Instant::now();
+    let evals = problem
+        .evaluate(&[vec![3.0], vec![4.0], vec![1.0]])
+        .unwrap();
+    assert!(
+        started.elapsed().as_secs_f64() < 10.0,
+        "{:?}",
+        started.elapsed()
+    );
+    assert!(
+        evals[0].failure.is_none() && evals[1].failure.is_none(),
+        "{evals:?}"
+    );
+    let failure = evals[2].failure.clone().unwrap_or_default();
+    assert!(
+        failure.contains("did not return from fmi2DoStep") && failure.contains("time_limit 0.2 s"),
+        "{failure}"
+    );
 }

@@ -4,7 +4,8 @@
 //!
 //! F(t) is chosen by the `excitation` Enumeration: `free` (no force, released from
 //! `initial_position`), `step` (`step_force` from `step_time` on) or `input` (the `force` input, held
-//! over each communication step). RK4 sub-steps of at most 1 ms, the step time hit exactly; |x| above
+//! over each communication step); `hang` never returns from fmi2DoStep once `step_time` is reached,
+//! to test an importer's watchdog. RK4 sub-steps of at most 1 ms, the step time hit exactly; |x| above
 //! 1000 m or a non-finite state is a divergence (fmi2Discard), which negative damping provokes.
 //!
 //! [`fmu`] builds this crate's cdylib with cargo and packages it as `oscillator.fmu`, for tests.
@@ -45,6 +46,8 @@ pub const FREE: i32 = 1;
 pub const STEP: i32 = 2;
 /// The `force` input.
 pub const INPUT: i32 = 3;
+/// Never return from fmi2DoStep once the step time is reached (to test importers' watchdogs).
+pub const HANG: i32 = 4;
 
 fn real(
     vr: R,
@@ -237,6 +240,12 @@ pub fn model_info() -> ModelInfo {
                 ("free".into(), FREE, "Released from initial_position".into()),
                 ("step".into(), STEP, "step_force from step_time on".into()),
                 ("input".into(), INPUT, "The force input".into()),
+                (
+                    "hang".into(),
+                    HANG,
+                    "Never returns from fmi2DoStep once step_time is reached (for testing watchdogs)"
+                        .into(),
+                ),
             ],
         }],
         log_categories: Vec::new(),
@@ -325,6 +334,12 @@ impl Model for Oscillator {
     fn step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), StepFailure> {
         store.parameters_changed = false;
         let step_time = store.real[R::StepTime as usize];
+        if store.integer[EXCITATION as usize] == HANG && t + h >= step_time {
+            // An FMU stuck in an endless loop, as importers meet them.
+            loop {
+                std::thread::sleep(std::time::Duration::from_secs(1));
+            }
+        }
         for (ts, dt) in sub_steps(t, h, DT) {
             // The force step is a discontinuity: integrate up to it and from it, never across.
             let pieces = if ts < step_time && step_time < ts + dt {

@@ -6,7 +6,7 @@
 //! ranks. A failing or diverging run makes its design infeasible, with the reason.
 
 use std::ops::Range;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
@@ -25,13 +25,14 @@ pub type RunResult = Result<Vec<(usize, f64)>, String>;
 
 /// The study with its FMU instances and where its runs execute.
 pub struct FmuStudy {
-    study: CompiledStudy,
+    study: Arc<CompiledStudy>,
     /// The FMU's GUID (checkpoints are bound to it).
     guid: String,
     batch: AtomicU64,
     /// Every design evaluated by NSGA-II since the last `take_evaluated`, in order.
     evaluated: Mutex<Vec<(Vec<f64>, Evaluation)>>,
-    workers: Vec<Mutex<Instance>>,
+    /// One FMU instance per slot; None once a run on it hung (the instance stays with its thread).
+    workers: Mutex<Vec<Option<Arc<Mutex<Instance>>>>>,
     dispatch: Arc<dyn Dispatch>,
 }
 
@@ -74,15 +75,15 @@ impl FmuStudy {
         let workers = (0..threads)
             .map(|k| {
                 fmu.instantiate(&format!("worker{k}"), false)
-                    .map(Mutex::new)
+                    .map(|i| Some(Arc::new(Mutex::new(i))))
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(FmuStudy {
-            study,
+            study: Arc::new(study),
             guid: fmu.model_description().guid.clone(),
             batch: AtomicU64::new(0),
             evaluated: Mutex::new(Vec::new()),
-            workers,
+            workers: Mutex::new(workers),
             dispatch: Arc::new(Threads),
         })
     }
@@ -125,16 +126,17 @@ impl FmuStudy {
             .collect();
         format!("design {index} ({})", values.join(", "))
     }
+}
 
-    /// One FMU run: the reduced value of every term of the case, or why it failed.
-    fn run_one(
-        &self,
-        inst: &mut Instance,
-        design: &[f64],
-        u: &[f64],
-        case: usize,
-    ) -> Result<Vec<(usize, f64)>, String> {
-        let s = &self.study;
+/// One FMU run of study `s`: the reduced value of every term of the case, or why it failed.
+fn run_case(
+    s: &CompiledStudy,
+    inst: &mut Instance,
+    design: &[f64],
+    u: &[f64],
+    case: usize,
+) -> Result<Vec<(usize, f64)>, String> {
+    {
         let c = &s.cases[case];
         inst.reset().map_err(|e| e.to_string())?;
         inst.setup_experiment(0.0, Some(c.stop))
@@ -206,7 +208,9 @@ impl FmuStudy {
             })
             .collect()
     }
+}
 
+impl FmuStudy {
     /// Run every (design, unit point of the uncertain parameters, load case) through the dispatch
     /// (this process's instance pool, or the MPI worker ranks); `label(k)` names run k's design and
     /// the run itself, for error messages. `Err`: the execution itself broke, not a run.
@@ -417,32 +421,166 @@ impl Problem for FmuStudy {
     }
 }
 
+/// One task (a run encoded as numbers) of study `s` on `inst`.
+fn run_encoded(s: &CompiledStudy, inst: &Mutex<Instance>, task: &[f64]) -> TaskResult {
+    if let Some(signal) = crate::interrupt::received() {
+        return Err(format!("stopped by {signal}"));
+    }
+    let n = s.bounds.len();
+    if task.len() != 1 + n + s.uncertain.len() || task[0] as usize >= s.cases.len() {
+        return Err(format!("a malformed run of {} numbers", task.len()));
+    }
+    let (design, u) = task[1..].split_at(n);
+    let mut inst = inst
+        .lock()
+        .map_err(|_| "the FMU instance was poisoned by an earlier failure".to_string())?;
+    let values = run_case(s, &mut inst, design, u, task[0] as usize)?;
+    Ok(values
+        .into_iter()
+        .flat_map(|(k, v)| [k as f64, v])
+        .collect())
+}
+
+/// What a pool thread reports.
+enum Report {
+    Started(usize, usize),
+    Done(usize, usize, TaskResult),
+}
+
+impl FmuStudy {
+    /// The wall-clock limit of a task's run (its load case's `time_limit`), s.
+    fn time_limit(&self, task: &[f64]) -> f64 {
+        let case = task.first().map_or(0, |c| *c as usize);
+        self.study.cases.get(case).map_or(60.0, |c| c.time_limit)
+    }
+
+    /// How long a run may stay inside the FMU before its thread is given up as hung: twice its
+    /// wall-clock limit (which the run checks itself between steps) and a second.
+    fn hang_limit(&self, task: &[f64]) -> f64 {
+        2.0 * self.time_limit(task) + 1.0
+    }
+}
+
 impl Tasks for FmuStudy {
     fn slots(&self) -> usize {
-        self.workers.len()
+        self.workers.lock().map_or(0, |w| w.len())
     }
 
     fn run_task(&self, slot: usize, task: &[f64]) -> TaskResult {
-        if let Some(signal) = crate::interrupt::received() {
-            return Err(format!("stopped by {signal}"));
-        }
-        let n = self.study.bounds.len();
-        if task.len() != 1 + n + self.study.uncertain.len()
-            || task[0] as usize >= self.study.cases.len()
-        {
-            return Err(format!("a malformed run of {} numbers", task.len()));
-        }
-        let (design, u) = task[1..].split_at(n);
-        let mut inst = self
+        let inst = self
             .workers
-            .get(slot)
-            .ok_or_else(|| format!("no FMU instance {slot} in this process"))?
             .lock()
-            .map_err(|_| format!("FMU instance {slot} was poisoned by an earlier failure"))?;
-        let values = self.run_one(&mut inst, design, u, task[0] as usize)?;
-        Ok(values
+            .ok()
+            .and_then(|w| w.get(slot).cloned().flatten())
+            .ok_or_else(|| format!("no FMU instance {slot} in this process"))?;
+        run_encoded(&self.study, &inst, task)
+    }
+
+    /// Each live instance runs on a thread of its own that takes the next task not yet taken. A run
+    /// that stays inside the FMU past its hang limit (an FMU that never returns from fmi2DoStep) is
+    /// a design failure with that reason; its instance and thread are given up and the others go on.
+    fn run_list(&self, list: &[Task]) -> Vec<TaskResult> {
+        let live: Vec<(usize, Arc<Mutex<Instance>>)> = self.workers.lock().map_or_else(
+            |_| Vec::new(),
+            |w| {
+                w.iter()
+                    .enumerate()
+                    .filter_map(|(k, i)| i.clone().map(|i| (k, i)))
+                    .collect()
+            },
+        );
+        if live.is_empty() {
+            return list
+                .iter()
+                .map(|_| Err("not run: every FMU instance of this process is hung".into()))
+                .collect();
+        }
+        let tasks = Arc::new(list.to_vec());
+        let next = Arc::new(AtomicUsize::new(0));
+        let (tx, rx) = std::sync::mpsc::channel::<Report>();
+        let mut abandon = Vec::new();
+        for (slot, inst) in live {
+            let (study, tasks, next, tx) = (
+                Arc::clone(&self.study),
+                Arc::clone(&tasks),
+                Arc::clone(&next),
+                tx.clone(),
+            );
+            let gone = Arc::new(std::sync::atomic::AtomicBool::new(false));
+            abandon.push((slot, Arc::clone(&gone)));
+            // Detached: a thread stuck inside the FMU must not keep the run waiting.
+            std::thread::spawn(move || {
+                while !gone.load(Ordering::Relaxed) {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(task) = tasks.get(k) else { break };
+                    if tx.send(Report::Started(slot, k)).is_err() {
+                        break;
+                    }
+                    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                        run_encoded(&study, &inst, task)
+                    }))
+                    .unwrap_or_else(|_| Err("the worker thread running it failed".into()));
+                    if tx.send(Report::Done(slot, k, result)).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        let mut results: Vec<Option<TaskResult>> = (0..list.len()).map(|_| None).collect();
+        let mut running: Vec<(usize, usize, Instant)> = Vec::new();
+        let mut missing = list.len();
+        while missing > 0 {
+            match rx.recv_timeout(std::time::Duration::from_millis(100)) {
+                Ok(Report::Started(slot, k)) => running.push((slot, k, Instant::now())),
+                Ok(Report::Done(slot, k, result)) => {
+                    running.retain(|r| r.0 != slot);
+                    if results[k].is_none() {
+                        results[k] = Some(result);
+                        missing -= 1;
+                    }
+                }
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                    let hung: Vec<(usize, usize, f64)> = running
+                        .iter()
+                        .map(|&(slot, k, at)| (slot, k, at.elapsed().as_secs_f64()))
+                        .filter(|&(_, k, took)| took > self.hang_limit(&list[k]))
+                        .collect();
+                    for (slot, k, took) in hung {
+                        running.retain(|r| r.0 != slot);
+                        if let Some((_, gone)) = abandon.iter().find(|a| a.0 == slot) {
+                            gone.store(true, Ordering::Relaxed);
+                        }
+                        if let Ok(mut w) = self.workers.lock() {
+                            w[slot] = None;
+                        }
+                        if results[k].is_none() {
+                            results[k] = Some(Err(format!(
+                                "the FMU did not return from fmi2DoStep for {took:.1} s (time_limit {} s): the run hangs, and its FMU instance was given up",
+                                self.time_limit(&list[k])
+                            )));
+                            missing -= 1;
+                        }
+                    }
+                    let alive = self
+                        .workers
+                        .lock()
+                        .map_or(0, |w| w.iter().flatten().count());
+                    if alive == 0 {
+                        break;
+                    }
+                }
+                // Every thread has ended (or is gone): what is left was not run.
+                Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => break,
+            }
+        }
+        results
             .into_iter()
-            .flat_map(|(k, v)| [k as f64, v])
-            .collect())
+            .map(|r| {
+                r.unwrap_or_else(|| {
+                    Err("not run: every FMU instance of this process is hung".into())
+                })
+            })
+            .collect()
     }
 }
