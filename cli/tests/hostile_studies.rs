@@ -748,6 +748,7 @@ fn every_hostile_study_is_refused_before_any_simulation_naming_the_field() {
     let text = base();
     let all = cases();
     assert!(all.len() >= 150, "only {} cases", all.len());
+    eprintln!("{} hostile studies", all.len());
     // Two at a time: each process loads the FMU.
     std::thread::scope(|s| {
         for half in [0, 1] {
@@ -912,4 +913,69 @@ fn a_full_standard_output_or_a_closed_pipe_ends_without_a_panic() {
         "a closed pipe must not look like success"
     );
     assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
+    let dir = scratch("huge");
+    // A 10 MB variable name: refused, with a short message.
+    let name = "x".repeat(10 << 20);
+    let file = dir.join("huge.toml");
+    std::fs::write(
+        &file,
+        base().replace("name = \"steering.caster\"", &format!("name = \"{name}\"")),
+    )
+    .unwrap();
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("optimise")
+        .arg(&file)
+        .arg("--out")
+        .arg(dir.join("out"));
+    let out = within(cmd, 60).expect("a huge name must not take a minute");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{}", &err[..err.len().min(300)]);
+    assert!(
+        err.contains("design[0].name"),
+        "{}",
+        &err[..err.len().min(300)]
+    );
+    assert!(err.len() < 2000, "a {} byte message", err.len());
+    // Through simulate --set (an argument may hold at most 128 KiB).
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("simulate")
+        .arg(common::fmu_path())
+        .arg("--set")
+        .arg(format!("{}=1", &name[..100_000]));
+    let out = within(cmd, 60).expect("a huge --set name must not take a minute");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        err.len() < 2000 && err.contains("unknown variable"),
+        "{}",
+        &err[..err.len().min(300)]
+    );
+    // NaN in an input table's time column.
+    let table = dir.join("input.csv");
+    std::fs::write(&table, "time,steering.wheel_angle\n0,0\nnan,0.1\n1,0.2\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("simulate")
+        .arg(common::fmu_path())
+        .args(["--set", "manoeuvre=external", "--input"])
+        .arg(&table)
+        .output()
+        .expect("run");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("row 3 has NaN"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // sensitivity --samples beyond what it can hold.
+    for samples in ["1e12", "1000000000000", "2"] {
+        let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .args(["sensitivity", "--samples", samples])
+            .output()
+            .expect("run");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "--samples {samples}: {err}");
+        assert!(err.contains("samples"), "{err}");
+    }
 }

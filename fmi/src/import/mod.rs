@@ -54,7 +54,7 @@ pub enum ImportError {
         log: Vec<LogMessage>,
     },
     /// No variable of that name.
-    #[error("unknown variable \"{name}\"{}", suggest(.suggestions))]
+    #[error("unknown variable \"{}\"{}", shorten(.name), suggest(.suggestions))]
     UnknownVariable {
         /// The name asked for.
         name: String,
@@ -79,6 +79,15 @@ fn log_suffix(log: &[LogMessage]) -> String {
     } else {
         let lines: Vec<String> = log.iter().map(|m| m.message.clone()).collect();
         format!(": {}", lines.join("; "))
+    }
+}
+
+/// A name cut to 80 characters for a message.
+fn shorten(name: &str) -> String {
+    if name.chars().count() <= 80 {
+        name.to_string()
+    } else {
+        format!("{}…", name.chars().take(80).collect::<String>())
     }
 }
 

@@ -1,7 +1,14 @@
 //! "Did you mean …?" for variable names: the candidates within a small edit distance, best first.
 
+/// Names longer than this get no suggestions: the edit distance is quadratic in the length, and no
+/// variable name is that long.
+pub const LONGEST_NAME: usize = 200;
+
 /// Up to five names close to `name` (Levenshtein distance ≤ max(2, len/3)), or containing it.
 pub fn close_matches<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> Vec<String> {
+    if name.len() > LONGEST_NAME {
+        return Vec::new();
+    }
     let limit = (name.chars().count() / 3).max(2);
     let mut scored: Vec<(usize, String)> = candidates
         .filter_map(|c| {

@@ -376,15 +376,10 @@ fn known<'m>(
     if let Some(v) = md.variable(name) {
         return Ok(v);
     }
-    // Suggestions only for names of a plausible length (the search is quadratic in it).
-    let close = if name.len() <= 200 {
-        close_matches(
-            name,
-            md.model_variables.variables.iter().map(|v| v.name.as_str()),
-        )
-    } else {
-        Vec::new()
-    };
+    let close = close_matches(
+        name,
+        md.model_variables.variables.iter().map(|v| v.name.as_str()),
+    );
     let name = shown(name);
     Err(StudyError::new(if close.is_empty() {
         format!("{field}: the FMU has no variable \"{name}\"")
@@ -445,7 +440,19 @@ fn finite(field: &str, value: f64, what: &str, ok: bool) -> Result<(), StudyErro
 impl Study {
     /// Parse a study; errors name the field (toml reports line and column).
     pub fn parse(text: &str, origin: &str) -> Result<Study, StudyError> {
-        toml::from_str(text).map_err(|e| StudyError::new(format!("{origin}: {e}")))
+        toml::from_str(text).map_err(|e| {
+            // The parser quotes the offending line, which may be megabytes long.
+            let mut message = format!("{origin}: {e}");
+            if message.len() > 2000 {
+                let cut = (0..=2000)
+                    .rev()
+                    .find(|&i| message.is_char_boundary(i))
+                    .unwrap_or(0);
+                message.truncate(cut);
+                message.push_str(" …");
+            }
+            StudyError::new(message)
+        })
     }
 
     /// Check names against the FMU and every number and size against what is allowed; nothing has
