@@ -126,91 +126,7 @@ impl FmuStudy {
             .collect();
         format!("design {index} ({})", values.join(", "))
     }
-}
 
-/// One FMU run of study `s`: the reduced value of every term of the case, or why it failed.
-fn run_case(
-    s: &CompiledStudy,
-    inst: &mut Instance,
-    design: &[f64],
-    u: &[f64],
-    case: usize,
-) -> Result<Vec<(usize, f64)>, String> {
-    {
-        let c = &s.cases[case];
-        inst.reset().map_err(|e| e.to_string())?;
-        inst.setup_experiment(0.0, Some(c.stop))
-            .map_err(|e| e.to_string())?;
-        for set in &c.sets {
-            match *set {
-                SetValue::Real(vr, v) => inst.set_real(&[vr], &[v]),
-                SetValue::Integer(vr, v) => inst.set_integer(&[vr], &[v]),
-            }
-            .map_err(|e| format!("load case {}: {e}", c.name))?;
-        }
-        inst.set_real(&s.design_vrs, design)
-            .map_err(|e| e.to_string())?;
-        for (vr, v) in s.uncertain_values(design, u) {
-            inst.set_real(&[vr], &[v])
-                .map_err(|e| format!("an uncertain sample was rejected: {e}"))?;
-        }
-        inst.enter_initialization_mode()
-            .map_err(|e| e.to_string())?;
-        inst.exit_initialization_mode().map_err(|e| e.to_string())?;
-        let terms: Vec<usize> = (0..s.terms.len())
-            .filter(|&k| s.terms[k].case == case)
-            .collect();
-        // The outputs of the case's terms, then their reference signals.
-        let mut vrs: Vec<u32> = terms.iter().map(|&k| s.terms[k].output).collect();
-        for &k in &terms {
-            if let Some(r) = s.terms[k].reference {
-                if !vrs.contains(&r) {
-                    vrs.push(r);
-                }
-            }
-        }
-        let mut recorder = Recorder {
-            vrs: &vrs,
-            values: vec![0.0; vrs.len()],
-            time: Vec::new(),
-            history: vec![Vec::new(); vrs.len()],
-            started: Instant::now(),
-            limit: c.time_limit,
-        };
-        let grid = Grid {
-            start: 0.0,
-            stop: c.stop,
-            step: c.step,
-        };
-        simulation::run(inst, &grid, &mut recorder).map_err(|e| match e {
-            SimulationError::Discarded { time, messages } => format!(
-                "load case {} stopped at t = {time} s: {}",
-                c.name,
-                messages.join("; ")
-            ),
-            other => other.to_string(),
-        })?;
-        let column = |vr: u32| {
-            vrs.iter()
-                .position(|&v| v == vr)
-                .map(|i| recorder.history[i].as_slice())
-        };
-        terms
-            .iter()
-            .enumerate()
-            .map(|(j, &k)| {
-                let term = &s.terms[k];
-                let reference = term.reference.and_then(column);
-                term.reduce
-                    .apply(&recorder.time, &recorder.history[j], reference)
-                    .map(|v| (k, v))
-                    .map_err(|e| format!("{}: {e}", term.label))
-            })
-            .collect()
-    }
-}
-
-impl FmuStudy {
     /// Run every (design, unit point of the uncertain parameters, load case) through the dispatch
     /// (this process's instance pool, or the MPI worker ranks); `label(k)` names run k's design and
     /// the run itself, for error messages. `Err`: the execution itself broke, not a run.
@@ -368,9 +284,6 @@ impl FmuStudy {
             })
             .collect())
     }
-}
-
-impl FmuStudy {
     /// Batches evaluated so far (the common-random-number stream counter), for checkpoints.
     pub fn batches(&self) -> u64 {
         self.batch.load(Ordering::Relaxed)
@@ -387,6 +300,18 @@ impl FmuStudy {
     /// Continue the stream counter of a resumed run.
     pub fn set_batches(&self, n: u64) {
         self.batch.store(n, Ordering::Relaxed);
+    }
+
+    /// The wall-clock limit of a task's run (its load case's `time_limit`), s.
+    fn time_limit(&self, task: &[f64]) -> f64 {
+        let case = task.first().map_or(0, |c| *c as usize);
+        self.study.cases.get(case).map_or(60.0, |c| c.time_limit)
+    }
+
+    /// How long a run may stay inside the FMU before its thread is given up as hung: twice its
+    /// wall-clock limit (which the run checks itself between steps) and a second.
+    fn hang_limit(&self, task: &[f64]) -> f64 {
+        2.0 * self.time_limit(task) + 1.0
     }
 }
 
@@ -421,6 +346,86 @@ impl Problem for FmuStudy {
     }
 }
 
+/// One FMU run of study `s`: the reduced value of every term of the case, or why it failed.
+fn run_case(
+    s: &CompiledStudy,
+    inst: &mut Instance,
+    design: &[f64],
+    u: &[f64],
+    case: usize,
+) -> Result<Vec<(usize, f64)>, String> {
+    let c = &s.cases[case];
+    inst.reset().map_err(|e| e.to_string())?;
+    inst.setup_experiment(0.0, Some(c.stop))
+        .map_err(|e| e.to_string())?;
+    for set in &c.sets {
+        match *set {
+            SetValue::Real(vr, v) => inst.set_real(&[vr], &[v]),
+            SetValue::Integer(vr, v) => inst.set_integer(&[vr], &[v]),
+        }
+        .map_err(|e| format!("load case {}: {e}", c.name))?;
+    }
+    inst.set_real(&s.design_vrs, design)
+        .map_err(|e| e.to_string())?;
+    for (vr, v) in s.uncertain_values(design, u) {
+        inst.set_real(&[vr], &[v])
+            .map_err(|e| format!("an uncertain sample was rejected: {e}"))?;
+    }
+    inst.enter_initialization_mode()
+        .map_err(|e| e.to_string())?;
+    inst.exit_initialization_mode().map_err(|e| e.to_string())?;
+    let terms: Vec<usize> = (0..s.terms.len())
+        .filter(|&k| s.terms[k].case == case)
+        .collect();
+    // The outputs of the case's terms, then their reference signals.
+    let mut vrs: Vec<u32> = terms.iter().map(|&k| s.terms[k].output).collect();
+    for &k in &terms {
+        if let Some(r) = s.terms[k].reference {
+            if !vrs.contains(&r) {
+                vrs.push(r);
+            }
+        }
+    }
+    let mut recorder = Recorder {
+        vrs: &vrs,
+        values: vec![0.0; vrs.len()],
+        time: Vec::new(),
+        history: vec![Vec::new(); vrs.len()],
+        started: Instant::now(),
+        limit: c.time_limit,
+    };
+    let grid = Grid {
+        start: 0.0,
+        stop: c.stop,
+        step: c.step,
+    };
+    simulation::run(inst, &grid, &mut recorder).map_err(|e| match e {
+        SimulationError::Discarded { time, messages } => format!(
+            "load case {} stopped at t = {time} s: {}",
+            c.name,
+            messages.join("; ")
+        ),
+        other => other.to_string(),
+    })?;
+    let column = |vr: u32| {
+        vrs.iter()
+            .position(|&v| v == vr)
+            .map(|i| recorder.history[i].as_slice())
+    };
+    terms
+        .iter()
+        .enumerate()
+        .map(|(j, &k)| {
+            let term = &s.terms[k];
+            let reference = term.reference.and_then(column);
+            term.reduce
+                .apply(&recorder.time, &recorder.history[j], reference)
+                .map(|v| (k, v))
+                .map_err(|e| format!("{}: {e}", term.label))
+        })
+        .collect()
+}
+
 /// One task (a run encoded as numbers) of study `s` on `inst`.
 fn run_encoded(s: &CompiledStudy, inst: &Mutex<Instance>, task: &[f64]) -> TaskResult {
     if let Some(signal) = crate::interrupt::received() {
@@ -445,20 +450,6 @@ fn run_encoded(s: &CompiledStudy, inst: &Mutex<Instance>, task: &[f64]) -> TaskR
 enum Report {
     Started(usize, usize),
     Done(usize, usize, TaskResult),
-}
-
-impl FmuStudy {
-    /// The wall-clock limit of a task's run (its load case's `time_limit`), s.
-    fn time_limit(&self, task: &[f64]) -> f64 {
-        let case = task.first().map_or(0, |c| *c as usize);
-        self.study.cases.get(case).map_or(60.0, |c| c.time_limit)
-    }
-
-    /// How long a run may stay inside the FMU before its thread is given up as hung: twice its
-    /// wall-clock limit (which the run checks itself between steps) and a second.
-    fn hang_limit(&self, task: &[f64]) -> f64 {
-        2.0 * self.time_limit(task) + 1.0
-    }
 }
 
 impl Tasks for FmuStudy {
