@@ -590,6 +590,11 @@ fn cases() -> Vec<Case> {
             "objective[0].reference",
         ),
         (
+            "integer reference",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"overshoot\"\nreference = \"road.seed\"\nstatistic = \"mean\"",
+            "must be a Real variable",
+        ),
+        (
             "unknown objective field",
             "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean\"\nweight = 2",
             "weight",

@@ -596,7 +596,17 @@ impl Study {
                     "{kind}[{i}].reference: \"{}\" is only used by response_time, peak_time and overshoot, not by \"{reduce}\"",
                     shown(r)
                 )),
-                (true, Some(r)) => known(md, &format!("{kind}[{i}].reference"), r).map(|_| ()),
+                (true, Some(r)) => {
+                    let v = known(md, &format!("{kind}[{i}].reference"), r)?;
+                    if v.real.is_none() {
+                        return fail(format!(
+                            "{kind}[{i}].reference: \"{}\" is {:?}; the reference signal must be a Real variable",
+                            shown(r),
+                            v.variable_type()
+                        ));
+                    }
+                    Ok(())
+                }
                 (false, None) => Ok(()),
             }
         };
