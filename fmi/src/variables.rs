@@ -167,6 +167,35 @@ pub struct Variable {
 }
 
 impl Variable {
+    /// A Real variable as a model's table writes it: an infinite bound and an empty unit mean none,
+    /// and `initial` follows the causality ([`Initial::default_for`]).
+    pub fn real(
+        name: &str,
+        vr: u32,
+        (causality, variability): (Causality, Variability),
+        start: Option<f64>,
+        (min, max): (f64, f64),
+        (unit, display_unit): (&str, &str),
+        description: String,
+    ) -> Variable {
+        let text = |s: &str| (!s.is_empty()).then(|| s.to_string());
+        Variable {
+            name: name.to_string(),
+            vr,
+            causality,
+            variability,
+            initial: Initial::default_for(causality),
+            kind: Kind::Real {
+                start,
+                min: min.is_finite().then_some(min),
+                max: max.is_finite().then_some(max),
+                unit: text(unit),
+                display_unit: text(display_unit),
+            },
+            description,
+        }
+    }
+
     /// Whether `fmi2Set*` may change it in the given phase (FMI 2.0 §4.2.4 conditions 1, 3 and 6).
     pub fn settable(&self, phase: SetPhase) -> bool {
         if self.variability == Variability::Constant || self.causality == Causality::Independent {

@@ -67,23 +67,15 @@ fn real(
         Start::Value(v) => (Some(v), desc.to_string()),
         Start::Preset(p) => (Some(p.value), format!("{desc} [{}]", p.source.label())),
     };
-    let initial = Initial::default_for(causality);
-    let opt = |s: &str| (!s.is_empty()).then(|| s.to_string());
-    Variable {
-        name: name.to_string(),
+    Variable::real(
+        name,
         vr,
-        causality,
-        variability,
-        initial,
-        kind: Kind::Real {
-            start,
-            min: min.is_finite().then_some(min),
-            max: max.is_finite().then_some(max),
-            unit: opt(unit),
-            display_unit: opt(display),
-        },
+        (causality, variability),
+        start,
+        (min, max),
+        (unit, display),
         description,
-    }
+    )
 }
 
 use Start::{None as NoStart, Preset as P, Value as V};

@@ -58,22 +58,15 @@ fn real(
     unit: &str,
     description: &str,
 ) -> Variable {
-    let initial = Initial::default_for(causality);
-    Variable {
-        name: name.into(),
-        vr: vr as u32,
-        causality,
-        variability,
-        initial,
-        kind: Kind::Real {
-            start,
-            min: min.is_finite().then_some(min),
-            max: max.is_finite().then_some(max),
-            unit: (!unit.is_empty()).then(|| unit.to_string()),
-            display_unit: None,
-        },
-        description: description.into(),
-    }
+    Variable::real(
+        name,
+        vr as u32,
+        (causality, variability),
+        start,
+        (min, max),
+        (unit, ""),
+        description.into(),
+    )
 }
 
 /// The oscillator's description.
