@@ -110,7 +110,7 @@ fn xml_start_values_equal_what_the_compiled_fmu_reports() {
     let fmu = common::load();
     let md = fmu.model_description().clone();
     let mut inst = fmu.instantiate("starts", false).expect("instantiate");
-    inst.setup_experiment(0.0, None).expect("setup");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
     inst.enter_initialization_mode().expect("init");
     let mut checked = 0;
     for v in &md.model_variables.variables {

@@ -176,7 +176,7 @@ fn soak_child() {
     for k in 0..10_000 {
         let mut inst = fmu.instantiate("cycle", false).expect("instantiate");
         if k % 100 == 0 {
-            inst.setup_experiment(0.0, None).expect("setup");
+            inst.setup_experiment(None, 0.0, None).expect("setup");
             inst.enter_initialization_mode().expect("init");
             inst.exit_initialization_mode().expect("exit");
             inst.do_step(0.0, 0.1).expect("step");
@@ -189,7 +189,7 @@ fn soak_child() {
     for _ in 0..100 {
         let again = Fmu::load(&dir).expect("reload from the unpacked directory");
         let mut inst = again.instantiate("reload", false).expect("instantiate");
-        inst.setup_experiment(0.0, None).expect("setup");
+        inst.setup_experiment(None, 0.0, None).expect("setup");
         inst.enter_initialization_mode().expect("init");
         inst.exit_initialization_mode().expect("exit");
         inst.do_step(0.0, 0.05).expect("step");
@@ -261,10 +261,10 @@ fn tunable_parameter_takes_effect_at_the_next_communication_point() {
 fn debug_messages_only_when_logging_is_on_errors_always() {
     let fmu = common::load();
     let mut quiet = fmu.instantiate("quiet", false).expect("instantiate");
-    quiet.setup_experiment(0.0, None).expect("setup");
+    quiet.setup_experiment(None, 0.0, None).expect("setup");
     assert!(quiet.take_log().is_empty());
     let mut chatty = fmu.instantiate("chatty", true).expect("instantiate");
-    chatty.setup_experiment(0.0, None).expect("setup");
+    chatty.setup_experiment(None, 0.0, None).expect("setup");
     let log = chatty.take_log();
     assert!(
         log.iter()

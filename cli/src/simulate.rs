@@ -333,7 +333,7 @@ pub fn simulate(args: &Args) -> Result<Table> {
         .collect();
     let vrs: Vec<u32> = outputs.iter().map(|o| o.0).collect();
 
-    inst.setup_experiment(start, Some(stop))?;
+    inst.setup_experiment(None, start, Some(stop))?;
     for s in &starts {
         apply(&mut inst, s)?;
     }

@@ -108,7 +108,7 @@ fn drive_to(fmu: &Fmu, s: S) -> (Instance, fmi2FMUstate) {
         inst.take_log();
         return (inst, state);
     }
-    inst.setup_experiment(0.0, None).expect("setup");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
     inst.enter_initialization_mode().expect("enter");
     if s == S::Init {
         return (inst, state);
@@ -372,7 +372,7 @@ fn bad_arguments(fmu: &Fmu) {
             "stiffness",
         );
         inst.reset().expect("reset recovers from the error state");
-        inst.setup_experiment(0.0, None).expect("setup");
+        inst.setup_experiment(None, 0.0, None).expect("setup");
         inst.enter_initialization_mode().expect("init");
         let (c, api) = inst.raw();
         assert_eq!((api.fmi2GetReal)(c, vrs.as_ptr(), 2, out.as_mut_ptr()), 0);

@@ -54,7 +54,7 @@ fn importer_runs_an_fmu_it_did_not_build() {
             .any(|m| m.message == "lag instantiated with T = 0.5 s"),
         "printf-style message formatted: {log:?}"
     );
-    inst.setup_experiment(0.0, None).expect("setup");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
     inst.set_real_by_name("T", 0.25).expect("set T");
     inst.enter_initialization_mode().expect("init");
     inst.exit_initialization_mode().expect("exit");

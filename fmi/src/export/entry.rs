@@ -246,8 +246,8 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
 
 pub unsafe fn fmi2SetupExperiment<M: Model>(
     c: fmi2Component,
-    _toleranceDefined: fmi2Boolean,
-    _tolerance: fmi2Real,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
     startTime: fmi2Real,
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
@@ -257,7 +257,13 @@ pub unsafe fn fmi2SetupExperiment<M: Model>(
             c,
             Function::SetupExperiment,
             "fmi2SetupExperiment",
-            |inst| inst.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime)),
+            |inst| {
+                inst.setup_experiment(
+                    (toleranceDefined != 0).then_some(tolerance),
+                    startTime,
+                    (stopTimeDefined != 0).then_some(stopTime),
+                )
+            },
         )
     }
 }

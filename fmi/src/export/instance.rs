@@ -164,7 +164,19 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2SetupExperiment`.
-    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
+        if let Some(tol) = tolerance {
+            if !(tol > 0.0 && tol < 1.0) {
+                return self.error(&format!(
+                    "fmi2SetupExperiment: tolerance {tol} must be a number in (0, 1)"
+                ));
+            }
+        }
         if !start.is_finite() {
             return self.error(&format!(
                 "fmi2SetupExperiment: startTime {start} is not finite"
@@ -181,6 +193,7 @@ impl<M: Model> Instance<M> {
         self.snap.time = start;
         self.snap.last_successful_time = start;
         self.snap.stop_time = stop;
+        self.snap.store.tolerance = tolerance;
         self.write_time();
         Status::Ok
     }

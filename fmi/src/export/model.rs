@@ -19,6 +19,9 @@ pub struct Store {
     pub string: Vec<String>,
     /// Set by any successful `fmi2Set*` of a parameter; the model clears it when it has re-read them.
     pub parameters_changed: bool,
+    /// The tolerance given to `fmi2SetupExperiment` (`None`: not defined; the model then uses its
+    /// DefaultExperiment's).
+    pub tolerance: Option<f64>,
 }
 
 impl Store {
@@ -30,6 +33,7 @@ impl Store {
             boolean: Vec::new(),
             string: Vec::new(),
             parameters_changed: true,
+            tolerance: None,
         };
         for v in &info.variables {
             match &v.kind {

@@ -185,14 +185,19 @@ impl Instance {
         self.check("fmi2SetDebugLogging", s).map(drop)
     }
 
-    /// `fmi2SetupExperiment`.
-    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), ImportError> {
+    /// `fmi2SetupExperiment`; `tolerance: None` leaves it undefined (the FMU's own default).
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), ImportError> {
         // SAFETY: live instance.
         let s = unsafe {
             (self.api().fmi2SetupExperiment)(
                 self.c,
-                fmi2False,
-                0.0,
+                fmi2Boolean::from(tolerance.is_some()),
+                tolerance.unwrap_or(0.0),
                 start,
                 fmi2Boolean::from(stop.is_some()),
                 stop.unwrap_or(0.0),

@@ -13,7 +13,7 @@ pub fn load() -> Fmu {
 /// Instantiate, set `reals` by name and `excitation`, and initialise at t = 0.
 pub fn start(fmu: &Fmu, name: &str, reals: &[(&str, f64)], excitation: i32) -> Instance {
     let mut inst = fmu.instantiate(name, false).expect("instantiate");
-    inst.setup_experiment(0.0, None).expect("setup");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
     for (n, v) in reals {
         inst.set_real_by_name(n, *v).expect("set start value");
     }
