@@ -55,13 +55,19 @@ impl LaneChange {
         cones
     }
 
-    /// Reference lateral position at x for the driver: cosine blends from lane 1 to lane 3 over
+    /// Reference lateral position at x for the driver: minimum-jerk blends 10s³ − 15s⁴ + 6s⁵ (the
+    /// profile of a human reaching movement, Flash & Hogan 1985) from lane 1 to lane 3 over
     /// x0 + 10 … x0 + 50 and back over x0 + 66 … x0 + 99. Like a driver, the line uses the gates' width:
-    /// it starts and ends its turns 4–5 m inside the gates, where it is still within 0.13 m of their
-    /// centrelines, which halves the peak curvature of a blend confined to the free sections.
+    /// it starts and ends its turns 4–5 m inside the gates, where it is still within 0.06 m of their
+    /// centrelines, which halves the peak curvature of a blend confined to the free sections. The
+    /// blend's curvature is continuous at its ends (a cosine's jumps), so a closed-loop simulation
+    /// keeps its integrator's order.
     pub fn reference(&self, x: f64) -> f64 {
         let x0 = self.approach;
-        let blend = |s: f64| 0.5 - 0.5 * (std::f64::consts::PI * s.clamp(0.0, 1.0)).cos();
+        let blend = |s: f64| {
+            let s = s.clamp(0.0, 1.0);
+            s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+        };
         if x < x0 + 58.0 {
             self.offset * blend((x - x0 - 10.0) / 40.0)
         } else {
@@ -106,10 +112,10 @@ mod tests {
         assert_eq!(dlc.reference(80.0), 3.5);
         assert_eq!(dlc.reference(125.0), 0.0);
         assert!(dlc.reference(50.0) > 0.0 && dlc.reference(50.0) < 3.5);
-        // The line stays within 0.13 m of each gate's centreline at the gate's ends.
+        // The line stays within 0.06 m of each gate's centreline at the gate's ends.
         for (from, to, y, _) in dlc.gates() {
             assert!(
-                (dlc.reference(from) - y).abs() < 0.14 && (dlc.reference(to) - y).abs() < 0.14,
+                (dlc.reference(from) - y).abs() < 0.06 && (dlc.reference(to) - y).abs() < 0.06,
                 "{from}-{to}"
             );
         }
