@@ -1,13 +1,17 @@
-//! ISO 8608 road profiles generated in the space domain (docs/model.md §2, docs/model.md §6).
+//! ISO 8608 road profiles as a function of distance only (docs/model.md §6).
 //!
 //! Displacement PSD G_d(n) = G_d(n0) (n/n0)^−2, n0 = 0.1 cycles/m, G_d(n0) = 16·4^k ×10⁻⁶ m³ for classes
 //! A (k = 0) … H (k = 7). A first-order shaping filter in distance s,
 //! dz/ds = −2π n00 z + 2π n0 √G_d(n0) w(s), n00 = 0.011 cycles/m,
 //! has one-sided PSD G_d(n0) n0²/(n² + n00²) when w has *one-sided* PSD 1 (two-sided ½) — the notes'
 //! factor-of-two pitfall is using unit two-sided intensity, which doubles the variance. The stationary
-//! variance is σ² = π n0² G_d(n0)/(2 n00). Each step is the exact Ornstein–Uhlenbeck transition, so any
-//! spatial step (any speed, any sub-step) gives the same statistics. The random numbers come from a
-//! seeded xoshiro256++ whose state is plain data, so FMU states capture it.
+//! variance is σ² = π n0² G_d(n0)/(2 n00).
+//!
+//! The filter is sampled exactly (the Ornstein–Uhlenbeck transition) on a fixed spatial grid of
+//! [`GRID`], node k at s = k·GRID, each node drawing one normal number from a seeded xoshiro256++ in
+//! order. The road between the nodes is the quintic uniform B-spline with the nodes as control points
+//! (C⁴, so the integrator keeps its order across the nodes). A road is therefore a function of its seed
+//! and the distance alone: any speed, any integration step, any tolerance drives the same road.
 
 use rand::{RngExt, SeedableRng};
 use rand_distr::StandardNormal;
@@ -34,38 +38,150 @@ pub fn filter_psd(gd_n0: f64, n: f64) -> f64 {
     gd_n0 * N0 * N0 / (n * n + N00 * N00)
 }
 
-/// One road track: the shaping-filter state and its random stream.
+/// Spacing of the road's grid nodes, m: 12.5 per wavelength at the 2 cycles/m end of ISO 8608's
+/// assessment band. The quintic B-spline's kernel has the second moment (GRID²/2) of a 100 mm long
+/// uniform contact patch, so it also stands for the tyre enveloping the shortest wavelengths: it
+/// attenuates the PSD by sinc⁶(n·GRID), 6 % at 2 cycles/m, 22 % at 4.
+pub const GRID: f64 = 0.04;
+
+/// Nodes kept behind the rear wheels and generated beyond the need (the spline spans 6 nodes).
+const MARGIN: i64 = 8;
+
+/// The six quintic uniform B-spline weights at fraction `f` ∈ [0, 1) of a grid cell (for nodes
+/// i−5 … i), and the five quartic ones (their differences give the slope). Cox–de Boor on unit knots.
+fn bspline_weights(f: f64) -> ([f64; 6], [f64; 5]) {
+    let mut n = [0.0; 6];
+    n[0] = 1.0;
+    let mut quartic = [0.0; 5];
+    for d in 1..=5 {
+        let df = d as f64;
+        let mut next = [0.0; 6];
+        for (m, slot) in next.iter_mut().enumerate().take(d + 1) {
+            let left = if m > 0 { n[m - 1] } else { 0.0 };
+            let right = if m < d { n[m] } else { 0.0 };
+            *slot = ((f + df - m as f64) * left + (m as f64 + 1.0 - f) * right) / df;
+        }
+        if d == 4 {
+            quartic.copy_from_slice(&next[..5]);
+        }
+        n = next;
+    }
+    (n, quartic)
+}
+
+/// One road track: its grid nodes from the first one still needed, and the generator of the rest.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct RoadTrack {
-    z: f64,
-    sigma: f64,
+    /// Index of `nodes[0]`.
+    first: i64,
+    nodes: std::collections::VecDeque<f64>,
+    decay: f64,
+    innovation: f64,
     rng: Xoshiro256PlusPlus,
 }
 
 impl RoadTrack {
-    /// A track of class PSD `gd_n0`, seeded; starts from the stationary distribution.
-    pub fn new(gd_n0: f64, seed: u64) -> RoadTrack {
+    /// A track of class PSD `gd_n0` from `seed` whose grid starts at node `first` (stationary there).
+    pub fn new(gd_n0: f64, seed: u64, first: i64) -> RoadTrack {
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
         let sigma = stationary_variance(gd_n0).sqrt();
+        let decay = (-2.0 * std::f64::consts::PI * N00 * GRID).exp();
         let xi: f64 = rng.sample(StandardNormal);
         RoadTrack {
-            z: sigma * xi,
-            sigma,
+            first,
+            nodes: std::collections::VecDeque::from([sigma * xi]),
+            decay,
+            innovation: sigma * (1.0 - decay * decay).sqrt(),
             rng,
         }
     }
 
-    /// Current height, m.
-    pub fn height(&self) -> f64 {
-        self.z
+    /// Generate nodes up to index `last`.
+    fn extend_to(&mut self, last: i64) {
+        while self.first + (self.nodes.len() as i64) <= last {
+            let z = self.nodes.back().copied().unwrap_or(0.0);
+            let xi: f64 = self.rng.sample(StandardNormal);
+            self.nodes.push_back(z * self.decay + self.innovation * xi);
+        }
     }
 
-    /// Advance by distance `ds` (> 0) and return the new height.
-    pub fn advance(&mut self, ds: f64) -> f64 {
-        let decay = (-2.0 * std::f64::consts::PI * N00 * ds).exp();
-        let xi: f64 = self.rng.sample(StandardNormal);
-        self.z = self.z * decay + self.sigma * (1.0 - decay * decay).sqrt() * xi;
-        self.z
+    /// Forget nodes before index `keep` (never the last one: it seeds the next).
+    fn forget_before(&mut self, keep: i64) {
+        while self.first < keep && self.nodes.len() > 1 {
+            self.nodes.pop_front();
+            self.first += 1;
+        }
+    }
+
+    /// Height (m) and slope dz/ds at distance `s`. Distances before the kept nodes read the first
+    /// node (distance never decreases along a run, so this does not happen in one).
+    pub fn at(&mut self, s: f64) -> (f64, f64) {
+        let x = s / GRID;
+        let cell = x.floor();
+        let i = cell as i64;
+        self.extend_to(i + MARGIN);
+        let (w5, w4) = bspline_weights(x - cell);
+        let node = |k: i64| {
+            let j = (k - self.first).max(0) as usize;
+            self.nodes.get(j).copied().unwrap_or(0.0)
+        };
+        let z: f64 = (0..6).map(|m| w5[m] * node(i - 5 + m as i64)).sum();
+        let slope: f64 = (0..5)
+            .map(|m| {
+                let k = i - 4 + m as i64;
+                w4[m] * (node(k) - node(k - 1))
+            })
+            .sum();
+        (z, slope / GRID)
+    }
+
+    /// Heights of one track of class PSD `gd_n0` from `seed` at s = 0, ds, 2 ds, … (n of them).
+    pub fn sample(gd_n0: f64, seed: u64, ds: f64, n: usize) -> Vec<f64> {
+        let mut track = RoadTrack::new(gd_n0, seed, -MARGIN);
+        (0..n)
+            .map(|k| {
+                let s = k as f64 * ds;
+                let z = track.at(s).0;
+                track.forget_before((s / GRID).floor() as i64 - MARGIN);
+                z
+            })
+            .collect()
+    }
+}
+
+/// Left and right tracks (independent) under the front axle; the rear wheels follow the same tracks
+/// one wheelbase later.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct RoadProfile {
+    left: RoadTrack,
+    right: RoadTrack,
+    wheelbase: f64,
+}
+
+impl RoadProfile {
+    /// The road of class PSD `gd_n0` from `seed`; it already exists under the rear axle at s = 0.
+    pub fn new(gd_n0: f64, seed: u64, wheelbase: f64) -> RoadProfile {
+        let first = (-(wheelbase + 1.0) / GRID).floor() as i64 - MARGIN;
+        RoadProfile {
+            left: RoadTrack::new(gd_n0, seed.wrapping_mul(2).wrapping_add(1), first),
+            right: RoadTrack::new(gd_n0, seed.wrapping_mul(2).wrapping_add(2), first),
+            wheelbase,
+        }
+    }
+
+    /// Heights (m) and slopes dz/ds under fl, fr, rl, rr when the front axle has travelled `s`.
+    pub fn at(&mut self, s: f64) -> ([f64; 4], [f64; 4]) {
+        let rear = s - self.wheelbase;
+        let (fl, fr) = (self.left.at(s), self.right.at(s));
+        let (rl, rr) = (self.left.at(rear), self.right.at(rear));
+        ([fl.0, fr.0, rl.0, rr.0], [fl.1, fr.1, rl.1, rr.1])
+    }
+
+    /// The front axle has reached `s`: forget the road the rear wheels have left.
+    pub fn passed(&mut self, s: f64) {
+        let keep = ((s - self.wheelbase) / GRID).floor() as i64 - MARGIN;
+        self.left.forget_before(keep);
+        self.right.forget_before(keep);
     }
 }
 
@@ -75,126 +191,98 @@ mod tests {
 
     #[test]
     fn generated_psd_and_variance_match_iso_8608() {
-        for (class, seed) in [(2u32, 7u64), (4, 11)] {
-            let gd = class_psd(class);
-            let ds = 0.02;
-            let mut track = RoadTrack::new(gd, seed);
-            let z: Vec<f64> = (0..5_000_000).map(|_| track.advance(ds)).collect();
-            let var = z.iter().map(|x| x * x).sum::<f64>() / z.len() as f64;
+        let gd = class_psd(2);
+        let ds = 0.02;
+        // 400 km: the Welch estimate's scatter within a ±3 % band at 0.05 cycles/m is then about
+        // 1/√(length × bandwidth) = 3 % (one sigma).
+        let z = RoadTrack::sample(gd, 7, ds, 20_000_000);
+        let var = z.iter().map(|x| x * x).sum::<f64>() / z.len() as f64;
+        assert!(
+            (var / stationary_variance(gd) - 1.0).abs() < 0.05,
+            "variance {var}"
+        );
+        // ±15 % of the class G_d(n) over 0.05–2 cycles/m. The model's own spectrum is 4.6 % below the
+        // class line at 0.05 (the filter's cut-off n00) and 6 % below at 2 (the spline's smoothing).
+        for &n in &[0.05, 0.1, 0.2, 0.5, 1.0, 2.0] {
+            let measured = metrics::analysis::band_psd(&z, ds, n, 16_384);
+            let iso = gd * (n / N0).powi(-2);
             assert!(
-                (var / stationary_variance(gd) - 1.0).abs() < 0.05,
-                "class {class}: variance {var}"
+                (measured / iso - 1.0).abs() < 0.15,
+                "n = {n}: {measured:e} vs ISO {iso:e}"
             );
-            // ±15 % of the class G_d(n) over 0.05–2 cycles/m; each point averages a band of bins.
-            let segment = 16_384;
-            for &n in &[0.05, 0.1, 0.2, 0.5, 1.0, 2.0] {
-                let measured = metrics::analysis::band_psd(&z[..1_600_000], ds, n, segment);
-                let iso = gd * (n / N0).powi(-2);
-                assert!(
-                    (measured / iso - 1.0).abs() < 0.15,
-                    "class {class}, n = {n}: {measured:e} vs ISO {iso:e}"
-                );
+        }
+        // Every class is the same road scaled by √(G_d(n0)): class E is class C times 4.
+        let e = RoadTrack::sample(class_psd(4), 7, ds, 10_000);
+        for (c, e) in z.iter().zip(&e) {
+            assert!(
+                (e - 4.0 * c).abs() <= 1e-12 * e.abs().max(1e-3),
+                "{e} vs 4 × {c}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_weights_are_a_partition_of_unity_and_the_slope_is_the_derivative() {
+        let mut track = RoadTrack::new(class_psd(3), 5, -MARGIN);
+        for k in 0..400 {
+            let f = k as f64 / 400.0;
+            let (w5, w4) = bspline_weights(f);
+            assert!((w5.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+            assert!((w4.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+            // Central difference of the height against the analytic slope.
+            let s = 1.0 + k as f64 * 0.0137;
+            let e = 1e-6;
+            let numeric = (track.at(s + e).0 - track.at(s - e).0) / (2.0 * e);
+            let slope = track.at(s).1;
+            assert!(
+                (numeric - slope).abs() < 1e-6 * (1.0 + slope.abs()),
+                "s = {s}: {numeric} vs {slope}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_road_is_a_function_of_its_seed_and_the_distance_only() {
+        // Walk the same road with two very different distance sequences (a slow car with fine
+        // steps, a fast one with coarse steps), forgetting as a run does.
+        let walk = |ds: f64| {
+            let mut road = RoadProfile::new(class_psd(5), 9, 2.6);
+            let mut seen = Vec::new();
+            let mut s = 0.0;
+            while s < 120.0 {
+                let (h, _) = road.at(s);
+                if (s / 0.5 - (s / 0.5).round()).abs() < 1e-9 {
+                    seen.push(((s / 0.5).round() as i64, h));
+                }
+                road.passed(s);
+                s = ((s / ds).round() + 1.0) * ds;
+            }
+            seen
+        };
+        let (slow, fast) = (walk(0.001), walk(0.25));
+        let mut compared = 0;
+        for (k, h) in &fast {
+            if let Some((_, g)) = slow.iter().find(|(j, _)| j == k) {
+                for w in 0..4 {
+                    assert!((h[w] - g[w]).abs() < 1e-12, "node {k}, wheel {w}");
+                }
+                compared += 1;
             }
         }
+        assert!(compared > 200, "{compared}");
     }
-}
-
-/// Spatial step used to pre-fill the road behind the front axle, m.
-const PREFILL_STEP: f64 = 0.05;
-
-/// Left and right tracks under the front axle, with the rear wheels following the same tracks one
-/// wheelbase later (a history of the profile covering the wheelbase, interpolated linearly).
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct RoadProfile {
-    left: RoadTrack,
-    right: RoadTrack,
-    travelled: f64,
-    wheelbase: f64,
-    history: std::collections::VecDeque<[f64; 3]>,
-}
-
-impl RoadProfile {
-    /// Independent left/right tracks of class PSD `gd_n0` from `seed`; the profile already exists one
-    /// wheelbase behind the front axle at the start.
-    pub fn new(gd_n0: f64, seed: u64, wheelbase: f64) -> RoadProfile {
-        let mut road = RoadProfile {
-            left: RoadTrack::new(gd_n0, seed.wrapping_mul(2).wrapping_add(1)),
-            right: RoadTrack::new(gd_n0, seed.wrapping_mul(2).wrapping_add(2)),
-            travelled: -(wheelbase + 1.0),
-            wheelbase,
-            history: std::collections::VecDeque::new(),
-        };
-        road.record();
-        while road.travelled < 0.0 {
-            road.advance(PREFILL_STEP.min(-road.travelled));
-        }
-        road
-    }
-
-    fn record(&mut self) {
-        self.history
-            .push_back([self.travelled, self.left.height(), self.right.height()]);
-        let behind = self.travelled - self.wheelbase;
-        while self.history.len() > 2 && self.history[1][0] <= behind {
-            self.history.pop_front();
-        }
-    }
-
-    /// Move the front axle forward by `ds` ≥ 0.
-    pub fn advance(&mut self, ds: f64) {
-        if ds <= 0.0 {
-            return;
-        }
-        self.left.advance(ds);
-        self.right.advance(ds);
-        self.travelled += ds;
-        self.record();
-    }
-
-    /// Road heights under fl, fr, rl, rr, m.
-    pub fn heights(&self) -> [f64; 4] {
-        let behind = self.travelled - self.wheelbase;
-        let i = self
-            .history
-            .iter()
-            .rposition(|h| h[0] <= behind)
-            .unwrap_or(0);
-        let a = self.history[i];
-        let b = self.history.get(i + 1).copied().unwrap_or(a);
-        let w = if b[0] > a[0] {
-            ((behind - a[0]) / (b[0] - a[0])).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        [
-            self.left.height(),
-            self.right.height(),
-            a[1] + w * (b[1] - a[1]),
-            a[2] + w * (b[2] - a[2]),
-        ]
-    }
-}
-
-#[cfg(test)]
-mod profile_tests {
-    use super::*;
 
     #[test]
     fn rear_wheels_see_the_front_track_one_wheelbase_later() {
         let mut road = RoadProfile::new(class_psd(2), 3, 2.63);
-        let mut front = Vec::new();
-        let ds = 0.0137;
+        let mut again = RoadProfile::new(class_psd(2), 3, 2.63);
         for k in 0..2000 {
-            let h = road.heights();
-            front.push((k as f64 * ds, h[0], h[1]));
-            if k as f64 * ds >= 2.63 + 0.5 {
-                let back = k as f64 * ds - 2.63;
-                let j = (back / ds).floor() as usize;
-                let w = back / ds - j as f64;
-                let want_l = front[j].1 + w * (front[j + 1].1 - front[j].1);
-                assert!((h[2] - want_l).abs() < 1e-12, "at {}", k as f64 * ds);
-            }
-            road.advance(ds);
+            let s = 2.63 + k as f64 * 0.0137;
+            let rear = road.at(s).0;
+            let front = again.at(s - 2.63).0;
+            assert!((rear[2] - front[0]).abs() < 1e-15 && (rear[3] - front[1]).abs() < 1e-15);
+            road.passed(s);
+            again.passed(s - 2.63);
         }
     }
 }
