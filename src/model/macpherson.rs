@@ -15,6 +15,7 @@
 //! Camber change is −(ψ − ψ0) (the knuckle turning anticlockwise in this view tilts the wheel top
 //! inboard); P = C + R_w (sin(ψ − ψ0), −cos(ψ − ψ0)).
 
+use crate::model::tyre::{static_deflection, vertical_load};
 use serde::{Deserialize, Serialize};
 
 /// Macpherson geometry in the seed's symbols (metres, radians).
@@ -349,13 +350,9 @@ impl CornerDynamics {
         let j = k.wheel_centre_rate;
         let mu = self.unsprung_mass;
         let contact = body + (k.contact[1] - rest.contact[1]) + drop;
-        let deflection = self.static_load / self.tyre_stiffness + road - contact;
+        let deflection = static_deflection(self.tyre_stiffness, self.static_load) + road - contact;
         let rate = road_rate - body_rate - k.contact_rate[1] * omega_rate;
-        let load = if deflection <= 0.0 {
-            0.0
-        } else {
-            (self.tyre_stiffness * deflection + self.tyre_damping * rate).max(0.0)
-        };
+        let load = vertical_load(self.tyre_stiffness, self.tyre_damping, deflection, rate);
         let strut = self.strut_stiffness * (lambda_free - k.strut_length)
             - self.strut_damping * k.strut_length_rate * omega_rate;
         let w2 = omega_rate * omega_rate;

@@ -1,7 +1,57 @@
-//! Tyre lateral force (docs/model.md §5): linear in slip with load-sensitive cornering stiffness by default,
-//! or the Magic Formula (Bakker & Pacejka 1989, seed ref 5) with the same small-slip stiffness.
+//! Tyre forces (docs/model.md §5): the vertical load from the deflection, smoothed at lift-off; the
+//! lateral force linear in slip with load-sensitive cornering stiffness by default, or the Magic
+//! Formula (Bakker & Pacejka 1989, seed ref 5) with the same small-slip stiffness.
 
 use serde::{Deserialize, Serialize};
+
+/// Width of the tyre's contact onset, m. Over about this much deflection the vertical force fades
+/// from the linear spring–damper to zero, as a real tyre's contact patch shrinks progressively; the
+/// force is then a smooth function of the state, and lift-off is not a kink that would cost the
+/// integrator its order (docs/model.md §8). At a static deflection of 15 mm the law differs from the
+/// linear one by e^−15 ≈ 3e-7.
+pub const CONTACT_WIDTH: f64 = 1e-3;
+
+/// softplus of width `w`: w ln(1 + e^(x/w)), smooth, → max(x, 0) away from 0.
+fn softplus(x: f64, w: f64) -> f64 {
+    let r = x / w;
+    w * (r.max(0.0) + (-r.abs()).exp().ln_1p())
+}
+
+/// The inverse of [`softplus`] for y > 0: w ln(e^(y/w) − 1).
+fn softplus_inverse(y: f64, w: f64) -> f64 {
+    y + w * (-(-y / w).exp()).ln_1p()
+}
+
+/// Width of the no-pull limit on the damping, as a fraction of the spring force.
+const PULL_WIDTH: f64 = 0.05;
+
+/// Tyre vertical load, N, from the deflection δ (m, positive in compression) and its rate:
+/// F = S φ(1 + c σ(δ/ε) δ̇ / S) / φ(1) with the spring S = k s(δ), s the softplus of width
+/// ε = [`CONTACT_WIDTH`], σ its slope (the damper acts only in contact) and φ the softplus of width
+/// 0.05 (the damper never pulls the tyre onto the road). It is the linear spring–damper k δ + c δ̇
+/// in contact, zero in the air, S at rest, and smooth everywhere.
+pub fn vertical_load(stiffness: f64, damping: f64, deflection: f64, rate: f64) -> f64 {
+    let e = CONTACT_WIDTH;
+    let spring = stiffness * softplus(deflection, e);
+    if spring <= 0.0 {
+        // Far in the air (δ < −0.7 m): the limit of the law.
+        return 0.0;
+    }
+    let contact = 1.0 / (1.0 + (-deflection / e).exp());
+    spring * softplus(1.0 + damping * contact * rate / spring, PULL_WIDTH)
+        / softplus(1.0, PULL_WIDTH)
+}
+
+/// The deflection at which the tyre carries `load` (> 0) at rest: the inverse of [`vertical_load`].
+pub fn static_deflection(stiffness: f64, load: f64) -> f64 {
+    softplus_inverse(load / stiffness, CONTACT_WIDTH)
+}
+
+/// How much of a force that needs the tyre on the road (camber thrust) acts at load `fz`: 1 in
+/// contact, fading smoothly to 0 in the air.
+pub fn in_contact(stiffness: f64, fz: f64) -> f64 {
+    -(-fz / (stiffness * CONTACT_WIDTH)).exp_m1()
+}
 
 /// Which lateral-force law.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -89,5 +139,32 @@ mod tests {
             t.stiffness(5000.0) < 45_000.0 * 5000.0 / 3700.0,
             "degressive with load"
         );
+    }
+
+    #[test]
+    fn the_vertical_law_is_the_spring_damper_in_contact_and_zero_in_the_air() {
+        let (k, c) = (200_000.0, 100.0);
+        for load in [500.0, 3000.0, 8000.0] {
+            let d = static_deflection(k, load);
+            assert!(
+                (vertical_load(k, c, d, 0.0) - load).abs() < 1e-9 * load,
+                "{load}"
+            );
+            if load >= 3000.0 {
+                // Far from the onset it is the linear law.
+                assert!((d - load / k).abs() < 1e-9, "{d} vs {}", load / k);
+                let f = vertical_load(k, c, d + 1e-3, 0.2);
+                assert!((f - (load + k * 1e-3 + c * 0.2)).abs() < 1e-3, "{f}");
+            }
+        }
+        // In the air: nothing, however fast the wheel comes down, and never a pull.
+        assert!(vertical_load(k, c, -0.02, 1.0) < 1e-5);
+        assert!(vertical_load(k, c, 0.005, -50.0) >= 0.0);
+        // Smooth across the onset: the slope has no jump at 0.
+        let slope = |d: f64| {
+            (vertical_load(k, c, d + 1e-7, 0.0) - vertical_load(k, c, d - 1e-7, 0.0)) / 2e-7
+        };
+        assert!((slope(1e-6) - slope(-1e-6)).abs() < 1e-3 * k);
+        assert!((in_contact(k, 3000.0) - 1.0).abs() < 1e-6 && in_contact(k, 0.0) == 0.0);
     }
 }
