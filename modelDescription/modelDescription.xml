@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{44247366-13df-71ac-d86c-9790db1e6398}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T07:59:51Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{ab6ba83e-f652-3f98-ff78-714d70257bf0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T10:33:21Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -102,6 +102,12 @@
         <Item name="F" value="6" description="Gd(n0) = 16384e-6 m3"/>
         <Item name="G" value="7" description="Gd(n0) = 65536e-6 m3"/>
         <Item name="H" value="8" description="Gd(n0) = 262144e-6 m3"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Solver">
+      <Enumeration>
+        <Item name="dopri5" value="1" description="Dormand-Prince 5(4) with error control at the experiment's tolerance, steps up to solver.max_step"/>
+        <Item name="rk4" value="2" description="Classical Runge-Kutta at the fixed step solver.step"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="TyreModel">
@@ -367,7 +373,7 @@
     <ScalarVariable name="vehicle.length" valueReference="81" description="Overall length (footprint for cone hits) [published: 4288 x 1740 x 1534 mm (Wikipedia, Renault Logan; Za Rulem 2011/04)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="4.288" min="2" max="8"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="82" description="Fixed internal integration step (RK4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="82" description="solver.method = rk4: the fixed internal step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001" min="0.00001" max="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="body.heave" valueReference="83" description="Body heave at the sprung CG from static" causality="output" variability="continuous" initial="calculated">
@@ -595,6 +601,12 @@
     <ScalarVariable name="handling.understeer_gradient" valueReference="157" description="Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.max_step" valueReference="158" description="solver.method = dopri5: the largest internal step (the tolerance is fmi2SetupExperiment's, else the DefaultExperiment's)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.02" min="0.0001" max="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="path.distance" valueReference="159" description="Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Manoeuvre" start="4"/>
     </ScalarVariable>
@@ -612,6 +624,12 @@
     </ScalarVariable>
     <ScalarVariable name="tyre.model" valueReference="5" description="Lateral tyre force law" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="TyreModel" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="6" description="Internal integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Solver" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_steps" valueReference="7" description="Most internal steps (tried, rejected ones included) one fmi2DoStep may take; a step that needs more returns fmi2Error" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1000000" min="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -687,6 +705,7 @@
       <Unknown index="152" dependencies=""/>
       <Unknown index="153" dependencies=""/>
       <Unknown index="154" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="84"/>
@@ -764,6 +783,7 @@
       <Unknown index="156"/>
       <Unknown index="157"/>
       <Unknown index="158"/>
+      <Unknown index="160"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -114,14 +114,7 @@ fn settle(
     seconds: f64,
 ) -> (SVector<f64, STATES>, Aux) {
     let s = p.statics().unwrap();
-    let mut x = SVector::zeros();
-    let mut aux = Aux::default();
-    let dt = 1e-3;
-    for _ in 0..(seconds / dt) as usize {
-        x = vehicle::rk4(p, &s, &x, dt, |_| inputs(u, steer), &mut aux);
-    }
-    derivative(p, &s, &x, &inputs(u, steer), &mut aux);
-    (x, aux)
+    vehicle::settle(p, &s, &inputs(u, steer), seconds)
 }
 
 #[test]
@@ -249,7 +242,7 @@ fn released_steering_wheel_returns_and_returns_less_without_axis_offsets() {
         let mut starts = vec![("vehicle.speed", 4.0), ("steering.wheel_angle", 2.0)];
         starts.extend_from_slice(extra);
         let mut inst = fmu.instantiate("release", false).expect("instantiate");
-        inst.setup_experiment(0.0, None).expect("setup");
+        inst.setup_experiment(None, 0.0, None).expect("setup");
         for (n, v) in &starts {
             inst.set_real_by_name(n, *v).expect(n);
         }

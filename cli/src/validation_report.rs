@@ -297,8 +297,7 @@ fn road(dir: &Path) -> Result<Section> {
     for (class, name) in [(2u32, "C"), (4, "E")] {
         let gd = class_psd(class);
         let ds = 0.02;
-        let mut track = RoadTrack::new(gd, 7 + u64::from(class));
-        let z: Vec<f64> = (0..3_000_000).map(|_| track.advance(ds)).collect();
+        let z = RoadTrack::sample(gd, 7 + u64::from(class), ds, 3_000_000);
         let var = z.iter().map(|v| v * v).sum::<f64>() / z.len() as f64;
         let ratio = var / stationary_variance(gd);
         rows.push(row(
@@ -346,27 +345,20 @@ fn road(dir: &Path) -> Result<Section> {
     )?;
     Ok(Section {
         title: "ISO 8608 road profile",
-        text: "Shaping filter in distance with the one-sided white-noise scaling (docs/model.md §6's factor-of-two pitfall avoided), exact Ornstein–Uhlenbeck steps, 60 km of profile per class at 20 mm spacing.".into(),
+        text: "Shaping filter in distance with the one-sided white-noise scaling (docs/model.md §6's factor-of-two pitfall avoided), sampled exactly on a 25 mm grid and joined by a quintic B-spline; 60 km of profile per class read at 20 mm spacing.".into(),
         rows,
         plots: &["road_psd.svg"],
     })
 }
 
 fn settle(p: &VehicleParams, u: f64, steer: f64) -> Result<(SVector<f64, STATES>, Aux)> {
-    let s = p.statics()?;
-    let inputs = |_: f64| Inputs {
+    let inputs = Inputs {
         speed: u,
         road: [0.0; 4],
         road_rate: [0.0; 4],
         steer: SteerInput::Angle(steer, 0.0),
     };
-    let mut x = SVector::zeros();
-    let mut aux = Aux::default();
-    for _ in 0..12_000 {
-        x = vehicle::rk4(p, &s, &x, 1e-3, inputs, &mut aux);
-    }
-    vehicle::derivative(p, &s, &x, &inputs(0.0), &mut aux);
-    Ok((x, aux))
+    Ok(vehicle::settle(p, &p.statics()?, &inputs, 12.0))
 }
 
 fn handling(dir: &Path) -> Result<Section> {

@@ -1,11 +1,12 @@
 //! The FMU adapter: the variable table ([`variables`]) and [`KingpinFmu`], which reads FMU variables
-//! into the plain-Rust coupled model (`crate::model::vehicle`), advances it with fixed RK4 sub-steps,
-//! and writes the outputs back. No physics lives here.
+//! into the plain-Rust coupled model (`crate::model::vehicle`), advances it with the chosen solver
+//! (`crate::model::solver`) over intervals split at the manoeuvre's events, and writes the outputs
+//! back. No physics lives here.
 
 pub mod variables;
 
 use fmi::documentation::escape;
-use fmi::export::{Model, StepFailure, Store, sub_steps};
+use fmi::export::{Model, StepFailure, Store};
 use fmi::variables::{DefaultExperiment, ModelInfo, Unit};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -14,6 +15,7 @@ use crate::model::ParameterError;
 use crate::model::linear_handling::G;
 use crate::model::manoeuvres::{DriverView, Manoeuvre};
 use crate::model::road::{RoadProfile, class_psd};
+use crate::model::solver::{Accepted, Failure, Method, System};
 use crate::model::tyre::TyreModel;
 use crate::model::vehicle::{
     self, Aux, Inputs, STATES, Statics, SteerInput, VehicleParams, derivative, divergence,
@@ -21,8 +23,16 @@ use crate::model::vehicle::{
 use metrics::iso3888::{LaneChange, cones_touched};
 use variables::{
     I, R, apply_parameters, enumeration_types, integer_variables, manoeuvre, real_variables,
-    road_class, road_profile, steering_control, tyre_model,
+    road_class, road_profile, solver_method, steering_control, tyre_model,
 };
+
+/// The tolerance when fmi2SetupExperiment defines none (the DefaultExperiment's).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// How close (relative to max(1, |t|) s) an event may be to an interval's start or end and still be
+/// taken there: the master's clock rounding (an accumulated 2.99999999999998 for 3) must not move an
+/// event by a step.
+const CLOCK_TOLERANCE: f64 = 1e-9;
 
 /// The model identifier: the FMU's binary is `binaries/linux64/kingpin.so`.
 pub const MODEL_IDENTIFIER: &str = "kingpin";
@@ -78,7 +88,7 @@ pub fn model_info() -> ModelInfo {
         units: units(),
         enumerations: enumeration_types(),
         log_categories: Vec::new(),
-        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 5.0, step_size: 0.01, tolerance: 1e-6 },
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 5.0, step_size: 0.01, tolerance: DEFAULT_TOLERANCE },
         variables,
     }
 }
@@ -89,7 +99,9 @@ struct Settings {
     manoeuvre: Manoeuvre,
     torque_control: bool,
     road: RoadMode,
-    dt: f64,
+    /// The solver as configured (its carried step is in [`KingpinFmu::method`]).
+    method: Method,
+    max_steps: u64,
     footprint: [f64; 2],
 }
 
@@ -106,7 +118,7 @@ struct Online {
     cones_touched: Vec<bool>,
     peak_lateral_acceleration: f64,
     peak_load_transfer: f64,
-    /// (time, steering-wheel angle) at the release.
+    /// (release time, steering-wheel angle held then).
     released: Option<(f64, f64)>,
     return_time: Option<f64>,
 }
@@ -118,6 +130,10 @@ pub struct KingpinFmu {
     params: Option<VehicleParams>,
     settings: Option<Settings>,
     road: Option<RoadProfile>,
+    /// The solver with the step it proposed last.
+    method: Method,
+    /// Distance travelled at the current communication point, m.
+    distance: f64,
     online: Online,
     start_time: f64,
     /// Rebuilt from `params` after deserialization (deterministically, so bit-identical).
@@ -127,6 +143,23 @@ pub struct KingpinFmu {
     /// every value in it is recomputed from the state when its key differs.
     #[serde(skip)]
     scratch: Aux,
+    /// ẋ at the current state and the input values it was evaluated with (the solver's
+    /// first-same-as-last stage). Only a cache: recomputing it gives the same bits.
+    #[serde(skip)]
+    fsal: Option<(SVector<f64, STATES>, Vec<f64>)>,
+}
+
+/// The values of every input variable (their value references from the table, found once).
+fn input_values(store: &Store) -> Vec<f64> {
+    static INPUTS: std::sync::OnceLock<Vec<usize>> = std::sync::OnceLock::new();
+    let inputs = INPUTS.get_or_init(|| {
+        real_variables()
+            .iter()
+            .filter(|v| v.causality == fmi::variables::Causality::Input)
+            .map(|v| v.vr as usize)
+            .collect()
+    });
+    inputs.iter().map(|&i| store.real[i]).collect()
 }
 
 /// The vehicle as the store's parameters describe it: every parameter row's fields
@@ -209,11 +242,24 @@ fn read_settings(s: &Store) -> Settings {
         road_profile::EXTERNAL => RoadMode::External,
         _ => RoadMode::Smooth,
     };
+    let method = if s.integer[I::SolverMethod as usize] == solver_method::RK4 {
+        Method::Rk4 {
+            step: r(R::SolverStep),
+        }
+    } else {
+        Method::Dopri5 {
+            tolerance: s.tolerance.unwrap_or(DEFAULT_TOLERANCE),
+            max_step: r(R::SolverMaxStep),
+            next: None,
+        }
+    };
     Settings {
         manoeuvre,
         torque_control: s.integer[I::SteeringControl as usize] == steering_control::TORQUE,
         road,
-        dt: r(R::SolverStep),
+        method,
+        // The setter admits only values >= 1.
+        max_steps: s.integer[I::SolverMaxSteps as usize].max(1) as u64,
         footprint: [r(R::VehicleLength), r(R::VehicleWidth)],
     }
 }
@@ -255,7 +301,8 @@ impl KingpinFmu {
         Ok(())
     }
 
-    fn write_outputs(&self, store: &mut Store, t: f64) {
+    /// Evaluate the model at the current state and time `t` and write the outputs.
+    fn evaluate_and_write(&mut self, store: &mut Store, t: f64) {
         let (Some(p), Some(s)) = (&self.params, &self.statics) else {
             return;
         };
@@ -263,28 +310,29 @@ impl KingpinFmu {
             return;
         };
         let x = SVector::<f64, STATES>::from_column_slice(&self.x);
-        let road = road_heights(settings.road, self.road.as_ref(), store);
-        let u = settings.manoeuvre.speed(t, store.real[R::Speed as usize]);
-        let steer = steer_input(
-            &settings,
-            store,
-            t,
-            &driver_view(&x, u, p),
-            self.online.released.is_some(),
-        );
-        let mut aux = Aux::default();
-        derivative(
+        let mut plant = Plant {
             p,
             s,
-            &x,
-            &Inputs {
-                speed: u,
-                road,
-                road_rate: [0.0; 4],
-                steer,
-            },
-            &mut aux,
-        );
+            settings: &settings,
+            store,
+            road: self.road.as_mut(),
+            origin: (t, self.distance),
+            released: self.online.released.is_some(),
+            aux: Aux::default(),
+        };
+        let inputs = plant.inputs(t, &x);
+        plant.derivative(t, &x);
+        let aux = plant.aux;
+        self.write_outputs(store, t, &aux, &inputs);
+    }
+
+    /// Write every output at time `t` from the current state, `aux` and `inputs` evaluated there.
+    fn write_outputs(&self, store: &mut Store, t: f64, aux: &Aux, inputs: &Inputs) {
+        let Some(p) = &self.params else {
+            return;
+        };
+        let x = SVector::<f64, STATES>::from_column_slice(&self.x);
+        let (road, steer, u) = (inputs.road, inputs.steer, inputs.speed);
         let elapsed = t - self.start_time;
         let rms = |i: f64| {
             if elapsed > 0.0 {
@@ -391,6 +439,7 @@ impl KingpinFmu {
         set(R::PathX, x[vehicle::PATH]);
         set(R::PathY, x[vehicle::PATH + 1]);
         set(R::PathYaw, x[vehicle::PATH + 2]);
+        set(R::PathDistance, self.distance);
         set(
             R::ConesHit,
             self.online.cones_touched.iter().filter(|c| **c).count() as f64,
@@ -424,10 +473,13 @@ impl Model for KingpinFmu {
             params: None,
             settings: None,
             road: None,
+            method: Method::Rk4 { step: 1e-3 },
+            distance: 0.0,
             online: Online::default(),
             start_time: 0.0,
             statics: None,
             scratch: Aux::default(),
+            fsal: None,
         }
     }
 
@@ -456,68 +508,208 @@ impl Model for KingpinFmu {
             }
             _ => None,
         };
+        self.method = settings.method;
+        self.fsal = None;
+        self.distance = 0.0;
         self.online = Online::default();
         self.start_time = start_time;
-        self.write_outputs(store, start_time);
+        self.evaluate_and_write(store, start_time);
         Ok(())
     }
 
     fn step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), StepFailure> {
+        let reread = store.parameters_changed;
         self.refresh(store)
             .map_err(|e| StepFailure::Error(e.to_string()))?;
         let (Some(p), Some(s), Some(settings)) = (&self.params, &self.statics, self.settings)
         else {
             return Err(StepFailure::Error("the model was not initialized".into()));
         };
-        let mut road = self.road.take();
+        let least = self.method.least_steps(h);
+        if least > settings.max_steps as f64 {
+            let (what, step) = match self.method {
+                Method::Rk4 { step } => ("solver.step", step),
+                Method::Dopri5 { max_step, .. } => ("solver.max_step", max_step),
+            };
+            return Err(StepFailure::Error(format!(
+                "a communication step of {h} s needs at least {least:.3e} internal steps of \
+                 {what} = {step} s; solver.max_steps allows {}",
+                settings.max_steps
+            )));
+        }
+        let end = t + h;
+        let eps = CLOCK_TOLERANCE * t.abs().max(1.0);
+        let mut cuts: Vec<f64> = (settings.manoeuvre.events().into_iter())
+            .filter(|&e| e > t + eps && e < end - eps)
+            .collect();
+        cuts.sort_by(f64::total_cmp);
+        cuts.push(end);
+        let input_speed = store.real[R::Speed as usize];
+        let inputs_now = input_values(store);
+        let mut fsal = match self.fsal.take() {
+            Some((k, seen)) if !reread && seen == inputs_now => Some(k),
+            _ => None,
+        };
         let mut online = std::mem::take(&mut self.online);
         let mut x = SVector::<f64, STATES>::from_column_slice(&self.x);
-        let mut aux = std::mem::take(&mut self.scratch);
-        let mut failure = None;
-        for (ts, dt) in sub_steps(t, h, settings.dt) {
-            let u = settings.manoeuvre.speed(ts, store.real[R::Speed as usize]);
-            // Steering release: from now on the column is integrated, starting where it was held.
-            if online.released.is_none() && settings.manoeuvre.released(ts) {
-                let held = steering_wheel(&settings, store, &x, ts, u, p);
-                x[vehicle::SW] = held;
-                x[vehicle::SW + 1] = 0.0;
-                online.released = Some((ts, held));
-            }
-            let road0 = road_heights(settings.road, road.as_ref(), store);
-            if let Some(road) = &mut road {
-                road.advance(u * dt);
-            }
-            let road1 = road_heights(settings.road, road.as_ref(), store);
-            let rate = [0, 1, 2, 3].map(|i| (road1[i] - road0[i]) / dt);
-            let view = driver_view(&x, u, p);
-            let released = online.released.is_some();
-            let inputs = |frac: f64| Inputs {
-                speed: u,
-                road: [0, 1, 2, 3].map(|i| road0[i] + frac * (road1[i] - road0[i])),
-                road_rate: rate,
-                steer: steer_input(&settings, store, ts + frac * dt, &view, released),
-            };
-            let next = vehicle::rk4(p, s, &x, dt, inputs, &mut aux);
-            if let Some(reason) = divergence(&next, &aux) {
-                failure = Some(StepFailure::Diverged {
-                    last_time: ts,
-                    reason,
-                });
-                break;
-            }
-            x = next;
-            update_online(&mut online, &settings, &x, &aux, ts + dt);
-        }
-        self.road = road;
-        self.online = online;
-        self.scratch = aux;
-        self.x.copy_from_slice(x.as_slice());
-        let end = match &failure {
-            Some(StepFailure::Diverged { last_time, .. }) => *last_time,
-            _ => t + h,
+        let mut method = self.method;
+        let mut budget = settings.max_steps;
+        let origin = (t, self.distance);
+        let mut plant = Plant {
+            p,
+            s,
+            settings: &settings,
+            store,
+            road: self.road.as_mut(),
+            origin,
+            released: online.released.is_some(),
+            aux: std::mem::take(&mut self.scratch),
         };
-        self.write_outputs(store, end);
+        let mut from = t;
+        let mut failure = None;
+        for to in cuts {
+            if let (None, Some(at)) = (online.released, settings.manoeuvre.release_time()) {
+                // Steering release: from now on the column is integrated, starting where it was held.
+                if at <= from + eps {
+                    let held = match plant.inputs(from, &x).steer {
+                        SteerInput::Angle(a, _) => a,
+                        SteerInput::Torque(_) => x[vehicle::SW],
+                    };
+                    x[vehicle::SW] = held;
+                    x[vehicle::SW + 1] = 0.0;
+                    online.released = Some((at, held));
+                    plant.released = true;
+                    fsal = None;
+                }
+            }
+            let fresh_aux = matches!(method, Method::Dopri5 { .. });
+            let advanced = method.advance(
+                &mut plant,
+                from,
+                to,
+                &mut x,
+                &mut fsal,
+                &mut budget,
+                |plant, step| {
+                    if !fresh_aux {
+                        // RK4's last stage is not at the new state: the checks need its own values.
+                        plant.derivative(step.t1, step.x1);
+                    }
+                    if let Some(reason) = divergence(step.x1, &plant.aux) {
+                        return Err((step.t0, reason));
+                    }
+                    update_online(&mut online, &settings, &step, &plant.aux);
+                    let travelled = origin.1 + settings.manoeuvre.distance(t, step.t1, input_speed);
+                    if let Some(road) = plant.road.as_deref_mut() {
+                        road.passed(travelled);
+                    }
+                    Ok(())
+                },
+            );
+            match advanced {
+                Ok(()) => from = to,
+                Err(Failure::Stopped((last_time, reason))) => {
+                    failure = Some(StepFailure::Diverged { last_time, reason });
+                    break;
+                }
+                Err(Failure::Underflow { at }) => {
+                    failure = Some(StepFailure::Diverged {
+                        last_time: at,
+                        reason: "the solver's step fell to the clock's resolution: the state is \
+                                 changing without bound"
+                            .into(),
+                    });
+                    break;
+                }
+                Err(Failure::Budget { steps, at }) => {
+                    failure = Some(StepFailure::Error(format!(
+                        "the solver took solver.max_steps = {steps} internal steps and reached only \
+                         t = {at} s of {end} s (raise solver.max_steps or solver.max_step, or loosen \
+                         the tolerance)"
+                    )));
+                    break;
+                }
+            }
+        }
+        // After a completed step the last derivative call was at (end, x): its quantities are the
+        // outputs' (Dormand–Prince's last stage; RK4's check in `accept`).
+        let at_end = failure
+            .is_none()
+            .then(|| (plant.inputs(end, &x), plant.aux.clone()));
+        self.scratch = std::mem::take(&mut plant.aux);
+        self.online = online;
+        self.method = method;
+        self.x.copy_from_slice(x.as_slice());
+        let reached = match &failure {
+            Some(StepFailure::Diverged { last_time, .. }) => *last_time,
+            Some(StepFailure::Error(_)) => t,
+            None => end,
+        };
+        self.distance = origin.1 + settings.manoeuvre.distance(t, reached, input_speed);
+        match at_end {
+            Some((inputs, aux)) => {
+                self.fsal = fsal.map(|k| (k, inputs_now));
+                self.write_outputs(store, end, &aux, &inputs);
+            }
+            None => self.evaluate_and_write(store, reached),
+        }
         failure.map_or(Ok(()), Err)
+    }
+}
+
+/// The coupled model as the solver sees it within one communication step: the derivative at
+/// `(t, x)` with the inputs of that instant (speed, road under each wheel, steering).
+struct Plant<'a> {
+    p: &'a VehicleParams,
+    s: &'a Statics,
+    settings: &'a Settings,
+    store: &'a Store,
+    road: Option<&'a mut RoadProfile>,
+    /// Time and distance travelled at the communication point the step started from.
+    origin: (f64, f64),
+    released: bool,
+    /// The quantities of the last derivative call.
+    aux: Aux,
+}
+
+impl Plant<'_> {
+    /// The inputs at `t` with the vehicle at `x`: the road at the distance travelled by then, the
+    /// driver's command for the pose in `x`.
+    fn inputs(&mut self, t: f64, x: &SVector<f64, STATES>) -> Inputs {
+        let input_speed = self.store.real[R::Speed as usize];
+        let manoeuvre = self.settings.manoeuvre;
+        let u = manoeuvre.speed(t, input_speed);
+        let (road, road_rate) = match (self.settings.road, self.road.as_deref_mut()) {
+            (RoadMode::Iso8608, Some(road)) => {
+                let travelled = self.origin.1 + manoeuvre.distance(self.origin.0, t, input_speed);
+                let (z, slope) = road.at(travelled);
+                (z, slope.map(|g| g * u))
+            }
+            (RoadMode::External, _) => (
+                [R::RoadZfl, R::RoadZfr, R::RoadZrl, R::RoadZrr]
+                    .map(|v| self.store.real[v as usize]),
+                [0.0; 4],
+            ),
+            _ => ([0.0; 4], [0.0; 4]),
+        };
+        let view = driver_view(x, u, self.p);
+        Inputs {
+            speed: u,
+            road,
+            road_rate,
+            steer: steer_input(self.settings, self.store, t, &view, self.released),
+        }
+    }
+}
+
+impl System<STATES> for Plant<'_> {
+    fn derivative(&mut self, t: f64, x: &SVector<f64, STATES>) -> SVector<f64, STATES> {
+        let inputs = self.inputs(t, x);
+        derivative(self.p, self.s, x, &inputs, &mut self.aux)
+    }
+
+    fn nominal(&self) -> SVector<f64, STATES> {
+        SVector::from_column_slice(&vehicle::NOMINAL)
     }
 }
 
@@ -552,29 +744,10 @@ fn steer_input(
     SteerInput::Angle(a, rate)
 }
 
-/// The steering-wheel angle acting at `t` (imposed, or the integrated column).
-fn steering_wheel(
-    settings: &Settings,
-    store: &Store,
-    x: &SVector<f64, STATES>,
-    t: f64,
-    u: f64,
-    p: &VehicleParams,
-) -> f64 {
-    match steer_input(settings, store, t, &driver_view(x, u, p), false) {
-        SteerInput::Angle(a, _) => a,
-        SteerInput::Torque(_) => x[vehicle::SW],
-    }
-}
-
-/// Peaks, cones touched, and the returnability clock (ISO 3888-1 and release metrics online).
-fn update_online(
-    online: &mut Online,
-    settings: &Settings,
-    x: &SVector<f64, STATES>,
-    aux: &Aux,
-    t: f64,
-) {
+/// Peaks, cones touched, and the returnability clock (ISO 3888-1 and release metrics online), after
+/// each internal step.
+fn update_online(online: &mut Online, settings: &Settings, step: &Accepted<'_, STATES>, aux: &Aux) {
+    let x = step.x1;
     online.peak_lateral_acceleration = online
         .peak_lateral_acceleration
         .max(aux.lateral_acceleration.abs());
@@ -593,21 +766,42 @@ fn update_online(
         }
     }
     if let (Some((at, angle)), None) = (online.released, online.return_time) {
-        if x[vehicle::SW].abs() <= 0.1 * angle.abs() {
-            online.return_time = Some(t - at);
+        let threshold = 0.1 * angle.abs();
+        if x[vehicle::SW].abs() <= threshold {
+            online.return_time = Some(return_crossing(step, threshold) - at);
         }
     }
 }
 
-/// Road heights under fl, fr, rl, rr for the road mode.
-fn road_heights(mode: RoadMode, road: Option<&RoadProfile>, store: &Store) -> [f64; 4] {
-    match (mode, road) {
-        (RoadMode::Iso8608, Some(road)) => road.heights(),
-        (RoadMode::External, _) => {
-            [R::RoadZfl, R::RoadZfr, R::RoadZrl, R::RoadZrr].map(|v| store.real[v as usize])
-        }
-        _ => [0.0; 4],
+/// When |θ_sw| first falls to `threshold` within the step: the cubic Hermite interpolant of θ_sw
+/// from its values and rates (the column's own states) at both ends, fourth-order accurate like the
+/// integration, bisected.
+fn return_crossing(step: &Accepted<'_, STATES>, threshold: f64) -> f64 {
+    let (t0, t1) = (step.t0, step.t1);
+    let h = t1 - t0;
+    let (a0, w0) = (step.x0[vehicle::SW], step.x0[vehicle::SW + 1]);
+    let (a1, w1) = (step.x1[vehicle::SW], step.x1[vehicle::SW + 1]);
+    let theta = |tau: f64| {
+        let r = (tau - t0) / h;
+        let (r2, r3) = (r * r, r * r * r);
+        (2.0 * r3 - 3.0 * r2 + 1.0) * a0
+            + (r3 - 2.0 * r2 + r) * h * w0
+            + (-2.0 * r3 + 3.0 * r2) * a1
+            + (r3 - r2) * h * w1
+    };
+    if theta(t0).abs() <= threshold {
+        return t0;
     }
+    let (mut lo, mut hi) = (t0, t1);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if theta(mid).abs() <= threshold {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
 }
 
 /// Extra HTML for the FMU's documentation page; the manoeuvre list comes from the enumeration.
@@ -636,6 +830,14 @@ Ackermann steering in angle or torque control; ISO 8608 road.</p>
 (<code>manoeuvre.driver_preview</code>, <code>manoeuvre.driver_gain</code>).</p>
 <pre>fmpy simulate kingpin.fmu --start-values manoeuvre 6 --stop-time 9 --show-plot
 fmpy simulate kingpin.fmu --start-values manoeuvre 8 road.class 4 --stop-time 10</pre>
+<h2>Solver</h2>
+<p><code>solver.method</code> = dopri5 (the default) integrates with the Dormand-Prince 5(4) pair at the
+tolerance given to fmi2SetupExperiment (the DefaultExperiment's 1e-6 when none is), steps up to
+<code>solver.max_step</code>; rk4 uses the fixed step <code>solver.step</code>. Each communication step is
+split at the manoeuvre's events (steering ramp and sine starts and ends, the release), so results do not
+depend on the communication step or on the importer's clock rounding; the road is a function of
+<code>road.seed</code> and <code>path.distance</code> only. A communication step that would need more than
+<code>solver.max_steps</code> internal steps returns fmi2Error with a message.</p>
 <p>The model diverging (roll over, spin, a wheel far into the ground, non-finite state) makes fmi2DoStep
 return fmi2Discard with a message naming the quantity and the time.</p>"#,
         manoeuvres.join("\n")
@@ -661,20 +863,23 @@ mod tests {
     }
 
     /// Every Real parameter of the table reaches the model: changing it alone changes the vehicle
-    /// parameters, or the settings of at least one manoeuvre, as the FMU reads them.
+    /// parameters, or the settings of at least one manoeuvre with one of the solvers, as the FMU
+    /// reads them.
     #[test]
     fn every_parameter_row_reaches_the_model() {
         let info = model_info();
         let base = Store::from_start_values(&info);
         let read = |s: &Store| {
             let p = read_params(s);
-            let settings: Vec<Settings> = (manoeuvre::EXTERNAL..=manoeuvre::STRAIGHT_ROUGH_ROAD)
-                .map(|m| {
+            let mut settings = Vec::new();
+            for solver in [solver_method::DOPRI5, solver_method::RK4] {
+                for m in manoeuvre::EXTERNAL..=manoeuvre::STRAIGHT_ROUGH_ROAD {
                     let mut s = s.clone();
                     s.integer[I::Manoeuvre as usize] = m;
-                    read_settings(&s)
-                })
-                .collect();
+                    s.integer[I::SolverMethod as usize] = solver;
+                    settings.push(read_settings(&s));
+                }
+            }
             (p, settings)
         };
         let reference = read(&base);

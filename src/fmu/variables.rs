@@ -172,7 +172,7 @@ reals! {
     ReleaseSpeed: "manoeuvre.release_speed", Parameter Fixed, V(10.0 / 3.6), "m/s" "km/h", [0.5, 30.0], "Steering release: constant low speed";
     VehicleWidth: "vehicle.width", Parameter Fixed, P(WIDTH), "m" "", [1.0, 3.0], "Overall width b (sets the ISO 3888-1 gates)";
     VehicleLength: "vehicle.length", Parameter Fixed, P(LENGTH), "m" "", [2.0, 8.0], "Overall length (footprint for cone hits)";
-    SolverStep: "solver.step", Parameter Fixed, V(0.001), "s" "", [1.0e-5, 0.005], "Fixed internal integration step (RK4)";
+    SolverStep: "solver.step", Parameter Fixed, V(0.001), "s" "", [1.0e-5, 0.005], "solver.method = rk4: the fixed internal step";
     // Outputs: body and ride
     BodyHeave: "body.heave", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Body heave at the sprung CG from static";
     BodyPitch: "body.pitch", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Body pitch (nose down positive)";
@@ -255,6 +255,9 @@ reals! {
     FrontWheelRate: "suspension.front.wheel_rate", CalculatedParameter Fixed, NoStart, "N/m" "", [-INF, INF], "Linearised front wheel rate at the contact point";
     RollStiffness: "handling.roll_stiffness", CalculatedParameter Fixed, NoStart, "N.m/rad" "", [-INF, INF], "Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres";
     UndersteerGradient: "handling.understeer_gradient", CalculatedParameter Fixed, NoStart, "rad.s2/m" "deg/g", [-INF, INF], "Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)";
+    // Appended rows keep every earlier value reference.
+    SolverMaxStep: "solver.max_step", Parameter Fixed, V(0.02), "s" "", [1.0e-4, 0.1], "solver.method = dopri5: the largest internal step (the tolerance is fmi2SetupExperiment's, else the DefaultExperiment's)";
+    PathDistance: "path.distance", Output Continuous, NoStart, "m" "", [-INF, INF], "Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)";
 }
 
 macro_rules! integers {
@@ -293,6 +296,8 @@ integers! {
     RoadClass: "road.class", enumeration("RoadClass", road_class::C), "ISO 8608 road class (road.profile = iso8608)";
     RoadSeed: "road.seed", Kind::Integer { start: Some(1), min: Some(0), max: None }, "Seed of the ISO 8608 road generator";
     TyreModelSel: "tyre.model", enumeration("TyreModel", tyre_model::LINEAR), "Lateral tyre force law";
+    SolverMethod: "solver.method", enumeration("Solver", solver_method::DOPRI5), "Internal integration method";
+    SolverMaxSteps: "solver.max_steps", Kind::Integer { start: Some(1_000_000), min: Some(1), max: None }, "Most internal steps (tried, rejected ones included) one fmi2DoStep may take; a step that needs more returns fmi2Error";
 }
 
 macro_rules! enumerations {
@@ -346,6 +351,10 @@ enumerations! {
         F = 6: "F", "Gd(n0) = 16384e-6 m3";
         G = 7: "G", "Gd(n0) = 65536e-6 m3";
         H = 8: "H", "Gd(n0) = 262144e-6 m3";
+    }
+    solver_method "Solver" {
+        DOPRI5 = 1: "dopri5", "Dormand-Prince 5(4) with error control at the experiment's tolerance, steps up to solver.max_step";
+        RK4 = 2: "rk4", "Classical Runge-Kutta at the fixed step solver.step";
     }
     tyre_model "TyreModel" {
         LINEAR = 1: "linear", "Linear in slip with load-sensitive cornering stiffness";

@@ -237,21 +237,6 @@ impl LinearSystem {
         self.a * x + self.b * delta
     }
 
-    /// One classical RK4 step with the road-wheel angle `delta(t)` evaluated at the stages.
-    pub fn rk4(
-        &self,
-        x: &Vector4<f64>,
-        t: f64,
-        dt: f64,
-        delta: impl Fn(f64) -> f64,
-    ) -> Vector4<f64> {
-        let k1 = self.derivative(x, delta(t));
-        let k2 = self.derivative(&(x + k1 * (dt / 2.0)), delta(t + dt / 2.0));
-        let k3 = self.derivative(&(x + k2 * (dt / 2.0)), delta(t + dt / 2.0));
-        let k4 = self.derivative(&(x + k3 * dt), delta(t + dt));
-        x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0)
-    }
-
     /// Steady state for a constant road-wheel angle: x = −A⁻¹ B δ.
     pub fn steady_state(&self, delta: f64) -> Option<Vector4<f64>> {
         self.a.try_inverse().map(|inv| -(inv * self.b) * delta)

@@ -5,8 +5,9 @@
 //! asks for the curvature κ = gain · 2 e / L_p² of the arc that reaches a point on the path (which
 //! already includes the path's own curvature: a point on a curve lies ½ κ L_p² off the tangent). Like
 //! a driver who knows the car, it steers the road wheels by δ = (L + K u²) κ, K the car's understeer
-//! gradient, so that the steady response matches. It is sampled at the internal step and holds its
-//! command over it. Defaults: preview 0.6 s on the ISO 4138 circle, 0.45 s (`manoeuvre.driver_preview`) in
+//! gradient, so that the steady response matches. The driver is continuous: its command is a function of
+//! the vehicle's pose at every instant (every stage of the integrator), so it does not depend on the
+//! integration step. Defaults: preview 0.6 s on the ISO 4138 circle, 0.45 s (`manoeuvre.driver_preview`) in
 //! the lane change; gain 1.
 
 use serde::{Deserialize, Serialize};
@@ -76,7 +77,7 @@ pub enum Manoeuvre {
     StraightRoughRoad,
 }
 
-/// What the driver sees at the start of a sub-step.
+/// What the driver sees: the pose now, and what it knows of the car.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DriverView {
     /// Path position x, y (m) and heading (rad).
@@ -118,14 +119,45 @@ impl Manoeuvre {
         matches!(self, Manoeuvre::StraightRoughRoad)
     }
 
-    /// Whether the steering wheel is released at `t`.
-    pub fn released(&self, t: f64) -> bool {
-        matches!(*self, Manoeuvre::SteeringRelease { release, .. } if t >= release)
+    /// The release instant of a [`Manoeuvre::SteeringRelease`]: from then on the column is free.
+    pub fn release_time(&self) -> Option<f64> {
+        match *self {
+            Manoeuvre::SteeringRelease { release, .. } => Some(release),
+            _ => None,
+        }
+    }
+
+    /// The instants where the imposed steering or the speed has a kink or a jump (ramp and sine
+    /// starts and ends, the release): the integrator's intervals are split there, so that no step
+    /// straddles one and each event happens at its own time whatever the step.
+    pub fn events(&self) -> Vec<f64> {
+        match *self {
+            Manoeuvre::Step {
+                amplitude,
+                start,
+                rate,
+            } => vec![start, start + amplitude.abs() / rate],
+            Manoeuvre::Sine {
+                start, frequency, ..
+            } => vec![start, start + 1.0 / frequency],
+            Manoeuvre::ConstantSteer { .. } => vec![0.0, 1.0],
+            Manoeuvre::SteeringRelease { release, .. } => vec![0.0, 1.0, release],
+            Manoeuvre::ConstantRadius { .. } => vec![0.0],
+            Manoeuvre::External | Manoeuvre::LaneChange { .. } | Manoeuvre::StraightRoughRoad => {
+                Vec::new()
+            }
+        }
+    }
+
+    /// Distance travelled from `t0` to `t1` (≥ `t0`), given the `vehicle.speed` input held over the
+    /// interval: exact, as the speed is linear in time between events.
+    pub fn distance(&self, t0: f64, t1: f64, input: f64) -> f64 {
+        0.5 * (self.speed(t0, input) + self.speed(t1, input)) * (t1 - t0)
     }
 
     /// Steering-wheel angle and rate at `t`; `held` is the steering-wheel input, `view` what the
-    /// driver sees (sampled). After a [`Manoeuvre::released`] instant the FMU integrates the free
-    /// column instead.
+    /// driver sees now. After the [`Manoeuvre::release_time`] the FMU integrates the free column
+    /// instead.
     pub fn steer(&self, t: f64, held: f64, view: &DriverView) -> (f64, f64) {
         match *self {
             Manoeuvre::External => (held, 0.0),

@@ -8,6 +8,7 @@ pub mod macpherson;
 pub mod manoeuvres;
 pub mod quarter_car;
 pub mod road;
+pub mod solver;
 pub mod steering;
 pub mod tyre;
 pub mod vehicle;

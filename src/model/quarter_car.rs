@@ -83,7 +83,8 @@ impl QuarterCar {
         let kinetic = 0.5 * self.sprung_mass * x[2] * x[2]
             + 0.5 * c.unsprung_mass * (vz * vz + vy * vy)
             + 0.5 * c.wheel_roll_inertia * (k.knuckle_rate * x[3]).powi(2);
-        let deflection = c.static_load / c.tyre_stiffness - (x[0] + k.contact[1] - rest.contact[1]);
+        let deflection = crate::model::tyre::static_deflection(c.tyre_stiffness, c.static_load)
+            - (x[0] + k.contact[1] - rest.contact[1]);
         let potential = 0.5 * c.strut_stiffness * (k.strut_length - free).powi(2)
             + c.unsprung_mass * G * (x[0] + k.wheel_centre[1] - rest.wheel_centre[1])
             + self.sprung_mass * G * x[0]
@@ -115,10 +116,8 @@ impl QuarterCar {
 
 /// RK4 step of the quarter car on a flat road.
 pub fn rk4(car: &QuarterCar, x: &QuarterState, dt: f64) -> QuarterState {
-    let add = |a: &QuarterState, b: &QuarterState, h: f64| [0, 1, 2, 3].map(|i| a[i] + h * b[i]);
-    let k1 = car.derivative(x, 0.0, 0.0);
-    let k2 = car.derivative(&add(x, &k1, dt / 2.0), 0.0, 0.0);
-    let k3 = car.derivative(&add(x, &k2, dt / 2.0), 0.0, 0.0);
-    let k4 = car.derivative(&add(x, &k3, dt), 0.0, 0.0);
-    [0, 1, 2, 3].map(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+    let mut f = |_: f64, x: &nalgebra::Vector4<f64>| {
+        nalgebra::Vector4::from(car.derivative(&(*x).into(), 0.0, 0.0))
+    };
+    crate::model::solver::rk4(&mut f, 0.0, &nalgebra::Vector4::from(*x), dt).into()
 }

@@ -36,7 +36,7 @@ use crate::model::kingpin::{KingpinAxis, SteerGeometry};
 use crate::model::linear_handling::G;
 use crate::model::macpherson::{CornerDynamics, CornerKinematics, Linkage, MacphersonGeometry};
 use crate::model::steering::Steering;
-use crate::model::tyre::{TyreLateral, TyreModel};
+use crate::model::tyre::{self, TyreLateral, TyreModel};
 
 /// Length of the state vector.
 pub const STATES: usize = 25;
@@ -65,6 +65,17 @@ pub const PATH: usize = 18;
 pub const SW: usize = 21;
 /// Running integrals ∫z̈² (body) and ∫z̈_seat² (`RMS + 1`).
 pub const RMS: usize = 23;
+
+/// Each state's nominal magnitude for the solver's error control (`solver::System::nominal`): the
+/// size of a small but relevant motion, so that the tolerance is relative to it near zero.
+pub const NOMINAL: [f64; STATES] = [
+    1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, // mm and mrad
+    1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, // their rates
+    1e-2, 1e-3, // v, r
+    1.0, 1.0, 1e-3, // X, Y, ψ
+    1e-3, 1e-2, // θ_sw, ω_sw
+    1e-4, 1e-4, // ride integrals, (m/s²)²·s
+];
 
 /// All parameters of the coupled model (SI units, radians).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -472,8 +483,14 @@ pub fn derivative(
             + p.rear_wheel_rate * rear_rel[i]
             + p.rear_damping * rel_d
             + bar_force;
-        let deflection = s.loads[c] / p.tyre_stiffness + inp.road[c] - x[REAR + i];
-        let fz = tyre_load(p, deflection, inp.road_rate[c] - x[NQ + REAR + i]);
+        let deflection =
+            tyre::static_deflection(p.tyre_stiffness, s.loads[c]) + inp.road[c] - x[REAR + i];
+        let fz = tyre::vertical_load(
+            p.tyre_stiffness,
+            p.tyre_damping,
+            deflection,
+            inp.road_rate[c] - x[NQ + REAR + i],
+        );
         q[5 + i] += fz - p.unsprung_rear * G - spring;
         for a in 0..3 {
             q[a] += spring * g[a];
@@ -533,7 +550,7 @@ pub fn derivative(
             -tyre.camber_stiffness * gamma
         };
         let fy = tyre.force(p.tyre_model, alpha, aux.fz[i])
-            + if aux.fz[i] > 0.0 { camber_force } else { 0.0 };
+            + camber_force * tyre::in_contact(p.tyre_stiffness, aux.fz[i]);
         let (sd, cd) = steer[i].sin_cos();
         lateral += fy * cd;
         yaw_moment += arm[i] * fy * cd + s.corners[i][1] * fy * sd;
@@ -607,29 +624,23 @@ fn solve_arrow(m: &SMatrix<f64, NA, NA>, q: &SVector<f64, NA>) -> SVector<f64, N
     a
 }
 
-/// Tyre vertical force: spring–damper in compression only, never pulling (lift-off).
-fn tyre_load(p: &VehicleParams, deflection: f64, rate: f64) -> f64 {
-    if deflection <= 0.0 {
-        0.0
-    } else {
-        (p.tyre_stiffness * deflection + p.tyre_damping * rate).max(0.0)
-    }
-}
-
-/// One classical RK4 step with inputs held (the road interpolated by the caller through `inputs`).
-pub fn rk4(
+/// The state after `seconds` at constant `inputs` from static equilibrium (RK4 at 1 ms), with the
+/// quantities there: the steady state the steady-state checks read.
+pub fn settle(
     p: &VehicleParams,
     s: &Statics,
-    x: &SVector<f64, STATES>,
-    dt: f64,
-    inputs: impl Fn(f64) -> Inputs,
-    aux: &mut Aux,
-) -> SVector<f64, STATES> {
-    let k1 = derivative(p, s, x, &inputs(0.0), aux);
-    let k2 = derivative(p, s, &(x + k1 * (dt / 2.0)), &inputs(0.5), aux);
-    let k3 = derivative(p, s, &(x + k2 * (dt / 2.0)), &inputs(0.5), aux);
-    let k4 = derivative(p, s, &(x + k3 * dt), &inputs(1.0), aux);
-    x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0)
+    inputs: &Inputs,
+    seconds: f64,
+) -> (SVector<f64, STATES>, Aux) {
+    const DT: f64 = 1e-3;
+    let mut aux = Aux::default();
+    let mut f = |_: f64, x: &SVector<f64, STATES>| derivative(p, s, x, inputs, &mut aux);
+    let mut x = SVector::zeros();
+    for k in 0..(seconds / DT).round() as usize {
+        x = crate::model::solver::rk4(&mut f, k as f64 * DT, &x, DT);
+    }
+    derivative(p, s, &x, inputs, &mut aux);
+    (x, aux)
 }
 
 /// Why a state is unphysical, naming the quantity; `None` when it is fine.

@@ -1,0 +1,475 @@
+//! Time integration of the model's ODE over one interval: classical fixed-step RK4, or the
+//! Dormand–Prince 5(4) embedded pair with error control (Dormand & Prince 1980; the coefficients,
+//! the error norm, the step-size controller and the starting step follow Hairer, Nørsett & Wanner,
+//! *Solving Ordinary Differential Equations I*, 2nd ed., §II.4–II.5). Both land exactly on the
+//! interval's end; the caller splits its intervals at events, so no step straddles a kink of the
+//! inputs (docs/model.md §8).
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+/// The right-hand side ẋ = f(t, x).
+pub trait System<const N: usize> {
+    /// ẋ at `(t, x)`.
+    fn derivative(&mut self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N>;
+
+    /// Each state's nominal magnitude: the error control is relative to
+    /// `nominal + |x|`, so the tolerance is relative for large values and a fraction of the nominal
+    /// one near zero (FMI's `nominal` attribute plays this role for model-exchange states).
+    fn nominal(&self) -> SVector<f64, N> {
+        SVector::repeat(1.0)
+    }
+}
+
+impl<F, const N: usize> System<N> for F
+where
+    F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
+{
+    fn derivative(&mut self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
+        self(t, x)
+    }
+}
+
+/// The integration method and, for the adaptive one, the step it will try next.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Method {
+    /// Classical RK4 with equal steps of at most `step`.
+    Rk4 {
+        /// Largest step, s.
+        step: f64,
+    },
+    /// Dormand–Prince 5(4) with relative and absolute tolerance `tolerance` per state.
+    Dopri5 {
+        /// Local error tolerance (relative and absolute).
+        tolerance: f64,
+        /// Largest step, s.
+        max_step: f64,
+        /// The step the controller proposed last (carried across intervals), s.
+        next: Option<f64>,
+    },
+}
+
+/// Why an interval was not completed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Failure<E> {
+    /// More steps than the budget allowed.
+    Budget {
+        /// The budget, steps.
+        steps: u64,
+        /// Where the integration stood, s.
+        at: f64,
+    },
+    /// The adaptive step fell below the resolution of the clock: the solution is not smooth there.
+    Underflow {
+        /// Where, s.
+        at: f64,
+    },
+    /// The caller's `accept` refused a step (divergence).
+    Stopped(E),
+}
+
+/// One accepted step, for the caller's bookkeeping.
+pub struct Accepted<'a, const N: usize> {
+    /// Start of the step, s.
+    pub t0: f64,
+    /// State at the start.
+    pub x0: &'a SVector<f64, N>,
+    /// End of the step, s.
+    pub t1: f64,
+    /// State at the end (the system's last derivative call was at `(t1, x1)` for Dormand–Prince, at
+    /// the last RK4 stage for RK4).
+    pub x1: &'a SVector<f64, N>,
+}
+
+/// The smallest step the adaptive method may take at `t`: a few ulps of the clock.
+fn min_step(t: f64) -> f64 {
+    64.0 * f64::EPSILON * t.abs().max(1.0)
+}
+
+impl Method {
+    /// The fewest steps any interval of length `h` needs (the budget check before any work).
+    pub fn least_steps(&self, h: f64) -> f64 {
+        match *self {
+            Method::Rk4 { step } => (h / step).ceil(),
+            Method::Dopri5 { max_step, .. } => (h / max_step).ceil(),
+        }
+    }
+
+    /// Advance `x` from `t0` to `t1` exactly. `accept` sees every step before it is taken and may
+    /// refuse it, which stops the integration; `budget` is decremented by every step tried (accepted
+    /// or rejected) and the integration fails when it would go below zero. On failure `x` holds the
+    /// last accepted state.
+    ///
+    /// `fsal` is ẋ at `(t0, x)` when the caller knows it is (Dormand–Prince's last stage of the
+    /// previous interval, the inputs unchanged since); on success it holds ẋ at `(t1, x)`, else
+    /// `None`. Reusing it saves one evaluation per interval and changes no bit of the result.
+    #[allow(clippy::too_many_arguments)]
+    pub fn advance<S: System<N>, E, const N: usize>(
+        &mut self,
+        sys: &mut S,
+        t0: f64,
+        t1: f64,
+        x: &mut SVector<f64, N>,
+        fsal: &mut Option<SVector<f64, N>>,
+        budget: &mut u64,
+        mut accept: impl FnMut(&mut S, Accepted<'_, N>) -> Result<(), E>,
+    ) -> Result<(), Failure<E>> {
+        let known = fsal.take();
+        let total = *budget;
+        let mut spend = |at: f64| {
+            if *budget == 0 {
+                Err(Failure::Budget { steps: total, at })
+            } else {
+                *budget -= 1;
+                Ok(())
+            }
+        };
+        match self {
+            Method::Rk4 { step } => {
+                let n = (((t1 - t0) / *step) * (1.0 - 1e-9)).ceil().max(1.0);
+                let n = n as u64;
+                let h = (t1 - t0) / n as f64;
+                for k in 0..n {
+                    spend(t0 + k as f64 * h)?;
+                    let ta = t0 + k as f64 * h;
+                    let tb = if k + 1 == n { t1 } else { ta + h };
+                    let next = rk4(sys, ta, x, tb - ta);
+                    accept(
+                        sys,
+                        Accepted {
+                            t0: ta,
+                            x0: x,
+                            t1: tb,
+                            x1: &next,
+                        },
+                    )
+                    .map_err(Failure::Stopped)?;
+                    *x = next;
+                }
+                Ok(())
+            }
+            Method::Dopri5 {
+                tolerance,
+                max_step,
+                next,
+            } => {
+                let (tol, hmax) = (*tolerance, *max_step);
+                let mut t = t0;
+                let mut k1 = known.unwrap_or_else(|| sys.derivative(t, x));
+                let mut h = next.unwrap_or_else(|| initial_step(sys, t, x, &k1, tol, hmax));
+                let mut rejected = false;
+                while t1 - t > min_step(t1) {
+                    spend(t)?;
+                    h = h.min(hmax);
+                    // Land on t1 exactly; stretch a step that would leave a sliver.
+                    let last = t + h >= t1 - min_step(t1) * 1e3;
+                    let step = if last { t1 - t } else { h };
+                    let (x_new, k7, err) = dopri5_step(sys, t, x, &k1, step, tol);
+                    if err <= 1.0 {
+                        let t_new = if last { t1 } else { t + step };
+                        accept(
+                            sys,
+                            Accepted {
+                                t0: t,
+                                x0: x,
+                                t1: t_new,
+                                x1: &x_new,
+                            },
+                        )
+                        .map_err(Failure::Stopped)?;
+                        *x = x_new;
+                        t = t_new;
+                        k1 = k7;
+                        let grow = if rejected { 1.0 } else { 5.0 };
+                        let proposed = step * controller(err).min(grow);
+                        // A step clipped to land on t1 does not shrink the next interval's.
+                        if !last || proposed > h {
+                            h = proposed;
+                        }
+                        rejected = false;
+                    } else {
+                        // Not finite (the state blew up) or too large: shrink and retry.
+                        h = if err.is_finite() {
+                            step * controller(err)
+                        } else {
+                            step * 0.2
+                        };
+                        rejected = true;
+                        if h < min_step(t) {
+                            return Err(Failure::Underflow { at: t });
+                        }
+                    }
+                }
+                *next = Some(h);
+                *fsal = Some(k1);
+                Ok(())
+            }
+        }
+    }
+}
+
+/// The step-size factor for a scaled error `err` (safety 0.9, exponent 1/5, within [0.2, 5]).
+fn controller(err: f64) -> f64 {
+    if err <= 0.0 {
+        5.0
+    } else {
+        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+    }
+}
+
+/// Hairer's scaled RMS norm: each component against tol·(nominal + max(|a|, |b|)).
+fn scaled_norm<const N: usize>(
+    e: &SVector<f64, N>,
+    a: &SVector<f64, N>,
+    b: &SVector<f64, N>,
+    nominal: &SVector<f64, N>,
+    tol: f64,
+) -> f64 {
+    let sum: f64 = (0..N)
+        .map(|i| {
+            let sk = tol * (nominal[i] + a[i].abs().max(b[i].abs()));
+            (e[i] / sk).powi(2)
+        })
+        .sum();
+    (sum / N as f64).sqrt()
+}
+
+/// The starting step (Hairer et al. §II.4, "automatic step size control", starting step size).
+fn initial_step<S: System<N>, const N: usize>(
+    sys: &mut S,
+    t: f64,
+    x: &SVector<f64, N>,
+    f0: &SVector<f64, N>,
+    tol: f64,
+    hmax: f64,
+) -> f64 {
+    let nominal = sys.nominal();
+    let d0 = scaled_norm(x, x, x, &nominal, tol);
+    let d1 = scaled_norm(f0, x, x, &nominal, tol);
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    }
+    .min(hmax);
+    let x1 = x + f0 * h0;
+    let f1 = sys.derivative(t + h0, &x1);
+    let d2 = scaled_norm(&(f1 - f0), x, x, &nominal, tol) / h0;
+    let h1 = if d1.max(d2) <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(0.2)
+    };
+    (100.0 * h0).min(h1).min(hmax)
+}
+
+/// One classical RK4 step.
+pub fn rk4<S: System<N>, const N: usize>(
+    sys: &mut S,
+    t: f64,
+    x: &SVector<f64, N>,
+    h: f64,
+) -> SVector<f64, N> {
+    let k1 = sys.derivative(t, x);
+    let k2 = sys.derivative(t + h / 2.0, &(x + k1 * (h / 2.0)));
+    let k3 = sys.derivative(t + h / 2.0, &(x + k2 * (h / 2.0)));
+    let k4 = sys.derivative(t + h, &(x + k3 * h));
+    x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0)
+}
+
+/// One Dormand–Prince step from `(t, x)` with ẋ = `k1` there: the 5th-order solution, ẋ at it
+/// (first same as last), and the scaled norm of the embedded error estimate.
+fn dopri5_step<S: System<N>, const N: usize>(
+    sys: &mut S,
+    t: f64,
+    x: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+    tol: f64,
+) -> (SVector<f64, N>, SVector<f64, N>, f64) {
+    let k2 = sys.derivative(t + h / 5.0, &(x + k1 * (h / 5.0)));
+    let k3 = sys.derivative(
+        t + 3.0 * h / 10.0,
+        &(x + (k1 * (3.0 / 40.0) + k2 * (9.0 / 40.0)) * h),
+    );
+    let k4 = sys.derivative(
+        t + 4.0 * h / 5.0,
+        &(x + (k1 * (44.0 / 45.0) - k2 * (56.0 / 15.0) + k3 * (32.0 / 9.0)) * h),
+    );
+    let k5 = sys.derivative(
+        t + 8.0 * h / 9.0,
+        &(x + (k1 * (19372.0 / 6561.0) - k2 * (25360.0 / 2187.0) + k3 * (64448.0 / 6561.0)
+            - k4 * (212.0 / 729.0))
+            * h),
+    );
+    let k6 = sys.derivative(
+        t + h,
+        &(x + (k1 * (9017.0 / 3168.0) - k2 * (355.0 / 33.0)
+            + k3 * (46732.0 / 5247.0)
+            + k4 * (49.0 / 176.0)
+            - k5 * (5103.0 / 18656.0))
+            * h),
+    );
+    let x_new = x
+        + (k1 * (35.0 / 384.0) + k3 * (500.0 / 1113.0) + k4 * (125.0 / 192.0)
+            - k5 * (2187.0 / 6784.0)
+            + k6 * (11.0 / 84.0))
+            * h;
+    let k7 = sys.derivative(t + h, &x_new);
+    let e = (k1 * (71.0 / 57600.0) - k3 * (71.0 / 16695.0) + k4 * (71.0 / 1920.0)
+        - k5 * (17253.0 / 339200.0)
+        + k6 * (22.0 / 525.0)
+        - k7 * (1.0 / 40.0))
+        * h;
+    let err = scaled_norm(&e, x, &x_new, &sys.nominal(), tol);
+    (x_new, k7, if err.is_nan() { f64::INFINITY } else { err })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type V2 = SVector<f64, 2>;
+
+    /// Undamped oscillator ẍ = −ω² x with x(0) = 1: x(t) = cos ωt.
+    fn oscillator(w: f64) -> impl FnMut(f64, &V2) -> V2 {
+        move |_, x| V2::new(x[1], -w * w * x[0])
+    }
+
+    fn run(method: Method, t1: f64, intervals: usize) -> (V2, u64) {
+        let mut m = method;
+        let mut x = V2::new(1.0, 0.0);
+        let mut budget = 10_000_000;
+        let start = budget;
+        let mut f = oscillator(3.0);
+        for k in 0..intervals {
+            let (a, b) = (
+                t1 * k as f64 / intervals as f64,
+                t1 * (k + 1) as f64 / intervals as f64,
+            );
+            m.advance(&mut f, a, b, &mut x, &mut None, &mut budget, |_, _| {
+                Ok::<(), ()>(())
+            })
+            .unwrap_or_else(|e| panic!("{e:?}"));
+        }
+        (x, start - budget)
+    }
+
+    #[test]
+    fn rk4_converges_at_fourth_order() {
+        let exact = (3.0f64 * 2.0).cos();
+        let err = |h: f64| (run(Method::Rk4 { step: h }, 2.0, 1).0[0] - exact).abs();
+        let order = (err(0.01) / err(0.005)).log2();
+        assert!((order - 4.0).abs() < 0.1, "order {order}");
+    }
+
+    #[test]
+    fn dopri5_meets_its_tolerance_and_its_error_falls_with_it() {
+        let exact = (3.0f64 * 10.0).cos();
+        let mut last = f64::INFINITY;
+        for tol in [1e-4, 1e-6, 1e-8, 1e-10] {
+            let method = Method::Dopri5 {
+                tolerance: tol,
+                max_step: 1.0,
+                next: None,
+            };
+            let (x, steps) = run(method, 10.0, 7);
+            let err = (x[0] - exact).abs();
+            // Global error within a modest multiple of the local tolerance over 5 periods.
+            assert!(
+                err < 200.0 * tol,
+                "tol {tol}: error {err:e} in {steps} steps"
+            );
+            assert!(err < last, "tol {tol}: error {err:e} did not fall");
+            last = err;
+        }
+    }
+
+    #[test]
+    fn dopri5_lands_exactly_on_each_interval_end_and_carries_its_step() {
+        let mut m = Method::Dopri5 {
+            tolerance: 1e-6,
+            max_step: 0.5,
+            next: None,
+        };
+        let mut f = oscillator(1.0);
+        let mut x = V2::new(1.0, 0.0);
+        let mut budget = 1000;
+        let mut ends = Vec::new();
+        m.advance(&mut f, 0.0, 0.3, &mut x, &mut None, &mut budget, |_, s| {
+            ends.push(s.t1);
+            Ok::<(), ()>(())
+        })
+        .unwrap_or_else(|e| panic!("{e:?}"));
+        assert_eq!(ends.last().copied(), Some(0.3));
+        assert!(matches!(m, Method::Dopri5 { next: Some(h), .. } if h > 0.0 && h <= 0.5));
+    }
+
+    #[test]
+    fn reusing_the_last_stage_changes_no_bit() {
+        let run = |reuse: bool| {
+            let mut m = Method::Dopri5 {
+                tolerance: 1e-8,
+                max_step: 0.5,
+                next: None,
+            };
+            let mut f = oscillator(2.0);
+            let (mut x, mut fsal, mut budget) = (V2::new(1.0, 0.0), None, 100_000);
+            for k in 0..50 {
+                let (a, b) = (k as f64 * 0.1, (k + 1) as f64 * 0.1);
+                if !reuse {
+                    fsal = None;
+                }
+                m.advance(&mut f, a, b, &mut x, &mut fsal, &mut budget, |_, _| {
+                    Ok::<(), ()>(())
+                })
+                .unwrap_or_else(|e| panic!("{e:?}"));
+            }
+            (x, budget)
+        };
+        let (with, without) = (run(true), run(false));
+        assert_eq!(with.0, without.0);
+        assert!(with.1 == without.1);
+    }
+
+    #[test]
+    fn a_budget_stops_the_integration() {
+        let mut m = Method::Rk4 { step: 1e-3 };
+        let mut f = oscillator(1.0);
+        let mut x = V2::new(1.0, 0.0);
+        let mut budget = 10;
+        let r = m.advance(&mut f, 0.0, 1.0, &mut x, &mut None, &mut budget, |_, _| {
+            Ok::<(), ()>(())
+        });
+        assert_eq!(
+            r,
+            Err(Failure::Budget {
+                steps: 10,
+                at: 0.01
+            })
+        );
+        assert!((x[0] - 0.01f64.cos()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_blow_up_is_an_underflow_not_a_hang() {
+        // ẋ = x² from x(0) = 1 blows up at t = 1.
+        let mut m = Method::Dopri5 {
+            tolerance: 1e-6,
+            max_step: 0.1,
+            next: None,
+        };
+        let mut f = |_: f64, x: &SVector<f64, 1>| SVector::<f64, 1>::new(x[0] * x[0]);
+        let mut x = SVector::<f64, 1>::new(1.0);
+        let mut budget = 1_000_000;
+        let r = m.advance(&mut f, 0.0, 2.0, &mut x, &mut None, &mut budget, |_, _| {
+            Ok::<(), ()>(())
+        });
+        match r {
+            Err(Failure::Underflow { at }) | Err(Failure::Budget { at, .. }) => {
+                assert!((at - 1.0).abs() < 1e-3, "at {at}")
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+}

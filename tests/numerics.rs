@@ -1,0 +1,341 @@
+//! The model is defined by its physics, not by its numerics (docs/model.md §7–8), checked through the
+//! packaged FMU's C API: every manoeuvre converges at RK4's fourth order as the step is refined and the
+//! default Dormand–Prince run is within 1e-5 of an RK4 reference at 0.05 ms or finer; the road is a function of seed and
+//! distance; events do not move with the master's clock rounding; absurd steps are refused, not run.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use std::sync::mpsc;
+use std::time::Duration;
+
+use fmi::import::{Fmu, Instance, StepOutcome};
+
+/// The outputs compared: continuous quantities every manoeuvre has.
+const KEY_OUTPUTS: [&str; 8] = [
+    "handling.yaw_rate",
+    "handling.lateral_acceleration",
+    "handling.roll_angle",
+    "path.y",
+    "steering.wheel_torque",
+    "body.heave_acceleration",
+    "ride.sprung_accel_rms",
+    "steering.wheel_angle_applied",
+];
+
+/// One run's settings.
+#[derive(Clone)]
+struct Run {
+    manoeuvre: i32,
+    stop: f64,
+    reals: Vec<(&'static str, f64)>,
+    integers: Vec<(&'static str, i32)>,
+    tolerance: Option<f64>,
+    h: f64,
+}
+
+impl Run {
+    fn new(manoeuvre: i32, stop: f64) -> Run {
+        Run {
+            manoeuvre,
+            stop,
+            reals: Vec::new(),
+            integers: Vec::new(),
+            tolerance: None,
+            h: 0.01,
+        }
+    }
+
+    fn rk4(&self, step: f64) -> Run {
+        let mut r = self.clone();
+        r.integers.push(("solver.method", 2));
+        r.reals.push(("solver.step", step));
+        r
+    }
+
+    fn tolerance(&self, tol: f64) -> Run {
+        let mut r = self.clone();
+        r.tolerance = Some(tol);
+        r
+    }
+}
+
+fn lookup(inst: &Instance, name: &str) -> u32 {
+    inst.lookup(name)
+        .unwrap_or_else(|e| panic!("{name}: {e}"))
+        .0
+}
+
+fn start(fmu: &Fmu, run: &Run) -> Instance {
+    let mut inst = fmu.instantiate("numerics", false).expect("instantiate");
+    inst.setup_experiment(run.tolerance, 0.0, None)
+        .expect("setup");
+    for (n, v) in &run.reals {
+        inst.set_real_by_name(n, *v).expect("set real");
+    }
+    let mut integers = run.integers.clone();
+    integers.push(("manoeuvre", run.manoeuvre));
+    for (n, v) in integers {
+        let vr = lookup(&inst, n);
+        inst.set_integer(&[vr], &[v]).expect("set integer");
+    }
+    inst.enter_initialization_mode().expect("enter init");
+    inst.exit_initialization_mode().expect("exit init");
+    inst
+}
+
+/// `names` at every communication point of `run` (the clock `t_k = k h`).
+fn simulate(fmu: &Fmu, run: &Run, names: &[&str]) -> Vec<Vec<f64>> {
+    simulate_with_clock(fmu, run, names, |k, h| k as f64 * h)
+}
+
+fn simulate_with_clock(
+    fmu: &Fmu,
+    run: &Run,
+    names: &[&str],
+    clock: impl Fn(usize, f64) -> f64,
+) -> Vec<Vec<f64>> {
+    let mut inst = start(fmu, run);
+    let vrs: Vec<u32> = names.iter().map(|n| lookup(&inst, n)).collect();
+    let n = (run.stop / run.h).round() as usize;
+    let mut rows = Vec::with_capacity(n);
+    for k in 0..n {
+        let (t, next) = (clock(k, run.h), clock(k + 1, run.h));
+        match inst.do_step(t, next - t).expect("step") {
+            StepOutcome::Completed => {}
+            other => panic!("manoeuvre {} at t = {t}: {other:?}", run.manoeuvre),
+        }
+        let mut v = vec![0.0; vrs.len()];
+        inst.get_real(&vrs, &mut v).expect("get");
+        rows.push(v);
+    }
+    rows
+}
+
+/// The largest difference of each output over the run, relative to that output's largest magnitude
+/// in the reference (a scale that does not vanish where the signal crosses zero).
+fn relative_errors(run: &[Vec<f64>], reference: &[Vec<f64>]) -> Vec<f64> {
+    (0..reference[0].len())
+        .map(|j| {
+            let scale = reference.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
+            let diff = run
+                .iter()
+                .zip(reference)
+                .map(|(a, b)| (a[j] - b[j]).abs())
+                .fold(0.0, f64::max);
+            if scale > 0.0 { diff / scale } else { diff }
+        })
+        .collect()
+}
+
+/// Every built-in manoeuvre (item, stop time; the slow ISO 4138 ramps shortened), with the RK4 steps
+/// of its order check and of its reference: in the asymptotic range. Two fast time scales push it
+/// down: the steering column after a release (near rest its smoothed friction is a damper with a
+/// 0.3 ms time constant), and the tyre's 1 mm contact onset when a wheel unloads on the rough road.
+fn manoeuvres() -> Vec<(Run, [f64; 3])> {
+    let mut external = Run::new(1, 4.0);
+    external.reals.push(("steering.wheel_angle", 0.5));
+    let usual = [5e-4, 2.5e-4, 5e-5];
+    vec![
+        (external, usual),
+        (Run::new(2, 20.0), usual),
+        (Run::new(3, 20.0), usual),
+        (Run::new(4, 6.0), usual),
+        (Run::new(5, 5.0), usual),
+        (Run::new(6, 9.0), usual),
+        (Run::new(7, 8.0), [1e-4, 5e-5, 1.25e-5]),
+        (Run::new(8, 5.0), [2.5e-4, 1.25e-4, 2.5e-5]),
+    ]
+}
+
+#[test]
+fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5() {
+    let fmu = common::load();
+    for (base, [coarse_step, fine_step, reference_step]) in manoeuvres() {
+        let reference = simulate(&fmu, &base.rk4(reference_step), &KEY_OUTPUTS);
+        let error = |run: &Run| relative_errors(&simulate(&fmu, run, &KEY_OUTPUTS), &reference);
+        let coarse = error(&base.rk4(coarse_step));
+        let fine = error(&base.rk4(fine_step));
+        let default = error(&base);
+        let tight = error(&base.tolerance(1e-8));
+        for (j, name) in KEY_OUTPUTS.iter().enumerate() {
+            let m = base.manoeuvre;
+            // Halving the step divides RK4's error by 2⁴ = 16. Below 1e-8 the rounding of some 10⁵
+            // steps is part of the error.
+            if coarse[j] > 1e-8 {
+                let order = (coarse[j] / fine[j]).log2();
+                assert!(
+                    (3.5..=4.7).contains(&order),
+                    "manoeuvre {m}, {name}: order {order:.2} (errors {:e} at {coarse_step} s, {:e} at {fine_step} s)",
+                    coarse[j],
+                    fine[j]
+                );
+            }
+            assert!(
+                default[j] < 1e-5,
+                "manoeuvre {m}, {name}: {:e} from the RK4 reference at the default tolerance",
+                default[j]
+            );
+            // A hundredfold tighter tolerance: the error falls by more than five.
+            assert!(
+                tight[j] < 1e-9 || tight[j] < default[j] / 5.0,
+                "manoeuvre {m}, {name}: {:e} at 1e-8 against {:e} at 1e-6",
+                tight[j],
+                default[j]
+            );
+        }
+    }
+}
+
+#[test]
+fn a_road_is_the_same_at_the_same_distance_for_any_speed_step_and_tolerance() {
+    let fmu = common::load();
+    let names = [
+        "path.distance",
+        "road.height_fl",
+        "road.height_fr",
+        "road.height_rl",
+    ];
+    let road = |speed: f64, h: f64, tune: fn(Run) -> Run| {
+        let mut run = Run::new(8, 60.0 / speed);
+        run.h = h;
+        run.reals.push(("vehicle.speed", speed));
+        run.integers.push(("road.class", 3));
+        run.integers.push(("road.seed", 17));
+        // Every communication point lands on a multiple of 0.2 m.
+        simulate(&fmu, &tune(run), &names)
+            .into_iter()
+            .map(|r| ((r[0] / 0.2).round() as i64, r))
+            .collect::<Vec<_>>()
+    };
+    let reference = road(10.0, 0.02, |r| r);
+    let variants = [
+        road(25.0, 0.008, |r| r),
+        road(20.0, 0.01, |r| r.rk4(4e-4)),
+        road(5.0, 0.04, |r| r.tolerance(1e-3)),
+    ];
+    for variant in &variants {
+        let mut compared = 0;
+        for (k, row) in variant {
+            let Some((_, want)) = reference.iter().find(|(j, _)| j == k) else {
+                continue;
+            };
+            assert!(
+                (row[0] - want[0]).abs() < 1e-9,
+                "distance {} vs {}",
+                row[0],
+                want[0]
+            );
+            for w in 1..4 {
+                assert!(
+                    (row[w] - want[w]).abs() < 1e-9,
+                    "{} at {} m: {} vs {}",
+                    names[w],
+                    want[0],
+                    row[w],
+                    want[w]
+                );
+            }
+            compared += 1;
+        }
+        assert!(compared >= 250, "{compared} points compared");
+    }
+    // Not a flat road.
+    let spread = reference
+        .iter()
+        .map(|(_, r)| r[1].abs())
+        .fold(0.0, f64::max);
+    assert!(spread > 0.005, "{spread}");
+}
+
+#[test]
+fn an_event_happens_at_its_time_whatever_the_master_s_clock_rounding() {
+    let fmu = common::load();
+    let names = [
+        "steering.wheel_angle_applied",
+        "handling.yaw_rate",
+        "release.return_time",
+        "release.residual_angle",
+    ];
+    // The release at 3 s, the step steer at 1 s (both with their ramp ends).
+    for run in [Run::new(7, 5.0), Run::new(4, 3.0), Run::new(5, 3.0)] {
+        let exact = simulate(&fmu, &run, &names);
+        // An importer that accumulates its clock: 300 × 0.01 = 2.99999999999998.
+        let summed = simulate_with_clock(&fmu, &run, &names, |k, h| (0..k).fold(0.0, |t, _| t + h));
+        // One whose clock runs a few ulps ahead.
+        let ahead = simulate_with_clock(&fmu, &run, &names, |k, h| {
+            let t = k as f64 * h;
+            if k == 0 { t } else { t + 4e-14 }
+        });
+        let summed_at_3 = (0..300).fold(0.0, |t, _| t + 0.01);
+        assert!(summed_at_3 < 3.0, "{summed_at_3}");
+        for other in [&summed, &ahead] {
+            for (j, name) in names.iter().enumerate() {
+                let err = relative_errors(other, &exact)[j];
+                assert!(
+                    err < 1e-12,
+                    "manoeuvre {}: {name} differs by {err:e}",
+                    run.manoeuvre
+                );
+            }
+        }
+    }
+}
+
+/// `do_step(t, h)` on a fresh step-steer instance, on a thread with a hang guard: the outcome.
+fn step_once(h: f64, settings: &[(&'static str, i32)]) -> Result<String, String> {
+    let (tx, rx) = mpsc::channel();
+    let settings = settings.to_vec();
+    std::thread::spawn(move || {
+        let fmu = common::load();
+        let mut run = Run::new(4, 1.0);
+        run.integers = settings;
+        let mut inst = start(&fmu, &run);
+        let outcome = inst.do_step(0.0, h);
+        let _ = tx.send(outcome.map(|o| format!("{o:?}")).map_err(|e| e.to_string()));
+    });
+    // A guard against a hang, not a timing: a refusal takes microseconds.
+    rx.recv_timeout(Duration::from_secs(30))
+        .unwrap_or_else(|_| panic!("do_step(0, {h}) did not return"))
+}
+
+#[test]
+fn absurd_steps_are_refused_with_a_message_not_run() {
+    for (h, settings, expect) in [
+        (1e300, vec![], "solver.max_steps"),
+        (1e300, vec![("solver.method", 2)], "solver.max_steps"),
+        (f64::NAN, vec![], "positive finite"),
+        (-0.01, vec![], "positive finite"),
+        (0.0, vec![], "positive finite"),
+        (f64::INFINITY, vec![], "positive finite"),
+        // A budget too small for the work: the adaptive solver stops where it ran out.
+        (
+            0.399,
+            vec![("solver.max_steps", 20)],
+            "took solver.max_steps = 20",
+        ),
+    ] {
+        match step_once(h, &settings) {
+            Err(message) => assert!(
+                message.contains(expect),
+                "do_step(0, {h}) with {settings:?}: {message}"
+            ),
+            Ok(outcome) => panic!("do_step(0, {h}) with {settings:?} gave {outcome}"),
+        }
+    }
+    // The bound is on the work, not on the length: a long step within the budget runs.
+    assert_eq!(step_once(30.0, &[]), Ok("Completed".into()));
+}
+
+#[test]
+fn a_tolerance_outside_0_1_is_refused_by_setup_experiment() {
+    let fmu = common::load();
+    for tol in [0.0, -1e-6, 1.0, f64::NAN, f64::INFINITY] {
+        let mut inst = fmu.instantiate("tolerance", false).expect("instantiate");
+        let err = inst
+            .setup_experiment(Some(tol), 0.0, None)
+            .expect_err("refused");
+        assert!(err.to_string().contains("tolerance"), "{tol}: {err}");
+    }
+}
