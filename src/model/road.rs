@@ -53,13 +53,14 @@ fn bspline_weights(f: f64) -> ([f64; 6], [f64; 5]) {
     let mut n = [0.0; 6];
     n[0] = 1.0;
     let mut quartic = [0.0; 5];
+    const INVERSE: [f64; 6] = [0.0, 1.0, 0.5, 1.0 / 3.0, 0.25, 0.2];
     for d in 1..=5 {
         let df = d as f64;
         let mut next = [0.0; 6];
         for (m, slot) in next.iter_mut().enumerate().take(d + 1) {
             let left = if m > 0 { n[m - 1] } else { 0.0 };
             let right = if m < d { n[m] } else { 0.0 };
-            *slot = ((f + df - m as f64) * left + (m as f64 + 1.0 - f) * right) / df;
+            *slot = ((f + df - m as f64) * left + (m as f64 + 1.0 - f) * right) * INVERSE[d];
         }
         if d == 4 {
             quartic.copy_from_slice(&next[..5]);
@@ -67,6 +68,27 @@ fn bspline_weights(f: f64) -> ([f64; 6], [f64; 5]) {
         n = next;
     }
     (n, quartic)
+}
+
+/// Where a distance falls on the grid: the cell and its spline weights (shared by the left and
+/// right tracks at one distance).
+struct Cell {
+    index: i64,
+    value: [f64; 6],
+    slope: [f64; 5],
+}
+
+impl Cell {
+    fn of(s: f64) -> Cell {
+        let x = s / GRID;
+        let cell = x.floor();
+        let (value, slope) = bspline_weights(x - cell);
+        Cell {
+            index: cell as i64,
+            value,
+            slope,
+        }
+    }
 }
 
 /// One road track: its grid nodes from the first one still needed, and the generator of the rest.
@@ -116,20 +138,22 @@ impl RoadTrack {
     /// Height (m) and slope dz/ds at distance `s`. Distances before the kept nodes read the first
     /// node (distance never decreases along a run, so this does not happen in one).
     pub fn at(&mut self, s: f64) -> (f64, f64) {
-        let x = s / GRID;
-        let cell = x.floor();
-        let i = cell as i64;
-        self.extend_to(i + MARGIN);
-        let (w5, w4) = bspline_weights(x - cell);
+        self.at_cell(&Cell::of(s))
+    }
+
+    fn at_cell(&mut self, c: &Cell) -> (f64, f64) {
+        self.extend_to(c.index + MARGIN);
         let node = |k: i64| {
             let j = (k - self.first).max(0) as usize;
             self.nodes.get(j).copied().unwrap_or(0.0)
         };
-        let z: f64 = (0..6).map(|m| w5[m] * node(i - 5 + m as i64)).sum();
+        let z: f64 = (0..6)
+            .map(|m| c.value[m] * node(c.index - 5 + m as i64))
+            .sum();
         let slope: f64 = (0..5)
             .map(|m| {
-                let k = i - 4 + m as i64;
-                w4[m] * (node(k) - node(k - 1))
+                let k = c.index - 4 + m as i64;
+                c.slope[m] * (node(k) - node(k - 1))
             })
             .sum();
         (z, slope / GRID)
@@ -171,9 +195,9 @@ impl RoadProfile {
 
     /// Heights (m) and slopes dz/ds under fl, fr, rl, rr when the front axle has travelled `s`.
     pub fn at(&mut self, s: f64) -> ([f64; 4], [f64; 4]) {
-        let rear = s - self.wheelbase;
-        let (fl, fr) = (self.left.at(s), self.right.at(s));
-        let (rl, rr) = (self.left.at(rear), self.right.at(rear));
+        let (front, rear) = (Cell::of(s), Cell::of(s - self.wheelbase));
+        let (fl, fr) = (self.left.at_cell(&front), self.right.at_cell(&front));
+        let (rl, rr) = (self.left.at_cell(&rear), self.right.at_cell(&rear));
         ([fl.0, fr.0, rl.0, rr.0], [fl.1, fr.1, rl.1, rr.1])
     }
 

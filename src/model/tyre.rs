@@ -14,7 +14,23 @@ pub const CONTACT_WIDTH: f64 = 1e-3;
 /// softplus of width `w`: w ln(1 + e^(x/w)), smooth, → max(x, 0) away from 0.
 fn softplus(x: f64, w: f64) -> f64 {
     let r = x / w;
+    if r > SATURATED {
+        // ln(1 + e^−r) < 1e-16 r: x to the last bit.
+        return x;
+    }
     w * (r.max(0.0) + (-r.abs()).exp().ln_1p())
+}
+
+/// Beyond this many widths a softplus or logistic equals its limit in f64.
+const SATURATED: f64 = 37.0;
+
+/// The logistic 1/(1 + e^−r), the softplus's slope.
+fn logistic(r: f64) -> f64 {
+    if r > SATURATED {
+        1.0
+    } else {
+        1.0 / (1.0 + (-r).exp())
+    }
 }
 
 /// The inverse of [`softplus`] for y > 0: w ln(e^(y/w) − 1).
@@ -37,7 +53,7 @@ pub fn vertical_load(stiffness: f64, damping: f64, deflection: f64, rate: f64) -
         // Far in the air (δ < −0.7 m): the limit of the law.
         return 0.0;
     }
-    let contact = 1.0 / (1.0 + (-deflection / e).exp());
+    let contact = logistic(deflection / e);
     spring * softplus(1.0 + damping * contact * rate / spring, PULL_WIDTH)
         / softplus(1.0, PULL_WIDTH)
 }
@@ -50,7 +66,9 @@ pub fn static_deflection(stiffness: f64, load: f64) -> f64 {
 /// How much of a force that needs the tyre on the road (camber thrust) acts at load `fz`: 1 in
 /// contact, fading smoothly to 0 in the air.
 pub fn in_contact(stiffness: f64, fz: f64) -> f64 {
-    -(-fz / (stiffness * CONTACT_WIDTH)).exp_m1()
+    // Over the load of a quarter of the contact onset's width.
+    let r = fz / (0.25 * stiffness * CONTACT_WIDTH);
+    if r > SATURATED { 1.0 } else { -(-r).exp_m1() }
 }
 
 /// Which lateral-force law.
