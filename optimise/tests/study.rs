@@ -249,3 +249,27 @@ statistic = "mean"
         "{failure}"
     );
 }
+
+/// A case whose terms read only final values needs no intermediate communication points: by default
+/// it runs in one step, with the same result; a history reducer or an explicit `step` keeps them.
+#[test]
+fn a_case_that_reads_only_final_values_runs_in_one_communication_step() {
+    let fmu = fmu();
+    let evaluate = |text: &str| {
+        let compiled = compile(text).unwrap();
+        let step = compiled.cases[0].step;
+        let problem = FmuStudy::new(compiled, &fmu, 1).unwrap();
+        (
+            step,
+            problem.evaluate(&[vec![4.0]]).unwrap()[0].objectives[0],
+        )
+    };
+    let (single, value) = evaluate(&study(FREE_CASE));
+    assert_eq!(single, 1.3);
+    let explicit = FREE_CASE.replace("stop_time = 1.3", "stop_time = 1.3\nstep = 0.01");
+    let (step, stepped) = evaluate(&study(&explicit));
+    assert_eq!(step, 0.01);
+    assert!((value - stepped).abs() < 1e-9, "{value} vs {stepped}");
+    let history = FREE_CASE.replace("reduce = \"final\"", "reduce = \"max_abs\"");
+    assert_eq!(evaluate(&study(&history)).0, 0.01);
+}

@@ -7,7 +7,7 @@ use fmi::model_description::{ModelDescription, VariableType};
 
 use super::StudyError;
 use super::reducers::Reducer;
-use super::schema::{CommonRandomNumbers, Distribution, Law, Study};
+use super::schema::{CommonRandomNumbers, DEFAULT_STEP, Distribution, Law, Study};
 use super::statistics::Statistic;
 use super::units::Quantity;
 use crate::sampling::{Method, normal_cdf, normal_quantile};
@@ -284,7 +284,8 @@ impl CompiledStudy {
             cases.push(Case {
                 name: c.name.clone(),
                 stop: c.stop_time,
-                step: c.step,
+                // Settled below, once the terms are known.
+                step: c.step.unwrap_or(DEFAULT_STEP.min(c.stop_time)),
                 sets,
                 time_limit: c.time_limit.unwrap_or_else(|| c.default_time_limit()),
             });
@@ -326,6 +327,13 @@ impl CompiledStudy {
                 limits: Some((c.min, c.max)),
                 label: format!("{} {} ({})", c.output, c.reduce, c.load_case),
             });
+        }
+        for (i, c) in study.load_case.iter().enumerate() {
+            let mut reads = terms.iter().filter(|t| t.case == i).peekable();
+            let used = reads.peek().is_some();
+            if c.step.is_none() && used && reads.all(|t| t.reduce == Reducer::Final) {
+                cases[i].step = c.stop_time;
+            }
         }
         let labels = (
             study.design.iter().map(|d| d.name.clone()).collect(),

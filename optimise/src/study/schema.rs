@@ -252,9 +252,10 @@ pub struct LoadCase {
     pub manoeuvre: Option<String>,
     /// Stop time, s.
     pub stop_time: f64,
-    /// Communication step, s.
-    #[serde(default = "default_step")]
-    pub step: f64,
+    /// Communication step, s. Default: a single step over the whole run when every term of the case
+    /// reads only its final value (an FMU integrates a long step with its own solver; the
+    /// intermediate points would only be discarded), else [`DEFAULT_STEP`].
+    pub step: Option<f64>,
     /// Start values: numbers, unit strings or Enumeration item names.
     #[serde(default)]
     pub set: BTreeMap<String, toml::Value>,
@@ -271,9 +272,8 @@ impl LoadCase {
     }
 }
 
-fn default_step() -> f64 {
-    0.01
-}
+/// The communication step of a load case whose terms read a history, s.
+pub const DEFAULT_STEP: f64 = 0.01;
 
 /// Minimise or maximise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -534,16 +534,17 @@ impl Study {
                     c.stop_time
                 ));
             }
-            if !(c.step.is_finite() && c.step > 0.0 && c.step <= c.stop_time) {
+            let step = c.step.unwrap_or(DEFAULT_STEP.min(c.stop_time));
+            if !(step.is_finite() && step > 0.0 && step <= c.stop_time) {
                 return fail(format!(
-                    "{field}.step: {} is not within (0, stop_time = {}]",
-                    c.step, c.stop_time
+                    "{field}.step: {step} is not within (0, stop_time = {}]",
+                    c.stop_time
                 ));
             }
-            if c.stop_time / c.step > limits::STEPS {
+            if c.stop_time / step > limits::STEPS {
                 return fail(format!(
                     "{field}: stop_time / step = {:.3e} communication steps; at most {:.0e} per run",
-                    c.stop_time / c.step,
+                    c.stop_time / step,
                     limits::STEPS
                 ));
             }
