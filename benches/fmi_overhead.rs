@@ -1,7 +1,8 @@
-//! Cost of the FMI layer: one 10 s step-steer run at the communication step given (default 1 ms), (1) calling the model
-//! through the `Model` trait in process and (2) through `fmi::import` and the C API of the packaged
-//! FMU, reading every output after every step in both. Prints seconds per run; `scripts/bench-fmi`
-//! adds FMPy and the ratios.
+//! Cost of the FMI layer: one 10 s run at the communication step given (default 1 ms), (1) calling
+//! the model through the `Model` trait in process and (2) through `fmi::import` and the C API of the
+//! packaged FMU, reading every output after every step in both. Arguments: FMU path, communication
+//! step, `manoeuvre` item (default 4, the step steer), `solver.method` item (default 1, dopri5).
+//! Prints seconds per run; `scripts/bench-fmi` adds FMPy and the ratios.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -23,8 +24,17 @@ fn main() {
         .cloned()
         .unwrap_or_else(|| "target/fmu/kingpin.fmu".into());
     let h: f64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(0.001);
+    let manoeuvre: i32 = args.get(3).and_then(|a| a.parse().ok()).unwrap_or(4);
+    let solver: i32 = args.get(4).and_then(|a| a.parse().ok()).unwrap_or(1);
     let steps = (STOP / h).round() as usize;
     let info = model_info();
+    let vr = |name: &str| {
+        info.variables
+            .iter()
+            .find(|v| v.name == name)
+            .map_or(u32::MAX, |v| v.vr)
+    };
+    let settings = [vr("manoeuvre"), vr("solver.method")];
     let outputs: Vec<usize> = info
         .variables
         .iter()
@@ -35,6 +45,8 @@ fn main() {
     let in_process = best_of(5, || {
         let start = Instant::now();
         let mut store = Store::from_start_values(&info);
+        store.integer[settings[0] as usize] = manoeuvre;
+        store.integer[settings[1] as usize] = solver;
         let mut model = KingpinFmu::new();
         if model.initialize(&mut store, 0.0).is_err() {
             return f64::NAN;
@@ -62,7 +74,8 @@ fn main() {
         let start = Instant::now();
         let mut values = vec![0.0; vrs.len()];
         let ok = inst.reset().is_ok()
-            && inst.setup_experiment(0.0, None).is_ok()
+            && inst.setup_experiment(None, 0.0, None).is_ok()
+            && inst.set_integer(&settings, &[manoeuvre, solver]).is_ok()
             && inst.enter_initialization_mode().is_ok()
             && inst.exit_initialization_mode().is_ok();
         if !ok {
