@@ -54,13 +54,13 @@ fn bspline_weights(f: f64) -> ([f64; 6], [f64; 5]) {
     n[0] = 1.0;
     let mut quartic = [0.0; 5];
     const INVERSE: [f64; 6] = [0.0, 1.0, 0.5, 1.0 / 3.0, 0.25, 0.2];
-    for d in 1..=5 {
+    for (d, inverse) in INVERSE.iter().enumerate().skip(1) {
         let df = d as f64;
         let mut next = [0.0; 6];
         for (m, slot) in next.iter_mut().enumerate().take(d + 1) {
             let left = if m > 0 { n[m - 1] } else { 0.0 };
             let right = if m < d { n[m] } else { 0.0 };
-            *slot = ((f + df - m as f64) * left + (m as f64 + 1.0 - f) * right) * INVERSE[d];
+            *slot = ((f + df - m as f64) * left + (m as f64 + 1.0 - f) * right) * inverse;
         }
         if d == 4 {
             quartic.copy_from_slice(&next[..5]);
