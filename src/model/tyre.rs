@@ -4,71 +4,82 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Width of the tyre's contact onset, m. Over about this much deflection the vertical force fades
-/// from the linear spring–damper to zero, as a real tyre's contact patch shrinks progressively; the
-/// force is then a smooth function of the state, and lift-off is not a kink that would cost the
-/// integrator its order (docs/model.md §8). At a static deflection of 15 mm the law differs from the
-/// linear one by e^−15 ≈ 3e-7.
-pub const CONTACT_WIDTH: f64 = 1e-3;
+/// Width of the tyre's contact onset, m. Over this much deflection, centred on zero, the vertical
+/// force fades from the linear spring–damper to zero, as a real tyre's contact patch shrinks
+/// progressively; the force is then a smooth (C⁵) function of the state, and lift-off is not a kink
+/// that would cost the integrator its order (docs/model.md §8). Beyond ε/2 of deflection the law is
+/// the linear one exactly.
+pub const CONTACT_WIDTH: f64 = 4e-3;
 
-/// softplus of width `w`: w ln(1 + e^(x/w)), smooth, → max(x, 0) away from 0.
-fn softplus(x: f64, w: f64) -> f64 {
-    let r = x / w;
-    if r > SATURATED {
-        // ln(1 + e^−r) < 1e-16 r: x to the last bit.
-        return x;
-    }
-    w * (r.max(0.0) + (-r.abs()).exp().ln_1p())
-}
-
-/// Beyond this many widths a softplus or logistic equals its limit in f64.
-const SATURATED: f64 = 37.0;
-
-/// The logistic 1/(1 + e^−r), the softplus's slope.
-fn logistic(r: f64) -> f64 {
-    if r > SATURATED {
+/// The smooth step 0 → 1 over u ∈ [0, 1] with its first four derivatives zero at both ends:
+/// 126u⁵ − 420u⁶ + 540u⁷ − 315u⁸ + 70u⁹.
+fn smooth_step(u: f64) -> f64 {
+    if u <= 0.0 {
+        0.0
+    } else if u >= 1.0 {
         1.0
     } else {
-        1.0 / (1.0 + (-r).exp())
+        u.powi(5) * (126.0 + u * (-420.0 + u * (540.0 + u * (-315.0 + u * 70.0))))
     }
 }
 
-/// The inverse of [`softplus`] for y > 0: w ln(e^(y/w) − 1).
-fn softplus_inverse(y: f64, w: f64) -> f64 {
-    y + w * (-(-y / w).exp()).ln_1p()
+/// The smooth ramp whose slope is [`smooth_step`] centred on 0: 0 for u ≤ −½, u for u ≥ ½, and
+/// ∫ of the step between (a polynomial, C⁵ at the joins).
+fn smooth_ramp(u: f64) -> f64 {
+    let v = u + 0.5;
+    if v <= 0.0 {
+        0.0
+    } else if v >= 1.0 {
+        u
+    } else {
+        v.powi(6) * (21.0 + v * (-60.0 + v * (67.5 + v * (-35.0 + v * 7.0))))
+    }
 }
 
 /// Width of the no-pull limit on the damping, as a fraction of the spring force.
-const PULL_WIDTH: f64 = 0.05;
+const PULL_WIDTH: f64 = 0.1;
 
 /// Tyre vertical load, N, from the deflection δ (m, positive in compression) and its rate:
-/// F = S φ(1 + c σ(δ/ε) δ̇ / S) / φ(1) with the spring S = k s(δ), s the softplus of width
-/// ε = [`CONTACT_WIDTH`], σ its slope (the damper acts only in contact) and φ the softplus of width
-/// 0.05 (the damper never pulls the tyre onto the road). It is the linear spring–damper k δ + c δ̇
-/// in contact, zero in the air, S at rest, and smooth everywhere.
+/// F = S φ(1 + c σ δ̇ / S) with the spring S = k ε r(δ/ε), r the [`smooth_ramp`], ε =
+/// [`CONTACT_WIDTH`]; σ = the [`smooth_step`] at δ/ε + ½ (the damper acts only in contact); and
+/// φ(y) = w r(y/w), w = 0.1 (the damper never pulls the tyre onto the road). It is k δ + c δ̇ exactly
+/// in contact (δ ≥ ε/2, the damper pulling less than 95 % of the spring), zero in the air (δ ≤ −ε/2).
 pub fn vertical_load(stiffness: f64, damping: f64, deflection: f64, rate: f64) -> f64 {
     let e = CONTACT_WIDTH;
-    let spring = stiffness * softplus(deflection, e);
+    let spring = stiffness * e * smooth_ramp(deflection / e);
     if spring <= 0.0 {
-        // Far in the air (δ < −0.7 m): the limit of the law.
         return 0.0;
     }
-    let contact = logistic(deflection / e);
-    spring * softplus(1.0 + damping * contact * rate / spring, PULL_WIDTH)
-        / softplus(1.0, PULL_WIDTH)
+    let contact = smooth_step(deflection / e + 0.5);
+    let y = 1.0 + damping * contact * rate / spring;
+    spring * PULL_WIDTH * smooth_ramp(y / PULL_WIDTH)
 }
 
-/// The deflection at which the tyre carries `load` (> 0) at rest: the inverse of [`vertical_load`].
+/// The deflection at which the tyre carries `load` (> 0) at rest: the inverse of [`vertical_load`]
+/// (load/k whenever that is past the onset, as at every static load of a car).
 pub fn static_deflection(stiffness: f64, load: f64) -> f64 {
-    softplus_inverse(load / stiffness, CONTACT_WIDTH)
+    let e = CONTACT_WIDTH;
+    let linear = load / stiffness;
+    if linear >= 0.5 * e {
+        return linear;
+    }
+    // Within the onset the ramp is monotonic: bisect it.
+    let (mut lo, mut hi) = (-0.5 * e, 0.5 * e);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if stiffness * e * smooth_ramp(mid / e) < load {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
-/// How much of a force that needs the tyre on the road (camber thrust) acts at load `fz`: 1 in
-/// contact, fading smoothly to 0 in the air.
+/// How much of a force that needs the tyre on the road (camber thrust) acts at load `fz`: 1 from
+/// the load of the contact onset's width (k ε) up, fading smoothly to 0 in the air.
 pub fn in_contact(stiffness: f64, fz: f64) -> f64 {
-    // Over the load of a quarter of the contact onset's width.
-    let r = fz / (0.25 * stiffness * CONTACT_WIDTH);
-    if r > SATURATED { 1.0 } else { -(-r).exp_m1() }
+    smooth_step(fz / (stiffness * CONTACT_WIDTH))
 }
 
 /// Which lateral-force law.
@@ -162,27 +173,36 @@ mod tests {
     #[test]
     fn the_vertical_law_is_the_spring_damper_in_contact_and_zero_in_the_air() {
         let (k, c) = (200_000.0, 100.0);
-        for load in [500.0, 3000.0, 8000.0] {
+        for load in [50.0, 500.0, 3000.0, 8000.0] {
             let d = static_deflection(k, load);
             assert!(
                 (vertical_load(k, c, d, 0.0) - load).abs() < 1e-9 * load,
                 "{load}"
             );
-            if load >= 3000.0 {
-                // Far from the onset it is the linear law.
-                assert!((d - load / k).abs() < 1e-9, "{d} vs {}", load / k);
-                let f = vertical_load(k, c, d + 1e-3, 0.2);
-                assert!((f - (load + k * 1e-3 + c * 0.2)).abs() < 1e-3, "{f}");
-            }
         }
+        // In contact it is the linear law to the last bit.
+        let d = static_deflection(k, 3000.0);
+        assert_eq!(d, 3000.0 / k);
+        assert_eq!(vertical_load(k, c, d + 1e-3, 0.2), k * (d + 1e-3) + c * 0.2);
         // In the air: nothing, however fast the wheel comes down, and never a pull.
-        assert!(vertical_load(k, c, -0.02, 1.0) < 1e-5);
+        assert_eq!(vertical_load(k, c, -2.1e-3, 1.0), 0.0);
         assert!(vertical_load(k, c, 0.005, -50.0) >= 0.0);
-        // Smooth across the onset: the slope has no jump at 0.
-        let slope = |d: f64| {
-            (vertical_load(k, c, d + 1e-7, 0.0) - vertical_load(k, c, d - 1e-7, 0.0)) / 2e-7
-        };
-        assert!((slope(1e-6) - slope(-1e-6)).abs() < 1e-3 * k);
-        assert!((in_contact(k, 3000.0) - 1.0).abs() < 1e-6 && in_contact(k, 0.0) == 0.0);
+        assert!(vertical_load(k, c, 0.005, -50.0) < 1e-9);
+        assert!(vertical_load(k, c, 0.0, 0.0) > 0.0);
+        // The ramp and the step are smooth at their joins: value and slope continuous.
+        for u in [-0.5, 0.5] {
+            let h = 1e-7;
+            assert!(
+                (smooth_ramp(u + h) - smooth_ramp(u - h) - (smooth_step(u + 0.5) * 2.0 * h)).abs()
+                    < 1e-12
+            );
+        }
+        let slope = |f: fn(f64) -> f64, u: f64| (f(u + 1e-6) - f(u - 1e-6)) / 2e-6;
+        assert!((slope(smooth_ramp, 0.5 - 1e-3) - 1.0).abs() < 1e-6);
+        assert!(
+            slope(smooth_step, 1e-3).abs() < 1e-6 && slope(smooth_step, 1.0 - 1e-3).abs() < 1e-6
+        );
+        assert_eq!(in_contact(k, 3000.0), 1.0);
+        assert_eq!(in_contact(k, 0.0), 0.0);
     }
 }
