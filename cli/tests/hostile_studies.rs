@@ -397,6 +397,14 @@ fn cases() -> Vec<Case> {
         "step = 1e-8",
         "communication steps",
     ));
+    for bad in ["0", "-1e-6", "1", "nan", "inf"] {
+        c.push(case(
+            "tolerance",
+            "step = 0.01",
+            &format!("step = 0.01\ntolerance = {bad}"),
+            "tolerance",
+        ));
+    }
     for (what, to, needle) in [
         (
             "unknown variable",
@@ -826,6 +834,18 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
     }
     for (args, needle) in [
         (vec!["--step", "1e-300"], "communication steps"),
+        (
+            vec!["--tolerance", "0"],
+            "--tolerance 0 is not a number in (0, 1)",
+        ),
+        (
+            vec!["--tolerance", "nan"],
+            "--tolerance NaN is not a number in (0, 1)",
+        ),
+        (
+            vec!["--tolerance", "2"],
+            "--tolerance 2 is not a number in (0, 1)",
+        ),
         (vec!["--step", "nan"], "positive step"),
         (vec!["--stop-time", "inf"], "finite times"),
         (vec!["--step", "-1"], "'-1'"),

@@ -7,7 +7,9 @@ use fmi::model_description::{ModelDescription, VariableType};
 
 use super::StudyError;
 use super::reducers::Reducer;
-use super::schema::{CommonRandomNumbers, DEFAULT_STEP, Distribution, Law, Study};
+use super::schema::{
+    CommonRandomNumbers, DEFAULT_STEP, DEFAULT_TOLERANCE, Distribution, Law, Study,
+};
 use super::statistics::Statistic;
 use super::units::Quantity;
 use crate::sampling::{Method, normal_cdf, normal_quantile};
@@ -104,6 +106,8 @@ pub struct Case {
     pub stop: f64,
     /// Communication step, s.
     pub step: f64,
+    /// Integration tolerance for `fmi2SetupExperiment`.
+    pub tolerance: f64,
     /// Start values, in order (the manoeuvre first).
     pub sets: Vec<SetValue>,
     /// Wall-clock limit of one run, s.
@@ -286,6 +290,7 @@ impl CompiledStudy {
                 stop: c.stop_time,
                 // Settled below, once the terms are known.
                 step: c.step.unwrap_or(DEFAULT_STEP.min(c.stop_time)),
+                tolerance: c.tolerance.unwrap_or(DEFAULT_TOLERANCE),
                 sets,
                 time_limit: c.time_limit.unwrap_or_else(|| c.default_time_limit()),
             });

@@ -356,7 +356,7 @@ fn run_case(
 ) -> Result<Vec<(usize, f64)>, String> {
     let c = &s.cases[case];
     inst.reset().map_err(|e| e.to_string())?;
-    inst.setup_experiment(None, 0.0, Some(c.stop))
+    inst.setup_experiment(Some(c.tolerance), 0.0, Some(c.stop))
         .map_err(|e| e.to_string())?;
     for set in &c.sets {
         match *set {

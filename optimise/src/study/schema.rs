@@ -26,6 +26,8 @@
 //! name = "ride"
 //! manoeuvre = "straight_rough_road"
 //! stop_time = 5
+//! # step = 0.01                       # default: one step when every term reads only "final", else 0.01 s
+//! # tolerance = 1e-4                  # for fmi2SetupExperiment (the default)
 //! set = { "road.class" = "C" }
 //! [[objective]]
 //! load_case = "ride"
@@ -256,6 +258,9 @@ pub struct LoadCase {
     /// reads only its final value (an FMU integrates a long step with its own solver; the
     /// intermediate points would only be discarded), else [`DEFAULT_STEP`].
     pub step: Option<f64>,
+    /// Integration tolerance given to `fmi2SetupExperiment`, in (0, 1); default
+    /// [`DEFAULT_TOLERANCE`].
+    pub tolerance: Option<f64>,
     /// Start values: numbers, unit strings or Enumeration item names.
     #[serde(default)]
     pub set: BTreeMap<String, toml::Value>,
@@ -274,6 +279,11 @@ impl LoadCase {
 
 /// The communication step of a load case whose terms read a history, s.
 pub const DEFAULT_STEP: f64 = 0.01;
+
+/// The integration tolerance of a load case: a robust statistic over a few samples carries a
+/// sampling error of order 1 %, so integrating each run to the FMUs' usual 1e-6 buys nothing; the
+/// validated front of the default study is as good at 1e-4 (docs/optimiser.md).
+pub const DEFAULT_TOLERANCE: f64 = 1e-4;
 
 /// Minimise or maximise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -547,6 +557,14 @@ impl Study {
                     c.stop_time / step,
                     limits::STEPS
                 ));
+            }
+            if let Some(tol) = c.tolerance {
+                finite(
+                    &format!("{field}.tolerance"),
+                    tol,
+                    "a number in (0, 1)",
+                    tol > 0.0 && tol < 1.0,
+                )?;
             }
             if let Some(limit) = c.time_limit {
                 finite(
