@@ -35,6 +35,9 @@ pub struct Args {
     /// Communication step in s (default: the FMU's DefaultExperiment).
     #[arg(long)]
     step: Option<f64>,
+    /// Integration tolerance for fmi2SetupExperiment, in (0, 1) (default: the FMU's own).
+    #[arg(long)]
+    tolerance: Option<f64>,
     /// Output CSV (default: standard output, unless --plot or --metrics is given).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -278,6 +281,11 @@ pub fn simulate(args: &Args) -> Result<Table> {
             "need finite times, stop time > start time and a positive step (got start {start}, stop {stop}, step {step})"
         );
     }
+    if let Some(tol) = args.tolerance {
+        if !(tol > 0.0 && tol < 1.0) {
+            bail!("--tolerance {tol} is not a number in (0, 1)");
+        }
+    }
     let steps = (stop - start) / step;
     if steps > MAX_STEPS {
         bail!(
@@ -333,7 +341,7 @@ pub fn simulate(args: &Args) -> Result<Table> {
         .collect();
     let vrs: Vec<u32> = outputs.iter().map(|o| o.0).collect();
 
-    inst.setup_experiment(None, start, Some(stop))?;
+    inst.setup_experiment(args.tolerance, start, Some(stop))?;
     for s in &starts {
         apply(&mut inst, s)?;
     }
