@@ -40,8 +40,8 @@ fn smooth_ramp(u: f64) -> f64 {
 const PULL_WIDTH: f64 = 0.1;
 
 /// Tyre vertical load, N, from the deflection δ (m, positive in compression) and its rate:
-/// F = S φ(1 + c σ δ̇ / S) with the spring S = k ε r(δ/ε), r the [`smooth_ramp`], ε =
-/// [`CONTACT_WIDTH`]; σ = the [`smooth_step`] at δ/ε + ½ (the damper acts only in contact); and
+/// F = S φ(1 + c σ δ̇ / S) with the spring S = k ε r(δ/ε), r the smooth ramp, ε =
+/// [`CONTACT_WIDTH`]; σ = the smooth step at δ/ε + ½ (the damper acts only in contact); and
 /// φ(y) = w r(y/w), w = 0.1 (the damper never pulls the tyre onto the road). It is k δ + c δ̇ exactly
 /// in contact (δ ≥ ε/2, the damper pulling less than 95 % of the spring), zero in the air (δ ≤ −ε/2).
 pub fn vertical_load(stiffness: f64, damping: f64, deflection: f64, rate: f64) -> f64 {
