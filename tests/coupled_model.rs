@@ -275,3 +275,66 @@ fn released_steering_wheel_returns_and_returns_less_without_axis_offsets() {
         "without axis offsets or trails nothing returns it: {without} rad"
     );
 }
+
+/// The car starts at rest in equilibrium on the road under its wheels (the tyre springs carrying the
+/// weight), so nothing diverges at t = 0 where a car can stand: every seed of classes A–E. The rough
+/// classes' independent left and right tracks can put the wheels of one axle 0.8 m apart; a road the
+/// car cannot stand on is refused at initialization with the heights, never a divergence at t = 0.
+#[test]
+fn the_car_starts_in_equilibrium_on_its_road() {
+    let fmu = common::load();
+    for class in 1..=8 {
+        for seed in 1..=10 {
+            let mut inst = fmu.instantiate("road", false).expect("instantiate");
+            inst.setup_experiment(None, 0.0, None).expect("setup");
+            inst.set_real_by_name("vehicle.speed", 20.0).expect("speed");
+            let ids = ["manoeuvre", "road.class", "road.seed", "tyre.model"]
+                .map(|n| inst.lookup(n).expect(n).0);
+            inst.set_integer(&ids, &[8, class, seed, 2])
+                .expect("settings");
+            inst.enter_initialization_mode().expect("init");
+            if let Err(e) = inst.exit_initialization_mode() {
+                assert!(
+                    class >= 6
+                        && e.to_string()
+                            .contains("no static equilibrium on the road heights"),
+                    "class {class}, seed {seed}: {e}"
+                );
+                continue;
+            }
+            // The springs carry the weight (the tyre dampers already feel the road's slope at
+            // 20 m/s, so the loads themselves differ a little); on a warped road a wheel may hang.
+            let k = inst.get_real_by_name("tyre.vertical_stiffness").expect("k");
+            let springs: f64 = ["fl", "fr", "rl", "rr"]
+                .map(|c| {
+                    let d = inst
+                        .get_real_by_name(&format!("tyre.{c}.deflection"))
+                        .expect(c);
+                    kingpin::model::tyre::vertical_load(k, 0.0, d, 0.0)
+                })
+                .iter()
+                .sum();
+            let weight = inst.get_real_by_name("vehicle.mass").expect("mass") * G;
+            assert!(
+                (springs - weight).abs() < 1e-6 * weight,
+                "class {class}, seed {seed}: the tyre springs carry {springs} N of {weight} N"
+            );
+            // And it drives off: the first 0.1 s complete on classes A–E; on the rougher ones a
+            // divergence (a wheel far into the ground, a roll-over) comes later than the start.
+            for k in 0..10 {
+                match inst.do_step(k as f64 * 0.01, 0.01).expect("step") {
+                    fmi::import::StepOutcome::Completed => {}
+                    fmi::import::StepOutcome::Discarded {
+                        last_successful_time,
+                    } => {
+                        assert!(
+                            class >= 6 && last_successful_time > 0.0,
+                            "class {class}, seed {seed}: diverged at {last_successful_time} s"
+                        );
+                        break;
+                    }
+                }
+            }
+        }
+    }
+}

@@ -508,6 +508,35 @@ impl Model for KingpinFmu {
             }
             _ => None,
         };
+        // The car starts at rest in equilibrium on the road under its wheels.
+        let road = match (&mut self.road, settings.road) {
+            (Some(road), _) => road.at(0.0).0,
+            (None, RoadMode::External) => {
+                [R::RoadZfl, R::RoadZfr, R::RoadZrl, R::RoadZrr].map(|v| store.real[v as usize])
+            }
+            _ => [0.0; 4],
+        };
+        if let (Some(p), Some(s)) = (&self.params, &self.statics) {
+            let cannot = |why: &str| {
+                format!(
+                    "no static equilibrium on the road heights {road:?} m at the start (fl, fr, rl, rr): {why}"
+                )
+            };
+            let rest = vehicle::equilibrium(p, s, road)
+                .ok_or_else(|| cannot("the car cannot stand there"))?;
+            let mut aux = Aux::default();
+            let inputs = Inputs {
+                speed: 1.0,
+                road,
+                road_rate: [0.0; 4],
+                steer: SteerInput::Angle(0.0, 0.0),
+            };
+            derivative(p, s, &rest, &inputs, &mut aux);
+            if let Some(reason) = divergence(&rest, &aux) {
+                return Err(cannot(&reason));
+            }
+            self.x[..vehicle::NQ].copy_from_slice(&rest.as_slice()[..vehicle::NQ]);
+        }
         self.method = settings.method;
         self.fsal = None;
         self.distance = 0.0;

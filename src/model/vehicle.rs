@@ -643,6 +643,75 @@ pub fn settle(
     (x, aux)
 }
 
+/// The static equilibrium on road heights `road` (fl, fr, rl, rr): the body, arm, rear-wheel and
+/// seat positions at which every acceleration vanishes with the car at rest and the wheel straight,
+/// by Newton's method with a finite-difference Jacobian from the plane through the four heights. On
+/// a flat road it is the zero state. `None` if it does not converge (a road the car cannot stand
+/// on).
+pub fn equilibrium(p: &VehicleParams, s: &Statics, road: [f64; 4]) -> Option<SVector<f64, STATES>> {
+    let mut x = SVector::<f64, STATES>::zeros();
+    if road == [0.0; 4] {
+        return Some(x);
+    }
+    let inputs = Inputs {
+        speed: 1.0,
+        road,
+        road_rate: [0.0; 4],
+        steer: SteerInput::Angle(0.0, 0.0),
+    };
+    // Start from the plane through the heights: heave at the CG, pitch nose down, roll left up.
+    let (front, rear) = ((road[0] + road[1]) / 2.0, (road[2] + road[3]) / 2.0);
+    let pitch = (rear - front) / p.wheelbase;
+    let roll = ((road[0] - road[1]) / p.track_front + (road[2] - road[3]) / p.track_rear) / 2.0;
+    x[HEAVE] = front + (rear - front) * p.cg_to_front / p.wheelbase;
+    x[PITCH] = pitch;
+    x[ROLL] = roll;
+    for i in 0..2 {
+        let c = s.corners[2 + i];
+        x[REAR + i] = x[HEAVE] - c[0] * pitch + c[1] * roll;
+    }
+    let seat = p.seat_position;
+    x[SEAT] = x[HEAVE] - seat[0] * pitch + seat[1] * roll;
+    let mut aux = Aux::default();
+    let mut residual = |x: &SVector<f64, STATES>| {
+        derivative(p, s, x, &inputs, &mut aux);
+        SVector::<f64, NQ>::from_fn(|i, _| aux.accel[i])
+    };
+    let mut r = residual(&x);
+    for _ in 0..50 {
+        if !r.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        if r.norm() < 1e-10 {
+            return Some(x);
+        }
+        let mut jacobian = SMatrix::<f64, NQ, NQ>::zeros();
+        for j in 0..NQ {
+            let h = 1e-7;
+            let mut xh = x;
+            xh[j] += h;
+            jacobian.set_column(j, &((residual(&xh) - r) / h));
+        }
+        let dq = jacobian.lu().solve(&(-r))?;
+        // Backtrack until the residual falls (the linkage is nonlinear far from the start).
+        let mut alpha = 1.0;
+        loop {
+            let mut trial = x;
+            for j in 0..NQ {
+                trial[j] += alpha * dq[j];
+            }
+            let rt = residual(&trial);
+            if rt.norm() < r.norm() || alpha < 1e-6 {
+                x = trial;
+                r = rt;
+                break;
+            }
+            alpha *= 0.5;
+        }
+    }
+    None
+}
+
 /// Why a state is unphysical, naming the quantity; `None` when it is fine.
 pub fn divergence(x: &SVector<f64, STATES>, aux: &Aux) -> Option<String> {
     const NAMES: [&str; STATES] = [
