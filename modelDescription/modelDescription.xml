@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{ab6ba83e-f652-3f98-ff78-714d70257bf0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T10:33:21Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{28a0ce21-4a18-3655-245f-fedb1aaad994}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T11:22:34Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -88,7 +88,7 @@
     <SimpleType name="RoadProfile">
       <Enumeration>
         <Item name="smooth" value="1" description="Flat road"/>
-        <Item name="iso8608" value="2" description="ISO 8608 random road of class road.class, seed road.seed; rear wheels follow the front tracks"/>
+        <Item name="iso8608" value="2" description="ISO 8608 random road of class road.class, seed road.seed; left and right tracks coherent in their long waves, rear wheels on the front tracks"/>
         <Item name="external" value="3" description="Heights from the inputs road.z_fl ... road.z_rr"/>
       </Enumeration>
     </SimpleType>

@@ -277,9 +277,7 @@ fn released_steering_wheel_returns_and_returns_less_without_axis_offsets() {
 }
 
 /// The car starts at rest in equilibrium on the road under its wheels (the tyre springs carrying the
-/// weight), so nothing diverges at t = 0 where a car can stand: every seed of classes A–E. The rough
-/// classes' independent left and right tracks can put the wheels of one axle 0.8 m apart; a road the
-/// car cannot stand on is refused at initialization with the heights, never a divergence at t = 0.
+/// weight) for every seed of every class, A to H, so nothing diverges at t = 0.
 #[test]
 fn the_car_starts_in_equilibrium_on_its_road() {
     let fmu = common::load();
@@ -293,15 +291,8 @@ fn the_car_starts_in_equilibrium_on_its_road() {
             inst.set_integer(&ids, &[8, class, seed, 2])
                 .expect("settings");
             inst.enter_initialization_mode().expect("init");
-            if let Err(e) = inst.exit_initialization_mode() {
-                assert!(
-                    class >= 6
-                        && e.to_string()
-                            .contains("no static equilibrium on the road heights"),
-                    "class {class}, seed {seed}: {e}"
-                );
-                continue;
-            }
+            inst.exit_initialization_mode()
+                .unwrap_or_else(|e| panic!("class {class}, seed {seed}: {e}"));
             // The springs carry the weight (the tyre dampers already feel the road's slope at
             // 20 m/s, so the loads themselves differ a little); on a warped road a wheel may hang.
             let k = inst.get_real_by_name("tyre.vertical_stiffness").expect("k");
@@ -319,8 +310,8 @@ fn the_car_starts_in_equilibrium_on_its_road() {
                 (springs - weight).abs() < 1e-6 * weight,
                 "class {class}, seed {seed}: the tyre springs carry {springs} N of {weight} N"
             );
-            // And it drives off: the first 0.1 s complete on classes A–E; on the rougher ones a
-            // divergence (a wheel far into the ground, a roll-over) comes later than the start.
+            // And it drives off: the first 0.1 s complete on classes A–F; on G and H at 20 m/s a
+            // wheel soon hits the road far beyond its travel, a physical divergence after the start.
             for k in 0..10 {
                 match inst.do_step(k as f64 * 0.01, 0.01).expect("step") {
                     fmi::import::StepOutcome::Completed => {}
@@ -328,7 +319,7 @@ fn the_car_starts_in_equilibrium_on_its_road() {
                         last_successful_time,
                     } => {
                         assert!(
-                            class >= 6 && last_successful_time > 0.0,
+                            class >= 7 && last_successful_time > 0.0,
                             "class {class}, seed {seed}: diverged at {last_successful_time} s"
                         );
                         break;

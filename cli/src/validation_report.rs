@@ -11,7 +11,7 @@ use kingpin::model::linear_handling::{G, system};
 use kingpin::model::logan;
 use kingpin::model::macpherson::{MacphersonGeometry, from_hardpoints_by_vectors};
 use kingpin::model::quarter_car::{QuarterCar, rk4 as quarter_rk4};
-use kingpin::model::road::{N0, RoadTrack, class_psd, stationary_variance};
+use kingpin::model::road::{N0, RoadProfile, class_psd, stationary_variance};
 use kingpin::model::tyre::TyreModel;
 use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehicleParams};
 use metrics::analysis::{band_psd, crossing_frequency};
@@ -297,7 +297,7 @@ fn road(dir: &Path) -> Result<Section> {
     for (class, name) in [(2u32, "C"), (4, "E")] {
         let gd = class_psd(class);
         let ds = 0.02;
-        let z = RoadTrack::sample(gd, 7 + u64::from(class), ds, 3_000_000);
+        let (z, _) = RoadProfile::sample(gd, 7 + u64::from(class), ds, 3_000_000);
         let var = z.iter().map(|v| v * v).sum::<f64>() / z.len() as f64;
         let ratio = var / stationary_variance(gd);
         rows.push(row(

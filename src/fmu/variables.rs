@@ -339,7 +339,7 @@ enumerations! {
     }
     road_profile "RoadProfile" {
         SMOOTH = 1: "smooth", "Flat road";
-        ISO8608 = 2: "iso8608", "ISO 8608 random road of class road.class, seed road.seed; rear wheels follow the front tracks";
+        ISO8608 = 2: "iso8608", "ISO 8608 random road of class road.class, seed road.seed; left and right tracks coherent in their long waves, rear wheels on the front tracks";
         EXTERNAL = 3: "external", "Heights from the inputs road.z_fl ... road.z_rr";
     }
     road_class "RoadClass" {

@@ -8,10 +8,11 @@
 //! variance is σ² = π n0² G_d(n0)/(2 n00).
 //!
 //! The filter is sampled exactly (the Ornstein–Uhlenbeck transition) on a fixed spatial grid of
-//! [`GRID`], node k at s = k·GRID, each node drawing one normal number from a seeded xoshiro256++ in
-//! order. The road between the nodes is the quintic uniform B-spline with the nodes as control points
-//! (C⁴, so the integrator keeps its order across the nodes). A road is therefore a function of its seed
-//! and the distance alone: any speed, any integration step, any tolerance drives the same road.
+//! [`GRID`], node k at s = k·GRID, each node drawing its normal numbers from seeded xoshiro256++
+//! streams in order; the left and right tracks share their long waves (coherence [`N_C`]). The road
+//! between the nodes is the quintic uniform B-spline with the nodes as control points (C⁴, so the
+//! integrator keeps its order across the nodes). A road is therefore a function of its seed and the
+//! distance alone: any speed, any integration step, any tolerance drives the same road.
 
 use rand::{RngExt, SeedableRng};
 use rand_distr::StandardNormal;
@@ -91,61 +92,42 @@ impl Cell {
     }
 }
 
-/// One road track: its grid nodes from the first one still needed, and the generator of the rest.
+/// Coherence of the left and right tracks, γ(n) = 1/(1 + (n/N_C)²): ½ at N_C cycles/m (a 5 m
+/// wavelength, some three track widths), the long waves common to both wheels, the short ones
+/// independent.
+pub const N_C: f64 = 0.2;
+
+/// Road generated behind the rear axle before s = 0, m: the track filters' start-up has decayed
+/// over 25 of their length constants by then.
+const WARMUP: f64 = 20.0;
+
+/// The grid nodes of one track still needed, from index `first`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct RoadTrack {
-    /// Index of `nodes[0]`.
+struct Nodes {
     first: i64,
-    nodes: std::collections::VecDeque<f64>,
-    decay: f64,
-    innovation: f64,
-    rng: Xoshiro256PlusPlus,
+    values: std::collections::VecDeque<f64>,
 }
 
-impl RoadTrack {
-    /// A track of class PSD `gd_n0` from `seed` whose grid starts at node `first` (stationary there).
-    pub fn new(gd_n0: f64, seed: u64, first: i64) -> RoadTrack {
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-        let sigma = stationary_variance(gd_n0).sqrt();
-        let decay = (-2.0 * std::f64::consts::PI * N00 * GRID).exp();
-        let xi: f64 = rng.sample(StandardNormal);
-        RoadTrack {
-            first,
-            nodes: std::collections::VecDeque::from([sigma * xi]),
-            decay,
-            innovation: sigma * (1.0 - decay * decay).sqrt(),
-            rng,
-        }
+impl Nodes {
+    /// Index of the next node to generate.
+    fn end(&self) -> i64 {
+        self.first + self.values.len() as i64
     }
 
-    /// Generate nodes up to index `last`.
-    fn extend_to(&mut self, last: i64) {
-        while self.first + (self.nodes.len() as i64) <= last {
-            let z = self.nodes.back().copied().unwrap_or(0.0);
-            let xi: f64 = self.rng.sample(StandardNormal);
-            self.nodes.push_back(z * self.decay + self.innovation * xi);
-        }
-    }
-
-    /// Forget nodes before index `keep` (never the last one: it seeds the next).
+    /// Forget nodes before index `keep`.
     fn forget_before(&mut self, keep: i64) {
-        while self.first < keep && self.nodes.len() > 1 {
-            self.nodes.pop_front();
+        while self.first < keep && !self.values.is_empty() {
+            self.values.pop_front();
             self.first += 1;
         }
     }
 
-    /// Height (m) and slope dz/ds at distance `s`. Distances before the kept nodes read the first
-    /// node (distance never decreases along a run, so this does not happen in one).
-    pub fn at(&mut self, s: f64) -> (f64, f64) {
-        self.at_cell(&Cell::of(s))
-    }
-
-    fn at_cell(&mut self, c: &Cell) -> (f64, f64) {
-        self.extend_to(c.index + MARGIN);
+    /// Height (m) and slope dz/ds in cell `c`. Nodes before the kept ones read the first (distance
+    /// never decreases along a run, so this does not happen in one).
+    fn at(&self, c: &Cell) -> (f64, f64) {
         let node = |k: i64| {
             let j = (k - self.first).max(0) as usize;
-            self.nodes.get(j).copied().unwrap_or(0.0)
+            self.values.get(j).copied().unwrap_or(0.0)
         };
         let z: f64 = (0..6)
             .map(|m| c.value[m] * node(c.index - 5 + m as i64))
@@ -158,46 +140,149 @@ impl RoadTrack {
             .sum();
         (z, slope / GRID)
     }
+}
 
-    /// Heights of one track of class PSD `gd_n0` from `seed` at s = 0, ds, 2 ds, … (n of them).
-    pub fn sample(gd_n0: f64, seed: u64, ds: f64, n: usize) -> Vec<f64> {
-        let mut track = RoadTrack::new(gd_n0, seed, -MARGIN);
-        (0..n)
-            .map(|k| {
-                let s = k as f64 * ds;
-                let z = track.at(s).0;
-                track.forget_before((s / GRID).floor() as i64 - MARGIN);
-                z
-            })
-            .collect()
+/// The shaping filter sampled exactly on the grid (the Ornstein–Uhlenbeck transition), one normal
+/// number per node, from a stationary start.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Ou {
+    z: f64,
+    decay: f64,
+    innovation: f64,
+    rng: Xoshiro256PlusPlus,
+}
+
+impl Ou {
+    fn new(gd_n0: f64, seed: u64) -> Ou {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        let sigma = stationary_variance(gd_n0).sqrt();
+        let decay = (-2.0 * std::f64::consts::PI * N00 * GRID).exp();
+        let xi: f64 = rng.sample(StandardNormal);
+        Ou {
+            z: sigma * xi,
+            decay,
+            innovation: sigma * (1.0 - decay * decay).sqrt(),
+            rng,
+        }
+    }
+
+    /// The current node, then advance.
+    fn next(&mut self) -> f64 {
+        let z = self.z;
+        let xi: f64 = self.rng.sample(StandardNormal);
+        self.z = z * self.decay + self.innovation * xi;
+        z
     }
 }
 
-/// Left and right tracks (independent) under the front axle; the rear wheels follow the same tracks
-/// one wheelbase later.
+/// A first-order filter (p0 + p1 σ)/(1 + q1 σ) in distance (σ the spatial Laplace variable),
+/// discretized on the grid by Tustin's rule, which keeps |F_c|² + |F_d|² = 1 exactly.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct FirstOrder {
+    b: [f64; 2],
+    a: f64,
+    x: f64,
+    y: f64,
+}
+
+impl FirstOrder {
+    /// The filter at rest on input `x` (its DC response `p0 x`).
+    fn new(p0: f64, p1: f64, q1: f64, x: f64) -> FirstOrder {
+        let k = 2.0 / GRID;
+        let d = 1.0 + q1 * k;
+        FirstOrder {
+            b: [(p0 + p1 * k) / d, (p0 - p1 * k) / d],
+            a: (1.0 - q1 * k) / d,
+            x,
+            y: p0 * x,
+        }
+    }
+
+    fn next(&mut self, x: f64) -> f64 {
+        let y = self.b[0] * x + self.b[1] * self.x - self.a * self.y;
+        (self.x, self.y) = (x, y);
+        y
+    }
+}
+
+/// Both tracks' nodes: left = c + d, right = c − d, with c the shaping filter through the lag-lead
+/// F_c = (1 + σ/(√2 ω))/(1 + σ/ω) and d an independent one through the high-pass
+/// F_d = (σ/(√2 ω))/(1 + σ/ω), ω = 2π N_C. Each track's PSD is the filter's times
+/// |F_c|² + |F_d|² = 1 (the class spectrum), and their coherence is (|F_c|² − |F_d|²) = 1/(1 + (n/N_C)²)
+/// (the isotropic road of Dodds & Robson makes long waves common to parallel tracks; this rational
+/// form is one of those fitted to measured roads by Kropáč & Múčka).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Generator {
+    common: Ou,
+    difference: Ou,
+    lag_lead: FirstOrder,
+    high_pass: FirstOrder,
+}
+
+impl Generator {
+    fn new(gd_n0: f64, seed: u64) -> Generator {
+        let mut common = Ou::new(gd_n0, seed.wrapping_mul(2).wrapping_add(1));
+        let mut difference = Ou::new(gd_n0, seed.wrapping_mul(2).wrapping_add(2));
+        let q1 = 1.0 / (2.0 * std::f64::consts::PI * N_C);
+        let p1 = q1 / std::f64::consts::SQRT_2;
+        let (c0, d0) = (common.next(), difference.next());
+        Generator {
+            lag_lead: FirstOrder::new(1.0, p1, q1, c0),
+            high_pass: FirstOrder::new(0.0, p1, q1, d0),
+            common,
+            difference,
+        }
+    }
+
+    /// The next node of the left and the right track.
+    fn next(&mut self) -> (f64, f64) {
+        let c = self.lag_lead.next(self.common.next());
+        let d = self.high_pass.next(self.difference.next());
+        (c + d, c - d)
+    }
+}
+
+/// The left and right tracks under the front axle; the rear wheels follow the same tracks one
+/// wheelbase later.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct RoadProfile {
-    left: RoadTrack,
-    right: RoadTrack,
+    left: Nodes,
+    right: Nodes,
+    generator: Generator,
     wheelbase: f64,
 }
 
 impl RoadProfile {
     /// The road of class PSD `gd_n0` from `seed`; it already exists under the rear axle at s = 0.
     pub fn new(gd_n0: f64, seed: u64, wheelbase: f64) -> RoadProfile {
-        let first = (-(wheelbase + 1.0) / GRID).floor() as i64 - MARGIN;
+        let first = (-(wheelbase + WARMUP) / GRID).floor() as i64 - MARGIN;
+        let empty = Nodes {
+            first,
+            values: std::collections::VecDeque::new(),
+        };
         RoadProfile {
-            left: RoadTrack::new(gd_n0, seed.wrapping_mul(2).wrapping_add(1), first),
-            right: RoadTrack::new(gd_n0, seed.wrapping_mul(2).wrapping_add(2), first),
+            left: empty.clone(),
+            right: empty,
+            generator: Generator::new(gd_n0, seed),
             wheelbase,
+        }
+    }
+
+    /// Generate nodes up to index `last`.
+    fn extend_to(&mut self, last: i64) {
+        while self.left.end() <= last {
+            let (l, r) = self.generator.next();
+            self.left.values.push_back(l);
+            self.right.values.push_back(r);
         }
     }
 
     /// Heights (m) and slopes dz/ds under fl, fr, rl, rr when the front axle has travelled `s`.
     pub fn at(&mut self, s: f64) -> ([f64; 4], [f64; 4]) {
         let (front, rear) = (Cell::of(s), Cell::of(s - self.wheelbase));
-        let (fl, fr) = (self.left.at_cell(&front), self.right.at_cell(&front));
-        let (rl, rr) = (self.left.at_cell(&rear), self.right.at_cell(&rear));
+        self.extend_to(front.index + MARGIN);
+        let (fl, fr) = (self.left.at(&front), self.right.at(&front));
+        let (rl, rr) = (self.left.at(&rear), self.right.at(&rear));
         ([fl.0, fr.0, rl.0, rr.0], [fl.1, fr.1, rl.1, rr.1])
     }
 
@@ -207,6 +292,20 @@ impl RoadProfile {
         self.left.forget_before(keep);
         self.right.forget_before(keep);
     }
+
+    /// Heights of the left and right tracks of class PSD `gd_n0` from `seed` at s = 0, ds, 2 ds, …
+    /// (n of each), for the spectral checks.
+    pub fn sample(gd_n0: f64, seed: u64, ds: f64, n: usize) -> (Vec<f64>, Vec<f64>) {
+        let mut road = RoadProfile::new(gd_n0, seed, 0.0);
+        (0..n)
+            .map(|k| {
+                let s = k as f64 * ds;
+                let (h, _) = road.at(s);
+                road.passed(s);
+                (h[0], h[1])
+            })
+            .unzip()
+    }
 }
 
 #[cfg(test)]
@@ -214,30 +313,45 @@ mod tests {
     use super::*;
 
     #[test]
-    fn generated_psd_and_variance_match_iso_8608() {
+    fn each_track_has_the_class_psd_and_variance_and_the_tracks_their_coherence() {
         let gd = class_psd(2);
         let ds = 0.02;
         // 400 km: the Welch estimate's scatter within a ±3 % band at 0.05 cycles/m is then about
         // 1/√(length × bandwidth) = 3 % (one sigma).
-        let z = RoadTrack::sample(gd, 7, ds, 20_000_000);
-        let var = z.iter().map(|x| x * x).sum::<f64>() / z.len() as f64;
-        assert!(
-            (var / stationary_variance(gd) - 1.0).abs() < 0.05,
-            "variance {var}"
-        );
+        let (left, right) = RoadProfile::sample(gd, 7, ds, 20_000_000);
+        for (side, z) in [("left", &left), ("right", &right)] {
+            let var = z.iter().map(|x| x * x).sum::<f64>() / z.len() as f64;
+            assert!(
+                (var / stationary_variance(gd) - 1.0).abs() < 0.05,
+                "{side}: variance {var}"
+            );
+        }
         // ±15 % of the class G_d(n) over 0.05–2 cycles/m. The model's own spectrum is 4.6 % below the
         // class line at 0.05 (the filter's cut-off n00) and 6 % below at 2 (the spline's smoothing).
         for &n in &[0.05, 0.1, 0.2, 0.5, 1.0, 2.0] {
-            let measured = metrics::analysis::band_psd(&z, ds, n, 16_384);
+            let measured = metrics::analysis::band_psd(&left, ds, n, 16_384);
             let iso = gd * (n / N0).powi(-2);
             assert!(
                 (measured / iso - 1.0).abs() < 0.15,
                 "n = {n}: {measured:e} vs ISO {iso:e}"
             );
         }
+        // The difference of the tracks has PSD 2 G (1 − γ): a fraction (n/N_C)²/(1 + (n/N_C)²) of
+        // twice one track's.
+        let diff: Vec<f64> = left.iter().zip(&right).map(|(l, r)| l - r).collect();
+        for &n in &[0.05, 0.2, 0.8] {
+            let x2 = (n / N_C).powi(2);
+            let want = x2 / (1.0 + x2);
+            let ratio = metrics::analysis::band_psd(&diff, ds, n, 16_384)
+                / (2.0 * metrics::analysis::band_psd(&left, ds, n, 16_384));
+            assert!(
+                (ratio / want - 1.0).abs() < 0.15,
+                "n = {n}: {ratio} vs {want}"
+            );
+        }
         // Every class is the same road scaled by √(G_d(n0)): class E is class C times 4.
-        let e = RoadTrack::sample(class_psd(4), 7, ds, 10_000);
-        for (c, e) in z.iter().zip(&e) {
+        let (e, _) = RoadProfile::sample(class_psd(4), 7, ds, 10_000);
+        for (c, e) in left.iter().zip(&e) {
             assert!(
                 (e - 4.0 * c).abs() <= 1e-12 * e.abs().max(1e-3),
                 "{e} vs 4 × {c}"
@@ -247,21 +361,24 @@ mod tests {
 
     #[test]
     fn the_weights_are_a_partition_of_unity_and_the_slope_is_the_derivative() {
-        let mut track = RoadTrack::new(class_psd(3), 5, -MARGIN);
+        let mut road = RoadProfile::new(class_psd(3), 5, 2.5);
         for k in 0..400 {
             let f = k as f64 / 400.0;
             let (w5, w4) = bspline_weights(f);
             assert!((w5.iter().sum::<f64>() - 1.0).abs() < 1e-14);
             assert!((w4.iter().sum::<f64>() - 1.0).abs() < 1e-14);
-            // Central difference of the height against the analytic slope.
+            // Central difference of the height against the analytic slope, every wheel.
             let s = 1.0 + k as f64 * 0.0137;
             let e = 1e-6;
-            let numeric = (track.at(s + e).0 - track.at(s - e).0) / (2.0 * e);
-            let slope = track.at(s).1;
-            assert!(
-                (numeric - slope).abs() < 1e-6 * (1.0 + slope.abs()),
-                "s = {s}: {numeric} vs {slope}"
-            );
+            let (up, down, (_, slope)) = (road.at(s + e).0, road.at(s - e).0, road.at(s));
+            for w in 0..4 {
+                let numeric = (up[w] - down[w]) / (2.0 * e);
+                assert!(
+                    (numeric - slope[w]).abs() < 1e-6 * (1.0 + slope[w].abs()),
+                    "s = {s}, wheel {w}: {numeric} vs {}",
+                    slope[w]
+                );
+            }
         }
     }
 
@@ -297,7 +414,7 @@ mod tests {
     }
 
     #[test]
-    fn rear_wheels_see_the_front_track_one_wheelbase_later() {
+    fn rear_wheels_see_the_front_tracks_one_wheelbase_later() {
         let mut road = RoadProfile::new(class_psd(2), 3, 2.63);
         let mut again = RoadProfile::new(class_psd(2), 3, 2.63);
         for k in 0..2000 {
