@@ -12,8 +12,8 @@ use std::time::Duration;
 
 use fmi::import::{Fmu, Instance, StepOutcome};
 
-/// The outputs compared: continuous quantities every manoeuvre has.
-const KEY_OUTPUTS: [&str; 8] = [
+/// The outputs compared for the handling manoeuvres: the response and what the steering feels.
+const HANDLING: &[&str] = &[
     "handling.yaw_rate",
     "handling.lateral_acceleration",
     "handling.roll_angle",
@@ -22,6 +22,17 @@ const KEY_OUTPUTS: [&str; 8] = [
     "body.heave_acceleration",
     "ride.sprung_accel_rms",
     "steering.wheel_angle_applied",
+];
+
+/// The outputs compared on the rough road, where the car goes straight: the ride.
+const RIDE: &[&str] = &[
+    "body.heave_acceleration",
+    "body.pitch_acceleration",
+    "body.roll_acceleration",
+    "ride.sprung_accel_rms",
+    "ride.seat_accel_rms",
+    "tyre.fl.vertical_force",
+    "tyre.rr.vertical_force",
 ];
 
 /// One run's settings.
@@ -129,38 +140,38 @@ fn relative_errors(run: &[Vec<f64>], reference: &[Vec<f64>]) -> Vec<f64> {
         .collect()
 }
 
-/// Every built-in manoeuvre (item, stop time; the slow ISO 4138 ramps shortened), with the RK4 steps
-/// of its order check and of its reference: in the asymptotic range. Two fast time scales push it
-/// down: the steering column after a release (near rest its smoothed friction is a damper with a
-/// 0.3 ms time constant), and the wheels lifting off the rough road through the tyre's 4 mm contact
-/// onset.
-fn manoeuvres() -> Vec<(Run, [f64; 3])> {
+/// Every built-in manoeuvre (item, stop time; the slow ISO 4138 ramps shortened), its key outputs,
+/// and the RK4 steps of its order check and of its reference: in the asymptotic range. Two fast
+/// time scales push it down: the steering column after a release (near rest its smoothed friction is
+/// a damper with a 0.3 ms time constant), and the wheels lifting off the rough road through the
+/// tyre's 4 mm contact onset.
+fn manoeuvres() -> Vec<(Run, &'static [&'static str], [f64; 3])> {
     let mut external = Run::new(1, 4.0);
     external.reals.push(("steering.wheel_angle", 0.5));
     let usual = [5e-4, 2.5e-4, 5e-5];
     vec![
-        (external, usual),
-        (Run::new(2, 20.0), usual),
-        (Run::new(3, 20.0), usual),
-        (Run::new(4, 6.0), usual),
-        (Run::new(5, 5.0), usual),
-        (Run::new(6, 9.0), usual),
-        (Run::new(7, 8.0), [1e-4, 5e-5, 1.25e-5]),
-        (Run::new(8, 5.0), [1.25e-4, 6.25e-5, 1.25e-5]),
+        (external, HANDLING, usual),
+        (Run::new(2, 20.0), HANDLING, usual),
+        (Run::new(3, 20.0), HANDLING, usual),
+        (Run::new(4, 6.0), HANDLING, usual),
+        (Run::new(5, 5.0), HANDLING, usual),
+        (Run::new(6, 9.0), HANDLING, usual),
+        (Run::new(7, 8.0), HANDLING, [1e-4, 5e-5, 1.25e-5]),
+        (Run::new(8, 5.0), RIDE, [1.25e-4, 6.25e-5, 1.25e-5]),
     ]
 }
 
 #[test]
 fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5() {
     let fmu = common::load();
-    for (base, [coarse_step, fine_step, reference_step]) in manoeuvres() {
-        let reference = simulate(&fmu, &base.rk4(reference_step), &KEY_OUTPUTS);
-        let error = |run: &Run| relative_errors(&simulate(&fmu, run, &KEY_OUTPUTS), &reference);
+    for (base, outputs, [coarse_step, fine_step, reference_step]) in manoeuvres() {
+        let reference = simulate(&fmu, &base.rk4(reference_step), outputs);
+        let error = |run: &Run| relative_errors(&simulate(&fmu, run, outputs), &reference);
         let coarse = error(&base.rk4(coarse_step));
         let fine = error(&base.rk4(fine_step));
         let default = error(&base);
         let tight = error(&base.tolerance(1e-8));
-        for (j, name) in KEY_OUTPUTS.iter().enumerate() {
+        for (j, name) in outputs.iter().enumerate() {
             let m = base.manoeuvre;
             // Halving the step divides RK4's error by 2⁴ = 16 (more where terms still cancel before
             // the asymptotic range). Below 1e-8 the rounding of some 10⁵
