@@ -27,7 +27,7 @@
 //! manoeuvre = "straight_rough_road"
 //! stop_time = 5
 //! # step = 0.01                       # default: one step when every term reads only "final", else 0.01 s
-//! # tolerance = 1e-4                  # for fmi2SetupExperiment (the default)
+//! # tolerance = 5e-5                  # for fmi2SetupExperiment (the default)
 //! set = { "road.class" = "C" }
 //! [[objective]]
 //! load_case = "ride"
@@ -282,8 +282,8 @@ pub const DEFAULT_STEP: f64 = 0.01;
 
 /// The integration tolerance of a load case: a robust statistic over a few samples carries a
 /// sampling error of order 1 %, so integrating each run to the FMUs' usual 1e-6 buys nothing; the
-/// validated front of the default study is as good at 1e-4 (docs/optimiser.md).
-pub const DEFAULT_TOLERANCE: f64 = 1e-4;
+/// validated front of the default study is as good at 5e-5 as with 1e-6 (docs/optimiser.md).
+pub const DEFAULT_TOLERANCE: f64 = 5e-5;
 
 /// Minimise or maximise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
