@@ -143,23 +143,24 @@ pub struct KingpinFmu {
     /// every value in it is recomputed from the state when its key differs.
     #[serde(skip)]
     scratch: Aux,
-    /// ẋ at the current state and the input values it was evaluated with (the solver's
-    /// first-same-as-last stage). Only a cache: recomputing it gives the same bits.
+    /// ẋ at the current state (the solver's last evaluation), valid while the inputs equal
+    /// `fsal_inputs`. Only a cache: recomputing it gives the same bits.
     #[serde(skip)]
-    fsal: Option<(SVector<f64, STATES>, Vec<f64>)>,
+    fsal: Option<SVector<f64, STATES>>,
+    #[serde(skip)]
+    fsal_inputs: Vec<f64>,
 }
 
-/// The values of every input variable (their value references from the table, found once).
-fn input_values(store: &Store) -> Vec<f64> {
+/// The value references of the input variables (from the table, found once).
+fn input_refs() -> &'static [usize] {
     static INPUTS: std::sync::OnceLock<Vec<usize>> = std::sync::OnceLock::new();
-    let inputs = INPUTS.get_or_init(|| {
+    INPUTS.get_or_init(|| {
         real_variables()
             .iter()
             .filter(|v| v.causality == fmi::variables::Causality::Input)
             .map(|v| v.vr as usize)
             .collect()
-    });
-    inputs.iter().map(|&i| store.real[i]).collect()
+    })
 }
 
 /// The vehicle as the store's parameters describe it: every parameter row's fields
@@ -480,6 +481,7 @@ impl Model for KingpinFmu {
             statics: None,
             scratch: Aux::default(),
             fsal: None,
+            fsal_inputs: Vec::new(),
         }
     }
 
@@ -568,17 +570,20 @@ impl Model for KingpinFmu {
         }
         let end = t + h;
         let eps = CLOCK_TOLERANCE * t.abs().max(1.0);
-        let mut cuts: Vec<f64> = (settings.manoeuvre.events().into_iter())
-            .filter(|&e| e > t + eps && e < end - eps)
-            .collect();
-        cuts.sort_by(f64::total_cmp);
-        cuts.push(end);
+        let mut cuts = [end; 4];
+        let mut inner = 0;
+        for e in settings.manoeuvre.events() {
+            if e > t + eps && e < end - eps {
+                cuts[inner] = e;
+                inner += 1;
+            }
+        }
+        cuts[..inner].sort_by(f64::total_cmp);
         let input_speed = store.real[R::Speed as usize];
-        let inputs_now = input_values(store);
-        let mut fsal = match self.fsal.take() {
-            Some((k, seen)) if !reread && seen == inputs_now => Some(k),
-            _ => None,
-        };
+        let same_inputs = self.fsal_inputs.len() == input_refs().len()
+            && (input_refs().iter().zip(&self.fsal_inputs))
+                .all(|(&i, seen)| store.real[i].to_bits() == seen.to_bits());
+        let mut fsal = self.fsal.take().filter(|_| !reread && same_inputs);
         let mut online = std::mem::take(&mut self.online);
         let mut x = SVector::<f64, STATES>::from_column_slice(&self.x);
         let mut method = self.method;
@@ -596,7 +601,7 @@ impl Model for KingpinFmu {
         };
         let mut from = t;
         let mut failure = None;
-        for to in cuts {
+        for &to in &cuts[..=inner] {
             if let (None, Some(at)) = (online.released, settings.manoeuvre.release_time()) {
                 // Steering release: from now on the column is integrated, starting where it was held.
                 if at <= from + eps {
@@ -611,7 +616,6 @@ impl Model for KingpinFmu {
                     fsal = None;
                 }
             }
-            let fresh_aux = matches!(method, Method::Dopri5 { .. });
             let advanced = method.advance(
                 &mut plant,
                 from,
@@ -620,10 +624,6 @@ impl Model for KingpinFmu {
                 &mut fsal,
                 &mut budget,
                 |plant, step| {
-                    if !fresh_aux {
-                        // RK4's last stage is not at the new state: the checks need its own values.
-                        plant.derivative(step.t1, step.x1);
-                    }
                     if let Some(reason) = divergence(step.x1, &plant.aux) {
                         return Err((step.t0, reason));
                     }
@@ -660,8 +660,8 @@ impl Model for KingpinFmu {
                 }
             }
         }
-        // After a completed step the last derivative call was at (end, x): its quantities are the
-        // outputs' (Dormand–Prince's last stage; RK4's check in `accept`).
+        // After a completed step the solver's last derivative call was at (end, x): its quantities
+        // are the outputs'.
         let at_end = failure
             .is_none()
             .then(|| (plant.inputs(end, &x), plant.aux.clone()));
@@ -677,7 +677,9 @@ impl Model for KingpinFmu {
         self.distance = origin.1 + settings.manoeuvre.distance(t, reached, input_speed);
         match at_end {
             Some((inputs, aux)) => {
-                self.fsal = fsal.map(|k| (k, inputs_now));
+                self.fsal = fsal;
+                self.fsal_inputs.clear();
+                (self.fsal_inputs).extend(input_refs().iter().map(|&i| store.real[i]));
                 self.write_outputs(store, end, &aux, &inputs);
             }
             None => self.evaluate_and_write(store, reached),

@@ -128,23 +128,25 @@ impl Manoeuvre {
     }
 
     /// The instants where the imposed steering or the speed has a kink or a jump (ramp and sine
-    /// starts and ends, the release): the integrator's intervals are split there, so that no step
-    /// straddles one and each event happens at its own time whatever the step.
-    pub fn events(&self) -> Vec<f64> {
+    /// starts and ends, the release), NaN where a manoeuvre has fewer: the integrator's intervals are
+    /// split there, so that no step straddles one and each event happens at its own time whatever
+    /// the step.
+    pub fn events(&self) -> [f64; 3] {
+        const NONE: f64 = f64::NAN;
         match *self {
             Manoeuvre::Step {
                 amplitude,
                 start,
                 rate,
-            } => vec![start, start + amplitude.abs() / rate],
+            } => [start, start + amplitude.abs() / rate, NONE],
             Manoeuvre::Sine {
                 start, frequency, ..
-            } => vec![start, start + 1.0 / frequency],
-            Manoeuvre::ConstantSteer { .. } => vec![0.0, 1.0],
-            Manoeuvre::SteeringRelease { release, .. } => vec![0.0, 1.0, release],
-            Manoeuvre::ConstantRadius { .. } => vec![0.0],
+            } => [start, start + 1.0 / frequency, NONE],
+            Manoeuvre::ConstantSteer { .. } => [0.0, 1.0, NONE],
+            Manoeuvre::SteeringRelease { release, .. } => [0.0, 1.0, release],
+            Manoeuvre::ConstantRadius { .. } => [0.0, NONE, NONE],
             Manoeuvre::External | Manoeuvre::LaneChange { .. } | Manoeuvre::StraightRoughRoad => {
-                Vec::new()
+                [NONE; 3]
             }
         }
     }

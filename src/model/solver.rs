@@ -76,8 +76,7 @@ pub struct Accepted<'a, const N: usize> {
     pub x0: &'a SVector<f64, N>,
     /// End of the step, s.
     pub t1: f64,
-    /// State at the end (the system's last derivative call was at `(t1, x1)` for Dormand–Prince, at
-    /// the last RK4 stage for RK4).
+    /// State at the end (the system's last derivative call was at `(t1, x1)`, for both methods).
     pub x1: &'a SVector<f64, N>,
 }
 
@@ -100,9 +99,9 @@ impl Method {
     /// or rejected) and the integration fails when it would go below zero. On failure `x` holds the
     /// last accepted state.
     ///
-    /// `fsal` is ẋ at `(t0, x)` when the caller knows it is (Dormand–Prince's last stage of the
-    /// previous interval, the inputs unchanged since); on success it holds ẋ at `(t1, x)`, else
-    /// `None`. Reusing it saves one evaluation per interval and changes no bit of the result.
+    /// `fsal` is ẋ at `(t0, x)` when the caller knows it (the last evaluation of the previous
+    /// interval, the inputs unchanged since); on success it holds ẋ at `(t1, x)`, else `None`.
+    /// Reusing it saves one evaluation per interval and changes no bit of the result.
     #[allow(clippy::too_many_arguments)]
     pub fn advance<S: System<N>, E, const N: usize>(
         &mut self,
@@ -129,11 +128,18 @@ impl Method {
                 let n = (((t1 - t0) / *step) * (1.0 - 1e-9)).ceil().max(1.0);
                 let n = n as u64;
                 let h = (t1 - t0) / n as f64;
+                let mut k1 = known.unwrap_or_else(|| sys.derivative(t0, x));
                 for k in 0..n {
-                    spend(t0 + k as f64 * h)?;
                     let ta = t0 + k as f64 * h;
-                    let tb = if k + 1 == n { t1 } else { ta + h };
-                    let next = rk4(sys, ta, x, tb - ta);
+                    spend(ta)?;
+                    let tb = if k + 1 == n {
+                        t1
+                    } else {
+                        t0 + (k + 1) as f64 * h
+                    };
+                    let next = rk4_from(sys, ta, x, &k1, tb - ta);
+                    // ẋ at the new state: the next step's first stage, and what `accept` checks.
+                    let k_next = sys.derivative(tb, &next);
                     accept(
                         sys,
                         Accepted {
@@ -145,7 +151,9 @@ impl Method {
                     )
                     .map_err(Failure::Stopped)?;
                     *x = next;
+                    k1 = k_next;
                 }
+                *fsal = Some(k1);
                 Ok(())
             }
             Method::Dopri5 {
@@ -271,6 +279,17 @@ pub fn rk4<S: System<N>, const N: usize>(
     h: f64,
 ) -> SVector<f64, N> {
     let k1 = sys.derivative(t, x);
+    rk4_from(sys, t, x, &k1, h)
+}
+
+/// One classical RK4 step with ẋ = `k1` at `(t, x)` already known.
+fn rk4_from<S: System<N>, const N: usize>(
+    sys: &mut S,
+    t: f64,
+    x: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+) -> SVector<f64, N> {
     let k2 = sys.derivative(t + h / 2.0, &(x + k1 * (h / 2.0)));
     let k3 = sys.derivative(t + h / 2.0, &(x + k2 * (h / 2.0)));
     let k4 = sys.derivative(t + h, &(x + k3 * h));
