@@ -143,6 +143,8 @@ pub struct CompiledStudy {
     pub bounds: Vec<(f64, f64)>,
     /// Their value references.
     pub design_vrs: Vec<u32>,
+    /// Further parameters set to a design variable's value: (value reference, design index).
+    pub linked_vrs: Vec<(u32, usize)>,
     /// The uncertain parameters.
     pub uncertain: Vec<UncertainParam>,
     /// The load cases.
@@ -254,10 +256,15 @@ impl CompiledStudy {
         study.check(md)?;
         let mut bounds = Vec::new();
         let mut design_vrs = Vec::new();
+        let mut linked_vrs = Vec::new();
         for (i, d) in study.design.iter().enumerate() {
             let (vr, _) = real_vr(md, &d.name, &format!("design[{i}]"))?;
             bounds.push((d.min.si("min")?, d.max.si("max")?));
             design_vrs.push(vr);
+            for (j, name) in d.also.iter().enumerate() {
+                let (vr, _) = real_vr(md, name, &format!("design[{i}].also[{j}]"))?;
+                linked_vrs.push((vr, i));
+            }
         }
         let mut uncertain = Vec::new();
         for (i, u) in study.uncertain.iter().enumerate() {
@@ -267,7 +274,10 @@ impl CompiledStudy {
             uncertain.push(UncertainParam {
                 vr,
                 dist: dist(d, law, &field)?,
-                design: study.design.iter().position(|x| x.name == u.name),
+                design: study
+                    .design
+                    .iter()
+                    .position(|x| x.name == u.name || x.also.contains(&u.name)),
                 default,
             });
         }
@@ -356,6 +366,7 @@ impl CompiledStudy {
         Ok(CompiledStudy {
             bounds,
             design_vrs,
+            linked_vrs,
             uncertain,
             cases,
             objectives: study.objective.len(),

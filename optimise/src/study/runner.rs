@@ -114,7 +114,7 @@ impl FmuStudy {
         self.dispatch.report()
     }
 
-    /// "design 3 (steering.caster = 0.05, …)", for messages.
+    /// "design 3 (suspension.fl.top_mount_offset = 0.02, …)", for messages.
     fn design_label(&self, index: usize, design: &[f64]) -> String {
         let values: Vec<String> = self
             .study
@@ -367,6 +367,10 @@ fn run_case(
     }
     inst.set_real(&s.design_vrs, design)
         .map_err(|e| e.to_string())?;
+    for &(vr, i) in &s.linked_vrs {
+        inst.set_real(&[vr], &[design[i]])
+            .map_err(|e| e.to_string())?;
+    }
     for (vr, v) in s.uncertain_values(design, u) {
         inst.set_real(&[vr], &[v])
             .map_err(|e| format!("an uncertain sample was rejected: {e}"))?;

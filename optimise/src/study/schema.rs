@@ -16,12 +16,13 @@
 //! common_random_numbers = "generation" # generation | run | none
 //! validation_samples = 64
 //! [[design]]
-//! name = "steering.kingpin_inclination"
-//! min = "8 deg"
-//! max = "16 deg"
+//! name = "suspension.fl.top_mount_offset"
+//! also = ["suspension.fr.top_mount_offset"]  # the same value on the right: a symmetric design
+//! min = "0 mm"
+//! max = "60 mm"
 //! [[uncertain]]                       # a tolerance on a design value: no mean
-//! name = "steering.kingpin_inclination"
-//! normal = { sd = "0.25 deg" }
+//! name = "suspension.fl.top_mount_offset"
+//! normal = { sd = "1 mm" }
 //! [[load_case]]
 //! name = "ride"
 //! manoeuvre = "straight_rough_road"
@@ -160,6 +161,10 @@ impl Default for SamplingSection {
 pub struct Design {
     /// FMU parameter name.
     pub name: String,
+    /// Further parameters that take the same value (a left/right symmetric design: the design
+    /// variable is one number, set on each).
+    #[serde(default)]
+    pub also: Vec<String>,
     /// Lower bound.
     pub min: Quantity,
     /// Upper bound.
@@ -479,8 +484,21 @@ impl Study {
         for (i, d) in self.design.iter().enumerate() {
             let field = format!("design[{i}] ({})", shown(&d.name));
             let (_, real) = real_parameter(md, &format!("design[{i}].name"), &d.name)?;
-            if self.design[..i].iter().any(|e| e.name == d.name) {
+            let earlier = |name: &String| {
+                self.design[..i]
+                    .iter()
+                    .any(|e| &e.name == name || e.also.contains(name))
+            };
+            if earlier(&d.name) || d.also.contains(&d.name) {
                 return fail(format!("{field}: listed twice"));
+            }
+            let mut linked = Vec::new();
+            for (j, name) in d.also.iter().enumerate() {
+                let at = format!("design[{i}].also[{j}]");
+                linked.push(real_parameter(md, &at, name)?.1);
+                if earlier(name) || d.also[..j].contains(name) {
+                    return fail(format!("{at} ({}): listed twice", shown(name)));
+                }
             }
             let (lo, hi) = (
                 d.min.si(&format!("{field}.min"))?,
@@ -489,8 +507,10 @@ impl Study {
             if lo >= hi {
                 return fail(format!("{field}: min {lo} is not below max {hi}"));
             }
-            in_range(&format!("{field}.min"), lo, real)?;
-            in_range(&format!("{field}.max"), hi, real)?;
+            for r in std::iter::once(real).chain(linked) {
+                in_range(&format!("{field}.min"), lo, r)?;
+                in_range(&format!("{field}.max"), hi, r)?;
+            }
         }
         for (i, u) in self.uncertain.iter().enumerate() {
             let field = format!("uncertain[{i}] ({})", shown(&u.name));
