@@ -1,6 +1,7 @@
 //! Tyre forces (docs/model.md §5): the vertical load from the deflection, smoothed at lift-off; the
-//! lateral force linear in slip with load-sensitive cornering stiffness by default, or the Magic
-//! Formula (Bakker & Pacejka 1989, seed ref 5) with the same small-slip stiffness.
+//! lateral force from the Magic Formula (Bakker & Pacejka 1989, seed ref 5) by default, or linear in
+//! slip with load-sensitive cornering stiffness up to half the friction limit and saturating at it.
+//! Both have the same small-slip stiffness and never exceed μ F_z.
 
 use serde::{Deserialize, Serialize};
 
@@ -85,11 +86,27 @@ pub fn in_contact(stiffness: f64, fz: f64) -> f64 {
 /// Which lateral-force law.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TyreModel {
-    /// F_y = C_α(F_z) α.
-    #[default]
+    /// F_y = D sat(C_α(F_z) α / D), D = μ F_z: linear up to D/2, then [`saturate`] to D.
     Linear,
     /// F_y = D sin(C atan(Bα − E(Bα − atan Bα))), D = μ F_z, B C D = C_α(F_z).
+    #[default]
     MagicFormula,
+}
+
+/// The friction limit of the linear tyre: s for |s| ≤ ½, 1 for |s| ≥ 3/2 (sign kept), and between
+/// them ½ + h(|s| − ½) with h(t) = t − t³ + t⁴/2, the quartic that joins both with matching value,
+/// slope and curvature (h′ = (1 − t)²(1 + 2t) ≥ 0: monotonic).
+pub fn saturate(s: f64) -> f64 {
+    let a = s.abs();
+    let v = if a <= 0.5 {
+        a
+    } else if a >= 1.5 {
+        1.0
+    } else {
+        let t = a - 0.5;
+        0.5 + t * (1.0 + t * t * (-1.0 + 0.5 * t))
+    };
+    v.copysign(s)
 }
 
 /// Lateral tyre parameters of one tyre.
@@ -124,10 +141,10 @@ impl TyreLateral {
             return 0.0;
         }
         let c_alpha = self.stiffness(fz);
+        let d = self.friction * fz;
         match model {
-            TyreModel::Linear => c_alpha * alpha,
+            TyreModel::Linear => d * saturate(c_alpha * alpha / d),
             TyreModel::MagicFormula => {
-                let d = self.friction * fz;
                 let b = c_alpha / (self.shape * d);
                 let x = b * alpha;
                 d * (self.shape * (x - self.curvature * (x - x.atan())).atan()).sin()
@@ -168,6 +185,42 @@ mod tests {
             t.stiffness(5000.0) < 45_000.0 * 5000.0 / 3700.0,
             "degressive with load"
         );
+    }
+
+    #[test]
+    fn the_linear_tyre_is_linear_to_half_the_limit_and_saturates_at_it() {
+        let t = TyreLateral {
+            cornering_stiffness: 45_000.0,
+            nominal_load: 3700.0,
+            load_sensitivity: 0.0,
+            friction: 0.9,
+            shape: 1.3,
+            curvature: -0.5,
+            camber_stiffness: 0.0,
+        };
+        let d = 0.9 * 3700.0;
+        // Exactly linear while |C α| ≤ D/2.
+        let alpha = 0.5 * d / 45_000.0;
+        assert_eq!(t.force(TyreModel::Linear, alpha, 3700.0), 45_000.0 * alpha);
+        assert_eq!(
+            t.force(TyreModel::Linear, -alpha, 3700.0),
+            -45_000.0 * alpha
+        );
+        // A 30° slip (the 29 kN) gives μ F_z, and the force never falls with slip.
+        assert_eq!(t.force(TyreModel::Linear, 0.52, 3700.0), d);
+        let mut last = 0.0;
+        for i in 0..=300 {
+            let f = t.force(TyreModel::Linear, f64::from(i) * 1e-3, 3700.0);
+            assert!(f >= last && f <= d, "{i}");
+            last = f;
+        }
+        // Value, slope and curvature continuous at both joins.
+        for x in [0.5, 1.5] {
+            let h = 1e-5;
+            let (l, m, r) = (saturate(x - h), saturate(x), saturate(x + h));
+            assert!((r - l).abs() < 2.1 * h);
+            assert!(((r - m) - (m - l)).abs() < 1e-9, "{x}");
+        }
     }
 
     #[test]
