@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{28a0ce21-4a18-3655-245f-fedb1aaad994}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T11:22:34Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{ee368c2d-c041-3f31-733d-9834d8dee68c}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T13:07:09Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -77,6 +77,7 @@
         <Item name="iso3888_1_double_lane_change" value="6" description="ISO 3888-1 double lane change with the preview driver; cones counted; default stop time 9 s"/>
         <Item name="steering_release" value="7" description="Returnability: hold manoeuvre.release_angle at low speed, release at manoeuvre.release_time; default stop time 8 s"/>
         <Item name="straight_rough_road" value="8" description="Straight ahead on the ISO 8608 road of road.class; default stop time 10 s"/>
+        <Item name="straight_pull" value="9" description="Straight pull: constant vehicle.speed (its start value), the wheel held straight until manoeuvre.release_time, then hands off; holding torque and the drift over the next 100 m; default stop time 9 s"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SteeringControl">
@@ -112,8 +113,8 @@
     </SimpleType>
     <SimpleType name="TyreModel">
       <Enumeration>
-        <Item name="linear" value="1" description="Linear in slip with load-sensitive cornering stiffness"/>
-        <Item name="magic_formula" value="2" description="Magic Formula (Bakker &amp; Pacejka 1989) with the same small-slip stiffness"/>
+        <Item name="linear" value="1" description="Linear in slip with load-sensitive cornering stiffness up to half the friction limit mu Fz, saturating at it"/>
+        <Item name="magic_formula" value="2" description="Magic Formula (Bakker &amp; Pacejka 1989) with the same small-slip stiffness, peak mu Fz"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -160,8 +161,8 @@
     <ScalarVariable name="vehicle.cg_to_front_axle" valueReference="10" description="Vehicle CG to front axle a [estimated: 61 % front static load]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.026" min="0.3" max="4"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.roll_arm" valueReference="11" description="Sprung CG height above the roll axis h [estimated: class value for a B-segment saloon]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.45" min="0" max="1.5"/>
+    <ScalarVariable name="vehicle.cg_height" valueReference="11" description="Vehicle CG height above the ground (the sprung CG's height above the roll axis follows from it and the roll centres) [estimated: 0.52-0.57 m for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.55" min="0.2" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.pitch_inertia" valueReference="12" description="Sprung pitch inertia [estimated: pitch radius of gyration about 1.2 m]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1700" min="100" max="20000"/>
@@ -181,430 +182,547 @@
     <ScalarVariable name="vehicle.track_rear" valueReference="17" description="Rear track [published: 14-inch wheels, the commonly quoted figure (Za Rulem 2011/04 gives 1481/1470 mm on 15-inch)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.456" min="0.8" max="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.lambda_a" valueReference="18" description="Control-arm length lambda_A = |OW| (seed eq 24) [estimated: Hurel et al. 2013 hardpoints O, W]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.256316" min="0.1" max="0.6"/>
+    <ScalarVariable name="suspension.fl.lambda_a" valueReference="18" description="Front-left control-arm length lambda_A = |OW| (seed eq 24) [estimated: 360 mm control arm, usual for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.36" min="0.1" max="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.lambda_b" valueReference="19" description="Arm pivot to strut top mount lambda_B = |OF| (seed eq 24) [estimated: Hurel et al. 2013 hardpoints O, F]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.592318" min="0.2" max="1.2"/>
+    <ScalarVariable name="suspension.fr.lambda_a" valueReference="19" description="Front-right control-arm length lambda_A = |OW| (seed eq 24) [estimated: 360 mm control arm, usual for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.36" min="0.1" max="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.phi" valueReference="20" description="Angle Phi of line OF to the y axis (seed eq 25) [estimated: Hurel et al. 2013 hardpoints: 79.55 deg]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.388466" min="0.6981317007977318" max="2.0943951023931953"/>
+    <ScalarVariable name="suspension.fl.lambda_b" valueReference="20" description="Front-left arm pivot to strut top mount lambda_B = |OF| (seed eq 24) [estimated: top mount 600 mm above the arm pivot, placed for 12.5 deg kingpin inclination]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.638601" min="0.2" max="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.omega0" valueReference="21" description="Static control-arm angle Omega0 (seed eq 25) [estimated: Hurel et al. 2013 hardpoints: -13.72 deg]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.23949" min="-0.6981317007977318" max="0.5235987755982988"/>
+    <ScalarVariable name="suspension.fr.lambda_b" valueReference="21" description="Front-right arm pivot to strut top mount lambda_B = |OF| (seed eq 24) [estimated: top mount 600 mm above the arm pivot, placed for 12.5 deg kingpin inclination]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.638601" min="0.2" max="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.lambda_c" valueReference="22" description="Knuckle lever lambda_C = |WC| from the ball joint to the wheel centre [estimated: Hurel et al. 2013 hardpoints W, C]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.151494" min="0.02" max="0.5"/>
+    <ScalarVariable name="suspension.fl.phi" valueReference="22" description="Front-left angle Phi of line OF to the y axis (seed eq 25) [estimated: 69.98 deg: top mount placed for 12.5 deg kingpin inclination]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.221325" min="0.6981317007977318" max="2.0943951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.knuckle_angle" valueReference="23" description="Angle kappa between the strut line WF and WC, fixed on the knuckle [estimated: Hurel et al. 2013 hardpoints: 66.76 deg]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.165212" min="0" max="2.6179938779914944"/>
+    <ScalarVariable name="suspension.fr.phi" valueReference="23" description="Front-right angle Phi of line OF to the y axis (seed eq 25) [estimated: 69.98 deg: top mount placed for 12.5 deg kingpin inclination]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.221325" min="0.6981317007977318" max="2.0943951023931953"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.strut_stiffness" valueReference="24" description="Strut spring stiffness along the strut k_s [estimated: 25.6 kN/m wheel rate over motion ratio 0.852 squared]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="35300" min="2000" max="300000"/>
+    <ScalarVariable name="suspension.fl.omega0" valueReference="24" description="Front-left static control-arm angle Omega0 (seed eq 25) [estimated: arm 5 deg below horizontal at the design load]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.087266" min="-0.6981317007977318" max="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.strut_damping" valueReference="25" description="Strut damping along the strut c_s [estimated: 1770 N s/m at the wheel over motion ratio 0.852 squared]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="2440" min="0" max="50000"/>
+    <ScalarVariable name="suspension.fr.omega0" valueReference="25" description="Front-right static control-arm angle Omega0 (seed eq 25) [estimated: arm 5 deg below horizontal at the design load]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.087266" min="-0.6981317007977318" max="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.anti_roll_bar" valueReference="26" description="Front anti-roll bar roll stiffness [estimated: 24.5 mm bar (published diameter, auto55.be), stiffness estimated]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="12000" min="0" max="500000"/>
+    <ScalarVariable name="suspension.fl.lambda_c" valueReference="26" description="Front-left knuckle lever lambda_C = |WC| from the ball joint to the wheel centre [estimated: wheel centre 90 mm above the ball joint, placed for an 8 mm scrub radius]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.104674" min="0.02" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.unsprung_mass" valueReference="27" description="Unsprung mass per front corner [estimated: 35-40 kg per front corner]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fr.lambda_c" valueReference="27" description="Front-right knuckle lever lambda_C = |WC| from the ball joint to the wheel centre [estimated: wheel centre 90 mm above the ball joint, placed for an 8 mm scrub radius]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.104674" min="0.02" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.knuckle_angle" valueReference="28" description="Front-left angle kappa between the strut line WF and WC, fixed on the knuckle [estimated: 43.20 deg: wheel centre placed for an 8 mm scrub radius]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.754059" min="0" max="2.6179938779914944"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.knuckle_angle" valueReference="29" description="Front-right angle kappa between the strut line WF and WC, fixed on the knuckle [estimated: 43.20 deg: wheel centre placed for an 8 mm scrub radius]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.754059" min="0" max="2.6179938779914944"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount_offset" valueReference="30" description="Front-left strut top mount F behind the lower ball joint W (side view): sets the caster [estimated: 2 deg caster at the design position, within 1.5-2.5 deg for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02205" min="-0.1" max="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount_offset" valueReference="31" description="Front-right strut top mount F behind the lower ball joint W (side view): sets the caster [estimated: 2 deg caster at the design position, within 1.5-2.5 deg for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02205" min="-0.1" max="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.hub_offset" valueReference="32" description="Front-left wheel centre ahead of the lower ball joint W (side view): with the caster, sets the caster trail [estimated: wheel centre 11 mm behind the ball joint: 18 mm caster trail, within 15-25 mm]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.011" min="-0.1" max="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.hub_offset" valueReference="33" description="Front-right wheel centre ahead of the lower ball joint W (side view): with the caster, sets the caster trail [estimated: wheel centre 11 mm behind the ball joint: 18 mm caster trail, within 15-25 mm]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.011" min="-0.1" max="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.strut_stiffness" valueReference="34" description="Front-left strut spring stiffness along the strut k_s [estimated: 25.6 kN/m wheel rate over motion ratio 0.934 squared]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="29340" min="2000" max="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.strut_stiffness" valueReference="35" description="Front-right strut spring stiffness along the strut k_s [estimated: 25.6 kN/m wheel rate over motion ratio 0.934 squared]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="29340" min="2000" max="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.strut_damping" valueReference="36" description="Front-left strut damping along the strut c_s [estimated: 1770 N s/m at the wheel over motion ratio 0.934 squared]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="2030" min="0" max="50000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.strut_damping" valueReference="37" description="Front-right strut damping along the strut c_s [estimated: 1770 N s/m at the wheel over motion ratio 0.934 squared]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="2030" min="0" max="50000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.unsprung_mass" valueReference="38" description="Front-left unsprung mass [estimated: 35-40 kg per front corner]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="37" min="5" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.wheel_roll_inertia" valueReference="28" description="Knuckle + wheel inertia about the longitudinal axis [estimated: 15 kg wheel and tyre about a diameter, plus knuckle]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fr.unsprung_mass" valueReference="39" description="Front-right unsprung mass [estimated: 35-40 kg per front corner]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="37" min="5" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.anti_roll_bar" valueReference="40" description="Front anti-roll bar roll stiffness [estimated: 24.5 mm bar (published diameter, auto55.be), stiffness estimated]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="12000" min="0" max="500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.wheel_roll_inertia" valueReference="41" description="Knuckle + wheel inertia about the longitudinal axis (each front corner) [estimated: 15 kg wheel and tyre about a diameter, plus knuckle]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.4" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.roll_steer" valueReference="29" description="Front roll steer C_dphi_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.roll_steer" valueReference="42" description="Front roll steer C_dphi_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.roll_rate_slip" valueReference="30" description="Front roll-rate slip C_beta_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.front.roll_rate_slip" valueReference="43" description="Front roll-rate slip C_beta_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0" min="-2" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.wheel_rate" valueReference="31" description="Rear vertical wheel rate per wheel [estimated: 1.5 Hz rear ride frequency]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rl.wheel_rate" valueReference="44" description="Rear-left vertical wheel rate [estimated: 1.5 Hz rear ride frequency]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="21000" min="1000" max="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.damping" valueReference="32" description="Rear damping per wheel, at the wheel [estimated: damping ratio 0.3 on the rear quarter]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rr.wheel_rate" valueReference="45" description="Rear-right vertical wheel rate [estimated: 1.5 Hz rear ride frequency]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="21000" min="1000" max="500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rl.damping" valueReference="46" description="Rear-left damping at the wheel [estimated: damping ratio 0.3 on the rear quarter]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1280" min="0" max="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.anti_roll_bar" valueReference="33" description="Rear anti-roll (twist-beam) roll stiffness [estimated: twist-beam roll stiffness folded into the rear wheel rate]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="0" min="0" max="500000"/>
+    <ScalarVariable name="suspension.rr.damping" valueReference="47" description="Rear-right damping at the wheel [estimated: damping ratio 0.3 on the rear quarter]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1280" min="0" max="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.unsprung_mass" valueReference="34" description="Unsprung mass per rear corner [estimated: 30-35 kg per rear corner]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rl.unsprung_mass" valueReference="48" description="Rear-left unsprung mass [estimated: 30-35 kg per rear corner]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="32" min="5" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.roll_steer" valueReference="35" description="Rear roll steer C_dphi_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rr.unsprung_mass" valueReference="49" description="Rear-right unsprung mass [estimated: 30-35 kg per rear corner]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="32" min="5" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.anti_roll_bar" valueReference="50" description="Rear anti-roll (twist-beam) roll stiffness [estimated: twist-beam roll stiffness folded into the rear wheel rate]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="0" min="0" max="500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.pivot_height" valueReference="51" description="Twist beam: height of the arms' body pivots above the ground [estimated: bushes just above the wheel centre, usual for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.3" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.pivot_lateral" valueReference="52" description="Twist beam: lateral distance of each pivot from the centreline [estimated: bushes inside the rear wheel arches]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.58" min="0.1" max="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.arm_length" valueReference="53" description="Twist beam: pivots to wheel centres, longitudinal [estimated: B-segment twist-beam arms 0.4-0.5 m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.45" min="0.1" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.beam_offset" valueReference="54" description="Twist beam: pivots to the beam's shear centre, longitudinal (0: trailing arms; arm_length: rigid axle) [estimated: cross beam near the pivots (open section), as on small FWD cars]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.12" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.shear_centre_height" valueReference="55" description="Twist beam: height of the beam's shear centre above the ground [estimated: open-section beam just below the pivot line]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.27" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.roll_steer" valueReference="56" description="Rear roll steer C_dphi_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.roll_rate_slip" valueReference="36" description="Rear roll-rate slip C_beta_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rear.roll_rate_slip" valueReference="57" description="Rear roll-rate slip C_beta_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0" min="-2" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.vertical_stiffness" valueReference="37" description="Tyre vertical stiffness k_t [estimated: 180-220 kN/m for 185/65 R15]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.fl.vertical_stiffness" valueReference="58" description="Front-left tyre vertical stiffness k_t [estimated: 180-220 kN/m for 185/65 R15]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="200000" min="20000" max="2000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.vertical_damping" valueReference="38" description="Tyre vertical damping c_t [estimated: small tyre damping, typical for passenger tyres]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="150" min="0" max="10000"/>
+    <ScalarVariable name="tyre.fr.vertical_stiffness" valueReference="59" description="Front-right tyre vertical stiffness k_t [estimated: 180-220 kN/m for 185/65 R15]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="200000" min="20000" max="2000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.wheel_radius" valueReference="39" description="Loaded wheel radius R_w [estimated: 185/65 R15 loaded (0.311 m unloaded)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.295" min="0.15" max="0.6"/>
+    <ScalarVariable name="tyre.rl.vertical_stiffness" valueReference="60" description="Rear-left tyre vertical stiffness k_t [estimated: 180-220 kN/m for 185/65 R15]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="200000" min="20000" max="2000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.front.cornering_stiffness" valueReference="40" description="Front cornering stiffness per tyre at the static load [estimated: half the 90 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rr.vertical_stiffness" valueReference="61" description="Rear-right tyre vertical stiffness k_t [estimated: 180-220 kN/m for 185/65 R15]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="200000" min="20000" max="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.fl.cornering_stiffness" valueReference="62" description="Front-left cornering stiffness at the static load [estimated: half the 90 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" displayUnit="N/deg" start="45000" min="1000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rear.cornering_stiffness" valueReference="41" description="Rear cornering stiffness per tyre at the static load [estimated: half the 95 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.fr.cornering_stiffness" valueReference="63" description="Front-right cornering stiffness at the static load [estimated: half the 90 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" displayUnit="N/deg" start="45000" min="1000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.rl.cornering_stiffness" valueReference="64" description="Rear-left cornering stiffness at the static load [estimated: half the 95 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" displayUnit="N/deg" start="47500" min="1000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.front.camber_stiffness" valueReference="42" description="Front camber stiffness per tyre [estimated: about a fifteenth of the cornering stiffness]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rr.cornering_stiffness" valueReference="65" description="Rear-right cornering stiffness at the static load [estimated: half the 95 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" displayUnit="N/deg" start="47500" min="1000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.vertical_damping" valueReference="66" description="Tyre vertical damping c_t (every tyre) [estimated: small tyre damping, typical for passenger tyres]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="150" min="0" max="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.wheel_radius" valueReference="67" description="Loaded wheel radius R_w (every wheel) [estimated: 185/65 R15 loaded (0.311 m unloaded)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.295" min="0.15" max="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.front.camber_stiffness" valueReference="68" description="Front camber stiffness per tyre [estimated: about a fifteenth of the cornering stiffness]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" displayUnit="N/deg" start="3000" min="0" max="100000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rear.camber_stiffness" valueReference="43" description="Rear camber stiffness per tyre [estimated: about a fifteenth of the cornering stiffness]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rear.camber_stiffness" valueReference="69" description="Rear camber stiffness per tyre [estimated: about a fifteenth of the cornering stiffness]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" displayUnit="N/deg" start="3000" min="0" max="100000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.front.overturning_coefficient" valueReference="44" description="Front overturning moment per lateral force C_Tf (seed eq 49)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.front.overturning_coefficient" valueReference="70" description="Front overturning moment per lateral force C_Tf (seed eq 49)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0" min="-0.5" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rear.overturning_coefficient" valueReference="45" description="Rear overturning moment per lateral force C_Tr (seed eq 49)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rear.overturning_coefficient" valueReference="71" description="Rear overturning moment per lateral force C_Tr (seed eq 49)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0" min="-0.5" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.load_sensitivity" valueReference="46" description="Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0)) [estimated: degressive cornering stiffness of passenger tyres]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.load_sensitivity" valueReference="72" description="Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0)) [estimated: degressive cornering stiffness of passenger tyres]" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.3" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.friction" valueReference="47" description="Tyre-road friction coefficient (Magic Formula peak) [estimated: dry asphalt]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.friction" valueReference="73" description="Tyre-road friction coefficient: the lateral force's limit mu Fz (the Magic Formula's peak) [estimated: dry asphalt]" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" min="0.05" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.mf_shape" valueReference="48" description="Magic Formula shape factor C [estimated: the usual lateral-force shape factor, Bakker &amp; Pacejka 1989]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.mf_shape" valueReference="74" description="Magic Formula shape factor C [estimated: the usual lateral-force shape factor, Bakker &amp; Pacejka 1989]" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.3" min="1" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.mf_curvature" valueReference="49" description="Magic Formula curvature factor E [estimated: moderate fall-off beyond the peak]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.mf_curvature" valueReference="75" description="Magic Formula curvature factor E [estimated: moderate fall-off beyond the peak]" causality="parameter" variability="fixed" initial="exact">
       <Real start="-0.5" min="-10" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.pneumatic_trail" valueReference="50" description="Pneumatic trail [estimated: 20-40 mm at small slip]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.pneumatic_trail" valueReference="76" description="Pneumatic trail t_p: the aligning moment -t_p Fy, in the kingpin moments and the yaw balance [estimated: 20-40 mm at small slip]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.03" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.ratio" valueReference="51" description="Overall steering ratio [estimated: 16-18:1 for rack-and-pinion steering of the class]" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="tyre.rolling_resistance" valueReference="77" description="Rolling-resistance coefficient f_r (-f_r Fz at each wheel; the front wheels drive against the sum) [estimated: passenger tyres on asphalt, 0.010-0.015]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.012" min="0" max="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.ratio" valueReference="78" description="Overall steering ratio [estimated: 16-18:1 for rack-and-pinion steering of the class]" causality="parameter" variability="tunable" initial="exact">
       <Real start="17" min="5" max="40"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.ackermann" valueReference="52" description="Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l) [estimated: partial Ackermann, common on passenger cars]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.ackermann" valueReference="79" description="Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l) [estimated: partial Ackermann, common on passenger cars]" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.6" min="-1" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.kingpin_inclination" valueReference="53" description="Kingpin inclination (seed theta) [estimated: 12.5 deg, within 12-13 deg for the class]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.218166" min="-0.08726646259971647" max="0.4363323129985824"/>
-    </ScalarVariable>
-    <ScalarVariable name="steering.caster" valueReference="54" description="Caster angle (seed beta) [estimated: 2 deg, within 1.5-2.5 deg for the class]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.034907" min="-0.08726646259971647" max="0.2617993877991494"/>
-    </ScalarVariable>
-    <ScalarVariable name="steering.caster_trail" valueReference="55" description="Caster trail at the ground s_a [estimated: 15-25 mm]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.018" min="-0.1" max="0.15"/>
-    </ScalarVariable>
-    <ScalarVariable name="steering.scrub_radius" valueReference="56" description="Scrub radius s_b (positive: axis meets the ground inboard) [estimated: small positive scrub (&lt;= 10 mm)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.008" min="-0.1" max="0.1"/>
-    </ScalarVariable>
-    <ScalarVariable name="steering.inertia" valueReference="57" description="Inertia at the steering wheel (torque control) [estimated: wheel + column 0.04 kg m² plus reflected rack and road wheels]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.inertia" valueReference="80" description="Inertia at the steering wheel (torque control) [estimated: wheel + column 0.04 kg m² plus reflected rack and road wheels]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.05" min="0.001" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.damping" valueReference="58" description="Damping at the steering wheel (torque control) [estimated: column damping]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.damping" valueReference="81" description="Damping at the steering wheel (torque control) [estimated: column damping]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0.2" min="0" max="20"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.friction" valueReference="59" description="Coulomb friction at the steering wheel, smoothed (torque control) [estimated: rack friction ~150 N at a 7 mm pinion radius]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.friction" valueReference="82" description="Coulomb friction at the steering wheel, smoothed (torque control) [estimated: rack friction ~150 N at a 7 mm pinion radius]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="1.2" min="0" max="20"/>
     </ScalarVariable>
-    <ScalarVariable name="seat.mass" valueReference="60" description="Seat + driver mass on the seat spring (part of the sprung mass) [estimated: driver's trunk and cushion carried by the seat spring]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seat.mass" valueReference="83" description="Seat + driver mass on the seat spring (part of the sprung mass) [estimated: driver's trunk and cushion carried by the seat spring]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="60" min="1" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="seat.stiffness" valueReference="61" description="Seat stiffness [estimated: 4 Hz seat mode with 60 kg]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seat.stiffness" valueReference="84" description="Seat stiffness [estimated: 4 Hz seat mode with 60 kg]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="38000" min="1000" max="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="seat.damping" valueReference="62" description="Seat damping [estimated: damping ratio 0.3 of the seat mode]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seat.damping" valueReference="85" description="Seat damping [estimated: damping ratio 0.3 of the seat mode]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="900" min="0" max="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="seat.x" valueReference="63" description="Seat position ahead of the sprung CG [estimated: front seat just ahead of the CG of a B-segment saloon]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seat.x" valueReference="86" description="Seat position ahead of the sprung CG [estimated: front seat just ahead of the CG of a B-segment saloon]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1" min="-3" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="seat.y" valueReference="64" description="Seat position left of the sprung CG [estimated: left-hand-drive driver seat]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seat.y" valueReference="87" description="Seat position left of the sprung CG [estimated: left-hand-drive driver seat]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.35" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.steering_amplitude" valueReference="65" description="Steering-wheel amplitude of iso7401_step/sine and iso4138_constant_steer; 0 = from manoeuvre.target_lateral_acceleration (or the radius)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.steering_amplitude" valueReference="88" description="Steering-wheel amplitude of iso7401_step/sine and iso4138_constant_steer; 0 = from manoeuvre.target_lateral_acceleration (or the radius)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0" min="-12.566370614359172" max="12.566370614359172"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.target_lateral_acceleration" valueReference="66" description="ISO 7401 reference steady-state lateral acceleration for the automatic amplitude" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.target_lateral_acceleration" valueReference="89" description="ISO 7401 reference steady-state lateral acceleration for the automatic amplitude" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="4" min="0.1" max="12"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.start_time" valueReference="67" description="ISO 7401: time the steering input starts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.start_time" valueReference="90" description="ISO 7401: time the steering input starts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1" min="0" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.steering_rate" valueReference="68" description="ISO 7401 step: steering-wheel ramp rate (200-500 deg/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.steering_rate" valueReference="91" description="ISO 7401 step: steering-wheel ramp rate (200-500 deg/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="6.981317007977318" min="0.017453292519943295" max="87.26646259971648"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.sine_frequency" valueReference="69" description="ISO 7401 sine: frequency of the single period" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.sine_frequency" valueReference="92" description="ISO 7401 sine: frequency of the single period" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="0.5" min="0.05" max="5"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.radius" valueReference="70" description="ISO 4138 constant radius (and the automatic constant-steer angle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.radius" valueReference="93" description="ISO 4138 constant radius (and the automatic constant-steer angle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="100" min="10" max="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.initial_speed" valueReference="71" description="ISO 4138: speed at the start of the slow speed ramp" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.initial_speed" valueReference="94" description="ISO 4138: speed at the start of the slow speed ramp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" start="5" min="1" max="70"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.speed_ramp" valueReference="72" description="ISO 4138: speed ramp (quasi-steady: keeps a_y increments small)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.speed_ramp" valueReference="95" description="ISO 4138: speed ramp (quasi-steady: keeps a_y increments small)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="0.25" min="0" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.lane_offset" valueReference="73" description="ISO 3888-1: lateral offset of lane 3 (centreline to centreline)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.lane_offset" valueReference="96" description="ISO 3888-1: lateral offset of lane 3 (centreline to centreline)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="3.5" min="0.5" max="6"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.approach" valueReference="74" description="ISO 3888-1: distance from the start to the first gate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.approach" valueReference="97" description="ISO 3888-1: distance from the start to the first gate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="20" min="0" max="500"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.driver_preview" valueReference="75" description="Preview driver: look-ahead time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.driver_preview" valueReference="98" description="Preview driver: look-ahead time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.45" min="0.1" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.driver_gain" valueReference="76" description="Preview driver: gain on the curvature to the preview point" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.driver_gain" valueReference="99" description="Preview driver: gain on the curvature to the preview point" causality="parameter" variability="fixed" initial="exact">
       <Real start="1" min="0" max="5"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.release_angle" valueReference="77" description="Steering release: steering-wheel angle held before the release" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.release_angle" valueReference="100" description="Steering release: steering-wheel angle held before the release" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="4.71238898038469" min="-12.566370614359172" max="12.566370614359172"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.release_time" valueReference="78" description="Steering release: time the wheel is let go" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.release_time" valueReference="101" description="Steering release: time the wheel is let go" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3" min="1" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="manoeuvre.release_speed" valueReference="79" description="Steering release: constant low speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="manoeuvre.release_speed" valueReference="102" description="Steering release: constant low speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" start="2.7777777777777777" min="0.5" max="30"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.width" valueReference="80" description="Overall width b (sets the ISO 3888-1 gates) [published: 4288 x 1740 x 1534 mm (Wikipedia, Renault Logan; Za Rulem 2011/04)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.width" valueReference="103" description="Overall width b (sets the ISO 3888-1 gates) [published: 4288 x 1740 x 1534 mm (Wikipedia, Renault Logan; Za Rulem 2011/04)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.74" min="1" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.length" valueReference="81" description="Overall length (footprint for cone hits) [published: 4288 x 1740 x 1534 mm (Wikipedia, Renault Logan; Za Rulem 2011/04)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.length" valueReference="104" description="Overall length (footprint for cone hits) [published: 4288 x 1740 x 1534 mm (Wikipedia, Renault Logan; Za Rulem 2011/04)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="4.288" min="2" max="8"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="82" description="solver.method = rk4: the fixed internal step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="105" description="solver.method = rk4: the fixed internal step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001" min="0.00001" max="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="body.heave" valueReference="83" description="Body heave at the sprung CG from static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.heave" valueReference="106" description="Body heave at the sprung CG from static" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch" valueReference="84" description="Body pitch (nose down positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="107" description="Body pitch (nose down positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="body.heave_acceleration" valueReference="85" description="Vertical acceleration of the sprung CG" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.heave_acceleration" valueReference="108" description="Vertical acceleration of the sprung CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.pitch_acceleration" valueReference="86" description="Pitch acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch_acceleration" valueReference="109" description="Pitch acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.roll_acceleration" valueReference="87" description="Roll acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll_acceleration" valueReference="110" description="Roll acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="seat.acceleration" valueReference="88" description="Vertical acceleration of the seat (driver)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="seat.acceleration" valueReference="111" description="Vertical acceleration of the seat (driver)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ride.sprung_accel_rms" valueReference="89" description="Running RMS of the sprung-mass vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ride.sprung_accel_rms" valueReference="112" description="Running RMS of the sprung-mass vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ride.seat_accel_rms" valueReference="90" description="Running RMS of the seat vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ride.seat_accel_rms" valueReference="113" description="Running RMS of the seat vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fl.vertical_force" valueReference="91" description="Front-left wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fl.vertical_force" valueReference="114" description="Front-left wheel load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fr.vertical_force" valueReference="92" description="Front-right wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.vertical_force" valueReference="115" description="Front-right wheel load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rl.vertical_force" valueReference="93" description="Rear-left wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rl.vertical_force" valueReference="116" description="Rear-left wheel load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rr.vertical_force" valueReference="94" description="Rear-right wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rr.vertical_force" valueReference="117" description="Rear-right wheel load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fl.deflection" valueReference="95" description="Front-left tyre deflection" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fl.deflection" valueReference="118" description="Front-left tyre deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fr.deflection" valueReference="96" description="Front-right tyre deflection" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.deflection" valueReference="119" description="Front-right tyre deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rl.deflection" valueReference="97" description="Rear-left tyre deflection" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rl.deflection" valueReference="120" description="Rear-left tyre deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rr.deflection" valueReference="98" description="Rear-right tyre deflection" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rr.deflection" valueReference="121" description="Rear-right tyre deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fl.slip_angle" valueReference="99" description="Front-left slip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fl.slip_angle" valueReference="122" description="Front-left slip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fr.slip_angle" valueReference="100" description="Front-right slip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.slip_angle" valueReference="123" description="Front-right slip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rl.slip_angle" valueReference="101" description="Rear-left slip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rl.slip_angle" valueReference="124" description="Rear-left slip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rr.slip_angle" valueReference="102" description="Rear-right slip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rr.slip_angle" valueReference="125" description="Rear-right slip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fl.lateral_force" valueReference="103" description="Front-left lateral force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fl.lateral_force" valueReference="126" description="Front-left lateral force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fr.lateral_force" valueReference="104" description="Front-right lateral force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.lateral_force" valueReference="127" description="Front-right lateral force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rl.lateral_force" valueReference="105" description="Rear-left lateral force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rl.lateral_force" valueReference="128" description="Rear-left lateral force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.rr.lateral_force" valueReference="106" description="Rear-right lateral force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rr.lateral_force" valueReference="129" description="Rear-right lateral force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.arm_angle" valueReference="107" description="Front-left control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.arm_angle" valueReference="130" description="Front-left control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.arm_angle" valueReference="108" description="Front-right control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.arm_angle" valueReference="131" description="Front-right control-arm rotation Omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.strut_deflection" valueReference="109" description="Front-left strut compression from static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.strut_deflection" valueReference="132" description="Front-left strut compression from static" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.strut_deflection" valueReference="110" description="Front-right strut compression from static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.strut_deflection" valueReference="133" description="Front-right strut compression from static" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.strut_rate" valueReference="111" description="Front-left strut compression rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.strut_rate" valueReference="134" description="Front-left strut compression rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.strut_rate" valueReference="112" description="Front-right strut compression rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.strut_rate" valueReference="135" description="Front-right strut compression rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.wheel_travel" valueReference="113" description="Front-left wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.wheel_travel" valueReference="136" description="Front-left wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.wheel_travel" valueReference="114" description="Front-right wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.wheel_travel" valueReference="137" description="Front-right wheel-centre travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.camber_change" valueReference="115" description="Front-left camber change from wheel travel (top outboard positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.camber_change" valueReference="138" description="Front-left camber change from wheel travel (top outboard positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.camber_change" valueReference="116" description="Front-right camber change from wheel travel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.camber_change" valueReference="139" description="Front-right camber change from wheel travel" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.track_change" valueReference="117" description="Front-left contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.track_change" valueReference="140" description="Front-left contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.track_change" valueReference="118" description="Front-right contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.track_change" valueReference="141" description="Front-right contact-point lateral movement (outboard positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.motion_ratio" valueReference="119" description="Front-left motion ratio (strut compression per wheel travel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fl.motion_ratio" valueReference="142" description="Front-left motion ratio (strut compression per wheel travel)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.motion_ratio" valueReference="120" description="Front-right motion ratio" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.fr.motion_ratio" valueReference="143" description="Front-right motion ratio" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rl.travel" valueReference="121" description="Rear-left wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.rl.travel" valueReference="144" description="Rear-left wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rr.travel" valueReference="122" description="Rear-right wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="suspension.rr.travel" valueReference="145" description="Rear-right wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.road_wheel_angle_fl" valueReference="123" description="Front-left road-wheel angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.road_wheel_angle_fl" valueReference="146" description="Front-left road-wheel angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.road_wheel_angle_fr" valueReference="124" description="Front-right road-wheel angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.road_wheel_angle_fr" valueReference="147" description="Front-right road-wheel angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.wheel_angle_applied" valueReference="125" description="Steering-wheel angle acting (imposed, or integrated in torque control)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.wheel_angle_applied" valueReference="148" description="Steering-wheel angle acting (imposed, or integrated in torque control)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.wheel_rate" valueReference="126" description="Steering-wheel angular rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.wheel_rate" valueReference="149" description="Steering-wheel angular rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.kingpin_moment_fl" valueReference="127" description="Front-left kingpin moment (weight-returning + lateral force x trails; positive steers left)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.kingpin_moment_fl" valueReference="150" description="Front-left moment about the steering axis of the tyre forces and aligning moment (positive steers left)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.kingpin_moment_fr" valueReference="128" description="Front-right kingpin moment" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.kingpin_moment_fr" valueReference="151" description="Front-right kingpin moment" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.wheel_torque" valueReference="129" description="Steering-wheel torque needed to hold the wheels" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.wheel_torque" valueReference="152" description="Steering-wheel torque needed to hold the wheels" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.camber_from_steer_fl" valueReference="130" description="Front-left camber change from steering about the kingpin axis" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.camber_from_steer_fl" valueReference="153" description="Front-left camber change from steering about the kingpin axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.camber_from_steer_fr" valueReference="131" description="Front-right camber change from steering" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.camber_from_steer_fr" valueReference="154" description="Front-right camber change from steering" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.lift" valueReference="132" description="Front-axle lift from steering geometry (mean of the contact drops)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.lift" valueReference="155" description="Front-axle lift from steering geometry (mean of the contact drops)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.yaw_rate" valueReference="133" description="Yaw rate r" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.yaw_rate" valueReference="156" description="Yaw rate r" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.lateral_acceleration" valueReference="134" description="Lateral acceleration of the CG a_y = dv/dt + u r" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.lateral_acceleration" valueReference="157" description="Lateral acceleration of the CG a_y = dv/dt + u r" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.lateral_velocity" valueReference="135" description="Lateral velocity of the CG v" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.lateral_velocity" valueReference="158" description="Lateral velocity of the CG v" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.sideslip" valueReference="136" description="Sideslip angle at the CG beta = atan(v/u)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.sideslip" valueReference="159" description="Sideslip angle at the CG beta = atan(v/u)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.roll_angle" valueReference="137" description="Body roll angle (positive: right side down, as in a left turn)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.roll_angle" valueReference="160" description="Body roll angle (positive: right side down, as in a left turn)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.roll_rate" valueReference="138" description="Body roll rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.roll_rate" valueReference="161" description="Body roll rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.overturning_moment_front" valueReference="139" description="Front tyres' overturning moment C_Tf F_yf (seed eq 49)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.overturning_moment_front" valueReference="162" description="Front tyres' overturning moment C_Tf F_yf (seed eq 49)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.overturning_moment_rear" valueReference="140" description="Rear tyres' overturning moment C_Tr F_yr (seed eq 49)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.overturning_moment_rear" valueReference="163" description="Rear tyres' overturning moment C_Tr F_yr (seed eq 49)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.load_transfer_ratio" valueReference="141" description="Lateral load transfer ratio (right - left)/total wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="handling.load_transfer_ratio" valueReference="164" description="Lateral load transfer ratio (right - left)/total wheel load" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="path.x" valueReference="142" description="CG position x in the ground frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.x" valueReference="165" description="CG position x in the ground frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="path.y" valueReference="143" description="CG position y in the ground frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.y" valueReference="166" description="CG position y in the ground frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="path.yaw" valueReference="144" description="Heading angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.yaw" valueReference="167" description="Heading angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="road.height_fl" valueReference="145" description="Road height under the front-left wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height_fl" valueReference="168" description="Road height under the front-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="road.height_fr" valueReference="146" description="Road height under the front-right wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height_fr" valueReference="169" description="Road height under the front-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="road.height_rl" valueReference="147" description="Road height under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height_rl" valueReference="170" description="Road height under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="road.height_rr" valueReference="148" description="Road height under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height_rr" valueReference="171" description="Road height under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="dlc.cones_hit" valueReference="149" description="ISO 3888-1: cones touched by the vehicle footprint so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dlc.cones_hit" valueReference="172" description="ISO 3888-1: cones touched by the vehicle footprint so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="dlc.peak_lateral_acceleration" valueReference="150" description="Largest |a_y| so far (sampled each internal step)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dlc.peak_lateral_acceleration" valueReference="173" description="Largest |a_y| so far (sampled each internal step)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="dlc.peak_load_transfer" valueReference="151" description="Largest |load transfer ratio| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dlc.peak_load_transfer" valueReference="174" description="Largest |load transfer ratio| so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="release.residual_angle" valueReference="152" description="Steering release: steering-wheel angle now (after the release)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="release.residual_angle" valueReference="175" description="Steering release: steering-wheel angle now (after the release)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="release.return_time" valueReference="153" description="Steering release: time from the release to 10 % of the released angle (-1 until then)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="release.return_time" valueReference="176" description="Steering release: time from the release to 10 % of the released angle (-1 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.sprung_mass" valueReference="154" description="Sprung mass m - 2 m_uf - 2 m_ur (seat included)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="vehicle.sprung_mass" valueReference="177" description="Sprung mass m - 2 m_uf - 2 m_ur (seat included)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.wheel_rate" valueReference="155" description="Linearised front wheel rate at the contact point" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="suspension.front.wheel_rate" valueReference="178" description="Linearised front wheel rate at the contact point" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.roll_stiffness" valueReference="156" description="Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="handling.roll_stiffness" valueReference="179" description="Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <ScalarVariable name="handling.understeer_gradient" valueReference="157" description="Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="handling.understeer_gradient" valueReference="180" description="Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_step" valueReference="158" description="solver.method = dopri5: the largest internal step (the tolerance is fmi2SetupExperiment's, else the DefaultExperiment's)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.max_step" valueReference="181" description="solver.method = dopri5: the largest internal step (the tolerance is fmi2SetupExperiment's, else the DefaultExperiment's)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.02" min="0.0001" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="path.distance" valueReference="159" description="Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="path.distance" valueReference="182" description="Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fl.kingpin_inclination" valueReference="183" description="Front-left kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fr.kingpin_inclination" valueReference="184" description="Front-right kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fl.scrub_radius" valueReference="185" description="Front-left scrub radius: the contact point outboard of where the axis meets the ground" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fr.scrub_radius" valueReference="186" description="Front-right scrub radius: the contact point outboard of where the axis meets the ground" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fl.caster" valueReference="187" description="Front-left caster: side-view angle of the axis to the vertical, top rearward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fr.caster" valueReference="188" description="Front-right caster: side-view angle of the axis to the vertical, top rearward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fl.caster_trail" valueReference="189" description="Front-left caster trail: how far ahead of the contact point the axis meets the ground" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fr.caster_trail" valueReference="190" description="Front-right caster trail: how far ahead of the contact point the axis meets the ground" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.roll_centre_height" valueReference="191" description="Front kinematic roll centre above the ground line through the front contact points (from the knuckles' instant centres)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.roll_centre_height" valueReference="192" description="Rear kinematic roll centre above the ground line through the rear contact points (from the twist beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rl.camber_change" valueReference="193" description="Rear-left camber change against the body from the twist beam in roll (top outboard positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rr.camber_change" valueReference="194" description="Rear-right camber change against the body from the twist beam in roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pull.holding_torque" valueReference="195" description="Straight pull: steering-wheel torque that holds the wheel straight (the value at hands-off once released)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pull.lateral_drift" valueReference="196" description="Straight pull: lateral deviation since hands-off (left positive), held once 100 m are covered" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pull.yaw_drift" valueReference="197" description="Straight pull: heading change since hands-off (left positive), held once 100 m are covered" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.roll_arm" valueReference="198" description="Sprung CG height above the roll axis through the static roll centres, h" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
@@ -623,7 +741,7 @@
       <Integer start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="tyre.model" valueReference="5" description="Lateral tyre force law" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="TyreModel" start="1"/>
+      <Enumeration declaredType="TyreModel" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="6" description="Internal integration method" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" start="1"/>
@@ -634,29 +752,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
@@ -705,32 +800,47 @@
       <Unknown index="152" dependencies=""/>
       <Unknown index="153" dependencies=""/>
       <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
       <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
@@ -783,7 +893,46 @@
       <Unknown index="156"/>
       <Unknown index="157"/>
       <Unknown index="158"/>
+      <Unknown index="159"/>
       <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -9,7 +9,7 @@ mod common;
 
 use kingpin::model::linear_handling::G;
 use kingpin::model::quarter_car::{QuarterCar, rk4};
-use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, derivative};
+use kingpin::model::vehicle::{Aux, Inputs, SteerInput, derivative};
 use metrics::analysis::crossing_frequency;
 use nalgebra::SVector;
 
@@ -107,55 +107,6 @@ fn the_static_state_is_an_equilibrium() {
     assert!((total - p.mass * G).abs() < 1e-6);
 }
 
-fn settle(
-    p: &vehicle::VehicleParams,
-    u: f64,
-    steer: f64,
-    seconds: f64,
-) -> (SVector<f64, STATES>, Aux) {
-    let s = p.statics().unwrap();
-    vehicle::settle(p, &s, &inputs(u, steer), seconds)
-}
-
-#[test]
-fn linear_range_yaw_gain_and_roll_gradient_match_the_closed_forms() {
-    let mut p = kingpin::fmu::default_vehicle();
-    // The closed forms have no camber thrust, roll steer, or steer-dependent geometry.
-    p.tyre_front.camber_stiffness = 0.0;
-    p.tyre_rear.camber_stiffness = 0.0;
-    p.kingpin.caster_trail = 0.0;
-    p.kingpin.scrub_radius = 0.0;
-    p.kingpin.inclination = 0.0;
-    p.kingpin.caster = 0.0;
-    p.steering.ackermann = 0.0;
-    let l = p.wheelbase;
-    let (a, b) = (p.cg_to_front, l - p.cg_to_front);
-    let (cf, cr) = (
-        2.0 * p.tyre_front.cornering_stiffness,
-        2.0 * p.tyre_rear.cornering_stiffness,
-    );
-    let k = p.mass * b / (l * cf) - p.mass * a / (l * cr);
-    let s = p.statics().unwrap();
-    let msh = s.sprung_mass * p.roll_arm;
-    let roll_oracle = msh / (p.roll_stiffness_with_tyres() - msh * G);
-    for u in [20.0, 25.0, 30.0] {
-        let delta = 1.5 / (u * u / (l + k * u * u)); // a_y ≈ 1.5 m/s²
-        let (x, aux) = settle(&p, u, delta * p.steering.ratio, 12.0);
-        let gain = x[vehicle::R] / delta;
-        let oracle = u / (l + k * u * u);
-        assert!(
-            (gain / oracle - 1.0).abs() < 0.02,
-            "u = {u}: yaw gain {gain} vs {oracle}"
-        );
-        let gradient = x[2] / aux.lateral_acceleration;
-        assert!(
-            (gradient / roll_oracle - 1.0).abs() < 0.03,
-            "u = {u}: roll gradient {gradient} vs {roll_oracle}"
-        );
-        assert!(aux.lateral_acceleration > 1.2 && aux.lateral_acceleration < 2.0);
-    }
-}
-
 #[test]
 fn fmu_step_steer_settles_on_the_oracle_gain() {
     let fmu = common::load();
@@ -198,6 +149,9 @@ fn steering_at_walking_pace_lifts_the_body_and_the_kingpins_return_the_wheel() {
                 ("vehicle.speed", 1.0),
                 ("manoeuvre.steering_amplitude", amplitude),
                 ("manoeuvre.start_time", 0.0),
+                // Exact Ackermann: with less, the front tyres fight each other at this radius,
+                // and their lateral forces jack the body through the roll centre.
+                ("steering.ackermann", 1.0),
             ],
             4,
         );
@@ -236,7 +190,7 @@ fn steering_at_walking_pace_lifts_the_body_and_the_kingpins_return_the_wheel() {
 }
 
 #[test]
-fn released_steering_wheel_returns_and_returns_less_without_axis_offsets() {
+fn released_steering_wheel_returns_more_with_more_caster_and_not_on_a_vertical_axis() {
     let fmu = common::load();
     let residual = |extra: &[(&str, f64)]| {
         let mut starts = vec![("vehicle.speed", 4.0), ("steering.wheel_angle", 2.0)];
@@ -259,20 +213,28 @@ fn released_steering_wheel_returns_and_returns_less_without_axis_offsets() {
             .expect("angle")
     };
     let with_geometry = residual(&[]);
-    let without = residual(&[
-        ("steering.kingpin_inclination", 0.0),
-        ("steering.caster", 0.0),
-        ("steering.caster_trail", 0.0),
-        ("steering.scrub_radius", 0.0),
-        ("tyre.pneumatic_trail", 0.0),
-    ]);
+    let vertical = common::vertical_steering_axis();
+    let extra: Vec<(&str, f64)> = vertical.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let without = residual(&extra);
+    // More top-mount offset: more caster and more trail, and a better return.
+    let caster = |offset: f64| {
+        residual(&[
+            ("suspension.fl.top_mount_offset", offset),
+            ("suspension.fr.top_mount_offset", offset),
+        ])
+    };
+    let (less, more) = (caster(0.01), caster(0.04));
+    assert!(
+        more < with_geometry && with_geometry < less,
+        "residual angle {less} (10 mm), {with_geometry} (default), {more} (40 mm) rad"
+    );
     assert!(
         with_geometry < 2.0 * 0.5,
         "the released wheel returns towards centre: {with_geometry} rad"
     );
     assert!(
         without > 2.0 * 0.9,
-        "without axis offsets or trails nothing returns it: {without} rad"
+        "on a vertical axis through the contact point nothing returns it: {without} rad"
     );
 }
 
@@ -283,7 +245,7 @@ fn the_car_starts_in_equilibrium_on_its_road() {
     let fmu = common::load();
     for class in 1..=8 {
         for seed in 1..=10 {
-            let mut inst = fmu.instantiate("road", false).expect("instantiate");
+            let mut inst = fmu.instantiate("road", true).expect("instantiate");
             inst.setup_experiment(None, 0.0, None).expect("setup");
             inst.set_real_by_name("vehicle.speed", 20.0).expect("speed");
             let ids = ["manoeuvre", "road.class", "road.seed", "tyre.model"]
@@ -295,12 +257,11 @@ fn the_car_starts_in_equilibrium_on_its_road() {
                 .unwrap_or_else(|e| panic!("class {class}, seed {seed}: {e}"));
             // The springs carry the weight (the tyre dampers already feel the road's slope at
             // 20 m/s, so the loads themselves differ a little); on a warped road a wheel may hang.
-            let k = inst.get_real_by_name("tyre.vertical_stiffness").expect("k");
             let springs: f64 = ["fl", "fr", "rl", "rr"]
                 .map(|c| {
-                    let d = inst
-                        .get_real_by_name(&format!("tyre.{c}.deflection"))
-                        .expect(c);
+                    let mut get = |n: String| inst.get_real_by_name(&n).expect(c);
+                    let k = get(format!("tyre.{c}.vertical_stiffness"));
+                    let d = get(format!("tyre.{c}.deflection"));
                     kingpin::model::tyre::vertical_load(k, 0.0, d, 0.0)
                 })
                 .iter()
@@ -310,17 +271,26 @@ fn the_car_starts_in_equilibrium_on_its_road() {
                 (springs - weight).abs() < 1e-6 * weight,
                 "class {class}, seed {seed}: the tyre springs carry {springs} N of {weight} N"
             );
-            // And it drives off: the first 0.1 s complete on classes A–F; on G and H at 20 m/s a
-            // wheel soon hits the road far beyond its travel, a physical divergence after the start.
-            for k in 0..10 {
+            // And it drives off: the first 0.1 s complete on classes A–F. G and H at 20 m/s run
+            // for 10 s or until a wheel meets the road beyond its tyre or its travel: a physical
+            // divergence, after the start.
+            let steps = if class >= 7 { 1000 } else { 10 };
+            for k in 0..steps {
                 match inst.do_step(k as f64 * 0.01, 0.01).expect("step") {
                     fmi::import::StepOutcome::Completed => {}
                     fmi::import::StepOutcome::Discarded {
                         last_successful_time,
                     } => {
+                        let log: Vec<String> =
+                            inst.take_log().into_iter().map(|m| m.message).collect();
                         assert!(
-                            class >= 7 && last_successful_time > 0.0,
-                            "class {class}, seed {seed}: diverged at {last_successful_time} s"
+                            class >= 7
+                                && last_successful_time > 0.0
+                                && log
+                                    .iter()
+                                    .any(|m| m.contains("the rim would be on the road")
+                                        || m.contains("beyond its bump or rebound stop")),
+                            "class {class}, seed {seed}: diverged at {last_successful_time} s: {log:?}"
                         );
                         break;
                     }

@@ -113,9 +113,11 @@ fn diverging_model_returns_discard_with_the_reason_and_last_good_time() {
         &fmu,
         "spin",
         &[
-            ("tyre.front.cornering_stiffness", 1.0e6),
-            ("tyre.rear.cornering_stiffness", 2000.0),
-            ("vehicle.speed", 40.0),
+            // A tall car on grippy tyres, steered hard at speed: it rolls over.
+            ("vehicle.cg_height", 1.1),
+            ("tyre.friction", 1.6),
+            ("manoeuvre.steering_amplitude", 4.0),
+            ("vehicle.speed", 30.0),
         ],
         4,
     );

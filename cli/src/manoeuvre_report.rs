@@ -119,6 +119,11 @@ pub fn metrics(manoeuvre: Option<&str>, table: &Table) -> Result<Value> {
             )
             .map_err(|e| anyhow!("returnability: {e}"))?,
         )?,
+        "straight_pull" => json!({
+            "holding_torque": last(table, "pull.holding_torque")?,
+            "lateral_drift_100m": last(table, "pull.lateral_drift")?,
+            "yaw_drift_100m": last(table, "pull.yaw_drift")?,
+        }),
         _ => json!({}),
     };
     Ok(json!({

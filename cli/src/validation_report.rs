@@ -6,7 +6,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use kingpin::model::kingpin::KingpinAxis;
+use kingpin::model::hardpoints::{Hardpoints, front_roll_centre};
+use kingpin::model::kingpin::AxisAngles;
 use kingpin::model::linear_handling::{G, system};
 use kingpin::model::logan;
 use kingpin::model::macpherson::{MacphersonGeometry, from_hardpoints_by_vectors};
@@ -17,7 +18,7 @@ use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehiclePara
 use metrics::analysis::{band_psd, crossing_frequency};
 use nalgebra::SVector;
 
-use crate::plot::{Axes, Series, Style, line_chart};
+use crate::plot::{Axes, Series, Style, line_chart, panels};
 
 /// One comparison: what it checks, its figures, and whether each meets its target.
 struct Section {
@@ -213,28 +214,37 @@ fn frequencies() -> Section {
     }
 }
 
+/// The closed-form height of the turned contact point (docs/model.md §3) for a vertical wheel:
+/// z = (1 − cos δ)(s_a tan ν − s_b tan σ)/N² − sin δ (s_b tan ν + s_a tan σ)/N.
+fn contact_height_closed_form(a: &AxisAngles, delta: f64) -> f64 {
+    let (tn, ts) = (a.caster.tan(), a.inclination.tan());
+    let n = (1.0 + tn * tn + ts * ts).sqrt();
+    (1.0 - delta.cos()) * (a.caster_trail * tn - a.scrub_radius * ts) / (n * n)
+        - delta.sin() * (a.scrub_radius * tn + a.caster_trail * ts) / n
+}
+
 fn kingpin_axis(dir: &Path) -> Result<Section> {
     let p = kingpin::fmu::default_vehicle();
-    let k: KingpinAxis = p.kingpin;
+    let g = &p.front[0].geometry;
+    let pose = g.linkage().pose(&g.at(0.0));
+    let a = pose.angles();
+    let contact = pose.contact();
     let mut worst = 0.0f64;
     let (mut lift, mut moment) = (Vec::new(), Vec::new());
     let load = p.front_static_load();
     for i in -40..=40 {
         let d = f64::from(i).to_radians();
-        worst = worst.max((k.contact_point(d)[2] - k.contact_height_closed_form(d)).abs());
-        lift.push((
-            f64::from(i),
-            -(k.steer(d).drop + k.steer(-d).drop) / 2.0 * 1000.0,
-        ));
-        moment.push((
-            f64::from(i),
-            load * (k.steer(d).drop_rate - k.steer(-d).drop_rate),
-        ));
+        let turned = pose.turned_point(contact, d.sin_cos())[2] - contact[2];
+        worst = worst.max((turned - contact_height_closed_form(&a, d)).abs());
+        // Both wheels steered by δ: the right corner is the mirror image, turned by −δ.
+        let (left, right) = (pose.steer(d.sin_cos()), pose.steer((-d).sin_cos()));
+        lift.push((f64::from(i), -(left.drop + right.drop) / 2.0 * 1000.0));
+        moment.push((f64::from(i), load * (left.drop_rate - right.drop_rate)));
     }
     line_chart(
         &dir.join("kingpin_lift.svg"),
         &axes(
-            "Front-axle lift from the kingpin geometry (Logan defaults)",
+            "Front-axle lift from the steering axes (Logan defaults)",
             "road-wheel angle [deg]",
             "lift [mm]",
         ),
@@ -246,7 +256,7 @@ fn kingpin_axis(dir: &Path) -> Result<Section> {
     line_chart(
         &dir.join("kingpin_moment.svg"),
         &axes(
-            "Weight-returning moment of both kingpins at the static load",
+            "Weight-returning moment of both steering axes at the static load",
             "road-wheel angle [deg]",
             "moment [N m]",
         ),
@@ -260,12 +270,12 @@ fn kingpin_axis(dir: &Path) -> Result<Section> {
     Ok(Section {
         title: "Steering axis (kingpin) geometry",
         text: format!(
-            "Contact-point height from the re-derived closed form (docs/model.md §3; the seed's eqs 40–45 have typos) against the Rodrigues rotation, KPI {:.1}°, caster {:.1}°, trail {:.0} mm, scrub {:.0} mm, R_w {:.3} m. Plots: the lift and the weight-returning moment for both front wheels steered together.",
-            k.inclination.to_degrees(),
-            k.caster.to_degrees(),
-            k.caster_trail * 1000.0,
-            k.scrub_radius * 1000.0,
-            k.wheel_radius
+            "The steering axis is the line from the lower ball joint W to the strut top mount F. At the design position the default hardpoints give KPI {:.2}°, caster {:.2}°, caster trail {:.1} mm, scrub radius {:.1} mm, R_w {:.3} m. The height of the turned contact point from the re-derived closed form (docs/model.md §3; the seed's eqs 40–45 have typos) against the Rodrigues rotation; plots: the lift and the weight-returning moment for both front wheels steered together.",
+            a.inclination.to_degrees(),
+            a.caster.to_degrees(),
+            a.caster_trail * 1000.0,
+            a.scrub_radius * 1000.0,
+            g.wheel_radius
         ),
         rows: vec![
             row(
@@ -288,6 +298,177 @@ fn kingpin_axis(dir: &Path) -> Result<Section> {
             ),
         ],
         plots: &["kingpin_lift.svg", "kingpin_moment.svg"],
+    })
+}
+
+/// One kinematic reading of the model and of the vector computation: inclination, caster, camber
+/// (deg), scrub, trail, track change, roll-centre height (mm).
+type Reading = ([f64; 3], [f64; 4]);
+
+fn kinematics(dir: &Path) -> Result<Section> {
+    let p = kingpin::fmu::default_vehicle();
+    let s = p.statics()?;
+    let g = p.front[0].geometry;
+    let linkage = g.linkage();
+    let h = Hardpoints::from_geometry(&g);
+    let (model_rest, vector_rest) = (g.at(0.0), h.at(0.0));
+    let reading = |left: f64, right: f64| -> (Reading, Reading) {
+        let (kl, kr) = (g.at(left), p.front[1].geometry.at(right));
+        let a = linkage.pose(&kl).angles();
+        let model = (
+            [a.inclination, a.caster, -kl.knuckle_rotation].map(f64::to_degrees),
+            [
+                a.scrub_radius,
+                a.caster_trail,
+                kl.contact[0] - model_rest.contact[0],
+                s.front_roll_centre(&[kl, kr]),
+            ]
+            .map(|v| v * 1000.0),
+        );
+        let r = h.at(left);
+        let vectors = (
+            [r.inclination, r.caster, r.camber].map(f64::to_degrees),
+            [
+                r.scrub_radius,
+                r.caster_trail,
+                r.contact[1] - vector_rest.contact[1],
+                front_roll_centre(&h, s.front_pivot, left, right),
+            ]
+            .map(|v| v * 1000.0),
+        );
+        (model, vectors)
+    };
+    let mut worst = [0.0f64; 2];
+    let mut curves: Vec<(f64, Reading, Reading)> = Vec::new();
+    let mut roll_curves: Vec<(f64, Reading, Reading)> = Vec::new();
+    for mm in -80..=80 {
+        let omega = h.arm_for_travel(f64::from(mm) * 1e-3);
+        let (m, v) = reading(omega, omega);
+        curves.push((f64::from(mm), m, v));
+    }
+    let half = p.track_front / 2.0;
+    for tenth in -40..=40 {
+        let deg = f64::from(tenth) / 10.0;
+        let rise = half * deg.to_radians().tan();
+        let (left, right) = (
+            h.arm_for_contact_travel(rise),
+            h.arm_for_contact_travel(-rise),
+        );
+        let (m, v) = reading(left, right);
+        roll_curves.push((deg, m, v));
+    }
+    for (_, m, v) in curves.iter().chain(&roll_curves) {
+        for i in 0..3 {
+            worst[0] = worst[0].max((m.0[i] - v.0[i]).to_radians().abs());
+        }
+        for i in 0..4 {
+            worst[1] = worst[1].max(((m.1[i] - v.1[i]) / 1000.0).abs());
+        }
+    }
+    let angle_names = ["kingpin inclination", "caster", "camber change"];
+    let length_names = [
+        "scrub radius",
+        "caster trail",
+        "track change (contact point, outboard)",
+        "front roll-centre height",
+    ];
+    let series = |data: &[(f64, Reading, Reading)], angles: bool| -> Vec<Series> {
+        let n = if angles { 3 } else { 4 };
+        let mut out = Vec::new();
+        for i in 0..n {
+            let pick = |r: &Reading| if angles { r.0[i] } else { r.1[i] };
+            let name = if angles {
+                angle_names[i]
+            } else {
+                length_names[i]
+            };
+            out.push(line(
+                name,
+                data.iter().map(|(x, m, _)| (*x, pick(m))).collect(),
+            ));
+            out.push(dots(
+                &format!("{name}, vector computation"),
+                data.iter()
+                    .step_by(10)
+                    .map(|(x, _, v)| (*x, pick(v)))
+                    .collect(),
+            ));
+        }
+        out
+    };
+    let (ta, tl, ra, rl) = (
+        series(&curves, true),
+        series(&curves, false),
+        series(&roll_curves, true),
+        series(&roll_curves, false),
+    );
+    let travel_angles = axes(
+        "Front-left angles against wheel-centre travel (both wheels)",
+        "wheel-centre travel [mm]",
+        "angle [deg]",
+    );
+    let travel_lengths = axes(
+        "Front-left offsets and the roll centre against wheel-centre travel",
+        "wheel-centre travel [mm]",
+        "length [mm]",
+    );
+    let roll_angles = axes(
+        "Front-left angles against body roll (left side up)",
+        "body roll [deg]",
+        "angle [deg]",
+    );
+    let roll_lengths = axes(
+        "Front-left offsets and the roll centre against body roll",
+        "body roll [deg]",
+        "length [mm]",
+    );
+    panels(
+        &dir.join("kinematics_travel.svg"),
+        &[(&travel_angles, &ta), (&travel_lengths, &tl)],
+        (760, 440),
+    )?;
+    panels(
+        &dir.join("kinematics_roll.svg"),
+        &[(&roll_angles, &ra), (&roll_lengths, &rl)],
+        (760, 440),
+    )?;
+    let at = |data: &[(f64, Reading, Reading)], x: f64| {
+        data.iter()
+            .find(|(v, _, _)| *v == x)
+            .map_or(([f64::NAN; 3], [f64::NAN; 4]), |(_, m, _)| *m)
+    };
+    let (up, down) = (at(&curves, 80.0), at(&curves, -80.0));
+    Ok(Section {
+        title: "Suspension kinematics against travel and roll",
+        text: format!(
+            "The curves a suspension engineer reads, from the model's closed forms (lines) and from a direct vector computation on the 3-D hardpoints (dots; `kingpin::model::hardpoints`: the ball joint rotated about the arm pivot, the knuckle turned with the strut line, line intersections): both front wheels through ±80 mm of wheel-centre travel, and the body through ±4° of roll (contact points ±(t/2) tan φ against the body). Static front roll centre {:.0} mm, rear (twist beam) {:.0} mm, sprung CG {:.0} mm above the roll axis. Over +80 / −80 mm: inclination {:.2}° / {:.2}°, scrub {:.1} / {:.1} mm, caster {:.2}° / {:.2}°, roll centre {:.0} / {:.0} mm.",
+            s.roll_centres[0] * 1000.0,
+            s.roll_centres[1] * 1000.0,
+            s.roll_arm * 1000.0,
+            up.0[0],
+            down.0[0],
+            up.1[0],
+            down.1[0],
+            up.0[1],
+            down.0[1],
+            up.1[3],
+            down.1[3],
+        ),
+        rows: vec![
+            row(
+                "inclination, caster, camber: max difference",
+                format!("{:.1e} rad", worst[0]),
+                "≤ 1e-9 rad",
+                worst[0] <= 1e-9,
+            ),
+            row(
+                "scrub, trail, track change, roll-centre height: max difference",
+                format!("{:.1e} m", worst[1]),
+                "≤ 1e-9 m",
+                worst[1] <= 1e-9,
+            ),
+        ],
+        plots: &["kinematics_travel.svg", "kinematics_roll.svg"],
     })
 }
 
@@ -363,22 +544,17 @@ fn settle(p: &VehicleParams, u: f64, steer: f64) -> Result<(SVector<f64, STATES>
 
 fn handling(dir: &Path) -> Result<Section> {
     let mut p = kingpin::fmu::default_vehicle();
-    p.tyre_front.camber_stiffness = 0.0;
-    p.tyre_rear.camber_stiffness = 0.0;
-    p.kingpin = KingpinAxis {
-        inclination: 0.0,
-        caster: 0.0,
-        caster_trail: 0.0,
-        scrub_radius: 0.0,
-        ..p.kingpin
-    };
+    for t in &mut p.tyres {
+        t.camber_stiffness = 0.0;
+    }
     p.steering.ackermann = 0.0;
-    let (l, a) = (p.wheelbase, p.cg_to_front);
-    let k = p.mass * (l - a) / (l * 2.0 * p.tyre_front.cornering_stiffness)
-        - p.mass * a / (l * 2.0 * p.tyre_rear.cornering_stiffness);
+    p.tyre_model = TyreModel::Linear;
+    let (l, a, t) = (p.wheelbase, p.cg_to_front, p.pneumatic_trail);
+    let cf = p.tyres[0].cornering_stiffness + p.tyres[1].cornering_stiffness;
+    let cr = p.tyres[2].cornering_stiffness + p.tyres[3].cornering_stiffness;
+    let k = p.mass * ((l - a + t) / cf - (a - t) / cr) / l;
     let s = p.statics()?;
-    let msh = s.sprung_mass * p.roll_arm;
-    let roll_oracle = msh / (p.roll_stiffness_with_tyres() - msh * G);
+    let roll_oracle = roll_gradient_by_axle(&p, &s);
     let (mut model, mut worst_gain, mut worst_roll) = (Vec::new(), 0.0f64, 0.0f64);
     for u in [10.0, 15.0, 20.0, 25.0, 30.0, 35.0] {
         let delta = 1.5 / (u * u / (l + k * u * u));
@@ -414,7 +590,7 @@ fn handling(dir: &Path) -> Result<Section> {
     Ok(Section {
         title: "Handling in the linear range",
         text: format!(
-            "The coupled model settled on a smooth road at a_y ≈ 1.5 m/s², camber thrust and steering-axis offsets off (the closed forms have neither). K = {:.2} deg/g at the road wheel; K_φ = {:.0} N m/rad (suspension and bars in series with the tyres); oracle roll gradient {:.2} deg/g.",
+            "The coupled model (linear tyre) settled on a smooth road at a_y ≈ 1.5 m/s², camber thrust off (the closed forms have none). K = m[(b + t)/C_f − (a − t)/C_r]/L = {:.2} deg/g at the road wheel, with the lateral forces acting the pneumatic trail t behind each axle; K_φ = {:.0} N m/rad (suspension and bars in series with the tyres). The roll gradient oracle splits the overturning moment with the roll centres: each axle's lateral force carries F_y h_rc through the links, the rest rolls the body on the springs, and all of it deflects the tyres ({:.2} deg/g).",
             k.to_degrees() * G,
             p.roll_stiffness_with_tyres(),
             roll_oracle.to_degrees() * G
@@ -427,7 +603,7 @@ fn handling(dir: &Path) -> Result<Section> {
                 worst_gain < 0.02,
             ),
             row(
-                "roll gradient vs m_s h/(K_φ − m_s g h), 20–30 m/s, worst",
+                "roll gradient vs the roll-centre split, 20–30 m/s, worst",
                 format!("{:.2} %", worst_roll * 100.0),
                 "within 3 %",
                 worst_roll < 0.03,
@@ -435,6 +611,57 @@ fn handling(dir: &Path) -> Result<Section> {
         ],
         plots: &["yaw_gain.svg"],
     })
+}
+
+/// The steady roll gradient φ/a_y from the roll centres (docs/model.md §4): with F_y,f = m a_y b/L
+/// and F_y,r = m a_y a/L the geometric moments are G = F_y h_rc per axle; the elastic moments M_e
+/// share the rest of the overturning moment m_s a_y h_s + Σ m_u a_y r_w (less the toppling
+/// moment's gravity part, which the gradient's denominator carries), and one body roll satisfies
+/// φ = M_e/K_s + (M_e + G)/K_t on both axles.
+fn roll_gradient_by_axle(p: &VehicleParams, s: &vehicle::Statics) -> f64 {
+    let (l, a) = (p.wheelbase, p.cg_to_front);
+    let ay = 1.0;
+    let geometric = [
+        p.mass * ay * (l - a) / l * s.roll_centres[0],
+        p.mass * ay * a / l * s.roll_centres[1],
+    ];
+    let radius = [
+        p.front[0].geometry.wheel_radius,
+        p.front[1].geometry.wheel_radius,
+        p.rear_wheel_radius,
+        p.rear_wheel_radius,
+    ];
+    let unsprung = [
+        p.front[0].unsprung_mass,
+        p.front[1].unsprung_mass,
+        p.rear[0].unsprung_mass,
+        p.rear[1].unsprung_mass,
+    ];
+    let wheels: f64 = (0..4).map(|i| unsprung[i] * ay * radius[i]).sum();
+    let total = s.sprung_mass * ay * (s.roll_axis_height + s.roll_arm) + wheels;
+    let load = p.front_static_load();
+    let suspension = [
+        0.5 * p.track_front.powi(2) * p.front_corner(0, load).wheel_rate() + p.arb_front,
+        0.5 * p.track_rear.powi(2) * p.rear[0].wheel_rate + p.arb_rear,
+    ];
+    let tyres = [
+        0.5 * p.track_front.powi(2) * p.tyre_stiffness[0],
+        0.5 * p.track_rear.powi(2) * p.tyre_stiffness[2],
+    ];
+    let lever = s.sprung_mass * s.roll_arm
+        + (0..4)
+            .map(|i| unsprung[i] * (radius[i] - s.roll_axis_height))
+            .sum::<f64>();
+    // φ = c + d φ: the gravity term m g h φ adds to the elastic moment.
+    let solve = |elastic: f64| {
+        let a = [0, 1].map(|i| 1.0 / suspension[i] + 1.0 / tyres[i]);
+        let b = [0, 1].map(|i| geometric[i] / tyres[i]);
+        let front = (a[1] * elastic + b[1] - b[0]) / (a[0] + a[1]);
+        a[0] * front + b[0]
+    };
+    let c = solve(total - geometric[0] - geometric[1]);
+    let d = solve(lever * G) - solve(0.0);
+    c / (1.0 - d)
 }
 
 fn bicycle() -> Section {
@@ -464,7 +691,7 @@ fn bicycle() -> Section {
 }
 
 fn tyre(dir: &Path) -> Result<Section> {
-    let t = kingpin::fmu::default_vehicle().tyre_front;
+    let t = kingpin::fmu::default_vehicle().tyres[0];
     let fz = t.nominal_load;
     let (mut lin, mut mf, mut worst) = (Vec::new(), Vec::new(), 0.0f64);
     for i in 0..=60 {
@@ -491,10 +718,7 @@ fn tyre(dir: &Path) -> Result<Section> {
             "lateral force [N]",
         ),
         &[
-            line(
-                "linear (load-sensitive stiffness)",
-                lin.into_iter().take(12).collect(),
-            ),
+            line("linear (load-sensitive stiffness, friction-limited)", lin),
             line("Magic Formula", mf),
         ],
     )?;
@@ -522,6 +746,7 @@ pub fn run(dir: &Path) -> Result<()> {
         energy(dir)?,
         frequencies(),
         kingpin_axis(dir)?,
+        kinematics(dir)?,
         road(dir)?,
         handling(dir)?,
         bicycle(),

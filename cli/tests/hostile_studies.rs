@@ -27,7 +27,7 @@ samples = 2
 common_random_numbers = "generation"
 validation_samples = 2
 [[design]]
-name = "steering.caster"
+name = "suspension.fl.omega0"
 min = "0 deg"
 max = "6 deg"
 [[uncertain]]
@@ -173,11 +173,11 @@ fn cases() -> Vec<Case> {
         "FMU runs",
     ));
     // [[design]]
-    let design = "name = \"steering.caster\"\nmin = \"0 deg\"\nmax = \"6 deg\"";
+    let design = "name = \"suspension.fl.omega0\"\nmin = \"0 deg\"\nmax = \"6 deg\"";
     for (what, to, needle) in [
         (
             "unknown",
-            "name = \"steering.castor\"\nmin = 0\nmax = 1",
+            "name = \"suspension.fl.omega\"\nmin = 0\nmax = 1",
             "design[0].name",
         ),
         (
@@ -217,53 +217,77 @@ fn cases() -> Vec<Case> {
         ),
         (
             "min above max",
-            "name = \"steering.caster\"\nmin = \"6 deg\"\nmax = \"0 deg\"",
-            "design[0] (steering.caster)",
+            "name = \"suspension.fl.omega0\"\nmin = \"6 deg\"\nmax = \"0 deg\"",
+            "design[0] (suspension.fl.omega0)",
         ),
         (
             "min equals max",
-            "name = \"steering.caster\"\nmin = \"2 deg\"\nmax = \"2 deg\"",
-            "design[0] (steering.caster)",
+            "name = \"suspension.fl.omega0\"\nmin = \"2 deg\"\nmax = \"2 deg\"",
+            "design[0] (suspension.fl.omega0)",
         ),
         (
             "nan",
-            "name = \"steering.caster\"\nmin = nan\nmax = 0.1",
-            "design[0] (steering.caster).min",
+            "name = \"suspension.fl.omega0\"\nmin = nan\nmax = 0.1",
+            "design[0] (suspension.fl.omega0).min",
         ),
         (
             "inf",
-            "name = \"steering.caster\"\nmin = 0\nmax = inf",
-            "design[0] (steering.caster).max",
+            "name = \"suspension.fl.omega0\"\nmin = 0\nmax = inf",
+            "design[0] (suspension.fl.omega0).max",
         ),
         (
             "outside the range",
-            "name = \"steering.caster\"\nmin = \"0 deg\"\nmax = \"60 deg\"",
+            "name = \"suspension.fl.omega0\"\nmin = \"0 deg\"\nmax = \"60 deg\"",
             "outside the variable's range",
         ),
         (
             "below the range",
-            "name = \"steering.caster\"\nmin = \"-30 deg\"\nmax = \"0 deg\"",
+            "name = \"suspension.fl.omega0\"\nmin = \"-50 deg\"\nmax = \"0 deg\"",
             "outside the variable's range",
         ),
         (
             "unknown unit",
-            "name = \"steering.caster\"\nmin = \"0 furlong\"\nmax = \"1 deg\"",
+            "name = \"suspension.fl.omega0\"\nmin = \"0 furlong\"\nmax = \"1 deg\"",
             "furlong",
         ),
         (
             "unit alone",
-            "name = \"steering.caster\"\nmin = \"deg\"\nmax = \"1 deg\"",
-            "design[0] (steering.caster).min",
+            "name = \"suspension.fl.omega0\"\nmin = \"deg\"\nmax = \"1 deg\"",
+            "design[0] (suspension.fl.omega0).min",
         ),
         (
             "not a number",
-            "name = \"steering.caster\"\nmin = \"zero\"\nmax = \"1 deg\"",
-            "design[0] (steering.caster).min",
+            "name = \"suspension.fl.omega0\"\nmin = \"zero\"\nmax = \"1 deg\"",
+            "design[0] (suspension.fl.omega0).min",
         ),
-        ("missing max", "name = \"steering.caster\"\nmin = 0", "max"),
+        (
+            "missing max",
+            "name = \"suspension.fl.omega0\"\nmin = 0",
+            "max",
+        ),
+        (
+            "unknown linked parameter",
+            "name = \"suspension.fl.omega0\"\nalso = [\"suspension.fr.omega\"]\nmin = \"0 deg\"\nmax = \"6 deg\"",
+            "design[0].also[0]",
+        ),
+        (
+            "linked to itself",
+            "name = \"suspension.fl.omega0\"\nalso = [\"suspension.fl.omega0\"]\nmin = \"0 deg\"\nmax = \"6 deg\"",
+            "listed twice",
+        ),
+        (
+            "linked twice",
+            "name = \"suspension.fl.omega0\"\nalso = [\"suspension.fr.omega0\", \"suspension.fr.omega0\"]\nmin = \"0 deg\"\nmax = \"6 deg\"",
+            "design[0].also[1] (suspension.fr.omega0): listed twice",
+        ),
+        (
+            "linked parameter's range",
+            "name = \"suspension.fl.omega0\"\nalso = [\"suspension.fr.phi\"]\nmin = \"0 deg\"\nmax = \"6 deg\"",
+            "outside the variable's range",
+        ),
         (
             "unknown field",
-            "name = \"steering.caster\"\nmin = 0\nmax = 0.1\nstep = 0.01",
+            "name = \"suspension.fl.omega0\"\nmin = 0\nmax = 0.1\nstep = 0.01",
             "step",
         ),
     ] {
@@ -272,7 +296,7 @@ fn cases() -> Vec<Case> {
     c.push(case(
         "design listed twice",
         "[[uncertain]]",
-        "[[design]]\nname = \"steering.caster\"\nmin = 0\nmax = 0.1\n[[uncertain]]",
+        "[[design]]\nname = \"suspension.fl.omega0\"\nmin = 0\nmax = 0.1\n[[uncertain]]",
         "listed twice",
     ));
     c.push(case("no design", design, "", "design"));
@@ -948,7 +972,10 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
     let file = dir.join("huge.toml");
     std::fs::write(
         &file,
-        base().replace("name = \"steering.caster\"", &format!("name = \"{name}\"")),
+        base().replace(
+            "name = \"suspension.fl.omega0\"",
+            &format!("name = \"{name}\""),
+        ),
     )
     .unwrap();
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));

@@ -53,7 +53,9 @@ fn num(v: &Value, path: &[&str]) -> f64 {
 fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
     let mut set = common::LIKE_THE_CLOSED_FORMS.to_vec();
     set.push(("manoeuvre.target_lateral_acceleration", 1.0));
-    let m = metrics("iso7401_step", &set, &[]);
+    // The seed's linear model has no aligning moment in the yaw balance.
+    set.push(("tyre.pneumatic_trail", 0.0));
+    let m = metrics("iso7401_step", &set, &["tyre.model=linear"]);
     let u = 80.0 / 3.6;
     let p = logan::linear_handling();
     let oracle = system(&p, u)
@@ -85,15 +87,19 @@ fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
 
 #[test]
 fn iso4138_understeer_gradient_matches_the_closed_form() {
-    let m = metrics(
-        "iso4138_constant_radius",
-        &common::LIKE_THE_CLOSED_FORMS,
-        &[],
-    );
+    // The closed form has no load transfer, so no understeer from the tyres' load sensitivity nor
+    // from the rolling resistance's yaw moment (the loaded outer wheels roll harder).
+    let mut set = common::LIKE_THE_CLOSED_FORMS.to_vec();
+    set.push(("tyre.load_sensitivity", 0.0));
+    set.push(("tyre.rolling_resistance", 0.0));
+    let m = metrics("iso4138_constant_radius", &set, &["tyre.model=linear"]);
     let v = kingpin::fmu::default_vehicle();
     let (l, a) = (v.wheelbase, v.cg_to_front);
-    let k = v.mass * (l - a) / (l * 2.0 * v.tyre_front.cornering_stiffness)
-        - v.mass * a / (l * 2.0 * v.tyre_rear.cornering_stiffness);
+    let t = v.pneumatic_trail;
+    let cf = v.tyres[0].cornering_stiffness + v.tyres[1].cornering_stiffness;
+    let cr = v.tyres[2].cornering_stiffness + v.tyres[3].cornering_stiffness;
+    // The lateral forces act the pneumatic trail behind each axle.
+    let k = v.mass * ((l - a + t) / cf - (a - t) / cr) / l;
     let measured = num(&m, &["metrics", "understeer"]);
     assert!(
         (measured / k - 1.0).abs() < 0.03,
@@ -136,17 +142,9 @@ fn iso3888_detects_cones_both_ways() {
 #[test]
 fn released_wheel_returns_less_without_the_steering_axis_geometry() {
     let with = metrics("steering_release", &[], &[]);
-    let without = metrics(
-        "steering_release",
-        &[
-            ("steering.kingpin_inclination", 0.0),
-            ("steering.caster", 0.0),
-            ("steering.caster_trail", 0.0),
-            ("steering.scrub_radius", 0.0),
-            ("tyre.pneumatic_trail", 0.0),
-        ],
-        &[],
-    );
+    let vertical = common::vertical_steering_axis();
+    let starts: Vec<(&str, f64)> = vertical.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let without = metrics("steering_release", &starts, &[]);
     let (a, b) = (
         num(&with, &["metrics", "residual_fraction"]),
         num(&without, &["metrics", "residual_fraction"]),
@@ -157,7 +155,7 @@ fn released_wheel_returns_less_without_the_steering_axis_geometry() {
     );
     assert!(
         b > a + 0.3,
-        "without inclination, caster, scrub and trails it returns clearly less: {b} vs {a}"
+        "on a vertical axis through the contact point it returns clearly less: {b} vs {a}"
     );
 }
 
@@ -167,7 +165,10 @@ fn ride_rms_rises_with_road_class_and_with_damping_beyond_the_optimum() {
         num(
             &metrics(
                 "straight_rough_road",
-                &[("suspension.front.strut_damping", damping)],
+                &[
+                    ("suspension.fl.strut_damping", damping),
+                    ("suspension.fr.strut_damping", damping),
+                ],
                 &[&format!("road.class={class}")],
             ),
             &["ride", "sprung_rms"],

@@ -179,22 +179,16 @@ fn an_fmu_study_is_byte_identical_with_threads_and_under_mpi() {
 
 #[test]
 fn a_run_failing_on_a_worker_is_reported_with_its_rank_and_design() {
-    // Rear tyres far softer than the front make the car spin in the step for part of this range.
+    // A tall car stepped to high lateral accelerations rolls over for part of this range.
     let d = dir("diverge");
-    let file = write_study(
-        &d,
-        &common::SMALL_STUDY.replace(
-            "name = \"suspension.front.strut_damping\"\nmin = 1500\nmax = 5000",
-            "name = \"tyre.rear.cornering_stiffness\"\nmin = 2000\nmax = 60000",
-        ),
-    );
+    let file = write_study(&d, &common::rolling_over_study());
     let out = |name: &str| d.join(name).display().to_string();
     ok(threaded(), &["optimise", &file, "--out", &out("threads")]);
     let text = ok(mpi(3), &["optimise", &file, "--mpi", "--out", &out("mpi")]);
     assert!(
         text.contains("kingpin: rank ")
             && text.contains("failed: load case step stopped at t =")
-            && text.contains("tyre.rear.cornering_stiffness = "),
+            && text.contains("manoeuvre.target_lateral_acceleration = "),
         "each failed run is reported with its rank and design:\n{text}"
     );
     same_files(
@@ -224,10 +218,11 @@ fn rank_pid(rank: usize, marker: &str) -> Option<i32> {
 #[test]
 fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
     let d = dir("killed");
+    // Long enough that the kill after generation 2 always lands before the run could finish.
     let file = write_study(
         &d,
         &common::SMALL_STUDY
-            .replace("generations = 3", "generations = 30")
+            .replace("generations = 3", "generations = 120")
             .replace("samples = 3", "samples = 2"),
     );
     let out = |name: &str| d.join(name);
@@ -253,7 +248,7 @@ fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
     assert!(
         text.contains(&format!("rank 2 (pid {pid} on "))
             && text.contains("died while running design ")
-            && text.contains("steering.caster = "),
+            && text.contains("suspension.fl.top_mount_offset = "),
         "rank 0 names the dead rank and its design:\n{text}"
     );
     assert!(text.contains("is intact: continue with --resume"), "{text}");

@@ -65,11 +65,11 @@ fn bad_studies_fail_before_any_simulation_naming_the_field() {
         (
             "minmax",
             study(&SMALL.replace("min = 1500\nmax = 5000", "min = 5000\nmax = 1500")),
-            "design[1] (suspension.front.strut_damping): min 5000 is not below max 1500",
+            "design[1] (suspension.fl.strut_damping): min 5000 is not below max 1500",
         ),
         (
             "unit",
-            study(&SMALL.replace("\"6 deg\"", "\"6 furlong\"")),
+            study(&SMALL.replace("\"50 mm\"", "\"50 furlong\"")),
             "unknown unit \"furlong\"",
         ),
         (
@@ -128,12 +128,8 @@ fn same_seed_same_front_with_one_and_two_threads_and_all_outputs() {
 
 #[test]
 fn diverging_designs_are_infeasible_with_their_reason_and_the_run_completes() {
-    // Rear tyres far softer than the front make the car spin in the step at 80 km/h for part of the
-    // range of this design variable.
-    let text = study(&SMALL.replace(
-        "[[design]]\nname = \"suspension.front.strut_damping\"\nmin = 1500\nmax = 5000",
-        "[[design]]\nname = \"tyre.rear.cornering_stiffness\"\nmin = 2000\nmax = 60000",
-    ));
+    // A tall car stepped to high lateral accelerations rolls over for part of this range.
+    let text = study(&common::rolling_over_study());
     let (code, out_text, out) = run("diverge", &text, &["--generations", "2"]);
     assert_eq!(code, Some(0), "{out_text}");
     let evaluations = std::fs::read_to_string(out.join("evaluations.csv")).expect("evaluations");
@@ -232,12 +228,13 @@ common_random_numbers = "generation"
 validation_samples = 256
 
 [[design]]
-name = "steering.kingpin_inclination"
-min = "8 deg"
-max = "16 deg"
+name = "suspension.fl.omega0"
+also = ["suspension.fr.omega0"]
+min = "-12 deg"
+max = "0 deg"
 
 [[uncertain]]            # a manufacturing tolerance on a design value
-name = "steering.kingpin_inclination"
+name = "suspension.fl.omega0"
 normal = { sd = "0.25 deg" }
 
 [[uncertain]]
@@ -281,9 +278,10 @@ fn the_issue_example_study_runs_with_sobol_sampling() {
     assert_eq!(code, Some(0), "{log}");
     let pareto = std::fs::read_to_string(out.join("pareto.csv")).expect("pareto");
     assert!(
-        pareto.lines().next().is_some_and(
-            |h| h.starts_with("steering.kingpin_inclination,min ride.sprung_accel_rms")
-        ),
+        pareto
+            .lines()
+            .next()
+            .is_some_and(|h| h.starts_with("suspension.fl.omega0,min ride.sprung_accel_rms")),
         "{pareto}"
     );
     assert!(pareto.lines().count() >= 2, "a front: {pareto}");

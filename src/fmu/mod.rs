@@ -121,6 +121,38 @@ struct Online {
     /// (release time, steering-wheel angle held then).
     released: Option<(f64, f64)>,
     return_time: Option<f64>,
+    pull: Pull,
+}
+
+/// The straight-pull measures: the torque that held the wheel, the pose at hands-off, and the drift
+/// at the 100 m mark.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+struct Pull {
+    holding_torque: f64,
+    /// Path x, y and heading at hands-off.
+    origin: Option<[f64; 3]>,
+    /// (lateral deviation, heading change) frozen at the 100 m mark.
+    drift: Option<[f64; 2]>,
+}
+
+impl Pull {
+    /// Lateral deviation from the hands-off line and heading change since hands-off (zero before).
+    fn since_release(&self, x: &SVector<f64, STATES>) -> [f64; 2] {
+        let Some([x0, y0, psi0]) = self.origin else {
+            return [0.0; 2];
+        };
+        let (dx, dy) = (x[vehicle::PATH] - x0, x[vehicle::PATH + 1] - y0);
+        let (s, c) = psi0.sin_cos();
+        [dy * c - dx * s, x[vehicle::PATH + 2] - psi0]
+    }
+}
+
+/// Whether the manoeuvre is the straight pull.
+fn settings_pull(settings: Option<Settings>) -> bool {
+    matches!(
+        settings.map(|s| s.manoeuvre),
+        Some(Manoeuvre::StraightPull { .. })
+    )
 }
 
 /// The kingpin FMU model: the coupled model's state plus what it was last read with.
@@ -234,6 +266,10 @@ fn read_settings(s: &Store) -> Settings {
             speed: r(R::ReleaseSpeed),
         },
         manoeuvre::STRAIGHT_ROUGH_ROAD => Manoeuvre::StraightRoughRoad,
+        manoeuvre::STRAIGHT_PULL => Manoeuvre::StraightPull {
+            release: r(R::ReleaseTime),
+            speed: u,
+        },
         // manoeuvre::EXTERNAL; the setter admits only the declared items.
         _ => Manoeuvre::External,
     };
@@ -281,7 +317,10 @@ impl KingpinFmu {
             let statics = params.statics()?;
             store.real[R::SprungMass as usize] = statics.sprung_mass;
             store.real[R::FrontWheelRate as usize] =
-                params.front_corner(statics.loads[0]).wheel_rate();
+                (params.front_corner(0, statics.loads[0]).wheel_rate()
+                    + params.front_corner(1, statics.loads[1]).wheel_rate())
+                    / 2.0;
+            store.real[R::RollArmOut as usize] = statics.roll_arm;
             store.real[R::RollStiffness as usize] = params.roll_stiffness_with_tyres();
             store.real[R::UndersteerGradient as usize] = params.understeer_gradient();
             self.params = Some(params);
@@ -329,7 +368,7 @@ impl KingpinFmu {
 
     /// Write every output at time `t` from the current state, `aux` and `inputs` evaluated there.
     fn write_outputs(&self, store: &mut Store, t: f64, aux: &Aux, inputs: &Inputs) {
-        let Some(p) = &self.params else {
+        let (Some(p), Some(s)) = (&self.params, &self.statics) else {
             return;
         };
         let x = SVector::<f64, STATES>::from_column_slice(&self.x);
@@ -370,7 +409,6 @@ impl KingpinFmu {
             set(slip, aux.slip[i]);
             set(fy, aux.fy[i]);
         }
-        let rest = p.macpherson.at(0.0);
         let front = [
             (
                 R::ArmFl,
@@ -395,6 +433,8 @@ impl KingpinFmu {
             front.into_iter().enumerate()
         {
             if let Some(k) = aux.front[i] {
+                let geometry = &p.front[i].geometry;
+                let rest = geometry.at(0.0);
                 set(arm, x[vehicle::ARM + i]);
                 set(strut, rest.strut_length - k.strut_length);
                 set(
@@ -404,9 +444,42 @@ impl KingpinFmu {
                 set(travel, k.wheel_centre[1] - rest.wheel_centre[1]);
                 set(camber, -k.knuckle_rotation);
                 set(track, k.contact[0] - rest.contact[0]);
-                set(mr, p.macpherson.motion_ratio(&k));
+                set(mr, geometry.motion_ratio(&k));
             }
         }
+        let axis = [
+            (R::InclinationFl, R::ScrubFl, R::CasterFl, R::CasterTrailFl),
+            (R::InclinationFr, R::ScrubFr, R::CasterFr, R::CasterTrailFr),
+        ];
+        for (i, (inclination, scrub, caster, trail)) in axis.into_iter().enumerate() {
+            if let Some(a) = aux.axis[i] {
+                set(inclination, a.inclination);
+                set(scrub, a.scrub_radius);
+                set(caster, a.caster);
+                set(trail, a.caster_trail);
+            }
+        }
+        if let [Some(fl), Some(fr)] = aux.front {
+            set(R::RollCentreFront, s.front_roll_centre(&[fl, fr]));
+        }
+        set(
+            R::RollCentreRear,
+            vehicle::rear_roll_centre(s.roll_centres[1], aux.rear_travel),
+        );
+        set(R::CamberRl, aux.rear_camber[0]);
+        set(R::CamberRr, aux.rear_camber[1]);
+        let pull = &self.online.pull;
+        set(
+            R::HoldingTorque,
+            match (settings_pull(self.settings), self.online.released) {
+                (true, None) => aux.steering_torque,
+                (true, Some(_)) => pull.holding_torque,
+                _ => 0.0,
+            },
+        );
+        let drift = pull.drift.unwrap_or_else(|| pull.since_release(&x));
+        set(R::LateralDrift, drift[0]);
+        set(R::YawDrift, drift[1]);
         set(R::TravelRl, aux.rear_travel[0]);
         set(R::TravelRr, aux.rear_travel[1]);
         set(R::DeltaFl, aux.delta[0]);
@@ -609,6 +682,12 @@ impl Model for KingpinFmu {
                         SteerInput::Angle(a, _) => a,
                         SteerInput::Torque(_) => x[vehicle::SW],
                     };
+                    // The torque that held the wheel: the steering torque at the release state.
+                    use crate::model::solver::System as _;
+                    plant.derivative(from, &x);
+                    online.pull.holding_torque = plant.aux.steering_torque;
+                    online.pull.origin =
+                        Some([x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]]);
                     x[vehicle::SW] = held;
                     x[vehicle::SW + 1] = 0.0;
                     online.released = Some((at, held));
@@ -796,6 +875,12 @@ fn update_online(online: &mut Online, settings: &Settings, step: &Accepted<'_, S
             online.cones_touched[i] = true;
         }
     }
+    if let (Manoeuvre::StraightPull { .. }, None) = (settings.manoeuvre, online.pull.drift) {
+        let mark = settings.manoeuvre.events()[1];
+        if step.t1 >= mark - CLOCK_TOLERANCE * mark.abs().max(1.0) {
+            online.pull.drift = Some(online.pull.since_release(x));
+        }
+    }
     if let (Some((at, angle)), None) = (online.released, online.return_time) {
         let threshold = 0.1 * angle.abs();
         if x[vehicle::SW].abs() <= threshold {
@@ -939,10 +1024,11 @@ mod tests {
     fn the_default_vehicle_is_the_table_s_start_values() {
         let p = default_vehicle();
         assert_eq!(p.mass, logan::MASS.value);
-        assert_eq!(p.macpherson.lambda_a, logan::LAMBDA_A.value);
-        assert_eq!(p.kingpin.wheel_radius, logan::WHEEL_RADIUS.value);
-        assert_eq!(p.macpherson.wheel_radius, logan::WHEEL_RADIUS.value);
+        assert_eq!(p.front[0].geometry.lambda_a, logan::LAMBDA_A.value);
+        assert_eq!(p.front[1].geometry.lambda_a, logan::LAMBDA_A.value);
+        assert_eq!(p.front[1].geometry.wheel_radius, logan::WHEEL_RADIUS.value);
+        assert_eq!(p.rear_wheel_radius, logan::WHEEL_RADIUS.value);
         assert_eq!(p.steering.track, logan::TRACK_FRONT.value);
-        assert!(p.tyre_front.nominal_load > 2000.0 && p.tyre_rear.nominal_load > 1000.0);
+        assert!(p.tyres[1].nominal_load > 2000.0 && p.tyres[3].nominal_load > 1000.0);
     }
 }

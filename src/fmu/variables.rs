@@ -22,7 +22,7 @@ pub enum Start {
 
 macro_rules! reals {
     ($( $id:ident: $name:literal, $caus:ident $var:ident, $start:expr, $unit:literal $disp:literal, [$min:expr, $max:expr], $desc:literal
-        $(=> $(p.$field:ident $(.$sub:ident)* $([$index:literal])?),+)?; )*) => {
+        $(=> $(p $(.$seg:ident $([$idx:literal])?)+),+)?; )*) => {
         /// Real variables; the discriminant is the value reference.
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         #[allow(missing_docs)]
@@ -39,7 +39,7 @@ macro_rules! reals {
             $( $(
                 if !tunable_only || Variability::$var == Variability::Tunable {
                     let value = real[R::$id as usize];
-                    $( params.$field $(.$sub)* $([$index])? = value; )+
+                    $( params $(.$seg $([$idx])?)+ = value; )+
                 }
             )? )*
         }
@@ -95,56 +95,80 @@ reals! {
     Mass: "vehicle.mass", Parameter Fixed, P(MASS), "kg" "", [300.0, 5000.0], "Total mass m" => p.mass;
     Wheelbase: "vehicle.wheelbase", Parameter Fixed, P(WHEELBASE), "m" "", [1.5, 5.0], "Wheelbase L" => p.wheelbase, p.steering.wheelbase;
     CgToFront: "vehicle.cg_to_front_axle", Parameter Fixed, P(CG_TO_FRONT), "m" "", [0.3, 4.0], "Vehicle CG to front axle a" => p.cg_to_front;
-    RollArm: "vehicle.roll_arm", Parameter Fixed, P(ROLL_ARM), "m" "", [0.0, 1.5], "Sprung CG height above the roll axis h" => p.roll_arm;
+    CgHeight: "vehicle.cg_height", Parameter Fixed, P(CG_HEIGHT), "m" "", [0.2, 2.0], "Vehicle CG height above the ground (the sprung CG's height above the roll axis follows from it and the roll centres)" => p.cg_height;
     PitchInertia: "vehicle.pitch_inertia", Parameter Fixed, P(PITCH_INERTIA), "kg.m2" "", [100.0, 20000.0], "Sprung pitch inertia" => p.pitch_inertia;
     RollInertia: "vehicle.roll_inertia", Parameter Fixed, P(ROLL_INERTIA), "kg.m2" "", [10.0, 5000.0], "Sprung roll inertia about its CG I_xs" => p.roll_inertia;
     YawInertia: "vehicle.yaw_inertia", Parameter Fixed, P(YAW_INERTIA), "kg.m2" "", [100.0, 20000.0], "Yaw inertia I_z" => p.yaw_inertia;
     RollYawProduct: "vehicle.roll_yaw_product", Parameter Fixed, V(0.0), "kg.m2" "", [-1000.0, 1000.0], "Roll-yaw product of inertia I_xz" => p.roll_yaw_product;
     TrackFront: "vehicle.track_front", Parameter Fixed, P(TRACK_FRONT), "m" "", [0.8, 2.5], "Front track" => p.track_front, p.steering.track;
     TrackRear: "vehicle.track_rear", Parameter Fixed, P(TRACK_REAR), "m" "", [0.8, 2.5], "Rear track" => p.track_rear;
-    // Front suspension (seed Appendix 1 symbols)
-    LambdaA: "suspension.front.lambda_a", Parameter Fixed, P(LAMBDA_A), "m" "mm", [0.1, 0.6], "Control-arm length lambda_A = |OW| (seed eq 24)" => p.macpherson.lambda_a;
-    LambdaB: "suspension.front.lambda_b", Parameter Fixed, P(LAMBDA_B), "m" "mm", [0.2, 1.2], "Arm pivot to strut top mount lambda_B = |OF| (seed eq 24)" => p.macpherson.lambda_b;
-    Phi: "suspension.front.phi", Parameter Fixed, P(PHI), "rad" "deg", [40.0 * DEG, 120.0 * DEG], "Angle Phi of line OF to the y axis (seed eq 25)" => p.macpherson.phi;
-    Omega0: "suspension.front.omega0", Parameter Fixed, P(OMEGA0), "rad" "deg", [-40.0 * DEG, 30.0 * DEG], "Static control-arm angle Omega0 (seed eq 25)" => p.macpherson.omega0;
-    LambdaC: "suspension.front.lambda_c", Parameter Fixed, P(LAMBDA_C), "m" "mm", [0.02, 0.5], "Knuckle lever lambda_C = |WC| from the ball joint to the wheel centre" => p.macpherson.lambda_c;
-    KnuckleAngle: "suspension.front.knuckle_angle", Parameter Fixed, P(KNUCKLE_ANGLE), "rad" "deg", [0.0, 150.0 * DEG], "Angle kappa between the strut line WF and WC, fixed on the knuckle" => p.macpherson.kappa;
-    StrutStiffness: "suspension.front.strut_stiffness", Parameter Fixed, P(STRUT_STIFFNESS), "N/m" "", [2000.0, 300000.0], "Strut spring stiffness along the strut k_s" => p.strut_stiffness;
-    StrutDamping: "suspension.front.strut_damping", Parameter Fixed, P(STRUT_DAMPING), "N.s/m" "", [0.0, 50000.0], "Strut damping along the strut c_s" => p.strut_damping;
+    // Front corners (seed Appendix 1 symbols; corner frame y outboard, z up, origin at the arm pivot O)
+    LambdaAFl: "suspension.fl.lambda_a", Parameter Fixed, P(LAMBDA_A), "m" "mm", [0.1, 0.6], "Front-left control-arm length lambda_A = |OW| (seed eq 24)" => p.front[0].geometry.lambda_a;
+    LambdaAFr: "suspension.fr.lambda_a", Parameter Fixed, P(LAMBDA_A), "m" "mm", [0.1, 0.6], "Front-right control-arm length lambda_A = |OW| (seed eq 24)" => p.front[1].geometry.lambda_a;
+    LambdaBFl: "suspension.fl.lambda_b", Parameter Fixed, P(LAMBDA_B), "m" "mm", [0.2, 1.2], "Front-left arm pivot to strut top mount lambda_B = |OF| (seed eq 24)" => p.front[0].geometry.lambda_b;
+    LambdaBFr: "suspension.fr.lambda_b", Parameter Fixed, P(LAMBDA_B), "m" "mm", [0.2, 1.2], "Front-right arm pivot to strut top mount lambda_B = |OF| (seed eq 24)" => p.front[1].geometry.lambda_b;
+    PhiFl: "suspension.fl.phi", Parameter Fixed, P(PHI), "rad" "deg", [40.0 * DEG, 120.0 * DEG], "Front-left angle Phi of line OF to the y axis (seed eq 25)" => p.front[0].geometry.phi;
+    PhiFr: "suspension.fr.phi", Parameter Fixed, P(PHI), "rad" "deg", [40.0 * DEG, 120.0 * DEG], "Front-right angle Phi of line OF to the y axis (seed eq 25)" => p.front[1].geometry.phi;
+    Omega0Fl: "suspension.fl.omega0", Parameter Fixed, P(OMEGA0), "rad" "deg", [-40.0 * DEG, 30.0 * DEG], "Front-left static control-arm angle Omega0 (seed eq 25)" => p.front[0].geometry.omega0;
+    Omega0Fr: "suspension.fr.omega0", Parameter Fixed, P(OMEGA0), "rad" "deg", [-40.0 * DEG, 30.0 * DEG], "Front-right static control-arm angle Omega0 (seed eq 25)" => p.front[1].geometry.omega0;
+    LambdaCFl: "suspension.fl.lambda_c", Parameter Fixed, P(LAMBDA_C), "m" "mm", [0.02, 0.5], "Front-left knuckle lever lambda_C = |WC| from the ball joint to the wheel centre" => p.front[0].geometry.lambda_c;
+    LambdaCFr: "suspension.fr.lambda_c", Parameter Fixed, P(LAMBDA_C), "m" "mm", [0.02, 0.5], "Front-right knuckle lever lambda_C = |WC| from the ball joint to the wheel centre" => p.front[1].geometry.lambda_c;
+    KnuckleAngleFl: "suspension.fl.knuckle_angle", Parameter Fixed, P(KNUCKLE_ANGLE), "rad" "deg", [0.0, 150.0 * DEG], "Front-left angle kappa between the strut line WF and WC, fixed on the knuckle" => p.front[0].geometry.kappa;
+    KnuckleAngleFr: "suspension.fr.knuckle_angle", Parameter Fixed, P(KNUCKLE_ANGLE), "rad" "deg", [0.0, 150.0 * DEG], "Front-right angle kappa between the strut line WF and WC, fixed on the knuckle" => p.front[1].geometry.kappa;
+    TopMountFl: "suspension.fl.top_mount_offset", Parameter Fixed, P(TOP_MOUNT_OFFSET), "m" "mm", [-0.1, 0.2], "Front-left strut top mount F behind the lower ball joint W (side view): sets the caster" => p.front[0].geometry.top_mount_offset;
+    TopMountFr: "suspension.fr.top_mount_offset", Parameter Fixed, P(TOP_MOUNT_OFFSET), "m" "mm", [-0.1, 0.2], "Front-right strut top mount F behind the lower ball joint W (side view): sets the caster" => p.front[1].geometry.top_mount_offset;
+    HubOffsetFl: "suspension.fl.hub_offset", Parameter Fixed, P(HUB_OFFSET), "m" "mm", [-0.1, 0.1], "Front-left wheel centre ahead of the lower ball joint W (side view): with the caster, sets the caster trail" => p.front[0].geometry.hub_offset;
+    HubOffsetFr: "suspension.fr.hub_offset", Parameter Fixed, P(HUB_OFFSET), "m" "mm", [-0.1, 0.1], "Front-right wheel centre ahead of the lower ball joint W (side view): with the caster, sets the caster trail" => p.front[1].geometry.hub_offset;
+    StrutStiffnessFl: "suspension.fl.strut_stiffness", Parameter Fixed, P(STRUT_STIFFNESS), "N/m" "", [2000.0, 300000.0], "Front-left strut spring stiffness along the strut k_s" => p.front[0].strut_stiffness;
+    StrutStiffnessFr: "suspension.fr.strut_stiffness", Parameter Fixed, P(STRUT_STIFFNESS), "N/m" "", [2000.0, 300000.0], "Front-right strut spring stiffness along the strut k_s" => p.front[1].strut_stiffness;
+    StrutDampingFl: "suspension.fl.strut_damping", Parameter Fixed, P(STRUT_DAMPING), "N.s/m" "", [0.0, 50000.0], "Front-left strut damping along the strut c_s" => p.front[0].strut_damping;
+    StrutDampingFr: "suspension.fr.strut_damping", Parameter Fixed, P(STRUT_DAMPING), "N.s/m" "", [0.0, 50000.0], "Front-right strut damping along the strut c_s" => p.front[1].strut_damping;
+    UnsprungFl: "suspension.fl.unsprung_mass", Parameter Fixed, P(UNSPRUNG_FRONT), "kg" "", [5.0, 200.0], "Front-left unsprung mass" => p.front[0].unsprung_mass;
+    UnsprungFr: "suspension.fr.unsprung_mass", Parameter Fixed, P(UNSPRUNG_FRONT), "kg" "", [5.0, 200.0], "Front-right unsprung mass" => p.front[1].unsprung_mass;
+    // Front axle
     ArbFront: "suspension.front.anti_roll_bar", Parameter Fixed, P(ARB_FRONT), "N.m/rad" "", [0.0, 500000.0], "Front anti-roll bar roll stiffness" => p.arb_front;
-    UnsprungFront: "suspension.front.unsprung_mass", Parameter Fixed, P(UNSPRUNG_FRONT), "kg" "", [5.0, 200.0], "Unsprung mass per front corner" => p.unsprung_front;
-    WheelRollInertia: "suspension.front.wheel_roll_inertia", Parameter Fixed, P(WHEEL_ROLL_INERTIA), "kg.m2" "", [0.0, 10.0], "Knuckle + wheel inertia about the longitudinal axis" => p.wheel_roll_inertia;
+    WheelRollInertia: "suspension.front.wheel_roll_inertia", Parameter Fixed, P(WHEEL_ROLL_INERTIA), "kg.m2" "", [0.0, 10.0], "Knuckle + wheel inertia about the longitudinal axis (each front corner)" => p.wheel_roll_inertia;
     RollSteerFront: "suspension.front.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Front roll steer C_dphi_f (seed eq 46)" => p.roll_steer[0];
     RollRateSlipFront: "suspension.front.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Front roll-rate slip C_beta_f (seed eq 46)" => p.roll_rate_slip[0];
-    // Rear suspension (twist beam)
-    WheelRateRear: "suspension.rear.wheel_rate", Parameter Fixed, P(WHEEL_RATE_REAR), "N/m" "", [1000.0, 500000.0], "Rear vertical wheel rate per wheel" => p.rear_wheel_rate;
-    DampingRear: "suspension.rear.damping", Parameter Fixed, P(DAMPING_REAR), "N.s/m" "", [0.0, 50000.0], "Rear damping per wheel, at the wheel" => p.rear_damping;
+    // Rear corners and the twist beam (front view: y from the centreline, z from the ground)
+    WheelRateRl: "suspension.rl.wheel_rate", Parameter Fixed, P(WHEEL_RATE_REAR), "N/m" "", [1000.0, 500000.0], "Rear-left vertical wheel rate" => p.rear[0].wheel_rate;
+    WheelRateRr: "suspension.rr.wheel_rate", Parameter Fixed, P(WHEEL_RATE_REAR), "N/m" "", [1000.0, 500000.0], "Rear-right vertical wheel rate" => p.rear[1].wheel_rate;
+    DampingRl: "suspension.rl.damping", Parameter Fixed, P(DAMPING_REAR), "N.s/m" "", [0.0, 50000.0], "Rear-left damping at the wheel" => p.rear[0].damping;
+    DampingRr: "suspension.rr.damping", Parameter Fixed, P(DAMPING_REAR), "N.s/m" "", [0.0, 50000.0], "Rear-right damping at the wheel" => p.rear[1].damping;
+    UnsprungRl: "suspension.rl.unsprung_mass", Parameter Fixed, P(UNSPRUNG_REAR), "kg" "", [5.0, 200.0], "Rear-left unsprung mass" => p.rear[0].unsprung_mass;
+    UnsprungRr: "suspension.rr.unsprung_mass", Parameter Fixed, P(UNSPRUNG_REAR), "kg" "", [5.0, 200.0], "Rear-right unsprung mass" => p.rear[1].unsprung_mass;
     ArbRear: "suspension.rear.anti_roll_bar", Parameter Fixed, P(ARB_REAR), "N.m/rad" "", [0.0, 500000.0], "Rear anti-roll (twist-beam) roll stiffness" => p.arb_rear;
-    UnsprungRear: "suspension.rear.unsprung_mass", Parameter Fixed, P(UNSPRUNG_REAR), "kg" "", [5.0, 200.0], "Unsprung mass per rear corner" => p.unsprung_rear;
+    BeamPivotHeight: "suspension.rear.pivot_height", Parameter Fixed, P(BEAM_PIVOT_HEIGHT), "m" "mm", [0.0, 1.0], "Twist beam: height of the arms' body pivots above the ground" => p.twist_beam.pivot_height;
+    BeamPivotLateral: "suspension.rear.pivot_lateral", Parameter Fixed, P(BEAM_PIVOT_LATERAL), "m" "mm", [0.1, 1.2], "Twist beam: lateral distance of each pivot from the centreline" => p.twist_beam.pivot_lateral;
+    BeamArmLength: "suspension.rear.arm_length", Parameter Fixed, P(BEAM_ARM_LENGTH), "m" "mm", [0.1, 1.0], "Twist beam: pivots to wheel centres, longitudinal" => p.twist_beam.arm_length;
+    BeamOffset: "suspension.rear.beam_offset", Parameter Fixed, P(BEAM_OFFSET), "m" "mm", [0.0, 1.0], "Twist beam: pivots to the beam's shear centre, longitudinal (0: trailing arms; arm_length: rigid axle)" => p.twist_beam.beam_offset;
+    BeamShearHeight: "suspension.rear.shear_centre_height", Parameter Fixed, P(BEAM_SHEAR_CENTRE_HEIGHT), "m" "mm", [0.0, 1.0], "Twist beam: height of the beam's shear centre above the ground" => p.twist_beam.shear_centre_height;
     RollSteerRear: "suspension.rear.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Rear roll steer C_dphi_r (seed eq 46)" => p.roll_steer[1];
     RollRateSlipRear: "suspension.rear.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Rear roll-rate slip C_beta_r (seed eq 46)" => p.roll_rate_slip[1];
     // Tyres
-    TyreStiffness: "tyre.vertical_stiffness", Parameter Fixed, P(TYRE_STIFFNESS), "N/m" "", [20000.0, 2000000.0], "Tyre vertical stiffness k_t" => p.tyre_stiffness;
-    TyreDamping: "tyre.vertical_damping", Parameter Fixed, P(TYRE_DAMPING), "N.s/m" "", [0.0, 10000.0], "Tyre vertical damping c_t" => p.tyre_damping;
-    WheelRadius: "tyre.wheel_radius", Parameter Fixed, P(WHEEL_RADIUS), "m" "mm", [0.15, 0.6], "Loaded wheel radius R_w" => p.macpherson.wheel_radius, p.kingpin.wheel_radius;
-    CorneringFront: "tyre.front.cornering_stiffness", Parameter Fixed, P(CORNERING_FRONT_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Front cornering stiffness per tyre at the static load" => p.tyre_front.cornering_stiffness;
-    CorneringRear: "tyre.rear.cornering_stiffness", Parameter Fixed, P(CORNERING_REAR_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Rear cornering stiffness per tyre at the static load" => p.tyre_rear.cornering_stiffness;
-    CamberFront: "tyre.front.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Front camber stiffness per tyre" => p.tyre_front.camber_stiffness;
-    CamberRear: "tyre.rear.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Rear camber stiffness per tyre" => p.tyre_rear.camber_stiffness;
+    TyreStiffnessFl: "tyre.fl.vertical_stiffness", Parameter Fixed, P(TYRE_STIFFNESS), "N/m" "", [20000.0, 2000000.0], "Front-left tyre vertical stiffness k_t" => p.tyre_stiffness[0];
+    TyreStiffnessFr: "tyre.fr.vertical_stiffness", Parameter Fixed, P(TYRE_STIFFNESS), "N/m" "", [20000.0, 2000000.0], "Front-right tyre vertical stiffness k_t" => p.tyre_stiffness[1];
+    TyreStiffnessRl: "tyre.rl.vertical_stiffness", Parameter Fixed, P(TYRE_STIFFNESS), "N/m" "", [20000.0, 2000000.0], "Rear-left tyre vertical stiffness k_t" => p.tyre_stiffness[2];
+    TyreStiffnessRr: "tyre.rr.vertical_stiffness", Parameter Fixed, P(TYRE_STIFFNESS), "N/m" "", [20000.0, 2000000.0], "Rear-right tyre vertical stiffness k_t" => p.tyre_stiffness[3];
+    CorneringFl: "tyre.fl.cornering_stiffness", Parameter Fixed, P(CORNERING_FRONT_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Front-left cornering stiffness at the static load" => p.tyres[0].cornering_stiffness;
+    CorneringFr: "tyre.fr.cornering_stiffness", Parameter Fixed, P(CORNERING_FRONT_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Front-right cornering stiffness at the static load" => p.tyres[1].cornering_stiffness;
+    CorneringRl: "tyre.rl.cornering_stiffness", Parameter Fixed, P(CORNERING_REAR_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Rear-left cornering stiffness at the static load" => p.tyres[2].cornering_stiffness;
+    CorneringRr: "tyre.rr.cornering_stiffness", Parameter Fixed, P(CORNERING_REAR_TYRE), "N/rad" "N/deg", [1000.0, 1000000.0], "Rear-right cornering stiffness at the static load" => p.tyres[3].cornering_stiffness;
+    TyreDamping: "tyre.vertical_damping", Parameter Fixed, P(TYRE_DAMPING), "N.s/m" "", [0.0, 10000.0], "Tyre vertical damping c_t (every tyre)" => p.tyre_damping;
+    WheelRadius: "tyre.wheel_radius", Parameter Fixed, P(WHEEL_RADIUS), "m" "mm", [0.15, 0.6], "Loaded wheel radius R_w (every wheel)" => p.front[0].geometry.wheel_radius, p.front[1].geometry.wheel_radius, p.rear_wheel_radius;
+    CamberFront: "tyre.front.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Front camber stiffness per tyre" => p.tyres[0].camber_stiffness, p.tyres[1].camber_stiffness;
+    CamberRear: "tyre.rear.camber_stiffness", Parameter Fixed, P(CAMBER_STIFFNESS), "N/rad" "N/deg", [0.0, 100000.0], "Rear camber stiffness per tyre" => p.tyres[2].camber_stiffness, p.tyres[3].camber_stiffness;
     OverturningFront: "tyre.front.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Front overturning moment per lateral force C_Tf (seed eq 49)" => p.overturning[0];
     OverturningRear: "tyre.rear.overturning_coefficient", Parameter Fixed, V(0.0), "m" "", [-0.5, 0.5], "Rear overturning moment per lateral force C_Tr (seed eq 49)" => p.overturning[1];
-    LoadSensitivity: "tyre.load_sensitivity", Parameter Fixed, P(LOAD_SENSITIVITY), "" "", [-1.0, 1.0], "Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0))" => p.tyre_front.load_sensitivity, p.tyre_rear.load_sensitivity;
-    Friction: "tyre.friction", Parameter Fixed, P(FRICTION), "" "", [0.05, 2.0], "Tyre-road friction coefficient (Magic Formula peak)" => p.tyre_front.friction, p.tyre_rear.friction;
-    MfShape: "tyre.mf_shape", Parameter Fixed, P(MF_SHAPE), "" "", [1.0, 2.0], "Magic Formula shape factor C" => p.tyre_front.shape, p.tyre_rear.shape;
-    MfCurvature: "tyre.mf_curvature", Parameter Fixed, P(MF_CURVATURE), "" "", [-10.0, 1.0], "Magic Formula curvature factor E" => p.tyre_front.curvature, p.tyre_rear.curvature;
-    PneumaticTrail: "tyre.pneumatic_trail", Parameter Fixed, P(PNEUMATIC_TRAIL), "m" "mm", [0.0, 0.2], "Pneumatic trail" => p.pneumatic_trail;
+    LoadSensitivity: "tyre.load_sensitivity", Parameter Fixed, P(LOAD_SENSITIVITY), "" "", [-1.0, 1.0], "Cornering stiffness load sensitivity: C = C0 (Fz/Fz0)(1 + e (1 - Fz/Fz0))" => p.tyres[0].load_sensitivity, p.tyres[1].load_sensitivity, p.tyres[2].load_sensitivity, p.tyres[3].load_sensitivity;
+    Friction: "tyre.friction", Parameter Fixed, P(FRICTION), "" "", [0.05, 2.0], "Tyre-road friction coefficient: the lateral force's limit mu Fz (the Magic Formula's peak)" => p.tyres[0].friction, p.tyres[1].friction, p.tyres[2].friction, p.tyres[3].friction;
+    MfShape: "tyre.mf_shape", Parameter Fixed, P(MF_SHAPE), "" "", [1.0, 2.0], "Magic Formula shape factor C" => p.tyres[0].shape, p.tyres[1].shape, p.tyres[2].shape, p.tyres[3].shape;
+    MfCurvature: "tyre.mf_curvature", Parameter Fixed, P(MF_CURVATURE), "" "", [-10.0, 1.0], "Magic Formula curvature factor E" => p.tyres[0].curvature, p.tyres[1].curvature, p.tyres[2].curvature, p.tyres[3].curvature;
+    PneumaticTrail: "tyre.pneumatic_trail", Parameter Fixed, P(PNEUMATIC_TRAIL), "m" "mm", [0.0, 0.2], "Pneumatic trail t_p: the aligning moment -t_p Fy, in the kingpin moments and the yaw balance" => p.pneumatic_trail;
+    RollingResistance: "tyre.rolling_resistance", Parameter Fixed, P(ROLLING_RESISTANCE), "" "", [0.0, 0.1], "Rolling-resistance coefficient f_r (-f_r Fz at each wheel; the front wheels drive against the sum)" => p.rolling_resistance;
     // Steering
     SteeringRatio: "steering.ratio", Parameter Tunable, P(STEERING_RATIO), "" "", [5.0, 40.0], "Overall steering ratio" => p.steering.ratio;
     Ackermann: "steering.ackermann", Parameter Fixed, P(ACKERMANN), "" "", [-1.0, 2.0], "Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l)" => p.steering.ackermann;
-    KingpinInclination: "steering.kingpin_inclination", Parameter Fixed, P(KINGPIN_INCLINATION), "rad" "deg", [-5.0 * DEG, 25.0 * DEG], "Kingpin inclination (seed theta)" => p.kingpin.inclination;
-    Caster: "steering.caster", Parameter Fixed, P(CASTER), "rad" "deg", [-5.0 * DEG, 15.0 * DEG], "Caster angle (seed beta)" => p.kingpin.caster;
-    CasterTrail: "steering.caster_trail", Parameter Fixed, P(CASTER_TRAIL), "m" "mm", [-0.1, 0.15], "Caster trail at the ground s_a" => p.kingpin.caster_trail;
-    ScrubRadius: "steering.scrub_radius", Parameter Fixed, P(SCRUB_RADIUS), "m" "mm", [-0.1, 0.1], "Scrub radius s_b (positive: axis meets the ground inboard)" => p.kingpin.scrub_radius;
     SteeringInertia: "steering.inertia", Parameter Fixed, P(STEERING_INERTIA), "kg.m2" "", [0.001, 1.0], "Inertia at the steering wheel (torque control)" => p.steering.inertia;
     SteeringDamping: "steering.damping", Parameter Fixed, P(STEERING_DAMPING), "N.m.s/rad" "", [0.0, 20.0], "Damping at the steering wheel (torque control)" => p.steering.damping;
     SteeringFriction: "steering.friction", Parameter Fixed, P(STEERING_FRICTION), "N.m" "", [0.0, 20.0], "Coulomb friction at the steering wheel, smoothed (torque control)" => p.steering.friction;
@@ -221,7 +245,7 @@ reals! {
     DeltaFr: "steering.road_wheel_angle_fr", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right road-wheel angle";
     AppliedWheelAngle: "steering.wheel_angle_applied", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Steering-wheel angle acting (imposed, or integrated in torque control)";
     WheelRate: "steering.wheel_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Steering-wheel angular rate";
-    KingpinFl: "steering.kingpin_moment_fl", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front-left kingpin moment (weight-returning + lateral force x trails; positive steers left)";
+    KingpinFl: "steering.kingpin_moment_fl", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front-left moment about the steering axis of the tyre forces and aligning moment (positive steers left)";
     KingpinFr: "steering.kingpin_moment_fr", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front-right kingpin moment";
     WheelTorque: "steering.wheel_torque", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Steering-wheel torque needed to hold the wheels";
     CamberSteerFl: "steering.camber_from_steer_fl", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left camber change from steering about the kingpin axis";
@@ -258,6 +282,25 @@ reals! {
     // Appended rows keep every earlier value reference.
     SolverMaxStep: "solver.max_step", Parameter Fixed, V(0.02), "s" "", [1.0e-4, 0.1], "solver.method = dopri5: the largest internal step (the tolerance is fmi2SetupExperiment's, else the DefaultExperiment's)";
     PathDistance: "path.distance", Output Continuous, NoStart, "m" "", [-INF, INF], "Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)";
+    // Outputs: the steering axis from the hardpoints, relative to the body
+    InclinationFl: "steering.fl.kingpin_inclination", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive";
+    InclinationFr: "steering.fr.kingpin_inclination", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive";
+    ScrubFl: "steering.fl.scrub_radius", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left scrub radius: the contact point outboard of where the axis meets the ground";
+    ScrubFr: "steering.fr.scrub_radius", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right scrub radius: the contact point outboard of where the axis meets the ground";
+    CasterFl: "steering.fl.caster", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left caster: side-view angle of the axis to the vertical, top rearward positive";
+    CasterFr: "steering.fr.caster", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right caster: side-view angle of the axis to the vertical, top rearward positive";
+    CasterTrailFl: "steering.fl.caster_trail", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left caster trail: how far ahead of the contact point the axis meets the ground";
+    CasterTrailFr: "steering.fr.caster_trail", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right caster trail: how far ahead of the contact point the axis meets the ground";
+    // Outputs: roll centres and the twist beam
+    RollCentreFront: "suspension.front.roll_centre_height", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front kinematic roll centre above the ground line through the front contact points (from the knuckles' instant centres)";
+    RollCentreRear: "suspension.rear.roll_centre_height", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear kinematic roll centre above the ground line through the rear contact points (from the twist beam)";
+    CamberRl: "suspension.rl.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-left camber change against the body from the twist beam in roll (top outboard positive)";
+    CamberRr: "suspension.rr.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-right camber change against the body from the twist beam in roll";
+    // Outputs: straight-line pull
+    HoldingTorque: "pull.holding_torque", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Straight pull: steering-wheel torque that holds the wheel straight (the value at hands-off once released)";
+    LateralDrift: "pull.lateral_drift", Output Continuous, NoStart, "m" "", [-INF, INF], "Straight pull: lateral deviation since hands-off (left positive), held once 100 m are covered";
+    YawDrift: "pull.yaw_drift", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Straight pull: heading change since hands-off (left positive), held once 100 m are covered";
+    RollArmOut: "vehicle.roll_arm", CalculatedParameter Fixed, NoStart, "m" "", [-INF, INF], "Sprung CG height above the roll axis through the static roll centres, h";
 }
 
 macro_rules! integers {
@@ -295,7 +338,7 @@ integers! {
     RoadProfileMode: "road.profile", enumeration("RoadProfile", road_profile::SMOOTH), "Road under the wheels";
     RoadClass: "road.class", enumeration("RoadClass", road_class::C), "ISO 8608 road class (road.profile = iso8608)";
     RoadSeed: "road.seed", Kind::Integer { start: Some(1), min: Some(0), max: None }, "Seed of the ISO 8608 road generator";
-    TyreModelSel: "tyre.model", enumeration("TyreModel", tyre_model::LINEAR), "Lateral tyre force law";
+    TyreModelSel: "tyre.model", enumeration("TyreModel", tyre_model::MAGIC_FORMULA), "Lateral tyre force law";
     SolverMethod: "solver.method", enumeration("Solver", solver_method::DOPRI5), "Internal integration method";
     SolverMaxSteps: "solver.max_steps", Kind::Integer { start: Some(1_000_000), min: Some(1), max: None }, "Most internal steps (tried, rejected ones included) one fmi2DoStep may take; a step that needs more returns fmi2Error";
 }
@@ -332,6 +375,7 @@ enumerations! {
         ISO3888_1_DOUBLE_LANE_CHANGE = 6: "iso3888_1_double_lane_change", "ISO 3888-1 double lane change with the preview driver; cones counted; default stop time 9 s";
         STEERING_RELEASE = 7: "steering_release", "Returnability: hold manoeuvre.release_angle at low speed, release at manoeuvre.release_time; default stop time 8 s";
         STRAIGHT_ROUGH_ROAD = 8: "straight_rough_road", "Straight ahead on the ISO 8608 road of road.class; default stop time 10 s";
+        STRAIGHT_PULL = 9: "straight_pull", "Straight pull: constant vehicle.speed (its start value), the wheel held straight until manoeuvre.release_time, then hands off; holding torque and the drift over the next 100 m; default stop time 9 s";
     }
     steering_control "SteeringControl" {
         ANGLE = 1: "angle", "The steering-wheel angle is imposed";
@@ -357,7 +401,7 @@ enumerations! {
         RK4 = 2: "rk4", "Classical Runge-Kutta at the fixed step solver.step";
     }
     tyre_model "TyreModel" {
-        LINEAR = 1: "linear", "Linear in slip with load-sensitive cornering stiffness";
-        MAGIC_FORMULA = 2: "magic_formula", "Magic Formula (Bakker & Pacejka 1989) with the same small-slip stiffness";
+        LINEAR = 1: "linear", "Linear in slip with load-sensitive cornering stiffness up to half the friction limit mu Fz, saturating at it";
+        MAGIC_FORMULA = 2: "magic_formula", "Magic Formula (Bakker & Pacejka 1989) with the same small-slip stiffness, peak mu Fz";
     }
 }

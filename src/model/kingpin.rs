@@ -1,173 +1,211 @@
-//! Steering-axis geometry (seed Appendix 3, eqs 40–45; docs/model.md §3): the wheel turns by δ about
-//! the kingpin axis, which moves the contact point and the wheel centre and so lifts the vehicle.
+//! The steering axis of one front corner from its hardpoints (seed Appendix 3, eqs 40–45; docs/model.md
+//! §3): the axis is the line from the lower ball joint W to the strut top mount F; the wheel turns by δ
+//! about it, which moves the contact point and the wheel centre, lifts the corner, and sets the lever
+//! arms of every tyre force about the axis.
 //!
-//! Left-wheel frame (ISO 8855: x forward, y left = outboard, z up), origin at the contact centre at
-//! δ = 0. Axis direction u = (−tan ν, −tan σ, 1)/N with caster ν, inclination σ and
-//! N = √(1 + tan²ν + tan²σ); it meets the ground at s = (s_a, −s_b, 0) (s_a caster trail ahead,
-//! s_b scrub radius inboard). A point r turns to R(δ)(r − s) + s with the Rodrigues matrix
-//! R = I cos δ + (1 − cos δ) u uᵀ + sin δ \[u\]×. The seed's printed closed forms have typos; the closed
-//! form used here is re-derived (docs/model.md §3) and tested against the rotation. The right wheel
-//! is the mirror image: its values at δ are the left wheel's at −δ.
+//! Corner frame: x forward, y outboard, z up, fixed in the body (for the right corner the mirror image
+//! of the left: its values at δ are the left frame's at −δ). A vector v turns to R(δ) v with the
+//! Rodrigues matrix R = I cos δ + (1 − cos δ) u uᵀ + sin δ \[u\]× about the axis direction u. The seed's
+//! printed closed forms have typos; docs/model.md §3 re-derives the one kept here as a test, and every
+//! quantity the model uses comes from the rotation itself.
 
-use serde::{Deserialize, Serialize};
+type V3 = [f64; 3];
 
-/// Kingpin-axis geometry (m, rad).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-pub struct KingpinAxis {
-    /// Kingpin inclination σ (ϑ in the seed).
-    pub inclination: f64,
-    /// Caster angle ν (β in the seed).
-    pub caster: f64,
-    /// Caster trail at the ground s_a (positive: axis meets the ground ahead of the contact centre).
-    pub caster_trail: f64,
-    /// Scrub radius s_b (positive: axis meets the ground inboard).
-    pub scrub_radius: f64,
+fn dot(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: V3, b: V3) -> V3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn sub(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// The knuckle's points at one instant, relative to the body, in the corner frame (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CornerPose {
+    /// Lower ball joint W (on the steering axis).
+    pub ball_joint: V3,
+    /// Strut top mount F (on the steering axis, fixed in the body).
+    pub top_mount: V3,
+    /// Wheel centre C.
+    pub wheel_centre: V3,
+    /// Unit spin axis of the wheel, pointing outboard.
+    pub spin_axis: V3,
     /// Loaded wheel radius R_w.
     pub wheel_radius: f64,
 }
 
-type V3 = [f64; 3];
+/// The steering-axis angles and ground offsets of a [`CornerPose`] (ISO 8855 / SAE J670 definitions,
+/// relative to the body).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxisAngles {
+    /// Kingpin inclination σ: the axis' front-view angle to the vertical, top inboard positive, rad.
+    pub inclination: f64,
+    /// Caster ν: its side-view angle to the vertical, top rearward positive, rad.
+    pub caster: f64,
+    /// Scrub radius: the contact point's lateral offset outboard of where the axis meets the ground
+    /// (the horizontal plane through the contact point), m.
+    pub scrub_radius: f64,
+    /// Caster trail: how far ahead of the contact point the axis meets the ground, m.
+    pub caster_trail: f64,
+}
 
-/// The steer-dependent quantities of one wheel (see [`KingpinAxis::steer`]).
+/// The steer-dependent geometry of one wheel at one δ (see [`CornerPose::steer`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SteerGeometry {
-    /// Height of the lowest point of the turned wheel, m (negative: the corner is lifted).
+    /// Height change of the lowest point of the turned wheel disc against δ = 0, m (negative: the
+    /// wheel would sink into the road, so the corner is lifted).
     pub drop: f64,
     /// d drop/dδ, m/rad.
     pub drop_rate: f64,
     /// Camber change from steer, rad (top outboard positive).
     pub camber: f64,
+    /// The turned wheel's lowest point (where the tyre forces act) less the ball joint, m.
+    pub lever: V3,
+    /// Unit axis direction u (W → F).
+    pub axis: V3,
 }
 
-impl KingpinAxis {
-    fn norm(&self) -> f64 {
-        (1.0 + self.caster.tan().powi(2) + self.inclination.tan().powi(2)).sqrt()
+impl CornerPose {
+    /// Unit direction of the steering axis, W → F.
+    pub fn axis(&self) -> V3 {
+        let d = sub(self.top_mount, self.ball_joint);
+        let n = dot(d, d).sqrt();
+        [d[0] / n, d[1] / n, d[2] / n]
     }
 
-    fn axis(&self) -> V3 {
-        let n = self.norm();
-        [-self.caster.tan() / n, -self.inclination.tan() / n, 1.0 / n]
+    /// The lowest point of the wheel disc of centre `c` and spin axis `e`: where it meets the road.
+    fn lowest_point(&self, c: V3, e: V3) -> V3 {
+        let s = (1.0 - e[2] * e[2]).max(1e-300).sqrt();
+        let r = self.wheel_radius / s;
+        [
+            c[0] + r * e[2] * e[0],
+            c[1] + r * e[2] * e[1],
+            c[2] + r * (e[2] * e[2] - 1.0),
+        ]
     }
 
-    /// R(δ) v (Rodrigues).
-    pub fn rotate(&self, v: V3, delta: f64) -> V3 {
-        let u = self.axis();
-        let (s, c) = delta.sin_cos();
-        let dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-        let cross = [
-            u[1] * v[2] - u[2] * v[1],
-            u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0],
-        ];
-        [0, 1, 2].map(|i| v[i] * c + (1.0 - c) * dot * u[i] + s * cross[i])
+    /// The contact point at δ = 0.
+    pub fn contact(&self) -> V3 {
+        self.lowest_point(self.wheel_centre, self.spin_axis)
     }
 
-    fn about_axis(&self, r: V3, delta: f64) -> V3 {
-        let s = [self.caster_trail, -self.scrub_radius, 0.0];
-        let d = self.rotate([r[0] - s[0], r[1] - s[1], r[2] - s[2]], delta);
-        [d[0] + s[0], d[1] + s[1], d[2] + s[2]]
-    }
-
-    /// The original contact point after turning by δ (Rodrigues).
-    pub fn contact_point(&self, delta: f64) -> V3 {
-        self.about_axis([0.0; 3], delta)
-    }
-
-    /// Closed-form height of that point (docs/model.md §3):
-    /// z = (1 − cos δ)(s_a tan ν − s_b tan σ)/N² − sin δ (s_b tan ν + s_a tan σ)/N.
-    pub fn contact_height_closed_form(&self, delta: f64) -> f64 {
-        let (tn, ts, n) = (self.caster.tan(), self.inclination.tan(), self.norm());
-        (1.0 - delta.cos()) * (self.caster_trail * tn - self.scrub_radius * ts) / (n * n)
-            - delta.sin() * (self.scrub_radius * tn + self.caster_trail * ts) / n
-    }
-
-    /// The wheel centre after turning by δ.
-    pub fn wheel_centre(&self, delta: f64) -> V3 {
-        self.about_axis([0.0, 0.0, self.wheel_radius], delta)
-    }
-
-    /// Height of the lowest point of the turned wheel disc: where the tyre now meets the road
-    /// (z_low = z_C − R_w √(1 − a_z²), a the turned spin axis). Negative: the wheel would sink, so the
-    /// corner rises by −z_low.
-    pub fn lowest_point(&self, delta: f64) -> f64 {
-        let a = self.rotate([0.0, 1.0, 0.0], delta);
-        self.wheel_centre(delta)[2] - self.wheel_radius * (1.0 - a[2] * a[2]).max(0.0).sqrt()
-    }
-
-    /// Everything the vehicle model needs at steer δ in one pass: the lowest point z_low, its
-    /// derivative dz_low/dδ (analytic: dR/dδ v = −v sin δ + sin δ (u·v) u + cos δ (u × v)), and the
-    /// camber from steer.
-    pub fn steer(&self, delta: f64) -> SteerGeometry {
-        let u = self.axis();
-        let (s, c) = delta.sin_cos();
-        // Wheel centre relative to the axis' ground point, and the spin axis e_y.
-        let r = [-self.caster_trail, self.scrub_radius, self.wheel_radius];
-        let ur = u[0] * r[0] + u[1] * r[1] + u[2] * r[2];
-        let cross_r_z = u[0] * r[1] - u[1] * r[0];
-        let centre_z = r[2] * c + (1.0 - c) * ur * u[2] + s * cross_r_z;
-        let centre_rate = -r[2] * s + s * ur * u[2] + c * cross_r_z;
-        // e_y: u·e_y = u_y, (u × e_y)_z = u_x.
-        let a_z = (1.0 - c) * u[1] * u[2] + s * u[0];
-        let a_rate = s * u[1] * u[2] + c * u[0];
-        let root = (1.0 - a_z * a_z).max(1e-300).sqrt();
-        SteerGeometry {
-            drop: centre_z - self.wheel_radius * root,
-            drop_rate: centre_rate + self.wheel_radius * a_z * a_rate / root,
-            camber: (-a_z).asin(),
+    /// Inclination, caster, scrub radius and caster trail of this pose.
+    pub fn angles(&self) -> AxisAngles {
+        let (w, f) = (self.ball_joint, self.top_mount);
+        let height = f[2] - w[2];
+        let p = self.contact();
+        // Where the axis meets the plane z = p_z.
+        let s = (p[2] - w[2]) / height;
+        let ground = [w[0] + s * (f[0] - w[0]), w[1] + s * (f[1] - w[1])];
+        AxisAngles {
+            inclination: (w[1] - f[1]).atan2(height),
+            caster: (w[0] - f[0]).atan2(height),
+            scrub_radius: p[1] - ground[1],
+            caster_trail: ground[0] - p[0],
         }
     }
 
-    /// Camber change of the wheel from steering, rad (spin-axis tilt; positive: top outboard).
-    pub fn camber_from_steer(&self, delta: f64) -> f64 {
-        let a = self.rotate([0.0, 1.0, 0.0], delta);
-        // The spin axis tilting down outboard (a_z < 0) puts the wheel top outboard.
-        (-a[2]).asin()
+    /// The body-fixed point `r` of the knuckle after turning by δ (`sin_cos` = δ.sin_cos()).
+    pub fn turned_point(&self, r: V3, sin_cos: (f64, f64)) -> V3 {
+        let w = self.ball_joint;
+        let d = Self::rotate(self.axis(), sub(r, w), sin_cos);
+        [w[0] + d[0], w[1] + d[1], w[2] + d[2]]
+    }
+
+    /// R(δ) v, with (sin δ, cos δ) given.
+    fn rotate(u: V3, v: V3, (s, c): (f64, f64)) -> V3 {
+        let d = dot(u, v);
+        let x = cross(u, v);
+        [0, 1, 2].map(|i| v[i] * c + (1.0 - c) * d * u[i] + s * x[i])
+    }
+
+    /// The wheel turned by δ about the axis, with `sin_cos` = δ.sin_cos(): the drop of its lowest
+    /// point, the drop's rate (by the envelope theorem the rate of the material point that is lowest,
+    /// (u × (P − W))_z), the camber change and the lever of the tyre forces.
+    pub fn steer(&self, sin_cos: (f64, f64)) -> SteerGeometry {
+        let u = self.axis();
+        let w = self.ball_joint;
+        let c = Self::rotate(u, sub(self.wheel_centre, w), sin_cos);
+        let e = Self::rotate(u, self.spin_axis, sin_cos);
+        let centre = [w[0] + c[0], w[1] + c[1], w[2] + c[2]];
+        let low = self.lowest_point(centre, e);
+        let lever = sub(low, w);
+        SteerGeometry {
+            drop: low[2] - self.contact()[2],
+            drop_rate: cross(u, lever)[2],
+            camber: (-e[2]).asin() - (-self.spin_axis[2]).asin(),
+            lever,
+            axis: u,
+        }
+    }
+
+    /// The moment about the steering axis (positive turns the wheel towards +δ) of a force `force`
+    /// (corner frame, N) at the turned contact point and a moment `aligning` about the vertical (N m):
+    /// u · (lever × F) + u_z M_z.
+    pub fn moment(steer: &SteerGeometry, force: V3, aligning: f64) -> f64 {
+        dot(steer.axis, cross(steer.lever, force)) + steer.axis[2] * aligning
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::KingpinAxis;
+    use super::*;
 
-    fn logan() -> KingpinAxis {
-        KingpinAxis {
-            inclination: 12.5f64.to_radians(),
-            caster: 2.0f64.to_radians(),
-            caster_trail: 0.02,
-            scrub_radius: 0.01,
-            wheel_radius: 0.295,
+    /// A pose with a vertical wheel of radius `r` standing on the origin and an axis of caster ν and
+    /// inclination σ meeting the ground at (trail, −scrub, 0): the seed's parametrisation.
+    fn from_angles(caster: f64, inclination: f64, trail: f64, scrub: f64, r: f64) -> CornerPose {
+        let n = (1.0 + caster.tan().powi(2) + inclination.tan().powi(2)).sqrt();
+        let u = [-caster.tan() / n, -inclination.tan() / n, 1.0 / n];
+        let at = |s: f64| [trail + s * u[0], -scrub + s * u[1], s * u[2]];
+        CornerPose {
+            ball_joint: at(0.1),
+            top_mount: at(0.7),
+            wheel_centre: [0.0, 0.0, r],
+            spin_axis: [0.0, 1.0, 0.0],
+            wheel_radius: r,
         }
     }
 
+    /// The original contact point after turning by δ.
+    fn turned_contact(p: &CornerPose, delta: f64) -> V3 {
+        p.turned_point(p.contact(), delta.sin_cos())
+    }
+
+    /// docs/model.md §3: the height of the turned contact point in closed form,
+    /// z = (1 − cos δ)(s_a tan ν − s_b tan σ)/N² − sin δ (s_b tan ν + s_a tan σ)/N.
+    fn closed_form(caster: f64, inclination: f64, trail: f64, scrub: f64, delta: f64) -> f64 {
+        let (tn, ts) = (caster.tan(), inclination.tan());
+        let n = (1.0 + tn * tn + ts * ts).sqrt();
+        (1.0 - delta.cos()) * (trail * tn - scrub * ts) / (n * n)
+            - delta.sin() * (scrub * tn + trail * ts) / n
+    }
+
     #[test]
-    fn single_pass_steer_geometry_matches_the_rotation() {
-        let k = logan();
-        for i in -40..=40 {
-            let d = f64::from(i).to_radians();
-            let g = k.steer(d);
-            assert!((g.drop - k.lowest_point(d)).abs() < 1e-12);
-            assert!((g.camber - k.camber_from_steer(d)).abs() < 1e-12);
-            let e = 1e-6;
-            let fd = (k.lowest_point(d + e) - k.lowest_point(d - e)) / (2.0 * e);
-            assert!((g.drop_rate - fd).abs() < 1e-8, "δ = {i}°");
-        }
+    fn the_angles_are_the_ones_the_pose_was_built_from() {
+        let (nu, sigma) = (3f64.to_radians(), 13f64.to_radians());
+        let a = from_angles(nu, sigma, 0.02, 0.01, 0.29).angles();
+        assert!((a.caster - nu).abs() < 1e-12 && (a.inclination - sigma).abs() < 1e-12);
+        assert!((a.caster_trail - 0.02).abs() < 1e-12 && (a.scrub_radius - 0.01).abs() < 1e-12);
     }
 
     #[test]
     fn closed_form_equals_rodrigues_within_forty_degrees() {
-        for geometry in [
-            logan(),
-            KingpinAxis {
-                caster: 6f64.to_radians(),
-                scrub_radius: -0.02,
-                ..logan()
-            },
-        ] {
+        for (nu, trail, scrub) in [(2.0f64, 0.02, 0.01), (6.0, 0.02, -0.02)] {
+            let (nu, sigma) = (nu.to_radians(), 12.5f64.to_radians());
+            let pose = from_angles(nu, sigma, trail, scrub, 0.295);
             for i in -40..=40 {
                 let d = f64::from(i).to_radians();
-                let rod = geometry.contact_point(d)[2];
+                let z = turned_contact(&pose, d)[2];
                 assert!(
-                    (rod - geometry.contact_height_closed_form(d)).abs() < 1e-9,
+                    (z - closed_form(nu, sigma, trail, scrub, d)).abs() < 1e-9,
                     "δ = {i}°"
                 );
             }
@@ -175,41 +213,56 @@ mod tests {
     }
 
     #[test]
-    fn steering_lifts_the_corner_and_the_lift_returns_the_wheel() {
-        let k = logan();
-        for deg in [2.0f64, 5.0, 15.0, 30.0] {
-            let d = deg.to_radians();
-            // Both front wheels steered by δ (the right one mirrors the left): the axle rises, in
-            // either direction; the odd (caster-jacking) parts cancel in the average.
-            let lift = |d: f64| -(k.lowest_point(d) + k.lowest_point(-d)) / 2.0;
-            assert!(lift(d) > 0.0 && lift(-d) > 0.0, "{deg}°");
-            // Weight moment of equal loads on both kingpins, F_z (dz_L/dδ(δ) − dz_L/dδ(−δ)), opposes δ.
-            let moment = k.steer(d).drop_rate - k.steer(-d).drop_rate;
+    fn the_drop_rate_is_the_derivative_of_the_drop() {
+        let pose = from_angles(0.05, 0.22, 0.018, 0.008, 0.295);
+        for i in -40..=40 {
+            let d = f64::from(i).to_radians();
+            let e = 1e-6;
+            let fd = (pose.steer((d + e).sin_cos()).drop - pose.steer((d - e).sin_cos()).drop)
+                / (2.0 * e);
             assert!(
-                moment < 0.0,
-                "{deg}°: returning moment must oppose the steer"
+                (pose.steer(d.sin_cos()).drop_rate - fd).abs() < 1e-8,
+                "δ = {i}°"
             );
         }
-        // Notes' worked example: ν 3°, σ 13°, s_a 20 mm, s_b 10 mm, R_w 0.29 m, 20° → 2.58 mm and 1.78 mm.
-        let ex = KingpinAxis {
-            inclination: 13f64.to_radians(),
-            caster: 3f64.to_radians(),
-            caster_trail: 0.02,
-            scrub_radius: 0.01,
-            wheel_radius: 0.29,
-        };
+    }
+
+    #[test]
+    fn steering_lifts_the_corner_and_the_lift_returns_the_wheel() {
+        let pose = from_angles(0.035, 0.218, 0.018, 0.008, 0.295);
+        for deg in [2.0f64, 5.0, 15.0, 30.0] {
+            let d = deg.to_radians();
+            // Both wheels steered by δ (the right one mirrors the left): the axle rises either way.
+            let (left, right) = (pose.steer(d.sin_cos()), pose.steer((-d).sin_cos()));
+            assert!(left.drop + right.drop < 0.0, "{deg}°");
+            // The weight moment of equal loads on both axes opposes the steer.
+            assert!(left.drop_rate - right.drop_rate < 0.0, "{deg}°");
+        }
+        // Worked example: ν 3°, σ 13°, s_a 20 mm, s_b 10 mm, R_w 0.29 m at 20° → the wheel's lowest
+        // point 2.58 mm down, the material contact point 1.78 mm, camber 1.76° top outboard.
+        let ex = from_angles(3f64.to_radians(), 13f64.to_radians(), 0.02, 0.01, 0.29);
         let d = 20f64.to_radians();
+        let g = ex.steer(d.sin_cos());
+        assert!((g.drop + 2.58e-3).abs() < 0.05e-3, "{}", g.drop);
+        assert!((turned_contact(&ex, d)[2].abs() - 1.78e-3).abs() < 0.05e-3);
         assert!(
-            (ex.lowest_point(d) + 2.58e-3).abs() < 0.05e-3,
+            (g.camber.to_degrees() - 1.76).abs() < 0.05,
             "{}",
-            ex.lowest_point(d)
+            g.camber.to_degrees()
         );
-        assert!((ex.contact_point(d)[2].abs() - 1.78e-3).abs() < 0.05e-3);
-        // 1.76° in magnitude as the notes give; positive (top outboard) as inclination always makes it.
-        assert!(
-            (ex.camber_from_steer(d).to_degrees() - 1.76).abs() < 0.05,
-            "{}",
-            ex.camber_from_steer(d).to_degrees()
-        );
+    }
+
+    #[test]
+    fn a_lateral_force_acts_on_the_trail_and_a_vertical_one_on_the_drop_rate() {
+        let pose = from_angles(0.035, 0.218, 0.018, 0.008, 0.295);
+        let g = pose.steer(0.0f64.sin_cos());
+        let n = (1.0 + 0.035f64.tan().powi(2) + 0.218f64.tan().powi(2)).sqrt();
+        // A force towards +y at the contact, behind the axis by the trail: M = −F s_a/N.
+        let m = CornerPose::moment(&g, [0.0, 1000.0, 0.0], 0.0);
+        assert!((m + 1000.0 * 0.018 / n).abs() < 1e-9, "{m}");
+        let fz = CornerPose::moment(&g, [0.0, 0.0, 3000.0], 0.0);
+        assert!((fz - 3000.0 * g.drop_rate).abs() < 1e-9);
+        let mz = CornerPose::moment(&g, [0.0; 3], 10.0);
+        assert!((mz - 10.0 / n).abs() < 1e-12);
     }
 }

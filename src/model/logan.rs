@@ -55,7 +55,8 @@ pub const WHEELBASE: Preset = published(
 pub const CG_TO_FRONT: Preset = estimated(1.026, "61 % front static load");
 /// CG height above ground, m.
 pub const CG_HEIGHT: Preset = estimated(0.55, "0.52-0.57 m for the class");
-/// Sprung-mass CG height above the roll axis, m.
+/// Sprung-mass CG height above the roll axis, m: the linear 3-DOF model's value (the coupled model
+/// derives its own from the roll centres and `CG_HEIGHT`).
 pub const ROLL_ARM: Preset = estimated(0.45, "class value for a B-segment saloon");
 /// Yaw inertia, kg m².
 pub const YAW_INERTIA: Preset = estimated(2000.0, "about m·a·b");
@@ -135,28 +136,71 @@ pub const WHEEL_ROLL_INERTIA: Preset =
 /// Loaded wheel radius, m.
 pub const WHEEL_RADIUS: Preset = estimated(0.295, "185/65 R15 loaded (0.311 m unloaded)");
 
-/// Macpherson λ_A = |OW|, m (Hurel et al. 2013 planar geometry, used as the Logan front geometry).
-pub const LAMBDA_A: Preset = estimated(0.256_316, "Hurel et al. 2013 hardpoints O, W");
+/// Macpherson λ_A = |OW|, m. The front hardpoints are a B-segment Macpherson layout: a 360 mm arm
+/// 5° below the horizontal, the top mount 600 mm above the pivot for 12.5° of kingpin inclination,
+/// the wheel centre 90 mm above the ball joint and placed for an 8 mm scrub radius (docs/logan.md).
+pub const LAMBDA_A: Preset = estimated(0.36, "360 mm control arm, usual for the class");
 /// Macpherson λ_B = |OF|, m.
-pub const LAMBDA_B: Preset = estimated(0.592_318, "Hurel et al. 2013 hardpoints O, F");
+pub const LAMBDA_B: Preset = estimated(
+    0.638_601,
+    "top mount 600 mm above the arm pivot, placed for 12.5 deg kingpin inclination",
+);
 /// Macpherson Φ, angle of OF to the y axis, rad.
-pub const PHI: Preset = estimated(1.388_466, "Hurel et al. 2013 hardpoints: 79.55 deg");
+pub const PHI: Preset = estimated(
+    1.221_325,
+    "69.98 deg: top mount placed for 12.5 deg kingpin inclination",
+);
 /// Macpherson Ω0, static arm angle, rad.
-pub const OMEGA0: Preset = estimated(-0.239_490, "Hurel et al. 2013 hardpoints: -13.72 deg");
+pub const OMEGA0: Preset = estimated(-0.087_266, "arm 5 deg below horizontal at the design load");
 /// Knuckle lever λ_C = |WC|, m.
-pub const LAMBDA_C: Preset = estimated(0.151_494, "Hurel et al. 2013 hardpoints W, C");
+pub const LAMBDA_C: Preset = estimated(
+    0.104_674,
+    "wheel centre 90 mm above the ball joint, placed for an 8 mm scrub radius",
+);
 /// Knuckle angle κ between WF and WC, rad.
-pub const KNUCKLE_ANGLE: Preset = estimated(1.165_212, "Hurel et al. 2013 hardpoints: 66.76 deg");
+pub const KNUCKLE_ANGLE: Preset = estimated(
+    0.754_059,
+    "43.20 deg: wheel centre placed for an 8 mm scrub radius",
+);
+/// Strut top mount behind the lower ball joint, m.
+pub const TOP_MOUNT_OFFSET: Preset = estimated(
+    0.022_05,
+    "2 deg caster at the design position, within 1.5-2.5 deg for the class",
+);
+/// Wheel centre ahead of the lower ball joint, m.
+pub const HUB_OFFSET: Preset = estimated(
+    -0.011,
+    "wheel centre 11 mm behind the ball joint: 18 mm caster trail, within 15-25 mm",
+);
 /// Strut spring stiffness along the strut, N/m.
 pub const STRUT_STIFFNESS: Preset = estimated(
-    35_300.0,
-    "25.6 kN/m wheel rate over motion ratio 0.852 squared",
+    29_340.0,
+    "25.6 kN/m wheel rate over motion ratio 0.934 squared",
 );
 /// Strut damping along the strut, N s/m.
 pub const STRUT_DAMPING: Preset = estimated(
-    2_440.0,
-    "1770 N s/m at the wheel over motion ratio 0.852 squared",
+    2_030.0,
+    "1770 N s/m at the wheel over motion ratio 0.934 squared",
 );
+/// Twist-beam pivot (bush) height above the ground, m.
+pub const BEAM_PIVOT_HEIGHT: Preset = estimated(
+    0.30,
+    "bushes just above the wheel centre, usual for the class",
+);
+/// Twist-beam pivot lateral position from the centreline, m.
+pub const BEAM_PIVOT_LATERAL: Preset = estimated(0.58, "bushes inside the rear wheel arches");
+/// Twist-beam arm length, pivot to wheel centre, m.
+pub const BEAM_ARM_LENGTH: Preset = estimated(0.45, "B-segment twist-beam arms 0.4-0.5 m");
+/// Twist-beam shear centre behind the pivots, m.
+pub const BEAM_OFFSET: Preset = estimated(
+    0.12,
+    "cross beam near the pivots (open section), as on small FWD cars",
+);
+/// Twist-beam shear-centre height above the ground, m.
+pub const BEAM_SHEAR_CENTRE_HEIGHT: Preset =
+    estimated(0.27, "open-section beam just below the pivot line");
+/// Rolling-resistance coefficient.
+pub const ROLLING_RESISTANCE: Preset = estimated(0.012, "passenger tyres on asphalt, 0.010-0.015");
 /// Tyre vertical stiffness, N/m.
 pub const TYRE_STIFFNESS: Preset = estimated(200_000.0, "180-220 kN/m for 185/65 R15");
 /// Tyre vertical damping, N s/m.
@@ -185,15 +229,6 @@ pub const MF_SHAPE: Preset = estimated(
 pub const MF_CURVATURE: Preset = estimated(-0.5, "moderate fall-off beyond the peak");
 /// Pneumatic trail, m.
 pub const PNEUMATIC_TRAIL: Preset = estimated(0.03, "20-40 mm at small slip");
-/// Kingpin inclination, rad.
-pub const KINGPIN_INCLINATION: Preset =
-    estimated(0.218_166, "12.5 deg, within 12-13 deg for the class");
-/// Caster angle, rad.
-pub const CASTER: Preset = estimated(0.034_907, "2 deg, within 1.5-2.5 deg for the class");
-/// Caster trail at the ground, m.
-pub const CASTER_TRAIL: Preset = estimated(0.018, "15-25 mm");
-/// Scrub radius, m.
-pub const SCRUB_RADIUS: Preset = estimated(0.008, "small positive scrub (<= 10 mm)");
 /// Ackermann fraction.
 pub const ACKERMANN: Preset = estimated(0.6, "partial Ackermann, common on passenger cars");
 /// Steering inertia at the wheel, kg m².

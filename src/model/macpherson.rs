@@ -15,6 +15,7 @@
 //! Camber change is −(ψ − ψ0) (the knuckle turning anticlockwise in this view tilts the wheel top
 //! inboard); P = C + R_w (sin(ψ − ψ0), −cos(ψ − ψ0)).
 
+use crate::model::kingpin::CornerPose;
 use crate::model::tyre::{static_deflection, vertical_load};
 use serde::{Deserialize, Serialize};
 
@@ -35,10 +36,16 @@ pub struct MacphersonGeometry {
     pub kappa: f64,
     /// Loaded wheel radius R_w.
     pub wheel_radius: f64,
+    /// Side view: how far the strut top mount F sits behind the lower ball joint W, m (sets the
+    /// caster).
+    pub top_mount_offset: f64,
+    /// Side view: how far the wheel centre sits ahead of the lower ball joint W, m (with the caster,
+    /// sets the caster trail).
+    pub hub_offset: f64,
 }
 
 /// Positions and first derivatives with respect to Ω of one corner at arm rotation Ω.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct CornerKinematics {
     /// Strut length λ (|WF|).
     pub strut_length: f64,
@@ -60,10 +67,15 @@ pub struct CornerKinematics {
     pub wheel_centre_curvature: [f64; 2],
     /// d²ψ/dΩ².
     pub knuckle_curvature: f64,
+    /// Ball joint W (y, z).
+    pub ball_joint: [f64; 2],
+    /// (cos, sin) of the knuckle rotation ψ − ψ0: the wheel's spin axis in front view.
+    pub spin_direction: [f64; 2],
 }
 
 impl MacphersonGeometry {
-    /// The seed's symbols from hardpoints O, W, F, C (front view, y outboard, z up) and R_w.
+    /// The seed's symbols from hardpoints O, W, F, C (front view, y outboard, z up) and R_w; no
+    /// side-view offsets.
     pub fn from_hardpoints(
         o: [f64; 2],
         w: [f64; 2],
@@ -83,6 +95,8 @@ impl MacphersonGeometry {
             lambda_c: wc[0].hypot(wc[1]),
             kappa: wf[1].atan2(wf[0]) - wc[1].atan2(wc[0]),
             wheel_radius,
+            top_mount_offset: 0.0,
+            hub_offset: 0.0,
         }
     }
 
@@ -170,7 +184,34 @@ impl Linkage {
             contact_rate: [dcentre[0] + r * dpsi * cr, dcentre[1] + r * dpsi * sr],
             wheel_centre_curvature: ddcentre,
             knuckle_curvature: ddpsi,
+            ball_joint: w,
+            spin_direction: [cr, sr],
         }
+    }
+
+    /// The knuckle's 3-D points at `k` (corner frame x forward, y outboard, z up, origin O): the
+    /// front view is the planar linkage; in side view W and the wheel centre keep their offsets and
+    /// F, fixed in the body, sits `top_mount_offset` behind W's plane. (The knuckle's small side-view
+    /// turn as the caster changes with travel is not carried to the wheel centre.)
+    pub fn pose(&self, k: &CornerKinematics) -> CornerPose {
+        let [c, s] = k.spin_direction;
+        CornerPose {
+            ball_joint: [0.0, k.ball_joint[0], k.ball_joint[1]],
+            top_mount: [-self.g.top_mount_offset, self.top[0], self.top[1]],
+            wheel_centre: [self.g.hub_offset, k.wheel_centre[0], k.wheel_centre[1]],
+            spin_axis: [0.0, c, s],
+            wheel_radius: self.g.wheel_radius,
+        }
+    }
+
+    /// The knuckle's front-view instant centre relative to the body at `k`: where the arm line O–W
+    /// meets the line through F normal to the strut (the knuckle slides along the strut at F).
+    pub fn instant_centre(&self, k: &CornerKinematics) -> [f64; 2] {
+        let (w, f) = (k.ball_joint, self.top);
+        let d = [f[0] - w[0], f[1] - w[1]];
+        // s W with (s W − F)·d = 0.
+        let s = (f[0] * d[0] + f[1] * d[1]) / (w[0] * d[0] + w[1] * d[1]);
+        [s * w[0], s * w[1]]
     }
 }
 
@@ -268,7 +309,7 @@ mod tests {
 }
 
 /// One Macpherson corner's dynamic parameters (strut, unsprung mass, tyre) and its static preload.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct CornerDynamics {
     /// Geometry.
     pub geometry: MacphersonGeometry,
@@ -320,8 +361,9 @@ impl CornerDynamics {
                 / (self.strut_stiffness * k.strut_length_rate)
     }
 
-    /// Rows (with `linkage` = `self.geometry.linkage()`, evaluated once) at arm rotation `omega`, its rate, the body point's height and rate (from static), the
-    /// road height and rate under the tyre, and the kingpin drop of the contact point.
+    /// Rows at the corner's kinematics `k` (at arm rotation Ω, from `self.geometry.linkage()`), the
+    /// arm rate Ω̇, the body point's height and rate (from static), the road height and rate under the
+    /// tyre, and the steer drop of the contact point; `rest` is the kinematics at Ω = 0.
     ///
     /// With T = ½ m_u |ż_b e_z + C′ Ω̇|² + ½ I_u (ψ′ Ω̇)², V = ½ k_s (λ − λ_free)² + m_u g (z_b + C_z)
     /// \+ tyre, D = ½ c_s (λ′ Ω̇)² (seed eq 31), Lagrange's equations give
@@ -331,13 +373,14 @@ impl CornerDynamics {
     ///                                          − (m_u C′·C″ + I_u ψ′ψ″) Ω̇²
     /// m_u z̈_b + m_u C′_z Ω̈ = F_t − m_u g − m_u C″_z Ω̇²   (the corner's share of the body equations)
     /// ```
+    ///
+    /// The lateral tyre force's work on Ω (the jacking force) is added by the vehicle, which knows it.
     #[allow(clippy::too_many_arguments)]
     pub fn rows(
         &self,
-        linkage: &Linkage,
+        k: CornerKinematics,
         lambda_free: f64,
         rest: &CornerKinematics,
-        omega: f64,
         omega_rate: f64,
         body: f64,
         body_rate: f64,
@@ -345,7 +388,6 @@ impl CornerDynamics {
         road_rate: f64,
         drop: f64,
     ) -> CornerRows {
-        let k = linkage.at(omega);
         let (cc, psi_cc) = (k.wheel_centre_curvature, k.knuckle_curvature);
         let j = k.wheel_centre_rate;
         let mu = self.unsprung_mass;

@@ -75,7 +75,18 @@ pub enum Manoeuvre {
     },
     /// Straight ahead on an ISO 8608 road.
     StraightRoughRoad,
+    /// Straight-line pull: constant `speed`, the wheel held straight (angle control at zero) until
+    /// `release`, then hands off; the drift is measured over the next 100 m.
+    StraightPull {
+        /// Hands-off time, s.
+        release: f64,
+        /// Speed, m/s.
+        speed: f64,
+    },
 }
+
+/// How far the straight pull's drift is measured after hands-off, m.
+pub const PULL_DISTANCE: f64 = 100.0;
 
 /// What the driver sees: the pose now, and what it knows of the car.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -109,7 +120,9 @@ impl Manoeuvre {
         match *self {
             Manoeuvre::ConstantRadius { speed, accel, .. }
             | Manoeuvre::ConstantSteer { speed, accel, .. } => speed + accel * t.max(0.0),
-            Manoeuvre::SteeringRelease { speed, .. } => speed,
+            Manoeuvre::SteeringRelease { speed, .. } | Manoeuvre::StraightPull { speed, .. } => {
+                speed
+            }
             _ => input,
         }
     }
@@ -122,13 +135,15 @@ impl Manoeuvre {
     /// The release instant of a [`Manoeuvre::SteeringRelease`]: from then on the column is free.
     pub fn release_time(&self) -> Option<f64> {
         match *self {
-            Manoeuvre::SteeringRelease { release, .. } => Some(release),
+            Manoeuvre::SteeringRelease { release, .. }
+            | Manoeuvre::StraightPull { release, .. } => Some(release),
             _ => None,
         }
     }
 
     /// The instants where the imposed steering or the speed has a kink or a jump (ramp and sine
-    /// starts and ends, the release), NaN where a manoeuvre has fewer: the integrator's intervals are
+    /// starts and ends, the release, the straight pull's 100 m mark), NaN where a manoeuvre has
+    /// fewer: the integrator's intervals are
     /// split there, so that no step straddles one and each event happens at its own time whatever
     /// the step.
     pub fn events(&self) -> [f64; 3] {
@@ -144,6 +159,9 @@ impl Manoeuvre {
             } => [start, start + 1.0 / frequency, NONE],
             Manoeuvre::ConstantSteer { .. } => [0.0, 1.0, NONE],
             Manoeuvre::SteeringRelease { release, .. } => [0.0, 1.0, release],
+            Manoeuvre::StraightPull { release, speed } => {
+                [release, release + PULL_DISTANCE / speed, NONE]
+            }
             Manoeuvre::ConstantRadius { .. } => [0.0, NONE, NONE],
             Manoeuvre::External | Manoeuvre::LaneChange { .. } | Manoeuvre::StraightRoughRoad => {
                 [NONE; 3]
@@ -163,7 +181,7 @@ impl Manoeuvre {
     pub fn steer(&self, t: f64, held: f64, view: &DriverView) -> (f64, f64) {
         match *self {
             Manoeuvre::External => (held, 0.0),
-            Manoeuvre::StraightRoughRoad => (0.0, 0.0),
+            Manoeuvre::StraightRoughRoad | Manoeuvre::StraightPull { .. } => (0.0, 0.0),
             Manoeuvre::Step {
                 amplitude,
                 start,

@@ -1,6 +1,7 @@
 //! The vehicle model as plain Rust: parameter structs, states, derivative functions and outputs. No
 //! FMI types live here; `crate::fmu` maps FMU variables onto these.
 
+pub mod hardpoints;
 pub mod kingpin;
 pub mod linear_handling;
 pub mod logan;
@@ -10,6 +11,7 @@ pub mod quarter_car;
 pub mod road;
 pub mod solver;
 pub mod steering;
+pub mod twist_beam;
 pub mod tyre;
 pub mod vehicle;
 

@@ -26,14 +26,14 @@ impl QuarterCar {
     /// and tyre damping off (for the energy check).
     pub fn front_of(vehicle: &crate::model::vehicle::VehicleParams, damped: bool) -> QuarterCar {
         let load = vehicle.front_static_load();
-        let mut corner = vehicle.front_corner(load);
+        let mut corner = vehicle.front_corner(0, load);
         if !damped {
             corner.strut_damping = 0.0;
             corner.tyre_damping = 0.0;
         }
         QuarterCar {
             corner,
-            sprung_mass: load / G - vehicle.unsprung_front,
+            sprung_mass: load / G - vehicle.front[0].unsprung_mass,
         }
     }
 
@@ -45,10 +45,9 @@ impl QuarterCar {
     pub fn derivative(&self, x: &QuarterState, road: f64, road_rate: f64) -> QuarterState {
         let (free, rest) = self.rest();
         let rows = self.corner.rows(
-            &self.corner.geometry.linkage(),
+            self.corner.geometry.at(x[1]),
             free,
             &rest,
-            x[1],
             x[3],
             x[0],
             x[2],

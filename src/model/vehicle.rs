@@ -32,10 +32,11 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use crate::model::ParameterError;
-use crate::model::kingpin::{KingpinAxis, SteerGeometry};
+use crate::model::kingpin::{AxisAngles, CornerPose};
 use crate::model::linear_handling::G;
 use crate::model::macpherson::{CornerDynamics, CornerKinematics, Linkage, MacphersonGeometry};
 use crate::model::steering::Steering;
+use crate::model::twist_beam::TwistBeam;
 use crate::model::tyre::{self, TyreLateral, TyreModel};
 
 /// Length of the state vector.
@@ -77,23 +78,44 @@ pub const NOMINAL: [f64; STATES] = [
     1e-4, 1e-4, // ride integrals, (m/s²)²·s
 ];
 
-/// All parameters of the coupled model (SI units, radians).
+/// One front (Macpherson) corner's own parameters.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct FrontCorner {
+    /// Hardpoints: the seed's λ_A, λ_B, Φ, Ω0, the knuckle, the side-view offsets, R_w.
+    pub geometry: MacphersonGeometry,
+    /// Strut spring stiffness along the strut, N/m.
+    pub strut_stiffness: f64,
+    /// Strut damping along the strut, N s/m.
+    pub strut_damping: f64,
+    /// Unsprung mass (knuckle, wheel, half the arm), kg.
+    pub unsprung_mass: f64,
+}
+
+/// One rear (twist-beam) corner's own parameters.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct RearCorner {
+    /// Vertical wheel rate, N/m.
+    pub wheel_rate: f64,
+    /// Damping at the wheel, N s/m.
+    pub damping: f64,
+    /// Unsprung mass, kg.
+    pub unsprung_mass: f64,
+}
+
+/// All parameters of the coupled model (SI units, radians). Corner arrays are fl, fr (front) and
+/// rl, rr (rear); tyre arrays fl, fr, rl, rr.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct VehicleParams {
     /// Total mass, kg.
     pub mass: f64,
-    /// Unsprung mass per front corner, kg.
-    pub unsprung_front: f64,
-    /// Unsprung mass per rear corner, kg.
-    pub unsprung_rear: f64,
     /// Seat + driver mass on the seat spring, kg (part of the sprung mass).
     pub seat_mass: f64,
     /// Wheelbase, m.
     pub wheelbase: f64,
     /// Vehicle CG to front axle, m.
     pub cg_to_front: f64,
-    /// Sprung CG height above the roll axis h, m.
-    pub roll_arm: f64,
+    /// Vehicle CG height above the ground, m.
+    pub cg_height: f64,
     /// Sprung pitch inertia, kg m².
     pub pitch_inertia: f64,
     /// Sprung roll inertia about its CG I_xs, kg m².
@@ -108,32 +130,32 @@ pub struct VehicleParams {
     pub track_rear: f64,
     /// Front knuckle + wheel inertia about the longitudinal axis (camber rotation), kg m².
     pub wheel_roll_inertia: f64,
-    /// Macpherson geometry (seed λ_A, λ_B, Φ, Ω0 and the knuckle).
-    pub macpherson: MacphersonGeometry,
-    /// Strut spring stiffness along the strut, N/m.
-    pub strut_stiffness: f64,
-    /// Strut damping along the strut, N s/m.
-    pub strut_damping: f64,
+    /// Front corners fl, fr.
+    pub front: [FrontCorner; 2],
     /// Front anti-roll bar, N m/rad.
     pub arb_front: f64,
-    /// Rear wheel rate per wheel, N/m.
-    pub rear_wheel_rate: f64,
-    /// Rear damping per wheel, N s/m.
-    pub rear_damping: f64,
+    /// Rear corners rl, rr.
+    pub rear: [RearCorner; 2],
     /// Rear anti-roll (twist-beam) stiffness, N m/rad.
     pub arb_rear: f64,
-    /// Tyre vertical stiffness, N/m.
-    pub tyre_stiffness: f64,
+    /// Rear twist-beam geometry.
+    pub twist_beam: TwistBeam,
+    /// Rear loaded wheel radius, m.
+    pub rear_wheel_radius: f64,
+    /// Tyre vertical stiffness fl, fr, rl, rr, N/m.
+    pub tyre_stiffness: [f64; 4],
     /// Tyre vertical damping, N s/m.
     pub tyre_damping: f64,
-    /// Front tyre lateral properties (per tyre).
-    pub tyre_front: TyreLateral,
-    /// Rear tyre lateral properties (per tyre).
-    pub tyre_rear: TyreLateral,
+    /// Tyre lateral properties fl, fr, rl, rr.
+    pub tyres: [TyreLateral; 4],
     /// Lateral force law.
     pub tyre_model: TyreModel,
-    /// Pneumatic trail, m.
+    /// Pneumatic trail, m: the lateral force acts this far behind the contact point, which is the
+    /// aligning moment M_z = −t_p F_y.
     pub pneumatic_trail: f64,
+    /// Rolling-resistance coefficient f_r: a force −f_r F_z at each wheel, the front wheels' drive
+    /// force balancing the sum (constant speed, front-wheel drive, open differential).
+    pub rolling_resistance: f64,
     /// Overturning coefficients C_T front, rear (seed eq 49), m.
     pub overturning: [f64; 2],
     /// Roll steer C_δφ front, rear (seed eq 46).
@@ -146,13 +168,12 @@ pub struct VehicleParams {
     pub seat_stiffness: f64,
     /// Seat damping, N s/m.
     pub seat_damping: f64,
-    /// Kingpin axis (inclination, caster, trail, scrub, R_w).
-    pub kingpin: KingpinAxis,
     /// Steering system.
     pub steering: Steering,
 }
 
-/// Values fixed by the parameters: static loads, preloads and positions (computed once).
+/// Values fixed by the parameters: static loads, preloads, positions and the roll axis (computed
+/// once).
 #[derive(Debug, Clone)]
 pub struct Statics {
     /// Static tyre loads fl, fr, rl, rr, N.
@@ -163,10 +184,25 @@ pub struct Statics {
     /// Corner positions (x ahead of the sprung CG, y left), m.
     pub corners: [[f64; 2]; 4],
     body_cg: [f64; 2],
-    lambda_free: f64,
-    rest: CornerKinematics,
+    lambda_free: [f64; 2],
+    rest: [CornerKinematics; 2],
     front: [CornerDynamics; 2],
-    linkage: Linkage,
+    linkage: [Linkage; 2],
+    /// Arm pivot O of the front-left corner: lateral from the centreline, height above the ground.
+    pub front_pivot: [f64; 2],
+    /// Static kinematic roll-centre heights front, rear, m.
+    pub roll_centres: [f64; 2],
+    /// Height of the roll axis (through the two roll centres) under the sprung CG: the axis the
+    /// roll coordinate φ turns about, m.
+    pub roll_axis_height: f64,
+    /// Sprung CG height above the roll axis h, m.
+    pub roll_arm: f64,
+    /// Σ m_u (r_w − h_ra): the unsprung masses' lateral inertia lever about the roll axis, kg m.
+    unsprung_roll_lever: f64,
+    /// Σ m_u (r_w − h_ra)², kg m².
+    unsprung_roll_inertia: f64,
+    /// Rear: contact lateral movement and camber per unit of roll travel (`TwistBeam::roll_rates`).
+    rear_roll_rates: (f64, f64),
 }
 
 /// Where the steering comes from.
@@ -200,14 +236,20 @@ pub struct Aux {
     pub tyre_deflection: [f64; 4],
     /// Slip angles, rad.
     pub slip: [f64; 4],
-    /// Lateral tyre forces (ISO y), N.
+    /// Lateral tyre forces (in the wheel plane's ground line, ISO y), N.
     pub fy: [f64; 4],
+    /// Longitudinal tyre forces (drive less rolling resistance), N.
+    pub fx: [f64; 4],
     /// Road-wheel angles fl, fr, rad.
     pub delta: [f64; 2],
     /// Front kinematics fl, fr.
     pub front: [Option<CornerKinematics>; 2],
+    /// Front steering-axis angles and offsets fl, fr (relative to the body, at δ = 0).
+    pub axis: [Option<AxisAngles>; 2],
     /// Rear suspension travel (wheel relative to body, up), m.
     pub rear_travel: [f64; 2],
+    /// Rear camber against the body rl, rr (top outboard), rad.
+    pub rear_camber: [f64; 2],
     /// Kingpin moments fl, fr (positive: turns the wheel left), N m.
     pub kingpin_moment: [f64; 2],
     /// Steering-wheel torque needed to hold the wheel, N m.
@@ -222,39 +264,35 @@ pub struct Aux {
     pub accel: [f64; NA],
     /// Lateral acceleration of the CG a_y = v̇ + u r, m/s².
     pub lateral_acceleration: f64,
-    /// Steering geometry of the last steering-wheel angle (bits), reused while it is unchanged.
+    /// Road-wheel angles of the last steering-wheel angle (bits), reused while it is unchanged.
     pub steer_cache: Option<(u64, SteerState)>,
 }
 
-/// Road-wheel angles and kingpin geometry of both front wheels at one steering-wheel angle.
+/// Road-wheel angles of both front wheels at one steering-wheel angle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SteerState {
     /// δ_fl, δ_fr.
     pub delta: [f64; 2],
     /// dδ/dθ_sw for fl, fr.
     pub delta_rate: [f64; 2],
-    /// Kingpin geometry fl, fr (drop rates with respect to each wheel's own δ).
-    pub wheel: [SteerGeometry; 2],
+    /// (sin, cos) of each wheel's angle in its own corner frame: δ_fl, and −δ_fr for the mirrored
+    /// right corner.
+    pub local: [(f64, f64); 2],
 }
 
 impl SteerState {
     fn at(p: &VehicleParams, theta_sw: f64) -> SteerState {
         let (delta, delta_rate) = p.steering.wheel_angles(theta_sw);
-        // The right wheel is the mirror of the left: its geometry at δ is the left one's at −δ.
-        let left = p.kingpin.steer(delta[0]);
-        let mirrored = p.kingpin.steer(-delta[1]);
-        let right = SteerGeometry {
-            drop: mirrored.drop,
-            drop_rate: -mirrored.drop_rate,
-            camber: mirrored.camber,
-        };
         SteerState {
             delta,
             delta_rate,
-            wheel: [left, right],
+            local: [delta[0].sin_cos(), (-delta[1]).sin_cos()],
         }
     }
 }
+
+/// Standard name of each corner, for messages.
+const CORNER_NAMES: [&str; 4] = ["fl", "fr", "rl", "rr"];
 
 impl VehicleParams {
     /// Static loads, preloads and positions; errors name the offending parameter.
@@ -270,7 +308,13 @@ impl VehicleParams {
                 self.cg_to_front
             ));
         }
-        let sprung = self.mass - 2.0 * self.unsprung_front - 2.0 * self.unsprung_rear;
+        let unsprung = [
+            self.front[0].unsprung_mass,
+            self.front[1].unsprung_mass,
+            self.rear[0].unsprung_mass,
+            self.rear[1].unsprung_mass,
+        ];
+        let sprung = self.mass - unsprung.iter().sum::<f64>();
         let body_mass = sprung - self.seat_mass;
         if body_mass <= 0.1 * self.mass {
             return Err(format!(
@@ -278,34 +322,82 @@ impl VehicleParams {
                 self.mass
             ));
         }
+        // The springs' preloads carry equal loads left and right (a corner-weighted car).
         let b = l - self.cg_to_front;
         let wf = self.mass * G * b / (2.0 * l);
         let wr = self.mass * G * self.cg_to_front / (2.0 * l);
-        let a_s = (self.mass * self.cg_to_front - 2.0 * self.unsprung_rear * l) / sprung;
         let (tf, tr) = (self.track_front / 2.0, self.track_rear / 2.0);
+        let rear_unsprung = unsprung[2] + unsprung[3];
+        let a_s = (self.mass * self.cg_to_front - rear_unsprung * l) / sprung;
         let corners = [[a_s, tf], [a_s, -tf], [a_s - l, tr], [a_s - l, -tr]];
+        // The body's CG sits where the whole car's CG stays on the centreline.
+        let lateral: f64 = (0..4).map(|i| unsprung[i] * corners[i][1]).sum();
         let body_cg = [
             -self.seat_mass * self.seat_position[0] / body_mass,
-            -self.seat_mass * self.seat_position[1] / body_mass,
+            -(self.seat_mass * self.seat_position[1] + lateral) / body_mass,
         ];
-        let m = &self.macpherson;
-        let gap = m.phi - m.omega0;
-        if !(0.05..3.09).contains(&gap.abs()) || m.lambda_a <= 0.0 || m.lambda_b <= 0.0 {
-            return Err("suspension.front: the Macpherson triangle (lambda_a, lambda_b, phi, omega0) is degenerate".into());
+        let mut front = [CornerDynamics::default(); 2];
+        let mut rest = [CornerKinematics::default(); 2];
+        let mut lambda_free = [0.0; 2];
+        for i in 0..2 {
+            let m = &self.front[i].geometry;
+            let name = CORNER_NAMES[i];
+            let gap = m.phi - m.omega0;
+            if !(0.05..3.09).contains(&gap.abs()) || m.lambda_a <= 0.0 || m.lambda_b <= 0.0 {
+                return Err(format!(
+                    "suspension.{name}: the Macpherson triangle (lambda_a {}, lambda_b {}, phi {}, omega0 {}) is degenerate",
+                    m.lambda_a, m.lambda_b, m.phi, m.omega0
+                ));
+            }
+            rest[i] = m.at(0.0);
+            if rest[i].strut_length_rate.abs() < 1e-6 || rest[i].wheel_centre_rate[1] <= 0.0 {
+                return Err(format!(
+                    "suspension.{name}: this geometry does not move the wheel up when the arm rotates up"
+                ));
+            }
+            let top = [m.lambda_b * m.phi.cos(), m.lambda_b * m.phi.sin()];
+            if top[1] - rest[i].ball_joint[1] < 0.05 {
+                return Err(format!(
+                    "suspension.{name}: the strut top mount must sit above the ball joint (phi {} rad, lambda_b {} m)",
+                    m.phi, m.lambda_b
+                ));
+            }
+            front[i] = self.front_corner(i, wf);
+            lambda_free[i] = front[i].free_length();
         }
-        let rest = m.at(0.0);
-        if rest.strut_length_rate.abs() < 1e-6 || rest.wheel_centre_rate[1] <= 0.0 {
-            return Err("suspension.front: this geometry does not move the wheel up when the arm rotates up".into());
+        let linkage = [
+            self.front[0].geometry.linkage(),
+            self.front[1].geometry.linkage(),
+        ];
+        // The arm pivot O in vehicle axes: the contact point at the half track, on the ground.
+        let front_pivot = [tf - rest[0].contact[0], -rest[0].contact[1]];
+        let front_rc = front_roll_centre(&linkage, &rest, front_pivot);
+        let rear_rc = self.twist_beam.roll_centre_height(tr);
+        if !front_rc.is_finite() || !rear_rc.is_finite() {
+            return Err("suspension: the roll centre is not defined (the arm line is parallel to the strut's normal, or the twist beam's instant centre lies on its contact point)".into());
         }
-        let lambda_free = self.front_corner(wf).free_length();
-        let roll_stiffness = 0.5 * self.track_front.powi(2) * self.front_corner(wf).wheel_rate()
-            + 0.5 * self.track_rear.powi(2) * self.rear_wheel_rate
-            + self.arb_front
-            + self.arb_rear;
-        if roll_stiffness <= sprung * G * self.roll_arm {
+        let roll_axis_height = front_rc + (rear_rc - front_rc) * a_s / l;
+        let wheel_heights = [
+            self.front[0].geometry.wheel_radius,
+            self.front[1].geometry.wheel_radius,
+            self.rear_wheel_radius,
+            self.rear_wheel_radius,
+        ];
+        let unsprung_moment: f64 = (0..4).map(|i| unsprung[i] * wheel_heights[i]).sum();
+        let sprung_height = (self.mass * self.cg_height - unsprung_moment) / sprung;
+        let roll_arm = sprung_height - roll_axis_height;
+        let unsprung_roll_lever: f64 = (0..4)
+            .map(|i| unsprung[i] * (wheel_heights[i] - roll_axis_height))
+            .sum();
+        let unsprung_roll_inertia: f64 = (0..4)
+            .map(|i| unsprung[i] * (wheel_heights[i] - roll_axis_height).powi(2))
+            .sum();
+        let roll_stiffness = self.roll_stiffness_with_tyres();
+        let toppling = (sprung * roll_arm + unsprung_roll_lever) * G;
+        if roll_stiffness <= toppling {
             return Err(format!(
-                "roll stiffness {roll_stiffness:.0} N m/rad does not exceed m_s g h = {:.0} N m/rad: the body would fall over",
-                sprung * G * self.roll_arm
+                "roll stiffness {roll_stiffness:.0} N m/rad does not exceed the toppling moment {toppling:.0} N m/rad of the body on its roll axis (vehicle.cg_height {} m): the body would fall over",
+                self.cg_height
             ));
         }
         Ok(Statics {
@@ -316,20 +408,28 @@ impl VehicleParams {
             body_cg,
             lambda_free,
             rest,
-            front: [self.front_corner(wf), self.front_corner(wf)],
-            linkage: self.macpherson.linkage(),
+            front,
+            linkage,
+            front_pivot,
+            roll_centres: [front_rc, rear_rc],
+            roll_axis_height,
+            roll_arm,
+            unsprung_roll_lever,
+            unsprung_roll_inertia,
+            rear_roll_rates: self.twist_beam.roll_rates(tr),
         })
     }
 
-    /// The front corner's dynamic description under static load `load`.
-    pub fn front_corner(&self, load: f64) -> CornerDynamics {
+    /// Front corner `i`'s dynamic description under static load `load`.
+    pub fn front_corner(&self, i: usize, load: f64) -> CornerDynamics {
+        let c = &self.front[i];
         CornerDynamics {
-            geometry: self.macpherson,
-            strut_stiffness: self.strut_stiffness,
-            strut_damping: self.strut_damping,
-            unsprung_mass: self.unsprung_front,
+            geometry: c.geometry,
+            strut_stiffness: c.strut_stiffness,
+            strut_damping: c.strut_damping,
+            unsprung_mass: c.unsprung_mass,
             wheel_roll_inertia: self.wheel_roll_inertia,
-            tyre_stiffness: self.tyre_stiffness,
+            tyre_stiffness: self.tyre_stiffness[i],
             tyre_damping: self.tyre_damping,
             static_load: load,
         }
@@ -338,17 +438,22 @@ impl VehicleParams {
     /// Use the static loads as the tyres' nominal loads (the cornering stiffness parameters are at the
     /// static load).
     pub fn set_nominal_tyre_loads(&mut self) {
-        self.tyre_front.nominal_load = self.front_static_load();
-        self.tyre_rear.nominal_load = self.mass * G * self.cg_to_front / (2.0 * self.wheelbase);
+        let front = self.front_static_load();
+        let rear = self.mass * G * self.cg_to_front / (2.0 * self.wheelbase);
+        for (i, t) in self.tyres.iter_mut().enumerate() {
+            t.nominal_load = if i < 2 { front } else { rear };
+        }
     }
 
-    /// Tyre understeer gradient K = m b/(L C_f) − m a/(L C_r) at the static loads, axle stiffness
-    /// C = 2 × per-tyre (road wheel), rad/(m/s²). Camber, roll steer and the steering axis are left
+    /// Tyre understeer gradient at the static loads, rad/(m/s²), with the lateral forces acting the
+    /// pneumatic trail t behind each axle: K = m [(b + t)/C_f − (a − t)/C_r]/L, C the axle cornering
+    /// stiffness (sum of its tyres, road wheel). Camber, roll steer and the steering axis are left
     /// out: this is the closed form the manoeuvres' automatic amplitudes and driver use.
     pub fn understeer_gradient(&self) -> f64 {
-        let (l, a) = (self.wheelbase, self.cg_to_front);
-        self.mass * (l - a) / (l * 2.0 * self.tyre_front.cornering_stiffness)
-            - self.mass * a / (l * 2.0 * self.tyre_rear.cornering_stiffness)
+        let (l, a, t) = (self.wheelbase, self.cg_to_front, self.pneumatic_trail);
+        let cf = self.tyres[0].cornering_stiffness + self.tyres[1].cornering_stiffness;
+        let cr = self.tyres[2].cornering_stiffness + self.tyres[3].cornering_stiffness;
+        self.mass * ((l - a + t) / cf - (a - t) / cr) / l
     }
 
     /// Static load of each front tyre, N.
@@ -356,18 +461,56 @@ impl VehicleParams {
         self.mass * G * (self.wheelbase - self.cg_to_front) / (2.0 * self.wheelbase)
     }
 
-    /// The linearised roll stiffness per axle (½ t² wheel rate + bar) in series with the tyres' roll
-    /// stiffness ½ t² k_t, summed over both axles: what the coupled model shows in steady roll.
+    /// The linearised roll stiffness per axle (½ t² × the mean wheel rate of its sides, + bar) in
+    /// series with the tyres' roll stiffness ½ t² k_t, summed over both axles: what the coupled
+    /// model shows in steady roll.
     pub fn roll_stiffness_with_tyres(&self) -> f64 {
-        let kf = 0.5
-            * self.track_front.powi(2)
-            * self.front_corner(self.front_static_load()).wheel_rate()
-            + self.arb_front;
-        let kr = 0.5 * self.track_rear.powi(2) * self.rear_wheel_rate + self.arb_rear;
-        let tf = 0.5 * self.track_front.powi(2) * self.tyre_stiffness;
-        let tr = 0.5 * self.track_rear.powi(2) * self.tyre_stiffness;
+        let load = self.front_static_load();
+        let front_rate = (self.front_corner(0, load).wheel_rate()
+            + self.front_corner(1, load).wheel_rate())
+            / 2.0;
+        let rear_rate = (self.rear[0].wheel_rate + self.rear[1].wheel_rate) / 2.0;
+        let kf = 0.5 * self.track_front.powi(2) * front_rate + self.arb_front;
+        let kr = 0.5 * self.track_rear.powi(2) * rear_rate + self.arb_rear;
+        let kt = |i: usize| (self.tyre_stiffness[i] + self.tyre_stiffness[i + 1]) / 2.0;
+        let tf = 0.5 * self.track_front.powi(2) * kt(0);
+        let tr = 0.5 * self.track_rear.powi(2) * kt(2);
         kf * tf / (kf + tf) + kr * tr / (kr + tr)
     }
+}
+
+impl Statics {
+    /// The front kinematic roll-centre height above the ground line through the front contact
+    /// points, with the corners at `k` (fl, fr).
+    pub fn front_roll_centre(&self, k: &[CornerKinematics; 2]) -> f64 {
+        front_roll_centre(&self.linkage, k, self.front_pivot)
+    }
+}
+
+/// The front kinematic roll-centre height above the ground with the corners at `k` (fl, fr): in
+/// the body's front view, the lines from each contact point through its knuckle's instant centre
+/// meet at the roll centre; its height is measured square to the ground line through the two
+/// contact points. `pivot` places the left arm pivot O (lateral, height); the right is its mirror.
+fn front_roll_centre(linkage: &[Linkage; 2], k: &[CornerKinematics; 2], pivot: [f64; 2]) -> f64 {
+    let place = |side: f64, p: [f64; 2]| [side * (pivot[0] + p[0]), pivot[1] + p[1]];
+    let line = |i: usize, side: f64| {
+        let p = place(side, k[i].contact);
+        let ic = place(side, linkage[i].instant_centre(&k[i]));
+        (p, [ic[0] - p[0], ic[1] - p[1]])
+    };
+    let (pl, dl) = line(0, 1.0);
+    let (pr, dr) = line(1, -1.0);
+    let det = dl[0] * dr[1] - dl[1] * dr[0];
+    let s = ((pr[0] - pl[0]) * dr[1] - (pr[1] - pl[1]) * dr[0]) / det;
+    let rc = [pl[0] + s * dl[0], pl[1] + s * dl[1]];
+    let g = [pl[0] - pr[0], pl[1] - pr[1]];
+    ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
+}
+
+/// The rear roll-centre height above the ground line through the rear contact points, with the
+/// wheels `travel` (rl, rr) up against the body: the instant centre is fixed in the body.
+pub fn rear_roll_centre(static_height: f64, travel: [f64; 2]) -> f64 {
+    static_height - (travel[0] + travel[1]) / 2.0
 }
 
 /// ẋ at state `x` with inputs `inp`; `aux` receives the quantities the outputs need.
@@ -383,32 +526,31 @@ pub fn derivative(
     let mut m = SMatrix::<f64, NA, NA>::zeros();
     let mut q = SVector::<f64, NA>::zeros();
 
-    // Steering: road-wheel angles and the kingpin geometry.
+    // Steering: road-wheel angles.
     let (theta_sw, omega_sw) = match inp.steer {
         SteerInput::Angle(a, rate) => (a, rate),
         SteerInput::Torque(_) => (x[SW], x[SW + 1]),
     };
     let steer = match aux.steer_cache {
-        Some((key, geometry)) if key == theta_sw.to_bits() => geometry,
+        Some((key, state)) if key == theta_sw.to_bits() => state,
         _ => {
-            let geometry = SteerState::at(p, theta_sw);
-            aux.steer_cache = Some((theta_sw.to_bits(), geometry));
-            geometry
+            let state = SteerState::at(p, theta_sw);
+            aux.steer_cache = Some((theta_sw.to_bits(), state));
+            state
         }
     };
     let ([dl, dr], [dl_d, dr_d]) = (steer.delta, steer.delta_rate);
     aux.delta = steer.delta;
-    let kp_drop = [steer.wheel[0].drop, steer.wheel[1].drop];
-    let kp_rate = [steer.wheel[0].drop_rate, steer.wheel[1].drop_rate];
-    aux.camber_from_steer = [steer.wheel[0].camber, steer.wheel[1].camber];
-    aux.lift = -(kp_drop[0] + kp_drop[1]) / 2.0;
 
-    // Body inertia (about the sprung CG; roll about the roll axis) and the lateral/yaw coupling.
+    // Body inertia (about the sprung CG; roll about the roll axis through the roll centres) and the
+    // lateral/yaw coupling. The unsprung masses turn with the body in roll at their wheel-centre
+    // height: their lateral inertia reaches the roll equation on the lever r_w − h_ra.
+    let roll_lever = s.sprung_mass * s.roll_arm + s.unsprung_roll_lever;
     m[(0, 0)] = s.body_mass;
     m[(1, 1)] = p.pitch_inertia;
-    m[(2, 2)] = p.roll_inertia + s.sprung_mass * p.roll_arm.powi(2);
+    m[(2, 2)] = p.roll_inertia + s.sprung_mass * s.roll_arm.powi(2) + s.unsprung_roll_inertia;
     m[(8, 8)] = p.mass;
-    m[(8, 2)] = -s.sprung_mass * p.roll_arm;
+    m[(8, 2)] = -roll_lever;
     m[(2, 8)] = m[(8, 2)];
     m[(9, 9)] = p.yaw_inertia;
     m[(9, 2)] = -p.roll_yaw_product;
@@ -421,32 +563,36 @@ pub fn derivative(
     for k in 0..3 {
         q[k] += body_weight[k];
     }
-    q[2] += s.sprung_mass * G * p.roll_arm * phi.sin() + s.sprung_mass * p.roll_arm * u * x[R];
+    q[2] += roll_lever * (G * phi.sin() + u * x[R]);
 
     let lever = |c: [f64; 2]| [1.0, -c[0], c[1]];
     let body_point =
         |g: &[f64; 3], base: usize| g[0] * x[base] + g[1] * x[base + 1] + g[2] * x[base + 2];
 
-    // Front corners: the Macpherson rows (Lagrangian, `macpherson::CornerDynamics::rows`).
+    // Front corners: the Macpherson rows (Lagrangian, `macpherson::CornerDynamics::rows`), with the
+    // wheel turned about its instantaneous steering axis.
     let mut travel = [0.0; 2];
     let mut jz = [0.0; 2];
+    let mut wheel = [None; 2];
     for i in 0..2 {
         let g = lever(s.corners[i]);
+        let k = s.linkage[i].at(x[ARM + i]);
+        let pose = s.linkage[i].pose(&k);
+        let turned = pose.steer(steer.local[i]);
         let rows = s.front[i].rows(
-            &s.linkage,
-            s.lambda_free,
-            &s.rest,
-            x[ARM + i],
+            k,
+            s.lambda_free[i],
+            &s.rest[i],
             x[NQ + ARM + i],
             body_point(&g, 0),
             body_point(&g, NQ),
             inp.road[i],
             inp.road_rate[i],
-            kp_drop[i],
+            turned.drop,
         );
         for a in 0..3 {
             for b in 0..3 {
-                m[(a, b)] += p.unsprung_front * g[a] * g[b];
+                m[(a, b)] += p.front[i].unsprung_mass * g[a] * g[b];
             }
             m[(a, 3 + i)] += rows.coupling * g[a];
             m[(3 + i, a)] += rows.coupling * g[a];
@@ -454,44 +600,52 @@ pub fn derivative(
         }
         m[(3 + i, 3 + i)] = rows.arm_mass;
         q[3 + i] += rows.arm_force;
-        let k = rows.kinematics;
         // The bar acts on the contact-point travel, so that it adds exactly its K to the roll stiffness.
-        travel[i] = k.contact[1] - s.rest.contact[1];
+        travel[i] = k.contact[1] - s.rest[i].contact[1];
         jz[i] = k.contact_rate[1];
         aux.fz[i] = rows.tyre_load;
         aux.tyre_deflection[i] = rows.tyre_deflection;
         aux.front[i] = Some(k);
+        aux.axis[i] = Some(pose.angles());
+        aux.camber_from_steer[i] = turned.camber;
+        wheel[i] = Some(turned);
     }
+    aux.lift = -(wheel[0].map_or(0.0, |w| w.drop) + wheel[1].map_or(0.0, |w| w.drop)) / 2.0;
     // Front anti-roll bar: V = ½ K ((s_l − s_r)/t)².
     let bar = p.arb_front * (travel[0] - travel[1]) / p.track_front.powi(2);
     q[3] -= bar * jz[0];
     q[4] += bar * jz[1];
 
-    // Rear corners: wheel travel against the body, tyre.
+    // Rear corners: wheel travel against the body, tyre; the twist beam's camber and lateral scrub
+    // follow the roll part of the travel, ρ = ±(s_l − s_r)/2.
     let rear_rel = [
         x[REAR] - body_point(&lever(s.corners[2]), 0),
         x[REAR + 1] - body_point(&lever(s.corners[3]), 0),
     ];
+    let rear_roll = (rear_rel[0] - rear_rel[1]) / 2.0;
+    let (rear_scrub, rear_camber) = s.rear_roll_rates;
+    aux.rear_camber = [rear_camber * rear_roll, -rear_camber * rear_roll];
     let rear_bar = p.arb_rear * (rear_rel[0] - rear_rel[1]) / p.track_rear.powi(2);
     for i in 0..2 {
         let c = 2 + i;
         let g = lever(s.corners[c]);
-        m[(5 + i, 5 + i)] = p.unsprung_rear;
+        let corner = &p.rear[i];
+        m[(5 + i, 5 + i)] = corner.unsprung_mass;
         let rel_d = x[NQ + REAR + i] - body_point(&g, NQ);
         let bar_force = if i == 0 { rear_bar } else { -rear_bar };
-        let spring = s.loads[c] - p.unsprung_rear * G
-            + p.rear_wheel_rate * rear_rel[i]
-            + p.rear_damping * rel_d
+        let spring = s.loads[c] - corner.unsprung_mass * G
+            + corner.wheel_rate * rear_rel[i]
+            + corner.damping * rel_d
             + bar_force;
         let deflection =
-            tyre::static_deflection(p.tyre_stiffness, s.loads[c]) + inp.road[c] - x[REAR + i];
+            tyre::static_deflection(p.tyre_stiffness[c], s.loads[c]) + inp.road[c] - x[REAR + i];
         let fz = tyre::vertical_load(
-            p.tyre_stiffness,
+            p.tyre_stiffness[c],
             p.tyre_damping,
             deflection,
             inp.road_rate[c] - x[NQ + REAR + i],
         );
-        q[5 + i] += fz - p.unsprung_rear * G - spring;
+        q[5 + i] += fz - corner.unsprung_mass * G - spring;
         for a in 0..3 {
             q[a] += spring * g[a];
         }
@@ -511,32 +665,35 @@ pub fn derivative(
         q[a] -= cushion * gs[a];
     }
 
-    // Handling: slip angles, lateral forces, yaw moment, overturning moments (seed eqs 46–50).
+    // Handling: slip angles, tyre forces, yaw moment, overturning moments (seed eqs 46–50). The
+    // contact points move laterally at v + h_ra φ̇ (they sit h_ra below the roll axis); a wheel at
+    // (x_i, y_i) moves at (u − y_i r, v + h_ra φ̇ + x_i r), so its own forward speed sets the
+    // Ackermann geometry at tight radii.
     let arm = [
         p.cg_to_front,
         p.cg_to_front,
         p.cg_to_front - p.wheelbase,
         p.cg_to_front - p.wheelbase,
     ];
-    let steer = [dl, dr, 0.0, 0.0];
+    let steer_angle = [dl, dr, 0.0, 0.0];
     let camber_susp = [
         aux.front[0].map_or(0.0, |k| -k.knuckle_rotation) + aux.camber_from_steer[0],
         aux.front[1].map_or(0.0, |k| -k.knuckle_rotation) + aux.camber_from_steer[1],
-        0.0,
-        0.0,
+        aux.rear_camber[0],
+        aux.rear_camber[1],
     ];
+    let drive = p.rolling_resistance * aux.fz.iter().sum::<f64>() / 2.0;
+    let ground_v = x[V] + s.roll_axis_height * roll_rate;
     let mut yaw_moment = 0.0;
     let mut lateral = 0.0;
+    let mut force_y = [0.0; 4];
     aux.overturning = [0.0; 2];
     for i in 0..4 {
         let axle = i / 2;
-        let tyre = if axle == 0 {
-            &p.tyre_front
-        } else {
-            &p.tyre_rear
-        };
-        let alpha = steer[i] + p.roll_steer[axle] * phi + p.roll_rate_slip[axle] * roll_rate / u
-            - (x[V] + arm[i] * x[R]) / u;
+        let tyre = &p.tyres[i];
+        let alpha =
+            steer_angle[i] + p.roll_steer[axle] * phi + p.roll_rate_slip[axle] * roll_rate / u
+                - (ground_v + arm[i] * x[R]).atan2(u - s.corners[i][1] * x[R]);
         // Inclination to the road: body roll (left up) leans both wheel tops to the right.
         let left = i % 2 == 0;
         let gamma = if left {
@@ -550,21 +707,53 @@ pub fn derivative(
             -tyre.camber_stiffness * gamma
         };
         let fy = tyre.force(p.tyre_model, alpha, aux.fz[i])
-            + camber_force * tyre::in_contact(p.tyre_stiffness, aux.fz[i]);
-        let (sd, cd) = steer[i].sin_cos();
-        lateral += fy * cd;
-        yaw_moment += arm[i] * fy * cd + s.corners[i][1] * fy * sd;
+            + camber_force * tyre::in_contact(p.tyre_stiffness[i], aux.fz[i]);
+        let fx = if axle == 0 { drive } else { 0.0 } - p.rolling_resistance * aux.fz[i];
+        let (sd, cd) = steer_angle[i].sin_cos();
+        // The wheel's forces in vehicle axes; the aligning moment −t_p F_y acts in yaw.
+        let (fx_v, fy_v) = (fx * cd - fy * sd, fx * sd + fy * cd);
+        lateral += fy_v;
+        yaw_moment += arm[i] * fy_v - s.corners[i][1] * fx_v - p.pneumatic_trail * fy;
         aux.overturning[axle] += p.overturning[axle] * fy;
         aux.slip[i] = alpha;
         aux.fy[i] = fy;
+        aux.fx[i] = fx;
+        force_y[i] = fy_v;
     }
     q[2] += aux.overturning[0] + aux.overturning[1];
+    // The lateral forces at the ground: on the roll axis h_ra above them (the corner turning with
+    // the body), and on each suspension's own motion, the contact points' lateral scrub with travel
+    // (the jacking forces that carry the geometric load transfer). Front: ∂P_y/∂Ω; rear: the roll
+    // travel's scrub, acting on both wheels and, through their travel, on the body.
+    q[2] += s.roll_axis_height * force_y.iter().sum::<f64>();
+    for i in 0..2 {
+        if let Some(k) = aux.front[i] {
+            let outboard = if i == 0 { force_y[i] } else { -force_y[i] };
+            q[3 + i] += outboard * k.contact_rate[0];
+        }
+    }
+    let rear_jack = rear_scrub * (force_y[2] + force_y[3]) / 2.0;
+    q[5] += rear_jack;
+    q[6] -= rear_jack;
+    let (g_l, g_r) = (lever(s.corners[2]), lever(s.corners[3]));
+    for a in 0..3 {
+        q[a] -= rear_jack * (g_l[a] - g_r[a]);
+    }
     q[8] += lateral - p.mass * u * x[R];
     q[9] += yaw_moment;
 
-    // Kingpin moments: weight-returning F_z dz/dδ, lateral force × (caster + pneumatic trail).
-    let trail = p.kingpin.caster_trail + p.pneumatic_trail;
-    aux.kingpin_moment = [0, 1].map(|i| aux.fz[i] * kp_rate[i] - aux.fy[i] * trail);
+    // Kingpin moments, about each instantaneous steering axis: every tyre force at the turned
+    // contact point, and the aligning moment (seed eqs 40–45 in 3-D). In the mirrored right corner
+    // frame y and the sense of turning flip.
+    for (i, turned) in wheel.iter().enumerate() {
+        let Some(w) = turned else { continue };
+        let (sd, cd) = steer.local[i];
+        let fy = if i == 0 { aux.fy[i] } else { -aux.fy[i] };
+        let fx = aux.fx[i];
+        let force = [fx * cd - fy * sd, fx * sd + fy * cd, aux.fz[i]];
+        let local = CornerPose::moment(w, force, -p.pneumatic_trail * fy);
+        aux.kingpin_moment[i] = if i == 0 { local } else { -local };
+    }
     let reflected = aux.kingpin_moment[0] * dl_d + aux.kingpin_moment[1] * dr_d;
     aux.steering_torque = -reflected;
 
@@ -747,7 +936,7 @@ pub fn divergence(x: &SVector<f64, STATES>, aux: &Aux) -> Option<String> {
     if let Some(i) = (0..4).find(|&i| aux.tyre_deflection[i] > 0.15) {
         let corner = ["front-left", "front-right", "rear-left", "rear-right"][i];
         return Some(format!(
-            "the {corner} wheel is {:.0} mm into the ground",
+            "the {corner} wheel is {:.0} mm into the ground: beyond the tyre's section height, the rim would be on the road",
             aux.tyre_deflection[i] * 1000.0
         ));
     }
@@ -759,7 +948,7 @@ pub fn divergence(x: &SVector<f64, STATES>, aux: &Aux) -> Option<String> {
     }
     if x[ARM].abs().max(x[ARM + 1].abs()) > 0.6 {
         return Some(
-            "a front control arm rotated beyond ±34 deg: outside the linkage's range".into(),
+            "a front control arm rotated beyond ±34 deg: outside the linkage's range, the wheel beyond its bump or rebound stop".into(),
         );
     }
     if x[R].abs() > 10.0 {

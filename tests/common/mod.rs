@@ -38,15 +38,39 @@ pub fn library() -> PathBuf {
     .clone()
 }
 
+/// FMU start values that put each front steering axis vertical through its contact point: the top
+/// mount F straight above the ball joint W of the default hardpoints (`lambda_b`, `phi`), the wheel
+/// centre on the strut line 90 mm above W (knuckle angle 0), no side-view offsets, and no pneumatic
+/// trail. Nothing then returns a released wheel.
+pub fn vertical_steering_axis() -> Vec<(String, f64)> {
+    use kingpin::model::logan::{LAMBDA_A, LAMBDA_B, OMEGA0, PHI};
+    let (w_y, f_z) = (
+        LAMBDA_A.value * OMEGA0.value.cos(),
+        LAMBDA_B.value * PHI.value.sin(),
+    );
+    let mut starts: Vec<(String, f64)> = ["fl", "fr"]
+        .iter()
+        .flat_map(|c| {
+            [
+                ("lambda_b", w_y.hypot(f_z)),
+                ("phi", f_z.atan2(w_y)),
+                ("knuckle_angle", 0.0),
+                ("lambda_c", 0.09),
+                ("top_mount_offset", 0.0),
+                ("hub_offset", 0.0),
+            ]
+            .map(|(n, v)| (format!("suspension.{c}.{n}"), v))
+        })
+        .collect();
+    starts.push(("tyre.pneumatic_trail".into(), 0.0));
+    starts
+}
+
 /// FMU start values that take out what the handling closed forms (u/(L + K u²), the bicycle model)
-/// do not have: camber thrust, steering-axis offsets and Ackermann.
-pub const LIKE_THE_CLOSED_FORMS: [(&str, f64); 7] = [
+/// do not have: camber thrust and Ackermann.
+pub const LIKE_THE_CLOSED_FORMS: [(&str, f64); 3] = [
     ("tyre.front.camber_stiffness", 0.0),
     ("tyre.rear.camber_stiffness", 0.0),
-    ("steering.kingpin_inclination", 0.0),
-    ("steering.caster", 0.0),
-    ("steering.caster_trail", 0.0),
-    ("steering.scrub_radius", 0.0),
     ("steering.ackermann", 0.0),
 ];
 
@@ -153,6 +177,20 @@ pub fn study(body: &str) -> String {
     format!("fmu = \"{}\"\nseed = 7\n{body}", fmu_path().display())
 }
 
+/// [`SMALL_STUDY`] with a design range in which part of the runs fail: a tall car on grippy tyres,
+/// stepped to a lateral acceleration of up to 12 m/s², rolls over for the higher targets.
+pub fn rolling_over_study() -> String {
+    SMALL_STUDY
+        .replace(
+            "name = \"suspension.fl.strut_damping\"\nalso = [\"suspension.fr.strut_damping\"]\nmin = 1500\nmax = 5000",
+            "name = \"manoeuvre.target_lateral_acceleration\"\nmin = 2\nmax = 12",
+        )
+        .replace(
+            "manoeuvre = \"iso7401_step\"\nstop_time = 2.5",
+            "manoeuvre = \"iso7401_step\"\nstop_time = 2.5\nset = { \"vehicle.cg_height\" = 1.1, \"tyre.friction\" = 1.6 }",
+        )
+}
+
 /// A small study for the optimiser tests: 8 designs, 3 generations, 3 samples, one ISO 7401 step.
 pub const SMALL_STUDY: &str = r#"
 [nsga2]
@@ -163,16 +201,18 @@ method = "lhs"
 samples = 3
 validation_samples = 4
 [[design]]
-name = "steering.caster"
-min = "0 deg"
-max = "6 deg"
+name = "suspension.fl.top_mount_offset"
+also = ["suspension.fr.top_mount_offset"]
+min = "0 mm"
+max = "50 mm"
 [[design]]
-name = "suspension.front.strut_damping"
+name = "suspension.fl.strut_damping"
+also = ["suspension.fr.strut_damping"]
 min = 1500
 max = 5000
 [[uncertain]]
-name = "steering.caster"
-normal = { sd = "0.25 deg" }
+name = "suspension.fl.top_mount_offset"
+normal = { sd = "1 mm" }
 [[uncertain]]
 name = "vehicle.mass"
 uniform = { min = 1200, max = 1300 }

@@ -78,7 +78,7 @@ def final(fmu, **start):
 def test_parameters_set_through_fmpy_move_results_the_expected_way(fmu):
     base = final(fmu)
     # More front cornering stiffness: less understeer, more yaw rate for the same steering.
-    stiffer_front = final(fmu, **{"tyre.front.cornering_stiffness": 120000.0})
+    stiffer_front = final(fmu, **{"tyre.fl.cornering_stiffness": 60000.0, "tyre.fr.cornering_stiffness": 60000.0})
     assert stiffer_front["handling.yaw_rate"] > base["handling.yaw_rate"] * 1.02
     # A stiffer front anti-roll bar: less roll.
     stiffer_bar = final(fmu, **{"suspension.front.anti_roll_bar": 40000.0})
@@ -125,9 +125,11 @@ def test_more_caster_gives_a_larger_returning_moment(fmu):
         return r[-1]["steering.wheel_torque"]
 
     base = hold_torque()
-    more = hold_torque(**{"steering.caster": math.radians(6.0), "steering.caster_trail": 0.045})
+    # 60 mm of top-mount offset instead of 22 mm: about 5.4 deg of caster and 25 mm more trail.
+    more = hold_torque(**{"suspension.fl.top_mount_offset": 0.06, "suspension.fr.top_mount_offset": 0.06})
     assert base > 0, "a left turn needs a positive holding torque"
-    assert more > 1.2 * base, (base, more)
+    # The trail's share grows by half; the inclination's weight moment, the larger part, stays.
+    assert more > 1.1 * base, (base, more)
 
 
 MANOEUVRES = [
@@ -138,10 +140,12 @@ MANOEUVRES = [
     (6, "iso3888_1_double_lane_change", 9.0),
     (7, "steering_release", 8.0),
     (8, "straight_rough_road", 10.0),
+    (9, "straight_pull", 9.0),
     (1, "external", 10.0),
 ]
 KEY_OUTPUTS = ["handling.yaw_rate", "handling.lateral_acceleration", "handling.roll_angle", "steering.wheel_angle_applied",
-               "path.x", "path.y", "body.heave_acceleration", "dlc.cones_hit", "ride.sprung_accel_rms"]
+               "path.x", "path.y", "body.heave_acceleration", "dlc.cones_hit", "ride.sprung_accel_rms",
+               "steering.fl.kingpin_inclination", "suspension.front.roll_centre_height", "pull.holding_torque"]
 
 
 @pytest.mark.parametrize("value,name,stop", MANOEUVRES)

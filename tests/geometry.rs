@@ -1,0 +1,284 @@
+//! The suspension geometry drives the steering (docs/model.md §1–4): the steering axis, the roll
+//! centres and the load transfer against an independent vector computation and closed forms; the
+//! straight pull against a hand calculation.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use kingpin::model::hardpoints::{Hardpoints, front_roll_centre};
+use kingpin::model::linear_handling::G;
+use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative};
+use nalgebra::SVector;
+
+fn logan() -> VehicleParams {
+    kingpin::fmu::default_vehicle()
+}
+
+/// The model's readings at the front-left arm angle `left` and the front-right `right`: the axis
+/// angles of each corner and the front roll-centre height.
+fn model_at(
+    p: &VehicleParams,
+    left: f64,
+    right: f64,
+) -> ([kingpin::model::kingpin::AxisAngles; 2], f64) {
+    let s = p.statics().unwrap();
+    let k = [0, 1].map(|i| p.front[i].geometry.at([left, right][i]));
+    let angles = [0, 1].map(|i| p.front[i].geometry.linkage().pose(&k[i]).angles());
+    (angles, s.front_roll_centre(&k))
+}
+
+#[test]
+fn axis_angles_and_roll_centre_equal_a_vector_computation_over_travel_and_roll() {
+    // The default corner and one with the arm, strut and offsets moved, so nothing special holds.
+    let mut other = logan();
+    for c in &mut other.front {
+        c.geometry.lambda_a = 0.30;
+        c.geometry.omega0 = -0.05;
+        c.geometry.phi = 1.45;
+        c.geometry.top_mount_offset = 0.05;
+        c.geometry.hub_offset = 0.02;
+    }
+    for p in [logan(), other] {
+        let s = p.statics().unwrap();
+        let h = Hardpoints::from_geometry(&p.front[0].geometry);
+        let half_track = p.track_front / 2.0;
+        let mut cases = Vec::new();
+        for mm in (-80..=80).step_by(10) {
+            let omega = h.arm_for_travel(f64::from(mm) * 1e-3);
+            cases.push((omega, omega));
+        }
+        for tenth in -40..=40 {
+            let rise = half_track * (f64::from(tenth) / 10.0).to_radians().tan();
+            cases.push((
+                h.arm_for_contact_travel(rise),
+                h.arm_for_contact_travel(-rise),
+            ));
+        }
+        for (left, right) in cases {
+            let (angles, rc) = model_at(&p, left, right);
+            for (i, omega) in [left, right].into_iter().enumerate() {
+                let r = h.at(omega);
+                let a = angles[i];
+                for (what, model, vectors) in [
+                    ("inclination", a.inclination, r.inclination),
+                    ("caster", a.caster, r.caster),
+                    ("scrub radius", a.scrub_radius, r.scrub_radius),
+                    ("caster trail", a.caster_trail, r.caster_trail),
+                ] {
+                    assert!(
+                        (model - vectors).abs() < 1e-9,
+                        "{what} at Ω = {omega}: {model} vs {vectors}"
+                    );
+                }
+            }
+            let reference = front_roll_centre(&h, s.front_pivot, left, right);
+            assert!(
+                (rc - reference).abs() < 1e-9,
+                "roll centre at ({left}, {right}): {rc} vs {reference}"
+            );
+        }
+        // The axis moves with travel: the inclination changes by a degree or more over ±80 mm.
+        let (up, _) = model_at(&p, h.arm_for_travel(0.08), h.arm_for_travel(0.08));
+        let (down, _) = model_at(&p, h.arm_for_travel(-0.08), h.arm_for_travel(-0.08));
+        assert!((up[0].inclination - down[0].inclination).abs() > 1f64.to_radians());
+    }
+}
+
+#[test]
+fn more_top_mount_offset_means_more_caster_and_more_trail() {
+    let mut last = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for offset in [0.0, 0.01, 0.02, 0.04, 0.08] {
+        let mut p = logan();
+        p.front[0].geometry.top_mount_offset = offset;
+        let (a, _) = model_at(&p, 0.0, 0.0);
+        assert!(
+            a[0].caster > last.0 && a[0].caster_trail > last.1,
+            "{offset}"
+        );
+        last = (a[0].caster, a[0].caster_trail);
+    }
+}
+
+fn inputs(u: f64, steer: f64) -> Inputs {
+    Inputs {
+        speed: u,
+        road: [0.0; 4],
+        road_rate: [0.0; 4],
+        steer: SteerInput::Angle(steer, 0.0),
+    }
+}
+
+fn settle(p: &VehicleParams, u: f64, steer: f64) -> (SVector<f64, STATES>, Aux) {
+    let s = p.statics().unwrap();
+    vehicle::settle(p, &s, &inputs(u, steer), 12.0)
+}
+
+#[test]
+fn the_yaw_gain_includes_the_pneumatic_trail() {
+    for trail in [0.0, 0.03] {
+        let mut p = logan();
+        // The closed form has no camber thrust or Ackermann.
+        for t in &mut p.tyres {
+            t.camber_stiffness = 0.0;
+        }
+        p.steering.ackermann = 0.0;
+        p.pneumatic_trail = trail;
+        p.tyre_model = kingpin::model::tyre::TyreModel::Linear;
+        let (l, a) = (p.wheelbase, p.cg_to_front);
+        let cf = p.tyres[0].cornering_stiffness + p.tyres[1].cornering_stiffness;
+        let cr = p.tyres[2].cornering_stiffness + p.tyres[3].cornering_stiffness;
+        let k = p.mass * ((l - a + trail) / cf - (a - trail) / cr) / l;
+        for u in [20.0, 25.0, 30.0] {
+            let delta = 1.5 / (u * u / (l + k * u * u));
+            let (x, _) = settle(&p, u, delta * p.steering.ratio);
+            let gain = x[vehicle::R] / delta;
+            let oracle = u / (l + k * u * u);
+            assert!(
+                (gain / oracle - 1.0).abs() < 0.02,
+                "t = {trail}, u = {u}: {gain} vs {oracle}"
+            );
+        }
+    }
+    // And the trail matters: 30 mm of it moves the gain by more than the 2 % tolerance at 30 m/s.
+    let gain = |trail: f64| {
+        let mut p = logan();
+        p.pneumatic_trail = trail;
+        let (x, _) = settle(&p, 30.0, 0.5);
+        x[vehicle::R]
+    };
+    assert!((gain(0.03) / gain(0.0) - 1.0).abs() > 0.02);
+}
+
+#[test]
+fn the_wheel_loads_carry_the_sprung_and_unsprung_overturning_moments() {
+    let p = logan();
+    let s = p.statics().unwrap();
+    let unsprung = [
+        p.front[0].unsprung_mass,
+        p.front[1].unsprung_mass,
+        p.rear[0].unsprung_mass,
+        p.rear[1].unsprung_mass,
+    ];
+    let radius = [
+        p.front[0].geometry.wheel_radius,
+        p.front[1].geometry.wheel_radius,
+        p.rear_wheel_radius,
+        p.rear_wheel_radius,
+    ];
+    let sprung_height = s.roll_axis_height + s.roll_arm;
+    for steer in [0.3, 0.6, 1.0] {
+        let (x, aux) = settle(&p, 22.0, steer);
+        let ay = aux.lateral_acceleration;
+        let phi = x[vehicle::ROLL];
+        // Σ F_z y about the centreline (left positive) against the d'Alembert moments about the
+        // ground: the sprung mass at its CG height, shifted φ h sideways by the roll, the unsprung
+        // masses at their wheel-centre heights.
+        let loads: f64 = (0..4).map(|i| aux.fz[i] * s.corners[i][1]).sum();
+        let sprung = s.sprung_mass * (ay * sprung_height + G * s.roll_arm * phi);
+        let wheels: f64 = (0..4).map(|i| unsprung[i] * ay * radius[i]).sum();
+        let expected = -(sprung + wheels);
+        assert!(
+            (loads / expected - 1.0).abs() < 0.01,
+            "δ_sw {steer}: {loads} vs {expected} N m (a_y {ay})"
+        );
+        // Split into axles with the roll centres: each axle's lateral force carries F_y h_rc
+        // through the links (geometric), the rest rolls the body on the springs (elastic), and all
+        // of it deflects the tyres. With one body roll φ = M_e/K_s + (M_e + F_y h_rc)/K_t per axle
+        // and the elastic moments summing to the total less the geometric ones, φ follows.
+        let geometric = [
+            (aux.fy[0] + aux.fy[1]) * s.roll_centres[0],
+            (aux.fy[2] + aux.fy[3]) * s.roll_centres[1],
+        ];
+        let elastic = -expected - geometric[0] - geometric[1];
+        let load = p.front_static_load();
+        let front_rate = p.front_corner(0, load).wheel_rate();
+        let suspension = [
+            0.5 * p.track_front.powi(2) * front_rate + p.arb_front,
+            0.5 * p.track_rear.powi(2) * p.rear[0].wheel_rate + p.arb_rear,
+        ];
+        let tyres = [
+            0.5 * p.track_front.powi(2) * p.tyre_stiffness[0],
+            0.5 * p.track_rear.powi(2) * p.tyre_stiffness[2],
+        ];
+        let a = [0, 1].map(|i| 1.0 / suspension[i] + 1.0 / tyres[i]);
+        let b = [0, 1].map(|i| geometric[i] / tyres[i]);
+        let front = (a[1] * elastic + b[1] - b[0]) / (a[0] + a[1]);
+        let oracle = a[0] * front + b[0];
+        // In the linear range (the wheel rates and roll centres are the static ones).
+        if ay < 4.0 {
+            assert!(
+                (phi / oracle - 1.0).abs() < 0.03,
+                "δ_sw {steer}: roll {phi} vs {oracle} (a_y {ay})"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_static_car_is_in_equilibrium_with_asymmetric_corners() {
+    let mut p = logan();
+    p.front[0].strut_stiffness *= 1.2;
+    p.front[1].geometry.top_mount_offset += 0.004;
+    p.rear[1].unsprung_mass += 5.0;
+    p.tyre_stiffness[2] *= 0.9;
+    let s = p.statics().unwrap();
+    let mut aux = Aux::default();
+    let dx = derivative(&p, &s, &SVector::zeros(), &inputs(20.0, 0.0), &mut aux);
+    assert!(
+        (0..16).all(|i| dx[i].abs() < 1e-9),
+        "every acceleration vanishes: {dx:?}"
+    );
+    // Corner-weighted: equal static loads left and right on each axle.
+    assert!((aux.fz[0] - aux.fz[1]).abs() < 1e-9 && (aux.fz[2] - aux.fz[3]).abs() < 1e-9);
+}
+
+/// Straight pull through the FMU: (holding torque, lateral drift, yaw drift) after the 100 m mark.
+fn pull(starts: &[(&str, f64)]) -> (f64, f64, f64) {
+    let fmu = common::load();
+    let mut inst = common::start(&fmu, "pull", starts, 9);
+    for k in 0..900 {
+        inst.do_step(k as f64 * 0.01, 0.01).expect("step");
+    }
+    let mut get = |n: &str| inst.get_real_by_name(n).expect(n);
+    (
+        get("pull.holding_torque"),
+        get("pull.lateral_drift"),
+        get("pull.yaw_drift"),
+    )
+}
+
+#[test]
+fn the_symmetric_car_does_not_pull() {
+    let (torque, drift, yaw) = pull(&[]);
+    assert!(
+        torque.abs() < 1e-12 && drift.abs() < 1e-12 && yaw.abs() < 1e-12,
+        "{torque} N m, {drift} m, {yaw} rad"
+    );
+}
+
+#[test]
+fn a_caster_difference_pulls_towards_the_side_with_less_caster() {
+    let p = logan();
+    let base = p.front[0].geometry.top_mount_offset;
+    // 2 mm more top-mount offset on the left: more caster there.
+    let (torque, drift, yaw) = pull(&[
+        ("suspension.fl.top_mount_offset", base + 0.001),
+        ("suspension.fr.top_mount_offset", base - 0.001),
+    ]);
+    // Hand calculation: at zero steer each wheel's load acts on its contact point's lateral offset
+    // from the ball joint, d, with the axis tilted back by the caster ν: M ≈ −F_z d tan ν (left;
+    // the right mirrors it). The left–right difference through the steering ratio is the torque
+    // the driver holds: T = F_z d (tan ν_l − tan ν_r)/i_s (both wheels' dδ/dθ = 1/i_s at centre).
+    let g = &p.front[0].geometry;
+    let h = Hardpoints::from_geometry(g);
+    let height = h.top_mount[2] - h.ball_joint[2];
+    let d = h.at(0.0).contact[1] - h.ball_joint[1];
+    let fz = p.front_static_load();
+    let hand = fz * d * ((base + 0.001) / height - (base - 0.001) / height) / p.steering.ratio;
+    assert!(
+        (torque / hand - 1.0).abs() < 0.10,
+        "holding torque {torque} N m vs hand calculation {hand} N m"
+    );
+    // Hands off, the car drifts to the right (the side with less caster).
+    assert!(drift < 0.0 && yaw < 0.0, "{drift} m, {yaw} rad");
+}
