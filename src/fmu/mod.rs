@@ -452,7 +452,8 @@ impl KingpinFmu {
             (R::InclinationFr, R::ScrubFr, R::CasterFr, R::CasterTrailFr),
         ];
         for (i, (inclination, scrub, caster, trail)) in axis.into_iter().enumerate() {
-            if let Some(a) = aux.axis[i] {
+            if let Some(k) = aux.front[i] {
+                let a = s.axis_angles(i, &k);
                 set(inclination, a.inclination);
                 set(scrub, a.scrub_radius);
                 set(caster, a.caster);

@@ -141,7 +141,10 @@ impl CornerPose {
         SteerGeometry {
             drop: low[2] - self.contact()[2],
             drop_rate: cross(u, lever)[2],
-            camber: (-e[2]).asin() - (-self.spin_axis[2]).asin(),
+            // The spin axis' tilt against its own at δ = 0: camber is asin(−e_z) with e_z = sin γ.
+            camber: (self.spin_axis[2] * (1.0 - e[2] * e[2]).sqrt()
+                - e[2] * (1.0 - self.spin_axis[2].powi(2)).sqrt())
+            .asin(),
             lever,
             axis: u,
         }

@@ -244,8 +244,6 @@ pub struct Aux {
     pub delta: [f64; 2],
     /// Front kinematics fl, fr.
     pub front: [Option<CornerKinematics>; 2],
-    /// Front steering-axis angles and offsets fl, fr (relative to the body, at δ = 0).
-    pub axis: [Option<AxisAngles>; 2],
     /// Rear suspension travel (wheel relative to body, up), m.
     pub rear_travel: [f64; 2],
     /// Rear camber against the body rl, rr (top outboard), rad.
@@ -480,6 +478,12 @@ impl VehicleParams {
 }
 
 impl Statics {
+    /// Front corner `i`'s steering-axis angles and offsets at its kinematics `k` (relative to the
+    /// body, at δ = 0).
+    pub fn axis_angles(&self, i: usize, k: &CornerKinematics) -> AxisAngles {
+        self.linkage[i].pose(k).angles()
+    }
+
     /// The front kinematic roll-centre height above the ground line through the front contact
     /// points, with the corners at `k` (fl, fr).
     pub fn front_roll_centre(&self, k: &[CornerKinematics; 2]) -> f64 {
@@ -606,7 +610,6 @@ pub fn derivative(
         aux.fz[i] = rows.tyre_load;
         aux.tyre_deflection[i] = rows.tyre_deflection;
         aux.front[i] = Some(k);
-        aux.axis[i] = Some(pose.angles());
         aux.camber_from_steer[i] = turned.camber;
         wheel[i] = Some(turned);
     }
@@ -709,7 +712,13 @@ pub fn derivative(
         let fy = tyre.force(p.tyre_model, alpha, aux.fz[i])
             + camber_force * tyre::in_contact(p.tyre_stiffness[i], aux.fz[i]);
         let fx = if axle == 0 { drive } else { 0.0 } - p.rolling_resistance * aux.fz[i];
-        let (sd, cd) = steer_angle[i].sin_cos();
+        // The road-wheel angles' sines and cosines are the steering cache's (the right corner's
+        // is of −δ_fr); the rear wheels are straight.
+        let (sd, cd) = match i {
+            0 => steer.local[0],
+            1 => (-steer.local[1].0, steer.local[1].1),
+            _ => (0.0, 1.0),
+        };
         // The wheel's forces in vehicle axes; the aligning moment −t_p F_y acts in yaw.
         let (fx_v, fy_v) = (fx * cd - fy * sd, fx * sd + fy * cd);
         lateral += fy_v;
