@@ -670,8 +670,8 @@ pub fn derivative(
 
     // Handling: slip angles, tyre forces, yaw moment, overturning moments (seed eqs 46–50). The
     // contact points move laterally at v + h_ra φ̇ (they sit h_ra below the roll axis); a wheel at
-    // (x_i, y_i) moves at (u − y_i r, v + h_ra φ̇ + x_i r), so its own forward speed sets the
-    // Ackermann geometry at tight radii.
+    // (x_i, y_i) moves at (u − y_i r, v + h_ra φ̇ + x_i r): the seed's small-angle slip (eq 46)
+    // with each wheel's own forward speed, which sets the Ackermann geometry at tight radii.
     let arm = [
         p.cg_to_front,
         p.cg_to_front,
@@ -696,7 +696,7 @@ pub fn derivative(
         let tyre = &p.tyres[i];
         let alpha =
             steer_angle[i] + p.roll_steer[axle] * phi + p.roll_rate_slip[axle] * roll_rate / u
-                - (ground_v + arm[i] * x[R]).atan2(u - s.corners[i][1] * x[R]);
+                - (ground_v + arm[i] * x[R]) / (u - s.corners[i][1] * x[R]);
         // Inclination to the road: body roll (left up) leans both wheel tops to the right.
         let left = i % 2 == 0;
         let gamma = if left {
