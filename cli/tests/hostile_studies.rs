@@ -261,6 +261,11 @@ fn cases() -> Vec<Case> {
             "design[0] (suspension.fl.omega0).min",
         ),
         (
+            "a speed for an angle",
+            "name = \"suspension.fl.omega0\"\nmin = \"0 deg\"\nmax = \"80 km/h\"",
+            "design[0] (suspension.fl.omega0).max: \"km/h\" is not a unit of the variable's dimension: it needs a quantity in rad (deg, rad)",
+        ),
+        (
             "missing max",
             "name = \"suspension.fl.omega0\"\nmin = 0",
             "max",
@@ -307,6 +312,16 @@ fn cases() -> Vec<Case> {
             "negative sd",
             "name = \"vehicle.mass\"\nnormal = { mean = 1250, sd = -40 }",
             "uncertain[0] (vehicle.mass).normal.sd",
+        ),
+        (
+            "a unit of another dimension",
+            "name = \"vehicle.mass\"\nnormal = { mean = \"8 deg\", sd = 40 }",
+            "uncertain[0] (vehicle.mass).normal.mean: \"deg\" is not a unit of the variable's dimension: it needs a quantity in kg",
+        ),
+        (
+            "a length as a lognormal's sd",
+            "name = \"vehicle.mass\"\nlognormal = { sd = \"5 mm\" }",
+            "uncertain[0] (vehicle.mass).lognormal.sd: \"mm\" is not a unit of the variable's dimension: it needs a dimensionless number",
         ),
         (
             "zero sd",

@@ -55,7 +55,7 @@ use serde::{Deserialize, Serialize};
 use super::StudyError;
 use super::reducers::Reducer;
 use super::statistics::Statistic;
-use super::units::Quantity;
+use super::units::{Expected, Quantity, expected};
 use crate::sampling::Method;
 
 /// The whole study.
@@ -500,9 +500,10 @@ impl Study {
                     return fail(format!("{at} ({}): listed twice", shown(name)));
                 }
             }
+            let unit = expected(md, real);
             let (lo, hi) = (
-                d.min.si(&format!("{field}.min"))?,
-                d.max.si(&format!("{field}.max"))?,
+                d.min.si_as(&format!("{field}.min"), unit.as_ref())?,
+                d.max.si_as(&format!("{field}.max"), unit.as_ref())?,
             );
             if lo >= hi {
                 return fail(format!("{field}: min {lo} is not below max {hi}"));
@@ -514,19 +515,30 @@ impl Study {
         }
         for (i, u) in self.uncertain.iter().enumerate() {
             let field = format!("uncertain[{i}] ({})", shown(&u.name));
-            real_parameter(md, &format!("uncertain[{i}].name"), &u.name)?;
+            let (_, real) = real_parameter(md, &format!("uncertain[{i}].name"), &u.name)?;
             if self.uncertain[..i].iter().any(|e| e.name == u.name) {
                 return fail(format!("{field}: listed twice"));
             }
             let (law, d) = u.law(&field)?;
+            let unit = expected(md, real);
             let q = |x: &Option<Quantity>, what: &str| {
                 x.as_ref()
-                    .map(|v| v.si(&format!("{field}.{}.{what}", law.name())))
+                    .map(|v| v.si_as(&format!("{field}.{}.{what}", law.name()), unit.as_ref()))
                     .transpose()
+            };
+            // A lognormal's sd is that of the logarithm: a fraction.
+            let fraction = Expected::dimensionless();
+            let sd = match law {
+                Law::Lognormal => {
+                    d.sd.as_ref()
+                        .map(|v| v.si_as(&format!("{field}.lognormal.sd"), Some(&fraction)))
+                        .transpose()?
+                }
+                _ => q(&d.sd, "sd")?,
             };
             let (mean, sd, min, max, half) = (
                 q(&d.mean, "mean")?,
-                q(&d.sd, "sd")?,
+                sd,
                 q(&d.min, "min")?,
                 q(&d.max, "max")?,
                 q(&d.half_width, "half_width")?,
@@ -766,7 +778,9 @@ fn settable_start(
         let x = match value {
             toml::Value::Float(x) => *x,
             toml::Value::Integer(x) => *x as f64,
-            toml::Value::String(s) => Quantity::Text(s.clone()).si(field)?,
+            toml::Value::String(s) => {
+                Quantity::Text(s.clone()).si_as(field, expected(md, real).as_ref())?
+            }
             other => return fail(format!("{field}: {other} is not a number")),
         };
         return in_range(field, x, real);
