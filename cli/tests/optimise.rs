@@ -189,24 +189,56 @@ fn sensitivity_writes_the_table_and_the_chart() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
         .arg("sensitivity")
         .arg(dir.join("study.toml"))
-        .args(["--samples", "24", "--out"])
+        .args(["--samples", "24", "--sobol", "16", "--out"])
         .arg(dir.join("out"))
         .output()
         .expect("run");
     succeeded(&out);
     let table = std::fs::read_to_string(dir.join("out/sensitivity.csv")).expect("csv");
     assert!(
-        table
-            .lines()
-            .next()
-            .is_some_and(|h| h.contains("R2") && h.contains("vehicle.mass")),
+        table.lines().next().is_some_and(|h| h.contains("R2")
+            && h.contains("intercept")
+            && h.contains("vehicle.mass")),
         "{table}"
     );
     assert_eq!(
         table.lines().count(),
-        1 + 2 * 3,
-        "SRC and SRRC for each of the three outputs"
+        1 + 9 * 3,
+        "SRC, SRRC, coefficients, S1 and ST with their intervals for each of the three outputs"
     );
+    // Every index is a number with an ordered interval.
+    let rows: Vec<Vec<String>> = table
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    for measure in ["S1", "ST"] {
+        let find = |m: String| {
+            rows.iter()
+                .filter(|r| r[1] == m)
+                .map(|r| {
+                    r[4..]
+                        .iter()
+                        .map(|v| v.parse::<f64>().unwrap())
+                        .collect::<Vec<_>>()
+                })
+                .collect::<Vec<_>>()
+        };
+        let (v, lo, hi) = (
+            find(measure.into()),
+            find(format!("{measure} low")),
+            find(format!("{measure} high")),
+        );
+        assert_eq!(v.len(), 3);
+        for ((v, lo), hi) in v.iter().zip(&lo).zip(&hi) {
+            for j in 0..v.len() {
+                assert!(
+                    v[j].is_finite() && lo[j] <= hi[j],
+                    "{measure}: {v:?} {lo:?} {hi:?}"
+                );
+            }
+        }
+    }
     assert!(
         dir.join("out/sensitivity.svg")
             .metadata()
