@@ -567,6 +567,21 @@ fn cases() -> Vec<Case> {
             "objective[0].load_case",
         ),
         (
+            "window past the stop time",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nfrom = 1\nto = 5\nstatistic = \"mean\"",
+            "objective[0].to: 5 is not a time within the load case's 0 to 2 s",
+        ),
+        (
+            "negative window start",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nfrom = -1\nstatistic = \"mean\"",
+            "objective[0].from",
+        ),
+        (
+            "empty window",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nfrom = 1.5\nto = 1\nstatistic = \"mean\"",
+            "the window from 1.5 s to 1 s is empty",
+        ),
+        (
             "unknown output",
             "load_case = \"step\"\noutput = \"handling.yaw\"\nreduce = \"max_abs\"\nstatistic = \"mean\"",
             "objective[0].output",

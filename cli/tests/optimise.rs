@@ -181,6 +181,35 @@ fn killed_and_resumed_run_ends_byte_identical_to_an_uninterrupted_one() {
 }
 
 #[test]
+fn a_reducer_reads_only_its_window() {
+    // The same output over the whole step run and over the half second before the steering moves
+    // (the step starts at 1 s): the window sees only the car running straight.
+    let text = study(&format!(
+        "{SMALL}\n[[objective]]\nload_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean\"\n[[objective]]\nload_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nfrom = 0.25\nto = 0.75\nstatistic = \"mean\"\n"
+    ));
+    let (code, log, out) = run("window", &text, &["--generations", "1"]);
+    assert_eq!(code, Some(0), "{log}");
+    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
+    let header = reader.headers().expect("header").clone();
+    let column = |label: &str| {
+        header
+            .iter()
+            .position(|h| h == label)
+            .unwrap_or_else(|| panic!("no column {label} in {header:?}"))
+    };
+    let (whole, window) = (
+        column("min handling.yaw_rate max_abs (step)"),
+        column("min handling.yaw_rate max_abs [0.25 s, 0.75 s] (step)"),
+    );
+    for row in reader.records() {
+        let row = row.expect("row");
+        let v = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
+        assert!(v(whole) > 0.05, "the step turns the car: {row:?}");
+        assert!(v(window).abs() < 1e-9, "straight before the step: {row:?}");
+    }
+}
+
+#[test]
 fn sensitivity_writes_the_table_and_the_chart() {
     let dir = std::env::temp_dir().join(format!("kingpin-sens-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);

@@ -124,6 +124,8 @@ pub struct Term {
     pub output: u32,
     /// The reducer over time.
     pub reduce: Reducer,
+    /// The time window it reads, s (from, to).
+    pub window: Option<(f64, f64)>,
     /// Value reference of the reducer's reference signal, if it needs one.
     pub reference: Option<u32>,
     /// The statistic over the samples.
@@ -163,6 +165,23 @@ pub struct CompiledStudy {
     pub seed: u64,
     /// Labels of the design variables, objectives and constraints, for the output files.
     pub labels: (Vec<String>, Vec<String>, Vec<String>),
+}
+
+/// A term's window, when it names one: (from, to) with the run's start and stop filling in.
+fn window(from: Option<f64>, to: Option<f64>, stop: f64) -> Option<(f64, f64)> {
+    (from.is_some() || to.is_some()).then(|| (from.unwrap_or(0.0), to.unwrap_or(stop)))
+}
+
+/// " [1 s, 3 s]" for a windowed term's label, "" otherwise.
+fn window_label(from: Option<f64>, to: Option<f64>) -> String {
+    match (from, to) {
+        (None, None) => String::new(),
+        (a, b) => format!(
+            " [{}, {}]",
+            a.map_or("start".to_string(), |a| format!("{a} s")),
+            b.map_or("stop".to_string(), |b| format!("{b} s"))
+        ),
+    }
 }
 
 fn real_vr(md: &ModelDescription, name: &str, field: &str) -> Result<(u32, f64), StudyError> {
@@ -316,6 +335,13 @@ impl CompiledStudy {
                 .map(|r| real_vr(md, r, field).map(|(vr, _)| vr))
                 .transpose()
         };
+        let stop_of = |case: &str| {
+            study
+                .load_case
+                .iter()
+                .find(|c| c.name == case)
+                .map_or(f64::INFINITY, |c| c.stop_time)
+        };
         let mut terms = Vec::new();
         for (i, o) in study.objective.iter().enumerate() {
             let (vr, _) = real_vr(md, &o.output, &format!("objective[{i}].output"))?;
@@ -323,11 +349,19 @@ impl CompiledStudy {
                 case: case_index(&o.load_case, &format!("objective[{i}].load_case"))?,
                 output: vr,
                 reduce: o.reduce,
+                window: window(o.from, o.to, stop_of(&o.load_case)),
                 reference: reference_vr(&o.reference, &format!("objective[{i}].reference"))?,
                 statistic: o.statistic,
                 sign: o.sense.sign(),
                 limits: None,
-                label: format!("{} {} {} ({})", o.sense, o.output, o.reduce, o.load_case),
+                label: format!(
+                    "{} {} {}{} ({})",
+                    o.sense,
+                    o.output,
+                    o.reduce,
+                    window_label(o.from, o.to),
+                    o.load_case
+                ),
             });
         }
         for (i, c) in study.constraint.iter().enumerate() {
@@ -336,17 +370,27 @@ impl CompiledStudy {
                 case: case_index(&c.load_case, &format!("constraint[{i}].load_case"))?,
                 output: vr,
                 reduce: c.reduce,
+                window: window(c.from, c.to, stop_of(&c.load_case)),
                 reference: reference_vr(&c.reference, &format!("constraint[{i}].reference"))?,
                 statistic: c.statistic,
                 sign: 1.0,
                 limits: Some((c.min, c.max)),
-                label: format!("{} {} ({})", c.output, c.reduce, c.load_case),
+                label: format!(
+                    "{} {}{} ({})",
+                    c.output,
+                    c.reduce,
+                    window_label(c.from, c.to),
+                    c.load_case
+                ),
             });
         }
         for (i, c) in study.load_case.iter().enumerate() {
             let mut reads = terms.iter().filter(|t| t.case == i).peekable();
             let used = reads.peek().is_some();
-            if c.step.is_none() && used && reads.all(|t| t.reduce == Reducer::Final) {
+            if c.step.is_none()
+                && used
+                && reads.all(|t| t.reduce == Reducer::Final && t.window.is_none())
+            {
                 cases[i].step = c.stop_time;
             }
         }

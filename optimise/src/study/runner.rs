@@ -422,12 +422,28 @@ fn run_case(
         .map(|(j, &k)| {
             let term = &s.terms[k];
             let reference = term.reference.and_then(column);
+            let (lo, hi) = within(&recorder.time, term.window);
             term.reduce
-                .apply(&recorder.time, &recorder.history[j], reference)
+                .apply(
+                    &recorder.time[lo..hi],
+                    &recorder.history[j][lo..hi],
+                    reference.map(|r| &r[lo..hi]),
+                )
                 .map(|v| (k, v))
                 .map_err(|e| format!("{}: {e}", term.label))
         })
         .collect()
+}
+
+/// The index range of the samples of `time` within `window` (all without one). The communication
+/// points are exact on the grid; a boundary within a clock tick of one takes it.
+fn within(time: &[f64], window: Option<(f64, f64)>) -> (usize, usize) {
+    window.map_or((0, time.len()), |(a, b)| {
+        let tick = 1e-9 * b.abs().max(1.0);
+        let lo = time.partition_point(|&t| t < a - tick);
+        let hi = time.partition_point(|&t| t <= b + tick);
+        (lo, hi.max(lo))
+    })
 }
 
 /// One task (a run encoded as numbers) of study `s` on `inst`.
@@ -577,5 +593,27 @@ impl Tasks for FmuStudy {
                 })
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_window_keeps_the_samples_between_its_ends() {
+        // 0, 0.01, …, 3 s as a master accumulates it (not exactly on the decimal grid).
+        let mut time = vec![0.0];
+        for _ in 0..300 {
+            time.push(time[time.len() - 1] + 0.01);
+        }
+        assert_eq!(within(&time, None), (0, 301));
+        let (lo, hi) = within(&time, Some((1.0, 3.0)));
+        assert_eq!((lo, hi), (100, 301), "{} … {}", time[lo], time[hi - 1]);
+        assert_eq!(
+            within(&time, Some((0.5, 0.5))).1 - within(&time, Some((0.5, 0.5))).0,
+            1
+        );
+        assert_eq!(within(&time, Some((5.0, 6.0))), (301, 301));
     }
 }

@@ -34,6 +34,8 @@
 //! load_case = "ride"
 //! output = "ride.sprung_accel_rms"
 //! reduce = "final"                    # rms | max | max_abs | min | mean | final | integral | response_time | peak_time | overshoot
+//! # from = 1.0                        # the window the reducer reads, s (default: the whole run)
+//! # to = 3.0
 //! # reference = "steering.wheel_angle_applied"  # the input signal, for response_time, peak_time, overshoot
 //! statistic = "mean+3std"             # mean | std | mean+kstd | mean-kstd | { quantile = q } | { probability_above = x } | { probability_below = x }
 //! sense = "min"                       # min | max
@@ -330,6 +332,10 @@ pub struct Objective {
     pub output: String,
     /// Reducer over time.
     pub reduce: Reducer,
+    /// Start of the time window the reducer reads, s (default: the start).
+    pub from: Option<f64>,
+    /// End of the window, s (default: the stop time).
+    pub to: Option<f64>,
     /// The reference (input) signal of a step-response reducer.
     pub reference: Option<String>,
     /// Statistic over samples.
@@ -349,6 +355,10 @@ pub struct Constraint {
     pub output: String,
     /// Reducer over time.
     pub reduce: Reducer,
+    /// Start of the time window the reducer reads, s (default: the start).
+    pub from: Option<f64>,
+    /// End of the window, s (default: the stop time).
+    pub to: Option<f64>,
     /// The reference (input) signal of a step-response reducer.
     pub reference: Option<String>,
     /// Statistic over samples.
@@ -623,14 +633,33 @@ impl Study {
                           case: &str,
                           output: &str,
                           reduce: Reducer,
-                          reference: Option<&str>|
+                          reference: Option<&str>,
+                          window: (Option<f64>, Option<f64>)|
          -> Result<(), StudyError> {
-            if !cases.contains(&case) {
+            let Some(load_case) = self.load_case.iter().find(|c| c.name == case) else {
                 return fail(format!(
                     "{kind}[{i}].load_case: no load case \"{}\" (the study has {})",
                     shown(case),
                     cases.join(", ")
                 ));
+            };
+            let stop = load_case.stop_time;
+            for (what, at) in [("from", window.0), ("to", window.1)] {
+                if let Some(x) = at {
+                    finite(
+                        &format!("{kind}[{i}].{what}"),
+                        x,
+                        &format!("a time within the load case's 0 to {stop} s"),
+                        (0.0..=stop).contains(&x),
+                    )?;
+                }
+            }
+            if let (Some(a), Some(b)) = window {
+                if a >= b {
+                    return fail(format!(
+                        "{kind}[{i}]: the window from {a} s to {b} s is empty: from must be below to"
+                    ));
+                }
             }
             let v = known(md, &format!("{kind}[{i}].output"), output)?;
             if v.real.is_none() {
@@ -669,6 +698,7 @@ impl Study {
                 &o.output,
                 o.reduce,
                 o.reference.as_deref(),
+                (o.from, o.to),
             )?;
             o.statistic.check(&format!("objective[{i}].statistic"))?;
         }
@@ -680,6 +710,7 @@ impl Study {
                 &c.output,
                 c.reduce,
                 c.reference.as_deref(),
+                (c.from, c.to),
             )?;
             c.statistic.check(&format!("constraint[{i}].statistic"))?;
             for (what, limit) in [("min", c.min), ("max", c.max)] {
