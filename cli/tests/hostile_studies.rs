@@ -305,6 +305,37 @@ fn cases() -> Vec<Case> {
         "listed twice",
     ));
     c.push(case("no design", design, "", "design"));
+    // [[correlation]]
+    let two = "[[uncertain]]\nname = \"suspension.fl.strut_stiffness\"\nnormal = { mean = 29340, sd = 2000 }\n[[uncertain]]\nname = \"suspension.fr.strut_stiffness\"\nnormal = { mean = 29340, sd = 2000 }\n[[uncertain]]";
+    for (what, extra, needle) in [
+        (
+            "correlation of a parameter that is not uncertain",
+            "[[correlation]]\nnames = [\"suspension.fl.strut_stiffness\", \"vehicle.width\"]\ncoefficient = 0.5\n",
+            "correlation[0].names: \"vehicle.width\" is not an uncertain parameter of the study",
+        ),
+        (
+            "correlation of one",
+            "[[correlation]]\nnames = [\"suspension.fl.strut_stiffness\", \"suspension.fr.strut_stiffness\"]\ncoefficient = 1\n",
+            "correlation[0].coefficient: 1 is not a correlation coefficient in (-1, 1)",
+        ),
+        (
+            "not positive definite",
+            "[[correlation]]\nnames = [\"suspension.fl.strut_stiffness\", \"suspension.fr.strut_stiffness\"]\ncoefficient = 0.9\n[[correlation]]\nnames = [\"suspension.fl.strut_stiffness\", \"vehicle.mass\"]\ncoefficient = 0.9\n[[correlation]]\nnames = [\"suspension.fr.strut_stiffness\", \"vehicle.mass\"]\ncoefficient = -0.9\n",
+            "the correlation matrix is not positive definite",
+        ),
+        (
+            "a pair twice",
+            "[[correlation]]\nnames = [\"suspension.fl.strut_stiffness\", \"suspension.fr.strut_stiffness\"]\ncoefficient = 0.5\n[[correlation]]\nnames = [\"suspension.fr.strut_stiffness\", \"suspension.fl.strut_stiffness\"]\ncoefficient = 0.5\n",
+            "is listed twice",
+        ),
+    ] {
+        c.push(case(
+            what,
+            "[[uncertain]]",
+            &format!("{extra}{two}"),
+            needle,
+        ));
+    }
     // [[uncertain]]
     let uncertain = "name = \"vehicle.mass\"\nnormal = { mean = 1250, sd = 40 }";
     for (what, to, needle) in [
@@ -312,6 +343,26 @@ fn cases() -> Vec<Case> {
             "negative sd",
             "name = \"vehicle.mass\"\nnormal = { mean = 1250, sd = -40 }",
             "uncertain[0] (vehicle.mass).normal.sd",
+        ),
+        (
+            "discrete law on a Real",
+            "name = \"vehicle.mass\"\ndiscrete_uniform = { min = 1, max = 3 }",
+            "discrete_uniform draws Integer and Enumeration parameters",
+        ),
+        (
+            "discrete law beyond the range",
+            "name = \"road.seed\"\ndiscrete_uniform = { min = -3, max = 3 }",
+            "uncertain[0] (road.seed).discrete_uniform: [-3, 3] is outside the variable's range",
+        ),
+        (
+            "unknown enumeration item",
+            "name = \"road.class\"\ndiscrete_uniform = { items = [\"C\", \"Z\"] }",
+            "uncertain[0] (road.class).discrete_uniform.items",
+        ),
+        (
+            "two laws",
+            "name = \"road.seed\"\ndiscrete_uniform = { min = 1, max = 3 }\nnormal = { sd = 1 }",
+            "give exactly one law",
         ),
         (
             "a unit of another dimension",

@@ -657,3 +657,119 @@ fn a_full_disk_or_a_read_only_folder_is_named_with_its_cause_and_leaves_no_parti
         );
     }
 }
+
+/// The uncertainty model on the kingpin FMU's own variables: correlated left and right strut
+/// stiffnesses and a road realisation per sample.
+const CORRELATED: &str = r#"
+[sampling]
+method = "lhs"
+samples = 4
+validation_samples = 4
+[nsga2]
+population = 8
+generations = 1
+[[design]]
+name = "suspension.fl.strut_damping"
+also = ["suspension.fr.strut_damping"]
+min = 1500
+max = 5000
+[[uncertain]]
+name = "suspension.fl.strut_stiffness"
+normal = { mean = "29.34 kN/m", sd = "2 kN/m" }
+[[uncertain]]
+name = "suspension.fr.strut_stiffness"
+lognormal = { mean = "29.34 kN/m", sd = "7 %" }
+[[uncertain]]
+name = "road.seed"
+discrete_uniform = { min = 1, max = 100000 }
+[[correlation]]
+names = ["suspension.fl.strut_stiffness", "suspension.fr.strut_stiffness"]
+coefficient = 0.8
+[[load_case]]
+name = "ride"
+manoeuvre = "straight_rough_road"
+stop_time = 2
+[[objective]]
+load_case = "ride"
+output = "body.heave_acceleration"
+reduce = "rms"
+from = 1
+to = 2
+statistic = "mean+3std"
+"#;
+
+#[test]
+fn correlated_uncertain_parameters_keep_their_laws_and_every_sample_drives_its_own_road() {
+    use optimise::sampling::{Method, unit_points};
+    let text = study(CORRELATED);
+    let parsed = optimise::study::Study::parse(&text, "correlated").expect("parse");
+    let md = fmi::model_description::from_info(&kingpin::fmu::model_info(), "2026-01-01T00:00:00Z");
+    let compiled = optimise::study::CompiledStudy::new(&parsed, &md).expect("compile");
+    let points = unit_points(Method::MonteCarlo, 2000, 3, 5, 9);
+    let draws: Vec<Vec<f64>> = points
+        .iter()
+        .map(|u| {
+            compiled
+                .uncertain_values(&[3000.0], u)
+                .iter()
+                .map(|(_, v)| *v)
+                .collect()
+        })
+        .collect();
+    let column = |j: usize| draws.iter().map(|d| d[j]).collect::<Vec<f64>>();
+    let (fl, fr, seeds) = (column(0), column(1), column(2));
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let sd = |v: &[f64]| {
+        let m = mean(v);
+        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() as f64 - 1.0)).sqrt()
+    };
+    // The Pearson correlation of the left (normal) and right (lognormal, 7 %) stiffnesses: the
+    // copula's 0.8 on the normal scores gives 0.8 × (a factor within 0.2 % of 1 for a 7 % spread),
+    // with a sampling error of (1 − ρ²)/√n ≈ 0.008.
+    let r = fl
+        .iter()
+        .zip(&fr)
+        .map(|(a, b)| (a - mean(&fl)) * (b - mean(&fr)))
+        .sum::<f64>()
+        / ((fl.len() as f64 - 1.0) * sd(&fl) * sd(&fr));
+    assert!((r - 0.8).abs() < 0.03, "sample correlation {r}");
+    // Each keeps its marginal law.
+    assert!(
+        (mean(&fl) - 29_340.0).abs() < 0.01 * 29_340.0 && (sd(&fl) / 2000.0 - 1.0).abs() < 0.05
+    );
+    let logs: Vec<f64> = fr.iter().map(|x| x.ln()).collect();
+    assert!((sd(&logs) / 0.07 - 1.0).abs() < 0.05, "{}", sd(&logs));
+    // The road realisation: integers in range, and the study's own 4 samples of one design all
+    // drive different roads.
+    assert!(
+        seeds
+            .iter()
+            .all(|s| s.fract() == 0.0 && (1.0..=100_000.0).contains(s))
+    );
+    let own = unit_points(Method::LatinHypercube, 4, 3, 7, 1);
+    let mut seen: Vec<i64> = own
+        .iter()
+        .map(|u| compiled.uncertain_values(&[3000.0], u)[2].1 as i64)
+        .collect();
+    seen.sort_unstable();
+    seen.dedup();
+    assert_eq!(seen.len(), 4, "{seen:?}");
+    let heights: Vec<u64> = seen
+        .iter()
+        .map(|&seed| {
+            let mut road = kingpin::model::road::RoadProfile::new(
+                kingpin::model::road::class_psd(2),
+                seed as u64,
+                2.63,
+            );
+            road.at(50.0).0[0].to_bits()
+        })
+        .collect();
+    let mut distinct = heights.clone();
+    distinct.sort_unstable();
+    distinct.dedup();
+    assert_eq!(distinct.len(), 4, "each seed its own road: {heights:?}");
+    // And the study runs, with the windowed objective.
+    let (code, log, _) = run("correlated", &text, &[]);
+    assert_eq!(code, Some(0), "{log}");
+}

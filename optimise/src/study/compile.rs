@@ -9,13 +9,14 @@ use super::StudyError;
 use super::reducers::Reducer;
 use super::schema::{
     CommonRandomNumbers, DEFAULT_STEP, DEFAULT_TOLERANCE, Distribution, Law, Study,
+    correlation_factor, discrete_values,
 };
 use super::statistics::Statistic;
 use super::units::Quantity;
 use crate::sampling::{Method, normal_cdf, normal_quantile};
 
 /// A distribution mapped from u ∈ (0, 1).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Dist {
     /// Normal around `mean` (None: the design value or the FMU default).
     Normal {
@@ -54,12 +55,14 @@ pub enum Dist {
         /// Upper end.
         hi: f64,
     },
+    /// One of `values`, each equally likely (an Integer or Enumeration parameter).
+    Discrete(Vec<i32>),
 }
 
 impl Dist {
     /// The value at u ∈ (0, 1), `centre` giving the mean where none is stated.
-    pub fn at(self, u: f64, centre: impl Fn(Option<f64>) -> f64) -> f64 {
-        match self {
+    pub fn at(&self, u: f64, centre: impl Fn(Option<f64>) -> f64) -> f64 {
+        match *self {
             Dist::Normal { mean, sd } => centre(mean) + sd * normal_quantile(u),
             Dist::Uniform { lo, hi } => lo + u * (hi - lo),
             Dist::UniformAround { half } => centre(None) + (2.0 * u - 1.0) * half,
@@ -70,6 +73,10 @@ impl Dist {
                 let m = centre(mean);
                 let (a, b) = (normal_cdf((lo - m) / sd), normal_cdf((hi - m) / sd));
                 m + sd * normal_quantile(a + u * (b - a))
+            }
+            Dist::Discrete(ref values) => {
+                let k = ((u * values.len() as f64) as usize).min(values.len().saturating_sub(1));
+                values.get(k).map_or(f64::NAN, |v| f64::from(*v))
             }
         }
     }
@@ -86,6 +93,8 @@ pub struct UncertainParam {
     pub design: Option<usize>,
     /// The FMU's start value.
     pub default: f64,
+    /// Whether it is set as an Integer (an Integer or Enumeration variable).
+    pub integer: bool,
 }
 
 /// A start value of a load case.
@@ -147,6 +156,8 @@ pub struct CompiledStudy {
     pub design_vrs: Vec<u32>,
     /// Further parameters set to a design variable's value: (value reference, design index).
     pub linked_vrs: Vec<(u32, usize)>,
+    /// Lower Cholesky factor of the uncertain parameters' correlation (a Gaussian copula), if any.
+    pub copula: Option<nalgebra::DMatrix<f64>>,
     /// The uncertain parameters.
     pub uncertain: Vec<UncertainParam>,
     /// The load cases.
@@ -288,10 +299,25 @@ impl CompiledStudy {
         let mut uncertain = Vec::new();
         for (i, u) in study.uncertain.iter().enumerate() {
             let field = format!("uncertain[{i}] ({})", u.name);
+            if let Some(d) = &u.discrete_uniform {
+                let vr = md
+                    .variable(&u.name)
+                    .map(|v| v.value_reference)
+                    .ok_or_else(|| StudyError::new(format!("{field}: no variable {}", u.name)))?;
+                uncertain.push(UncertainParam {
+                    vr,
+                    dist: Dist::Discrete(discrete_values(md, &field, &u.name, d)?),
+                    design: None,
+                    default: 0.0,
+                    integer: true,
+                });
+                continue;
+            }
             let (vr, default) = real_vr(md, &u.name, &field)?;
             let (law, d) = u.law(&field)?;
             uncertain.push(UncertainParam {
                 vr,
+                integer: false,
                 dist: dist(d, law, &field)?,
                 design: study
                     .design
@@ -411,6 +437,7 @@ impl CompiledStudy {
             bounds,
             design_vrs,
             linked_vrs,
+            copula: correlation_factor(study)?,
             uncertain,
             cases,
             objectives: study.objective.len(),
@@ -424,10 +451,25 @@ impl CompiledStudy {
     }
 
     /// Parameter values of the uncertain variables for `design` at unit point `u`.
+    /// With correlations, the unit point first passes through the Gaussian copula: normal scores
+    /// z = Φ⁻¹(u), correlated as L z, back to Φ(L z), so each parameter keeps its own law.
     pub fn uncertain_values(&self, design: &[f64], u: &[f64]) -> Vec<(u32, f64)> {
+        let correlated: Vec<f64> = match &self.copula {
+            Some(l) => {
+                let z = nalgebra::DVector::from_iterator(
+                    u.len(),
+                    u.iter().map(|&x| normal_quantile(x)),
+                );
+                (l * z)
+                    .iter()
+                    .map(|&x| normal_cdf(x).clamp(1e-15, 1.0 - 1e-15))
+                    .collect()
+            }
+            None => u.to_vec(),
+        };
         self.uncertain
             .iter()
-            .zip(u)
+            .zip(&correlated)
             .map(|(p, &u)| {
                 let centre =
                     |given: Option<f64>| given.or(p.design.map(|d| design[d])).unwrap_or(p.default);

@@ -371,9 +371,13 @@ fn run_case(
         inst.set_real(&[vr], &[design[i]])
             .map_err(|e| e.to_string())?;
     }
-    for (vr, v) in s.uncertain_values(design, u) {
-        inst.set_real(&[vr], &[v])
-            .map_err(|e| format!("an uncertain sample was rejected: {e}"))?;
+    for (p, (vr, v)) in s.uncertain.iter().zip(s.uncertain_values(design, u)) {
+        if p.integer {
+            inst.set_integer(&[vr], &[v as i32])
+        } else {
+            inst.set_real(&[vr], &[v])
+        }
+        .map_err(|e| format!("an uncertain sample was rejected: {e}"))?;
     }
     inst.enter_initialization_mode()
         .map_err(|e| e.to_string())?;

@@ -80,6 +80,9 @@ pub struct Study {
     /// Uncertain parameters.
     #[serde(default)]
     pub uncertain: Vec<Uncertain>,
+    /// Correlations between uncertain parameters.
+    #[serde(default)]
+    pub correlation: Vec<Correlation>,
     /// Load cases.
     pub load_case: Vec<LoadCase>,
     /// Objectives.
@@ -228,6 +231,32 @@ pub struct Uncertain {
     pub lognormal: Option<Distribution>,
     /// Normal truncated to [min, max].
     pub truncated_normal: Option<Distribution>,
+    /// Every integer of [min, max] equally likely (an Integer or Enumeration variable), or every
+    /// item named in `items` (an Enumeration).
+    pub discrete_uniform: Option<Discrete>,
+}
+
+/// `discrete_uniform = { min = 1, max = 1000 }` or `{ items = ["C", "D"] }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Discrete {
+    /// Smallest value.
+    pub min: Option<i64>,
+    /// Largest value.
+    pub max: Option<i64>,
+    /// Enumeration items by name.
+    pub items: Option<Vec<String>>,
+}
+
+/// `[[correlation]]`: the correlation of two uncertain parameters' normal scores (a Gaussian
+/// copula, so each keeps its own law).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Correlation {
+    /// The two uncertain parameters.
+    pub names: Vec<String>,
+    /// The coefficient, in (−1, 1).
+    pub coefficient: f64,
 }
 
 impl Uncertain {
@@ -242,10 +271,15 @@ impl Uncertain {
         .into_iter()
         .filter_map(|(law, d)| d.as_ref().map(|d| (law, d)))
         .collect();
-        match given.as_slice() {
-            [one] => Ok(*one),
+        match (given.as_slice(), &self.discrete_uniform) {
+            ([one], None) => Ok(*one),
             _ => Err(StudyError::new(format!(
-                "{field}: give exactly one of normal, uniform, lognormal, truncated_normal"
+                "{field}: give exactly one of normal, uniform, lognormal, truncated_normal, discrete_uniform{}",
+                if self.discrete_uniform.is_some() {
+                    " (discrete_uniform for Integer and Enumeration parameters)"
+                } else {
+                    ""
+                }
             ))),
         }
     }
@@ -462,6 +496,161 @@ fn finite(field: &str, value: f64, what: &str, ok: bool) -> Result<(), StudyErro
     }
 }
 
+/// The values a `discrete_uniform` law draws from, checked against the variable: every integer of
+/// [min, max] within an Integer's range or an Enumeration's item values, or the named items.
+pub fn discrete_values(
+    md: &ModelDescription,
+    field: &str,
+    name: &str,
+    d: &Discrete,
+) -> Result<Vec<i32>, StudyError> {
+    let fail = |m: String| Err(StudyError::new(m));
+    let v = known(md, &format!("{field}.name"), name)?;
+    if v.causality != Causality::Parameter || v.variability == Variability::Constant {
+        return fail(format!(
+            "{field}: \"{}\" has causality {:?}; it must be a parameter",
+            shown(name),
+            v.causality
+        ));
+    }
+    let items = md.enumeration_items(v);
+    match (d.min, d.max, &d.items, v.variable_type()) {
+        (None, None, Some(names), Some(fmi::model_description::VariableType::Enumeration)) => {
+            if names.is_empty() {
+                return fail(format!("{field}.discrete_uniform.items: empty"));
+            }
+            names
+                .iter()
+                .map(|item| {
+                    md.enumeration_value(name, item).map_err(|e| {
+                        StudyError::new(format!("{field}.discrete_uniform.items: {e}"))
+                    })
+                })
+                .collect()
+        }
+        (Some(lo), Some(hi), None, Some(kind)) => {
+            if lo > hi {
+                return fail(format!(
+                    "{field}.discrete_uniform: min {lo} is above max {hi}"
+                ));
+            }
+            let (vmin, vmax) = match (kind, &v.integer, &items) {
+                (fmi::model_description::VariableType::Integer, Some(int), _) => (
+                    int.min.map_or(i64::from(i32::MIN), i64::from),
+                    int.max.map_or(i64::from(i32::MAX), i64::from),
+                ),
+                (fmi::model_description::VariableType::Enumeration, _, Some(items)) => (
+                    items.iter().map(|i| i64::from(i.value)).min().unwrap_or(0),
+                    items.iter().map(|i| i64::from(i.value)).max().unwrap_or(0),
+                ),
+                _ => {
+                    return fail(format!(
+                        "{field}: \"{}\" is {:?}; discrete_uniform draws Integer and Enumeration parameters",
+                        shown(name),
+                        kind
+                    ));
+                }
+            };
+            if lo < vmin || hi > vmax {
+                return fail(format!(
+                    "{field}.discrete_uniform: [{lo}, {hi}] is outside the variable's range [{vmin}, {vmax}]"
+                ));
+            }
+            if hi - lo > 1 << 24 {
+                return fail(format!(
+                    "{field}.discrete_uniform: [{lo}, {hi}] has more than 2^24 values"
+                ));
+            }
+            let values: Vec<i32> = (lo..=hi).filter_map(|x| i32::try_from(x).ok()).collect();
+            match &items {
+                Some(items) if values.iter().any(|x| !items.iter().any(|i| i.value == *x)) => {
+                    fail(format!(
+                        "{field}.discrete_uniform: [{lo}, {hi}] includes values that are not items of the enumeration; name them with items = [...]"
+                    ))
+                }
+                _ => Ok(values),
+            }
+        }
+        _ => fail(format!(
+            "{field}.discrete_uniform: give min and max (Integer or Enumeration values), or items = [...] (Enumeration item names)"
+        )),
+    }
+}
+
+/// The lower Cholesky factor of the uncertain parameters' correlation matrix (the identity where
+/// none is given), or `None` without correlations; each `[[correlation]]` is checked: two distinct
+/// uncertain parameters, a coefficient in (−1, 1), no pair twice, and the whole set positive
+/// definite.
+pub fn correlation_factor(study: &Study) -> Result<Option<nalgebra::DMatrix<f64>>, StudyError> {
+    if study.correlation.is_empty() {
+        return Ok(None);
+    }
+    let fail = |m: String| Err(StudyError::new(m));
+    let n = study.uncertain.len();
+    let mut r = nalgebra::DMatrix::<f64>::identity(n, n);
+    let mut pairs: Vec<(usize, usize)> = Vec::new();
+    for (k, c) in study.correlation.iter().enumerate() {
+        let field = format!("correlation[{k}]");
+        let [a, b] = c.names.as_slice() else {
+            return fail(format!(
+                "{field}.names: give two uncertain parameters, not {}",
+                c.names.len()
+            ));
+        };
+        let index = |name: &String| {
+            study
+                .uncertain
+                .iter()
+                .position(|u| &u.name == name)
+                .ok_or_else(|| {
+                    StudyError::new(format!(
+                        "{field}.names: \"{}\" is not an uncertain parameter of the study",
+                        shown(name)
+                    ))
+                })
+        };
+        let (i, j) = (index(a)?, index(b)?);
+        if i == j {
+            return fail(format!("{field}.names: \"{}\" twice", shown(a)));
+        }
+        finite(
+            &format!("{field}.coefficient"),
+            c.coefficient,
+            "a correlation coefficient in (-1, 1)",
+            c.coefficient.abs() < 1.0,
+        )?;
+        let key = (i.min(j), i.max(j));
+        if pairs.contains(&key) {
+            return fail(format!("{field}: the pair ({a}, {b}) is listed twice"));
+        }
+        pairs.push(key);
+        r[(i, j)] = c.coefficient;
+        r[(j, i)] = c.coefficient;
+    }
+    // Cholesky on growing leading blocks: the first block that fails names the pair that breaks it.
+    for size in 2..=n {
+        if r.view((0, 0), (size, size))
+            .into_owned()
+            .cholesky()
+            .is_none()
+        {
+            let last = size - 1;
+            let (k, c) = study
+                .correlation
+                .iter()
+                .enumerate()
+                .rev()
+                .find(|(_, c)| c.names.iter().any(|x| x == &study.uncertain[last].name))
+                .unwrap_or((0, &study.correlation[0]));
+            return fail(format!(
+                "correlation[{k}] ({}, {}) = {}: with the other coefficients the correlation matrix is not positive definite (no joint distribution has these correlations)",
+                c.names[0], c.names[1], c.coefficient
+            ));
+        }
+    }
+    Ok(r.cholesky().map(|c| c.l()))
+}
+
 impl Study {
     /// Parse a study; errors name the field (toml reports line and column).
     pub fn parse(text: &str, origin: &str) -> Result<Study, StudyError> {
@@ -525,10 +714,21 @@ impl Study {
         }
         for (i, u) in self.uncertain.iter().enumerate() {
             let field = format!("uncertain[{i}] ({})", shown(&u.name));
-            let (_, real) = real_parameter(md, &format!("uncertain[{i}].name"), &u.name)?;
             if self.uncertain[..i].iter().any(|e| e.name == u.name) {
                 return fail(format!("{field}: listed twice"));
             }
+            if let Some(d) = &u.discrete_uniform {
+                discrete_values(md, &field, &u.name, d)?;
+                if u.normal.is_some()
+                    || u.uniform.is_some()
+                    || u.lognormal.is_some()
+                    || u.truncated_normal.is_some()
+                {
+                    return fail(format!("{field}: give exactly one law"));
+                }
+                continue;
+            }
+            let (_, real) = real_parameter(md, &format!("uncertain[{i}].name"), &u.name)?;
             let (law, d) = u.law(&field)?;
             let unit = expected(md, real);
             let q = |x: &Option<Quantity>, what: &str| {
@@ -571,6 +771,7 @@ impl Study {
                 }
             }
         }
+        correlation_factor(self)?;
         let cases: Vec<&str> = self.load_case.iter().map(|c| c.name.as_str()).collect();
         if cases.is_empty() {
             return fail("load_case: the study needs at least one [[load_case]]".into());
