@@ -1,9 +1,21 @@
 //! A study run's files: `pareto.csv` (the front with its objectives, constraints and validation
 //! figures), `evaluations.csv` (every design evaluated, in order) and `summary.json` (the settings,
 //! timings, execution and hypervolume history). Objectives are written in the user's sense (a
-//! maximised objective positive), every number in `{:e}` form, which reads back to the same bits.
+//! maximised objective positive), every number in the shortest form that reads back to the same bits:
+//! plain decimal ("0.2211728315117402") unless that runs past 24 characters, then scientific.
 
 use std::path::Path;
+
+/// `v` in plain decimal where that is short (Rust's shortest round-trip form), else scientific:
+/// both read back to the same bits.
+pub fn number(v: f64) -> String {
+    let plain = format!("{v}");
+    if plain.len() <= 24 {
+        plain
+    } else {
+        format!("{v:e}")
+    }
+}
 
 use serde_json::json;
 
@@ -62,25 +74,25 @@ pub fn write(
     });
     for &i in &order {
         let ind = &front[i];
-        let mut row: Vec<String> = ind.x.iter().map(|v| format!("{v:e}")).collect();
+        let mut row: Vec<String> = ind.x.iter().map(|v| number(*v)).collect();
         row.extend(
             ind.eval
                 .objectives
                 .iter()
                 .zip(&sign)
-                .map(|(v, s)| format!("{:e}", v * s)),
+                .map(|(v, s)| number(v * s)),
         );
-        row.extend(ind.eval.constraints.iter().map(|v| format!("{v:e}")));
-        row.push(format!("{:e}", ind.eval.violation));
+        row.extend(ind.eval.constraints.iter().map(|v| number(*v)));
+        row.push(number(ind.eval.violation));
         row.extend(
             validation[i]
                 .objectives
                 .iter()
                 .zip(&sign)
-                .map(|(v, s)| format!("{:e}", v * s)),
+                .map(|(v, s)| number(v * s)),
         );
-        row.extend(validation[i].constraints.iter().map(|v| format!("{v:e}")));
-        row.push(format!("{:e}", validation[i].violation));
+        row.extend(validation[i].constraints.iter().map(|v| number(*v)));
+        row.push(number(validation[i].violation));
         pareto.write_record(&row)?;
     }
     let pareto = pareto
@@ -95,15 +107,15 @@ pub fn write(
     all.write_record(&header)?;
     for (generation, x, eval) in evaluations {
         let mut row = vec![generation.to_string()];
-        row.extend(x.iter().map(|v| format!("{v:e}")));
+        row.extend(x.iter().map(|v| number(*v)));
         row.extend(
             eval.objectives
                 .iter()
                 .zip(&sign)
-                .map(|(v, s)| format!("{:e}", v * s)),
+                .map(|(v, s)| number(v * s)),
         );
-        row.extend(eval.constraints.iter().map(|v| format!("{v:e}")));
-        row.push(format!("{:e}", eval.violation));
+        row.extend(eval.constraints.iter().map(|v| number(*v)));
+        row.push(number(eval.violation));
         row.push(eval.failure.clone().unwrap_or_default());
         all.write_record(&row)?;
     }
@@ -134,4 +146,30 @@ pub fn write(
     write_atomic(&out.join("evaluations.csv"), &all)?;
     write_atomic(&path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
     Ok(())
+}
+
+#[cfg(test)]
+mod number_tests {
+    use super::number;
+
+    #[test]
+    fn numbers_read_back_to_the_same_bits_in_plain_decimal_where_short() {
+        assert_eq!(number(0.2211728315117402), "0.2211728315117402");
+        assert_eq!(number(12.5), "12.5");
+        assert_eq!(number(-3.0), "-3");
+        assert_eq!(number(1e-30), "1e-30");
+        for v in [
+            0.1 + 0.2,
+            1e-300,
+            5e-324,
+            1.7976931348623157e308,
+            -2.5e-7,
+            123456.789,
+            0.0,
+        ] {
+            let s = number(v);
+            assert_eq!(s.parse::<f64>().map(f64::to_bits), Ok(v.to_bits()), "{s}");
+            assert!(s.len() <= 24, "{s}");
+        }
+    }
 }
