@@ -198,8 +198,8 @@ fn a_reducer_reads_only_its_window() {
             .unwrap_or_else(|| panic!("no column {label} in {header:?}"))
     };
     let (whole, window) = (
-        column("min handling.yaw_rate max_abs (step)"),
-        column("min handling.yaw_rate max_abs [0.25 s, 0.75 s] (step)"),
+        column("min step: handling.yaw_rate max_abs mean (rad/s)"),
+        column("min step: handling.yaw_rate max_abs [0.25 s, 0.75 s] mean (rad/s)"),
     );
     for row in reader.records() {
         let row = row.expect("row");
@@ -339,10 +339,9 @@ fn the_issue_example_study_runs_with_sobol_sampling() {
     assert_eq!(code, Some(0), "{log}");
     let pareto = std::fs::read_to_string(out.join("pareto.csv")).expect("pareto");
     assert!(
-        pareto
-            .lines()
-            .next()
-            .is_some_and(|h| h.starts_with("suspension.fl.omega0,min ride.sprung_accel_rms")),
+        pareto.lines().next().is_some_and(|h| h.starts_with(
+            "suspension.fl.omega0,min ride: ride.sprung_accel_rms final mean+3std (m/s2)"
+        )),
         "{pareto}"
     );
     assert!(pareto.lines().count() >= 2, "a front: {pareto}");
@@ -772,4 +771,61 @@ fn correlated_uncertain_parameters_keep_their_laws_and_every_sample_drives_its_o
     // And the study runs, with the windowed objective.
     let (code, log, _) = run("correlated", &text, &[]);
     assert_eq!(code, Some(0), "{log}");
+}
+
+#[test]
+fn every_column_is_unique_and_each_robust_term_has_its_sample_mean_and_sd() {
+    let (code, log, out) = run("moments", &study(SMALL), &["--generations", "2"]);
+    assert_eq!(code, Some(0), "{log}");
+    let mut reader = csv::Reader::from_path(out.join("pareto.csv")).expect("pareto");
+    let header: Vec<String> = reader
+        .headers()
+        .expect("header")
+        .iter()
+        .map(String::from)
+        .collect();
+    let mut unique = header.clone();
+    unique.sort();
+    unique.dedup();
+    assert_eq!(unique.len(), header.len(), "{header:?}");
+    // The labels say load case, output, reducer, statistic and unit.
+    let at = |label: &str| {
+        header
+            .iter()
+            .position(|h| h == label)
+            .unwrap_or_else(|| panic!("no column {label} in {header:?}"))
+    };
+    let torque = "max step: steering.wheel_torque final mean+1std (N.m)";
+    let response = "min step: handling.yaw_rate response_time mean (s)";
+    for prefix in ["", "validation: "] {
+        let (value, mean, sd) = (
+            at(&format!("{prefix}{torque}")),
+            at(&format!("{prefix}{torque}: sample mean")),
+            at(&format!("{prefix}{torque}: sample sd")),
+        );
+        let (r, r_mean) = (
+            at(&format!("{prefix}{response}")),
+            at(&format!("{prefix}{response}: sample mean")),
+        );
+        at(&format!(
+            "{prefix}step: handling.roll_angle max_abs P(> 0.2) (1): sample sd"
+        ));
+        for row in csv::Reader::from_path(out.join("pareto.csv"))
+            .expect("pareto")
+            .records()
+        {
+            let row = row.expect("row");
+            let v = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
+            // The statistics recomputed from the columns: mean + 1 sd, and the mean itself.
+            assert!(
+                (v(value) - (v(mean) + v(sd))).abs() <= 1e-12 * v(value).abs().max(1.0),
+                "{prefix}: {} vs {} + {}",
+                v(value),
+                v(mean),
+                v(sd)
+            );
+            assert!(v(sd) > 0.0, "the samples differ");
+            assert_eq!(v(r), v(r_mean));
+        }
+    }
 }

@@ -31,6 +31,7 @@ pub struct SavedIndividual {
     violation: u64,
     constraints: Vec<u64>,
     failure: Option<String>,
+    moments: Vec<u64>,
     rank: usize,
     crowding: u64,
 }
@@ -44,6 +45,7 @@ impl SavedIndividual {
             violation: i.eval.violation.to_bits(),
             constraints: bits(&i.eval.constraints),
             failure: i.eval.failure.clone(),
+            moments: bits(&i.eval.moments),
             rank: i.rank,
             crowding: i.crowding.to_bits(),
         }
@@ -63,6 +65,7 @@ impl SavedIndividual {
                 violation: f64::from_bits(self.violation),
                 constraints: floats(&self.constraints),
                 failure: self.failure,
+                moments: floats(&self.moments),
             },
             rank: self.rank,
             crowding: f64::from_bits(self.crowding),
@@ -83,7 +86,15 @@ pub struct AlgorithmState {
 
 /// One evaluated design of a study run: (generation, design, objectives, violation, constraints,
 /// failure), floats as bits.
-pub type SavedEvaluation = (usize, Vec<u64>, Vec<u64>, u64, Vec<u64>, Option<String>);
+pub type SavedEvaluation = (
+    usize,
+    Vec<u64>,
+    Vec<u64>,
+    u64,
+    Vec<u64>,
+    Option<String>,
+    Vec<u64>,
+);
 
 /// Everything a resumed study run needs to end exactly where an uninterrupted one would.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -117,6 +128,7 @@ pub fn save_evaluations(evaluations: &[Evaluated]) -> Vec<SavedEvaluation> {
                 e.violation.to_bits(),
                 bits(&e.constraints),
                 e.failure.clone(),
+                bits(&e.moments),
             )
         })
         .collect()
@@ -126,12 +138,13 @@ pub fn save_evaluations(evaluations: &[Evaluated]) -> Vec<SavedEvaluation> {
 pub fn load_evaluations(saved: &[SavedEvaluation]) -> Vec<Evaluated> {
     saved
         .iter()
-        .map(|(g, x, obj, v, c, f)| {
+        .map(|(g, x, obj, v, c, f, m)| {
             let eval = Evaluation {
                 objectives: floats(obj),
                 violation: f64::from_bits(*v),
                 constraints: floats(c),
                 failure: f.clone(),
+                moments: floats(m),
             };
             (*g, floats(x), eval)
         })

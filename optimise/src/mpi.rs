@@ -551,6 +551,7 @@ impl Problem for Farmed<'_> {
                     violation: f64::INFINITY,
                     constraints: Vec::new(),
                     failure: Some(e),
+                    moments: Vec::new(),
                 },
             })
             .collect())

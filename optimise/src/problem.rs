@@ -12,6 +12,9 @@ pub struct Evaluation {
     pub constraints: Vec<f64>,
     /// Why the evaluation failed (the design is then infeasible), if it did.
     pub failure: Option<String>,
+    /// The sample mean and standard deviation of each robust term behind the statistics, in term
+    /// order (mean, sd, mean, sd, …); empty for a problem without samples.
+    pub moments: Vec<f64>,
 }
 
 impl Evaluation {
@@ -22,6 +25,7 @@ impl Evaluation {
             violation: 0.0,
             constraints: Vec::new(),
             failure: None,
+            moments: Vec::new(),
         }
     }
 }

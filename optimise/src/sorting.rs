@@ -145,6 +145,7 @@ mod tests {
             violation: v,
             constraints: Vec::new(),
             failure: None,
+            moments: Vec::new(),
         }
     }
 

@@ -183,6 +183,36 @@ fn window(from: Option<f64>, to: Option<f64>, stop: f64) -> Option<(f64, f64)> {
     (from.is_some() || to.is_some()).then(|| (from.unwrap_or(0.0), to.unwrap_or(stop)))
 }
 
+/// A term's column label: load case, output, reducer, window, statistic and unit, e.g.
+/// `ride: body.heave_acceleration rms [1 s, 3 s] mean+3std (m/s2)`. The unit is the output's,
+/// the time's for the ISO 7401 times, `unit.s` for an integral, 1 for an overshoot or a probability.
+fn term_label(
+    md: &ModelDescription,
+    case: &str,
+    output: &str,
+    reduce: Reducer,
+    window: (Option<f64>, Option<f64>),
+    statistic: Statistic,
+) -> String {
+    let declared = md
+        .variable(output)
+        .and_then(|v| v.real.as_ref())
+        .and_then(|r| r.unit.clone())
+        .unwrap_or_else(|| "1".into());
+    let unit = match reduce {
+        _ if statistic.is_probability() => "1".to_string(),
+        Reducer::ResponseTime | Reducer::PeakTime => "s".into(),
+        Reducer::Overshoot => "1".into(),
+        Reducer::Integral if declared == "1" => "s".into(),
+        Reducer::Integral => format!("{declared}.s"),
+        _ => declared,
+    };
+    format!(
+        "{case}: {output} {reduce}{} {statistic} ({unit})",
+        window_label(window.0, window.1)
+    )
+}
+
 /// " [1 s, 3 s]" for a windowed term's label, "" otherwise.
 fn window_label(from: Option<f64>, to: Option<f64>) -> String {
     match (from, to) {
@@ -381,12 +411,16 @@ impl CompiledStudy {
                 sign: o.sense.sign(),
                 limits: None,
                 label: format!(
-                    "{} {} {}{} ({})",
+                    "{} {}",
                     o.sense,
-                    o.output,
-                    o.reduce,
-                    window_label(o.from, o.to),
-                    o.load_case
+                    term_label(
+                        md,
+                        &o.load_case,
+                        &o.output,
+                        o.reduce,
+                        (o.from, o.to),
+                        o.statistic
+                    )
                 ),
             });
         }
@@ -401,12 +435,13 @@ impl CompiledStudy {
                 statistic: c.statistic,
                 sign: 1.0,
                 limits: Some((c.min, c.max)),
-                label: format!(
-                    "{} {}{} ({})",
-                    c.output,
+                label: term_label(
+                    md,
+                    &c.load_case,
+                    &c.output,
                     c.reduce,
-                    window_label(c.from, c.to),
-                    c.load_case
+                    (c.from, c.to),
+                    c.statistic,
                 ),
             });
         }
@@ -418,6 +453,16 @@ impl CompiledStudy {
                 && reads.all(|t| t.reduce == Reducer::Final && t.window.is_none())
             {
                 cases[i].step = c.stop_time;
+            }
+        }
+        for (k, t) in terms.iter().enumerate() {
+            if let Some(j) = terms[..k].iter().position(|e| e.label == t.label) {
+                return Err(StudyError::new(format!(
+                    "the study has the same term twice ({}): term {} and term {} (objectives first, then constraints) would write the same column",
+                    t.label,
+                    j + 1,
+                    k + 1
+                )));
             }
         }
         let labels = (

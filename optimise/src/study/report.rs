@@ -6,6 +6,13 @@
 
 use std::path::Path;
 
+/// The sample mean and sd of each of the `terms` robust terms of `eval` (NaN where it has none).
+fn moments(eval: &crate::problem::Evaluation, terms: usize) -> Vec<String> {
+    (0..2 * terms)
+        .map(|k| number(eval.moments.get(k).copied().unwrap_or(f64::NAN)))
+        .collect()
+}
+
 /// `v` in plain decimal where that is short (Rust's shortest round-trip form), else scientific:
 /// both read back to the same bits.
 pub fn number(v: f64) -> String {
@@ -53,13 +60,27 @@ pub fn write(
     let (history, reference) = (&hypervolume.history, hypervolume.reference.as_deref());
     let sign = signs(study);
     let mut pareto = csv::Writer::from_writer(Vec::new());
+    let terms: Vec<&String> = objective_labels.iter().chain(constraint_labels).collect();
+    let moment_labels = |prefix: &str| {
+        terms
+            .iter()
+            .flat_map(|l| {
+                [
+                    format!("{prefix}{l}: sample mean"),
+                    format!("{prefix}{l}: sample sd"),
+                ]
+            })
+            .collect::<Vec<String>>()
+    };
     let mut header: Vec<String> = design_labels.clone();
     header.extend(objective_labels.iter().cloned());
     header.extend(constraint_labels.iter().cloned());
     header.push("constraint violation".into());
+    header.extend(moment_labels(""));
     header.extend(objective_labels.iter().map(|l| format!("validation: {l}")));
     header.extend(constraint_labels.iter().map(|l| format!("validation: {l}")));
     header.push("validation: constraint violation".into());
+    header.extend(moment_labels("validation: "));
     pareto.write_record(&header)?;
     let mut order: Vec<usize> = (0..front.len()).collect();
     order.sort_by(|&a, &b| {
@@ -84,6 +105,7 @@ pub fn write(
         );
         row.extend(ind.eval.constraints.iter().map(|v| number(*v)));
         row.push(number(ind.eval.violation));
+        row.extend(moments(&ind.eval, terms.len()));
         row.extend(
             validation[i]
                 .objectives
@@ -93,6 +115,7 @@ pub fn write(
         );
         row.extend(validation[i].constraints.iter().map(|v| number(*v)));
         row.push(number(validation[i].violation));
+        row.extend(moments(&validation[i], terms.len()));
         pareto.write_record(&row)?;
     }
     let pareto = pareto
@@ -103,7 +126,9 @@ pub fn write(
     header.extend(design_labels.iter().cloned());
     header.extend(objective_labels.iter().cloned());
     header.extend(constraint_labels.iter().cloned());
-    header.extend(["constraint violation".to_string(), "failure".to_string()]);
+    header.push("constraint violation".to_string());
+    header.extend(moment_labels(""));
+    header.push("failure".to_string());
     all.write_record(&header)?;
     for (generation, x, eval) in evaluations {
         let mut row = vec![generation.to_string()];
@@ -116,6 +141,7 @@ pub fn write(
         );
         row.extend(eval.constraints.iter().map(|v| number(*v)));
         row.push(number(eval.violation));
+        row.extend(moments(eval, terms.len()));
         row.push(eval.failure.clone().unwrap_or_default());
         all.write_record(&row)?;
     }

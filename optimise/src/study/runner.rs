@@ -15,6 +15,7 @@ use fmi::import::{Fmu, Instance};
 
 use super::compile::{CompiledStudy, SetValue};
 use super::schema::CommonRandomNumbers;
+use super::statistics::Statistic;
 use crate::Error;
 use crate::dispatch::{Dispatch, Task, TaskResult, Tasks, Threads};
 use crate::problem::{Evaluation, Problem};
@@ -243,6 +244,7 @@ impl FmuStudy {
                         violation: f64::INFINITY,
                         constraints: vec![f64::NAN; s.terms.len() - s.objectives],
                         failure: Some(f),
+                        moments: vec![f64::NAN; 2 * s.terms.len()],
                     };
                 }
                 let stats: Vec<f64> = s
@@ -280,6 +282,10 @@ impl FmuStudy {
                         .map(|(_, s)| *s)
                         .collect(),
                     failure: None,
+                    moments: values
+                        .iter()
+                        .flat_map(|v| [Statistic::Mean.of(v), Statistic::Std.of(v)])
+                        .collect(),
                 }
             })
             .collect())

@@ -41,7 +41,29 @@ impl TryFrom<StatisticSpec> for Statistic {
     }
 }
 
+impl std::fmt::Display for Statistic {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Statistic::Mean => write!(f, "mean"),
+            Statistic::Std => write!(f, "std"),
+            Statistic::MeanPlusK(k) if k >= 0.0 => write!(f, "mean+{k}std"),
+            Statistic::MeanPlusK(k) => write!(f, "mean-{}std", -k),
+            Statistic::Quantile(q) => write!(f, "quantile {q}"),
+            Statistic::ProbabilityAbove(x) => write!(f, "P(> {x})"),
+            Statistic::ProbabilityBelow(x) => write!(f, "P(< {x})"),
+        }
+    }
+}
+
 impl Statistic {
+    /// Whether its value is a probability (no unit) rather than in the reduced output's unit.
+    pub fn is_probability(self) -> bool {
+        matches!(
+            self,
+            Statistic::ProbabilityAbove(_) | Statistic::ProbabilityBelow(_)
+        )
+    }
+
     /// From the study's spelling; `field` names it in errors.
     pub fn parse(spec: &StatisticSpec, field: &str) -> Result<Statistic, StudyError> {
         match spec {
