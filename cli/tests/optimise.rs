@@ -340,7 +340,7 @@ fn the_issue_example_study_runs_with_sobol_sampling() {
     let pareto = std::fs::read_to_string(out.join("pareto.csv")).expect("pareto");
     assert!(
         pareto.lines().next().is_some_and(|h| h.starts_with(
-            "suspension.fl.omega0,min ride: ride.sprung_accel_rms final mean+3std (m/s2)"
+            "suspension.fl.omega0,suspension.fl.omega0 [deg],min ride: ride.sprung_accel_rms final mean+3std (m/s2)"
         )),
         "{pareto}"
     );
@@ -795,6 +795,19 @@ fn every_column_is_unique_and_each_robust_term_has_its_sample_mean_and_sd() {
             .position(|h| h == label)
             .unwrap_or_else(|| panic!("no column {label} in {header:?}"))
     };
+    // The design bounded in mm also appears in mm.
+    let (si, mm) = (
+        at("suspension.fl.top_mount_offset"),
+        at("suspension.fl.top_mount_offset [mm]"),
+    );
+    for row in csv::Reader::from_path(out.join("pareto.csv"))
+        .expect("pareto")
+        .records()
+    {
+        let row = row.expect("row");
+        let v = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
+        assert!((v(mm) - 1000.0 * v(si)).abs() < 1e-9 * v(mm).abs().max(1.0));
+    }
     let torque = "max step: steering.wheel_torque final mean+1std (N.m)";
     let response = "min step: handling.yaw_rate response_time mean (s)";
     for prefix in ["", "validation: "] {

@@ -72,7 +72,31 @@ pub fn write(
             })
             .collect::<Vec<String>>()
     };
+    // Design variables bounded in a unit other than SI also appear in that unit.
+    let display: Vec<(usize, &str, f64)> = study
+        .design
+        .iter()
+        .enumerate()
+        .filter_map(|(i, d)| {
+            d.min
+                .display_unit()
+                .or(d.max.display_unit())
+                .filter(|(_, factor)| *factor != 1.0)
+                .map(|(unit, factor)| (i, unit, factor))
+        })
+        .collect();
+    let in_display = |x: &[f64]| -> Vec<String> {
+        display
+            .iter()
+            .map(|&(i, _, factor)| number(x.get(i).copied().unwrap_or(f64::NAN) / factor))
+            .collect()
+    };
+    let display_labels: Vec<String> = display
+        .iter()
+        .map(|&(i, unit, _)| format!("{} [{unit}]", design_labels[i]))
+        .collect();
     let mut header: Vec<String> = design_labels.clone();
+    header.extend(display_labels.iter().cloned());
     header.extend(objective_labels.iter().cloned());
     header.extend(constraint_labels.iter().cloned());
     header.push("constraint violation".into());
@@ -96,6 +120,7 @@ pub fn write(
     for &i in &order {
         let ind = &front[i];
         let mut row: Vec<String> = ind.x.iter().map(|v| number(*v)).collect();
+        row.extend(in_display(&ind.x));
         row.extend(
             ind.eval
                 .objectives
@@ -124,6 +149,7 @@ pub fn write(
     let mut all = csv::Writer::from_writer(Vec::new());
     let mut header = vec!["generation".to_string()];
     header.extend(design_labels.iter().cloned());
+    header.extend(display_labels.iter().cloned());
     header.extend(objective_labels.iter().cloned());
     header.extend(constraint_labels.iter().cloned());
     header.push("constraint violation".to_string());
@@ -133,6 +159,7 @@ pub fn write(
     for (generation, x, eval) in evaluations {
         let mut row = vec![generation.to_string()];
         row.extend(x.iter().map(|v| number(*v)));
+        row.extend(in_display(x));
         row.extend(
             eval.objectives
                 .iter()

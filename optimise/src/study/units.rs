@@ -126,6 +126,14 @@ impl Quantity {
         Ok(value)
     }
 
+    /// The unit written (its name and factor to SI), if any: the display unit the study chose.
+    pub fn display_unit(&self) -> Option<(&'static str, f64)> {
+        match self.parse("") {
+            Ok((_, Some((name, _)))) => UNITS.iter().find(|u| u.0 == name).map(|u| (u.0, u.1)),
+            _ => None,
+        }
+    }
+
     /// The SI value and the unit written (name, dimension), if any.
     fn parse(&self, field: &str) -> Result<(f64, Option<Written>), StudyError> {
         let (value, unit) = match self {
