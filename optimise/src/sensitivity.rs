@@ -233,6 +233,15 @@ pub fn coefficients(x: &[Vec<f64>], y: &[f64], src: &[f64]) -> (Vec<f64>, f64) {
     (b, intercept)
 }
 
+/// The design values at unit point `p`: each variable uniform within its bounds.
+fn scale(bounds: &[(f64, f64)], p: &[f64]) -> Vec<f64> {
+    bounds
+        .iter()
+        .zip(p)
+        .map(|((lo, hi), v)| lo + v * (hi - lo))
+        .collect()
+}
+
 /// Ranks (1-based, ties averaged).
 pub fn ranks(v: &[f64]) -> Vec<f64> {
     let mut order: Vec<usize> = (0..v.len()).collect();
@@ -271,16 +280,7 @@ pub fn analyse(
         study.seed,
         0x5e75_1715,
     );
-    let designs: Vec<Vec<f64>> = points
-        .iter()
-        .map(|p| {
-            bounds
-                .iter()
-                .zip(p)
-                .map(|((lo, hi), v)| lo + v * (hi - lo))
-                .collect()
-        })
-        .collect();
+    let designs: Vec<Vec<f64>> = points.iter().map(|p| scale(&bounds, p)).collect();
     let cases = problem.case_count();
     let runs: Vec<(&[f64], &[f64], usize)> = (0..samples)
         .flat_map(|i| (0..cases).map(move |c| (i, c)))
@@ -389,17 +389,7 @@ fn sobol_runs(
     matrices.extend((0..k).map(|i| mixed(&a, &b, i)));
     let designs: Vec<Vec<Vec<f64>>> = matrices
         .iter()
-        .map(|m| {
-            m.iter()
-                .map(|p| {
-                    bounds
-                        .iter()
-                        .zip(p)
-                        .map(|((lo, hi), v)| lo + v * (hi - lo))
-                        .collect()
-                })
-                .collect()
-        })
+        .map(|m| m.iter().map(|p| scale(bounds, p)).collect())
         .collect();
     let cases = problem.case_count();
     let runs: Vec<(&[f64], &[f64], usize)> = (0..matrices.len())

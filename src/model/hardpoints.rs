@@ -137,26 +137,22 @@ impl Hardpoints {
 
     /// The arm angle at which the wheel centre has risen by `travel` (bisection on ±0.6 rad).
     pub fn arm_for_travel(&self, travel: f64) -> f64 {
-        let z0 = self.at(0.0).wheel_centre[2];
-        let (mut lo, mut hi) = (-0.6, 0.6);
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if self.at(mid).wheel_centre[2] - z0 < travel {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        0.5 * (lo + hi)
+        self.arm_where(|r| r.wheel_centre[2], travel)
     }
 
     /// The arm angle at which the contact point has risen by `travel` against the body.
     pub fn arm_for_contact_travel(&self, travel: f64) -> f64 {
-        let z0 = self.at(0.0).contact[2];
+        self.arm_where(|r| r.contact[2], travel)
+    }
+
+    /// The arm angle at which `height` has risen by `travel` from the design position (bisection:
+    /// both heights rise with the arm).
+    fn arm_where(&self, height: impl Fn(&CornerReading) -> f64, travel: f64) -> f64 {
+        let z0 = height(&self.at(0.0));
         let (mut lo, mut hi) = (-0.6, 0.6);
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
-            if self.at(mid).contact[2] - z0 < travel {
+            if height(&self.at(mid)) - z0 < travel {
                 lo = mid;
             } else {
                 hi = mid;
