@@ -274,7 +274,7 @@ mod tests {
                 "camber at {omega}"
             );
         }
-        // Static values the notes quote: strut 0.6587 m, dz_C/dΩ 0.270 m/rad, motion ratio 0.852.
+        // Static values of Hurel's hardpoints (docs/model.md §1): strut 0.6587 m, dz_C/dΩ 0.270 m/rad, motion ratio 0.852.
         let k = g.at(0.0);
         assert!((k.strut_length - 0.6587).abs() < 2e-4);
         assert!((k.wheel_centre_rate[1] - 0.270).abs() < 2e-3);

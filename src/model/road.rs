@@ -3,7 +3,7 @@
 //! Displacement PSD G_d(n) = G_d(n0) (n/n0)^−2, n0 = 0.1 cycles/m, G_d(n0) = 16·4^k ×10⁻⁶ m³ for classes
 //! A (k = 0) … H (k = 7). A first-order shaping filter in distance s,
 //! dz/ds = −2π n00 z + 2π n0 √G_d(n0) w(s), n00 = 0.011 cycles/m,
-//! has one-sided PSD G_d(n0) n0²/(n² + n00²) when w has *one-sided* PSD 1 (two-sided ½) — the notes'
+//! has one-sided PSD G_d(n0) n0²/(n² + n00²) when w has *one-sided* PSD 1 (two-sided ½) — the usual
 //! factor-of-two pitfall is using unit two-sided intensity, which doubles the variance. The stationary
 //! variance is σ² = π n0² G_d(n0)/(2 n00).
 //!
