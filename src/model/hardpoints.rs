@@ -1,7 +1,7 @@
 //! An independent reference for the front-corner kinematics, computed straight from 3-D hardpoints by
 //! vector algebra: the ball joint rotated about the arm's pivot axis, the knuckle turned as a rigid
 //! body with the strut line, the steering axis as the line W–F and its ground intersection, the
-//! instant centre and the roll centre as line intersections. It shares no code with
+//! instant centre and the roll centre as line intersections. It shares no computation with
 //! [`crate::model::macpherson`] or [`crate::model::kingpin`], which use the closed forms; the tests and
 //! the validation report compare the two.
 //!
