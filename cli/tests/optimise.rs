@@ -842,3 +842,53 @@ fn every_column_is_unique_and_each_robust_term_has_its_sample_mean_and_sd() {
         }
     }
 }
+
+#[test]
+fn the_gradient_reducer_reads_the_iso_4138_roll_gradient() {
+    // Constant steering-wheel angle with the slow ISO 4138 speed ramp: between 10 s and 20 s the
+    // car corners at 0.6 to 1 m/s², in the linear range, where the roll gradient is about
+    // 6.6 deg/g (the validation report's roll-centre oracle: 0.0117 rad/(m/s²)).
+    let text = study(
+        r#"
+[nsga2]
+population = 4
+generations = 1
+[sampling]
+samples = 2
+validation_samples = 2
+[[design]]
+name = "suspension.fl.strut_damping"
+also = ["suspension.fr.strut_damping"]
+min = 1500
+max = 5000
+[[load_case]]
+name = "circle"
+manoeuvre = "iso4138_constant_steer"
+stop_time = 20
+[[objective]]
+load_case = "circle"
+output = "handling.roll_angle"
+reduce = "gradient"
+reference = "handling.lateral_acceleration"
+from = 10
+to = 20
+statistic = "mean"
+"#,
+    );
+    let (code, log, out) = run("gradient", &text, &[]);
+    assert_eq!(code, Some(0), "{log}");
+    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
+    let header = reader.headers().expect("header").clone();
+    let label = "min circle: handling.roll_angle gradient [10 s, 20 s] mean (rad per m/s2)";
+    let at = header
+        .iter()
+        .position(|h| h == label)
+        .unwrap_or_else(|| panic!("no {label} in {header:?}"));
+    for row in reader.records() {
+        let g: f64 = row.expect("row")[at].parse().unwrap_or(f64::NAN);
+        assert!(
+            (g / 0.0117 - 1.0).abs() < 0.1,
+            "roll gradient {g} rad/(m/s²)"
+        );
+    }
+}

@@ -185,22 +185,27 @@ fn window(from: Option<f64>, to: Option<f64>, stop: f64) -> Option<(f64, f64)> {
 
 /// A term's column label: load case, output, reducer, window, statistic and unit, e.g.
 /// `ride: body.heave_acceleration rms [1 s, 3 s] mean+3std (m/s2)`. The unit is the output's,
-/// the time's for the ISO 7401 times, `unit.s` for an integral, 1 for an overshoot or a probability.
+/// the time's for the ISO 7401 times, `unit.s` for an integral, `unit per reference unit` for a gradient,
+/// 1 for an overshoot or a probability.
 fn term_label(
     md: &ModelDescription,
     case: &str,
-    output: &str,
+    (output, reference): (&str, Option<&str>),
     reduce: Reducer,
     window: (Option<f64>, Option<f64>),
     statistic: Statistic,
 ) -> String {
-    let declared = md
-        .variable(output)
-        .and_then(|v| v.real.as_ref())
-        .and_then(|r| r.unit.clone())
-        .unwrap_or_else(|| "1".into());
+    let unit_of = |name: &str| {
+        md.variable(name)
+            .and_then(|v| v.real.as_ref())
+            .and_then(|r| r.unit.clone())
+    };
+    let declared = unit_of(output).unwrap_or_else(|| "1".into());
+    let reference_unit = reference.and_then(unit_of);
+    let reference_unit = reference_unit.as_deref();
     let unit = match reduce {
         _ if statistic.is_probability() => "1".to_string(),
+        Reducer::Gradient => format!("{declared} per {}", reference_unit.unwrap_or("1")),
         Reducer::ResponseTime | Reducer::PeakTime => "s".into(),
         Reducer::Overshoot => "1".into(),
         Reducer::Integral if declared == "1" => "s".into(),
@@ -416,7 +421,7 @@ impl CompiledStudy {
                     term_label(
                         md,
                         &o.load_case,
-                        &o.output,
+                        (&o.output, o.reference.as_deref()),
                         o.reduce,
                         (o.from, o.to),
                         o.statistic
@@ -438,7 +443,7 @@ impl CompiledStudy {
                 label: term_label(
                     md,
                     &c.load_case,
-                    &c.output,
+                    (&c.output, c.reference.as_deref()),
                     c.reduce,
                     (c.from, c.to),
                     c.statistic,

@@ -1,6 +1,9 @@
 //! Reducers: one number from a run's time history of an output — rms, max, max_abs, min, mean, final,
-//! integral (trapezoid) — or a step-response metric of ISO 7401:2011 §10 (response time, peak response
-//! time, overshoot), whose t0 comes from the reference (input) signal the study names.
+//! integral (trapezoid) — a step-response metric of ISO 7401:2011 §10 (response time, peak response
+//! time, overshoot), whose t0 comes from the reference (input) signal the study names, or the
+//! least-squares gradient of the output against the reference signal, as ISO 4138:2021 reads its
+//! steering-wheel-angle, sideslip and roll gradients against the lateral acceleration over a slow
+//! ramp (with a window, over the linear range).
 
 use serde::Deserialize;
 
@@ -28,6 +31,8 @@ pub enum Reducer {
     PeakTime,
     /// ISO 7401 overshoot of the first peak over the steady state, as a fraction.
     Overshoot,
+    /// ISO 4138 gradient: the least-squares slope of the output against the reference signal.
+    Gradient,
 }
 
 impl Reducer {
@@ -35,7 +40,7 @@ impl Reducer {
     pub fn needs_reference(self) -> bool {
         matches!(
             self,
-            Reducer::ResponseTime | Reducer::PeakTime | Reducer::Overshoot
+            Reducer::ResponseTime | Reducer::PeakTime | Reducer::Overshoot | Reducer::Gradient
         )
     }
 
@@ -52,6 +57,7 @@ impl Reducer {
             Reducer::ResponseTime => "response_time",
             Reducer::PeakTime => "peak_time",
             Reducer::Overshoot => "overshoot",
+            Reducer::Gradient => "gradient",
         }
     }
 
@@ -78,6 +84,18 @@ impl Reducer {
                 .zip(y.windows(2))
                 .map(|(tt, yy)| 0.5 * (yy[0] + yy[1]) * (tt[1] - tt[0]))
                 .sum(),
+            Reducer::Gradient => {
+                let x = reference.ok_or(ReduceError::NoReference(self))?;
+                let mx = x.iter().sum::<f64>() / n;
+                let my = y.iter().sum::<f64>() / n;
+                let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
+                let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+                if sxx > 0.0 {
+                    sxy / sxx
+                } else {
+                    return Err(ReduceError::Constant);
+                }
+            }
             Reducer::ResponseTime | Reducer::PeakTime | Reducer::Overshoot => {
                 let reference = reference.ok_or(ReduceError::NoReference(self))?;
                 let t0 = metrics::iso7401::t0(t, reference).ok_or(ReduceError::NotAStep)?;
@@ -104,6 +122,9 @@ pub enum ReduceError {
     /// The reference signal has no step to time from.
     #[error("the reference signal is not a step")]
     NotAStep,
+    /// The reference signal does not vary, so there is no gradient against it.
+    #[error("the reference signal is constant over the window: no gradient against it")]
+    Constant,
 }
 
 impl std::fmt::Display for Reducer {
@@ -124,6 +145,27 @@ mod tests {
         assert_eq!(Reducer::Final.apply(&t, &[1.0, -3.0], None), Ok(-3.0));
         assert_eq!(Reducer::MaxAbs.apply(&t, &[1.0, -3.0], None), Ok(3.0));
         assert!(Reducer::ResponseTime.apply(&t, &y, None).is_err());
+    }
+
+    #[test]
+    fn gradient_of_a_noisy_straight_line() {
+        // φ = 0.012 a_y + 0.001 with a zero-mean wobble orthogonal to a_y: slope 0.012 exactly.
+        let t: Vec<f64> = (0..=100).map(f64::from).collect();
+        let ay: Vec<f64> = t.iter().map(|t| 0.05 * t).collect();
+        let phi: Vec<f64> = t
+            .iter()
+            .zip(&ay)
+            .map(|(t, a)| 0.012 * a + 0.001 + 1e-4 * (std::f64::consts::PI * t).cos())
+            .collect();
+        let g = Reducer::Gradient
+            .apply(&t, &phi, Some(&ay))
+            .unwrap_or(f64::NAN);
+        assert!((g - 0.012).abs() < 1e-6, "{g}");
+        assert_eq!(
+            Reducer::Gradient.apply(&t, &phi, Some(&vec![1.0; t.len()])),
+            Err(ReduceError::Constant)
+        );
+        assert!(Reducer::Gradient.apply(&t, &phi, None).is_err());
     }
 
     #[test]

@@ -33,10 +33,10 @@
 //! [[objective]]
 //! load_case = "ride"
 //! output = "ride.sprung_accel_rms"
-//! reduce = "final"                    # rms | max | max_abs | min | mean | final | integral | response_time | peak_time | overshoot
+//! reduce = "final"                    # rms | max | max_abs | min | mean | final | integral | response_time | peak_time | overshoot | gradient
 //! # from = 1.0                        # the window the reducer reads, s (default: the whole run)
 //! # to = 3.0
-//! # reference = "steering.wheel_angle_applied"  # the input signal, for response_time, peak_time, overshoot
+//! # reference = "steering.wheel_angle_applied"  # the input signal, for response_time, peak_time, overshoot; the abscissa of a gradient
 //! statistic = "mean+3std"             # mean | std | mean+kstd | mean-kstd | { quantile = q } | { probability_above = x } | { probability_below = x }
 //! sense = "min"                       # min | max
 //! [[constraint]]
@@ -870,11 +870,14 @@ impl Study {
                 ));
             }
             match (reduce.needs_reference(), reference) {
+                (true, None) if reduce == Reducer::Gradient => fail(format!(
+                    "{kind}[{i}].reference: reduce = \"gradient\" is a slope against another signal: name it (e.g. reference = \"handling.lateral_acceleration\")"
+                )),
                 (true, None) => fail(format!(
                     "{kind}[{i}].reference: reduce = \"{reduce}\" measures a response to an input: name the input signal (e.g. reference = \"steering.wheel_angle_applied\")"
                 )),
                 (false, Some(r)) => fail(format!(
-                    "{kind}[{i}].reference: \"{}\" is only used by response_time, peak_time and overshoot, not by \"{reduce}\"",
+                    "{kind}[{i}].reference: \"{}\" is only used by response_time, peak_time, overshoot and gradient, not by \"{reduce}\"",
                     shown(r)
                 )),
                 (true, Some(r)) => {
