@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{ee368c2d-c041-3f31-733d-9834d8dee68c}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T13:07:09Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{77a46fa6-00be-d447-5cb4-ab8683a03ee4}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T14:13:23Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -722,7 +722,13 @@
     <ScalarVariable name="pull.yaw_drift" valueReference="197" description="Straight pull: heading change since hands-off (left positive), held once 100 m are covered" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.roll_arm" valueReference="198" description="Sprung CG height above the roll axis through the static roll centres, h" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="ride.sprung_accel_wk_rms" valueReference="198" description="Running RMS of the ISO 2631-1 Wk-weighted sprung-mass vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ride.seat_accel_wk_rms" valueReference="199" description="Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since the start (the comfort measure for the driver)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.roll_arm" valueReference="200" description="Sprung CG height above the roll axis through the static roll centres, h" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
@@ -839,6 +845,8 @@
       <Unknown index="196" dependencies=""/>
       <Unknown index="197" dependencies=""/>
       <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="107"/>
@@ -933,6 +941,8 @@
       <Unknown index="197"/>
       <Unknown index="198"/>
       <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

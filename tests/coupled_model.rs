@@ -299,3 +299,61 @@ fn the_car_starts_in_equilibrium_on_its_road() {
         }
     }
 }
+
+/// The FMU's Wk-weighted comfort RMS (a continuous filter integrated with the model) against the
+/// digital ISO 2631-1 filter of `metrics` applied to the seat and sprung-mass accelerations the FMU
+/// outputs at 1 ms, on a class-C road.
+#[test]
+fn the_weighted_comfort_rms_agrees_with_the_digital_wk_filter() {
+    let fmu = common::load();
+    let mut inst = fmu.instantiate("wk", false).expect("instantiate");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
+    inst.set_real_by_name("vehicle.speed", 20.0).expect("speed");
+    let (manoeuvre, _) = inst.lookup("manoeuvre").expect("manoeuvre");
+    inst.set_integer(&[manoeuvre], &[8]).expect("rough road");
+    inst.enter_initialization_mode().expect("init");
+    inst.exit_initialization_mode().expect("exit");
+    let (mut seat, mut sprung) = (vec![0.0], vec![0.0]);
+    let h = 1e-3;
+    for k in 0..8000 {
+        inst.do_step(k as f64 * h, h).expect("step");
+        seat.push(inst.get_real_by_name("seat.acceleration").expect("seat"));
+        sprung.push(
+            inst.get_real_by_name("body.heave_acceleration")
+                .expect("body"),
+        );
+    }
+    let digital = |x: &[f64]| metrics::ride::rms(&metrics::ride::wk_filter(x, h));
+    // The same run at the default 10 ms communication steps: the filter is outside the error
+    // control, and as accurate as the steps the road sets.
+    let mut coarse = fmu.instantiate("wk10", false).expect("instantiate");
+    coarse.setup_experiment(None, 0.0, None).expect("setup");
+    coarse
+        .set_real_by_name("vehicle.speed", 20.0)
+        .expect("speed");
+    coarse.set_integer(&[manoeuvre], &[8]).expect("rough road");
+    coarse.enter_initialization_mode().expect("init");
+    coarse.exit_initialization_mode().expect("exit");
+    for k in 0..800 {
+        coarse.do_step(k as f64 * 0.01, 0.01).expect("step");
+    }
+    for (name, signal) in [
+        ("ride.seat_accel_wk_rms", &seat),
+        ("ride.sprung_accel_wk_rms", &sprung),
+    ] {
+        let fmu_value = inst.get_real_by_name(name).expect(name);
+        let at_10_ms = coarse.get_real_by_name(name).expect(name);
+        assert!(
+            (at_10_ms / fmu_value - 1.0).abs() < 0.01,
+            "{name}: {at_10_ms} at 10 ms steps vs {fmu_value} at 1 ms"
+        );
+        let reference = digital(signal);
+        assert!(
+            (fmu_value / reference - 1.0).abs() < 0.02,
+            "{name}: {fmu_value} vs {reference}"
+        );
+        // Weighting takes off the wheel-hop content: below the plain RMS.
+        let plain = metrics::ride::rms(signal);
+        assert!(fmu_value < plain, "{name}: {fmu_value} vs plain {plain}");
+    }
+}

@@ -36,6 +36,13 @@ struct Analog {
     warp: f64,
 }
 
+/// The Wk sections of ISO 2631-1 Annex A as analog second-order sections (numerator b, denominator
+/// a, coefficients of s⁰, s¹, s²): the high-pass band limit at 0.4 Hz, the low-pass band limit at
+/// 100 Hz, the acceleration–velocity transition and the upward step, in that order.
+pub fn wk_sections() -> [([f64; 3], [f64; 3]); 4] {
+    wk().map(|s| (s.b, s.a))
+}
+
 /// The Wk sections (ISO 2631-1 Annex A).
 fn wk() -> [Analog; 4] {
     let w = |f: f64| 2.0 * std::f64::consts::PI * f;

@@ -395,6 +395,8 @@ impl KingpinFmu {
         set(R::SeatAcc, aux.accel[7]);
         set(R::SprungRms, rms(x[vehicle::RMS]));
         set(R::SeatRms, rms(x[vehicle::RMS + 1]));
+        set(R::SprungWkRms, rms(x[vehicle::WK_RMS]));
+        set(R::SeatWkRms, rms(x[vehicle::WK_RMS + 1]));
         for (i, (fz, (def, (slip, fy)))) in [
             (R::FzFl, (R::DefFl, (R::SlipFl, R::FyFl))),
             (R::FzFr, (R::DefFr, (R::SlipFr, R::FyFr))),

@@ -300,6 +300,8 @@ reals! {
     HoldingTorque: "pull.holding_torque", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Straight pull: steering-wheel torque that holds the wheel straight (the value at hands-off once released)";
     LateralDrift: "pull.lateral_drift", Output Continuous, NoStart, "m" "", [-INF, INF], "Straight pull: lateral deviation since hands-off (left positive), held once 100 m are covered";
     YawDrift: "pull.yaw_drift", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Straight pull: heading change since hands-off (left positive), held once 100 m are covered";
+    SprungWkRms: "ride.sprung_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted sprung-mass vertical acceleration since the start";
+    SeatWkRms: "ride.seat_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since the start (the comfort measure for the driver)";
     RollArmOut: "vehicle.roll_arm", CalculatedParameter Fixed, NoStart, "m" "", [-INF, INF], "Sprung CG height above the roll axis through the static roll centres, h";
 }
 

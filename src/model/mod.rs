@@ -1,6 +1,7 @@
 //! The vehicle model as plain Rust: parameter structs, states, derivative functions and outputs. No
 //! FMI types live here; `crate::fmu` maps FMU variables onto these.
 
+pub mod comfort;
 pub mod hardpoints;
 pub mod kingpin;
 pub mod linear_handling;

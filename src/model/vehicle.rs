@@ -19,6 +19,8 @@
 //! | 18, 19, 20 | X, Y, ψ | path in the ground frame and heading |
 //! | 21, 22 | θ_sw, ω_sw | steering-wheel angle and rate (integrated in torque control only) |
 //! | 23, 24 | ∫z̈², ∫z̈_seat² | running integrals for the RMS accelerations |
+//! | 25–30, 31–36 | | ISO 2631-1 Wk filter states of the sprung-mass and seat accelerations |
+//! | 37, 38 | ∫(Wk z̈)², ∫(Wk z̈_seat)² | running integrals for the weighted RMS |
 //!
 //! Equations: M(q) a = Q(q, q̇) for the accelerations a of coordinates 0–7 and of v, r. The front-corner
 //! rows come from the Lagrangian of each corner, T = ½ m_u |ż_i e_z + C′ Ω̇|² + ½ I_u (ψ′Ω̇)²,
@@ -32,6 +34,7 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use crate::model::ParameterError;
+use crate::model::comfort;
 use crate::model::kingpin::{AxisAngles, CornerPose};
 use crate::model::linear_handling::G;
 use crate::model::macpherson::{CornerDynamics, CornerKinematics, Linkage, MacphersonGeometry};
@@ -40,7 +43,7 @@ use crate::model::twist_beam::TwistBeam;
 use crate::model::tyre::{self, TyreLateral, TyreModel};
 
 /// Length of the state vector.
-pub const STATES: usize = 25;
+pub const STATES: usize = 39;
 /// Number of mechanical coordinates (heave … seat); their rates follow at `NQ + i`.
 pub const NQ: usize = 8;
 const NA: usize = 10;
@@ -66,6 +69,10 @@ pub const PATH: usize = 18;
 pub const SW: usize = 21;
 /// Running integrals ∫z̈² (body) and ∫z̈_seat² (`RMS + 1`).
 pub const RMS: usize = 23;
+/// Wk filter states of the sprung-mass acceleration (`comfort::STATES` of them), then the seat's.
+pub const WK: usize = 25;
+/// Running integrals of the Wk-weighted accelerations, sprung mass and seat (`WK_RMS + 1`).
+pub const WK_RMS: usize = WK + 2 * comfort::STATES;
 
 /// Each state's nominal magnitude for the solver's error control (`solver::System::nominal`): the
 /// size of a small but relevant motion, so that the tolerance is relative to it near zero.
@@ -76,6 +83,12 @@ pub const NOMINAL: [f64; STATES] = [
     1.0, 1.0, 1e-3, // X, Y, ψ
     1e-3, 1e-2, // θ_sw, ω_sw
     1e-4, 1e-4, // ride integrals, (m/s²)²·s
+    // The Wk filter feeds only its own output and is left out of the error control (its 12.5 Hz
+    // sections would otherwise set the step of every manoeuvre): it is as accurate as the steps the
+    // vehicle's states need, about 1 ms on a rough road, where it is read.
+    1e9, 1e9, 1e9, 1e9, 1e9, 1e9, // Wk filter, sprung mass
+    1e9, 1e9, 1e9, 1e9, 1e9, 1e9, // Wk filter, seat
+    1e9, 1e9, // weighted ride integrals
 ];
 
 /// One front (Macpherson) corner's own parameters.
@@ -784,6 +797,12 @@ pub fn derivative(
     }
     dx[RMS] = a[0] * a[0];
     dx[RMS + 1] = a[7] * a[7];
+    for (k, acceleration) in [a[0], a[7]].into_iter().enumerate() {
+        let at = WK + k * comfort::STATES;
+        let (dq, weighted) = comfort::wk(&x.as_slice()[at..at + comfort::STATES], acceleration);
+        dx.as_mut_slice()[at..at + comfort::STATES].copy_from_slice(&dq);
+        dx[WK_RMS + k] = weighted * weighted;
+    }
     aux.accel.copy_from_slice(a.as_slice());
     aux.lateral_acceleration = a[8] + u * x[R];
     dx
@@ -938,6 +957,20 @@ pub fn divergence(x: &SVector<f64, STATES>, aux: &Aux) -> Option<String> {
         "steering-wheel rate",
         "ride integral",
         "seat integral",
+        "sprung-mass Wk filter state 1",
+        "sprung-mass Wk filter state 2",
+        "sprung-mass Wk filter state 3",
+        "sprung-mass Wk filter state 4",
+        "sprung-mass Wk filter state 5",
+        "sprung-mass Wk filter state 6",
+        "seat Wk filter state 1",
+        "seat Wk filter state 2",
+        "seat Wk filter state 3",
+        "seat Wk filter state 4",
+        "seat Wk filter state 5",
+        "seat Wk filter state 6",
+        "weighted ride integral",
+        "weighted seat integral",
     ];
     if let Some(i) = (0..STATES).find(|&i| !x[i].is_finite()) {
         return Some(format!("{} is not finite", NAMES[i]));
