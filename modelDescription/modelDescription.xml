@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{77a46fa6-00be-d447-5cb4-ab8683a03ee4}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T14:13:23Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{7ce536b1-deb1-4f9f-0801-be8c5142746a}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T14:38:34Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -728,7 +728,13 @@
     <ScalarVariable name="ride.seat_accel_wk_rms" valueReference="199" description="Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since the start (the comfort measure for the driver)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.roll_arm" valueReference="200" description="Sprung CG height above the roll axis through the static roll centres, h" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="ride.sprung_accel_wk" valueReference="200" description="ISO 2631-1 Wk-weighted sprung-mass vertical acceleration (its RMS over a window, e.g. past a start-up transient, is the comfort measure)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ride.seat_accel_wk" valueReference="201" description="ISO 2631-1 Wk-weighted seat vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.roll_arm" valueReference="202" description="Sprung CG height above the roll axis through the static roll centres, h" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
@@ -847,6 +853,8 @@
       <Unknown index="198" dependencies=""/>
       <Unknown index="199" dependencies=""/>
       <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="107"/>
@@ -943,6 +951,8 @@
       <Unknown index="199"/>
       <Unknown index="200"/>
       <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

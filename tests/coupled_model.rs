@@ -314,6 +314,7 @@ fn the_weighted_comfort_rms_agrees_with_the_digital_wk_filter() {
     inst.enter_initialization_mode().expect("init");
     inst.exit_initialization_mode().expect("exit");
     let (mut seat, mut sprung) = (vec![0.0], vec![0.0]);
+    let (mut seat_wk, mut sprung_wk) = (vec![0.0], vec![0.0]);
     let h = 1e-3;
     for k in 0..8000 {
         inst.do_step(k as f64 * h, h).expect("step");
@@ -322,8 +323,23 @@ fn the_weighted_comfort_rms_agrees_with_the_digital_wk_filter() {
             inst.get_real_by_name("body.heave_acceleration")
                 .expect("body"),
         );
+        seat_wk.push(inst.get_real_by_name("ride.seat_accel_wk").expect("wk"));
+        sprung_wk.push(inst.get_real_by_name("ride.sprung_accel_wk").expect("wk"));
     }
     let digital = |x: &[f64]| metrics::ride::rms(&metrics::ride::wk_filter(x, h));
+    // The weighted signals themselves, past the first 2 s (a window as a study would read them),
+    // against the digital filter over the same window.
+    for (name, weighted, signal) in [
+        ("ride.seat_accel_wk", &seat_wk, &seat),
+        ("ride.sprung_accel_wk", &sprung_wk, &sprung),
+    ] {
+        let windowed = metrics::ride::rms(&weighted[2000..]);
+        let reference = metrics::ride::rms(&metrics::ride::wk_filter(signal, h)[2000..]);
+        assert!(
+            (windowed / reference - 1.0).abs() < 0.02,
+            "{name}: {windowed} vs {reference}"
+        );
+    }
     // The same run at the default 10 ms communication steps: the filter is outside the error
     // control, and as accurate as the steps the road sets.
     let mut coarse = fmu.instantiate("wk10", false).expect("instantiate");

@@ -397,6 +397,8 @@ impl KingpinFmu {
         set(R::SeatRms, rms(x[vehicle::RMS + 1]));
         set(R::SprungWkRms, rms(x[vehicle::WK_RMS]));
         set(R::SeatWkRms, rms(x[vehicle::WK_RMS + 1]));
+        set(R::SprungWk, aux.weighted[0]);
+        set(R::SeatWk, aux.weighted[1]);
         for (i, (fz, (def, (slip, fy)))) in [
             (R::FzFl, (R::DefFl, (R::SlipFl, R::FyFl))),
             (R::FzFr, (R::DefFr, (R::SlipFr, R::FyFr))),

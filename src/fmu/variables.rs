@@ -302,6 +302,8 @@ reals! {
     YawDrift: "pull.yaw_drift", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Straight pull: heading change since hands-off (left positive), held once 100 m are covered";
     SprungWkRms: "ride.sprung_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted sprung-mass vertical acceleration since the start";
     SeatWkRms: "ride.seat_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since the start (the comfort measure for the driver)";
+    SprungWk: "ride.sprung_accel_wk", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "ISO 2631-1 Wk-weighted sprung-mass vertical acceleration (its RMS over a window, e.g. past a start-up transient, is the comfort measure)";
+    SeatWk: "ride.seat_accel_wk", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "ISO 2631-1 Wk-weighted seat vertical acceleration";
     RollArmOut: "vehicle.roll_arm", CalculatedParameter Fixed, NoStart, "m" "", [-INF, INF], "Sprung CG height above the roll axis through the static roll centres, h";
 }
 

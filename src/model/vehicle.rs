@@ -275,6 +275,8 @@ pub struct Aux {
     pub accel: [f64; NA],
     /// Lateral acceleration of the CG a_y = v̇ + u r, m/s².
     pub lateral_acceleration: f64,
+    /// ISO 2631-1 Wk-weighted vertical accelerations of the sprung mass and the seat, m/s².
+    pub weighted: [f64; 2],
     /// Road-wheel angles of the last steering-wheel angle (bits), reused while it is unchanged.
     pub steer_cache: Option<(u64, SteerState)>,
 }
@@ -802,6 +804,7 @@ pub fn derivative(
         let (dq, weighted) = comfort::wk(&x.as_slice()[at..at + comfort::STATES], acceleration);
         dx.as_mut_slice()[at..at + comfort::STATES].copy_from_slice(&dq);
         dx[WK_RMS + k] = weighted * weighted;
+        aux.weighted[k] = weighted;
     }
     aux.accel.copy_from_slice(a.as_slice());
     aux.lateral_acceleration = a[8] + u * x[R];
