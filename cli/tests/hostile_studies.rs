@@ -698,6 +698,21 @@ fn cases() -> Vec<Case> {
             "objective[0].reference",
         ),
         (
+            "tb without sideslip",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"tb\"\nreference = \"steering.wheel_angle_applied\"\nstatistic = \"mean\"",
+            "objective[0].sideslip",
+        ),
+        (
+            "needless sideslip",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max\"\nsideslip = \"handling.sideslip\"\nstatistic = \"mean\"",
+            "objective[0].sideslip",
+        ),
+        (
+            "unknown sideslip",
+            "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"tb\"\nreference = \"steering.wheel_angle_applied\"\nsideslip = \"handling.beta\"\nstatistic = \"mean\"",
+            "objective[0].sideslip",
+        ),
+        (
             "unknown reference",
             "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"overshoot\"\nreference = \"steering.angle\"\nstatistic = \"mean\"",
             "objective[0].reference",

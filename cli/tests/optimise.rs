@@ -210,6 +210,46 @@ fn a_reducer_reads_only_its_window() {
 }
 
 #[test]
+fn the_tb_reducer_is_the_yaw_peak_time_times_the_steady_sideslip() {
+    // One sample per design, so each statistic is the run's own value: TB must equal the ISO 7401
+    // peak response time of the yaw rate times the sideslip's mean over the last second, in degrees,
+    // both read by other reducers of the same run.
+    let text = study(&format!(
+        "{}\n[[objective]]\nload_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"tb\"\nreference = \"steering.wheel_angle_applied\"\nsideslip = \"handling.sideslip\"\nstatistic = \"mean\"\n[[objective]]\nload_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"peak_time\"\nreference = \"steering.wheel_angle_applied\"\nstatistic = \"mean\"\n[[objective]]\nload_case = \"step\"\noutput = \"handling.sideslip\"\nreduce = \"mean\"\nfrom = 1.5\nstatistic = \"mean\"\n",
+        SMALL.replace("samples = 3", "samples = 1")
+    ));
+    let (code, log, out) = run("tb", &text, &["--generations", "1"]);
+    assert_eq!(code, Some(0), "{log}");
+    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
+    let header = reader.headers().expect("header").clone();
+    let column = |label: &str| {
+        header
+            .iter()
+            .position(|h| h == label)
+            .unwrap_or_else(|| panic!("no column {label} in {header:?}"))
+    };
+    let (tb, peak, beta) = (
+        column("min step: handling.yaw_rate tb mean (s.deg)"),
+        column("min step: handling.yaw_rate peak_time mean (s)"),
+        column("min step: handling.sideslip mean [1.5 s, stop] mean (rad)"),
+    );
+    let mut rows = 0;
+    for row in reader.records() {
+        let row = row.expect("row");
+        let v = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
+        let expected = v(peak) * v(beta).to_degrees().abs();
+        assert!(v(tb) > 0.0, "{row:?}");
+        assert!(
+            (v(tb) - expected).abs() < 1e-9 * expected,
+            "{} vs {expected}",
+            v(tb)
+        );
+        rows += 1;
+    }
+    assert!(rows > 0);
+}
+
+#[test]
 fn sensitivity_writes_the_table_and_the_chart() {
     let dir = std::env::temp_dir().join(format!("kingpin-sens-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);

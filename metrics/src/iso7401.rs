@@ -20,15 +20,21 @@ fn first_crossing(t: &[f64], x: &[f64], level: f64, from: usize, sign: f64) -> O
     })
 }
 
-/// Mean of `x` over the samples with `t ≥ t_end − window`.
-fn tail_mean(t: &[f64], x: &[f64], window: f64) -> f64 {
+/// The steady state of a response: its mean over the last second.
+pub fn steady_state(t: &[f64], x: &[f64]) -> f64 {
     let end = t.last().copied().unwrap_or(0.0);
     let (sum, n) = t
         .iter()
         .zip(x)
-        .filter(|(ti, _)| **ti >= end - window)
+        .filter(|(ti, _)| **ti >= end - 1.0)
         .fold((0.0, 0), |(s, n), (_, v)| (s + v, n + 1));
     if n == 0 { f64::NAN } else { sum / f64::from(n) }
+}
+
+/// The TB value: the yaw rate's peak response time times the steady sideslip angle in degrees,
+/// s·deg (NaN when the yaw rate has no peak).
+pub fn tb(yaw_rate_peak_time: f64, steady_sideslip: f64) -> f64 {
+    yaw_rate_peak_time * steady_sideslip.to_degrees().abs()
 }
 
 /// Response time, peak time and overshoot of one response to a step at `t0`.
@@ -46,7 +52,7 @@ pub struct Response {
 
 /// Step-response metrics of `x` after `t0`.
 pub fn response(t: &[f64], x: &[f64], t0: f64) -> Response {
-    let steady = tail_mean(t, x, 1.0);
+    let steady = steady_state(t, x);
     let sign = if steady < 0.0 { -1.0 } else { 1.0 };
     let start = t.partition_point(|&ti| ti < t0);
     let response_time =
@@ -118,7 +124,7 @@ pub fn step(
     })?;
     let yaw = response(t, yaw_rate, t0);
     let ay = response(t, lateral_acceleration, t0);
-    let beta = tail_mean(t, sideslip, 1.0);
+    let beta = steady_state(t, sideslip);
     Ok(StepMetrics {
         t0,
         steering: last,
@@ -127,7 +133,7 @@ pub fn step(
         yaw_rate_gain: yaw.steady / last,
         lateral_acceleration_gain: ay.steady / last,
         sideslip: beta,
-        tb: yaw.peak_time * beta.to_degrees().abs(),
+        tb: tb(yaw.peak_time, beta),
     })
 }
 

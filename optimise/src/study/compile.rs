@@ -137,6 +137,8 @@ pub struct Term {
     pub window: Option<(f64, f64)>,
     /// Value reference of the reducer's reference signal, if it needs one.
     pub reference: Option<u32>,
+    /// Value reference of the sideslip signal, for the TB value.
+    pub sideslip: Option<u32>,
     /// The statistic over the samples.
     pub statistic: Statistic,
     /// +1 minimise, −1 maximise (objectives; +1 for constraints).
@@ -185,7 +187,7 @@ fn window(from: Option<f64>, to: Option<f64>, stop: f64) -> Option<(f64, f64)> {
 
 /// A term's column label: load case, output, reducer, window, statistic and unit, e.g.
 /// `ride: body.heave_acceleration rms [1 s, 3 s] mean+3std (m/s2)`. The unit is the output's,
-/// the time's for the ISO 7401 times, `unit.s` for an integral, `unit per reference unit` for a gradient,
+/// the time's for the ISO 7401 times, `s.deg` for the TB value, `unit.s` for an integral, `unit per reference unit` for a gradient,
 /// 1 for an overshoot or a probability.
 fn term_label(
     md: &ModelDescription,
@@ -207,6 +209,7 @@ fn term_label(
         _ if statistic.is_probability() => "1".to_string(),
         Reducer::Gradient => format!("{declared} per {}", reference_unit.unwrap_or("1")),
         Reducer::ResponseTime | Reducer::PeakTime => "s".into(),
+        Reducer::Tb => "s.deg".into(),
         Reducer::Overshoot => "1".into(),
         Reducer::Integral if declared == "1" => "s".into(),
         Reducer::Integral => format!("{declared}.s"),
@@ -412,6 +415,7 @@ impl CompiledStudy {
                 reduce: o.reduce,
                 window: window(o.from, o.to, stop_of(&o.load_case)),
                 reference: reference_vr(&o.reference, &format!("objective[{i}].reference"))?,
+                sideslip: reference_vr(&o.sideslip, &format!("objective[{i}].sideslip"))?,
                 statistic: o.statistic,
                 sign: o.sense.sign(),
                 limits: None,
@@ -437,6 +441,7 @@ impl CompiledStudy {
                 reduce: c.reduce,
                 window: window(c.from, c.to, stop_of(&c.load_case)),
                 reference: reference_vr(&c.reference, &format!("constraint[{i}].reference"))?,
+                sideslip: reference_vr(&c.sideslip, &format!("constraint[{i}].sideslip"))?,
                 statistic: c.statistic,
                 sign: 1.0,
                 limits: Some((c.min, c.max)),

@@ -3,7 +3,8 @@
 //! time, overshoot), whose t0 comes from the reference (input) signal the study names, or the
 //! least-squares gradient of the output against the reference signal, as ISO 4138:2021 reads its
 //! steering-wheel-angle, sideslip and roll gradients against the lateral acceleration over a slow
-//! ramp (with a window, over the linear range).
+//! ramp (with a window, over the linear range), or the ISO 7401 TB value of a step, which reads a
+//! second signal, the sideslip angle.
 
 use serde::Deserialize;
 
@@ -33,6 +34,18 @@ pub enum Reducer {
     Overshoot,
     /// ISO 4138 gradient: the least-squares slope of the output against the reference signal.
     Gradient,
+    /// ISO 7401 TB value: the output's (yaw rate's) peak response time × the steady sideslip angle
+    /// in degrees, s·deg; NaN (so infeasible) when the yaw rate has no peak.
+    Tb,
+}
+
+/// The signals beside the output a reducer reads, over the same window.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Signals<'a> {
+    /// The reference: the input a step response is timed from, or a gradient's abscissa.
+    pub reference: Option<&'a [f64]>,
+    /// The sideslip angle, rad, for the TB value.
+    pub sideslip: Option<&'a [f64]>,
 }
 
 impl Reducer {
@@ -40,8 +53,17 @@ impl Reducer {
     pub fn needs_reference(self) -> bool {
         matches!(
             self,
-            Reducer::ResponseTime | Reducer::PeakTime | Reducer::Overshoot | Reducer::Gradient
+            Reducer::ResponseTime
+                | Reducer::PeakTime
+                | Reducer::Overshoot
+                | Reducer::Gradient
+                | Reducer::Tb
         )
+    }
+
+    /// Whether it reads the sideslip angle as a second signal.
+    pub fn needs_sideslip(self) -> bool {
+        self == Reducer::Tb
     }
 
     /// The reducer's name in a study.
@@ -58,16 +80,13 @@ impl Reducer {
             Reducer::PeakTime => "peak_time",
             Reducer::Overshoot => "overshoot",
             Reducer::Gradient => "gradient",
+            Reducer::Tb => "tb",
         }
     }
 
-    /// Reduce `y(t)`; `reference` is the input signal a step-response reducer times from.
-    pub fn apply(
-        self,
-        t: &[f64],
-        y: &[f64],
-        reference: Option<&[f64]>,
-    ) -> Result<f64, ReduceError> {
+    /// Reduce `y(t)`, with the other `signals` the reducer reads.
+    pub fn apply(self, t: &[f64], y: &[f64], signals: Signals) -> Result<f64, ReduceError> {
+        let reference = signals.reference;
         if y.is_empty() {
             return Err(ReduceError::NoSamples);
         }
@@ -96,13 +115,17 @@ impl Reducer {
                     return Err(ReduceError::Constant);
                 }
             }
-            Reducer::ResponseTime | Reducer::PeakTime | Reducer::Overshoot => {
+            Reducer::ResponseTime | Reducer::PeakTime | Reducer::Overshoot | Reducer::Tb => {
                 let reference = reference.ok_or(ReduceError::NoReference(self))?;
                 let t0 = metrics::iso7401::t0(t, reference).ok_or(ReduceError::NotAStep)?;
                 let r = metrics::iso7401::response(t, y, t0);
                 match self {
                     Reducer::ResponseTime => r.response_time,
                     Reducer::PeakTime => r.peak_time,
+                    Reducer::Tb => {
+                        let beta = signals.sideslip.ok_or(ReduceError::NoSideslip)?;
+                        metrics::iso7401::tb(r.peak_time, metrics::iso7401::steady_state(t, beta))
+                    }
                     _ => r.overshoot,
                 }
             }
@@ -119,6 +142,9 @@ pub enum ReduceError {
     /// A step-response reducer without its reference signal.
     #[error("{0} needs the reference input signal")]
     NoReference(Reducer),
+    /// The TB value without the sideslip signal.
+    #[error("tb needs the sideslip signal")]
+    NoSideslip,
     /// The reference signal has no step to time from.
     #[error("the reference signal is not a step")]
     NotAStep,
@@ -137,14 +163,34 @@ impl std::fmt::Display for Reducer {
 mod tests {
     use super::*;
 
+    fn reference(x: &[f64]) -> Signals<'_> {
+        Signals {
+            reference: Some(x),
+            sideslip: None,
+        }
+    }
+
     #[test]
     fn reducers_of_a_known_history() {
         let (t, y) = ([0.0, 1.0, 2.0], [0.0, 2.0, 2.0]);
-        assert_eq!(Reducer::Integral.apply(&t, &y, None), Ok(3.0));
-        assert_eq!(Reducer::Rms.apply(&t, &y, None), Ok((8.0f64 / 3.0).sqrt()));
-        assert_eq!(Reducer::Final.apply(&t, &[1.0, -3.0], None), Ok(-3.0));
-        assert_eq!(Reducer::MaxAbs.apply(&t, &[1.0, -3.0], None), Ok(3.0));
-        assert!(Reducer::ResponseTime.apply(&t, &y, None).is_err());
+        assert_eq!(Reducer::Integral.apply(&t, &y, Signals::default()), Ok(3.0));
+        assert_eq!(
+            Reducer::Rms.apply(&t, &y, Signals::default()),
+            Ok((8.0f64 / 3.0).sqrt())
+        );
+        assert_eq!(
+            Reducer::Final.apply(&t, &[1.0, -3.0], Signals::default()),
+            Ok(-3.0)
+        );
+        assert_eq!(
+            Reducer::MaxAbs.apply(&t, &[1.0, -3.0], Signals::default()),
+            Ok(3.0)
+        );
+        assert!(
+            Reducer::ResponseTime
+                .apply(&t, &y, Signals::default())
+                .is_err()
+        );
     }
 
     #[test]
@@ -158,14 +204,18 @@ mod tests {
             .map(|(t, a)| 0.012 * a + 0.001 + 1e-4 * (std::f64::consts::PI * t).cos())
             .collect();
         let g = Reducer::Gradient
-            .apply(&t, &phi, Some(&ay))
+            .apply(&t, &phi, reference(&ay))
             .unwrap_or(f64::NAN);
         assert!((g - 0.012).abs() < 1e-6, "{g}");
         assert_eq!(
-            Reducer::Gradient.apply(&t, &phi, Some(&vec![1.0; t.len()])),
+            Reducer::Gradient.apply(&t, &phi, reference(&vec![1.0; t.len()])),
             Err(ReduceError::Constant)
         );
-        assert!(Reducer::Gradient.apply(&t, &phi, None).is_err());
+        assert!(
+            Reducer::Gradient
+                .apply(&t, &phi, Signals::default())
+                .is_err()
+        );
     }
 
     #[test]
@@ -188,8 +238,44 @@ mod tests {
             })
             .collect();
         let rt = Reducer::ResponseTime
-            .apply(&t, &y, Some(&input))
+            .apply(&t, &y, reference(&input))
             .unwrap_or(f64::NAN);
         assert!((rt - tau * 10f64.ln()).abs() < 2e-3, "{rt}");
+    }
+
+    #[test]
+    fn tb_of_a_second_order_yaw_response() {
+        // ψ̇ = 1 − e^(−ζωt)(cos ω_d t + ζ/√(1−ζ²) sin ω_d t) after a step at t0 = 0.5 s peaks at
+        // π/ω_d; with a steady sideslip of −0.02 rad, TB = π/ω_d × 0.02·180/π.
+        let (zeta, wn) = (0.4_f64, 8.0_f64);
+        let wd = wn * (1.0 - zeta * zeta).sqrt();
+        let t: Vec<f64> = (0..=5000).map(|k| k as f64 * 1e-3).collect();
+        let input: Vec<f64> = t
+            .iter()
+            .map(|&t| if t >= 0.5 { 1.0 } else { 0.0 })
+            .collect();
+        let yaw: Vec<f64> = t
+            .iter()
+            .map(|&t| {
+                let s = (t - 0.5).max(0.0);
+                1.0 - (-zeta * wn * s).exp()
+                    * ((wd * s).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * s).sin())
+            })
+            .collect();
+        let beta = vec![-0.02; t.len()];
+        let signals = Signals {
+            reference: Some(&input),
+            sideslip: Some(&beta),
+        };
+        let tb = Reducer::Tb.apply(&t, &yaw, signals).unwrap_or(f64::NAN);
+        let expected = std::f64::consts::PI / wd * 0.02_f64.to_degrees();
+        assert!(
+            (tb - expected).abs() < 2e-3 * expected,
+            "{tb} vs {expected}"
+        );
+        assert_eq!(
+            Reducer::Tb.apply(&t, &yaw, reference(&input)),
+            Err(ReduceError::NoSideslip)
+        );
     }
 }

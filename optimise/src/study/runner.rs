@@ -14,6 +14,7 @@ use fmi::import::simulation::{self, Grid, Hooks, SimulationError};
 use fmi::import::{Fmu, Instance};
 
 use super::compile::{CompiledStudy, SetValue};
+use super::reducers::Signals;
 use super::schema::CommonRandomNumbers;
 use super::statistics::Statistic;
 use crate::Error;
@@ -391,10 +392,13 @@ fn run_case(
     let terms: Vec<usize> = (0..s.terms.len())
         .filter(|&k| s.terms[k].case == case)
         .collect();
-    // The outputs of the case's terms, then their reference signals.
+    // The outputs of the case's terms, then their other signals.
     let mut vrs: Vec<u32> = terms.iter().map(|&k| s.terms[k].output).collect();
     for &k in &terms {
-        if let Some(r) = s.terms[k].reference {
+        for r in [s.terms[k].reference, s.terms[k].sideslip]
+            .into_iter()
+            .flatten()
+        {
             if !vrs.contains(&r) {
                 vrs.push(r);
             }
@@ -431,13 +435,17 @@ fn run_case(
         .enumerate()
         .map(|(j, &k)| {
             let term = &s.terms[k];
-            let reference = term.reference.and_then(column);
             let (lo, hi) = within(&recorder.time, term.window);
+            let signal = |vr: Option<u32>| vr.and_then(column).map(|r| &r[lo..hi]);
+            let signals = Signals {
+                reference: signal(term.reference),
+                sideslip: signal(term.sideslip),
+            };
             term.reduce
                 .apply(
                     &recorder.time[lo..hi],
                     &recorder.history[j][lo..hi],
-                    reference.map(|r| &r[lo..hi]),
+                    signals,
                 )
                 .map(|v| (k, v))
                 .map_err(|e| format!("{}: {e}", term.label))

@@ -33,10 +33,11 @@
 //! [[objective]]
 //! load_case = "ride"
 //! output = "ride.sprung_accel_rms"
-//! reduce = "final"                    # rms | max | max_abs | min | mean | final | integral | response_time | peak_time | overshoot | gradient
+//! reduce = "final"                    # rms | max | max_abs | min | mean | final | integral | response_time | peak_time | overshoot | gradient | tb
 //! # from = 1.0                        # the window the reducer reads, s (default: the whole run)
 //! # to = 3.0
-//! # reference = "steering.wheel_angle_applied"  # the input signal, for response_time, peak_time, overshoot; the abscissa of a gradient
+//! # reference = "steering.wheel_angle_applied"  # the input signal, for response_time, peak_time, overshoot, tb; the abscissa of a gradient
+//! # sideslip = "handling.sideslip"   # the sideslip angle, for tb
 //! statistic = "mean+3std"             # mean | std | mean+kstd | mean-kstd | { quantile = q } | { probability_above = x } | { probability_below = x }
 //! sense = "min"                       # min | max
 //! [[constraint]]
@@ -372,6 +373,8 @@ pub struct Objective {
     pub to: Option<f64>,
     /// The reference (input) signal of a step-response reducer.
     pub reference: Option<String>,
+    /// The sideslip angle signal the TB value reads.
+    pub sideslip: Option<String>,
     /// Statistic over samples.
     pub statistic: Statistic,
     /// Minimise or maximise.
@@ -395,6 +398,8 @@ pub struct Constraint {
     pub to: Option<f64>,
     /// The reference (input) signal of a step-response reducer.
     pub reference: Option<String>,
+    /// The sideslip angle signal the TB value reads.
+    pub sideslip: Option<String>,
     /// Statistic over samples.
     pub statistic: Statistic,
     /// Upper limit.
@@ -834,7 +839,7 @@ impl Study {
                           case: &str,
                           output: &str,
                           reduce: Reducer,
-                          reference: Option<&str>,
+                          (reference, sideslip): (Option<&str>, Option<&str>),
                           window: (Option<f64>, Option<f64>)|
          -> Result<(), StudyError> {
             let Some(load_case) = self.load_case.iter().find(|c| c.name == case) else {
@@ -869,6 +874,30 @@ impl Study {
                     v.variable_type()
                 ));
             }
+            match (reduce.needs_sideslip(), sideslip) {
+                (true, None) => {
+                    return fail(format!(
+                        "{kind}[{i}].sideslip: reduce = \"tb\" multiplies the yaw rate's peak time by the steady sideslip angle: name it (e.g. sideslip = \"handling.sideslip\")"
+                    ));
+                }
+                (false, Some(b)) => {
+                    return fail(format!(
+                        "{kind}[{i}].sideslip: \"{}\" is only used by tb, not by \"{reduce}\"",
+                        shown(b)
+                    ));
+                }
+                (true, Some(b)) => {
+                    let v = known(md, &format!("{kind}[{i}].sideslip"), b)?;
+                    if v.real.is_none() {
+                        return fail(format!(
+                            "{kind}[{i}].sideslip: \"{}\" is {:?}; the sideslip signal must be a Real variable",
+                            shown(b),
+                            v.variable_type()
+                        ));
+                    }
+                }
+                (false, None) => {}
+            }
             match (reduce.needs_reference(), reference) {
                 (true, None) if reduce == Reducer::Gradient => fail(format!(
                     "{kind}[{i}].reference: reduce = \"gradient\" is a slope against another signal: name it (e.g. reference = \"handling.lateral_acceleration\")"
@@ -877,7 +906,7 @@ impl Study {
                     "{kind}[{i}].reference: reduce = \"{reduce}\" measures a response to an input: name the input signal (e.g. reference = \"steering.wheel_angle_applied\")"
                 )),
                 (false, Some(r)) => fail(format!(
-                    "{kind}[{i}].reference: \"{}\" is only used by response_time, peak_time, overshoot and gradient, not by \"{reduce}\"",
+                    "{kind}[{i}].reference: \"{}\" is only used by response_time, peak_time, overshoot, tb and gradient, not by \"{reduce}\"",
                     shown(r)
                 )),
                 (true, Some(r)) => {
@@ -901,7 +930,7 @@ impl Study {
                 &o.load_case,
                 &o.output,
                 o.reduce,
-                o.reference.as_deref(),
+                (o.reference.as_deref(), o.sideslip.as_deref()),
                 (o.from, o.to),
             )?;
             o.statistic.check(&format!("objective[{i}].statistic"))?;
@@ -913,7 +942,7 @@ impl Study {
                 &c.load_case,
                 &c.output,
                 c.reduce,
-                c.reference.as_deref(),
+                (c.reference.as_deref(), c.sideslip.as_deref()),
                 (c.from, c.to),
             )?;
             c.statistic.check(&format!("constraint[{i}].statistic"))?;
