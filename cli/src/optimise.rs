@@ -76,11 +76,12 @@ pub fn study_text(path: Option<&Path>) -> Result<(String, String)> {
 /// The FMU a study runs when it names none: the one `scripts/build-fmu` writes.
 pub const DEFAULT_FMU: &str = "target/fmu/kingpin.fmu";
 
-/// The study file at `path` (None: the default study), parsed, with its text and how to name it;
-/// a study that names no FMU runs [`DEFAULT_FMU`].
+/// The study file at `path` (None: the default study), parsed and with its input tables read,
+/// with its text and how to name it; a study that names no FMU runs [`DEFAULT_FMU`].
 pub fn read_study(path: Option<&Path>) -> Result<(Study, String, String)> {
     let (text, origin) = study_text(path)?;
     let mut study = Study::parse(&text, &origin)?;
+    study.read_inputs().map_err(|e| anyhow!("{origin}: {e}"))?;
     study.fmu.get_or_insert_with(|| DEFAULT_FMU.to_string());
     Ok((study, text, origin))
 }

@@ -30,7 +30,15 @@ fn setup(args: &Args) -> Result<(Setup, Vec<u8>)> {
             "fmu: cannot read {path} ({e}); build it with scripts/build-fmu, or set fmu in the study"
         )
     })?;
-    Ok((Setup::Study { text, origin }, fmu))
+    let inputs = study.inputs.clone();
+    Ok((
+        Setup::Study {
+            text,
+            origin,
+            inputs,
+        },
+        fmu,
+    ))
 }
 
 /// The command on every rank.

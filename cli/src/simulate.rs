@@ -2,9 +2,10 @@
 //! fixed communication steps; write every output to CSV (units in the header), and for kingpin's
 //! manoeuvres the ISO metrics (JSON) and a plot (SVG).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
+use fmi::import::input::InputTable;
 use fmi::import::simulation::{self, Grid, Hooks, SimulationError};
 use fmi::import::{Fmu, Instance};
 use fmi::model_description::{ModelDescription, VariableType};
@@ -23,7 +24,8 @@ pub struct Args {
     /// Start values, e.g. `--set vehicle.speed=25 --set manoeuvre=external`.
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     set: Vec<String>,
-    /// Input table: CSV with a `time` column and one column per input (linearly interpolated).
+    /// Input table: CSV with a `time` column and one column per Real input, optionally with a unit
+    /// (`steering.wheel_angle [deg]`); linearly interpolated, held beyond its ends.
     #[arg(long)]
     input: Option<PathBuf>,
     /// Start time in s (default: the FMU's DefaultExperiment).
@@ -140,85 +142,11 @@ fn apply(inst: &mut Instance, start: &Start) -> Result<()> {
     Ok(())
 }
 
-/// A time table of Real inputs, linearly interpolated and held beyond its ends.
-struct InputTable {
-    vrs: Vec<u32>,
-    times: Vec<f64>,
-    rows: Vec<Vec<f64>>,
-}
-
-impl InputTable {
-    fn read(path: &PathBuf, inst: &Instance) -> Result<InputTable> {
-        let mut reader =
-            csv::Reader::from_path(path).with_context(|| format!("{}", path.display()))?;
-        let headers = reader.headers()?.clone();
-        if headers.get(0).map(|h| h.trim()) != Some("time") {
-            bail!("{}: the first column must be named time", path.display());
-        }
-        let mut vrs = Vec::new();
-        for h in headers.iter().skip(1) {
-            let name = h.split(" [").next().unwrap_or(h).trim();
-            match inst.lookup(name)? {
-                (vr, VariableType::Real) => vrs.push(vr),
-                (_, t) => bail!(
-                    "{}: input {name} is {t:?}; only Real inputs can be tabulated",
-                    path.display()
-                ),
-            }
-        }
-        let (mut times, mut rows) = (Vec::new(), Vec::new());
-        for (line, record) in reader.records().enumerate() {
-            let record = record?;
-            let values: Vec<f64> = record
-                .iter()
-                .map(|v| v.trim().parse::<f64>())
-                .collect::<Result<_, _>>()
-                .with_context(|| {
-                    format!(
-                        "{}: row {} has a value that is not a number",
-                        path.display(),
-                        line + 2
-                    )
-                })?;
-            if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
-                bail!(
-                    "{}: row {} has {bad}; every value must be a finite number",
-                    path.display(),
-                    line + 2
-                );
-            }
-            times.push(values[0]);
-            rows.push(values[1..].to_vec());
-        }
-        if times.is_empty() || times.windows(2).any(|w| w[1] < w[0]) {
-            bail!(
-                "{}: needs at least one row and non-decreasing times",
-                path.display()
-            );
-        }
-        Ok(InputTable { vrs, times, rows })
-    }
-
-    fn at(&self, t: f64) -> Vec<f64> {
-        let n = self.times.len();
-        if t <= self.times[0] {
-            return self.rows[0].clone();
-        }
-        if t >= self.times[n - 1] {
-            return self.rows[n - 1].clone();
-        }
-        let i = self.times.partition_point(|&x| x <= t) - 1;
-        let (t0, t1) = (self.times[i], self.times[i + 1]);
-        if t == t0 || t1 == t0 {
-            return self.rows[i].clone();
-        }
-        let w = (t - t0) / (t1 - t0);
-        self.rows[i]
-            .iter()
-            .zip(&self.rows[i + 1])
-            .map(|(a, b)| a + w * (b - a))
-            .collect()
-    }
+/// Read an input table for the FMU (`--input`, and the measured inputs `kingpin compare` drives
+/// with).
+pub fn read_input(path: &Path, md: &ModelDescription) -> Result<InputTable> {
+    let text = std::fs::read_to_string(path).with_context(|| format!("{}", path.display()))?;
+    Ok(InputTable::parse(&text, &path.display().to_string(), md)?)
 }
 
 /// Run the simulation and write what was asked for.
@@ -317,7 +245,7 @@ pub fn simulate(args: &Args) -> Result<Table> {
     let inputs = args
         .input
         .as_ref()
-        .map(|p| InputTable::read(p, &inst))
+        .map(|p| read_input(p, &md))
         .transpose()?;
     let outputs: Vec<(u32, String, String)> = md
         .model_variables
@@ -347,7 +275,7 @@ pub fn simulate(args: &Args) -> Result<Table> {
     }
     inst.enter_initialization_mode()?;
     if let Some(table) = &inputs {
-        inst.set_real(&table.vrs, &table.at(start))?;
+        inst.set_real(table.value_references(), &table.at(start))?;
     }
     inst.exit_initialization_mode()?;
 
@@ -391,7 +319,7 @@ struct Collect<'a> {
 impl Hooks for Collect<'_> {
     fn before_step(&mut self, inst: &mut Instance, t: f64) -> Result<(), SimulationError> {
         if let Some(table) = self.inputs {
-            inst.set_real(&table.vrs, &table.at(t))?;
+            inst.set_real(table.value_references(), &table.at(t))?;
         }
         Ok(())
     }

@@ -1114,7 +1114,7 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
         .expect("run");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("row 3 has NaN"), "{err}");
+    assert!(err.contains("row 3") && err.contains("finite"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
     // sensitivity --samples beyond what it can hold.
     for samples in ["1e12", "1000000000000", "2"] {

@@ -250,6 +250,61 @@ fn the_tb_reducer_is_the_yaw_peak_time_times_the_steady_sideslip() {
 }
 
 #[test]
+fn a_load_case_is_driven_by_its_input_table() {
+    // A measured steering input (in degrees) drives the external manoeuvre: the angle the FMU
+    // applies is the table's, converted to radians, and the car turns.
+    let dir = std::env::temp_dir().join(format!("kingpin-input-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let table = dir.join("steer.csv");
+    std::fs::write(
+        &table,
+        "time [s],steering.wheel_angle [deg]\n0,0\n0.5,0\n1.0,30\n2.0,30\n",
+    )
+    .expect("table");
+    let case = format!(
+        "[[load_case]]\nname = \"measured\"\nmanoeuvre = \"external\"\nstop_time = 2\ninput = \"{}\"\n",
+        table.display()
+    );
+    let objectives = "[[objective]]\nload_case = \"measured\"\noutput = \"steering.wheel_angle_applied\"\nreduce = \"max\"\nstatistic = \"mean\"\n[[objective]]\nload_case = \"measured\"\noutput = \"handling.yaw_rate\"\nreduce = \"final\"\nstatistic = \"mean\"\n";
+    let design = SMALL.split("[[load_case]]").next().expect("head");
+    let text = study(&format!("{design}{case}{objectives}"));
+    let (code, log, out) = run("input", &text, &["--generations", "1"]);
+    assert_eq!(code, Some(0), "{log}");
+    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
+    let header = reader.headers().expect("header").clone();
+    let column = |label: &str| {
+        header
+            .iter()
+            .position(|h| h == label)
+            .unwrap_or_else(|| panic!("no column {label} in {header:?}"))
+    };
+    let (angle, yaw) = (
+        column("min measured: steering.wheel_angle_applied max mean (rad)"),
+        column("min measured: handling.yaw_rate final mean (rad/s)"),
+    );
+    for row in reader.records() {
+        let row = row.expect("row");
+        let v = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
+        assert!((v(angle) - 30f64.to_radians()).abs() < 1e-12, "{row:?}");
+        assert!(v(yaw) > 0.02, "the car turns left: {row:?}");
+    }
+    // A table that is missing, or names a parameter, is refused before any run.
+    for (bad, says) in [
+        (format!("{}", dir.join("none.csv").display()), "cannot read"),
+        (format!("{}", dir.join("mass.csv").display()), "only Real inputs"),
+    ] {
+        std::fs::write(dir.join("mass.csv"), "time,vehicle.mass\n0,1300\n").expect("table");
+        let text = text.replace(&table.display().to_string(), &bad);
+        let (code, log, _) = run("input-bad", &text, &[]);
+        assert_eq!(code, Some(2), "{log}");
+        assert!(
+            log.contains("load_case[0] (measured).input") && log.contains(says),
+            "{log}"
+        );
+    }
+}
+
+#[test]
 fn sensitivity_writes_the_table_and_the_chart() {
     let dir = std::env::temp_dir().join(format!("kingpin-sens-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);

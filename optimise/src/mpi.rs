@@ -47,6 +47,8 @@ pub enum Setup {
         text: String,
         /// How to name it in messages.
         origin: String,
+        /// Its input tables, by path (so the workers need no shared file system).
+        inputs: std::collections::BTreeMap<String, String>,
     },
 }
 
@@ -593,8 +595,13 @@ pub fn serve(world: &SimpleCommunicator, threads: usize) -> Result<(), Error> {
         Setup::Benchmark(name) => Benchmark::parse(&name)
             .map(|b| Box::new(b.problem()) as Box<dyn Tasks>)
             .ok_or_else(|| format!("unknown benchmark {name}")),
-        Setup::Study { text, origin } => (|| {
-            let study = Study::parse(&text, &origin).map_err(|e| e.to_string())?;
+        Setup::Study {
+            text,
+            origin,
+            inputs,
+        } => (|| {
+            let mut study = Study::parse(&text, &origin).map_err(|e| e.to_string())?;
+            study.inputs = inputs;
             let fmu =
                 fmi::import::Fmu::from_bytes(&fmu_bytes, &format!("kingpin-rank{}", world.rank()))
                     .map_err(|e| {

@@ -2,6 +2,7 @@
 //! `dlopen` its `binaries/linux64` library, read its modelDescription) and drive it through the safe
 //! [`Instance`] API. Works on FMUs that kingpin did not build.
 
+pub mod input;
 mod instance;
 pub mod library;
 mod names;

@@ -3,6 +3,7 @@
 //! value, every objective and constraint a term on one load case's output. Nothing here runs the FMU;
 //! whatever is wrong is refused here, naming the study field.
 
+use fmi::import::input::InputTable;
 use fmi::model_description::{ModelDescription, VariableType};
 
 use super::StudyError;
@@ -121,6 +122,8 @@ pub struct Case {
     pub sets: Vec<SetValue>,
     /// Wall-clock limit of one run, s.
     pub time_limit: f64,
+    /// The inputs set before every communication step, if the case has a table.
+    pub input: Option<InputTable>,
 }
 
 /// An objective or constraint: a reducer over one output of one load case, then a statistic over
@@ -378,8 +381,21 @@ impl CompiledStudy {
                     set_value(md, name, value, &field)
                 })
                 .collect::<Result<_, _>>()?;
+            let input = c
+                .input
+                .as_ref()
+                .map(|path| {
+                    let field = format!("load_case[{i}] ({}).input", c.name);
+                    let text = study.inputs.get(path).ok_or_else(|| {
+                        StudyError::new(format!("{field}: the table {path} was not read"))
+                    })?;
+                    InputTable::parse(text, path, md)
+                        .map_err(|e| StudyError::new(format!("{field}: {e}")))
+                })
+                .transpose()?;
             cases.push(Case {
                 name: c.name.clone(),
+                input,
                 stop: c.stop_time,
                 // Settled below, once the terms are known.
                 step: c.step.unwrap_or(DEFAULT_STEP.min(c.stop_time)),
@@ -459,6 +475,7 @@ impl CompiledStudy {
             let mut reads = terms.iter().filter(|t| t.case == i).peekable();
             let used = reads.peek().is_some();
             if c.step.is_none()
+                && c.input.is_none()
                 && used
                 && reads.all(|t| t.reduce == Reducer::Final && t.window.is_none())
             {

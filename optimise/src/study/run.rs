@@ -60,13 +60,14 @@ pub fn checkpoint_path(out: &Path) -> PathBuf {
     out.join("checkpoint.json")
 }
 
-/// What a checkpoint is bound to: the study text, the settings in force, the seed, this library's
+/// What a checkpoint is bound to: the study text and its input tables, the settings in force, the seed, this library's
 /// version and the FMU's GUID.
 fn fingerprint(text: &str, study: &Study, settings: &Settings, guid: &str) -> u64 {
     fmi::guid::fnv1a64(
         0xcbf2_9ce4_8422_2325,
         format!(
-            "{text}|{}|{:?}|{}|{}|{}|{guid}",
+            "{text}|{:?}|{}|{:?}|{}|{}|{}|{guid}",
+            study.inputs,
             study.seed,
             settings,
             study.sampling.samples,

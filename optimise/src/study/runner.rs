@@ -10,6 +10,7 @@ use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
+use fmi::import::input::InputTable;
 use fmi::import::simulation::{self, Grid, Hooks, SimulationError};
 use fmi::import::{Fmu, Instance};
 
@@ -41,6 +42,7 @@ pub struct FmuStudy {
 /// Collects the histories of the outputs a run's terms read, and stops the run on a signal or past
 /// its wall-clock limit.
 struct Recorder<'a> {
+    input: Option<&'a InputTable>,
     vrs: &'a [u32],
     values: Vec<f64>,
     time: Vec<f64>,
@@ -50,6 +52,13 @@ struct Recorder<'a> {
 }
 
 impl Hooks for Recorder<'_> {
+    fn before_step(&mut self, inst: &mut Instance, t: f64) -> Result<(), SimulationError> {
+        if let Some(table) = self.input {
+            inst.set_real(table.value_references(), &table.at(t))?;
+        }
+        Ok(())
+    }
+
     fn sample(&mut self, inst: &mut Instance, _k: u64, t: f64) -> Result<(), SimulationError> {
         if let Some(signal) = crate::interrupt::received() {
             return Err(SimulationError::Hook(format!("stopped by {signal}")));
@@ -388,6 +397,10 @@ fn run_case(
     }
     inst.enter_initialization_mode()
         .map_err(|e| e.to_string())?;
+    if let Some(table) = &c.input {
+        inst.set_real(table.value_references(), &table.at(0.0))
+            .map_err(|e| format!("load case {}: input table: {e}", c.name))?;
+    }
     inst.exit_initialization_mode().map_err(|e| e.to_string())?;
     let terms: Vec<usize> = (0..s.terms.len())
         .filter(|&k| s.terms[k].case == case)
@@ -405,6 +418,7 @@ fn run_case(
         }
     }
     let mut recorder = Recorder {
+        input: c.input.as_ref(),
         vrs: &vrs,
         values: vec![0.0; vrs.len()],
         time: Vec::new(),

@@ -30,6 +30,7 @@
 //! # step = 0.01                       # default: one step when every term reads only "final", else 0.01 s
 //! # tolerance = 5e-5                  # for fmi2SetupExperiment (the default)
 //! set = { "road.class" = "C" }
+//! # input = "measured/step.csv"      # a table of the FMU's Real inputs (time, then one column each)
 //! [[objective]]
 //! load_case = "ride"
 //! output = "ride.sprung_accel_rms"
@@ -78,6 +79,10 @@ pub struct Study {
     pub sampling: SamplingSection,
     /// Design variables.
     pub design: Vec<Design>,
+    /// The load cases' input tables by path, as CSV text: read by [`Study::read_inputs`] (or sent
+    /// by MPI rank 0), not written in the study file.
+    #[serde(skip)]
+    pub inputs: BTreeMap<String, String>,
     /// Uncertain parameters.
     #[serde(default)]
     pub uncertain: Vec<Uncertain>,
@@ -306,6 +311,11 @@ pub struct LoadCase {
     /// Start values: numbers, unit strings or Enumeration item names.
     #[serde(default)]
     pub set: BTreeMap<String, toml::Value>,
+    /// An input table (CSV, relative to the working directory): `time`, then one column per Real
+    /// input of the FMU, optionally with a unit (`steering.wheel_angle [deg]`); interpolated
+    /// linearly and set before every communication step, as `kingpin simulate --input` does. The
+    /// way to drive the model with a measured test's inputs.
+    pub input: Option<String>,
     /// Wall-clock limit of one run, s: a run past it is a design failure (default
     /// [`LoadCase::default_time_limit`]).
     pub time_limit: Option<f64>,
@@ -421,6 +431,8 @@ pub mod limits {
     pub const STEPS: f64 = 1e7;
     /// Characters of a name shown in a message.
     pub const NAME: usize = 80;
+    /// Bytes of one load case's input table.
+    pub const INPUT_BYTES: u64 = 256 << 20;
 }
 
 /// `name` for a message, cut to [`limits::NAME`] characters.
@@ -672,6 +684,28 @@ impl Study {
             }
             StudyError::new(message)
         })
+    }
+
+    /// Read the input tables the load cases name (at most [`limits::INPUT_BYTES`] each) into
+    /// [`Study::inputs`].
+    pub fn read_inputs(&mut self) -> Result<(), StudyError> {
+        for (i, c) in self.load_case.iter().enumerate() {
+            let Some(path) = &c.input else { continue };
+            let field = format!("load_case[{i}] ({}).input", shown(&c.name));
+            let size = std::fs::metadata(path)
+                .map_err(|e| StudyError::new(format!("{field}: cannot read {path}: {e}")))?
+                .len();
+            if size > limits::INPUT_BYTES {
+                return Err(StudyError::new(format!(
+                    "{field}: {path} has {size} bytes; an input table may have at most {}",
+                    limits::INPUT_BYTES
+                )));
+            }
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| StudyError::new(format!("{field}: cannot read {path}: {e}")))?;
+            self.inputs.insert(path.clone(), text);
+        }
+        Ok(())
     }
 
     /// Check names against the FMU and every number and size against what is allowed; nothing has
