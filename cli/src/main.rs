@@ -1,6 +1,7 @@
 //! The `kingpin` command-line tool, a thin layer over the packages: clap commands, plots and progress
 //! bars. `build-fmu` and `describe` use the vehicle package's FMU; `simulate` drives any FMI 2.0
-//! Co-Simulation FMU through `fmi::import`; `optimise` and `sensitivity` call the `optimise` library.
+//! Co-Simulation FMU through `fmi::import`, and `compare` sets such runs against a measured test;
+//! `optimise` and `sensitivity` call the `optimise` library.
 
 /// `println!` that returns the write error instead of panicking (a full disk or a closed pipe on
 /// standard output is an error, reported with exit code 2, never a panic).
@@ -13,6 +14,7 @@ macro_rules! say {
 }
 
 mod build_fmu;
+mod compare;
 mod manoeuvre_report;
 mod optimise;
 #[cfg(feature = "mpi")]
@@ -53,6 +55,8 @@ enum Command {
     Describe,
     /// Simulate an FMU (default: target/fmu/kingpin.fmu) and write the outputs as CSV.
     Simulate(simulate::Args),
+    /// Compare simulations (CSV files or FMU runs) with a measured test: errors, ISO metrics, overlay.
+    Compare(compare::Args),
     /// Robust NSGA-II over an FMU study (or a benchmark with --problem), on threads or MPI ranks.
     Optimise(optimise::Args),
     /// Standardized regression coefficients (SRC, SRRC) with R² of a study's outputs.
@@ -88,6 +92,7 @@ fn main() -> ExitCode {
         Command::BuildFmu { out, library } => build_fmu::run(&out, library),
         Command::Describe => build_fmu::describe(),
         Command::Simulate(args) => simulate::run(&args),
+        Command::Compare(args) => compare::run(&args),
         Command::ValidationReport { out } => validation_report::run(&out),
         Command::Optimise(args) => optimise::run(&args),
         Command::Sensitivity(args) => sensitivity::run(&args),

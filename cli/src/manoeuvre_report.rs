@@ -48,7 +48,22 @@ pub fn metrics(manoeuvre: Option<&str>, table: &Table) -> Result<Value> {
     let sprung = column(table, "body.heave_acceleration")?;
     let seat = column(table, "seat.acceleration")?;
     let ride = ride::ride(&sprung, &seat, dt);
-    let specific = match manoeuvre.unwrap_or("external") {
+    let specific = test_metrics(manoeuvre, table)?;
+    Ok(json!({
+        "manoeuvre": manoeuvre.unwrap_or("external"),
+        "stop_time": t.last().copied().unwrap_or(0.0),
+        "metrics": specific,
+        "ride": ride,
+        "peak_lateral_acceleration": last(table, "dlc.peak_lateral_acceleration")?,
+    }))
+}
+
+/// The metrics of the test the manoeuvre is (ISO 7401 step or sine, ISO 4138, ISO 3888-1,
+/// returnability, straight pull), from the signals that test records: what a measured run of the
+/// same test can be compared on.
+pub fn test_metrics(manoeuvre: Option<&str>, table: &Table) -> Result<Value> {
+    let t = &table.time;
+    Ok(match manoeuvre.unwrap_or("external") {
         "iso7401_step" => serde_json::to_value(
             iso7401::step(
                 t,
@@ -125,14 +140,7 @@ pub fn metrics(manoeuvre: Option<&str>, table: &Table) -> Result<Value> {
             "yaw_drift_100m": last(table, "pull.yaw_drift")?,
         }),
         _ => json!({}),
-    };
-    Ok(json!({
-        "manoeuvre": manoeuvre.unwrap_or("external"),
-        "stop_time": t.last().copied().unwrap_or(0.0),
-        "metrics": specific,
-        "ride": ride,
-        "peak_lateral_acceleration": last(table, "dlc.peak_lateral_acceleration")?,
-    }))
+    })
 }
 
 fn series(table: &Table, name: &str, label: &str, scale: f64) -> Result<Series> {

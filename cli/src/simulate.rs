@@ -5,50 +5,50 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use fmi::import::input::InputTable;
+use fmi::import::input::{InputTable, TimeSeries, unit_conversion};
 use fmi::import::simulation::{self, Grid, Hooks, SimulationError};
 use fmi::import::{Fmu, Instance};
 use fmi::model_description::{ModelDescription, VariableType};
 use fmi::variables::Causality;
 
 /// Arguments of `kingpin simulate`.
-#[derive(clap::Args)]
+#[derive(clap::Args, Default)]
 pub struct Args {
     /// The FMU to simulate.
     #[arg(default_value = "target/fmu/kingpin.fmu")]
-    fmu: PathBuf,
+    pub fmu: PathBuf,
     /// A manoeuvre by name: an item of the FMU's `manoeuvre` Enumeration (sets `manoeuvre` and, where
     /// the item's description says "default stop time N s", that stop time).
     #[arg(long)]
-    manoeuvre: Option<String>,
+    pub manoeuvre: Option<String>,
     /// Start values, e.g. `--set vehicle.speed=25 --set manoeuvre=external`.
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
-    set: Vec<String>,
+    pub set: Vec<String>,
     /// Input table: CSV with a `time` column and one column per Real input, optionally with a unit
     /// (`steering.wheel_angle [deg]`); linearly interpolated, held beyond its ends.
     #[arg(long)]
-    input: Option<PathBuf>,
+    pub input: Option<PathBuf>,
     /// Start time in s (default: the FMU's DefaultExperiment).
     #[arg(long)]
-    start_time: Option<f64>,
+    pub start_time: Option<f64>,
     /// Stop time in s (default: the FMU's DefaultExperiment).
     #[arg(long)]
-    stop_time: Option<f64>,
+    pub stop_time: Option<f64>,
     /// Communication step in s (default: the FMU's DefaultExperiment).
     #[arg(long)]
-    step: Option<f64>,
+    pub step: Option<f64>,
     /// Integration tolerance for fmi2SetupExperiment, in (0, 1) (default: the FMU's own).
     #[arg(long)]
-    tolerance: Option<f64>,
+    pub tolerance: Option<f64>,
     /// Output CSV (default: standard output, unless --plot or --metrics is given).
     #[arg(long)]
-    out: Option<PathBuf>,
+    pub out: Option<PathBuf>,
     /// SVG with the time histories (for the lane change: also the path between the cones).
     #[arg(long)]
-    plot: Option<PathBuf>,
+    pub plot: Option<PathBuf>,
     /// JSON with the metrics of the manoeuvre.
     #[arg(long)]
-    metrics: Option<PathBuf>,
+    pub metrics: Option<PathBuf>,
 }
 
 /// The most communication steps (rows) one simulation may have.
@@ -69,6 +69,38 @@ pub struct Table {
 }
 
 impl Table {
+    /// Read a CSV with a `time` column and one column per signal, `name [unit]`, as `kingpin
+    /// simulate` writes it or a measurement is logged. Values come to the unit the FMU `md`
+    /// declares for the variable of that name (a display unit such as deg or km/h is converted);
+    /// a column the FMU does not know keeps its values and unit. At most `MAX_STEPS` rows.
+    pub fn read_csv(path: &Path, md: &ModelDescription) -> Result<Table> {
+        let text = read_text(path)?;
+        let mut units = Vec::new();
+        let series = TimeSeries::parse(&text, &path.display().to_string(), |name, unit| {
+            let declared = md.variable(name).and_then(|v| v.real.as_ref());
+            match declared {
+                Some(real) => {
+                    units.push(real.unit.clone().unwrap_or_else(|| "1".into()));
+                    unit_conversion(md, name, unit).map(Some)
+                }
+                None => {
+                    units.push(unit.unwrap_or("1").to_string());
+                    Ok(Some((1.0, 0.0)))
+                }
+            }
+        })?;
+        if series.times.len() < 2 {
+            bail!("{}: needs at least two rows", path.display());
+        }
+        Ok(Table {
+            names: series.names,
+            units,
+            time: series.times,
+            rows: series.rows,
+            parameters: Vec::new(),
+        })
+    }
+
     /// The column of output `name`, if present.
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
         let i = self.names.iter().position(|n| n == name)?;
@@ -145,9 +177,29 @@ fn apply(inst: &mut Instance, start: &Start) -> Result<()> {
 /// Read an input table for the FMU (`--input`, and the measured inputs `kingpin compare` drives
 /// with).
 pub fn read_input(path: &Path, md: &ModelDescription) -> Result<InputTable> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("{}", path.display()))?;
-    Ok(InputTable::parse(&text, &path.display().to_string(), md)?)
+    Ok(InputTable::parse(
+        &read_text(path)?,
+        &path.display().to_string(),
+        md,
+    )?)
 }
+
+/// The text of a CSV file, refused beyond [`MAX_CSV_BYTES`].
+pub fn read_text(path: &Path) -> Result<String> {
+    let size = std::fs::metadata(path)
+        .with_context(|| format!("cannot read {}", path.display()))?
+        .len();
+    if size > MAX_CSV_BYTES {
+        bail!(
+            "{}: {size} bytes; a table may have at most {MAX_CSV_BYTES}",
+            path.display()
+        );
+    }
+    std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))
+}
+
+/// The largest CSV file read whole.
+const MAX_CSV_BYTES: u64 = 1 << 30;
 
 /// Run the simulation and write what was asked for.
 pub fn run(args: &Args) -> Result<()> {
@@ -191,6 +243,16 @@ pub fn run(args: &Args) -> Result<()> {
 pub fn simulate(args: &Args) -> Result<Table> {
     let fmu =
         Fmu::load(&args.fmu).with_context(|| format!("cannot load {}", args.fmu.display()))?;
+    let inputs = args
+        .input
+        .as_ref()
+        .map(|p| read_input(p, fmu.model_description()))
+        .transpose()?;
+    simulate_with(args, &fmu, inputs.as_ref())
+}
+
+/// [`simulate`] on a loaded FMU, with the input table given (`args.input` is not read).
+pub fn simulate_with(args: &Args, fmu: &Fmu, inputs: Option<&InputTable>) -> Result<Table> {
     let md = fmu.model_description().clone();
     let de = md.default_experiment.clone().unwrap_or_default();
     let manoeuvre_stop = match args.manoeuvre.as_deref() {
@@ -242,11 +304,6 @@ pub fn simulate(args: &Args) -> Result<Table> {
             })
         })
         .collect();
-    let inputs = args
-        .input
-        .as_ref()
-        .map(|p| read_input(p, &md))
-        .transpose()?;
     let outputs: Vec<(u32, String, String)> = md
         .model_variables
         .variables
@@ -274,7 +331,7 @@ pub fn simulate(args: &Args) -> Result<Table> {
         apply(&mut inst, s)?;
     }
     inst.enter_initialization_mode()?;
-    if let Some(table) = &inputs {
+    if let Some(table) = inputs {
         inst.set_real(table.value_references(), &table.at(start))?;
     }
     inst.exit_initialization_mode()?;
@@ -294,7 +351,7 @@ pub fn simulate(args: &Args) -> Result<Table> {
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     let mut hooks = Collect {
-        inputs: inputs.as_ref(),
+        inputs,
         vrs: &vrs,
         values: vec![0.0; vrs.len()],
         table: &mut table,

@@ -291,7 +291,10 @@ fn a_load_case_is_driven_by_its_input_table() {
     // A table that is missing, or names a parameter, is refused before any run.
     for (bad, says) in [
         (format!("{}", dir.join("none.csv").display()), "cannot read"),
-        (format!("{}", dir.join("mass.csv").display()), "only Real inputs"),
+        (
+            format!("{}", dir.join("mass.csv").display()),
+            "only Real inputs",
+        ),
     ] {
         std::fs::write(dir.join("mass.csv"), "time,vehicle.mass\n0,1300\n").expect("table");
         let text = text.replace(&table.display().to_string(), &bad);

@@ -84,6 +84,114 @@ pub fn unit_conversion(
     }
 }
 
+/// Time histories read from CSV: `time` (s), then named columns, each with an optional unit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeSeries {
+    /// The columns kept, in order.
+    pub names: Vec<String>,
+    /// Their units as the header gave them.
+    pub units: Vec<Option<String>>,
+    /// Times, s, non-decreasing.
+    pub times: Vec<f64>,
+    /// One row of converted values per time.
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl TimeSeries {
+    /// Parse `text` (`source` names it in errors). `select` sees each column's name and unit and
+    /// gives the (factor, offset) that converts it (value = (shown − offset) / factor), `None` to
+    /// leave it out, or why it is refused. Every value must be a finite number; at most
+    /// [`MAX_ROWS`] rows, at least one.
+    pub fn parse(
+        text: &str,
+        source: &str,
+        mut select: impl FnMut(&str, Option<&str>) -> Result<Option<(f64, f64)>, String>,
+    ) -> Result<TimeSeries, InputError> {
+        let fail = |message: String| InputError {
+            source_name: source.to_string(),
+            message,
+        };
+        let mut reader = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .from_reader(text.as_bytes());
+        let headers = reader
+            .headers()
+            .map_err(|e| fail(format!("cannot read the header: {e}")))?
+            .clone();
+        if !matches!(
+            headers.get(0).map(split_header),
+            Some(("time", None | Some("s")))
+        ) {
+            return Err(fail(format!(
+                "the first column is \"{}\"; it must be time (in s)",
+                headers.get(0).unwrap_or("")
+            )));
+        }
+        let mut series = TimeSeries {
+            names: Vec::new(),
+            units: Vec::new(),
+            times: Vec::new(),
+            rows: Vec::new(),
+        };
+        let (mut columns, mut conversions) = (Vec::new(), Vec::new());
+        for (k, cell) in headers.iter().enumerate().skip(1) {
+            let (name, unit) = split_header(cell);
+            let Some(conversion) =
+                select(name, unit).map_err(|m| fail(format!("column \"{name}\": {m}")))?
+            else {
+                continue;
+            };
+            if series.names.iter().any(|n| n == name) {
+                return Err(fail(format!("column \"{name}\" appears twice")));
+            }
+            series.names.push(name.to_string());
+            series.units.push(unit.map(str::to_string));
+            columns.push(k);
+            conversions.push(conversion);
+        }
+        for (line, record) in reader.records().enumerate() {
+            let row = line + 2;
+            let record = record.map_err(|e| fail(format!("row {row}: {e}")))?;
+            if series.times.len() == MAX_ROWS {
+                return Err(fail(format!("more than {MAX_ROWS} rows")));
+            }
+            let value = |k: usize| {
+                let (cell, column) = (&record[k], headers.get(k).unwrap_or(""));
+                match cell.parse::<f64>() {
+                    Ok(v) if v.is_finite() => Ok(v),
+                    Ok(v) => Err(fail(format!(
+                        "row {row}, column \"{column}\": {v}; every value must be a finite number"
+                    ))),
+                    Err(_) => Err(fail(format!(
+                        "row {row}, column \"{column}\": \"{cell}\" is not a number"
+                    ))),
+                }
+            };
+            let values: Vec<f64> = (0..record.len()).map(value).collect::<Result<_, _>>()?;
+            let t = values[0];
+            if let Some(&last) = series.times.last() {
+                if t < last {
+                    return Err(fail(format!(
+                        "row {row}: time {t} s comes before {last} s; times must not decrease"
+                    )));
+                }
+            }
+            series.times.push(t);
+            series.rows.push(
+                columns
+                    .iter()
+                    .zip(&conversions)
+                    .map(|(&k, (factor, offset))| (values[k] - offset) / factor)
+                    .collect(),
+            );
+        }
+        if series.times.is_empty() {
+            return Err(fail("the table has no rows".into()));
+        }
+        Ok(series)
+    }
+}
+
 impl InputTable {
     /// Read a CSV table for the FMU `md` describes; `source` names it in errors. Every column after
     /// `time` must be a Real input.
@@ -112,105 +220,31 @@ impl InputTable {
         md: &ModelDescription,
         only_inputs: bool,
     ) -> Result<InputTable, InputError> {
-        let fail = |message: String| InputError {
-            source_name: source.to_string(),
-            message,
-        };
-        let mut reader = csv::ReaderBuilder::new()
-            .trim(csv::Trim::All)
-            .from_reader(text.as_bytes());
-        let headers = reader
-            .headers()
-            .map_err(|e| fail(format!("cannot read the header: {e}")))?
-            .clone();
-        let time = headers.get(0).map(split_header);
-        if !matches!(time, Some(("time", None | Some("s")))) {
-            return Err(fail(format!(
-                "the first column is \"{}\"; it must be time (in s)",
-                headers.get(0).unwrap_or("")
-            )));
-        }
-        let (mut names, mut vrs, mut conversions) = (Vec::new(), Vec::new(), Vec::new());
-        let mut columns = Vec::new();
-        for (k, cell) in headers.iter().enumerate().skip(1) {
-            let (name, unit) = split_header(cell);
+        let mut vrs = Vec::new();
+        let series = TimeSeries::parse(text, source, |name, unit| {
             let variable = md.variable(name);
-            let is_input = variable.is_some_and(|v| {
+            let input = variable.filter(|v| {
                 v.causality == Causality::Input && v.variable_type() == Some(VariableType::Real)
             });
-            if only_inputs && !is_input {
-                continue;
-            }
-            let Some(v) = variable else {
-                return Err(fail(format!(
-                    "column \"{name}\": the FMU has no such variable"
-                )));
-            };
-            if !is_input {
-                return Err(fail(format!(
-                    "column \"{name}\": only Real inputs can be tabulated; it is a {:?} {:?}",
+            match (input, variable) {
+                (None, _) if only_inputs => Ok(None),
+                (None, None) => Err("the FMU has no such variable".into()),
+                (None, Some(v)) => Err(format!(
+                    "only Real inputs can be tabulated; it is a {:?} {:?}",
                     v.causality,
                     v.variable_type()
-                )));
-            }
-            if names.iter().any(|n| n == name) {
-                return Err(fail(format!("column \"{name}\" appears twice")));
-            }
-            conversions.push(
-                unit_conversion(md, name, unit)
-                    .map_err(|m| fail(format!("column \"{name}\": {m}")))?,
-            );
-            names.push(name.to_string());
-            vrs.push(v.value_reference);
-            columns.push(k);
-        }
-        let (mut times, mut rows) = (Vec::new(), Vec::new());
-        for (line, record) in reader.records().enumerate() {
-            let row = line + 2;
-            let record = record.map_err(|e| fail(format!("row {row}: {e}")))?;
-            if times.len() == MAX_ROWS {
-                return Err(fail(format!("more than {MAX_ROWS} rows")));
-            }
-            let mut values = Vec::with_capacity(record.len());
-            for (k, cell) in record.iter().enumerate() {
-                let column = headers.get(k).unwrap_or("");
-                let v: f64 = cell.parse().map_err(|_| {
-                    fail(format!(
-                        "row {row}, column \"{column}\": \"{cell}\" is not a number"
-                    ))
-                })?;
-                if !v.is_finite() {
-                    return Err(fail(format!(
-                        "row {row}, column \"{column}\": {v}; every value must be a finite number"
-                    )));
-                }
-                values.push(v);
-            }
-            if let Some(&last) = times.last() {
-                if values[0] < last {
-                    return Err(fail(format!(
-                        "row {row}: time {} s comes before {last} s; times must not decrease",
-                        values[0]
-                    )));
+                )),
+                (Some(v), _) => {
+                    vrs.push(v.value_reference);
+                    unit_conversion(md, name, unit).map(Some)
                 }
             }
-            times.push(values[0]);
-            rows.push(
-                columns
-                    .iter()
-                    .zip(&conversions)
-                    .map(|(&k, (factor, offset))| (values[k] - offset) / factor)
-                    .collect(),
-            );
-        }
-        if times.is_empty() {
-            return Err(fail("the table has no rows".into()));
-        }
+        })?;
         Ok(InputTable {
-            names,
+            names: series.names,
             vrs,
-            times,
-            rows,
+            times: series.times,
+            rows: series.rows,
         })
     }
 
@@ -222,6 +256,14 @@ impl InputTable {
     /// Their value references.
     pub fn value_references(&self) -> &[u32] {
         &self.vrs
+    }
+
+    /// The same table on a clock `dt` later (each row at time + `dt`).
+    pub fn shifted(mut self, dt: f64) -> InputTable {
+        for t in &mut self.times {
+            *t += dt;
+        }
+        self
     }
 
     /// The first and last time, s.
