@@ -353,10 +353,9 @@ fn plot_outcome(
     let titles: Vec<String> = pairs
         .iter()
         .map(|(a, b)| {
-            format!(
-                "Pareto front: {} vs {}",
-                objective_labels[*b], objective_labels[*a]
-            )
+            // The axes carry the full labels; the title names the outputs only, to fit.
+            let short = |i: usize| study.objective.get(i).map_or("", |o| o.output.as_str());
+            format!("Pareto front: {} vs {}", short(*b), short(*a))
         })
         .collect();
     let axes: Vec<Axes<'_>> = pairs
