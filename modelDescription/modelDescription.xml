@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{7ce536b1-deb1-4f9f-0801-be8c5142746a}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T14:38:34Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{f8938e09-3f2a-f587-b491-371f34ccaf54}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T15:03:05Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -464,10 +464,10 @@
     <ScalarVariable name="seat.acceleration" valueReference="111" description="Vertical acceleration of the seat (driver)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ride.sprung_accel_rms" valueReference="112" description="Running RMS of the sprung-mass vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ride.sprung_accel_rms" valueReference="112" description="Running RMS of the sprung-mass vertical acceleration since ride.measurement_start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ride.seat_accel_rms" valueReference="113" description="Running RMS of the seat vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ride.seat_accel_rms" valueReference="113" description="Running RMS of the seat vertical acceleration since ride.measurement_start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="tyre.fl.vertical_force" valueReference="114" description="Front-left wheel load" causality="output" variability="continuous" initial="calculated">
@@ -722,10 +722,10 @@
     <ScalarVariable name="pull.yaw_drift" valueReference="197" description="Straight pull: heading change since hands-off (left positive), held once 100 m are covered" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="ride.sprung_accel_wk_rms" valueReference="198" description="Running RMS of the ISO 2631-1 Wk-weighted sprung-mass vertical acceleration since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ride.sprung_accel_wk_rms" valueReference="198" description="Running RMS of the ISO 2631-1 Wk-weighted sprung-mass vertical acceleration since ride.measurement_start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ride.seat_accel_wk_rms" valueReference="199" description="Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since the start (the comfort measure for the driver)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ride.seat_accel_wk_rms" valueReference="199" description="Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since ride.measurement_start (the comfort measure for the driver)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="ride.sprung_accel_wk" valueReference="200" description="ISO 2631-1 Wk-weighted sprung-mass vertical acceleration (its RMS over a window, e.g. past a start-up transient, is the comfort measure)" causality="output" variability="continuous" initial="calculated">
@@ -734,7 +734,10 @@
     <ScalarVariable name="ride.seat_accel_wk" valueReference="201" description="ISO 2631-1 Wk-weighted seat vertical acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.roll_arm" valueReference="202" description="Sprung CG height above the roll axis through the static roll centres, h" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="ride.measurement_start" valueReference="202" description="Start of the ride measurement: the running RMS outputs (ride.*_rms) average from this time on, leaving out a start-up transient (0: from the start)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.roll_arm" valueReference="203" description="Sprung CG height above the roll axis through the static roll centres, h" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
@@ -952,7 +955,7 @@
       <Unknown index="200"/>
       <Unknown index="201"/>
       <Unknown index="202"/>
-      <Unknown index="203"/>
+      <Unknown index="204"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -86,6 +86,7 @@ fn inputs(u: f64, steer: f64) -> Inputs {
         road: [0.0; 4],
         road_rate: [0.0; 4],
         steer: SteerInput::Angle(steer, 0.0),
+        measuring: true,
     }
 }
 
@@ -352,6 +353,30 @@ fn the_weighted_comfort_rms_agrees_with_the_digital_wk_filter() {
     coarse.exit_initialization_mode().expect("exit");
     for k in 0..800 {
         coarse.do_step(k as f64 * 0.01, 0.01).expect("step");
+    }
+    // With the measurement from 2 s, the running RMS at 10 ms steps is the RMS of the weighted
+    // signal over [2 s, 8 s] read at 1 ms.
+    let mut late = fmu.instantiate("wk-late", false).expect("instantiate");
+    late.setup_experiment(None, 0.0, None).expect("setup");
+    late.set_real_by_name("vehicle.speed", 20.0).expect("speed");
+    late.set_real_by_name("ride.measurement_start", 2.0)
+        .expect("start");
+    late.set_integer(&[manoeuvre], &[8]).expect("rough road");
+    late.enter_initialization_mode().expect("init");
+    late.exit_initialization_mode().expect("exit");
+    for k in 0..800 {
+        late.do_step(k as f64 * 0.01, 0.01).expect("step");
+    }
+    for (name, weighted) in [
+        ("ride.seat_accel_wk_rms", &seat_wk),
+        ("ride.sprung_accel_wk_rms", &sprung_wk),
+    ] {
+        let measured = late.get_real_by_name(name).expect(name);
+        let reference = metrics::ride::rms(&weighted[2001..]);
+        assert!(
+            (measured / reference - 1.0).abs() < 0.01,
+            "{name} from 2 s: {measured} vs {reference}"
+        );
     }
     for (name, signal) in [
         ("ride.seat_accel_wk_rms", &seat),

@@ -105,6 +105,7 @@ fn inputs(u: f64, steer: f64) -> Inputs {
         road: [0.0; 4],
         road_rate: [0.0; 4],
         steer: SteerInput::Angle(steer, 0.0),
+        measuring: true,
     }
 }
 

@@ -538,6 +538,7 @@ fn settle(p: &VehicleParams, u: f64, steer: f64) -> Result<(SVector<f64, STATES>
         road: [0.0; 4],
         road_rate: [0.0; 4],
         steer: SteerInput::Angle(steer, 0.0),
+        measuring: true,
     };
     Ok(vehicle::settle(p, &p.statics()?, &inputs, 12.0))
 }

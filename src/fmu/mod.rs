@@ -103,6 +103,8 @@ struct Settings {
     method: Method,
     max_steps: u64,
     footprint: [f64; 2],
+    /// When the ride RMS integrals start, s.
+    measurement_start: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -298,6 +300,7 @@ fn read_settings(s: &Store) -> Settings {
         // The setter admits only values >= 1.
         max_steps: s.integer[I::SolverMaxSteps as usize].max(1) as u64,
         footprint: [r(R::VehicleLength), r(R::VehicleWidth)],
+        measurement_start: r(R::MeasurementStart),
     }
 }
 
@@ -358,6 +361,7 @@ impl KingpinFmu {
             road: self.road.as_mut(),
             origin: (t, self.distance),
             released: self.online.released.is_some(),
+            measuring: t + CLOCK_TOLERANCE * t.abs().max(1.0) >= settings.measurement_start,
             aux: Aux::default(),
         };
         let inputs = plant.inputs(t, &x);
@@ -373,7 +377,10 @@ impl KingpinFmu {
         };
         let x = SVector::<f64, STATES>::from_column_slice(&self.x);
         let (road, steer, u) = (inputs.road, inputs.steer, inputs.speed);
-        let elapsed = t - self.start_time;
+        let from = self.settings.map_or(self.start_time, |s| {
+            s.measurement_start.max(self.start_time)
+        });
+        let elapsed = t - from;
         let rms = |i: f64| {
             if elapsed > 0.0 {
                 (i / elapsed).max(0.0).sqrt()
@@ -610,6 +617,7 @@ impl Model for KingpinFmu {
                 road,
                 road_rate: [0.0; 4],
                 steer: SteerInput::Angle(0.0, 0.0),
+                measuring: true,
             };
             derivative(p, s, &rest, &inputs, &mut aux);
             if let Some(reason) = divergence(&rest, &aux) {
@@ -648,9 +656,10 @@ impl Model for KingpinFmu {
         }
         let end = t + h;
         let eps = CLOCK_TOLERANCE * t.abs().max(1.0);
-        let mut cuts = [end; 4];
+        let mut cuts = [end; 5];
         let mut inner = 0;
-        for e in settings.manoeuvre.events() {
+        let events = settings.manoeuvre.events();
+        for e in events.into_iter().chain([settings.measurement_start]) {
             if e > t + eps && e < end - eps {
                 cuts[inner] = e;
                 inner += 1;
@@ -675,6 +684,7 @@ impl Model for KingpinFmu {
             road: self.road.as_mut(),
             origin,
             released: online.released.is_some(),
+            measuring: t + eps >= settings.measurement_start,
             aux: std::mem::take(&mut self.scratch),
         };
         let mut from = t;
@@ -699,6 +709,12 @@ impl Model for KingpinFmu {
                     plant.released = true;
                     fsal = None;
                 }
+            }
+            // The ride integrals run from the measurement start: a new derivative past it.
+            let measuring = from + eps >= settings.measurement_start;
+            if measuring != plant.measuring {
+                plant.measuring = measuring;
+                fsal = None;
             }
             let advanced = method.advance(
                 &mut plant,
@@ -783,6 +799,8 @@ struct Plant<'a> {
     /// Time and distance travelled at the communication point the step started from.
     origin: (f64, f64),
     released: bool,
+    /// Past `ride.measurement_start`: the ride RMS integrals accumulate.
+    measuring: bool,
     /// The quantities of the last derivative call.
     aux: Aux,
 }
@@ -813,6 +831,7 @@ impl Plant<'_> {
             road,
             road_rate,
             steer: steer_input(self.settings, self.store, t, &view, self.released),
+            measuring: self.measuring,
         }
     }
 }

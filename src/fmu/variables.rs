@@ -204,8 +204,8 @@ reals! {
     BodyPitchAcc: "body.pitch_acceleration", Output Continuous, NoStart, "rad/s2" "", [-INF, INF], "Pitch acceleration";
     BodyRollAcc: "body.roll_acceleration", Output Continuous, NoStart, "rad/s2" "", [-INF, INF], "Roll acceleration";
     SeatAcc: "seat.acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Vertical acceleration of the seat (driver)";
-    SprungRms: "ride.sprung_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the sprung-mass vertical acceleration since the start";
-    SeatRms: "ride.seat_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the seat vertical acceleration since the start";
+    SprungRms: "ride.sprung_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the sprung-mass vertical acceleration since ride.measurement_start";
+    SeatRms: "ride.seat_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the seat vertical acceleration since ride.measurement_start";
     // Outputs: tyres
     FzFl: "tyre.fl.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-left wheel load";
     FzFr: "tyre.fr.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-right wheel load";
@@ -300,10 +300,11 @@ reals! {
     HoldingTorque: "pull.holding_torque", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Straight pull: steering-wheel torque that holds the wheel straight (the value at hands-off once released)";
     LateralDrift: "pull.lateral_drift", Output Continuous, NoStart, "m" "", [-INF, INF], "Straight pull: lateral deviation since hands-off (left positive), held once 100 m are covered";
     YawDrift: "pull.yaw_drift", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Straight pull: heading change since hands-off (left positive), held once 100 m are covered";
-    SprungWkRms: "ride.sprung_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted sprung-mass vertical acceleration since the start";
-    SeatWkRms: "ride.seat_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since the start (the comfort measure for the driver)";
+    SprungWkRms: "ride.sprung_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted sprung-mass vertical acceleration since ride.measurement_start";
+    SeatWkRms: "ride.seat_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since ride.measurement_start (the comfort measure for the driver)";
     SprungWk: "ride.sprung_accel_wk", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "ISO 2631-1 Wk-weighted sprung-mass vertical acceleration (its RMS over a window, e.g. past a start-up transient, is the comfort measure)";
     SeatWk: "ride.seat_accel_wk", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "ISO 2631-1 Wk-weighted seat vertical acceleration";
+    MeasurementStart: "ride.measurement_start", Parameter Fixed, V(0.0), "s" "", [0.0, 1.0e6], "Start of the ride measurement: the running RMS outputs (ride.*_rms) average from this time on, leaving out a start-up transient (0: from the start)";
     RollArmOut: "vehicle.roll_arm", CalculatedParameter Fixed, NoStart, "m" "", [-INF, INF], "Sprung CG height above the roll axis through the static roll centres, h";
 }
 

@@ -238,6 +238,8 @@ pub struct Inputs {
     pub road_rate: [f64; 4],
     /// Steering.
     pub steer: SteerInput,
+    /// Whether the ride RMS integrals accumulate (past the measurement start).
+    pub measuring: bool,
 }
 
 /// Everything the outputs need, computed alongside the derivative.
@@ -797,13 +799,14 @@ pub fn derivative(
         dx[SW] = omega_sw;
         dx[SW + 1] = p.steering.acceleration(t, reflected, omega_sw);
     }
-    dx[RMS] = a[0] * a[0];
-    dx[RMS + 1] = a[7] * a[7];
+    let on = if inp.measuring { 1.0 } else { 0.0 };
+    dx[RMS] = on * a[0] * a[0];
+    dx[RMS + 1] = on * a[7] * a[7];
     for (k, acceleration) in [a[0], a[7]].into_iter().enumerate() {
         let at = WK + k * comfort::STATES;
         let (dq, weighted) = comfort::wk(&x.as_slice()[at..at + comfort::STATES], acceleration);
         dx.as_mut_slice()[at..at + comfort::STATES].copy_from_slice(&dq);
-        dx[WK_RMS + k] = weighted * weighted;
+        dx[WK_RMS + k] = on * weighted * weighted;
         aux.weighted[k] = weighted;
     }
     aux.accel.copy_from_slice(a.as_slice());
@@ -878,6 +881,7 @@ pub fn equilibrium(p: &VehicleParams, s: &Statics, road: [f64; 4]) -> Option<SVe
         road,
         road_rate: [0.0; 4],
         steer: SteerInput::Angle(0.0, 0.0),
+        measuring: true,
     };
     // Start from the plane through the heights: heave at the CG, pitch nose down, roll left up.
     let (front, rear) = ((road[0] + road[1]) / 2.0, (road[2] + road[3]) / 2.0);
