@@ -939,6 +939,51 @@ fn every_column_is_unique_and_each_robust_term_has_its_sample_mean_and_sd() {
             assert_eq!(v(r), v(r_mean));
         }
     }
+    // evaluations.csv: every member of every generation, the statistic recomputed from its own
+    // mean and sd columns; and each front design's moments there are the ones pareto.csv shows.
+    let mut log = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
+    let log_header: Vec<String> = log
+        .headers()
+        .expect("header")
+        .iter()
+        .map(String::from)
+        .collect();
+    let col = |label: &str| {
+        log_header
+            .iter()
+            .position(|h| h == label)
+            .unwrap_or_else(|| panic!("no column {label} in {log_header:?}"))
+    };
+    let (value, mean, sd) = (
+        col(torque),
+        col(&format!("{torque}: sample mean")),
+        col(&format!("{torque}: sample sd")),
+    );
+    let design = col("suspension.fl.top_mount_offset");
+    let rows: Vec<csv::StringRecord> = log.records().map(|r| r.expect("row")).collect();
+    for row in &rows {
+        if !row[log_header.len() - 1].is_empty() {
+            continue; // a failed design has no statistics
+        }
+        let v = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
+        assert!((v(value) - (v(mean) + v(sd))).abs() <= 1e-12 * v(value).abs().max(1.0));
+    }
+    for row in csv::Reader::from_path(out.join("pareto.csv"))
+        .expect("pareto")
+        .records()
+    {
+        let row = row.expect("row");
+        let found = rows.iter().any(|r| {
+            r[design] == row[si]
+                && r[mean] == row[at(&format!("{torque}: sample mean"))]
+                && r[sd] == row[at(&format!("{torque}: sample sd"))]
+        });
+        assert!(
+            found,
+            "front design {} not in evaluations.csv with the same moments",
+            &row[si]
+        );
+    }
 }
 
 #[test]
