@@ -40,6 +40,31 @@ fn optimise_cmd(study: &std::path::Path, out: &std::path::Path) -> std::process:
     cmd
 }
 
+/// The named columns of `evaluations.csv` in `out`, one vector per row (NaN where a cell is not a
+/// number).
+fn evaluation_columns(out: &std::path::Path, labels: &[&str]) -> Vec<Vec<f64>> {
+    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
+    let header = reader.headers().expect("header").clone();
+    let at: Vec<usize> = labels
+        .iter()
+        .map(|l| {
+            header
+                .iter()
+                .position(|h| h == *l)
+                .unwrap_or_else(|| panic!("no column {l} in {header:?}"))
+        })
+        .collect();
+    reader
+        .records()
+        .map(|r| {
+            let r = r.expect("row");
+            at.iter()
+                .map(|&i| r[i].parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect()
+}
+
 /// Assert that a finished command succeeded, showing its standard error otherwise.
 fn succeeded(out: &std::process::Output) {
     assert!(
@@ -189,23 +214,16 @@ fn a_reducer_reads_only_its_window() {
     ));
     let (code, log, out) = run("window", &text, &["--generations", "1"]);
     assert_eq!(code, Some(0), "{log}");
-    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
-    let header = reader.headers().expect("header").clone();
-    let column = |label: &str| {
-        header
-            .iter()
-            .position(|h| h == label)
-            .unwrap_or_else(|| panic!("no column {label} in {header:?}"))
-    };
-    let (whole, window) = (
-        column("min step: handling.yaw_rate max_abs mean (rad/s)"),
-        column("min step: handling.yaw_rate max_abs [0.25 s, 0.75 s] mean (rad/s)"),
+    let rows = evaluation_columns(
+        &out,
+        &[
+            "min step: handling.yaw_rate max_abs mean (rad/s)",
+            "min step: handling.yaw_rate max_abs [0.25 s, 0.75 s] mean (rad/s)",
+        ],
     );
-    for row in reader.records() {
-        let row = row.expect("row");
-        let v = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
-        assert!(v(whole) > 0.05, "the step turns the car: {row:?}");
-        assert!(v(window).abs() < 1e-9, "straight before the step: {row:?}");
+    for row in rows {
+        assert!(row[0] > 0.05, "the step turns the car: {row:?}");
+        assert!(row[1].abs() < 1e-9, "straight before the step: {row:?}");
     }
 }
 
@@ -220,33 +238,24 @@ fn the_tb_reducer_is_the_yaw_peak_time_times_the_steady_sideslip() {
     ));
     let (code, log, out) = run("tb", &text, &["--generations", "1"]);
     assert_eq!(code, Some(0), "{log}");
-    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
-    let header = reader.headers().expect("header").clone();
-    let column = |label: &str| {
-        header
-            .iter()
-            .position(|h| h == label)
-            .unwrap_or_else(|| panic!("no column {label} in {header:?}"))
-    };
-    let (tb, peak, beta) = (
-        column("min step: handling.yaw_rate tb mean (s.deg)"),
-        column("min step: handling.yaw_rate peak_time mean (s)"),
-        column("min step: handling.sideslip mean [1.5 s, stop] mean (rad)"),
+    let rows = evaluation_columns(
+        &out,
+        &[
+            "min step: handling.yaw_rate tb mean (s.deg)",
+            "min step: handling.yaw_rate peak_time mean (s)",
+            "min step: handling.sideslip mean [1.5 s, stop] mean (rad)",
+        ],
     );
-    let mut rows = 0;
-    for row in reader.records() {
-        let row = row.expect("row");
-        let v = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
-        let expected = v(peak) * v(beta).to_degrees().abs();
-        assert!(v(tb) > 0.0, "{row:?}");
+    assert!(!rows.is_empty());
+    for row in rows {
+        let (tb, peak, beta) = (row[0], row[1], row[2]);
+        let expected = peak * beta.to_degrees().abs();
+        assert!(tb > 0.0, "{row:?}");
         assert!(
-            (v(tb) - expected).abs() < 1e-9 * expected,
-            "{} vs {expected}",
-            v(tb)
+            (tb - expected).abs() < 1e-9 * expected,
+            "{tb} vs {expected}"
         );
-        rows += 1;
     }
-    assert!(rows > 0);
 }
 
 #[test]
@@ -270,23 +279,16 @@ fn a_load_case_is_driven_by_its_input_table() {
     let text = study(&format!("{design}{case}{objectives}"));
     let (code, log, out) = run("input", &text, &["--generations", "1"]);
     assert_eq!(code, Some(0), "{log}");
-    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
-    let header = reader.headers().expect("header").clone();
-    let column = |label: &str| {
-        header
-            .iter()
-            .position(|h| h == label)
-            .unwrap_or_else(|| panic!("no column {label} in {header:?}"))
-    };
-    let (angle, yaw) = (
-        column("min measured: steering.wheel_angle_applied max mean (rad)"),
-        column("min measured: handling.yaw_rate final mean (rad/s)"),
+    let rows = evaluation_columns(
+        &out,
+        &[
+            "min measured: steering.wheel_angle_applied max mean (rad)",
+            "min measured: handling.yaw_rate final mean (rad/s)",
+        ],
     );
-    for row in reader.records() {
-        let row = row.expect("row");
-        let v = |i: usize| row[i].parse::<f64>().unwrap_or(f64::NAN);
-        assert!((v(angle) - 30f64.to_radians()).abs() < 1e-12, "{row:?}");
-        assert!(v(yaw) > 0.02, "the car turns left: {row:?}");
+    for row in rows {
+        assert!((row[0] - 30f64.to_radians()).abs() < 1e-12, "{row:?}");
+        assert!(row[1] > 0.02, "the car turns left: {row:?}");
     }
     // A table that is missing, or names a parameter, is refused before any run.
     for (bad, says) in [
@@ -1020,15 +1022,9 @@ statistic = "mean"
     );
     let (code, log, out) = run("gradient", &text, &[]);
     assert_eq!(code, Some(0), "{log}");
-    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).expect("evaluations");
-    let header = reader.headers().expect("header").clone();
     let label = "min circle: handling.roll_angle gradient [10 s, 20 s] mean (rad per m/s2)";
-    let at = header
-        .iter()
-        .position(|h| h == label)
-        .unwrap_or_else(|| panic!("no {label} in {header:?}"));
-    for row in reader.records() {
-        let g: f64 = row.expect("row")[at].parse().unwrap_or(f64::NAN);
+    for row in evaluation_columns(&out, &[label]) {
+        let g = row[0];
         assert!(
             (g / 0.0117 - 1.0).abs() < 0.1,
             "roll gradient {g} rad/(m/s²)"
