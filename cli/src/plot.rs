@@ -142,9 +142,19 @@ fn draw(area: &Area<'_>, axes: &Axes<'_>, series: &[Series]) -> Result<(), Strin
                         .draw_series(s.points.iter().map(|&p| Circle::new(p, 4, colour.filled()))),
                 }
                 .map_err(|e| err(&e))?;
-                drawn.label(s.name.clone()).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
-                });
+                // The legend shows what the chart shows: a marker for points, a stroke for lines.
+                let style = s.style;
+                drawn.label(s.name.clone()).legend(
+                    move |(x, y)| -> DynElement<'static, SVGBackend, (i32, i32)> {
+                        match style {
+                            Style::Points => Circle::new((x + 9, y), 4, colour.filled()).into_dyn(),
+                            Style::Line => {
+                                PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
+                                    .into_dyn()
+                            }
+                        }
+                    },
+                );
             }
             chart
                 .configure_series_labels()
