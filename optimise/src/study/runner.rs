@@ -370,6 +370,33 @@ fn run_case(
     u: &[f64],
     case: usize,
 ) -> Result<Vec<(usize, f64)>, String> {
+    record_case(s, inst, design, Some(u), case, None).map(|run| run.values)
+}
+
+/// A load case's run as recorded.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseRun {
+    /// Communication times, s.
+    pub time: Vec<f64>,
+    /// The signals the case's terms read (their outputs, then reference and sideslip signals):
+    /// value reference and history.
+    pub signals: Vec<(u32, Vec<f64>)>,
+    /// (term index, reduced value) of each of the case's terms.
+    pub values: Vec<(usize, f64)>,
+}
+
+/// One FMU run of load case `case` of study `s` for `design`, keeping the histories: `u` is the
+/// uncertain sample (None: the FMU's own values of the uncertain parameters, the nominal car, with
+/// tolerances on design variables at the design), `step` replaces the case's communication step
+/// (a report samples a case that the study runs in one step).
+pub fn record_case(
+    s: &CompiledStudy,
+    inst: &mut Instance,
+    design: &[f64],
+    u: Option<&[f64]>,
+    case: usize,
+    step: Option<f64>,
+) -> Result<CaseRun, String> {
     let c = &s.cases[case];
     inst.reset().map_err(|e| e.to_string())?;
     inst.setup_experiment(Some(c.tolerance), 0.0, Some(c.stop))
@@ -387,7 +414,8 @@ fn run_case(
         inst.set_real(&[vr], &[design[i]])
             .map_err(|e| e.to_string())?;
     }
-    for (p, (vr, v)) in s.uncertain.iter().zip(s.uncertain_values(design, u)) {
+    let sample = u.map(|u| s.uncertain_values(design, u)).unwrap_or_default();
+    for (p, (vr, v)) in s.uncertain.iter().zip(sample) {
         if p.integer {
             inst.set_integer(&[vr], &[v as i32])
         } else {
@@ -429,7 +457,7 @@ fn run_case(
     let grid = Grid {
         start: 0.0,
         stop: c.stop,
-        step: c.step,
+        step: step.unwrap_or(c.step),
     };
     simulation::run(inst, &grid, &mut recorder).map_err(|e| match e {
         SimulationError::Discarded { time, messages } => format!(
@@ -444,7 +472,7 @@ fn run_case(
             .position(|&v| v == vr)
             .map(|i| recorder.history[i].as_slice())
     };
-    terms
+    let values = terms
         .iter()
         .enumerate()
         .map(|(j, &k)| {
@@ -464,7 +492,12 @@ fn run_case(
                 .map(|v| (k, v))
                 .map_err(|e| format!("{}: {e}", term.label))
         })
-        .collect()
+        .collect::<Result<_, _>>()?;
+    Ok(CaseRun {
+        time: recorder.time,
+        signals: vrs.iter().copied().zip(recorder.history).collect(),
+        values,
+    })
 }
 
 /// The index range of the samples of `time` within `window` (all without one). The communication
