@@ -20,6 +20,7 @@ mod optimise;
 #[cfg(feature = "mpi")]
 mod optimise_mpi;
 mod plot;
+mod report;
 mod sensitivity;
 mod simulate;
 mod validation_report;
@@ -59,6 +60,15 @@ enum Command {
     Compare(compare::Args),
     /// Robust NSGA-II over an FMU study (or a benchmark with --problem), on threads or MPI ranks.
     Optimise(optimise::Args),
+    /// Rebuild report.html in a study's output folder from the files there.
+    Report {
+        /// The output folder of `kingpin optimise`.
+        #[arg(default_value = "target/optimise")]
+        dir: PathBuf,
+        /// The FMU to run for the histories (default: the study's).
+        #[arg(long)]
+        fmu: Option<PathBuf>,
+    },
     /// Standardized regression coefficients (SRC, SRRC) with R² of a study's outputs.
     Sensitivity(sensitivity::Args),
     /// Compare the model with its independent oracles and write a Markdown report with SVG plots.
@@ -96,6 +106,8 @@ fn main() -> ExitCode {
         Command::ValidationReport { out } => validation_report::run(&out),
         Command::Optimise(args) => optimise::run(&args),
         Command::Sensitivity(args) => sensitivity::run(&args),
+        Command::Report { dir, fmu } => report::write(&dir, fmu.as_deref())
+            .and_then(|_| say!("wrote {}", dir.join("report.html").display())),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -313,7 +313,12 @@ fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
         threads,
         env!("CARGO_PKG_VERSION"),
     )?;
-    plot_outcome(&args.out, &study, problem.labels(), &outcome)?;
+    // The study as run, so that `kingpin report DIR` can rebuild the page from the folder alone.
+    let study_file = args.out.join("study.toml");
+    optimise::checkpoint::write_atomic(&study_file, text.as_bytes())
+        .map_err(|e| anyhow!("{}: {e}", study_file.display()))?;
+    let normalised = crate::report::write(&args.out, Some(fmu_path))?;
+    plot_outcome(&args.out, &study, problem.labels(), &outcome, &normalised)?;
     say!(
         "{} designs on the front, final hypervolume {:.4e}, {:.1} s; wrote {}",
         outcome.front.len(),
@@ -330,11 +335,11 @@ fn plot_outcome(
     study: &Study,
     labels: &report::Labels,
     outcome: &StudyOutcome,
+    history: &[f64],
 ) -> Result<()> {
     let objective_labels = &labels.1;
     let sign = report::signs(study);
     let front = &outcome.front;
-    let history = &outcome.hypervolume.history;
     let m = objective_labels.len();
     let points = |a: usize, b: usize| {
         front
@@ -388,7 +393,7 @@ fn plot_outcome(
         panels(&out.join("pareto.svg"), &charts, (820, 360))?;
     }
     let conv = [Series {
-        name: "hypervolume of the feasible front".into(),
+        name: "normalised hypervolume of the feasible designs so far".into(),
         points: history
             .iter()
             .enumerate()
@@ -399,7 +404,7 @@ fn plot_outcome(
     let axes = Axes {
         title: "Convergence",
         x: "generation",
-        y: "hypervolume",
+        y: "hypervolume (1), objectives scaled to the front's ideal..nadir, reference 1.1",
         log_x: false,
         log_y: false,
     };

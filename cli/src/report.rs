@@ -1,0 +1,374 @@
+//! `report.html`: one self-contained page per study run, written by `kingpin optimise` and rebuilt
+//! by `kingpin report DIR` from the files in the folder (`study.toml`, `pareto.csv`,
+//! `evaluations.csv`, `summary.json`, and `sensitivity.csv` when `kingpin sensitivity` wrote one
+//! there). The data go into the page as JSON and are drawn by a small hand-written SVG script
+//! (`report.js`, inlined), so the page opens offline from a file:// URL and makes no request. When
+//! the page is built, the FMU runs each front design and the baseline (the FMU's own values of the
+//! design variables) once per load case on the nominal car, for the time histories; the baseline is
+//! also evaluated robustly, as the front was, to place it among the front's points.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use anyhow::{Context, Result, anyhow};
+use fmi::import::Fmu;
+use optimise::problem::Problem;
+use optimise::study::report::signs;
+use optimise::study::runner::record_case;
+use optimise::study::{CompiledStudy, FmuStudy, Study};
+use serde_json::{Value, json};
+
+/// Points a history keeps: enough for a smooth line at the page's width.
+const POINTS: usize = 400;
+
+/// A CSV file as its header and rows of cells.
+fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<String>>)> {
+    let mut reader =
+        csv::Reader::from_path(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let header = reader
+        .headers()
+        .with_context(|| format!("{}", path.display()))?
+        .iter()
+        .map(String::from)
+        .collect();
+    let rows = reader
+        .records()
+        .map(|r| {
+            r.map(|r| r.iter().map(String::from).collect())
+                .with_context(|| format!("{}", path.display()))
+        })
+        .collect::<Result<_>>()?;
+    Ok((header, rows))
+}
+
+/// The numbers of column `label` (NaN where a cell is empty or not a number).
+fn column(header: &[String], rows: &[Vec<String>], label: &str, file: &str) -> Result<Vec<f64>> {
+    let i = header
+        .iter()
+        .position(|h| h == label)
+        .ok_or_else(|| anyhow!("{file}: no column \"{label}\""))?;
+    Ok(rows
+        .iter()
+        .map(|r| r.get(i).and_then(|c| c.parse().ok()).unwrap_or(f64::NAN))
+        .collect())
+}
+
+/// Four significant digits: the page shows no more, and the file stays small.
+fn round(v: f64) -> f64 {
+    format!("{v:.4e}").parse().unwrap_or(v)
+}
+
+/// Normalised hypervolume per generation of everything evaluated up to it: objectives (minimised)
+/// scaled by the final front's ideal and nadir points, the reference at 1.1 in every objective.
+fn convergence(
+    generations: &[f64],
+    objectives: &[Vec<f64>],
+    feasible: &[bool],
+    front: &[Vec<f64>],
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let m = front.first().map_or(0, Vec::len);
+    let ideal: Vec<f64> = (0..m)
+        .map(|j| front.iter().map(|p| p[j]).fold(f64::INFINITY, f64::min))
+        .collect();
+    let nadir: Vec<f64> = (0..m)
+        .map(|j| front.iter().map(|p| p[j]).fold(f64::NEG_INFINITY, f64::max))
+        .collect();
+    let scale = |p: &[f64]| -> Vec<f64> {
+        p.iter()
+            .enumerate()
+            .map(|(j, v)| {
+                let span = nadir[j] - ideal[j];
+                (v - ideal[j]) / if span > 0.0 { span } else { 1.0 }
+            })
+            .collect()
+    };
+    let reference = vec![1.1; m];
+    let dominates = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x <= y) && a != b;
+    let last = generations.iter().copied().fold(0.0, f64::max) as usize;
+    let first = generations
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min)
+        .max(0.0) as usize;
+    let mut archive: Vec<Vec<f64>> = Vec::new();
+    let mut hv = Vec::new();
+    let mut k = 0;
+    for g in first.min(last)..=last {
+        while k < generations.len() && generations[k] as usize <= g {
+            if feasible[k] && objectives[k].iter().all(|v| v.is_finite()) {
+                let p = scale(&objectives[k]);
+                if !archive.iter().any(|a| dominates(a, &p) || *a == p) {
+                    archive.retain(|a| !dominates(&p, a));
+                    archive.push(p);
+                }
+            }
+            k += 1;
+        }
+        hv.push(optimise::hypervolume::hypervolume(&archive, &reference));
+    }
+    (hv, ideal, nadir)
+}
+
+/// A history cut to about [`POINTS`] samples.
+fn thin(v: &[f64]) -> Vec<f64> {
+    let every = v.len().div_ceil(POINTS).max(1);
+    v.iter().step_by(every).map(|&x| round(x)).collect()
+}
+
+/// Build `report.html` in `dir` from the run's files, running `fmu` (default: the study's) for the
+/// histories and the baseline; returns the normalised hypervolume per generation.
+pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
+    let study_path = dir.join("study.toml");
+    let text = std::fs::read_to_string(&study_path).with_context(|| {
+        format!(
+            "cannot read {} (kingpin optimise writes it beside pareto.csv)",
+            study_path.display()
+        )
+    })?;
+    let mut study = Study::parse(&text, &study_path.display().to_string())?;
+    study.read_inputs()?;
+    let fmu_path = fmu.map_or_else(
+        || Path::new(crate::optimise::study_fmu(&study)).to_path_buf(),
+        Path::to_path_buf,
+    );
+    let fmu =
+        Fmu::load(&fmu_path).with_context(|| format!("cannot load {}", fmu_path.display()))?;
+    let md = fmu.model_description().clone();
+    let compiled = CompiledStudy::new(&study, &md)?;
+    let (design_labels, objective_labels, constraint_labels) = compiled.labels.clone();
+    let sign = signs(&study);
+    let summary: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("summary.json"))
+            .with_context(|| format!("cannot read {}", dir.join("summary.json").display()))?,
+    )
+    .context("summary.json")?;
+
+    // The front, as the files give it (objectives in the user's sense).
+    let (ph, pr) = read_csv(&dir.join("pareto.csv"))?;
+    let pc = |label: &str| column(&ph, &pr, label, "pareto.csv");
+    let xs: Vec<Vec<f64>> = design_labels.iter().map(|l| pc(l)).collect::<Result<_>>()?;
+    let terms: Vec<&String> = objective_labels.iter().chain(&constraint_labels).collect();
+    let values = |prefix: &str, suffix: &str| -> Result<Vec<Vec<f64>>> {
+        terms
+            .iter()
+            .map(|l| pc(&format!("{prefix}{l}{suffix}")))
+            .collect()
+    };
+    let (opt, mean, sd) = (
+        values("", "")?,
+        values("", ": sample mean")?,
+        values("", ": sample sd")?,
+    );
+    let (val, val_mean, val_sd) = (
+        values("validation: ", "")?,
+        values("validation: ", ": sample mean")?,
+        values("validation: ", ": sample sd")?,
+    );
+    let val_violation = pc("validation: constraint violation")?;
+    let n = pr.len();
+    let at = |cols: &[Vec<f64>], i: usize| -> Vec<f64> { cols.iter().map(|c| c[i]).collect() };
+    let front: Vec<Value> = (0..n)
+        .map(|i| {
+            json!({
+                "x": at(&xs, i),
+                "terms": at(&opt, i), "mean": at(&mean, i), "sd": at(&sd, i),
+                "validation": at(&val, i), "validation_mean": at(&val_mean, i),
+                "validation_sd": at(&val_sd, i), "validation_violation": val_violation[i],
+            })
+        })
+        .collect();
+
+    // Convergence from evaluations.csv.
+    let (eh, er) = read_csv(&dir.join("evaluations.csv"))?;
+    let ec = |label: &str| column(&eh, &er, label, "evaluations.csv");
+    let generation = ec("generation")?;
+    let violation = ec("constraint violation")?;
+    let failure = eh.iter().position(|h| h == "failure");
+    let eval_objectives: Vec<Vec<f64>> = {
+        let cols: Vec<Vec<f64>> = objective_labels
+            .iter()
+            .map(|l| ec(l))
+            .collect::<Result<_>>()?;
+        (0..er.len())
+            .map(|k| cols.iter().zip(&sign).map(|(c, s)| c[k] * s).collect())
+            .collect()
+    };
+    let feasible: Vec<bool> = (0..er.len())
+        .map(|k| violation[k] == 0.0 && failure.is_none_or(|f| er[k][f].is_empty()))
+        .collect();
+    let front_min: Vec<Vec<f64>> = (0..n)
+        .map(|i| {
+            (0..objective_labels.len())
+                .map(|j| opt[j][i] * sign[j])
+                .collect()
+        })
+        .collect();
+    let (hv, ideal, nadir) = convergence(&generation, &eval_objectives, &feasible, &front_min);
+    // The settings in force (a --budget or --population changes them from the study text).
+    let setting = |path: &[&str], default: usize| {
+        path.iter()
+            .try_fold(&summary["study"], |v, k| v.get(k))
+            .and_then(Value::as_u64)
+            .map_or(default, |v| v as usize)
+    };
+    let population = setting(&["population"], study.nsga2.population);
+    let samples = setting(&["sampling", "samples"], study.sampling.samples);
+    let seed = setting(&["seed"], study.seed as usize);
+    let per_generation = (population * samples * study.load_case.len()) as f64;
+    let runs: Vec<f64> = (0..hv.len())
+        .map(|g| (g as f64 + 1.0) * per_generation)
+        .collect();
+
+    // The baseline: the FMU's own values of the design variables, evaluated as the front was.
+    let baseline: Vec<f64> = study
+        .design
+        .iter()
+        .map(|d| {
+            md.variable(&d.name)
+                .and_then(|v| v.real.as_ref())
+                .and_then(|r| r.start)
+                .ok_or_else(|| anyhow!("design variable {} has no start value in the FMU", d.name))
+        })
+        .collect::<Result<_>>()?;
+    let problem = FmuStudy::new(compiled.clone(), &fmu, 2)?;
+    let base_eval = problem
+        .evaluate(std::slice::from_ref(&baseline))?
+        .into_iter()
+        .next()
+        .ok_or_else(|| anyhow!("the baseline was not evaluated"))?;
+    let base_terms: Vec<f64> = base_eval
+        .objectives
+        .iter()
+        .zip(&sign)
+        .map(|(v, s)| v * s)
+        .chain(base_eval.constraints.iter().copied())
+        .collect();
+
+    // Histories of the nominal car: each front design, then the baseline.
+    let mut inst = fmu.instantiate("kingpin-report", false)?;
+    let unit_of = |vr: u32| {
+        md.model_variables
+            .variables
+            .iter()
+            .find(|v| v.value_reference == vr && v.real.is_some())
+            .map(|v| {
+                (
+                    v.name.clone(),
+                    v.real
+                        .as_ref()
+                        .and_then(|r| r.unit.clone())
+                        .unwrap_or_else(|| "1".into()),
+                )
+            })
+            .unwrap_or_else(|| (format!("vr {vr}"), "1".into()))
+    };
+    let mut cases = Vec::new();
+    let mut histories: Vec<Vec<Vec<Vec<f64>>>> = vec![Vec::new(); n + 1];
+    let mut nominal: Vec<BTreeMap<usize, f64>> = vec![BTreeMap::new(); n + 1];
+    for (c, case) in compiled.cases.iter().enumerate() {
+        let step = (case.step >= case.stop).then(|| 0.01_f64.min(case.stop));
+        let mut time = Vec::new();
+        let mut signals = Vec::new();
+        for (d, design) in (0..n)
+            .map(|i| at(&xs, i))
+            .chain([baseline.clone()])
+            .enumerate()
+        {
+            let run = record_case(&compiled, &mut inst, &design, None, c, step).map_err(|e| {
+                anyhow!(
+                    "the nominal run of load case {} for design {d}: {e}",
+                    case.name
+                )
+            })?;
+            if d == 0 {
+                time = thin(&run.time);
+                signals = run.signals.iter().map(|(vr, _)| unit_of(*vr)).collect();
+            }
+            histories[d].push(run.signals.iter().map(|(_, y)| thin(y)).collect());
+            nominal[d].extend(run.values);
+        }
+        cases.push(json!({
+            "name": case.name,
+            "time": time,
+            "signals": signals.iter().map(|(name, unit)| json!({"name": name, "unit": unit})).collect::<Vec<_>>(),
+        }));
+    }
+    let nominal_values: Vec<Vec<f64>> = nominal
+        .iter()
+        .map(|m| {
+            (0..terms.len())
+                .map(|k| m.get(&k).copied().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+
+    let design_info: Vec<Value> = study
+        .design
+        .iter()
+        .zip(&compiled.bounds)
+        .map(|(d, (lo, hi))| {
+            let declared = md
+                .variable(&d.name)
+                .and_then(|v| v.real.as_ref())
+                .and_then(|r| r.unit.clone())
+                .unwrap_or_else(|| "1".into());
+            let (unit, factor) = d
+                .min
+                .display_unit()
+                .or(d.max.display_unit())
+                .map_or((declared, 1.0), |(u, f)| (u.to_string(), f));
+            json!({"name": d.name, "also": d.also, "unit": unit, "factor": factor, "min": lo, "max": hi})
+        })
+        .collect();
+    let term_info: Vec<Value> = terms
+        .iter()
+        .enumerate()
+        .map(|(k, label)| {
+            let constraint = study.constraint.get(k.wrapping_sub(objective_labels.len()));
+            json!({
+                "label": label,
+                "objective": k < objective_labels.len(),
+                "min": constraint.and_then(|c| c.min),
+                "max": constraint.and_then(|c| c.max),
+            })
+        })
+        .collect();
+    let sensitivity = dir.join("sensitivity.csv");
+    let sensitivity = if sensitivity.exists() {
+        let (header, rows) = read_csv(&sensitivity)?;
+        json!({"header": header, "rows": rows})
+    } else {
+        Value::Null
+    };
+    let data = json!({
+        "title": study_path.display().to_string(),
+        "design": design_info,
+        "terms": term_info,
+        "objectives": objective_labels.len(),
+        "front": front,
+        "baseline": {"x": baseline, "terms": base_terms, "violation": base_eval.violation,
+                     "failure": base_eval.failure},
+        "convergence": {"hv": &hv, "runs": runs, "ideal": ideal, "nadir": nadir,
+                        "senses": study.objective.iter().map(|o| o.sense.to_string()).collect::<Vec<_>>()},
+        "cases": cases,
+        "histories": histories,
+        "nominal": nominal_values,
+        "sensitivity": sensitivity,
+        "study_text": text,
+        "seed": seed,
+        "summary": summary,
+        "evaluations": er.len(),
+    });
+    // `<` never appears raw inside the script element, so no text in the data can end it.
+    let json = serde_json::to_string(&data)?.replace('<', "\\u003c");
+    let html = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>kingpin study report</title>\n<style>\n{STYLE}\n</style>\n</head>\n<body>\n<div id=\"errors\"></div>\n<main id=\"report\"></main>\n<script type=\"application/json\" id=\"data\">{json}</script>\n<script>\n{SCRIPT}\n</script>\n</body>\n</html>\n"
+    );
+    let path = dir.join("report.html");
+    optimise::checkpoint::write_atomic(&path, html.as_bytes())
+        .map_err(|e| anyhow!("{}: {e}", path.display()))?;
+    Ok(hv)
+}
+
+const STYLE: &str = include_str!("report.css");
+const SCRIPT: &str = include_str!("report.js");

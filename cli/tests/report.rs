@@ -1,0 +1,186 @@
+//! `report.html` in a real browser: a small study's report, with a sensitivity table beside it, is
+//! opened from a file:// URL in headless Chromium with the network disabled; the rendered DOM must
+//! hold every panel and one point per front member in every front panel, and no script error; a
+//! screenshot is taken and its size checked. The file itself may name no web address but the SVG
+//! namespace (an identifier, never fetched). Chromium is Debian's (`.ci/run` installs it); without
+//! it the test says so and passes, except under CI, where its absence fails.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const CHROMIUM: &str = "/usr/bin/chromium";
+
+fn kingpin(args: &[&str]) {
+    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .args(args)
+        .output()
+        .expect("run kingpin");
+    assert!(
+        out.status.success(),
+        "kingpin {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// Chromium headless with no network: every host unresolvable, a dead proxy, no background
+/// connections.
+fn chromium(profile: &Path, extra: &[&str], page: &Path) -> std::process::Output {
+    Command::new(CHROMIUM)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--host-resolver-rules=MAP * ~NOTFOUND",
+            "--proxy-server=127.0.0.1:9",
+            "--enable-logging=stderr",
+            "--v=0",
+            "--virtual-time-budget=10000",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .args(extra)
+        .arg(format!("file://{}", page.display()))
+        .output()
+        .expect("run chromium")
+}
+
+fn small_study(dir: &Path) -> PathBuf {
+    let study = dir.join("study.toml");
+    std::fs::write(&study, common::study(common::SMALL_STUDY)).expect("study");
+    study
+}
+
+#[test]
+fn the_report_renders_every_panel_and_point_in_chromium_offline() {
+    if !Path::new(CHROMIUM).exists() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "{CHROMIUM} is missing: .ci/run installs Debian's chromium"
+        );
+        eprintln!("report test skipped: no {CHROMIUM} (apt-get install chromium)");
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("kingpin-report-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let study = small_study(&dir);
+    let out = dir.join("out");
+    let (s, o) = (study.to_str().unwrap(), out.to_str().unwrap());
+    kingpin(&["optimise", s, "--out", o]);
+    kingpin(&["sensitivity", s, "--samples", "24", "--out", o]);
+    kingpin(&["report", o]);
+    let page = out.join("report.html");
+    let text = std::fs::read_to_string(&page).expect("report.html");
+
+    // No web address in the file but the SVG namespace.
+    let stripped = text.replace("http://www.w3.org/2000/svg", "");
+    for scheme in [
+        "http://",
+        "https://",
+        "//cdn",
+        "<link",
+        "@import",
+        "<script src",
+    ] {
+        assert!(!stripped.contains(scheme), "report.html names {scheme}");
+    }
+
+    let front = csv::Reader::from_path(out.join("pareto.csv"))
+        .expect("pareto")
+        .records()
+        .count();
+    let objectives = 2;
+    let dom = chromium(&dir.join("profile"), &["--dump-dom"], &page);
+    let html = String::from_utf8_lossy(&dom.stdout);
+    let log = String::from_utf8_lossy(&dom.stderr);
+    assert!(dom.status.success(), "{log}");
+    assert!(
+        html.contains("data-status=\"ok\""),
+        "the scripts did not finish: {log}"
+    );
+    assert!(!log.contains("Uncaught"), "a script error: {log}");
+    assert!(html.contains("<div id=\"errors\"></div>"), "{html}");
+    for id in [
+        "front",
+        "parallel",
+        "convergence",
+        "validation",
+        "selected",
+        "histories",
+        "sensitivity",
+        "footer",
+    ] {
+        assert!(html.contains(&format!("id=\"{id}\"")), "no panel {id}");
+    }
+    let pairs = objectives * (objectives - 1) / 2;
+    assert!(
+        html.contains(&format!("data-points=\"{}\"", front * pairs)),
+        "{front} front members, {pairs} panels: {}",
+        html.split("data-points=")
+            .nth(1)
+            .unwrap_or("")
+            .get(..12)
+            .unwrap_or("")
+    );
+    for i in 0..front {
+        assert!(
+            html.contains(&format!("data-index=\"{i}\"")),
+            "no point for member {i}"
+        );
+    }
+    let render = html
+        .split("data-render-ms=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .unwrap_or("?");
+    eprintln!("report.html: {} bytes, drawn in {render} ms", text.len());
+
+    let shot = dir.join("report.png");
+    let took = chromium(
+        &dir.join("profile"),
+        &[
+            "--hide-scrollbars",
+            "--window-size=1300,2400",
+            &format!("--screenshot={}", shot.display()),
+        ],
+        &page,
+    );
+    assert!(
+        took.status.success(),
+        "{}",
+        String::from_utf8_lossy(&took.stderr)
+    );
+    let png = std::fs::read(&shot).expect("screenshot");
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "not a PNG");
+    let width = u32::from_be_bytes(png[16..20].try_into().unwrap());
+    let height = u32::from_be_bytes(png[20..24].try_into().unwrap());
+    assert_eq!((width, height), (1300, 2400));
+    assert!(
+        png.len() > 50_000,
+        "a {} byte screenshot is a blank page",
+        png.len()
+    );
+}
+
+#[test]
+fn report_refuses_a_folder_without_a_study() {
+    let dir = std::env::temp_dir().join(format!("kingpin-report-empty-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("report")
+        .arg(&dir)
+        .output()
+        .expect("run");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("study.toml"), "{err}");
+}
