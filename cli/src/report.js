@@ -222,15 +222,17 @@ function details() {
   const panels = html("div", { class: "panels", id: "histories" }, s);
   D.cases.forEach((c, ci) => c.signals.forEach((sig, si) => {
     const svg = el("svg", { width: 400, height: 260, class: "history" }, panels);
-    const base = D.histories[D.front.length][ci][si];
-    const all = D.histories.flatMap((h) => h[ci][si]);
+    const series = (d) => (D.histories[d][ci] || [])[si] || [];
+    const base = series(D.front.length);
+    const all = D.histories.flatMap((_, d) => series(d));
     const [sx, sy] = frame(svg, [64, 24, 320, 180], extent(c.time), extent(all), "time (s)",
       `${sig.name} (${sig.unit})`, `${c.name}: ${sig.name}`);
     const path = (y) => y.map((v, k) => `${k ? "L" : "M"}${sx(c.time[k])},${sy(v)}`).join(" ");
     el("path", { d: path(base), class: "line base" }, svg);
     const line = el("path", { d: "", class: "line selected" }, svg);
-    listeners.push(() => line.setAttribute("d", path(D.histories[selected][ci][si])));
+    listeners.push(() => line.setAttribute("d", path(series(selected))));
   }));
+  for (const f of D.nominal_failures) html("p", { class: "note" }, s, `no nominal run: ${f}`);
 }
 
 function sensitivity() {

@@ -263,6 +263,7 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
             .unwrap_or_else(|| (format!("vr {vr}"), "1".into()))
     };
     let mut cases = Vec::new();
+    let mut failures = Vec::new();
     let mut histories: Vec<Vec<Vec<Vec<f64>>>> = vec![Vec::new(); n + 1];
     let mut nominal: Vec<BTreeMap<usize, f64>> = vec![BTreeMap::new(); n + 1];
     for (c, case) in compiled.cases.iter().enumerate() {
@@ -274,18 +275,27 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
             .chain([baseline.clone()])
             .enumerate()
         {
-            let run = record_case(&compiled, &mut inst, &design, None, c, step).map_err(|e| {
-                anyhow!(
-                    "the nominal run of load case {} for design {d}: {e}",
-                    case.name
-                )
-            })?;
-            if d == 0 {
-                time = thin(&run.time);
-                signals = run.signals.iter().map(|(vr, _)| unit_of(*vr)).collect();
+            match record_case(&compiled, &mut inst, &design, None, c, step) {
+                Ok(run) => {
+                    if signals.is_empty() {
+                        time = thin(&run.time);
+                        signals = run.signals.iter().map(|(vr, _)| unit_of(*vr)).collect();
+                    }
+                    histories[d].push(run.signals.iter().map(|(_, y)| thin(y)).collect());
+                    nominal[d].extend(run.values);
+                }
+                // A design whose nominal run fails (its samples may not have) has no histories
+                // there; the page says why.
+                Err(e) => {
+                    histories[d].push(Vec::new());
+                    let who = if d == n {
+                        "baseline".to_string()
+                    } else {
+                        format!("design {d}")
+                    };
+                    failures.push(format!("{who}: load case {}: {e}", case.name));
+                }
             }
-            histories[d].push(run.signals.iter().map(|(_, y)| thin(y)).collect());
-            nominal[d].extend(run.values);
         }
         cases.push(json!({
             "name": case.name,
@@ -353,6 +363,7 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         "cases": cases,
         "histories": histories,
         "nominal": nominal_values,
+        "nominal_failures": failures,
         "sensitivity": sensitivity,
         "study_text": text,
         "seed": seed,
