@@ -127,8 +127,17 @@ function frontPanels() {
 function describe(i) {
   const f = D.front[i];
   const x = D.design.map((d, j) => `${d.name} = ${fmt(f.x[j] / d.factor)} ${d.unit}`).join("; ");
-  const t = D.terms.map((t, k) => `${shortLabel(t.label)}: ${fmt(f.terms[k])} (mean ${fmt(f.mean[k])}, sd ${fmt(f.sd[k])})`).join("; ");
+  const t = D.terms.map((t, k) => {
+    const m = margin(t, f.terms[k]);
+    return `${shortLabel(t.label)}: ${fmt(f.terms[k])} (mean ${fmt(f.mean[k])}, sd ${fmt(f.sd[k])}` +
+      `${m === null ? "" : `, margin ${fmt(m)}`}; validation ${fmt(f.validation[k])})`;
+  }).join("; ");
   return `design ${i}: ${x}. ${t}`;
+}
+// How far a constraint's value is inside its limits (negative: violated); null for an objective.
+function margin(t, v) {
+  if (t.objective) return null;
+  return Math.min(t.max === null ? Infinity : t.max - v, t.min === null ? Infinity : v - t.min);
 }
 
 function parallel() {
@@ -213,8 +222,8 @@ function details() {
     for (const h of ["robust term", "value", "sample mean", "sample sd", "margin", "validation", "baseline", "nominal run", "baseline nominal"]) html("th", {}, head2, h);
     D.terms.forEach((t, k) => {
       const tr = html("tr", {}, table);
-      const margin = t.objective ? null : Math.min(t.max === null ? Infinity : t.max - f.terms[k], t.min === null ? Infinity : f.terms[k] - t.min);
-      for (const v of [t.label, fmt(f.terms[k]), fmt(f.mean[k]), fmt(f.sd[k]), margin === null ? "" : fmt(margin),
+      const m = margin(t, f.terms[k]);
+      for (const v of [t.label, fmt(f.terms[k]), fmt(f.mean[k]), fmt(f.sd[k]), m === null ? "" : fmt(m),
         fmt(f.validation[k]), fmt(D.baseline.terms[k]), fmt(D.nominal[selected][k]), fmt(D.nominal[D.front.length][k])]) html("td", {}, tr, v);
     });
   };

@@ -161,7 +161,7 @@ pub fn run(args: &Args) -> Result<()> {
     crate::plot::bar_chart(
         &args.out.join("sensitivity.svg"),
         "Standardized regression coefficients",
-        "SRC",
+        "SRC (1: output sd per input sd)",
         inputs,
         &bars,
     )?;
