@@ -317,8 +317,22 @@ fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
     let study_file = args.out.join("study.toml");
     optimise::checkpoint::write_atomic(&study_file, text.as_bytes())
         .map_err(|e| anyhow!("{}: {e}", study_file.display()))?;
-    let normalised = crate::report::write(&args.out, Some(fmu_path))?;
-    plot_outcome(&args.out, &study, problem.labels(), &outcome, &normalised)?;
+    // The results are written; a report that cannot be built (an FMU without start values for
+    // the design, say) leaves them and says why.
+    let convergence = match crate::report::write(&args.out, Some(fmu_path)) {
+        Ok(normalised) => Some(normalised),
+        Err(e) => {
+            eprintln!("kingpin: warning: report.html not written: {e:#}");
+            None
+        }
+    };
+    plot_outcome(
+        &args.out,
+        &study,
+        problem.labels(),
+        &outcome,
+        convergence.as_deref(),
+    )?;
     say!(
         "{} designs on the front, final hypervolume {:.4e}, {:.1} s; wrote {}",
         outcome.front.len(),
@@ -335,7 +349,7 @@ fn plot_outcome(
     study: &Study,
     labels: &report::Labels,
     outcome: &StudyOutcome,
-    history: &[f64],
+    normalised: Option<&[f64]>,
 ) -> Result<()> {
     let objective_labels = &labels.1;
     let sign = report::signs(study);
@@ -392,8 +406,20 @@ fn plot_outcome(
     if !charts.is_empty() {
         panels(&out.join("pareto.svg"), &charts, (820, 360))?;
     }
+    let (history, name, y) = match normalised {
+        Some(h) => (
+            h,
+            "normalised hypervolume of the feasible designs so far",
+            "hypervolume (1), objectives scaled to the front's ideal..nadir, reference 1.1",
+        ),
+        None => (
+            outcome.hypervolume.history.as_slice(),
+            "hypervolume of the feasible front",
+            "hypervolume (product of the objectives' units)",
+        ),
+    };
     let conv = [Series {
-        name: "normalised hypervolume of the feasible designs so far".into(),
+        name: name.into(),
         points: history
             .iter()
             .enumerate()
@@ -404,7 +430,7 @@ fn plot_outcome(
     let axes = Axes {
         title: "Convergence",
         x: "generation",
-        y: "hypervolume (1), objectives scaled to the front's ideal..nadir, reference 1.1",
+        y,
         log_x: false,
         log_y: false,
     };
