@@ -137,12 +137,20 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
             "no point for member {i}"
         );
     }
-    let render = html
-        .split("data-render-ms=\"")
-        .nth(1)
-        .and_then(|s| s.split('"').next())
-        .unwrap_or("?");
-    eprintln!("report.html: {} bytes, drawn in {render} ms", text.len());
+    let attribute = |name: &str| {
+        html.split(&format!("{name}=\""))
+            .nth(1)
+            .and_then(|s| s.split('"').next())
+            .unwrap_or("?")
+            .to_string()
+    };
+    // Timings are printed, never asserted.
+    eprintln!(
+        "report.html: {} bytes, open in {} ms (drawing {} ms)",
+        text.len(),
+        attribute("data-open-ms"),
+        attribute("data-render-ms")
+    );
 
     let shot = dir.join("report.png");
     let took = chromium(
