@@ -297,6 +297,8 @@ footer();
 select(0);
 document.body.dataset.points = String(document.querySelectorAll("#front circle.member").length);
 document.body.dataset.renderMs = String(Math.round(performance.now() - started));
+// Everything the page fetched besides itself (nothing, if it is self-contained).
+document.body.dataset.resources = String(performance.getEntriesByType("resource").length);
 // From the start of navigation: reading the file, parsing the page and its data, drawing.
 document.body.dataset.openMs = String(Math.round(performance.now()));
 if (document.body.dataset.status !== "error") document.body.dataset.status = "ok";

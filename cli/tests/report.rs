@@ -1,8 +1,8 @@
 //! `report.html` in a real browser: a small study's report, with a sensitivity table beside it, is
 //! opened from a file:// URL in headless Chromium with the network disabled; the rendered DOM must
 //! hold every panel and one point per front member in every front panel, and no script error; a
-//! screenshot is taken and its size checked. The file itself may name no web address but the SVG
-//! namespace (an identifier, never fetched). Chromium is Debian's (`.ci/run` installs it); without
+//! screenshot is taken and its size checked. A second test: the file names no web address but the
+//! SVG namespace (an identifier, never fetched), and the browser fetched nothing for it. Chromium is Debian's (`.ci/run` installs it); without
 //! it the test says so and passes, except under CI, where its absence fails.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -59,14 +59,67 @@ fn small_study(dir: &Path) -> PathBuf {
     study
 }
 
+/// Whether Chromium is here to test with (under CI it must be).
+fn have_chromium() -> bool {
+    if Path::new(CHROMIUM).exists() {
+        return true;
+    }
+    assert!(
+        std::env::var_os("CI").is_none(),
+        "{CHROMIUM} is missing: .ci/run installs Debian's chromium"
+    );
+    eprintln!("report test skipped: no {CHROMIUM} (apt-get install chromium)");
+    false
+}
+
+#[test]
+fn the_report_makes_no_network_request() {
+    if !have_chromium() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("kingpin-report-net-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let study = small_study(&dir);
+    let out = dir.join("out");
+    kingpin(&[
+        "optimise",
+        study.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let page = out.join("report.html");
+    let text = std::fs::read_to_string(&page).expect("report.html");
+    // No web address in the file but the SVG namespace, no external script, style or font.
+    let stripped = text.replace("http://www.w3.org/2000/svg", "");
+    for what in [
+        "http://",
+        "https://",
+        "//cdn",
+        "<link",
+        "@import",
+        "<script src",
+        "url(",
+    ] {
+        assert!(!stripped.contains(what), "report.html names {what}");
+    }
+    // With the network disabled the page still draws, and the browser fetched nothing for it.
+    let dom = chromium(&dir.join("profile"), &["--dump-dom"], &page);
+    let html = String::from_utf8_lossy(&dom.stdout);
+    assert!(
+        html.contains("data-status=\"ok\""),
+        "{}",
+        String::from_utf8_lossy(&dom.stderr)
+    );
+    assert!(
+        html.contains("data-resources=\"0\""),
+        "the page fetched something"
+    );
+}
+
 #[test]
 fn the_report_renders_every_panel_and_point_in_chromium_offline() {
-    if !Path::new(CHROMIUM).exists() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "{CHROMIUM} is missing: .ci/run installs Debian's chromium"
-        );
-        eprintln!("report test skipped: no {CHROMIUM} (apt-get install chromium)");
+    if !have_chromium() {
         return;
     }
     let dir = std::env::temp_dir().join(format!("kingpin-report-{}", std::process::id()));
@@ -80,19 +133,6 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
     kingpin(&["report", o]);
     let page = out.join("report.html");
     let text = std::fs::read_to_string(&page).expect("report.html");
-
-    // No web address in the file but the SVG namespace.
-    let stripped = text.replace("http://www.w3.org/2000/svg", "");
-    for scheme in [
-        "http://",
-        "https://",
-        "//cdn",
-        "<link",
-        "@import",
-        "<script src",
-    ] {
-        assert!(!stripped.contains(scheme), "report.html names {scheme}");
-    }
 
     let front = csv::Reader::from_path(out.join("pareto.csv"))
         .expect("pareto")
