@@ -294,7 +294,9 @@ validation();
 details();
 sensitivity();
 footer();
-select(0);
+// A link may name the design to show: report.html#design=3.
+const named = /design=(\d+)/.exec(location.hash);
+select(named && Number(named[1]) < D.front.length ? Number(named[1]) : 0);
 document.body.dataset.points = String(document.querySelectorAll("#front circle.member").length);
 document.body.dataset.renderMs = String(Math.round(performance.now() - started));
 // Everything the page fetched besides itself (nothing, if it is self-contained).

@@ -192,6 +192,25 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
         attribute("data-render-ms")
     );
 
+    // Selecting a design (here through the link's #design=N, the same path as a click) moves the
+    // highlight in every panel and fills the table with it.
+    let last = front - 1;
+    let chosen = chromium(
+        &dir.join("profile"),
+        &["--dump-dom"],
+        Path::new(&format!("{}#design={last}", page.display())),
+    );
+    let chosen = String::from_utf8_lossy(&chosen.stdout);
+    assert!(
+        chosen.contains(&format!("<th>design {last}</th>")),
+        "the table shows design {last}"
+    );
+    assert!(
+        chosen.contains(&format!("class=\"member selected\" data-index=\"{last}\""))
+            || chosen.contains(&format!("data-index=\"{last}\" class=\"member selected\"")),
+        "the front point of design {last} is highlighted"
+    );
+
     let shot = dir.join("report.png");
     let took = chromium(
         &dir.join("profile"),
