@@ -178,6 +178,57 @@ fn an_fmu_study_is_byte_identical_with_threads_and_under_mpi() {
 }
 
 #[test]
+fn a_load_case_input_table_reaches_the_workers() {
+    // The workers never read the table: rank 0 sends its text with the study (a worker without it
+    // refuses the study), so the same front under MPI shows they drove the FMU with it.
+    let d = dir("input");
+    let table = d.join("steer.csv");
+    std::fs::write(
+        &table,
+        "time [s],steering.wheel_angle [deg]\n0,0\n0.5,0\n1.0,40\n2.0,40\n",
+    )
+    .expect("table");
+    let head = common::SMALL_STUDY
+        .split("[[load_case]]")
+        .next()
+        .expect("head");
+    let body = format!(
+        "{head}[[load_case]]\nname = \"measured\"\nmanoeuvre = \"external\"\nstop_time = 2\ninput = \"{}\"\n[[objective]]\nload_case = \"measured\"\noutput = \"handling.yaw_rate\"\nreduce = \"max\"\nstatistic = \"mean\"\n[[objective]]\nload_case = \"measured\"\noutput = \"handling.roll_angle\"\nreduce = \"max_abs\"\nstatistic = \"mean+1std\"\n",
+        table.display()
+    );
+    let file = write_study(&d, &body);
+    let out = |name: &str| d.join(name).display().to_string();
+    ok(
+        threaded(),
+        &[
+            "optimise",
+            &file,
+            "--generations",
+            "2",
+            "--out",
+            &out("threads"),
+        ],
+    );
+    ok(
+        mpi(2),
+        &[
+            "optimise",
+            &file,
+            "--generations",
+            "2",
+            "--mpi",
+            "--out",
+            &out("mpi2"),
+        ],
+    );
+    same_files(
+        &d.join("threads"),
+        &d.join("mpi2"),
+        &["pareto.csv", "evaluations.csv"],
+    );
+}
+
+#[test]
 fn a_run_failing_on_a_worker_is_reported_with_its_rank_and_design() {
     // A tall car stepped to high lateral accelerations rolls over for part of this range.
     let d = dir("diverge");
