@@ -66,9 +66,11 @@ function frame(svg, box, xr, yr, xlabel, ylabel, title) {
     el("text", { x: x0 - 5, y: sy(t) + 4, "text-anchor": "end" }, svg, fmt(t));
   }
   el("rect", { x: x0, y: y0, width: w, height: h, fill: "none", class: "axis" }, svg);
-  el("text", { x: x0 + w / 2, y: y0 + h + 32, "text-anchor": "middle" }, svg, xlabel);
-  el("text", { x: 14, y: y0 + h / 2, "text-anchor": "middle", transform: `rotate(-90 14 ${y0 + h / 2})` }, svg, ylabel);
-  if (title) el("text", { x: x0, y: y0 - 8, class: "title" }, svg, title);
+  // A label longer than its side is squeezed to fit (about 6 px a character at 11 px).
+  const fit = (label, room) => (label.length * 6 > room ? { textLength: room, lengthAdjust: "spacingAndGlyphs" } : {});
+  el("text", { x: x0 + w / 2, y: y0 + h + 32, "text-anchor": "middle", ...fit(xlabel, w) }, svg, xlabel);
+  el("text", { x: 14, y: y0 + h / 2, "text-anchor": "middle", transform: `rotate(-90 14 ${y0 + h / 2})`, ...fit(ylabel, h) }, svg, ylabel);
+  if (title) el("text", { x: x0, y: y0 - 8, class: "title", ...fit(title + "  ", w) }, svg, title);
   return [sx, sy];
 }
 function section(id, title, note) {
