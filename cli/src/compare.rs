@@ -139,7 +139,7 @@ fn parse_variant(text: &str) -> Result<(String, Vec<String>)> {
 }
 
 /// Numbers of a metrics JSON by their dotted path.
-fn flatten(prefix: &str, value: &Value, out: &mut Vec<(String, f64)>) {
+pub fn flatten(prefix: &str, value: &Value, out: &mut Vec<(String, f64)>) {
     match value {
         Value::Object(map) => {
             for (k, v) in map {

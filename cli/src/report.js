@@ -230,6 +230,24 @@ function details() {
     });
   };
   listeners.push(draw);
+  // The test metrics of each load case's nominal run (ISO 7401, ISO 4138, returnability, …).
+  const metrics = html("table", { id: "metrics" }, s);
+  const drawMetrics = () => {
+    metrics.textContent = "";
+    const base = D.metrics[D.front.length] || [];
+    D.cases.forEach((c, ci) => {
+      const mine = (D.metrics[selected] || [])[ci] || [];
+      if (!mine.length) return;
+      const head = html("tr", {}, metrics);
+      for (const h of [`${c.name}: test metrics (nominal run)`, `design ${selected}`, "baseline"]) html("th", {}, head, h);
+      const theirs = Object.fromEntries(base[ci] || []);
+      for (const [key, value] of mine) {
+        const tr = html("tr", {}, metrics);
+        for (const v of [key, fmt(value), fmt(theirs[key])]) html("td", {}, tr, v);
+      }
+    });
+  };
+  listeners.push(drawMetrics);
   const panels = html("div", { class: "panels", id: "histories" }, s);
   D.cases.forEach((c, ci) => c.signals.forEach((sig, si) => {
     const svg = el("svg", { width: 400, height: 260, class: "history" }, panels);

@@ -14,7 +14,9 @@ use anyhow::{Context, Result, anyhow};
 use fmi::import::Fmu;
 use optimise::problem::Problem;
 use optimise::study::report::signs;
-use optimise::study::runner::record_case;
+use optimise::study::runner::{CaseRun, record_case};
+
+use crate::simulate::Table;
 use optimise::study::{CompiledStudy, FmuStudy, Study};
 use serde_json::{Value, json};
 
@@ -107,6 +109,44 @@ fn convergence(
         hv.push(optimise::hypervolume::hypervolume(&archive, &reference));
     }
     (hv, ideal, nadir)
+}
+
+/// The metrics of the test `manoeuvre` is (as `kingpin simulate --metrics` gives them) from a
+/// nominal run of `design`, as (dotted name, value); none for another manoeuvre or FMU.
+fn test_metrics(
+    manoeuvre: Option<&str>,
+    run: &CaseRun,
+    study: &Study,
+    design: &[f64],
+    unit_of: &dyn Fn(u32) -> (String, String),
+) -> Vec<(String, f64)> {
+    let Some(manoeuvre) = manoeuvre.filter(|m| *m != "external") else {
+        return Vec::new();
+    };
+    let (names, units) = run.signals.iter().map(|(vr, _)| unit_of(*vr)).unzip();
+    let table = Table {
+        names,
+        units,
+        time: run.time.clone(),
+        rows: (0..run.time.len())
+            .map(|k| run.signals.iter().map(|(_, y)| y[k]).collect())
+            .collect(),
+        parameters: study
+            .design
+            .iter()
+            .zip(design)
+            .flat_map(|(d, &x)| {
+                std::iter::once(d.name.clone())
+                    .chain(d.also.iter().cloned())
+                    .map(move |n| (n, x))
+            })
+            .collect(),
+    };
+    let mut out = Vec::new();
+    if let Ok(value) = crate::manoeuvre_report::test_metrics(Some(manoeuvre), &table) {
+        crate::compare::flatten("", &value, &mut out);
+    }
+    out.into_iter().map(|(k, v)| (k, round(v))).collect()
 }
 
 /// A history cut to about [`POINTS`] samples.
@@ -262,12 +302,39 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
             })
             .unwrap_or_else(|| (format!("vr {vr}"), "1".into()))
     };
+    // Every Real output is recorded too, for the test's own metrics (ISO 7401, ISO 4138, …) of each
+    // nominal run; only the terms' signals are kept as histories.
+    let outputs: Vec<u32> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| {
+            v.causality == fmi::variables::Causality::Output
+                && v.variable_type() == Some(fmi::model_description::VariableType::Real)
+        })
+        .map(|v| v.value_reference)
+        .collect();
+    let mut metrics: Vec<Vec<Vec<(String, f64)>>> = vec![Vec::new(); n + 1];
     let mut cases = Vec::new();
     let mut failures = Vec::new();
     let mut histories: Vec<Vec<Vec<Vec<f64>>>> = vec![Vec::new(); n + 1];
     let mut nominal: Vec<BTreeMap<usize, f64>> = vec![BTreeMap::new(); n + 1];
     for (c, case) in compiled.cases.iter().enumerate() {
         let step = (case.step >= case.stop).then(|| 0.01_f64.min(case.stop));
+        let manoeuvre = study.load_case[c].manoeuvre.as_deref();
+        let own = compiled
+            .terms
+            .iter()
+            .filter(|t| t.case == c)
+            .flat_map(|t| [Some(t.output), t.reference, t.sideslip])
+            .flatten()
+            .fold(Vec::new(), |mut own, vr| {
+                if !own.contains(&vr) {
+                    own.push(vr);
+                }
+                own
+            })
+            .len();
         let mut time = Vec::new();
         let mut signals = Vec::new();
         for (d, design) in (0..n)
@@ -275,19 +342,22 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
             .chain([baseline.clone()])
             .enumerate()
         {
-            match record_case(&compiled, &mut inst, &design, None, c, step) {
+            match record_case(&compiled, &mut inst, &design, None, c, step, &outputs) {
                 Ok(run) => {
+                    let kept = &run.signals[..own.min(run.signals.len())];
                     if signals.is_empty() {
                         time = thin(&run.time);
-                        signals = run.signals.iter().map(|(vr, _)| unit_of(*vr)).collect();
+                        signals = kept.iter().map(|(vr, _)| unit_of(*vr)).collect();
                     }
-                    histories[d].push(run.signals.iter().map(|(_, y)| thin(y)).collect());
+                    histories[d].push(kept.iter().map(|(_, y)| thin(y)).collect());
+                    metrics[d].push(test_metrics(manoeuvre, &run, &study, &design, &unit_of));
                     nominal[d].extend(run.values);
                 }
                 // A design whose nominal run fails (its samples may not have) has no histories
                 // there; the page says why.
                 Err(e) => {
                     histories[d].push(Vec::new());
+                    metrics[d].push(Vec::new());
                     let who = if d == n {
                         "baseline".to_string()
                     } else {
@@ -364,6 +434,7 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         "histories": histories,
         "nominal": nominal_values,
         "nominal_failures": failures,
+        "metrics": metrics,
         "sensitivity": sensitivity,
         "study_text": text,
         "seed": seed,

@@ -155,12 +155,17 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
         "convergence",
         "validation",
         "selected",
+        "metrics",
         "histories",
         "sensitivity",
         "footer",
     ] {
         assert!(html.contains(&format!("id=\"{id}\"")), "no panel {id}");
     }
+    // The ISO 7401 step metrics of the selected design and the baseline, side by side.
+    assert!(
+        html.contains("step: test metrics (nominal run)") && html.contains("yaw_rate.peak_time")
+    );
     let pairs = objectives * (objectives - 1) / 2;
     assert!(
         html.contains(&format!("data-points=\"{}\"", front * pairs)),

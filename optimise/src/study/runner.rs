@@ -370,7 +370,7 @@ fn run_case(
     u: &[f64],
     case: usize,
 ) -> Result<Vec<(usize, f64)>, String> {
-    record_case(s, inst, design, Some(u), case, None).map(|run| run.values)
+    record_case(s, inst, design, Some(u), case, None, &[]).map(|run| run.values)
 }
 
 /// A load case's run as recorded.
@@ -378,8 +378,8 @@ fn run_case(
 pub struct CaseRun {
     /// Communication times, s.
     pub time: Vec<f64>,
-    /// The signals the case's terms read (their outputs, then reference and sideslip signals):
-    /// value reference and history.
+    /// The signals the case's terms read (their outputs, then reference and sideslip signals),
+    /// then the extra ones asked for: value reference and history.
     pub signals: Vec<(u32, Vec<f64>)>,
     /// (term index, reduced value) of each of the case's terms.
     pub values: Vec<(usize, f64)>,
@@ -388,7 +388,8 @@ pub struct CaseRun {
 /// One FMU run of load case `case` of study `s` for `design`, keeping the histories: `u` is the
 /// uncertain sample (None: the FMU's own values of the uncertain parameters, the nominal car, with
 /// tolerances on design variables at the design), `step` replaces the case's communication step
-/// (a report samples a case that the study runs in one step).
+/// (a report samples a case that the study runs in one step), and `extra` are further signals to
+/// record after the terms' own.
 pub fn record_case(
     s: &CompiledStudy,
     inst: &mut Instance,
@@ -396,6 +397,7 @@ pub fn record_case(
     u: Option<&[f64]>,
     case: usize,
     step: Option<f64>,
+    extra: &[u32],
 ) -> Result<CaseRun, String> {
     let c = &s.cases[case];
     inst.reset().map_err(|e| e.to_string())?;
@@ -443,6 +445,11 @@ pub fn record_case(
             if !vrs.contains(&r) {
                 vrs.push(r);
             }
+        }
+    }
+    for &r in extra {
+        if !vrs.contains(&r) {
+            vrs.push(r);
         }
     }
     let mut recorder = Recorder {
