@@ -53,10 +53,18 @@ fn chromium(profile: &Path, extra: &[&str], page: &Path) -> std::process::Output
         .expect("run chromium")
 }
 
-fn small_study(dir: &Path) -> PathBuf {
+/// A fresh folder `name` with the small study optimised into `out/`: (the folder, the study file,
+/// the output folder).
+fn optimised(name: &str) -> (PathBuf, String, PathBuf) {
+    let dir = std::env::temp_dir().join(format!("kingpin-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
     let study = dir.join("study.toml");
     std::fs::write(&study, common::study(common::SMALL_STUDY)).expect("study");
-    study
+    let out = dir.join("out");
+    let study = study.display().to_string();
+    kingpin(&["optimise", &study, "--out", out.to_str().unwrap()]);
+    (dir, study, out)
 }
 
 /// Whether Chromium is here to test with (under CI it must be).
@@ -77,17 +85,7 @@ fn the_report_makes_no_network_request() {
     if !have_chromium() {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("kingpin-report-net-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("dir");
-    let study = small_study(&dir);
-    let out = dir.join("out");
-    kingpin(&[
-        "optimise",
-        study.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (dir, _, out) = optimised("report-net");
     let page = out.join("report.html");
     let text = std::fs::read_to_string(&page).expect("report.html");
     // No web address in the file but the SVG namespace, no external script, style or font.
@@ -122,13 +120,8 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
     if !have_chromium() {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("kingpin-report-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("dir");
-    let study = small_study(&dir);
-    let out = dir.join("out");
-    let (s, o) = (study.to_str().unwrap(), out.to_str().unwrap());
-    kingpin(&["optimise", s, "--out", o]);
+    let (dir, study, out) = optimised("report");
+    let (s, o) = (study.as_str(), out.to_str().unwrap());
     kingpin(&["sensitivity", s, "--samples", "24", "--out", o]);
     kingpin(&["report", o]);
     let page = out.join("report.html");
