@@ -9,7 +9,7 @@ mod common;
 
 use kingpin::model::linear_handling::G;
 use kingpin::model::quarter_car::{QuarterCar, rk4};
-use kingpin::model::vehicle::{Aux, Inputs, SteerInput, derivative};
+use kingpin::model::vehicle::{Aux, derivative};
 use metrics::analysis::crossing_frequency;
 use nalgebra::SVector;
 
@@ -80,22 +80,18 @@ fn small_amplitude_frequencies_match_the_linearised_two_dof_values() {
     }
 }
 
-fn inputs(u: f64, steer: f64) -> Inputs {
-    Inputs {
-        speed: u,
-        road: [0.0; 4],
-        road_rate: [0.0; 4],
-        steer: SteerInput::Angle(steer, 0.0),
-        measuring: true,
-    }
-}
-
 #[test]
 fn the_static_state_is_an_equilibrium() {
     let p = kingpin::fmu::default_vehicle();
     let s = p.statics().unwrap();
     let mut aux = Aux::default();
-    let dx = derivative(&p, &s, &SVector::zeros(), &inputs(20.0, 0.0), &mut aux);
+    let dx = derivative(
+        &p,
+        &s,
+        &SVector::zeros(),
+        &common::straight_inputs(20.0, 0.0),
+        &mut aux,
+    );
     // Everything at rest except the path, which advances at the forward speed.
     assert!(
         dx.iter()

@@ -7,7 +7,7 @@ mod common;
 
 use kingpin::model::hardpoints::{Hardpoints, front_roll_centre};
 use kingpin::model::linear_handling::G;
-use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative};
+use kingpin::model::vehicle::{self, Aux, STATES, VehicleParams, derivative};
 use nalgebra::SVector;
 
 fn logan() -> VehicleParams {
@@ -99,19 +99,9 @@ fn more_top_mount_offset_means_more_caster_and_more_trail() {
     }
 }
 
-fn inputs(u: f64, steer: f64) -> Inputs {
-    Inputs {
-        speed: u,
-        road: [0.0; 4],
-        road_rate: [0.0; 4],
-        steer: SteerInput::Angle(steer, 0.0),
-        measuring: true,
-    }
-}
-
 fn settle(p: &VehicleParams, u: f64, steer: f64) -> (SVector<f64, STATES>, Aux) {
     let s = p.statics().unwrap();
-    vehicle::settle(p, &s, &inputs(u, steer), 12.0)
+    vehicle::settle(p, &s, &common::straight_inputs(u, steer), 12.0)
 }
 
 #[test]
@@ -224,7 +214,13 @@ fn the_static_car_is_in_equilibrium_with_asymmetric_corners() {
     p.tyre_stiffness[2] *= 0.9;
     let s = p.statics().unwrap();
     let mut aux = Aux::default();
-    let dx = derivative(&p, &s, &SVector::zeros(), &inputs(20.0, 0.0), &mut aux);
+    let dx = derivative(
+        &p,
+        &s,
+        &SVector::zeros(),
+        &common::straight_inputs(20.0, 0.0),
+        &mut aux,
+    );
     assert!(
         (0..16).all(|i| dx[i].abs() < 1e-9),
         "every acceleration vanishes: {dx:?}"

@@ -239,3 +239,15 @@ reduce = "max_abs"
 statistic = { probability_above = 0.2 }
 max = 0.5
 "#;
+
+/// The model's inputs on a flat road at forward speed `u` with the steering wheel held at `steer`
+/// (rad), the ride measurement running.
+pub fn straight_inputs(u: f64, steer: f64) -> kingpin::model::vehicle::Inputs {
+    kingpin::model::vehicle::Inputs {
+        speed: u,
+        road: [0.0; 4],
+        road_rate: [0.0; 4],
+        steer: kingpin::model::vehicle::SteerInput::Angle(steer, 0.0),
+        measuring: true,
+    }
+}
