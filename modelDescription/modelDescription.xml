@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{f8938e09-3f2a-f587-b491-371f34ccaf54}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-15T15:03:05Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{2d8ace99-2e4f-ea5b-1c62-5918edcb6b1a}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-19T20:24:38Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -740,6 +740,15 @@
     <ScalarVariable name="vehicle.roll_arm" valueReference="203" description="Sprung CG height above the roll axis through the static roll centres, h" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="ride.sprung_accel_wk_rms_spectral" valueReference="204" description="Stationary ISO 2631-1 Wk-weighted RMS of the sprung-mass vertical acceleration on the ISO 8608 road of road.class at the current speed: the expectation the running RMS tends to on a long road, from the model linearised about straight running (no road seed; 0 off an ISO 8608 road)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ride.seat_accel_wk_rms_spectral" valueReference="205" description="Stationary ISO 2631-1 Wk-weighted RMS of the seat vertical acceleration on the ISO 8608 road of road.class at the current speed (the noise-free comfort measure; no road seed; 0 off an ISO 8608 road)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ride.dynamic_load_spectral" valueReference="206" description="Largest stationary RMS of a tyre's dynamic load over its static load on that road: the linearised ride outputs hold while it stays below about 0.3 (a wheel lifts off at -1)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Manoeuvre" start="4"/>
     </ScalarVariable>
@@ -858,6 +867,9 @@
       <Unknown index="200" dependencies=""/>
       <Unknown index="201" dependencies=""/>
       <Unknown index="202" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="107"/>
@@ -956,6 +968,9 @@
       <Unknown index="201"/>
       <Unknown index="202"/>
       <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

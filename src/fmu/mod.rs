@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::model::ParameterError;
 use crate::model::linear_handling::G;
 use crate::model::manoeuvres::{DriverView, Manoeuvre};
+use crate::model::ride_spectrum::{self, RideSpectrum};
 use crate::model::road::{RoadProfile, class_psd};
 use crate::model::solver::{Accepted, Failure, Method, System};
 use crate::model::tyre::TyreModel;
@@ -183,6 +184,10 @@ pub struct KingpinFmu {
     fsal: Option<SVector<f64, STATES>>,
     #[serde(skip)]
     fsal_inputs: Vec<f64>,
+    /// The stationary ride response on the ISO 8608 road at the speed (bits) it was computed for.
+    /// Only a cache: recomputed, to the same bits, whenever the speed or the parameters differ.
+    #[serde(skip)]
+    spectrum: Option<(u64, Option<RideSpectrum>)>,
 }
 
 /// The value references of the input variables (from the table, found once).
@@ -328,8 +333,10 @@ impl KingpinFmu {
             store.real[R::UndersteerGradient as usize] = params.understeer_gradient();
             self.params = Some(params);
             self.statics = Some(statics);
-            // The steering cache is keyed on the wheel angle only: new parameters invalidate it.
+            // The steering cache is keyed on the wheel angle only: new parameters invalidate it,
+            // and the stationary ride response.
             self.scratch = Aux::default();
+            self.spectrum = None;
             if self.settings.is_none() {
                 self.settings = Some(read_settings(store));
             }
@@ -367,7 +374,26 @@ impl KingpinFmu {
         let inputs = plant.inputs(t, &x);
         plant.derivative(t, &x);
         let aux = plant.aux;
+        self.update_spectrum(store, inputs.speed);
         self.write_outputs(store, t, &aux, &inputs);
+    }
+
+    /// The stationary ride response at `speed` on the ISO 8608 road of `road.class`, once per speed
+    /// and parameter set (docs/model.md §6.1); none on other roads.
+    fn update_spectrum(&mut self, store: &Store, speed: f64) {
+        if self.spectrum.is_some_and(|(key, _)| key == speed.to_bits()) {
+            return;
+        }
+        let on_road = self.settings.is_some_and(|s| s.road == RoadMode::Iso8608);
+        let value = match (&self.params, &self.statics) {
+            (Some(p), Some(s)) if on_road => {
+                let class =
+                    (store.integer[I::RoadClass as usize] - road_class::A).clamp(0, 7) as u32;
+                ride_spectrum::stationary(p, s, speed, class_psd(class))
+            }
+            _ => None,
+        };
+        self.spectrum = Some((speed.to_bits(), value));
     }
 
     /// Write every output at time `t` from the current state, `aux` and `inputs` evaluated there.
@@ -406,6 +432,15 @@ impl KingpinFmu {
         set(R::SeatWkRms, rms(x[vehicle::WK_RMS + 1]));
         set(R::SprungWk, aux.weighted[0]);
         set(R::SeatWk, aux.weighted[1]);
+        let on_road = self.settings.is_some_and(|s| s.road == RoadMode::Iso8608);
+        let spectrum = self.spectrum.and_then(|(_, v)| v);
+        for (v, value) in [
+            (R::SprungWkRmsSpectral, spectrum.map(|r| r.sprung_wk_rms)),
+            (R::SeatWkRmsSpectral, spectrum.map(|r| r.seat_wk_rms)),
+            (R::DynamicLoadSpectral, spectrum.map(|r| r.dynamic_load)),
+        ] {
+            set(v, value.unwrap_or(if on_road { f64::NAN } else { 0.0 }));
+        }
         for (i, (fz, (def, (slip, fy)))) in [
             (R::FzFl, (R::DefFl, (R::SlipFl, R::FyFl))),
             (R::FzFr, (R::DefFr, (R::SlipFr, R::FyFr))),
@@ -567,6 +602,7 @@ impl Model for KingpinFmu {
             scratch: Aux::default(),
             fsal: None,
             fsal_inputs: Vec::new(),
+            spectrum: None,
         }
     }
 
@@ -780,6 +816,7 @@ impl Model for KingpinFmu {
                 self.fsal = fsal;
                 self.fsal_inputs.clear();
                 (self.fsal_inputs).extend(input_refs().iter().map(|&i| store.real[i]));
+                self.update_spectrum(store, inputs.speed);
                 self.write_outputs(store, end, &aux, &inputs);
             }
             None => self.evaluate_and_write(store, reached),

@@ -306,6 +306,10 @@ reals! {
     SeatWk: "ride.seat_accel_wk", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "ISO 2631-1 Wk-weighted seat vertical acceleration";
     MeasurementStart: "ride.measurement_start", Parameter Fixed, V(0.0), "s" "", [0.0, 1.0e6], "Start of the ride measurement: the running RMS outputs (ride.*_rms) average from this time on, leaving out a start-up transient (0: from the start)";
     RollArmOut: "vehicle.roll_arm", CalculatedParameter Fixed, NoStart, "m" "", [-INF, INF], "Sprung CG height above the roll axis through the static roll centres, h";
+    // Outputs: the stationary ride response, from the linearised model in the frequency domain
+    SprungWkRmsSpectral: "ride.sprung_accel_wk_rms_spectral", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Stationary ISO 2631-1 Wk-weighted RMS of the sprung-mass vertical acceleration on the ISO 8608 road of road.class at the current speed: the expectation the running RMS tends to on a long road, from the model linearised about straight running (no road seed; 0 off an ISO 8608 road)";
+    SeatWkRmsSpectral: "ride.seat_accel_wk_rms_spectral", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Stationary ISO 2631-1 Wk-weighted RMS of the seat vertical acceleration on the ISO 8608 road of road.class at the current speed (the noise-free comfort measure; no road seed; 0 off an ISO 8608 road)";
+    DynamicLoadSpectral: "ride.dynamic_load_spectral", Output Continuous, NoStart, "" "", [-INF, INF], "Largest stationary RMS of a tyre's dynamic load over its static load on that road: the linearised ride outputs hold while it stays below about 0.3 (a wheel lifts off at -1)";
 }
 
 macro_rules! integers {

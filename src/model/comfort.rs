@@ -15,6 +15,18 @@ fn sections() -> [([f64; 3], [f64; 3]); 3] {
     [high, transition, step]
 }
 
+/// |W(j2πf)|² of this filter (the sections [`wk`] integrates) at `f` Hz: the weighting the
+/// stationary ride response applies in the frequency domain, so that it and the running RMS
+/// outputs weight alike.
+pub fn gain_squared(f: f64) -> f64 {
+    let s = nalgebra::Complex::new(0.0, 2.0 * std::f64::consts::PI * f);
+    sections()
+        .iter()
+        .map(|(b, a)| ((b[2] * s + b[1]) * s + b[0]) / ((a[2] * s + a[1]) * s + a[0]))
+        .product::<nalgebra::Complex<f64>>()
+        .norm_sqr()
+}
+
 /// The filter states' rates for input `u` (m/s²), and the weighted acceleration.
 pub fn wk(q: &[f64], u: f64) -> ([f64; STATES], f64) {
     let mut dq = [0.0; STATES];

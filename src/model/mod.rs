@@ -9,6 +9,7 @@ pub mod logan;
 pub mod macpherson;
 pub mod manoeuvres;
 pub mod quarter_car;
+pub mod ride_spectrum;
 pub mod road;
 pub mod solver;
 pub mod steering;

@@ -42,7 +42,8 @@ pub fn filter_psd(gd_n0: f64, n: f64) -> f64 {
 /// Spacing of the road's grid nodes, m: 12.5 per wavelength at the 2 cycles/m end of ISO 8608's
 /// assessment band. The quintic B-spline's kernel has the second moment (GRID²/2) of a 100 mm long
 /// uniform contact patch, so it also stands for the tyre enveloping the shortest wavelengths: it
-/// attenuates the PSD by sinc⁶(n·GRID), 6 % at 2 cycles/m, 22 % at 4.
+/// attenuates the amplitude by sinc⁶(n·GRID) and the PSD by sinc¹², 12 % at 2 cycles/m, 40 % at 4
+/// ([`track_spectrum`]).
 pub const GRID: f64 = 0.04;
 
 /// Nodes kept behind the rear wheels and generated beyond the need (the spline spans 6 nodes).
@@ -242,6 +243,36 @@ impl Generator {
     }
 }
 
+/// The exact spectrum of the generated road at spatial frequency `n` (cycles/m), from its
+/// construction rather than from the class line: the one-sided PSD of each track (m³) and the
+/// left/right coherence (real: the tracks share the common part `c` and differ by `d`, so their
+/// cross-spectrum is S_c − S_d). The node sequence is the Ornstein–Uhlenbeck transition (an AR(1)
+/// with two-sided spectrum σ²(1 − a²)/|1 − a e^{−iθ}|², θ = 2π n GRID) through the two Tustin
+/// filters; the quintic B-spline with the nodes as control points is the six-fold convolution of
+/// a GRID-wide box, so its amplitude response is sinc⁶(n GRID) and the continuous road's one-sided
+/// PSD is 2 GRID P(θ) sinc¹²(n GRID) (the phase-averaged spectrum of a spline with stationary
+/// control points). This is what the stationary ride response integrates.
+pub fn track_spectrum(gd_n0: f64, n: f64) -> (f64, f64) {
+    use std::f64::consts::PI;
+    let theta = 2.0 * PI * n * GRID;
+    let cos = theta.cos();
+    // |p + q e^{−iθ}|² for real p, q.
+    let magnitude = |p: f64, q: f64| p * p + q * q + 2.0 * p * q * cos;
+    let decay = (-2.0 * PI * N00 * GRID).exp();
+    let ou = stationary_variance(gd_n0) * (1.0 - decay * decay) / magnitude(1.0, -decay);
+    let q1 = 1.0 / (2.0 * PI * N_C);
+    let p1 = q1 / std::f64::consts::SQRT_2;
+    let tustin = |p0: f64| {
+        let f = FirstOrder::new(p0, p1, q1, 0.0);
+        magnitude(f.b[0], f.b[1]) / magnitude(1.0, f.a)
+    };
+    let (common, difference) = (tustin(1.0), tustin(0.0));
+    let x = PI * n * GRID;
+    let sinc = if x.abs() < 1e-8 { 1.0 } else { x.sin() / x };
+    let psd = 2.0 * GRID * ou * (common + difference) * sinc.powi(12);
+    (psd, (common - difference) / (common + difference))
+}
+
 /// The left and right tracks under the front axle; the rear wheels follow the same tracks one
 /// wheelbase later.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -355,6 +386,31 @@ mod tests {
             assert!(
                 (e - 4.0 * c).abs() <= 1e-12 * e.abs().max(1e-3),
                 "{e} vs 4 × {c}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_exact_spectrum_is_the_generated_road_s() {
+        // A Welch estimate of 40 km of road against the spectrum from the construction, where the
+        // spline's smoothing matters: at 8 cycles/m it is sinc¹² = 0.12 of the filter's.
+        let gd = class_psd(2);
+        let ds = 0.01;
+        let (left, right) = RoadProfile::sample(gd, 11, ds, 4_000_000);
+        let diff: Vec<f64> = left.iter().zip(&right).map(|(l, r)| l - r).collect();
+        for &n in &[0.1, 0.5, 2.0, 4.0, 8.0] {
+            let (psd, coherence) = track_spectrum(gd, n);
+            let measured = metrics::analysis::band_psd(&left, ds, n, 8_192);
+            assert!(
+                (measured / psd - 1.0).abs() < 0.1,
+                "n = {n}: {measured:e} vs {psd:e}"
+            );
+            // The difference of the tracks: 2 G (1 − γ).
+            let measured = metrics::analysis::band_psd(&diff, ds, n, 8_192);
+            let want = 2.0 * psd * (1.0 - coherence);
+            assert!(
+                (measured / want - 1.0).abs() < 0.1,
+                "n = {n}: {measured:e} vs {want:e}"
             );
         }
     }
