@@ -788,6 +788,86 @@ fn cases() -> Vec<Case> {
     ] {
         c.push(case(what, from, to, needle));
     }
+    // [[noise]] and sampling.repeats: a variable is the product's or the test's, never both.
+    let noise = |law: &str| format!("[[noise]]\nname = \"road.seed\"\n{law}\n");
+    for (what, from, to, needle) in [
+        (
+            "noise also uncertain",
+            "",
+            "[[noise]]\nname = \"vehicle.mass\"\nnormal = { sd = 10 }\n".to_string(),
+            "noise[0] (vehicle.mass): also an [[uncertain]] parameter",
+        ),
+        (
+            "noise on a design variable",
+            "",
+            "[[noise]]\nname = \"suspension.fl.omega0\"\nnormal = { sd = \"0.1 deg\" }\n"
+                .to_string(),
+            "noise[0] (suspension.fl.omega0): set by design[0]",
+        ),
+        (
+            "noise on an output",
+            "",
+            "[[noise]]\nname = \"handling.yaw_rate\"\nnormal = { sd = 0.1 }\n".to_string(),
+            "noise[0].name: \"handling.yaw_rate\" has causality Output",
+        ),
+        (
+            "noise listed twice",
+            "",
+            format!(
+                "{}{}",
+                noise("discrete_uniform = { min = 1, max = 9 }"),
+                noise("discrete_uniform = { min = 1, max = 9 }")
+            ),
+            "noise[1] (road.seed): listed twice",
+        ),
+        (
+            "noise without a law",
+            "",
+            "[[noise]]\nname = \"tyre.friction\"\n".to_string(),
+            "noise[0] (tyre.friction): give exactly one of normal",
+        ),
+        (
+            "noise: a continuous law on an Integer",
+            "",
+            noise("normal = { sd = 3 }"),
+            "noise[0].name: \"road.seed\" is Integer; it must be a Real parameter (discrete_uniform draws Integer",
+        ),
+        (
+            "repeats zero",
+            "validation_samples = 2",
+            format!("validation_samples = 2\nrepeats = 0\n{}", ""),
+            "sampling.repeats: 0 noise draws per sample; give 1 to 64",
+        ),
+        (
+            "repeats beyond the limit",
+            "validation_samples = 2",
+            "validation_samples = 2\nrepeats = 65".to_string(),
+            "sampling.repeats: 65 noise draws per sample; give 1 to 64",
+        ),
+        (
+            "repeats negative",
+            "validation_samples = 2",
+            "validation_samples = 2\nrepeats = -3".to_string(),
+            "repeats",
+        ),
+        (
+            "repeats without noise",
+            "validation_samples = 2",
+            "validation_samples = 2\nrepeats = 4".to_string(),
+            "sampling.repeats: 4 repeats noise draws, but the study has no [[noise]]",
+        ),
+        (
+            "correlation with a noise factor",
+            "",
+            format!(
+                "{}[[correlation]]\nnames = [\"vehicle.mass\", \"road.seed\"]\ncoefficient = 0.5\n",
+                noise("discrete_uniform = { min = 1, max = 9 }")
+            ),
+            "correlation[0].names: \"road.seed\" is not an uncertain parameter",
+        ),
+    ] {
+        c.push((what, from, to, needle));
+    }
     // The file as a whole.
     c.push(case(
         "unknown top-level field",
@@ -908,6 +988,22 @@ fn valid_edge_cases_run() {
             .replace("crossover_probability = 0.9", "crossover_probability = 0")
             .replace("mutation_eta = 20", "mutation_eta = 0"),
         base().replace("step = 0.01", "step = 2"),
+        // The most noise draws allowed, on a single sample.
+        format!(
+            "{}[[noise]]\nname = \"road.seed\"\ndiscrete_uniform = {{ min = 1, max = 9 }}\n",
+            base()
+                .replace("samples = 2", "samples = 1")
+                .replace(
+                    "validation_samples = 1",
+                    "validation_samples = 1\nrepeats = 64"
+                )
+                .replace("population = 8", "population = 4")
+                .replace("generations = 2", "generations = 1")
+                .replace(
+                    "validation_samples = 2",
+                    "validation_samples = 1\nrepeats = 64"
+                )
+        ),
     ];
     for (k, study) in edges.iter().enumerate() {
         let file = dir.join(format!("edge{k}.toml"));

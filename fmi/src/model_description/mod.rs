@@ -415,7 +415,19 @@ pub enum VariableType {
 }
 
 impl ScalarVariable {
-    /// The variable's type, or `None` if it has no type element.
+    /// The name of the variable's base type, for messages ("Real", "Integer", …).
+    pub fn type_name(&self) -> &'static str {
+        match self.variable_type() {
+            Some(VariableType::Real) => "Real",
+            Some(VariableType::Integer) => "Integer",
+            Some(VariableType::Enumeration) => "Enumeration",
+            Some(VariableType::Boolean) => "Boolean",
+            Some(VariableType::String) => "String",
+            None => "without a type element",
+        }
+    }
+
+    /// The variable's base type, from whichever type element it has (None: none).
     pub fn variable_type(&self) -> Option<VariableType> {
         if self.real.is_some() {
             Some(VariableType::Real)

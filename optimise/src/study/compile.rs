@@ -163,8 +163,12 @@ pub struct CompiledStudy {
     pub linked_vrs: Vec<(u32, usize)>,
     /// Lower Cholesky factor of the uncertain parameters' correlation (a Gaussian copula), if any.
     pub copula: Option<nalgebra::DMatrix<f64>>,
-    /// The uncertain parameters.
+    /// The uncertain parameters, then the noise factors (the last `noise` of them).
     pub uncertain: Vec<UncertainParam>,
+    /// How many of `uncertain` are noise factors.
+    pub noise: usize,
+    /// Noise draws per uncertainty sample.
+    pub repeats: usize,
     /// The load cases.
     pub cases: Vec<Case>,
     /// Objectives first, then constraints.
@@ -314,8 +318,8 @@ fn set_value(
         ),
         _ => {
             return Err(StudyError::new(format!(
-                "{field}: {value} does not fit a variable of type {:?}",
-                v.variable_type()
+                "{field}: {value} does not fit a variable of type {}",
+                v.type_name()
             )));
         }
     })
@@ -337,9 +341,15 @@ impl CompiledStudy {
                 linked_vrs.push((vr, i));
             }
         }
+        // The noise factors follow the uncertain parameters: a unit point's last `noise`
+        // coordinates are the test's.
         let mut uncertain = Vec::new();
-        for (i, u) in study.uncertain.iter().enumerate() {
-            let field = format!("uncertain[{i}] ({})", u.name);
+        let tables = [("uncertain", &study.uncertain), ("noise", &study.noise)];
+        for (table, (i, u)) in tables
+            .iter()
+            .flat_map(|(table, list)| list.iter().enumerate().map(move |e| (*table, e)))
+        {
+            let field = format!("{table}[{i}] ({})", u.name);
             if let Some(d) = &u.discrete_uniform {
                 let vr = md
                     .variable(&u.name)
@@ -516,25 +526,30 @@ impl CompiledStudy {
             terms,
             method: study.sampling.method,
             samples: study.sampling.samples,
+            noise: study.noise.len(),
+            repeats: study.sampling.repeats,
             crn: study.sampling.common_random_numbers,
             seed: study.seed,
             labels,
         })
     }
 
-    /// Parameter values of the uncertain variables for `design` at unit point `u`.
-    /// With correlations, the unit point first passes through the Gaussian copula: normal scores
-    /// z = Φ⁻¹(u), correlated as L z, back to Φ(L z), so each parameter keeps its own law.
+    /// Parameter values of the uncertain variables and noise factors for `design` at unit point
+    /// `u`. With correlations, the uncertain part of the unit point first passes through the
+    /// Gaussian copula: normal scores z = Φ⁻¹(u), correlated as L z, back to Φ(L z), so each
+    /// parameter keeps its own law; the noise factors are independent.
     pub fn uncertain_values(&self, design: &[f64], u: &[f64]) -> Vec<(u32, f64)> {
         let correlated: Vec<f64> = match &self.copula {
             Some(l) => {
+                let (product, test) = u.split_at(l.nrows().min(u.len()));
                 let z = nalgebra::DVector::from_iterator(
-                    u.len(),
-                    u.iter().map(|&x| normal_quantile(x)),
+                    product.len(),
+                    product.iter().map(|&x| normal_quantile(x)),
                 );
                 (l * z)
                     .iter()
                     .map(|&x| normal_cdf(x).clamp(1e-15, 1.0 - 1e-15))
+                    .chain(test.iter().copied())
                     .collect()
             }
             None => u.to_vec(),

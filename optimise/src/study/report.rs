@@ -6,11 +6,69 @@
 
 use std::path::Path;
 
-/// The sample mean and sd of each of the `terms` robust terms of `eval` (NaN where it has none).
-fn moments(eval: &crate::problem::Evaluation, terms: usize) -> Vec<String> {
-    (0..2 * terms)
+/// The moments of each of the `terms` robust terms of `eval`, `per` a term (NaN where it has
+/// none): the sample mean and sd, and with noise factors the product and noise sd.
+fn moments(eval: &crate::problem::Evaluation, terms: usize, per: usize) -> Vec<String> {
+    (0..per * terms)
         .map(|k| number(eval.moments.get(k).copied().unwrap_or(f64::NAN)))
         .collect()
+}
+
+/// How far the front's optimisation estimates of one term are from their validation: the
+/// median of |opt − val|/|val| and Spearman's rank correlation (average ranks for ties). NaN
+/// where fewer than two designs have finite values.
+pub fn agreement(optimisation: &[f64], validation: &[f64]) -> (f64, f64) {
+    let pairs: Vec<(f64, f64)> = optimisation
+        .iter()
+        .zip(validation)
+        .filter(|(o, v)| o.is_finite() && v.is_finite())
+        .map(|(o, v)| (*o, *v))
+        .collect();
+    if pairs.len() < 2 {
+        return (f64::NAN, f64::NAN);
+    }
+    let mut errors: Vec<f64> = pairs.iter().map(|(o, v)| ((o - v) / v).abs()).collect();
+    errors.sort_by(f64::total_cmp);
+    let n = errors.len();
+    let median = if n % 2 == 1 {
+        errors[n / 2]
+    } else {
+        (errors[n / 2 - 1] + errors[n / 2]) / 2.0
+    };
+    let ranks = |values: Vec<f64>| {
+        let mut order: Vec<usize> = (0..values.len()).collect();
+        order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
+        let mut rank = vec![0.0; values.len()];
+        let mut i = 0;
+        while i < order.len() {
+            let mut j = i;
+            while j + 1 < order.len() && values[order[j + 1]] == values[order[i]] {
+                j += 1;
+            }
+            for &k in &order[i..=j] {
+                rank[k] = (i + j) as f64 / 2.0;
+            }
+            i = j + 1;
+        }
+        rank
+    };
+    let (a, b) = (
+        ranks(pairs.iter().map(|p| p.0).collect()),
+        ranks(pairs.iter().map(|p| p.1).collect()),
+    );
+    let mean = (n as f64 - 1.0) / 2.0;
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(&b) {
+        sab += (x - mean) * (y - mean);
+        saa += (x - mean).powi(2);
+        sbb += (y - mean).powi(2);
+    }
+    let spearman = if saa > 0.0 && sbb > 0.0 {
+        sab / (saa * sbb).sqrt()
+    } else {
+        f64::NAN
+    };
+    (median, spearman)
 }
 
 /// `v` in plain decimal where that is short (Rust's shortest round-trip form), else scientific:
@@ -61,14 +119,21 @@ pub fn write(
     let sign = signs(study);
     let mut pareto = csv::Writer::from_writer(Vec::new());
     let terms: Vec<&String> = objective_labels.iter().chain(constraint_labels).collect();
+    let noise = !study.noise.is_empty();
+    let per = if noise { 4 } else { 2 };
     let moment_labels = |prefix: &str| {
         terms
             .iter()
             .flat_map(|l| {
-                [
+                let mut labels = vec![
                     format!("{prefix}{l}: sample mean"),
                     format!("{prefix}{l}: sample sd"),
-                ]
+                ];
+                if noise {
+                    labels.push(format!("{prefix}{l}: product sd"));
+                    labels.push(format!("{prefix}{l}: noise sd"));
+                }
+                labels
             })
             .collect::<Vec<String>>()
     };
@@ -130,7 +195,7 @@ pub fn write(
         );
         row.extend(ind.eval.constraints.iter().map(|v| number(*v)));
         row.push(number(ind.eval.violation));
-        row.extend(moments(&ind.eval, terms.len()));
+        row.extend(moments(&ind.eval, terms.len(), per));
         row.extend(
             validation[i]
                 .objectives
@@ -140,7 +205,7 @@ pub fn write(
         );
         row.extend(validation[i].constraints.iter().map(|v| number(*v)));
         row.push(number(validation[i].violation));
-        row.extend(moments(&validation[i], terms.len()));
+        row.extend(moments(&validation[i], terms.len(), per));
         pareto.write_record(&row)?;
     }
     let pareto = pareto
@@ -168,7 +233,7 @@ pub fn write(
         );
         row.extend(eval.constraints.iter().map(|v| number(*v)));
         row.push(number(eval.violation));
-        row.extend(moments(eval, terms.len()));
+        row.extend(moments(eval, terms.len(), per));
         row.push(eval.failure.clone().unwrap_or_default());
         all.write_record(&row)?;
     }
@@ -176,9 +241,34 @@ pub fn write(
         .into_inner()
         .map_err(|e| Error::io(out.join("evaluations.csv"))(e.into_error()))?;
     let failures = evaluations.iter().filter(|e| e.2.failure.is_some()).count();
+    // Per term, how well the front's estimates agree with their validation.
+    let term_values = |e: &crate::problem::Evaluation| -> Vec<f64> {
+        e.objectives
+            .iter()
+            .zip(&sign)
+            .map(|(v, s)| v * s)
+            .chain(e.constraints.iter().copied())
+            .collect()
+    };
+    let agreements: Vec<serde_json::Value> = terms
+        .iter()
+        .enumerate()
+        .map(|(k, label)| {
+            let column = |evals: &mut dyn Iterator<Item = &crate::problem::Evaluation>| {
+                evals
+                    .map(|e| term_values(e).get(k).copied().unwrap_or(f64::NAN))
+                    .collect::<Vec<f64>>()
+            };
+            let (median, spearman) = agreement(
+                &column(&mut front.iter().map(|i| &i.eval)),
+                &column(&mut validation.iter()),
+            );
+            json!({"term": label, "median_relative_error": finite_or_null(median), "spearman": finite_or_null(spearman)})
+        })
+        .collect();
     let summary = json!({
         "study": {"seed": study.seed, "population": study.nsga2.population, "generations": study.nsga2.generations,
-                  "sampling": {"method": study.sampling.method, "samples": study.sampling.samples, "common_random_numbers": study.sampling.common_random_numbers, "validation_samples": study.sampling.validation_samples},
+                  "sampling": {"method": study.sampling.method, "samples": study.sampling.samples, "common_random_numbers": study.sampling.common_random_numbers, "validation_samples": study.sampling.validation_samples, "repeats": study.sampling.repeats, "noise": study.noise.iter().map(|n| &n.name).collect::<Vec<_>>()},
                   "design": design_labels, "objectives": objective_labels, "fmu": study.fmu},
         "versions": {"kingpin": version},
         "threads": threads,
@@ -191,7 +281,8 @@ pub fn write(
         "validation": {"samples": study.sampling.validation_samples,
                        "front_objectives_optimisation": front.iter().map(|i| i.eval.objectives.iter().zip(&sign).map(|(v, s)| v * s).collect::<Vec<f64>>()).collect::<Vec<_>>(),
                        "front_objectives_validation": validation.iter().map(|e| e.objectives.iter().zip(&sign).map(|(v, s)| v * s).collect::<Vec<f64>>()).collect::<Vec<_>>(),
-                       "feasible_on_validation": validation.iter().filter(|e| e.violation == 0.0).count()},
+                       "feasible_on_validation": validation.iter().filter(|e| e.violation == 0.0).count(),
+                       "agreement": agreements},
     });
     let path = out.join("summary.json");
     // Each file appears whole or not at all.
@@ -199,6 +290,34 @@ pub fn write(
     write_atomic(&out.join("evaluations.csv"), &all)?;
     write_atomic(&path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
     Ok(())
+}
+
+/// JSON has no NaN: a missing figure is null.
+fn finite_or_null(v: f64) -> serde_json::Value {
+    if v.is_finite() {
+        json!(v)
+    } else {
+        serde_json::Value::Null
+    }
+}
+
+#[cfg(test)]
+mod agreement_tests {
+    use super::agreement;
+
+    #[test]
+    fn agreement_is_the_median_error_and_the_rank_correlation() {
+        // Errors 0, 10 %, 50 %, 0 %: median 5 %; ranks (0 1 2 3) against (0 2 1 3): ρ = 1 − 6·2/(4·15).
+        let (median, rho) = agreement(&[1.0, 2.2, 4.5, 4.0], &[1.0, 2.0, 3.0, 4.0]);
+        assert!((median - 0.05).abs() < 1e-12, "{median}");
+        assert!((rho - 0.8).abs() < 1e-12, "{rho}");
+        // Ties share their average rank; a reversed order is −1.
+        let (_, rho) = agreement(&[3.0, 2.0, 1.0], &[1.0, 2.0, 3.0]);
+        assert!((rho + 1.0).abs() < 1e-12, "{rho}");
+        let (_, rho) = agreement(&[1.0, 1.0, 2.0], &[1.0, 2.0, 3.0]);
+        assert!((rho - 0.75f64.sqrt()).abs() < 1e-12, "{rho}");
+        assert!(agreement(&[1.0], &[1.0]).0.is_nan());
+    }
 }
 
 #[cfg(test)]

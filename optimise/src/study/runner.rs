@@ -203,6 +203,10 @@ impl FmuStudy {
     }
 
     /// Evaluate `designs` on `samples` unit points each, design i's points from stream `stream(i)`.
+    /// With noise factors, each sample runs `repeats` times: repeat 0 takes the noise part of the
+    /// joint point (so one repeat is the same study as the noise declared uncertain), repeat r ≥ 1
+    /// fresh noise points from stream `stream(i) + r·2⁵⁶`, which no other design's stream reaches.
+    /// A term's per-sample value is the mean over its repeats.
     pub fn evaluate_with(
         &self,
         designs: &[Vec<f64>],
@@ -211,24 +215,49 @@ impl FmuStudy {
     ) -> Result<Vec<Evaluation>, Error> {
         let s = &self.study;
         let d = s.uncertain.len();
+        let product = d - s.noise;
+        let repeats = if s.noise == 0 { 1 } else { s.repeats };
         let points: Vec<Vec<Vec<f64>>> = (0..designs.len())
-            .map(|i| unit_points(s.method, samples, d, s.seed, stream(i)))
-            .collect();
-        let tasks: Vec<(usize, usize, usize)> = (0..designs.len())
-            .flat_map(|i| {
-                (0..samples).flat_map(move |k| (0..s.cases.len()).map(move |c| (i, k, c)))
+            .map(|i| {
+                let joint = unit_points(s.method, samples, d, s.seed, stream(i));
+                let extra: Vec<Vec<Vec<f64>>> = (1..repeats)
+                    .map(|r| {
+                        let noise_stream = stream(i).wrapping_add((r as u64) << 56);
+                        unit_points(s.method, samples, s.noise, s.seed, noise_stream)
+                    })
+                    .collect();
+                (0..samples)
+                    .flat_map(|k| {
+                        let joint = &joint[k];
+                        std::iter::once(joint.clone()).chain(extra.iter().map(move |noise| {
+                            let mut p = joint[..product].to_vec();
+                            p.extend_from_slice(&noise[k]);
+                            p
+                        }))
+                    })
+                    .collect()
             })
+            .collect();
+        let draws = samples * repeats;
+        let tasks: Vec<(usize, usize, usize)> = (0..designs.len())
+            .flat_map(|i| (0..draws).flat_map(move |k| (0..s.cases.len()).map(move |c| (i, k, c))))
             .collect();
         let runs: Vec<(&[f64], &[f64], usize)> = tasks
             .iter()
-            .map(|&(i, s, c)| (designs[i].as_slice(), points[i][s].as_slice(), c))
+            .map(|&(i, k, c)| (designs[i].as_slice(), points[i][k].as_slice(), c))
             .collect();
         let label = |k: usize| {
-            let (i, sample, c) = tasks[k];
-            (
-                self.design_label(i, &designs[i]),
-                format!("sample {sample} in load case {}", s.cases[c].name),
-            )
+            let (i, draw, c) = tasks[k];
+            let (sample, repeat) = (draw / repeats, draw % repeats);
+            let run = if repeats > 1 {
+                format!(
+                    "sample {sample}, noise draw {repeat} in load case {}",
+                    s.cases[c].name
+                )
+            } else {
+                format!("sample {sample} in load case {}", s.cases[c].name)
+            };
+            (self.design_label(i, &designs[i]), run)
         };
         let results = self.run_all(&runs, &label)?;
         let mut per_design: Vec<(Vec<Vec<f64>>, Option<String>)> = designs
@@ -247,16 +276,21 @@ impl FmuStudy {
         }
         Ok(per_design
             .into_iter()
-            .map(|(values, failure)| {
+            .map(|(draws, failure)| {
                 if let Some(f) = failure {
                     return Evaluation {
                         objectives: vec![f64::INFINITY; s.objectives],
                         violation: f64::INFINITY,
                         constraints: vec![f64::NAN; s.terms.len() - s.objectives],
                         failure: Some(f),
-                        moments: vec![f64::NAN; 2 * s.terms.len()],
+                        moments: vec![f64::NAN; moments_per_term(s) * s.terms.len()],
                     };
                 }
+                let components: Vec<VarianceComponents> = draws
+                    .iter()
+                    .map(|v| VarianceComponents::of(v, repeats))
+                    .collect();
+                let values: Vec<&[f64]> = components.iter().map(|c| c.means.as_slice()).collect();
                 let stats: Vec<f64> = s
                     .terms
                     .iter()
@@ -294,7 +328,14 @@ impl FmuStudy {
                     failure: None,
                     moments: values
                         .iter()
-                        .flat_map(|v| [Statistic::Mean.of(v), Statistic::Std.of(v)])
+                        .zip(&components)
+                        .flat_map(|(v, c)| {
+                            let mut m = vec![Statistic::Mean.of(v), Statistic::Std.of(v)];
+                            if s.noise > 0 {
+                                m.extend([c.product_sd, c.noise_sd]);
+                            }
+                            m
+                        })
                         .collect(),
                 }
             })
@@ -359,6 +400,55 @@ impl Problem for FmuStudy {
             log.extend(designs.iter().cloned().zip(evaluations.iter().cloned()));
         }
         Ok(evaluations)
+    }
+}
+
+/// Moments an evaluation carries per term: the samples' mean and sd, and with noise factors the
+/// product and noise standard deviations ([`VarianceComponents`]).
+pub fn moments_per_term(s: &CompiledStudy) -> usize {
+    if s.noise > 0 { 4 } else { 2 }
+}
+
+/// One term's values over `samples × repeats` draws (sample-major), split as a one-way random
+/// effects analysis of variance: the per-sample means, the noise variance within a sample (pooled
+/// over the samples, unbiased), and the product variance between samples, which is the variance of
+/// the means less the noise's share σ²_w/R (floored at 0). With one repeat the noise is not
+/// separable: its sd is NaN and the product sd is the means' sd.
+pub struct VarianceComponents {
+    /// Mean over each sample's repeats.
+    pub means: Vec<f64>,
+    /// Standard deviation between samples from the product alone.
+    pub product_sd: f64,
+    /// Standard deviation of one noise draw within a sample.
+    pub noise_sd: f64,
+}
+
+impl VarianceComponents {
+    /// Split `draws` (sample k's repeat r at k·repeats + r).
+    pub fn of(draws: &[f64], repeats: usize) -> VarianceComponents {
+        let means: Vec<f64> = draws
+            .chunks(repeats.max(1))
+            .map(|c| c.iter().sum::<f64>() / c.len() as f64)
+            .collect();
+        let between = Statistic::Std.of(&means).powi(2);
+        if repeats < 2 {
+            return VarianceComponents {
+                product_sd: between.sqrt(),
+                noise_sd: f64::NAN,
+                means,
+            };
+        }
+        let within = draws
+            .chunks(repeats)
+            .zip(&means)
+            .map(|(c, m)| c.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (repeats - 1) as f64)
+            .sum::<f64>()
+            / means.len().max(1) as f64;
+        VarianceComponents {
+            product_sd: (between - within / repeats as f64).max(0.0).sqrt(),
+            noise_sd: within.sqrt(),
+            means,
+        }
     }
 }
 
@@ -687,5 +777,43 @@ mod tests {
             1
         );
         assert_eq!(within(&time, Some((5.0, 6.0))), (301, 301));
+    }
+
+    #[test]
+    fn the_variance_split_recovers_known_product_and_noise_components() {
+        // Two-level normal data, value = product effect (sd 0.3) + noise (sd 1.2): 4000 samples × 4
+        // repeats. The estimates' own standard errors are about 1 % (noise) and 6 % (product).
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(17);
+        let mut normal = || crate::sampling::normal_quantile(rng.random_range(1e-12..1.0 - 1e-12));
+        let (samples, repeats) = (4000, 4);
+        let mut draws = Vec::new();
+        let mut effects = Vec::new();
+        for _ in 0..samples {
+            let effect = 0.3 * normal();
+            effects.push(effect);
+            for _ in 0..repeats {
+                draws.push(5.0 + effect + 1.2 * normal());
+            }
+        }
+        let c = VarianceComponents::of(&draws, repeats);
+        assert!(
+            (c.noise_sd / 1.2 - 1.0).abs() < 0.03,
+            "noise sd {}",
+            c.noise_sd
+        );
+        assert!(
+            (c.product_sd / 0.3 - 1.0).abs() < 0.15,
+            "product sd {}",
+            c.product_sd
+        );
+        // The per-sample means are the repeats' means, in sample order.
+        let first = draws[..repeats].iter().sum::<f64>() / repeats as f64;
+        assert_eq!(c.means.len(), samples);
+        assert!((c.means[0] - first).abs() < 1e-15);
+        // One repeat: no noise estimate, the product sd is the values' sd.
+        let one = VarianceComponents::of(&effects, 1);
+        assert!(one.noise_sd.is_nan());
+        assert_eq!(one.product_sd, Statistic::Std.of(&effects));
     }
 }

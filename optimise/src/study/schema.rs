@@ -83,9 +83,13 @@ pub struct Study {
     /// by MPI rank 0), not written in the study file.
     #[serde(skip)]
     pub inputs: BTreeMap<String, String>,
-    /// Uncertain parameters.
+    /// Uncertain parameters: the product's variation (tolerances, batches).
     #[serde(default)]
     pub uncertain: Vec<Uncertain>,
+    /// Noise factors: the test's variation (a road realisation, sensor noise), with the same laws.
+    /// Each uncertainty sample runs under `sampling.repeats` noise draws and takes their mean.
+    #[serde(default)]
+    pub noise: Vec<Uncertain>,
     /// Correlations between uncertain parameters.
     #[serde(default)]
     pub correlation: Vec<Correlation>,
@@ -153,6 +157,8 @@ pub struct SamplingSection {
     pub common_random_numbers: CommonRandomNumbers,
     /// Samples for re-evaluating the final front.
     pub validation_samples: usize,
+    /// Noise draws per uncertainty sample (with `[[noise]]`).
+    pub repeats: usize,
 }
 
 impl Default for SamplingSection {
@@ -162,6 +168,7 @@ impl Default for SamplingSection {
             samples: 8,
             common_random_numbers: CommonRandomNumbers::Generation,
             validation_samples: 32,
+            repeats: 1,
         }
     }
 }
@@ -433,6 +440,8 @@ pub mod limits {
     pub const NAME: usize = 80;
     /// Bytes of one load case's input table.
     pub const INPUT_BYTES: u64 = 256 << 20;
+    /// Noise draws per uncertainty sample (`sampling.repeats`).
+    pub const REPEATS: usize = 64;
 }
 
 /// `name` for a message, cut to [`limits::NAME`] characters.
@@ -477,8 +486,8 @@ fn real_parameter<'m>(
     let v = known(md, field, name)?;
     let Some(real) = v.real.as_ref() else {
         return Err(StudyError::new(format!(
-            "{field}: \"{name}\" is {:?}; it must be a Real parameter",
-            v.variable_type()
+            "{field}: \"{name}\" is {}; it must be a Real parameter (discrete_uniform draws Integer and Enumeration parameters)",
+            v.type_name()
         )));
     };
     if v.causality != Causality::Parameter || v.variability == Variability::Constant {
@@ -751,9 +760,19 @@ impl Study {
                 in_range(&format!("{field}.max"), hi, r)?;
             }
         }
-        for (i, u) in self.uncertain.iter().enumerate() {
-            let field = format!("uncertain[{i}] ({})", shown(&u.name));
-            if self.uncertain[..i].iter().any(|e| e.name == u.name) {
+        self.check_noise()?;
+        let tables = [("uncertain", &self.uncertain), ("noise", &self.noise)];
+        for (table, (i, u)) in tables
+            .iter()
+            .flat_map(|(table, list)| list.iter().enumerate().map(move |e| (*table, e)))
+        {
+            let field = format!("{table}[{i}] ({})", shown(&u.name));
+            let list = if table == "noise" {
+                &self.noise
+            } else {
+                &self.uncertain
+            };
+            if list[..i].iter().any(|e| e.name == u.name) {
                 return fail(format!("{field}: listed twice"));
             }
             if let Some(d) = &u.discrete_uniform {
@@ -767,7 +786,7 @@ impl Study {
                 }
                 continue;
             }
-            let (_, real) = real_parameter(md, &format!("uncertain[{i}].name"), &u.name)?;
+            let (_, real) = real_parameter(md, &format!("{table}[{i}].name"), &u.name)?;
             let (law, d) = u.law(&field)?;
             let unit = expected(md, real);
             let q = |x: &Option<Quantity>, what: &str| {
@@ -904,8 +923,8 @@ impl Study {
             let v = known(md, &format!("{kind}[{i}].output"), output)?;
             if v.real.is_none() {
                 return fail(format!(
-                    "{kind}[{i}].output: \"{output}\" is {:?}; a reducer needs a Real variable",
-                    v.variable_type()
+                    "{kind}[{i}].output: \"{output}\" is {}; a reducer needs a Real variable",
+                    v.type_name()
                 ));
             }
             match (reduce.needs_sideslip(), sideslip) {
@@ -924,9 +943,9 @@ impl Study {
                     let v = known(md, &format!("{kind}[{i}].sideslip"), b)?;
                     if v.real.is_none() {
                         return fail(format!(
-                            "{kind}[{i}].sideslip: \"{}\" is {:?}; the sideslip signal must be a Real variable",
+                            "{kind}[{i}].sideslip: \"{}\" is {}; the sideslip signal must be a Real variable",
                             shown(b),
-                            v.variable_type()
+                            v.type_name()
                         ));
                     }
                 }
@@ -947,9 +966,9 @@ impl Study {
                     let v = known(md, &format!("{kind}[{i}].reference"), r)?;
                     if v.real.is_none() {
                         return fail(format!(
-                            "{kind}[{i}].reference: \"{}\" is {:?}; the reference signal must be a Real variable",
+                            "{kind}[{i}].reference: \"{}\" is {}; the reference signal must be a Real variable",
                             shown(r),
-                            v.variable_type()
+                            v.type_name()
                         ));
                     }
                     Ok(())
@@ -1015,12 +1034,50 @@ impl Study {
         let runs = self.nsga2.population as f64
             * self.nsga2.generations as f64
             * self.sampling.samples as f64
+            * self.sampling.repeats as f64
             * self.load_case.len() as f64;
         if runs > limits::RUNS {
             return fail(format!(
-                "the study asks for {runs:.3e} FMU runs (population × generations × samples × load cases); at most {:.0e}",
+                "the study asks for {runs:.3e} FMU runs (population × generations × samples × repeats × load cases); at most {:.0e}",
                 limits::RUNS
             ));
+        }
+        Ok(())
+    }
+
+    /// The noise table against the rest: a variable is the product's (a design variable or
+    /// `[[uncertain]]`) or the test's (`[[noise]]`), never both; `sampling.repeats` is in
+    /// 1..=[`limits::REPEATS`] and above 1 only with noise to repeat.
+    fn check_noise(&self) -> Result<(), StudyError> {
+        let fail = |m: String| Err(StudyError::new(m));
+        let repeats = self.sampling.repeats;
+        if !(1..=limits::REPEATS).contains(&repeats) {
+            return fail(format!(
+                "sampling.repeats: {repeats} noise draws per sample; give 1 to {}",
+                limits::REPEATS
+            ));
+        }
+        if repeats > 1 && self.noise.is_empty() {
+            return fail(format!(
+                "sampling.repeats: {repeats} repeats noise draws, but the study has no [[noise]]; add the test's noise factors (e.g. road.seed) or remove repeats"
+            ));
+        }
+        for (i, n) in self.noise.iter().enumerate() {
+            let field = format!("noise[{i}] ({})", shown(&n.name));
+            if self.uncertain.iter().any(|u| u.name == n.name) {
+                return fail(format!(
+                    "{field}: also an [[uncertain]] parameter; a variable varies with the product (uncertain) or with the test (noise), not both"
+                ));
+            }
+            if let Some(d) = self
+                .design
+                .iter()
+                .position(|d| d.name == n.name || d.also.contains(&n.name))
+            {
+                return fail(format!(
+                    "{field}: set by design[{d}]; a design variable cannot be the test's noise"
+                ));
+            }
         }
         Ok(())
     }
@@ -1115,7 +1172,7 @@ fn settable_start(
         return Ok(());
     }
     fail(format!(
-        "{field}: the variable is {:?}; a study can set Real, Integer and Enumeration variables",
-        v.variable_type()
+        "{field}: the variable is {}; a study can set Real, Integer and Enumeration variables",
+        v.type_name()
     ))
 }

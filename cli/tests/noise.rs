@@ -1,0 +1,268 @@
+//! `[[noise]]` studies end to end (docs/optimiser.md, "Noise factors"): one noise draw is the study
+//! with the noise declared uncertain, bit for bit; several draws split each term's variance into
+//! the product's and the test's, and the test's share matches the road-to-road scatter measured
+//! directly on the FMU; threads and kill/resume stay byte-identical.
+// Tests may fail loudly: unwrap/expect/panic are the assertions here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::study;
+use kingpin::fmu::variables::{manoeuvre, road_class};
+
+/// A ride study: the strut damping as design, a strut-stiffness tolerance, a road per draw; the
+/// time-domain Wk seat RMS over 2 s and its stationary (spectral) value as objectives. `ROAD` is
+/// replaced by the road seed's table.
+const RIDE: &str = r#"
+[nsga2]
+population = 8
+generations = 3
+[sampling]
+method = "lhs"
+samples = 4
+validation_samples = 4
+REPEATS
+[[design]]
+name = "suspension.fl.strut_damping"
+also = ["suspension.fr.strut_damping"]
+min = 1500
+max = 5000
+[[uncertain]]
+name = "suspension.fl.strut_stiffness"
+normal = { sd = 1500 }
+[[ROAD]]
+name = "road.seed"
+discrete_uniform = { min = 1, max = 100000 }
+[[load_case]]
+name = "ride"
+manoeuvre = "straight_rough_road"
+stop_time = 3
+set = { "road.class" = "C", "ride.measurement_start" = 1 }
+[[objective]]
+load_case = "ride"
+output = "ride.seat_accel_wk_rms"
+reduce = "final"
+statistic = "mean+3std"
+[[objective]]
+load_case = "ride"
+output = "ride.seat_accel_wk_rms_spectral"
+reduce = "final"
+statistic = "mean+3std"
+"#;
+
+fn ride(table: &str, repeats: usize) -> String {
+    study(
+        &RIDE
+            .replace("[[ROAD]]", &format!("[[{table}]]"))
+            .replace("REPEATS", &format!("repeats = {repeats}")),
+    )
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("kingpin-noise-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn optimise(name: &str, text: &str, extra: &[&str]) -> PathBuf {
+    let dir = scratch(name);
+    std::fs::write(dir.join("study.toml"), text).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("optimise")
+        .arg(dir.join("study.toml"))
+        .arg("--out")
+        .arg(dir.join("out"))
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{name}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    dir.join("out")
+}
+
+/// A CSV file as rows of cells, without the columns whose header contains `drop`.
+fn without(path: &Path, drop: &[&str]) -> Vec<Vec<String>> {
+    let mut reader = csv::Reader::from_path(path).unwrap();
+    let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+    let keep: Vec<usize> = (0..header.len())
+        .filter(|&i| !drop.iter().any(|d| header[i].contains(d)))
+        .collect();
+    let mut rows = vec![keep.iter().map(|&i| header[i].clone()).collect()];
+    for r in reader.records() {
+        let r = r.unwrap();
+        rows.push(keep.iter().map(|&i| r[i].to_string()).collect());
+    }
+    rows
+}
+
+#[test]
+fn one_noise_draw_is_the_study_with_the_noise_declared_uncertain() {
+    let noise = optimise("one-noise", &ride("noise", 1), &[]);
+    let uncertain = optimise("one-uncertain", &ride("uncertain", 1), &[]);
+    for file in ["pareto.csv", "evaluations.csv"] {
+        let a = without(&noise.join(file), &["product sd", "noise sd"]);
+        let b = without(&uncertain.join(file), &[]);
+        assert!(a.len() > 2, "{file}: {} rows", a.len());
+        assert_eq!(a, b, "{file}");
+    }
+    // With one draw the noise is not separable: its column is empty (NaN), never a made-up 0.
+    let noise_columns = without(&noise.join("evaluations.csv"), &["sample", "product sd"]);
+    let header = &noise_columns[0];
+    let at = header.iter().position(|h| h.ends_with("noise sd")).unwrap();
+    assert!(noise_columns[1..].iter().all(|r| r[at] == "NaN"));
+}
+
+#[test]
+fn noise_draws_split_the_variance_into_the_test_s_and_the_product_s() {
+    let out = optimise("split", &ride("noise", 3), &["--threads", "2"]);
+    let again = optimise("split-1", &ride("noise", 3), &["--threads", "1"]);
+    for file in ["pareto.csv", "evaluations.csv"] {
+        assert_eq!(
+            std::fs::read(out.join(file)).unwrap(),
+            std::fs::read(again.join(file)).unwrap(),
+            "{file} with 1 and 2 threads"
+        );
+    }
+    let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).unwrap();
+    let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+    let col = |suffix: &str| {
+        header
+            .iter()
+            .position(|h| h.ends_with(suffix))
+            .unwrap_or_else(|| panic!("no column ending {suffix:?} in {header:?}"))
+    };
+    let time = "ride.seat_accel_wk_rms final mean+3std (m/s2)";
+    let spectral = "ride.seat_accel_wk_rms_spectral final mean+3std (m/s2)";
+    let (t_mean, t_noise, t_product) = (
+        col(&format!("{time}: sample mean")),
+        col(&format!("{time}: noise sd")),
+        col(&format!("{time}: product sd")),
+    );
+    let (s_noise, s_product) = (
+        col(&format!("{spectral}: noise sd")),
+        col(&format!("{spectral}: product sd")),
+    );
+    let rows: Vec<Vec<f64>> = reader
+        .records()
+        .map(|r| {
+            r.unwrap()
+                .iter()
+                .map(|c| c.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), 24, "8 designs × 3 generations");
+    // The stationary value does not depend on the road: no noise but the mean's rounding, some
+    // product spread.
+    let s_mean = col(&format!("{spectral}: sample mean"));
+    for r in &rows {
+        assert!(
+            r[s_noise] < 1e-12 * r[s_mean],
+            "spectral noise sd {}",
+            r[s_noise]
+        );
+        assert!(r[s_product] > 0.0, "spectral product sd");
+    }
+    // The 2 s window's noise: its pooled coefficient of variation against the road-to-road scatter
+    // of the same measure at the nominal car, straight from the FMU over 24 seeds. Sampling error:
+    // about 15 % on the direct figure, 5 % on the study's pooled one.
+    let pooled_cv = (rows
+        .iter()
+        .map(|r| (r[t_noise] / r[t_mean]).powi(2))
+        .sum::<f64>()
+        / rows.len() as f64)
+        .sqrt();
+    let direct = direct_road_scatter(24);
+    assert!(
+        (pooled_cv / direct - 1.0).abs() < 0.35,
+        "noise CV {pooled_cv} in the study against {direct} measured directly"
+    );
+    // And, as measured in the issue, the road's share dwarfs the product's on a 2 s window.
+    let product: f64 = rows.iter().map(|r| r[t_product]).sum::<f64>() / rows.len() as f64;
+    let noise: f64 = rows.iter().map(|r| r[t_noise]).sum::<f64>() / rows.len() as f64;
+    eprintln!(
+        "2 s window: noise CV {pooled_cv:.4} (directly {direct:.4}); mean noise sd {noise:.4}, product sd {product:.4} m/s2"
+    );
+    assert!(
+        noise > 2.0 * product,
+        "noise sd {noise} vs product sd {product}"
+    );
+}
+
+/// The coefficient of variation of the 2 s Wk seat RMS (from 1 s to 3 s) over road seeds 1..=n at
+/// the nominal car, run directly on the FMU.
+fn direct_road_scatter(n: i32) -> f64 {
+    let fmu = common::load();
+    let values: Vec<f64> = (1..=n)
+        .map(|seed| {
+            let mut inst = fmu.instantiate("direct", false).unwrap();
+            inst.setup_experiment(None, 0.0, None).unwrap();
+            inst.set_real_by_name("ride.measurement_start", 1.0)
+                .unwrap();
+            for (name, value) in [
+                ("manoeuvre", manoeuvre::STRAIGHT_ROUGH_ROAD),
+                ("road.class", road_class::C),
+                ("road.seed", seed),
+            ] {
+                let (vr, _) = inst.lookup(name).unwrap();
+                inst.set_integer(&[vr], &[value]).unwrap();
+            }
+            inst.enter_initialization_mode().unwrap();
+            inst.exit_initialization_mode().unwrap();
+            inst.do_step(0.0, 3.0).unwrap();
+            let (vr, _) = inst.lookup("ride.seat_accel_wk_rms").unwrap();
+            let mut v = [0.0];
+            inst.get_real(&[vr], &mut v).unwrap();
+            v[0]
+        })
+        .collect();
+    let mean = values.iter().sum::<f64>() / values.len() as f64;
+    let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (values.len() - 1) as f64;
+    var.sqrt() / mean
+}
+
+#[test]
+fn a_killed_noise_study_resumes_byte_identical() {
+    let text = ride("noise", 2).replace("generations = 3", "generations = 12");
+    let whole = optimise("resume-whole", &text, &[]);
+    let dir = scratch("resume-killed");
+    std::fs::write(dir.join("study.toml"), &text).unwrap();
+    let out = dir.join("out");
+    let command = || {
+        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_kingpin"));
+        c.arg("optimise")
+            .arg(dir.join("study.toml"))
+            .arg("--out")
+            .arg(&out);
+        c
+    };
+    let mut child = command()
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    common::wait_for_checkpoint(&mut child, &out, 3);
+    child.kill().unwrap();
+    let _ = child.wait();
+    assert!(!out.join("pareto.csv").exists(), "killed before the end");
+    let resumed = command().arg("--resume").output().unwrap();
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    for file in ["pareto.csv", "evaluations.csv"] {
+        assert_eq!(
+            std::fs::read(out.join(file)).unwrap(),
+            std::fs::read(whole.join(file)).unwrap(),
+            "{file} after kill and resume"
+        );
+    }
+}
