@@ -282,8 +282,7 @@ fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
         None => format!("{threads} threads"),
     };
     let settings = optimise::study::run::settings(&study);
-    let runs =
-        settings.population * settings.generations * study.sampling.samples * study.load_case.len();
+    let runs = study.runs();
     say!(
         "kingpin optimise: {origin}, seed {}, N = {}, {} generations, {} samples ({}), {} load cases, {execution}: about {runs} FMU runs",
         study.seed,

@@ -178,6 +178,24 @@ fn an_fmu_study_is_byte_identical_with_threads_and_under_mpi() {
 }
 
 #[test]
+fn a_noise_study_with_re_estimated_parents_is_byte_identical_under_mpi() {
+    let d = dir("noise");
+    let body = common::ride_study("noise", 3).replace(
+        "validation_samples = 4",
+        "validation_samples = 4\nreestimate_parents = true",
+    );
+    let file = write_study(&d, &body);
+    let out = |name: &str| d.join(name).display().to_string();
+    ok(threaded(), &["optimise", &file, "--out", &out("threads")]);
+    ok(mpi(3), &["optimise", &file, "--mpi", "--out", &out("mpi3")]);
+    same_files(
+        &d.join("threads"),
+        &d.join("mpi3"),
+        &["pareto.csv", "evaluations.csv"],
+    );
+}
+
+#[test]
 fn a_load_case_input_table_reaches_the_workers() {
     // The workers never read the table: rank 0 sends its text with the study (a worker without it
     // refuses the study), so the same front under MPI shows they drove the FMU with it.

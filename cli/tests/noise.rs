@@ -13,52 +13,8 @@ use std::path::{Path, PathBuf};
 use common::study;
 use kingpin::fmu::variables::{manoeuvre, road_class};
 
-/// A ride study: the strut damping as design, a strut-stiffness tolerance, a road per draw; the
-/// time-domain Wk seat RMS over 2 s and its stationary (spectral) value as objectives. `ROAD` is
-/// replaced by the road seed's table.
-const RIDE: &str = r#"
-[nsga2]
-population = 8
-generations = 3
-[sampling]
-method = "lhs"
-samples = 4
-validation_samples = 4
-REPEATS
-[[design]]
-name = "suspension.fl.strut_damping"
-also = ["suspension.fr.strut_damping"]
-min = 1500
-max = 5000
-[[uncertain]]
-name = "suspension.fl.strut_stiffness"
-normal = { sd = 1500 }
-[[ROAD]]
-name = "road.seed"
-discrete_uniform = { min = 1, max = 100000 }
-[[load_case]]
-name = "ride"
-manoeuvre = "straight_rough_road"
-stop_time = 3
-set = { "road.class" = "C", "ride.measurement_start" = 1 }
-[[objective]]
-load_case = "ride"
-output = "ride.seat_accel_wk_rms"
-reduce = "final"
-statistic = "mean+3std"
-[[objective]]
-load_case = "ride"
-output = "ride.seat_accel_wk_rms_spectral"
-reduce = "final"
-statistic = "mean+3std"
-"#;
-
 fn ride(table: &str, repeats: usize) -> String {
-    study(
-        &RIDE
-            .replace("[[ROAD]]", &format!("[[{table}]]"))
-            .replace("REPEATS", &format!("repeats = {repeats}")),
-    )
+    study(&common::ride_study(table, repeats))
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -265,4 +221,18 @@ fn a_killed_noise_study_resumes_byte_identical() {
             "{file} after kill and resume"
         );
     }
+}
+
+#[test]
+fn the_example_noise_study_compiles_with_the_road_as_noise() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../docs/studies/ride-noise.toml"
+    ))
+    .unwrap();
+    let parsed = optimise::study::Study::parse(&text, "ride-noise.toml").unwrap();
+    let md = fmi::model_description::from_info(&kingpin::fmu::model_info(), "2026-01-01T00:00:00Z");
+    let compiled = optimise::study::CompiledStudy::new(&parsed, &md).unwrap();
+    assert_eq!((compiled.noise, compiled.repeats), (1, 4));
+    assert_eq!(compiled.uncertain.len(), 5, "4 tolerances and the road");
 }

@@ -33,6 +33,12 @@ pub struct Settings {
     pub mutation_probability: Option<f64>,
     /// Polynomial mutation distribution index η_m.
     pub mutation_eta: f64,
+    /// Re-estimate the surviving parents in every generation together with the offspring (one
+    /// batch, so on the same samples under common random numbers), so that survival compares every
+    /// candidate on today's samples and no parent keeps a lucky estimate from the generation that
+    /// first sampled it (the optimiser's curse of noisy elitism). Twice the evaluations per
+    /// generation; off for deterministic problems, where it would change nothing.
+    pub reestimate_parents: bool,
 }
 
 /// The largest population and number of generations a run may have.
@@ -89,6 +95,7 @@ impl Default for Settings {
             crossover_eta: 20.0,
             mutation_probability: None,
             mutation_eta: 20.0,
+            reestimate_parents: false,
         }
     }
 }
@@ -202,9 +209,18 @@ impl Nsga2 {
                 children.push(c2);
             }
         }
-        let offspring = evaluate(problem, children)?;
-        let mut combined = std::mem::take(&mut self.population);
-        combined.extend(offspring);
+        let combined = if self.settings.reestimate_parents {
+            let mut designs: Vec<Vec<f64>> = self.population.iter().map(|i| i.x.clone()).collect();
+            designs.extend(children);
+            let combined = evaluate(problem, designs)?;
+            self.population.clear();
+            combined
+        } else {
+            let offspring = evaluate(problem, children)?;
+            let mut combined = std::mem::take(&mut self.population);
+            combined.extend(offspring);
+            combined
+        };
         let evals: Vec<&Evaluation> = combined.iter().map(|i| &i.eval).collect();
         let fronts = non_dominated_sort(&evals);
         let mut keep: Vec<(usize, usize, f64)> = Vec::with_capacity(n);
@@ -371,5 +387,88 @@ mod tests {
             )
             .is_err()
         );
+    }
+
+    /// A problem whose evaluation is its first variable plus a fresh draw of noise per call, that
+    /// records every batch it is asked for.
+    struct Noisy {
+        bounds: Vec<(f64, f64)>,
+        calls: std::sync::Mutex<Vec<Vec<Vec<f64>>>>,
+    }
+
+    impl Problem for Noisy {
+        fn name(&self) -> &str {
+            "noisy"
+        }
+        fn bounds(&self) -> &[(f64, f64)] {
+            &self.bounds
+        }
+        fn objectives(&self) -> usize {
+            2
+        }
+        fn evaluate(&self, designs: &[Vec<f64>]) -> Result<Vec<Evaluation>, Error> {
+            let mut calls = self
+                .calls
+                .lock()
+                .map_err(|_| Error::Settings("poisoned".into()))?;
+            let call = calls.len() as f64;
+            calls.push(designs.to_vec());
+            Ok(designs
+                .iter()
+                .enumerate()
+                .map(|(i, x)| {
+                    let noise = 0.1 * ((call * 7.3 + i as f64 * 1.7).sin());
+                    Evaluation::feasible(vec![x[0] + noise, 1.0 - x[0] + x[1]])
+                })
+                .collect())
+        }
+    }
+
+    #[test]
+    fn re_estimation_evaluates_the_parents_again_with_the_offspring() {
+        let settings = Settings {
+            population: 8,
+            generations: 4,
+            reestimate_parents: true,
+            ..Settings::default()
+        };
+        let problem = Noisy {
+            bounds: vec![(0.0, 1.0); 2],
+            calls: std::sync::Mutex::new(Vec::new()),
+        };
+        let mut a = Nsga2::new(&problem, settings, 5).unwrap_or_else(|e| panic!("{e}"));
+        let mut parents = Vec::new();
+        let mut record = |alg: &Nsga2| {
+            parents.push(
+                alg.population
+                    .iter()
+                    .map(|i| i.x.clone())
+                    .collect::<Vec<_>>(),
+            );
+            Ok(Control::Continue)
+        };
+        a.run(&problem, false, &mut [&mut record])
+            .unwrap_or_else(|e| panic!("{e}"));
+        let calls = problem.calls.lock().unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(calls.len(), 4, "one batch a generation");
+        assert_eq!(calls[0].len(), 8);
+        for g in 1..4 {
+            // Each later batch: the surviving parents first, then their 8 offspring.
+            assert_eq!(calls[g].len(), 16, "generation {g}");
+            assert_eq!(
+                calls[g][..8],
+                parents[g - 1][..],
+                "generation {g}'s parents"
+            );
+        }
+        // Every survivor's estimate is from the latest batch: none is stale.
+        let last = &calls[3];
+        for ind in &a.population {
+            let fresh = last.iter().enumerate().any(|(i, x)| {
+                let noise = 0.1 * ((3.0f64 * 7.3 + i as f64 * 1.7).sin());
+                *x == ind.x && (ind.eval.objectives[0] - (x[0] + noise)).abs() < 1e-15
+            });
+            assert!(fresh, "{:?} keeps an estimate from an earlier batch", ind.x);
+        }
     }
 }

@@ -12,8 +12,9 @@ pub struct Evaluation {
     pub constraints: Vec<f64>,
     /// Why the evaluation failed (the design is then infeasible), if it did.
     pub failure: Option<String>,
-    /// The sample mean and standard deviation of each robust term behind the statistics, in term
-    /// order (mean, sd, mean, sd, …); empty for a problem without samples.
+    /// The moments of each robust term behind the statistics, in term order: the sample mean and
+    /// standard deviation (mean, sd, mean, sd, …), with noise factors followed by the product and
+    /// noise sd (four a term); empty for a problem without samples.
     pub moments: Vec<f64>,
 }
 

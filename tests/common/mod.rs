@@ -251,3 +251,50 @@ pub fn straight_inputs(u: f64, steer: f64) -> kingpin::model::vehicle::Inputs {
         measuring: true,
     }
 }
+
+/// A ride study for the noise tests: the strut damping as design, a strut-stiffness tolerance, a road per draw; the
+/// time-domain Wk seat RMS over 2 s and its stationary (spectral) value as objectives. `ROAD` is
+/// replaced by the road seed's table.
+const RIDE: &str = r#"
+[nsga2]
+population = 8
+generations = 3
+[sampling]
+method = "lhs"
+samples = 4
+validation_samples = 4
+REPEATS
+[[design]]
+name = "suspension.fl.strut_damping"
+also = ["suspension.fr.strut_damping"]
+min = 1500
+max = 5000
+[[uncertain]]
+name = "suspension.fl.strut_stiffness"
+normal = { sd = 1500 }
+[[ROAD]]
+name = "road.seed"
+discrete_uniform = { min = 1, max = 100000 }
+[[load_case]]
+name = "ride"
+manoeuvre = "straight_rough_road"
+stop_time = 3
+set = { "road.class" = "C", "ride.measurement_start" = 1 }
+[[objective]]
+load_case = "ride"
+output = "ride.seat_accel_wk_rms"
+reduce = "final"
+statistic = "mean+3std"
+[[objective]]
+load_case = "ride"
+output = "ride.seat_accel_wk_rms_spectral"
+reduce = "final"
+statistic = "mean+3std"
+"#;
+
+/// [`RIDE`] with the road seed in the table `table` (`noise` or `uncertain`) and `repeats` noise
+/// draws per sample.
+pub fn ride_study(table: &str, repeats: usize) -> String {
+    RIDE.replace("[[ROAD]]", &format!("[[{table}]]"))
+        .replace("REPEATS", &format!("repeats = {repeats}"))
+}

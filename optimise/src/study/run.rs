@@ -52,6 +52,7 @@ pub fn settings(study: &Study) -> Settings {
         crossover_eta: study.nsga2.crossover_eta,
         mutation_probability: None,
         mutation_eta: study.nsga2.mutation_eta,
+        reestimate_parents: study.sampling.reestimate_parents,
     }
 }
 

@@ -159,6 +159,9 @@ pub struct SamplingSection {
     pub validation_samples: usize,
     /// Noise draws per uncertainty sample (with `[[noise]]`).
     pub repeats: usize,
+    /// Re-estimate the surviving parents on each generation's samples (twice the runs per
+    /// generation; see `nsga2::Settings::reestimate_parents`).
+    pub reestimate_parents: bool,
 }
 
 impl Default for SamplingSection {
@@ -169,6 +172,7 @@ impl Default for SamplingSection {
             common_random_numbers: CommonRandomNumbers::Generation,
             validation_samples: 32,
             repeats: 1,
+            reestimate_parents: false,
         }
     }
 }
@@ -1031,18 +1035,34 @@ impl Study {
                 finite(&format!("nsga2.reference_point[{k}]"), *x, "finite", true)?;
             }
         }
-        let runs = self.nsga2.population as f64
-            * self.nsga2.generations as f64
-            * self.sampling.samples as f64
-            * self.sampling.repeats as f64
-            * self.load_case.len() as f64;
+        let runs = self.runs();
         if runs > limits::RUNS {
             return fail(format!(
-                "the study asks for {runs:.3e} FMU runs (population × generations × samples × repeats × load cases); at most {:.0e}",
+                "the study asks for {runs:.3e} FMU runs (population × generations × samples × noise repeats × load cases, the parents again when re-estimated); at most {:.0e}",
                 limits::RUNS
             ));
         }
         Ok(())
+    }
+
+    /// The FMU runs the optimisation asks for (the validation comes on top): the initial
+    /// population, then per generation its offspring (and, re-estimating, its parents again), each
+    /// on every sample, noise draw and load case.
+    pub fn runs(&self) -> f64 {
+        let n = &self.nsga2;
+        let per_generation = if self.sampling.reestimate_parents {
+            2.0
+        } else {
+            1.0
+        };
+        let designs =
+            n.population as f64 * (1.0 + per_generation * (n.generations as f64 - 1.0).max(0.0));
+        let repeats = if self.noise.is_empty() {
+            1
+        } else {
+            self.sampling.repeats
+        };
+        designs * self.sampling.samples as f64 * repeats as f64 * self.load_case.len() as f64
     }
 
     /// The noise table against the rest: a variable is the product's (a design variable or
