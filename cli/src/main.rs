@@ -23,6 +23,7 @@ mod plot;
 mod report;
 mod sensitivity;
 mod simulate;
+mod validate;
 mod validation_report;
 
 use std::path::PathBuf;
@@ -71,6 +72,8 @@ enum Command {
     },
     /// Standardized regression coefficients (SRC, SRRC) with R² of a study's outputs.
     Sensitivity(sensitivity::Args),
+    /// Re-evaluate designs (e.g. a pareto.csv) under a study's uncertainty on one common sample.
+    Validate(validate::Args),
     /// Compare the model with its independent oracles and write a Markdown report with SVG plots.
     ValidationReport {
         /// Output folder.
@@ -106,6 +109,7 @@ fn main() -> ExitCode {
         Command::ValidationReport { out } => validation_report::run(&out),
         Command::Optimise(args) => optimise::run(&args),
         Command::Sensitivity(args) => sensitivity::run(&args),
+        Command::Validate(args) => validate::run(&args),
         Command::Report { dir, fmu } => report::write(&dir, fmu.as_deref())
             .and_then(|_| say!("wrote {}", dir.join("report.html").display())),
     };

@@ -97,6 +97,136 @@ pub fn signs(study: &Study) -> Vec<f64> {
     study.objective.iter().map(|o| o.sense.sign()).collect()
 }
 
+/// The columns every table of evaluated designs shares: the design variables (SI, then those
+/// bounded in another unit in that unit), the objectives in the user's sense, the constraints,
+/// the violation, and each term's moments.
+pub struct Columns<'a> {
+    labels: &'a Labels,
+    sign: Vec<f64>,
+    /// Design variables shown in a display unit: (index, unit, factor).
+    display: Vec<(usize, &'static str, f64)>,
+    /// Moments per term: mean and sd, with noise factors the product and noise sd too.
+    per: usize,
+}
+
+impl<'a> Columns<'a> {
+    /// The columns of `study` with `labels`.
+    pub fn new(study: &Study, labels: &'a Labels) -> Columns<'a> {
+        let display = study
+            .design
+            .iter()
+            .enumerate()
+            .filter_map(|(i, d)| {
+                d.min
+                    .display_unit()
+                    .or(d.max.display_unit())
+                    .filter(|(_, factor)| *factor != 1.0)
+                    .map(|(unit, factor)| (i, unit, factor))
+            })
+            .collect();
+        Columns {
+            labels,
+            sign: signs(study),
+            display,
+            per: if study.noise.is_empty() { 2 } else { 4 },
+        }
+    }
+
+    /// How many columns the design takes (SI and display units).
+    fn design_width(&self) -> usize {
+        self.labels.0.len() + self.display.len()
+    }
+
+    /// Each term's moment labels, after `prefix`.
+    pub fn moment_labels(&self, prefix: &str) -> Vec<String> {
+        let (_, objectives, constraints) = self.labels;
+        let noise = self.per == 4;
+        objectives
+            .iter()
+            .chain(constraints)
+            .flat_map(|l| {
+                let mut labels = vec![
+                    format!("{prefix}{l}: sample mean"),
+                    format!("{prefix}{l}: sample sd"),
+                ];
+                if noise {
+                    labels.push(format!("{prefix}{l}: product sd"));
+                    labels.push(format!("{prefix}{l}: noise sd"));
+                }
+                labels
+            })
+            .collect()
+    }
+
+    /// The header: design, display-unit design, objectives, constraints, violation, moments.
+    pub fn header(&self) -> Vec<String> {
+        let (design, objectives, constraints) = self.labels;
+        let mut header = design.clone();
+        header.extend(
+            self.display
+                .iter()
+                .map(|&(i, unit, _)| format!("{} [{unit}]", design[i])),
+        );
+        header.extend(objectives.iter().cloned());
+        header.extend(constraints.iter().cloned());
+        header.push("constraint violation".into());
+        header.extend(self.moment_labels(""));
+        header
+    }
+
+    /// One design's row (its design columns empty when `x` is).
+    pub fn row(&self, x: &[f64], eval: &crate::problem::Evaluation) -> Vec<String> {
+        let mut row: Vec<String> = x.iter().map(|v| number(*v)).collect();
+        if !x.is_empty() {
+            row.extend(
+                self.display
+                    .iter()
+                    .map(|&(i, _, factor)| number(x.get(i).copied().unwrap_or(f64::NAN) / factor)),
+            );
+        } else {
+            row.extend(std::iter::repeat_n(String::new(), self.design_width()));
+        }
+        row.extend(
+            eval.objectives
+                .iter()
+                .zip(&self.sign)
+                .map(|(v, s)| number(v * s)),
+        );
+        row.extend(eval.constraints.iter().map(|v| number(*v)));
+        row.push(number(eval.violation));
+        let terms = self.labels.1.len() + self.labels.2.len();
+        row.extend(moments(eval, terms, self.per));
+        row
+    }
+}
+
+/// A table of evaluated designs as CSV bytes, for the file `path`: the shared columns, a
+/// `generation` column first where the rows have one, and each row's failure last.
+pub fn evaluations_csv<'e>(
+    path: &Path,
+    columns: &Columns<'_>,
+    rows: impl Iterator<Item = (Option<usize>, &'e [f64], &'e crate::problem::Evaluation)>,
+) -> Result<Vec<u8>, Error> {
+    let mut rows = rows.peekable();
+    let with_generation = rows.peek().is_none_or(|(g, _, _)| g.is_some());
+    let mut all = csv::Writer::from_writer(Vec::new());
+    let mut header = Vec::new();
+    if with_generation {
+        header.push("generation".to_string());
+    }
+    header.extend(columns.header());
+    header.push("failure".to_string());
+    all.write_record(&header)?;
+    for (generation, x, eval) in rows {
+        let mut row: Vec<String> = generation.map(|g| g.to_string()).into_iter().collect();
+        row.extend(columns.row(x, eval));
+        row.push(eval.failure.clone().unwrap_or_default());
+        all.write_record(&row)?;
+    }
+    all.into_inner()
+        .map_err(|e| Error::io(path)(e.into_error()))
+}
+
 /// Write `pareto.csv`, `evaluations.csv` and `summary.json` of `outcome` into `out`; `threads` is
 /// the worker threads of this process, `version` the front end's, for the summary.
 pub fn write(
@@ -117,59 +247,14 @@ pub fn write(
     } = outcome;
     let (history, reference) = (&hypervolume.history, hypervolume.reference.as_deref());
     let sign = signs(study);
-    let mut pareto = csv::Writer::from_writer(Vec::new());
+    let columns = Columns::new(study, labels);
     let terms: Vec<&String> = objective_labels.iter().chain(constraint_labels).collect();
-    let noise = !study.noise.is_empty();
-    let per = if noise { 4 } else { 2 };
-    let moment_labels = |prefix: &str| {
-        terms
-            .iter()
-            .flat_map(|l| {
-                let mut labels = vec![
-                    format!("{prefix}{l}: sample mean"),
-                    format!("{prefix}{l}: sample sd"),
-                ];
-                if noise {
-                    labels.push(format!("{prefix}{l}: product sd"));
-                    labels.push(format!("{prefix}{l}: noise sd"));
-                }
-                labels
-            })
-            .collect::<Vec<String>>()
-    };
-    // Design variables bounded in a unit other than SI also appear in that unit.
-    let display: Vec<(usize, &str, f64)> = study
-        .design
-        .iter()
-        .enumerate()
-        .filter_map(|(i, d)| {
-            d.min
-                .display_unit()
-                .or(d.max.display_unit())
-                .filter(|(_, factor)| *factor != 1.0)
-                .map(|(unit, factor)| (i, unit, factor))
-        })
-        .collect();
-    let in_display = |x: &[f64]| -> Vec<String> {
-        display
-            .iter()
-            .map(|&(i, _, factor)| number(x.get(i).copied().unwrap_or(f64::NAN) / factor))
-            .collect()
-    };
-    let display_labels: Vec<String> = display
-        .iter()
-        .map(|&(i, unit, _)| format!("{} [{unit}]", design_labels[i]))
-        .collect();
-    let mut header: Vec<String> = design_labels.clone();
-    header.extend(display_labels.iter().cloned());
-    header.extend(objective_labels.iter().cloned());
-    header.extend(constraint_labels.iter().cloned());
-    header.push("constraint violation".into());
-    header.extend(moment_labels(""));
+    let mut pareto = csv::Writer::from_writer(Vec::new());
+    let mut header = columns.header();
     header.extend(objective_labels.iter().map(|l| format!("validation: {l}")));
     header.extend(constraint_labels.iter().map(|l| format!("validation: {l}")));
     header.push("validation: constraint violation".into());
-    header.extend(moment_labels("validation: "));
+    header.extend(columns.moment_labels("validation: "));
     pareto.write_record(&header)?;
     let mut order: Vec<usize> = (0..front.len()).collect();
     order.sort_by(|&a, &b| {
@@ -184,62 +269,22 @@ pub fn write(
     });
     for &i in &order {
         let ind = &front[i];
-        let mut row: Vec<String> = ind.x.iter().map(|v| number(*v)).collect();
-        row.extend(in_display(&ind.x));
-        row.extend(
-            ind.eval
-                .objectives
-                .iter()
-                .zip(&sign)
-                .map(|(v, s)| number(v * s)),
-        );
-        row.extend(ind.eval.constraints.iter().map(|v| number(*v)));
-        row.push(number(ind.eval.violation));
-        row.extend(moments(&ind.eval, terms.len(), per));
-        row.extend(
-            validation[i]
-                .objectives
-                .iter()
-                .zip(&sign)
-                .map(|(v, s)| number(v * s)),
-        );
-        row.extend(validation[i].constraints.iter().map(|v| number(*v)));
-        row.push(number(validation[i].violation));
-        row.extend(moments(&validation[i], terms.len(), per));
+        let mut row = columns.row(&ind.x, &ind.eval);
+        let tail = columns.row(&[], &validation[i]);
+        // The validation's terms, violation and moments (no design columns).
+        row.extend(tail.into_iter().skip(columns.design_width()));
         pareto.write_record(&row)?;
     }
     let pareto = pareto
         .into_inner()
         .map_err(|e| Error::io(out.join("pareto.csv"))(e.into_error()))?;
-    let mut all = csv::Writer::from_writer(Vec::new());
-    let mut header = vec!["generation".to_string()];
-    header.extend(design_labels.iter().cloned());
-    header.extend(display_labels.iter().cloned());
-    header.extend(objective_labels.iter().cloned());
-    header.extend(constraint_labels.iter().cloned());
-    header.push("constraint violation".to_string());
-    header.extend(moment_labels(""));
-    header.push("failure".to_string());
-    all.write_record(&header)?;
-    for (generation, x, eval) in evaluations {
-        let mut row = vec![generation.to_string()];
-        row.extend(x.iter().map(|v| number(*v)));
-        row.extend(in_display(x));
-        row.extend(
-            eval.objectives
-                .iter()
-                .zip(&sign)
-                .map(|(v, s)| number(v * s)),
-        );
-        row.extend(eval.constraints.iter().map(|v| number(*v)));
-        row.push(number(eval.violation));
-        row.extend(moments(eval, terms.len(), per));
-        row.push(eval.failure.clone().unwrap_or_default());
-        all.write_record(&row)?;
-    }
-    let all = all
-        .into_inner()
-        .map_err(|e| Error::io(out.join("evaluations.csv"))(e.into_error()))?;
+    let all = evaluations_csv(
+        &out.join("evaluations.csv"),
+        &columns,
+        evaluations
+            .iter()
+            .map(|(g, x, e)| (Some(*g), x.as_slice(), e)),
+    )?;
     let failures = evaluations.iter().filter(|e| e.2.failure.is_some()).count();
     // Per term, how well the front's estimates agree with their validation.
     let term_values = |e: &crate::problem::Evaluation| -> Vec<f64> {
@@ -268,7 +313,7 @@ pub fn write(
         .collect();
     let summary = json!({
         "study": {"seed": study.seed, "population": study.nsga2.population, "generations": study.nsga2.generations,
-                  "sampling": {"method": study.sampling.method, "samples": study.sampling.samples, "common_random_numbers": study.sampling.common_random_numbers, "validation_samples": study.sampling.validation_samples, "repeats": study.sampling.repeats, "noise": study.noise.iter().map(|n| &n.name).collect::<Vec<_>>()},
+                  "sampling": {"method": study.sampling.method, "samples": study.sampling.samples, "common_random_numbers": study.sampling.common_random_numbers, "validation_samples": study.sampling.validation_samples, "repeats": study.sampling.repeats, "reestimate_parents": study.sampling.reestimate_parents, "noise": study.noise.iter().map(|n| &n.name).collect::<Vec<_>>()},
                   "design": design_labels, "objectives": objective_labels, "fmu": study.fmu},
         "versions": {"kingpin": version},
         "threads": threads,
