@@ -190,6 +190,16 @@ function convergence() {
 function validation() {
   const s = section("validation", "Optimisation against validation",
     "Each front design's robust objectives as the optimisation estimated them (its samples) and as the validation measured them (a fresh, larger sample); on the line they agree.");
+  // How much to trust each axis: the median relative error and the rank correlation.
+  const table = html("table", { id: "agreement" }, s);
+  const head = html("tr", {}, table);
+  for (const h of ["robust term", "median |opt − val| / val", "Spearman rank correlation"]) html("th", {}, head, h);
+  D.terms.forEach((t, k) => {
+    const a = D.agreement[k], tr = html("tr", {}, table);
+    html("td", {}, tr, t.label);
+    html("td", {}, tr, a.median_relative_error === null ? "–" : `${(100 * a.median_relative_error).toFixed(2)} %`);
+    html("td", {}, tr, a.spearman === null ? "–" : a.spearman.toFixed(3));
+  });
   const panels = html("div", { class: "panels" }, s);
   for (let k = 0; k < D.terms.length; k++) {
     const svg = el("svg", { width: 400, height: 320, class: "identity" }, panels);
@@ -221,11 +231,15 @@ function details() {
       html("td", {}, tr, fmt(D.baseline.x[j] / d.factor));
     });
     const head2 = html("tr", {}, table);
-    for (const h of ["robust term", "value", "sample mean", "sample sd", "margin", "validation", "baseline", "nominal run", "baseline nominal"]) html("th", {}, head2, h);
+    // With noise factors, the variance components: the product's sd and one noise draw's.
+    const noise = f.product_sd !== null;
+    const components = noise ? ["product sd", "noise sd"] : [];
+    for (const h of ["robust term", "value", "sample mean", "sample sd", ...components, "margin", "validation", "baseline", "nominal run", "baseline nominal"]) html("th", {}, head2, h);
     D.terms.forEach((t, k) => {
       const tr = html("tr", {}, table);
       const m = margin(t, f.terms[k]);
-      for (const v of [t.label, fmt(f.terms[k]), fmt(f.mean[k]), fmt(f.sd[k]), m === null ? "" : fmt(m),
+      const split = noise ? [fmt(f.product_sd[k]), fmt(f.noise_sd[k])] : [];
+      for (const v of [t.label, fmt(f.terms[k]), fmt(f.mean[k]), fmt(f.sd[k]), ...split, m === null ? "" : fmt(m),
         fmt(f.validation[k]), fmt(D.baseline.terms[k]), fmt(D.nominal[selected][k]), fmt(D.nominal[D.front.length][k])]) html("td", {}, tr, v);
     });
   };

@@ -10,7 +10,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use anyhow::{Context, Result, anyhow};
+use anyhow::{Context, Result, anyhow, bail};
 use fmi::import::Fmu;
 use optimise::problem::Problem;
 use optimise::study::report::signs;
@@ -205,13 +205,33 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         values("validation: ", ": sample sd")?,
     );
     let val_violation = pc("validation: constraint violation")?;
+    // With noise factors, each term's product and noise sd (the variance components).
+    let components = ["product sd", "noise sd"].map(|c| values("", &format!(": {c}")).ok());
     let n = pr.len();
+    if n == 0 {
+        bail!(
+            "{}: no front designs (only a header)",
+            dir.join("pareto.csv").display()
+        );
+    }
+    // How far each term's optimisation estimates are from their validation.
+    let agreement: Vec<Value> = opt
+        .iter()
+        .zip(&val)
+        .map(|(o, v)| {
+            let (median, spearman) = optimise::study::report::agreement(o, v);
+            let shown = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+            json!({"median_relative_error": shown(median), "spearman": shown(spearman)})
+        })
+        .collect();
     let at = |cols: &[Vec<f64>], i: usize| -> Vec<f64> { cols.iter().map(|c| c[i]).collect() };
     let front: Vec<Value> = (0..n)
         .map(|i| {
+            let component = |c: &Option<Vec<Vec<f64>>>| c.as_ref().map(|c| at(c, i));
             json!({
                 "x": at(&xs, i),
                 "terms": at(&opt, i), "mean": at(&mean, i), "sd": at(&sd, i),
+                "product_sd": component(&components[0]), "noise_sd": component(&components[1]),
                 "validation": at(&val, i), "validation_mean": at(&val_mean, i),
                 "validation_sd": at(&val_sd, i), "validation_violation": val_violation[i],
             })
@@ -251,12 +271,15 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
             .and_then(Value::as_u64)
             .map_or(default, |v| v as usize)
     };
-    let population = setting(&["population"], study.nsga2.population);
-    let samples = setting(&["sampling", "samples"], study.sampling.samples);
+    let mut run_study = study.clone();
+    run_study.nsga2.population = setting(&["population"], study.nsga2.population);
+    run_study.sampling.samples = setting(&["sampling", "samples"], study.sampling.samples);
     let seed = setting(&["seed"], study.seed as usize);
-    let per_generation = (population * samples * study.load_case.len()) as f64;
     let runs: Vec<f64> = (0..hv.len())
-        .map(|g| (g as f64 + 1.0) * per_generation)
+        .map(|g| {
+            run_study.nsga2.generations = g + 1;
+            run_study.runs()
+        })
         .collect();
 
     // The baseline: the FMU's own values of the design variables, evaluated as the front was.
@@ -426,6 +449,7 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         "terms": term_info,
         "objectives": objective_labels.len(),
         "front": front,
+        "agreement": agreement,
         "baseline": {"x": baseline, "terms": base_terms, "violation": base_eval.violation,
                      "failure": base_eval.failure},
         "convergence": {"hv": &hv, "runs": runs, "ideal": ideal, "nadir": nadir,
