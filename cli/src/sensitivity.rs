@@ -52,14 +52,15 @@ pub fn run(args: &Args) -> Result<()> {
     let compiled = CompiledStudy::new(&study, fmu.model_description())
         .map_err(|e| anyhow!("{origin}: {e}"))?;
     let problem = FmuStudy::new(compiled, &fmu, threads)?;
-    let k = study.design.len() + study.uncertain.len();
+    let k = study.design.len() + study.uncertain.len() + study.noise.len();
     say!(
-        "kingpin sensitivity: {origin}, {} Latin-hypercube samples and {} Saltelli samples (N = {}) of {} design and {} uncertain inputs, seed {}",
+        "kingpin sensitivity: {origin}, {} Latin-hypercube samples and {} Saltelli samples (N = {}) of {} design, {} uncertain and {} noise inputs, seed {}",
         args.samples,
         args.sobol * (k + 2),
         args.sobol,
         study.design.len(),
         study.uncertain.len(),
+        study.noise.len(),
         study.seed
     )?;
     let result = optimise::sensitivity::analyse(&study, &problem, args.samples, args.sobol)?;

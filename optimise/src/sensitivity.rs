@@ -162,7 +162,7 @@ pub struct OutputSensitivity {
 /// The analysis of a study.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sensitivity {
-    /// Input names: the design variables, then the uncertain parameters.
+    /// Input names: the design variables, the uncertain parameters, then the noise factors.
     pub inputs: Vec<String>,
     /// One entry per objective and constraint.
     pub outputs: Vec<OutputSensitivity>,
@@ -294,13 +294,21 @@ pub fn analyse(
     })?;
     let terms = problem.terms();
     let mut inputs: Vec<String> = problem.labels().0.clone();
-    inputs.extend(study.uncertain.iter().zip(&tolerance_of).map(|(un, t)| {
-        if t.is_some() {
-            format!("{} (tolerance)", un.name)
-        } else {
-            un.name.clone()
-        }
-    }));
+    // The noise factors come last, as in the sample points: their share is the test's.
+    let noise = study.uncertain.len();
+    inputs.extend(
+        study
+            .uncertain
+            .iter()
+            .chain(&study.noise)
+            .zip(&tolerance_of)
+            .enumerate()
+            .map(|(k, (un, t))| match (k >= noise, t.is_some()) {
+                (true, _) => format!("{} (noise)", un.name),
+                (false, true) => format!("{} (tolerance)", un.name),
+                (false, false) => un.name.clone(),
+            }),
+    );
     let mut rows: Vec<Vec<f64>> = Vec::new();
     let mut outputs: Vec<Vec<f64>> = vec![Vec::new(); terms.len()];
     let mut failed = 0;
