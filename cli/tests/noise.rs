@@ -185,8 +185,14 @@ fn direct_road_scatter(n: i32) -> f64 {
 }
 
 #[test]
-fn a_killed_noise_study_resumes_byte_identical() {
-    let text = ride("noise", 2).replace("generations = 3", "generations = 12");
+fn a_killed_noise_study_with_pooled_parents_resumes_byte_identical() {
+    // Re-estimated parents pool their samples: the pool is part of the checkpoint.
+    let text = ride("noise", 2)
+        .replace("generations = 3", "generations = 12")
+        .replace(
+            "validation_samples = 4",
+            "validation_samples = 4\nreestimate_parents = true",
+        );
     let whole = optimise("resume-whole", &text, &[]);
     let dir = scratch("resume-killed");
     std::fs::write(dir.join("study.toml"), &text).unwrap();

@@ -111,7 +111,14 @@ pub struct StudyState {
     pub reference: Option<Vec<u64>>,
     /// Every design evaluated so far, in order.
     pub evaluations: Vec<SavedEvaluation>,
+    /// With re-estimated parents, each surviving design's draws so far: (design, per term its
+    /// values, failure), floats as bits.
+    #[serde(default)]
+    pub pool: Vec<SavedDraws>,
 }
+
+/// One design's pooled draws, floats as bits.
+pub type SavedDraws = (Vec<u64>, Vec<Vec<u64>>, Option<String>);
 
 /// An evaluated design with the generation it was evaluated in.
 pub type Evaluated = (usize, Vec<f64>, Evaluation);

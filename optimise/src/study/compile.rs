@@ -169,6 +169,8 @@ pub struct CompiledStudy {
     pub noise: usize,
     /// Noise draws per uncertainty sample.
     pub repeats: usize,
+    /// Pool each design's samples over the batches it is evaluated in (with re-estimated parents).
+    pub pool: bool,
     /// The load cases.
     pub cases: Vec<Case>,
     /// Objectives first, then constraints.
@@ -528,6 +530,7 @@ impl CompiledStudy {
             samples: study.sampling.samples,
             noise: study.noise.len(),
             repeats: study.sampling.repeats,
+            pool: study.sampling.reestimate_parents,
             crn: study.sampling.common_random_numbers,
             seed: study.seed,
             labels,

@@ -6,7 +6,7 @@
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 
-use super::runner::FmuStudy;
+use super::runner::{Draws, FmuStudy};
 use super::schema::Study;
 use crate::Error;
 use crate::checkpoint::{self, Evaluated, StudyState, bits, floats};
@@ -96,12 +96,34 @@ fn check_state(state: &StudyState, settings: &Settings, problem: &FmuStudy) -> R
             settings.population
         ));
     }
-    if state.history.len() != g || state.evaluations.len() != g * settings.population {
+    // After the initial population, each generation evaluates its offspring (and, re-estimating,
+    // its parents again).
+    let per_generation = if settings.reestimate_parents { 2 } else { 1 };
+    let evaluated = settings.population * (1 + per_generation * (g - 1));
+    if state.history.len() != g || state.evaluations.len() != evaluated {
         return Err(format!(
-            "{} hypervolumes and {} evaluations for {g} generations",
+            "{} hypervolumes and {} evaluations for {g} generations (the run makes {evaluated})",
             state.history.len(),
             state.evaluations.len()
         ));
+    }
+    let terms = problem.terms().len();
+    let dims = crate::problem::Problem::bounds(problem).len();
+    if state.pool.len() > 2 * settings.population {
+        return Err(format!(
+            "{} pooled designs; a batch has at most {}",
+            state.pool.len(),
+            2 * settings.population
+        ));
+    }
+    for (i, (x, values, _)) in state.pool.iter().enumerate() {
+        if x.len() != dims || values.len() != terms {
+            return Err(format!(
+                "pooled design {i} has {} variables and {} terms; the study has {dims} and {terms}",
+                x.len(),
+                values.len()
+            ));
+        }
     }
     let bounds = crate::problem::Problem::bounds(problem);
     for (i, member) in state.algorithm.population.iter().enumerate() {
@@ -155,6 +177,17 @@ pub fn optimise(
             history: floats(&state.history),
         };
         *evaluations.borrow_mut() = checkpoint::load_evaluations(&state.evaluations);
+        problem.set_pool(
+            state
+                .pool
+                .iter()
+                .map(|(x, values, failure)| {
+                    let values = values.iter().map(|v| floats(v)).collect();
+                    let failure = failure.clone();
+                    (floats(x), Draws { values, failure })
+                })
+                .collect(),
+        );
         (Nsga2::resume(problem, settings, state.algorithm), true)
     } else {
         match Nsga2::new(problem, settings, study.seed) {
@@ -186,6 +219,17 @@ pub fn optimise(
             history: bits(&hv.history),
             reference: hv.reference.as_deref().map(bits),
             evaluations: checkpoint::save_evaluations(&evaluations.borrow()),
+            pool: problem
+                .pool()
+                .into_iter()
+                .map(|(x, d)| {
+                    (
+                        bits(&x),
+                        d.values.iter().map(|v| bits(v)).collect(),
+                        d.failure,
+                    )
+                })
+                .collect(),
         };
         checkpoint::write(&path, &state).map(|()| Control::Continue)
     };

@@ -5,6 +5,7 @@
 //! Results are stored by task index, so the outcome does not depend on the number of threads or
 //! ranks. A failing or diverging run makes its design infeasible, with the reason.
 
+use std::collections::BTreeMap;
 use std::ops::Range;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
@@ -37,6 +38,18 @@ pub struct FmuStudy {
     /// One FMU instance per slot; None once a run on it hung (the instance stays with its thread).
     workers: Mutex<Vec<Option<Arc<Mutex<Instance>>>>>,
     dispatch: Arc<dyn Dispatch>,
+    /// With pooling, every design of the latest batch (by its bits) with all its draws so far.
+    pool: Mutex<BTreeMap<Vec<u64>, Draws>>,
+}
+
+/// One design's draws of every term (sample-major, the noise repeats of a sample together), or
+/// its first failure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Draws {
+    /// Per term, its value in every run.
+    pub values: Vec<Vec<f64>>,
+    /// Why a run failed.
+    pub failure: Option<String>,
 }
 
 /// Collects the histories of the outputs a run's terms read, and stops the run on a signal or past
@@ -96,6 +109,7 @@ impl FmuStudy {
             evaluated: Mutex::new(Vec::new()),
             workers: Mutex::new(workers),
             dispatch: Arc::new(Threads),
+            pool: Mutex::new(BTreeMap::new()),
         })
     }
 
@@ -213,6 +227,18 @@ impl FmuStudy {
         samples: usize,
         stream: impl Fn(usize) -> u64,
     ) -> Result<Vec<Evaluation>, Error> {
+        let draws = self.draws(designs, samples, stream)?;
+        Ok(draws.iter().map(|d| self.evaluation(d)).collect())
+    }
+
+    /// Every run of `designs` on `samples` unit points each (see [`FmuStudy::evaluate_with`]):
+    /// each design's draws of every term, or its first failure.
+    fn draws(
+        &self,
+        designs: &[Vec<f64>],
+        samples: usize,
+        stream: impl Fn(usize) -> u64,
+    ) -> Result<Vec<Draws>, Error> {
         let s = &self.study;
         let d = s.uncertain.len();
         let product = d - s.noise;
@@ -260,87 +286,153 @@ impl FmuStudy {
             (self.design_label(i, &designs[i]), run)
         };
         let results = self.run_all(&runs, &label)?;
-        let mut per_design: Vec<(Vec<Vec<f64>>, Option<String>)> = designs
+        let mut per_design: Vec<Draws> = designs
             .iter()
-            .map(|_| (vec![Vec::new(); s.terms.len()], None))
+            .map(|_| Draws {
+                values: vec![Vec::new(); s.terms.len()],
+                failure: None,
+            })
             .collect();
         for ((i, _, _), result) in tasks.iter().zip(results) {
             match result {
                 Ok(values) => values
                     .into_iter()
-                    .for_each(|(k, v)| per_design[*i].0[k].push(v)),
+                    .for_each(|(k, v)| per_design[*i].values[k].push(v)),
                 Err(e) => {
-                    per_design[*i].1.get_or_insert(e);
+                    per_design[*i].failure.get_or_insert(e);
                 }
             }
         }
-        Ok(per_design
-            .into_iter()
-            .map(|(draws, failure)| {
-                if let Some(f) = failure {
-                    return Evaluation {
-                        objectives: vec![f64::INFINITY; s.objectives],
-                        violation: f64::INFINITY,
-                        constraints: vec![f64::NAN; s.terms.len() - s.objectives],
-                        failure: Some(f),
-                        moments: vec![f64::NAN; moments_per_term(s) * s.terms.len()],
-                    };
-                }
-                let components: Vec<VarianceComponents> = draws
-                    .iter()
-                    .map(|v| VarianceComponents::of(v, repeats))
-                    .collect();
-                let values: Vec<&[f64]> = components.iter().map(|c| c.means.as_slice()).collect();
-                let stats: Vec<f64> = s
-                    .terms
-                    .iter()
-                    .zip(&values)
-                    .map(|(t, v)| t.statistic.of(v))
-                    .collect();
-                let objectives = s
-                    .terms
-                    .iter()
-                    .zip(&stats)
-                    .filter(|(t, _)| t.limits.is_none())
-                    .map(|(t, s)| t.sign * s)
-                    .collect();
-                let violation = s
-                    .terms
-                    .iter()
-                    .zip(&stats)
-                    .filter_map(|(t, s)| {
-                        t.limits.map(|(lo, hi)| {
-                            lo.map_or(0.0, |l| (l - s).max(0.0))
-                                + hi.map_or(0.0, |h| (s - h).max(0.0))
-                        })
-                    })
-                    .sum();
-                Evaluation {
-                    objectives,
-                    violation,
-                    constraints: s
-                        .terms
-                        .iter()
-                        .zip(&stats)
-                        .filter(|(t, _)| t.limits.is_some())
-                        .map(|(_, s)| *s)
-                        .collect(),
-                    failure: None,
-                    moments: values
-                        .iter()
-                        .zip(&components)
-                        .flat_map(|(v, c)| {
-                            let mut m = vec![Statistic::Mean.of(v), Statistic::Std.of(v)];
-                            if s.noise > 0 {
-                                m.extend([c.product_sd, c.noise_sd]);
-                            }
-                            m
-                        })
-                        .collect(),
-                }
-            })
-            .collect())
+        Ok(per_design)
     }
+
+    /// The robust evaluation of one design's `draws`: each term's statistic over the samples
+    /// (means over their noise repeats), the objectives and the violation, and the moments.
+    fn evaluation(&self, draws: &Draws) -> Evaluation {
+        let s = &self.study;
+        let repeats = if s.noise == 0 { 1 } else { s.repeats };
+        if let Some(f) = &draws.failure {
+            return Evaluation {
+                objectives: vec![f64::INFINITY; s.objectives],
+                violation: f64::INFINITY,
+                constraints: vec![f64::NAN; s.terms.len() - s.objectives],
+                failure: Some(f.clone()),
+                moments: vec![f64::NAN; moments_per_term(s) * s.terms.len()],
+            };
+        }
+        let components: Vec<VarianceComponents> = draws
+            .values
+            .iter()
+            .map(|v| VarianceComponents::of(v, repeats))
+            .collect();
+        let stats: Vec<f64> = s
+            .terms
+            .iter()
+            .zip(&components)
+            .map(|(t, c)| t.statistic.of(&c.means))
+            .collect();
+        let objectives = s
+            .terms
+            .iter()
+            .zip(&stats)
+            .filter(|(t, _)| t.limits.is_none())
+            .map(|(t, s)| t.sign * s)
+            .collect();
+        let violation = s
+            .terms
+            .iter()
+            .zip(&stats)
+            .filter_map(|(t, s)| {
+                t.limits.map(|(lo, hi)| {
+                    lo.map_or(0.0, |l| (l - s).max(0.0)) + hi.map_or(0.0, |h| (s - h).max(0.0))
+                })
+            })
+            .sum();
+        Evaluation {
+            objectives,
+            violation,
+            constraints: s
+                .terms
+                .iter()
+                .zip(&stats)
+                .filter(|(t, _)| t.limits.is_some())
+                .map(|(_, s)| *s)
+                .collect(),
+            failure: None,
+            moments: components
+                .iter()
+                .flat_map(|c| {
+                    let v = &c.means;
+                    let mut m = vec![Statistic::Mean.of(v), Statistic::Std.of(v)];
+                    if s.noise > 0 {
+                        m.extend([c.product_sd, c.noise_sd]);
+                    }
+                    m
+                })
+                .collect(),
+        }
+    }
+
+    /// The designs whose samples are pooled, with their draws so far, for checkpoints.
+    pub fn pool(&self) -> Vec<(Vec<f64>, Draws)> {
+        self.pool
+            .lock()
+            .map(|p| {
+                p.iter()
+                    .map(|(k, d)| (k.iter().map(|b| f64::from_bits(*b)).collect(), d.clone()))
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+
+    /// Continue the pool of a resumed run.
+    pub fn set_pool(&self, pool: Vec<(Vec<f64>, Draws)>) {
+        if let Ok(mut p) = self.pool.lock() {
+            *p = pool
+                .into_iter()
+                .map(|(x, d)| (x.iter().map(|v| v.to_bits()).collect(), d))
+                .collect();
+        }
+    }
+
+    /// Pool `draws` of `designs` (one batch) with each design's earlier draws, and keep only this
+    /// batch's designs: under re-estimation every survivor is in every batch, so a design missing
+    /// from one has left the population for good.
+    fn pooled(&self, designs: &[Vec<f64>], draws: Vec<Draws>) -> Vec<Draws> {
+        let Ok(mut pool) = self.pool.lock() else {
+            return draws;
+        };
+        let mut next: BTreeMap<Vec<u64>, Draws> = BTreeMap::new();
+        for (x, new) in designs.iter().zip(draws) {
+            let key: Vec<u64> = x.iter().map(|v| v.to_bits()).collect();
+            // A design twice in one batch (a child equal to its parent) ran on the same samples:
+            // it is pooled once.
+            if next.contains_key(&key) {
+                continue;
+            }
+            let mut merged = pool.remove(&key).unwrap_or(Draws {
+                values: vec![Vec::new(); new.values.len()],
+                failure: None,
+            });
+            for (old, add) in merged.values.iter_mut().zip(new.values) {
+                old.extend(add);
+            }
+            merged.failure = merged.failure.or(new.failure);
+            next.insert(key, merged);
+        }
+        *pool = next;
+        designs
+            .iter()
+            .map(|x| {
+                let key: Vec<u64> = x.iter().map(|v| v.to_bits()).collect();
+                pool.get(&key).cloned().unwrap_or(Draws {
+                    values: Vec::new(),
+                    failure: Some("internal: a design of the batch is not in the pool".into()),
+                })
+            })
+            .collect()
+    }
+
     /// Batches evaluated so far (the common-random-number stream counter), for checkpoints.
     pub fn batches(&self) -> u64 {
         self.batch.load(Ordering::Relaxed)
@@ -391,11 +483,18 @@ impl Problem for FmuStudy {
         let n = designs.len() as u64;
         // Common random numbers: the same points for every design of a batch (generation) or of the
         // whole run; "none": every design its own stream.
-        let evaluations = self.evaluate_with(designs, self.study.samples, move |i| match crn {
+        let draws = self.draws(designs, self.study.samples, move |i| match crn {
             CommonRandomNumbers::Run => 1,
             CommonRandomNumbers::Generation => 2 + batch,
             CommonRandomNumbers::None => 1_000_000 + batch * n + i as u64,
         })?;
+        // Re-estimated parents: every sample a design has been run on counts.
+        let draws = if self.study.pool {
+            self.pooled(designs, draws)
+        } else {
+            draws
+        };
+        let evaluations: Vec<Evaluation> = draws.iter().map(|d| self.evaluation(d)).collect();
         if let Ok(mut log) = self.evaluated.lock() {
             log.extend(designs.iter().cloned().zip(evaluations.iter().cloned()));
         }
