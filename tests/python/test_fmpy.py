@@ -145,7 +145,8 @@ MANOEUVRES = [
 ]
 KEY_OUTPUTS = ["handling.yaw_rate", "handling.lateral_acceleration", "handling.roll_angle", "steering.wheel_angle_applied",
                "path.x", "path.y", "body.heave_acceleration", "dlc.cones_hit", "ride.sprung_accel_rms",
-               "steering.fl.kingpin_inclination", "suspension.front.roll_centre_height", "pull.holding_torque"]
+               "steering.fl.kingpin_inclination", "suspension.front.roll_centre_height", "pull.holding_torque",
+               "ride.seat_accel_wk_rms_spectral", "ride.dynamic_load_spectral"]
 
 
 @pytest.mark.parametrize("value,name,stop", MANOEUVRES)
