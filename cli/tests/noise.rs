@@ -242,3 +242,61 @@ fn the_example_noise_study_compiles_with_the_road_as_noise() {
     assert_eq!((compiled.noise, compiled.repeats), (1, 4));
     assert_eq!(compiled.uncertain.len(), 5, "4 tolerances and the road");
 }
+
+#[test]
+fn noise_draws_follow_the_common_random_numbers() {
+    // A term that reads only the road height under the front-left wheel after 10 ms depends on the
+    // road seed alone: with common random numbers per generation every design of a generation sees
+    // the same noise draws, so the same figures; with none, each design its own.
+    let body = |crn: &str| {
+        ride("noise", 3)
+            .replace(
+                "method = \"lhs\"",
+                &format!("method = \"lhs\"\ncommon_random_numbers = \"{crn}\""),
+            )
+            .replace("stop_time = 3", "stop_time = 0.01")
+            .replace(
+                "output = \"ride.seat_accel_wk_rms\"\nreduce = \"final\"",
+                "output = \"road.height_fl\"\nreduce = \"final\"",
+            )
+    };
+    for (crn, shared) in [("generation", true), ("none", false)] {
+        let out = optimise(&format!("crn-{crn}"), &body(crn), &[]);
+        let mut reader = csv::Reader::from_path(out.join("evaluations.csv")).unwrap();
+        let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+        let term = "min ride: road.height_fl final mean+3std (m)";
+        let at = |suffix: &str| {
+            header
+                .iter()
+                .position(|h| *h == format!("{term}: {suffix}"))
+                .unwrap()
+        };
+        let (mean, noise) = (at("sample mean"), at("noise sd"));
+        let rows: Vec<(String, String, String)> = reader
+            .records()
+            .map(|r| {
+                let r = r.unwrap();
+                (r[0].to_string(), r[mean].to_string(), r[noise].to_string())
+            })
+            .collect();
+        let mut generations: Vec<&String> = rows.iter().map(|r| &r.0).collect();
+        generations.dedup();
+        assert_eq!(generations.len(), 3, "{crn}");
+        for g in generations {
+            let figures: Vec<(&String, &String)> = rows
+                .iter()
+                .filter(|r| &r.0 == g)
+                .map(|r| (&r.1, &r.2))
+                .collect();
+            let mut distinct = figures.clone();
+            distinct.sort();
+            distinct.dedup();
+            assert_eq!(figures.len(), 8, "{crn}, generation {g}");
+            if shared {
+                assert_eq!(distinct.len(), 1, "{crn}, generation {g}: {figures:?}");
+            } else {
+                assert_eq!(distinct.len(), 8, "{crn}, generation {g}: {figures:?}");
+            }
+        }
+    }
+}

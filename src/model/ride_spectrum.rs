@@ -251,29 +251,35 @@ fn linearise(p: &VehicleParams, s: &Statics, speed: f64) -> Linearisation {
         ]);
         (state, output)
     };
-    // Steps small against the states' nominal sizes (mm, mrad) and large against rounding.
+    // Steps small against the states' nominal sizes (mm, mrad) and large against rounding. One
+    // column of both Jacobians: ∂/∂ of the coordinate `j` of the states (`input` false) or inputs.
     const STEP: f64 = 1e-7;
-    let x0 = SVector::<f64, STATES>::zeros();
-    let u0 = [0.0; INPUTS];
+    let mut column = |input: bool, j: usize| {
+        let mut at = |h: f64| {
+            let (mut x, mut u) = (SVector::<f64, STATES>::zeros(), [0.0; INPUTS]);
+            if input {
+                u[j] = h
+            } else {
+                x[j] = h
+            }
+            eval(&x, &u)
+        };
+        let ((su, ou), (sd, od)) = (at(STEP), at(-STEP));
+        ((su - sd) / (2.0 * STEP), (ou - od) / (2.0 * STEP))
+    };
     let mut a = SMatrix::<f64, N, N>::zeros();
     let mut c = SMatrix::<f64, OUTPUTS, N>::zeros();
     for j in 0..N {
-        let (mut up, mut down) = (x0, x0);
-        up[j] += STEP;
-        down[j] -= STEP;
-        let ((su, ou), (sd, od)) = (eval(&up, &u0), eval(&down, &u0));
-        a.set_column(j, &((su - sd) / (2.0 * STEP)));
-        c.set_column(j, &((ou - od) / (2.0 * STEP)));
+        let (state, output) = column(false, j);
+        a.set_column(j, &state);
+        c.set_column(j, &output);
     }
     let mut b = SMatrix::<f64, N, INPUTS>::zeros();
     let mut d = SMatrix::<f64, OUTPUTS, INPUTS>::zeros();
     for j in 0..INPUTS {
-        let (mut up, mut down) = (u0, u0);
-        up[j] += STEP;
-        down[j] -= STEP;
-        let ((su, ou), (sd, od)) = (eval(&x0, &up), eval(&x0, &down));
-        b.set_column(j, &((su - sd) / (2.0 * STEP)));
-        d.set_column(j, &((ou - od) / (2.0 * STEP)));
+        let (state, output) = column(true, j);
+        b.set_column(j, &state);
+        d.set_column(j, &output);
     }
     (a, b, c, d)
 }
