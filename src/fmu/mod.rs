@@ -3,6 +3,7 @@
 //! (`crate::model::solver`) over intervals split at the manoeuvre's events, and writes the outputs
 //! back. No physics lives here.
 
+pub mod outputs;
 pub mod variables;
 
 use fmi::documentation::escape;
@@ -22,6 +23,7 @@ use crate::model::vehicle::{
     self, Aux, Inputs, STATES, Statics, SteerInput, VehicleParams, derivative, divergence,
 };
 use metrics::iso3888::{LaneChange, cones_touched};
+use outputs::{Front, Handling, Metrics, Outputs, Rear, Ride, Steering, Tyres};
 use variables::{
     I, R, apply_parameters, enumeration_types, integer_variables, manoeuvre, real_variables,
     road_class, road_profile, solver_method, steering_control, tyre_model,
@@ -398,11 +400,19 @@ impl KingpinFmu {
 
     /// Write every output at time `t` from the current state, `aux` and `inputs` evaluated there.
     fn write_outputs(&self, store: &mut Store, t: f64, aux: &Aux, inputs: &Inputs) {
+        if let Some(o) = self.outputs(t, aux, inputs) {
+            variables::write_outputs(&o, &mut store.real);
+        }
+    }
+
+    /// Every output at time `t` from the current state, `aux` and `inputs` evaluated there (none
+    /// before the parameters are read).
+    fn outputs(&self, t: f64, aux: &Aux, inputs: &Inputs) -> Option<Outputs> {
         let (Some(p), Some(s)) = (&self.params, &self.statics) else {
-            return;
+            return None;
         };
         let x = SVector::<f64, STATES>::from_column_slice(&self.x);
-        let (road, steer, u) = (inputs.road, inputs.steer, inputs.speed);
+        let (steer, u) = (inputs.steer, inputs.speed);
         let from = self.settings.map_or(self.start_time, |s| {
             s.measurement_start.max(self.start_time)
         });
@@ -418,168 +428,114 @@ impl KingpinFmu {
             SteerInput::Angle(a, rate) => (a, rate),
             SteerInput::Torque(_) => (x[vehicle::SW], x[vehicle::SW + 1]),
         };
-        let out = &mut store.real;
-        let mut set = |v: R, value: f64| out[v as usize] = value;
-        set(R::BodyHeave, x[vehicle::HEAVE]);
-        set(R::BodyPitch, x[vehicle::PITCH]);
-        set(R::BodyHeaveAcc, aux.accel[0]);
-        set(R::BodyPitchAcc, aux.accel[1]);
-        set(R::BodyRollAcc, aux.accel[2]);
-        set(R::SeatAcc, aux.accel[7]);
-        set(R::SprungRms, rms(x[vehicle::RMS]));
-        set(R::SeatRms, rms(x[vehicle::RMS + 1]));
-        set(R::SprungWkRms, rms(x[vehicle::WK_RMS]));
-        set(R::SeatWkRms, rms(x[vehicle::WK_RMS + 1]));
-        set(R::SprungWk, aux.weighted[0]);
-        set(R::SeatWk, aux.weighted[1]);
         let on_road = self.settings.is_some_and(|s| s.road == RoadMode::Iso8608);
         let spectrum = self.spectrum.and_then(|(_, v)| v);
-        for (v, value) in [
-            (R::SprungWkRmsSpectral, spectrum.map(|r| r.sprung_wk_rms)),
-            (R::SeatWkRmsSpectral, spectrum.map(|r| r.seat_wk_rms)),
-            (R::DynamicLoadSpectral, spectrum.map(|r| r.dynamic_load)),
-        ] {
-            set(v, value.unwrap_or(if on_road { f64::NAN } else { 0.0 }));
-        }
-        for (i, (fz, (def, (slip, fy)))) in [
-            (R::FzFl, (R::DefFl, (R::SlipFl, R::FyFl))),
-            (R::FzFr, (R::DefFr, (R::SlipFr, R::FyFr))),
-            (R::FzRl, (R::DefRl, (R::SlipRl, R::FyRl))),
-            (R::FzRr, (R::DefRr, (R::SlipRr, R::FyRr))),
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            set(fz, aux.fz[i]);
-            set(def, aux.tyre_deflection[i]);
-            set(slip, aux.slip[i]);
-            set(fy, aux.fy[i]);
-        }
-        let front = [
-            (
-                R::ArmFl,
-                R::StrutFl,
-                R::StrutRateFl,
-                R::TravelFl,
-                R::CamberFl,
-                R::TrackFl,
-                R::MrFl,
-            ),
-            (
-                R::ArmFr,
-                R::StrutFr,
-                R::StrutRateFr,
-                R::TravelFr,
-                R::CamberFr,
-                R::TrackFr,
-                R::MrFr,
-            ),
-        ];
-        for (i, (arm, strut, strut_rate, travel, camber, track, mr)) in
-            front.into_iter().enumerate()
-        {
-            if let Some(k) = aux.front[i] {
-                let geometry = &p.front[i].geometry;
-                let rest = geometry.at(0.0);
-                set(arm, x[vehicle::ARM + i]);
-                set(strut, rest.strut_length - k.strut_length);
-                set(
-                    strut_rate,
-                    -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i],
-                );
-                set(travel, k.wheel_centre[1] - rest.wheel_centre[1]);
-                set(camber, -k.knuckle_rotation);
-                set(track, k.contact[0] - rest.contact[0]);
-                set(mr, geometry.motion_ratio(&k));
-            }
-        }
-        let axis = [
-            (R::InclinationFl, R::ScrubFl, R::CasterFl, R::CasterTrailFl),
-            (R::InclinationFr, R::ScrubFr, R::CasterFr, R::CasterTrailFr),
-        ];
-        for (i, (inclination, scrub, caster, trail)) in axis.into_iter().enumerate() {
-            if let Some(k) = aux.front[i] {
-                let a = s.axis_angles(i, &k);
-                set(inclination, a.inclination);
-                set(scrub, a.scrub_radius);
-                set(caster, a.caster);
-                set(trail, a.caster_trail);
-            }
+        let spectral = |v: Option<f64>| v.unwrap_or(if on_road { f64::NAN } else { 0.0 });
+        let mut o = Outputs {
+            ride: Ride {
+                heave: x[vehicle::HEAVE],
+                pitch: x[vehicle::PITCH],
+                acceleration: [aux.accel[0], aux.accel[1], aux.accel[2]],
+                seat_acceleration: aux.accel[7],
+                rms: [rms(x[vehicle::RMS]), rms(x[vehicle::RMS + 1])],
+                wk_rms: [rms(x[vehicle::WK_RMS]), rms(x[vehicle::WK_RMS + 1])],
+                wk: aux.weighted,
+                wk_rms_spectral: [
+                    spectral(spectrum.map(|r| r.sprung_wk_rms)),
+                    spectral(spectrum.map(|r| r.seat_wk_rms)),
+                ],
+                dynamic_load_spectral: spectral(spectrum.map(|r| r.dynamic_load)),
+            },
+            tyre: Tyres {
+                load: aux.fz,
+                deflection: aux.tyre_deflection,
+                slip: aux.slip,
+                lateral_force: aux.fy,
+            },
+            front: Front::default(),
+            rear: Rear {
+                travel: aux.rear_travel,
+                camber: aux.rear_camber,
+                roll_centre: vehicle::rear_roll_centre(s.roll_centres[1], aux.rear_travel),
+            },
+            steering: Steering {
+                road_wheel_angle: aux.delta,
+                wheel_angle: sw,
+                wheel_rate: sw_rate,
+                kingpin_moment: aux.kingpin_moment,
+                wheel_torque: aux.steering_torque,
+                camber_from_steer: aux.camber_from_steer,
+                lift: aux.lift,
+            },
+            handling: Handling {
+                yaw_rate: x[vehicle::R],
+                lateral_acceleration: aux.lateral_acceleration,
+                lateral_velocity: x[vehicle::V],
+                sideslip: x[vehicle::V].atan2(u),
+                roll: x[vehicle::ROLL],
+                roll_rate: x[vehicle::NQ + vehicle::ROLL],
+                overturning: aux.overturning,
+                load_transfer: {
+                    let total: f64 = aux.fz.iter().sum();
+                    let right = aux.fz[1] + aux.fz[3];
+                    if total > 0.0 {
+                        (2.0 * right - total) / total
+                    } else {
+                        0.0
+                    }
+                },
+                path: [x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]],
+                distance: self.distance,
+                road: inputs.road,
+            },
+            metrics: {
+                let pull = &self.online.pull;
+                let drift = pull.drift.unwrap_or_else(|| pull.since_release(&x));
+                Metrics {
+                    cones_hit: self.online.cones_touched.iter().filter(|c| **c).count() as f64,
+                    peak_lateral_acceleration: self.online.peak_lateral_acceleration,
+                    peak_load_transfer: self.online.peak_load_transfer,
+                    residual_angle: if self.online.released.is_some() {
+                        sw
+                    } else {
+                        0.0
+                    },
+                    return_time: self.online.return_time.unwrap_or(-1.0),
+                    pull: [
+                        match (settings_pull(self.settings), self.online.released) {
+                            (true, None) => aux.steering_torque,
+                            (true, Some(_)) => pull.holding_torque,
+                            _ => 0.0,
+                        },
+                        drift[0],
+                        drift[1],
+                    ],
+                }
+            },
+        };
+        // The front corners, once the derivative has placed them.
+        let f = &mut o.front;
+        for (i, k) in aux.front.iter().enumerate() {
+            let Some(k) = k else { continue };
+            let geometry = &p.front[i].geometry;
+            let rest = geometry.at(0.0);
+            f.arm[i] = x[vehicle::ARM + i];
+            f.strut[i] = rest.strut_length - k.strut_length;
+            f.strut_rate[i] = -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i];
+            f.travel[i] = k.wheel_centre[1] - rest.wheel_centre[1];
+            f.camber[i] = -k.knuckle_rotation;
+            f.track[i] = k.contact[0] - rest.contact[0];
+            f.motion_ratio[i] = geometry.motion_ratio(k);
+            let a = s.axis_angles(i, k);
+            f.inclination[i] = a.inclination;
+            f.scrub[i] = a.scrub_radius;
+            f.caster[i] = a.caster;
+            f.caster_trail[i] = a.caster_trail;
         }
         if let [Some(fl), Some(fr)] = aux.front {
-            set(R::RollCentreFront, s.front_roll_centre(&[fl, fr]));
+            f.roll_centre = s.front_roll_centre(&[fl, fr]);
         }
-        set(
-            R::RollCentreRear,
-            vehicle::rear_roll_centre(s.roll_centres[1], aux.rear_travel),
-        );
-        set(R::CamberRl, aux.rear_camber[0]);
-        set(R::CamberRr, aux.rear_camber[1]);
-        let pull = &self.online.pull;
-        set(
-            R::HoldingTorque,
-            match (settings_pull(self.settings), self.online.released) {
-                (true, None) => aux.steering_torque,
-                (true, Some(_)) => pull.holding_torque,
-                _ => 0.0,
-            },
-        );
-        let drift = pull.drift.unwrap_or_else(|| pull.since_release(&x));
-        set(R::LateralDrift, drift[0]);
-        set(R::YawDrift, drift[1]);
-        set(R::TravelRl, aux.rear_travel[0]);
-        set(R::TravelRr, aux.rear_travel[1]);
-        set(R::DeltaFl, aux.delta[0]);
-        set(R::DeltaFr, aux.delta[1]);
-        set(R::AppliedWheelAngle, sw);
-        set(R::WheelRate, sw_rate);
-        set(R::KingpinFl, aux.kingpin_moment[0]);
-        set(R::KingpinFr, aux.kingpin_moment[1]);
-        set(R::WheelTorque, aux.steering_torque);
-        set(R::CamberSteerFl, aux.camber_from_steer[0]);
-        set(R::CamberSteerFr, aux.camber_from_steer[1]);
-        set(R::Lift, aux.lift);
-        set(R::YawRate, x[vehicle::R]);
-        set(R::LateralAcceleration, aux.lateral_acceleration);
-        set(R::LateralVelocity, x[vehicle::V]);
-        set(R::Sideslip, x[vehicle::V].atan2(u));
-        set(R::RollAngle, x[vehicle::ROLL]);
-        set(R::RollRate, x[vehicle::NQ + vehicle::ROLL]);
-        set(R::OverturningFrontOut, aux.overturning[0]);
-        set(R::OverturningRearOut, aux.overturning[1]);
-        let total: f64 = aux.fz.iter().sum();
-        let right = aux.fz[1] + aux.fz[3];
-        set(
-            R::LoadTransferRatio,
-            if total > 0.0 {
-                (2.0 * right - total) / total
-            } else {
-                0.0
-            },
-        );
-        set(R::PathX, x[vehicle::PATH]);
-        set(R::PathY, x[vehicle::PATH + 1]);
-        set(R::PathYaw, x[vehicle::PATH + 2]);
-        set(R::PathDistance, self.distance);
-        set(
-            R::ConesHit,
-            self.online.cones_touched.iter().filter(|c| **c).count() as f64,
-        );
-        set(R::PeakAy, self.online.peak_lateral_acceleration);
-        set(R::PeakLtr, self.online.peak_load_transfer);
-        set(
-            R::ResidualAngle,
-            if self.online.released.is_some() {
-                sw
-            } else {
-                0.0
-            },
-        );
-        set(R::ReturnTime, self.online.return_time.unwrap_or(-1.0));
-        set(R::RoadFl, road[0]);
-        set(R::RoadFr, road[1]);
-        set(R::RoadRl, road[2]);
-        set(R::RoadRr, road[3]);
+        Some(o)
     }
 }
 
@@ -1027,6 +983,50 @@ mod tests {
 
     use super::*;
     use crate::model::logan;
+
+    #[test]
+    fn every_output_row_reads_its_own_field_and_every_field_is_read() {
+        // Number every leaf of an Outputs 1, 2, 3, … through its serde form, write it, and read
+        // the store back: each Output row must carry a different leaf, and all leaves appear.
+        fn number(v: &mut serde_json::Value, next: &mut f64) {
+            match v {
+                serde_json::Value::Number(_) => {
+                    *next += 1.0;
+                    *v = serde_json::json!(*next);
+                }
+                serde_json::Value::Array(a) => a.iter_mut().for_each(|x| number(x, next)),
+                serde_json::Value::Object(o) => o.values_mut().for_each(|x| number(x, next)),
+                _ => {}
+            }
+        }
+        let mut value = serde_json::to_value(Outputs::default()).unwrap_or_default();
+        let mut leaves = 0.0;
+        number(&mut value, &mut leaves);
+        let o: Outputs = serde_json::from_value(value).unwrap_or_else(|e| panic!("{e}"));
+        let variables = real_variables();
+        let mut real = vec![0.0; variables.len()];
+        variables::write_outputs(&o, &mut real);
+        let outputs: Vec<&fmi::variables::Variable> = variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .collect();
+        let bound: Vec<u32> = variables::bound_outputs()
+            .iter()
+            .map(|r| *r as u32)
+            .collect();
+        for v in &outputs {
+            assert!(
+                bound.contains(&v.vr),
+                "{} reads no field of Outputs",
+                v.name
+            );
+        }
+        assert_eq!(bound.len(), outputs.len(), "only Output rows are bound");
+        let mut seen: Vec<f64> = outputs.iter().map(|v| real[v.vr as usize]).collect();
+        seen.sort_by(f64::total_cmp);
+        let every: Vec<f64> = (1..=leaves as usize).map(|k| k as f64).collect();
+        assert_eq!(seen, every, "each row its own field, each field a row");
+    }
 
     /// A valid value of a parameter other than `v` within `[min, max]`.
     fn other(v: f64, min: Option<f64>, max: Option<f64>) -> f64 {

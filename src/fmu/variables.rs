@@ -1,12 +1,14 @@
 //! The FMU's variable table — declared once. Each row gives the value reference (the enum
 //! discriminant), name, causality, variability, start (with its provenance), unit, display unit, range
-//! and description, and a parameter row names the model fields it feeds (`=> p.macpherson.lambda_a`).
+//! and description; a parameter row names the model fields it feeds (`=> p.macpherson.lambda_a`),
+//! an output row the field of [`Outputs`] it is read from (`<= o.tyre.load[0]`).
 //! The modelDescription, the documentation page, the GUID, the setters' checks, the parameter reading
 //! ([`apply_parameters`]), the defaults and the tunable handling all follow from it; the adapter reads
 //! inputs and writes outputs through the same enums.
 
 use fmi::variables::{Causality, EnumerationType, Initial, Kind, Variability, Variable};
 
+use super::outputs::Outputs;
 use crate::model::logan::{self, Preset};
 use crate::model::vehicle::VehicleParams;
 
@@ -22,7 +24,7 @@ pub enum Start {
 
 macro_rules! reals {
     ($( $id:ident: $name:literal, $caus:ident $var:ident, $start:expr, $unit:literal $disp:literal, [$min:expr, $max:expr], $desc:literal
-        $(=> $(p $(.$seg:ident $([$idx:literal])?)+),+)?; )*) => {
+        $(=> $(p $(.$seg:ident $([$idx:literal])?)+),+)? $(<= o $(.$oseg:ident $([$oidx:literal])?)+)?; )*) => {
         /// Real variables; the discriminant is the value reference.
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         #[allow(missing_docs)]
@@ -42,6 +44,17 @@ macro_rules! reals {
                     $( params $(.$seg $([$idx])?)+ = value; )+
                 }
             )? )*
+        }
+
+        /// Copy each output row's field of `o` (`<= o.…`) into `real`, the store's Reals by
+        /// value reference.
+        pub fn write_outputs(o: &Outputs, real: &mut [f64]) {
+            $( $( real[R::$id as usize] = o $(.$oseg $([$oidx])?)+; )? )*
+        }
+
+        /// The rows bound to a field of [`Outputs`] (every Output row must be).
+        pub fn bound_outputs() -> Vec<R> {
+            vec![$( $( { let _ = stringify!($($oseg)+); R::$id }, )? )*]
         }
     };
 }
@@ -198,82 +211,82 @@ reals! {
     VehicleLength: "vehicle.length", Parameter Fixed, P(LENGTH), "m" "", [2.0, 8.0], "Overall length (footprint for cone hits)";
     SolverStep: "solver.step", Parameter Fixed, V(0.001), "s" "", [1.0e-5, 0.005], "solver.method = rk4: the fixed internal step";
     // Outputs: body and ride
-    BodyHeave: "body.heave", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Body heave at the sprung CG from static";
-    BodyPitch: "body.pitch", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Body pitch (nose down positive)";
-    BodyHeaveAcc: "body.heave_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Vertical acceleration of the sprung CG";
-    BodyPitchAcc: "body.pitch_acceleration", Output Continuous, NoStart, "rad/s2" "", [-INF, INF], "Pitch acceleration";
-    BodyRollAcc: "body.roll_acceleration", Output Continuous, NoStart, "rad/s2" "", [-INF, INF], "Roll acceleration";
-    SeatAcc: "seat.acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Vertical acceleration of the seat (driver)";
-    SprungRms: "ride.sprung_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the sprung-mass vertical acceleration since ride.measurement_start";
-    SeatRms: "ride.seat_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the seat vertical acceleration since ride.measurement_start";
+    BodyHeave: "body.heave", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Body heave at the sprung CG from static" <= o.ride.heave;
+    BodyPitch: "body.pitch", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Body pitch (nose down positive)" <= o.ride.pitch;
+    BodyHeaveAcc: "body.heave_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Vertical acceleration of the sprung CG" <= o.ride.acceleration[0];
+    BodyPitchAcc: "body.pitch_acceleration", Output Continuous, NoStart, "rad/s2" "", [-INF, INF], "Pitch acceleration" <= o.ride.acceleration[1];
+    BodyRollAcc: "body.roll_acceleration", Output Continuous, NoStart, "rad/s2" "", [-INF, INF], "Roll acceleration" <= o.ride.acceleration[2];
+    SeatAcc: "seat.acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Vertical acceleration of the seat (driver)" <= o.ride.seat_acceleration;
+    SprungRms: "ride.sprung_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the sprung-mass vertical acceleration since ride.measurement_start" <= o.ride.rms[0];
+    SeatRms: "ride.seat_accel_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the seat vertical acceleration since ride.measurement_start" <= o.ride.rms[1];
     // Outputs: tyres
-    FzFl: "tyre.fl.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-left wheel load";
-    FzFr: "tyre.fr.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-right wheel load";
-    FzRl: "tyre.rl.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-left wheel load";
-    FzRr: "tyre.rr.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-right wheel load";
-    DefFl: "tyre.fl.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left tyre deflection";
-    DefFr: "tyre.fr.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right tyre deflection";
-    DefRl: "tyre.rl.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-left tyre deflection";
-    DefRr: "tyre.rr.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-right tyre deflection";
-    SlipFl: "tyre.fl.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left slip angle";
-    SlipFr: "tyre.fr.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right slip angle";
-    SlipRl: "tyre.rl.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-left slip angle";
-    SlipRr: "tyre.rr.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-right slip angle";
-    FyFl: "tyre.fl.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-left lateral force";
-    FyFr: "tyre.fr.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-right lateral force";
-    FyRl: "tyre.rl.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-left lateral force";
-    FyRr: "tyre.rr.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-right lateral force";
+    FzFl: "tyre.fl.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-left wheel load" <= o.tyre.load[0];
+    FzFr: "tyre.fr.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-right wheel load" <= o.tyre.load[1];
+    FzRl: "tyre.rl.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-left wheel load" <= o.tyre.load[2];
+    FzRr: "tyre.rr.vertical_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-right wheel load" <= o.tyre.load[3];
+    DefFl: "tyre.fl.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left tyre deflection" <= o.tyre.deflection[0];
+    DefFr: "tyre.fr.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right tyre deflection" <= o.tyre.deflection[1];
+    DefRl: "tyre.rl.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-left tyre deflection" <= o.tyre.deflection[2];
+    DefRr: "tyre.rr.deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-right tyre deflection" <= o.tyre.deflection[3];
+    SlipFl: "tyre.fl.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left slip angle" <= o.tyre.slip[0];
+    SlipFr: "tyre.fr.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right slip angle" <= o.tyre.slip[1];
+    SlipRl: "tyre.rl.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-left slip angle" <= o.tyre.slip[2];
+    SlipRr: "tyre.rr.slip_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-right slip angle" <= o.tyre.slip[3];
+    FyFl: "tyre.fl.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-left lateral force" <= o.tyre.lateral_force[0];
+    FyFr: "tyre.fr.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-right lateral force" <= o.tyre.lateral_force[1];
+    FyRl: "tyre.rl.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-left lateral force" <= o.tyre.lateral_force[2];
+    FyRr: "tyre.rr.lateral_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Rear-right lateral force" <= o.tyre.lateral_force[3];
     // Outputs: suspension
-    ArmFl: "suspension.fl.arm_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left control-arm rotation Omega";
-    ArmFr: "suspension.fr.arm_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right control-arm rotation Omega";
-    StrutFl: "suspension.fl.strut_deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left strut compression from static";
-    StrutFr: "suspension.fr.strut_deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right strut compression from static";
-    StrutRateFl: "suspension.fl.strut_rate", Output Continuous, NoStart, "m/s" "", [-INF, INF], "Front-left strut compression rate";
-    StrutRateFr: "suspension.fr.strut_rate", Output Continuous, NoStart, "m/s" "", [-INF, INF], "Front-right strut compression rate";
-    TravelFl: "suspension.fl.wheel_travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left wheel-centre travel relative to the body (up)";
-    TravelFr: "suspension.fr.wheel_travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right wheel-centre travel relative to the body (up)";
-    CamberFl: "suspension.fl.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left camber change from wheel travel (top outboard positive)";
-    CamberFr: "suspension.fr.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right camber change from wheel travel";
-    TrackFl: "suspension.fl.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left contact-point lateral movement (outboard positive)";
-    TrackFr: "suspension.fr.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right contact-point lateral movement (outboard positive)";
-    MrFl: "suspension.fl.motion_ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Front-left motion ratio (strut compression per wheel travel)";
-    MrFr: "suspension.fr.motion_ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Front-right motion ratio";
-    TravelRl: "suspension.rl.travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-left wheel travel relative to the body (up)";
-    TravelRr: "suspension.rr.travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-right wheel travel relative to the body (up)";
+    ArmFl: "suspension.fl.arm_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left control-arm rotation Omega" <= o.front.arm[0];
+    ArmFr: "suspension.fr.arm_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right control-arm rotation Omega" <= o.front.arm[1];
+    StrutFl: "suspension.fl.strut_deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left strut compression from static" <= o.front.strut[0];
+    StrutFr: "suspension.fr.strut_deflection", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right strut compression from static" <= o.front.strut[1];
+    StrutRateFl: "suspension.fl.strut_rate", Output Continuous, NoStart, "m/s" "", [-INF, INF], "Front-left strut compression rate" <= o.front.strut_rate[0];
+    StrutRateFr: "suspension.fr.strut_rate", Output Continuous, NoStart, "m/s" "", [-INF, INF], "Front-right strut compression rate" <= o.front.strut_rate[1];
+    TravelFl: "suspension.fl.wheel_travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left wheel-centre travel relative to the body (up)" <= o.front.travel[0];
+    TravelFr: "suspension.fr.wheel_travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right wheel-centre travel relative to the body (up)" <= o.front.travel[1];
+    CamberFl: "suspension.fl.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left camber change from wheel travel (top outboard positive)" <= o.front.camber[0];
+    CamberFr: "suspension.fr.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right camber change from wheel travel" <= o.front.camber[1];
+    TrackFl: "suspension.fl.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left contact-point lateral movement (outboard positive)" <= o.front.track[0];
+    TrackFr: "suspension.fr.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right contact-point lateral movement (outboard positive)" <= o.front.track[1];
+    MrFl: "suspension.fl.motion_ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Front-left motion ratio (strut compression per wheel travel)" <= o.front.motion_ratio[0];
+    MrFr: "suspension.fr.motion_ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Front-right motion ratio" <= o.front.motion_ratio[1];
+    TravelRl: "suspension.rl.travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-left wheel travel relative to the body (up)" <= o.rear.travel[0];
+    TravelRr: "suspension.rr.travel", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-right wheel travel relative to the body (up)" <= o.rear.travel[1];
     // Outputs: steering
-    DeltaFl: "steering.road_wheel_angle_fl", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left road-wheel angle";
-    DeltaFr: "steering.road_wheel_angle_fr", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right road-wheel angle";
-    AppliedWheelAngle: "steering.wheel_angle_applied", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Steering-wheel angle acting (imposed, or integrated in torque control)";
-    WheelRate: "steering.wheel_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Steering-wheel angular rate";
-    KingpinFl: "steering.kingpin_moment_fl", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front-left moment about the steering axis of the tyre forces and aligning moment (positive steers left)";
-    KingpinFr: "steering.kingpin_moment_fr", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front-right kingpin moment";
-    WheelTorque: "steering.wheel_torque", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Steering-wheel torque needed to hold the wheels";
-    CamberSteerFl: "steering.camber_from_steer_fl", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left camber change from steering about the kingpin axis";
-    CamberSteerFr: "steering.camber_from_steer_fr", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right camber change from steering";
-    Lift: "vehicle.lift", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-axle lift from steering geometry (mean of the contact drops)";
+    DeltaFl: "steering.road_wheel_angle_fl", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left road-wheel angle" <= o.steering.road_wheel_angle[0];
+    DeltaFr: "steering.road_wheel_angle_fr", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right road-wheel angle" <= o.steering.road_wheel_angle[1];
+    AppliedWheelAngle: "steering.wheel_angle_applied", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Steering-wheel angle acting (imposed, or integrated in torque control)" <= o.steering.wheel_angle;
+    WheelRate: "steering.wheel_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Steering-wheel angular rate" <= o.steering.wheel_rate;
+    KingpinFl: "steering.kingpin_moment_fl", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front-left moment about the steering axis of the tyre forces and aligning moment (positive steers left)" <= o.steering.kingpin_moment[0];
+    KingpinFr: "steering.kingpin_moment_fr", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front-right kingpin moment" <= o.steering.kingpin_moment[1];
+    WheelTorque: "steering.wheel_torque", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Steering-wheel torque needed to hold the wheels" <= o.steering.wheel_torque;
+    CamberSteerFl: "steering.camber_from_steer_fl", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left camber change from steering about the kingpin axis" <= o.steering.camber_from_steer[0];
+    CamberSteerFr: "steering.camber_from_steer_fr", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right camber change from steering" <= o.steering.camber_from_steer[1];
+    Lift: "vehicle.lift", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-axle lift from steering geometry (mean of the contact drops)" <= o.steering.lift;
     // Outputs: handling
-    YawRate: "handling.yaw_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Yaw rate r";
-    LateralAcceleration: "handling.lateral_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Lateral acceleration of the CG a_y = dv/dt + u r";
-    LateralVelocity: "handling.lateral_velocity", Output Continuous, NoStart, "m/s" "", [-INF, INF], "Lateral velocity of the CG v";
-    Sideslip: "handling.sideslip", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Sideslip angle at the CG beta = atan(v/u)";
-    RollAngle: "handling.roll_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Body roll angle (positive: right side down, as in a left turn)";
-    RollRate: "handling.roll_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Body roll rate";
-    OverturningFrontOut: "handling.overturning_moment_front", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front tyres' overturning moment C_Tf F_yf (seed eq 49)";
-    OverturningRearOut: "handling.overturning_moment_rear", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Rear tyres' overturning moment C_Tr F_yr (seed eq 49)";
-    LoadTransferRatio: "handling.load_transfer_ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Lateral load transfer ratio (right - left)/total wheel load";
-    PathX: "path.x", Output Continuous, NoStart, "m" "", [-INF, INF], "CG position x in the ground frame";
-    PathY: "path.y", Output Continuous, NoStart, "m" "", [-INF, INF], "CG position y in the ground frame";
-    PathYaw: "path.yaw", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Heading angle";
-    RoadFl: "road.height_fl", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the front-left wheel";
-    RoadFr: "road.height_fr", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the front-right wheel";
-    RoadRl: "road.height_rl", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the rear-left wheel";
-    RoadRr: "road.height_rr", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the rear-right wheel";
+    YawRate: "handling.yaw_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Yaw rate r" <= o.handling.yaw_rate;
+    LateralAcceleration: "handling.lateral_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Lateral acceleration of the CG a_y = dv/dt + u r" <= o.handling.lateral_acceleration;
+    LateralVelocity: "handling.lateral_velocity", Output Continuous, NoStart, "m/s" "", [-INF, INF], "Lateral velocity of the CG v" <= o.handling.lateral_velocity;
+    Sideslip: "handling.sideslip", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Sideslip angle at the CG beta = atan(v/u)" <= o.handling.sideslip;
+    RollAngle: "handling.roll_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Body roll angle (positive: right side down, as in a left turn)" <= o.handling.roll;
+    RollRate: "handling.roll_rate", Output Continuous, NoStart, "rad/s" "deg/s", [-INF, INF], "Body roll rate" <= o.handling.roll_rate;
+    OverturningFrontOut: "handling.overturning_moment_front", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Front tyres' overturning moment C_Tf F_yf (seed eq 49)" <= o.handling.overturning[0];
+    OverturningRearOut: "handling.overturning_moment_rear", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Rear tyres' overturning moment C_Tr F_yr (seed eq 49)" <= o.handling.overturning[1];
+    LoadTransferRatio: "handling.load_transfer_ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Lateral load transfer ratio (right - left)/total wheel load" <= o.handling.load_transfer;
+    PathX: "path.x", Output Continuous, NoStart, "m" "", [-INF, INF], "CG position x in the ground frame" <= o.handling.path[0];
+    PathY: "path.y", Output Continuous, NoStart, "m" "", [-INF, INF], "CG position y in the ground frame" <= o.handling.path[1];
+    PathYaw: "path.yaw", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Heading angle" <= o.handling.path[2];
+    RoadFl: "road.height_fl", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the front-left wheel" <= o.handling.road[0];
+    RoadFr: "road.height_fr", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the front-right wheel" <= o.handling.road[1];
+    RoadRl: "road.height_rl", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the rear-left wheel" <= o.handling.road[2];
+    RoadRr: "road.height_rr", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the rear-right wheel" <= o.handling.road[3];
     // Outputs: online metrics
-    ConesHit: "dlc.cones_hit", Output Continuous, NoStart, "" "", [-INF, INF], "ISO 3888-1: cones touched by the vehicle footprint so far";
-    PeakAy: "dlc.peak_lateral_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Largest |a_y| so far (sampled each internal step)";
-    PeakLtr: "dlc.peak_load_transfer", Output Continuous, NoStart, "" "", [-INF, INF], "Largest |load transfer ratio| so far";
-    ResidualAngle: "release.residual_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Steering release: steering-wheel angle now (after the release)";
-    ReturnTime: "release.return_time", Output Continuous, NoStart, "s" "", [-INF, INF], "Steering release: time from the release to 10 % of the released angle (-1 until then)";
+    ConesHit: "dlc.cones_hit", Output Continuous, NoStart, "" "", [-INF, INF], "ISO 3888-1: cones touched by the vehicle footprint so far" <= o.metrics.cones_hit;
+    PeakAy: "dlc.peak_lateral_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Largest |a_y| so far (sampled each internal step)" <= o.metrics.peak_lateral_acceleration;
+    PeakLtr: "dlc.peak_load_transfer", Output Continuous, NoStart, "" "", [-INF, INF], "Largest |load transfer ratio| so far" <= o.metrics.peak_load_transfer;
+    ResidualAngle: "release.residual_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Steering release: steering-wheel angle now (after the release)" <= o.metrics.residual_angle;
+    ReturnTime: "release.return_time", Output Continuous, NoStart, "s" "", [-INF, INF], "Steering release: time from the release to 10 % of the released angle (-1 until then)" <= o.metrics.return_time;
     // Calculated parameters
     SprungMass: "vehicle.sprung_mass", CalculatedParameter Fixed, NoStart, "kg" "", [-INF, INF], "Sprung mass m - 2 m_uf - 2 m_ur (seat included)";
     FrontWheelRate: "suspension.front.wheel_rate", CalculatedParameter Fixed, NoStart, "N/m" "", [-INF, INF], "Linearised front wheel rate at the contact point";
@@ -281,35 +294,35 @@ reals! {
     UndersteerGradient: "handling.understeer_gradient", CalculatedParameter Fixed, NoStart, "rad.s2/m" "deg/g", [-INF, INF], "Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)";
     // Appended rows keep every earlier value reference.
     SolverMaxStep: "solver.max_step", Parameter Fixed, V(0.02), "s" "", [1.0e-4, 0.1], "solver.method = dopri5: the largest internal step (the tolerance is fmi2SetupExperiment's, else the DefaultExperiment's)";
-    PathDistance: "path.distance", Output Continuous, NoStart, "m" "", [-INF, INF], "Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)";
+    PathDistance: "path.distance", Output Continuous, NoStart, "m" "", [-INF, INF], "Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" <= o.handling.distance;
     // Outputs: the steering axis from the hardpoints, relative to the body
-    InclinationFl: "steering.fl.kingpin_inclination", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive";
-    InclinationFr: "steering.fr.kingpin_inclination", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive";
-    ScrubFl: "steering.fl.scrub_radius", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left scrub radius: the contact point outboard of where the axis meets the ground";
-    ScrubFr: "steering.fr.scrub_radius", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right scrub radius: the contact point outboard of where the axis meets the ground";
-    CasterFl: "steering.fl.caster", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left caster: side-view angle of the axis to the vertical, top rearward positive";
-    CasterFr: "steering.fr.caster", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right caster: side-view angle of the axis to the vertical, top rearward positive";
-    CasterTrailFl: "steering.fl.caster_trail", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left caster trail: how far ahead of the contact point the axis meets the ground";
-    CasterTrailFr: "steering.fr.caster_trail", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right caster trail: how far ahead of the contact point the axis meets the ground";
+    InclinationFl: "steering.fl.kingpin_inclination", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive" <= o.front.inclination[0];
+    InclinationFr: "steering.fr.kingpin_inclination", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive" <= o.front.inclination[1];
+    ScrubFl: "steering.fl.scrub_radius", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left scrub radius: the contact point outboard of where the axis meets the ground" <= o.front.scrub[0];
+    ScrubFr: "steering.fr.scrub_radius", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right scrub radius: the contact point outboard of where the axis meets the ground" <= o.front.scrub[1];
+    CasterFl: "steering.fl.caster", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left caster: side-view angle of the axis to the vertical, top rearward positive" <= o.front.caster[0];
+    CasterFr: "steering.fr.caster", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right caster: side-view angle of the axis to the vertical, top rearward positive" <= o.front.caster[1];
+    CasterTrailFl: "steering.fl.caster_trail", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left caster trail: how far ahead of the contact point the axis meets the ground" <= o.front.caster_trail[0];
+    CasterTrailFr: "steering.fr.caster_trail", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right caster trail: how far ahead of the contact point the axis meets the ground" <= o.front.caster_trail[1];
     // Outputs: roll centres and the twist beam
-    RollCentreFront: "suspension.front.roll_centre_height", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front kinematic roll centre above the ground line through the front contact points (from the knuckles' instant centres)";
-    RollCentreRear: "suspension.rear.roll_centre_height", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear kinematic roll centre above the ground line through the rear contact points (from the twist beam)";
-    CamberRl: "suspension.rl.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-left camber change against the body from the twist beam in roll (top outboard positive)";
-    CamberRr: "suspension.rr.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-right camber change against the body from the twist beam in roll";
+    RollCentreFront: "suspension.front.roll_centre_height", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front kinematic roll centre above the ground line through the front contact points (from the knuckles' instant centres)" <= o.front.roll_centre;
+    RollCentreRear: "suspension.rear.roll_centre_height", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear kinematic roll centre above the ground line through the rear contact points (from the twist beam)" <= o.rear.roll_centre;
+    CamberRl: "suspension.rl.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-left camber change against the body from the twist beam in roll (top outboard positive)" <= o.rear.camber[0];
+    CamberRr: "suspension.rr.camber_change", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Rear-right camber change against the body from the twist beam in roll" <= o.rear.camber[1];
     // Outputs: straight-line pull
-    HoldingTorque: "pull.holding_torque", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Straight pull: steering-wheel torque that holds the wheel straight (the value at hands-off once released)";
-    LateralDrift: "pull.lateral_drift", Output Continuous, NoStart, "m" "", [-INF, INF], "Straight pull: lateral deviation since hands-off (left positive), held once 100 m are covered";
-    YawDrift: "pull.yaw_drift", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Straight pull: heading change since hands-off (left positive), held once 100 m are covered";
-    SprungWkRms: "ride.sprung_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted sprung-mass vertical acceleration since ride.measurement_start";
-    SeatWkRms: "ride.seat_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since ride.measurement_start (the comfort measure for the driver)";
-    SprungWk: "ride.sprung_accel_wk", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "ISO 2631-1 Wk-weighted sprung-mass vertical acceleration (its RMS over a window, e.g. past a start-up transient, is the comfort measure)";
-    SeatWk: "ride.seat_accel_wk", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "ISO 2631-1 Wk-weighted seat vertical acceleration";
+    HoldingTorque: "pull.holding_torque", Output Continuous, NoStart, "N.m" "", [-INF, INF], "Straight pull: steering-wheel torque that holds the wheel straight (the value at hands-off once released)" <= o.metrics.pull[0];
+    LateralDrift: "pull.lateral_drift", Output Continuous, NoStart, "m" "", [-INF, INF], "Straight pull: lateral deviation since hands-off (left positive), held once 100 m are covered" <= o.metrics.pull[1];
+    YawDrift: "pull.yaw_drift", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Straight pull: heading change since hands-off (left positive), held once 100 m are covered" <= o.metrics.pull[2];
+    SprungWkRms: "ride.sprung_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted sprung-mass vertical acceleration since ride.measurement_start" <= o.ride.wk_rms[0];
+    SeatWkRms: "ride.seat_accel_wk_rms", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Running RMS of the ISO 2631-1 Wk-weighted seat vertical acceleration since ride.measurement_start (the comfort measure for the driver)" <= o.ride.wk_rms[1];
+    SprungWk: "ride.sprung_accel_wk", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "ISO 2631-1 Wk-weighted sprung-mass vertical acceleration (its RMS over a window, e.g. past a start-up transient, is the comfort measure)" <= o.ride.wk[0];
+    SeatWk: "ride.seat_accel_wk", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "ISO 2631-1 Wk-weighted seat vertical acceleration" <= o.ride.wk[1];
     MeasurementStart: "ride.measurement_start", Parameter Fixed, V(0.0), "s" "", [0.0, 1.0e6], "Start of the ride measurement: the running RMS outputs (ride.*_rms) average from this time on, leaving out a start-up transient (0: from the start)";
     RollArmOut: "vehicle.roll_arm", CalculatedParameter Fixed, NoStart, "m" "", [-INF, INF], "Sprung CG height above the roll axis through the static roll centres, h";
     // Outputs: the stationary ride response, from the linearised model in the frequency domain
-    SprungWkRmsSpectral: "ride.sprung_accel_wk_rms_spectral", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Stationary ISO 2631-1 Wk-weighted RMS of the sprung-mass vertical acceleration on the ISO 8608 road of road.class at the current speed: the expectation the running RMS tends to on a long road, from the model linearised about straight running (no road seed; 0 off an ISO 8608 road)";
-    SeatWkRmsSpectral: "ride.seat_accel_wk_rms_spectral", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Stationary ISO 2631-1 Wk-weighted RMS of the seat vertical acceleration on the ISO 8608 road of road.class at the current speed (the noise-free comfort measure; no road seed; 0 off an ISO 8608 road)";
-    DynamicLoadSpectral: "ride.dynamic_load_spectral", Output Continuous, NoStart, "" "", [-INF, INF], "Largest stationary RMS of a tyre's dynamic load over its static load on that road: the linearised ride outputs hold while it stays below about 0.3 (a wheel lifts off at -1)";
+    SprungWkRmsSpectral: "ride.sprung_accel_wk_rms_spectral", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Stationary ISO 2631-1 Wk-weighted RMS of the sprung-mass vertical acceleration on the ISO 8608 road of road.class at the current speed: the expectation the running RMS tends to on a long road, from the model linearised about straight running (no road seed; 0 off an ISO 8608 road)" <= o.ride.wk_rms_spectral[0];
+    SeatWkRmsSpectral: "ride.seat_accel_wk_rms_spectral", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Stationary ISO 2631-1 Wk-weighted RMS of the seat vertical acceleration on the ISO 8608 road of road.class at the current speed (the noise-free comfort measure; no road seed; 0 off an ISO 8608 road)" <= o.ride.wk_rms_spectral[1];
+    DynamicLoadSpectral: "ride.dynamic_load_spectral", Output Continuous, NoStart, "" "", [-INF, INF], "Largest stationary RMS of a tyre's dynamic load over its static load on that road: the linearised ride outputs hold while it stays below about 0.3 (a wheel lifts off at -1)" <= o.ride.dynamic_load_spectral;
 }
 
 macro_rules! integers {
