@@ -64,9 +64,14 @@ def test_simulate_fmu_with_input_equals_our_importer(fmu, kingpin_bin, tmp_path)
     header, body = ours[0], np.array(ours[1:], dtype=float)
     assert len(body) == len(fmpy_result)
     np.testing.assert_allclose(body[:, 0], fmpy_result["time"], rtol=0, atol=1e-12)
-    for i, name in enumerate(header[1:], start=1):
-        name = name.split(" [")[0]
-        np.testing.assert_allclose(body[:, i], fmpy_result[name], rtol=1e-12, atol=1e-12, err_msg=name)
+    # The two masters interpolate the input signal each their own way: the values they set agree to
+    # the last bit or two (about 6e-17 rad), and the error-controlled integration carries that into
+    # the responses at the 1e-11 level. So: the inputs to 1e-15, every output to 1e-10.
+    names = [h.split(" [")[0] for h in header]
+    applied = names.index("steering.wheel_angle_applied")
+    np.testing.assert_allclose(body[:, applied], fmpy_result["steering.wheel_angle_applied"], rtol=0, atol=1e-15)
+    for i, name in enumerate(names[1:], start=1):
+        np.testing.assert_allclose(body[:, i], fmpy_result[name], rtol=1e-10, atol=1e-10, err_msg=name)
     assert np.abs(fmpy_result["handling.yaw_rate"]).max() > 0.05
 
 
