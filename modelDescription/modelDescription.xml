@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{2d8ace99-2e4f-ea5b-1c62-5918edcb6b1a}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-19T20:24:38Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{ad177958-3a23-3337-adba-63c016c2356c}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-19T21:50:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -749,6 +749,12 @@
     <ScalarVariable name="ride.dynamic_load_spectral" valueReference="206" description="Largest stationary RMS of a tyre's dynamic load over its static load on that road: the linearised ride outputs hold while it stays below about 0.3 (a wheel lifts off at -1)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.rl.track_change" valueReference="207" description="Rear-left contact-point lateral movement against the body from the twist beam's scrub in roll (outboard positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rr.track_change" valueReference="208" description="Rear-right contact-point lateral movement against the body (outboard positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Manoeuvre" start="4"/>
     </ScalarVariable>
@@ -870,6 +876,8 @@
       <Unknown index="205" dependencies=""/>
       <Unknown index="206" dependencies=""/>
       <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="107"/>
@@ -971,6 +979,8 @@
       <Unknown index="205"/>
       <Unknown index="206"/>
       <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -456,6 +456,7 @@ impl KingpinFmu {
             rear: Rear {
                 travel: aux.rear_travel,
                 camber: aux.rear_camber,
+                track: s.rear_track_change(aux.rear_travel),
                 roll_centre: vehicle::rear_roll_centre(s.roll_centres[1], aux.rear_travel),
             },
             steering: Steering {

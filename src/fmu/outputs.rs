@@ -78,6 +78,8 @@ pub struct Rear {
     pub travel: [f64; 2],
     /// Camber change in roll, rad.
     pub camber: [f64; 2],
+    /// Contact-point lateral movement (outboard positive), m.
+    pub track: [f64; 2],
     /// Rear roll-centre height, m.
     pub roll_centre: f64,
 }

@@ -323,6 +323,9 @@ reals! {
     SprungWkRmsSpectral: "ride.sprung_accel_wk_rms_spectral", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Stationary ISO 2631-1 Wk-weighted RMS of the sprung-mass vertical acceleration on the ISO 8608 road of road.class at the current speed: the expectation the running RMS tends to on a long road, from the model linearised about straight running (no road seed; 0 off an ISO 8608 road)" <= o.ride.wk_rms_spectral[0];
     SeatWkRmsSpectral: "ride.seat_accel_wk_rms_spectral", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Stationary ISO 2631-1 Wk-weighted RMS of the seat vertical acceleration on the ISO 8608 road of road.class at the current speed (the noise-free comfort measure; no road seed; 0 off an ISO 8608 road)" <= o.ride.wk_rms_spectral[1];
     DynamicLoadSpectral: "ride.dynamic_load_spectral", Output Continuous, NoStart, "" "", [-INF, INF], "Largest stationary RMS of a tyre's dynamic load over its static load on that road: the linearised ride outputs hold while it stays below about 0.3 (a wheel lifts off at -1)" <= o.ride.dynamic_load_spectral;
+    // Outputs: the rear contact points' scrub
+    TrackRl: "suspension.rl.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-left contact-point lateral movement against the body from the twist beam's scrub in roll (outboard positive)" <= o.rear.track[0];
+    TrackRr: "suspension.rr.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-right contact-point lateral movement against the body (outboard positive)" <= o.rear.track[1];
 }
 
 macro_rules! integers {

@@ -528,6 +528,15 @@ fn front_roll_centre(linkage: &[Linkage; 2], k: &[CornerKinematics; 2], pivot: [
     ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
 }
 
+impl Statics {
+    /// The rear contact points' lateral movement against the body (outboard positive, rl, rr) with
+    /// the wheels `travel` up: the twist beam's scrub per unit of its roll travel ±(s_l − s_r)/2.
+    pub fn rear_track_change(&self, travel: [f64; 2]) -> [f64; 2] {
+        let lateral = self.rear_roll_rates.0 * (travel[0] - travel[1]) / 2.0;
+        [lateral, -lateral]
+    }
+}
+
 /// The rear roll-centre height above the ground line through the rear contact points, with the
 /// wheels `travel` (rl, rr) up against the body: the instant centre is fixed in the body.
 pub fn rear_roll_centre(static_height: f64, travel: [f64; 2]) -> f64 {
@@ -686,9 +695,12 @@ pub fn derivative(
     }
 
     // Handling: slip angles, tyre forces, yaw moment, overturning moments (seed eqs 46–50). The
-    // contact points move laterally at v + h_ra φ̇ (they sit h_ra below the roll axis); a wheel at
-    // (x_i, y_i) moves at (u − y_i r, v + h_ra φ̇ + x_i r): the seed's small-angle slip (eq 46)
-    // with each wheel's own forward speed, which sets the Ackermann geometry at tight radii.
+    // contact points move with the body laterally at v + h_ra φ̇ (they sit h_ra below the roll
+    // axis), and against the body by the suspension's scrub, ∂P_y/∂(travel) × the travel rate (the
+    // same lateral motion the jacking forces below do work on). A contact patch at (x_i, y_i) thus
+    // moves at (u − y_i r, v + h_ra φ̇ + x_i r + scrub_i), and its slip is the full kinematic one,
+    // δ_i − atan of that velocity's direction (seed eq 46 is its small-angle form), with each
+    // wheel's own forward speed, which sets the Ackermann geometry at tight radii.
     let arm = [
         p.cg_to_front,
         p.cg_to_front,
@@ -704,6 +716,17 @@ pub fn derivative(
     ];
     let drive = p.rolling_resistance * aux.fz.iter().sum::<f64>() / 2.0;
     let ground_v = x[V] + s.roll_axis_height * roll_rate;
+    // The contact patches' lateral velocity against the body (ISO y): front, ∂P_y/∂Ω Ω̇ outboard;
+    // rear, the twist beam's scrub per unit of roll travel times the roll travel's rate.
+    let rear_rate: [f64; 2] =
+        std::array::from_fn(|i| x[NQ + REAR + i] - body_point(&lever(s.corners[2 + i]), NQ));
+    let rear_scrub_rate = rear_scrub * (rear_rate[0] - rear_rate[1]) / 2.0;
+    let scrub_rate = [
+        aux.front[0].map_or(0.0, |k| k.contact_rate[0] * x[NQ + ARM]),
+        aux.front[1].map_or(0.0, |k| -k.contact_rate[0] * x[NQ + ARM + 1]),
+        rear_scrub_rate,
+        rear_scrub_rate,
+    ];
     let mut yaw_moment = 0.0;
     let mut lateral = 0.0;
     let mut force_y = [0.0; 4];
@@ -713,7 +736,7 @@ pub fn derivative(
         let tyre = &p.tyres[i];
         let alpha =
             steer_angle[i] + p.roll_steer[axle] * phi + p.roll_rate_slip[axle] * roll_rate / u
-                - (ground_v + arm[i] * x[R]) / (u - s.corners[i][1] * x[R]);
+                - (ground_v + arm[i] * x[R] + scrub_rate[i]).atan2(u - s.corners[i][1] * x[R]);
         // Inclination to the road: body roll (left up) leans both wheel tops to the right.
         let left = i % 2 == 0;
         let gamma = if left {
