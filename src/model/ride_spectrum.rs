@@ -372,9 +372,7 @@ mod tests {
         let p = default_vehicle();
         let s = p.statics().unwrap_or_else(|e| panic!("{e}"));
         for speed in [40.0 / 3.6, 120.0 / 3.6] {
-            let t = std::time::Instant::now();
             let coarse = stationary(&p, &s, speed, class_psd(2)).unwrap_or_else(|| panic!("none"));
-            eprintln!("{:?} {coarse:?}", t.elapsed());
             let fine = stationary_on(&p, &s, speed, class_psd(2), GRID_STEP / 2.0)
                 .unwrap_or_else(|| panic!("none"));
             for (c, f) in [
