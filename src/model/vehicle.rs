@@ -699,7 +699,8 @@ pub fn derivative(
     // axis), and against the body by the suspension's scrub, ∂P_y/∂(travel) × the travel rate (the
     // same lateral motion the jacking forces below do work on). A contact patch at (x_i, y_i) thus
     // moves at (u − y_i r, v + h_ra φ̇ + x_i r + scrub_i), and its slip is the full kinematic one,
-    // δ_i − atan of that velocity's direction (seed eq 46 is its small-angle form), with each
+    // δ_i − atan of that velocity's direction (seed eq 46 is its small-angle form; atan of the
+    // ratio, since the forward speed is positive, costs less than atan2 on this hot path), with each
     // wheel's own forward speed, which sets the Ackermann geometry at tight radii.
     let arm = [
         p.cg_to_front,
@@ -734,9 +735,10 @@ pub fn derivative(
     for i in 0..4 {
         let axle = i / 2;
         let tyre = &p.tyres[i];
-        let alpha =
-            steer_angle[i] + p.roll_steer[axle] * phi + p.roll_rate_slip[axle] * roll_rate / u
-                - (ground_v + arm[i] * x[R] + scrub_rate[i]).atan2(u - s.corners[i][1] * x[R]);
+        let alpha = steer_angle[i]
+            + p.roll_steer[axle] * phi
+            + p.roll_rate_slip[axle] * roll_rate / u
+            - ((ground_v + arm[i] * x[R] + scrub_rate[i]) / (u - s.corners[i][1] * x[R])).atan();
         // Inclination to the road: body roll (left up) leans both wheel tops to the right.
         let left = i % 2 == 0;
         let gamma = if left {
