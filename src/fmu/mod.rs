@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 use crate::model::ParameterError;
 use crate::model::linear_handling::G;
 use crate::model::manoeuvres::{DriverView, Manoeuvre};
-use crate::model::ride_spectrum::{self, RideSpectrum};
+use crate::model::ride_spectrum;
 use crate::model::road::{RoadProfile, class_psd};
 use crate::model::solver::{Accepted, Failure, Method, System};
 use crate::model::tyre::TyreModel;
@@ -186,10 +186,11 @@ pub struct KingpinFmu {
     fsal: Option<SVector<f64, STATES>>,
     #[serde(skip)]
     fsal_inputs: Vec<f64>,
-    /// The stationary ride response on the ISO 8608 road at the speed (bits) it was computed for.
-    /// Only a cache: recomputed, to the same bits, whenever the speed or the parameters differ.
+    /// The stationary ride outputs (sprung-mass and seat Wk RMS, dynamic load) at the speed (bits)
+    /// they were computed for. Only a cache: recomputed, to the same bits, whenever the speed or
+    /// the parameters differ.
     #[serde(skip)]
-    spectrum: Option<(u64, Option<RideSpectrum>)>,
+    spectrum: Option<(u64, [f64; 3])>,
 }
 
 /// The value references of the input variables (from the table, found once).
@@ -380,22 +381,26 @@ impl KingpinFmu {
         self.write_outputs(store, t, &aux, &inputs);
     }
 
-    /// The stationary ride response at `speed` on the ISO 8608 road of `road.class`, once per speed
-    /// and parameter set (docs/model.md §6.1); none on other roads.
+    /// The stationary ride outputs at `speed` on the ISO 8608 road of `road.class`, once per speed
+    /// and parameter set (docs/model.md §6.1): 0 on other roads, NaN where the linearisation
+    /// gives no answer.
     fn update_spectrum(&mut self, store: &Store, speed: f64) {
         if self.spectrum.is_some_and(|(key, _)| key == speed.to_bits()) {
             return;
         }
         let on_road = self.settings.is_some_and(|s| s.road == RoadMode::Iso8608);
-        let value = match (&self.params, &self.statics) {
+        let values = match (&self.params, &self.statics) {
             (Some(p), Some(s)) if on_road => {
                 let class =
                     (store.integer[I::RoadClass as usize] - road_class::A).clamp(0, 7) as u32;
                 ride_spectrum::stationary(p, s, speed, class_psd(class))
+                    .map_or([f64::NAN; 3], |r| {
+                        [r.sprung_wk_rms, r.seat_wk_rms, r.dynamic_load]
+                    })
             }
-            _ => None,
+            _ => [0.0; 3],
         };
-        self.spectrum = Some((speed.to_bits(), value));
+        self.spectrum = Some((speed.to_bits(), values));
     }
 
     /// Write every output at time `t` from the current state, `aux` and `inputs` evaluated there.
@@ -428,9 +433,7 @@ impl KingpinFmu {
             SteerInput::Angle(a, rate) => (a, rate),
             SteerInput::Torque(_) => (x[vehicle::SW], x[vehicle::SW + 1]),
         };
-        let on_road = self.settings.is_some_and(|s| s.road == RoadMode::Iso8608);
-        let spectrum = self.spectrum.and_then(|(_, v)| v);
-        let spectral = |v: Option<f64>| v.unwrap_or(if on_road { f64::NAN } else { 0.0 });
+        let spectral = self.spectrum.map_or([0.0; 3], |(_, v)| v);
         let mut o = Outputs {
             ride: Ride {
                 heave: x[vehicle::HEAVE],
@@ -440,11 +443,8 @@ impl KingpinFmu {
                 rms: [rms(x[vehicle::RMS]), rms(x[vehicle::RMS + 1])],
                 wk_rms: [rms(x[vehicle::WK_RMS]), rms(x[vehicle::WK_RMS + 1])],
                 wk: aux.weighted,
-                wk_rms_spectral: [
-                    spectral(spectrum.map(|r| r.sprung_wk_rms)),
-                    spectral(spectrum.map(|r| r.seat_wk_rms)),
-                ],
-                dynamic_load_spectral: spectral(spectrum.map(|r| r.dynamic_load)),
+                wk_rms_spectral: [spectral[0], spectral[1]],
+                dynamic_load_spectral: spectral[2],
             },
             tyre: Tyres {
                 load: aux.fz,

@@ -506,6 +506,13 @@ impl Statics {
     pub fn front_roll_centre(&self, k: &[CornerKinematics; 2]) -> f64 {
         front_roll_centre(&self.linkage, k, self.front_pivot)
     }
+
+    /// The rear contact points' lateral movement against the body (outboard positive, rl, rr) with
+    /// the wheels `travel` up: the twist beam's scrub per unit of its roll travel ±(s_l − s_r)/2.
+    pub fn rear_track_change(&self, travel: [f64; 2]) -> [f64; 2] {
+        let lateral = self.rear_roll_rates.0 * (travel[0] - travel[1]) / 2.0;
+        [lateral, -lateral]
+    }
 }
 
 /// The front kinematic roll-centre height above the ground with the corners at `k` (fl, fr): in
@@ -526,15 +533,6 @@ fn front_roll_centre(linkage: &[Linkage; 2], k: &[CornerKinematics; 2], pivot: [
     let rc = [pl[0] + s * dl[0], pl[1] + s * dl[1]];
     let g = [pl[0] - pr[0], pl[1] - pr[1]];
     ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
-}
-
-impl Statics {
-    /// The rear contact points' lateral movement against the body (outboard positive, rl, rr) with
-    /// the wheels `travel` up: the twist beam's scrub per unit of its roll travel ±(s_l − s_r)/2.
-    pub fn rear_track_change(&self, travel: [f64; 2]) -> [f64; 2] {
-        let lateral = self.rear_roll_rates.0 * (travel[0] - travel[1]) / 2.0;
-        [lateral, -lateral]
-    }
 }
 
 /// The rear roll-centre height above the ground line through the rear contact points, with the
@@ -651,6 +649,10 @@ pub fn derivative(
         x[REAR] - body_point(&lever(s.corners[2]), 0),
         x[REAR + 1] - body_point(&lever(s.corners[3]), 0),
     ];
+    let rear_rel_rate = [
+        x[NQ + REAR] - body_point(&lever(s.corners[2]), NQ),
+        x[NQ + REAR + 1] - body_point(&lever(s.corners[3]), NQ),
+    ];
     let rear_roll = (rear_rel[0] - rear_rel[1]) / 2.0;
     let (rear_scrub, rear_camber) = s.rear_roll_rates;
     aux.rear_camber = [rear_camber * rear_roll, -rear_camber * rear_roll];
@@ -660,7 +662,7 @@ pub fn derivative(
         let g = lever(s.corners[c]);
         let corner = &p.rear[i];
         m[(5 + i, 5 + i)] = corner.unsprung_mass;
-        let rel_d = x[NQ + REAR + i] - body_point(&g, NQ);
+        let rel_d = rear_rel_rate[i];
         let bar_force = if i == 0 { rear_bar } else { -rear_bar };
         let spring = s.loads[c] - corner.unsprung_mass * G
             + corner.wheel_rate * rear_rel[i]
@@ -719,9 +721,7 @@ pub fn derivative(
     let ground_v = x[V] + s.roll_axis_height * roll_rate;
     // The contact patches' lateral velocity against the body (ISO y): front, ∂P_y/∂Ω Ω̇ outboard;
     // rear, the twist beam's scrub per unit of roll travel times the roll travel's rate.
-    let rear_rate: [f64; 2] =
-        std::array::from_fn(|i| x[NQ + REAR + i] - body_point(&lever(s.corners[2 + i]), NQ));
-    let rear_scrub_rate = rear_scrub * (rear_rate[0] - rear_rate[1]) / 2.0;
+    let rear_scrub_rate = rear_scrub * (rear_rel_rate[0] - rear_rel_rate[1]) / 2.0;
     let scrub_rate = [
         aux.front[0].map_or(0.0, |k| k.contact_rate[0] * x[NQ + ARM]),
         aux.front[1].map_or(0.0, |k| -k.contact_rate[0] * x[NQ + ARM + 1]),
