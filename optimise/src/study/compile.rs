@@ -167,7 +167,7 @@ pub struct CompiledStudy {
     pub uncertain: Vec<UncertainParam>,
     /// How many of `uncertain` are noise factors.
     pub noise: usize,
-    /// Noise draws per uncertainty sample.
+    /// Noise draws per uncertainty sample (1 without noise factors: the schema refuses more).
     pub repeats: usize,
     /// Pool each design's samples over the batches it is evaluated in (with re-estimated parents).
     pub pool: bool,

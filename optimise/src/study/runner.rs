@@ -242,7 +242,7 @@ impl FmuStudy {
         let s = &self.study;
         let d = s.uncertain.len();
         let product = d - s.noise;
-        let repeats = if s.noise == 0 { 1 } else { s.repeats };
+        let repeats = s.repeats;
         let points: Vec<Vec<Vec<f64>>> = (0..designs.len())
             .map(|i| {
                 let joint = unit_points(s.method, samples, d, s.seed, stream(i));
@@ -310,7 +310,7 @@ impl FmuStudy {
     /// (means over their noise repeats), the objectives and the violation, and the moments.
     fn evaluation(&self, draws: &Draws) -> Evaluation {
         let s = &self.study;
-        let repeats = if s.noise == 0 { 1 } else { s.repeats };
+        let repeats = s.repeats;
         if let Some(f) = &draws.failure {
             return Evaluation {
                 objectives: vec![f64::INFINITY; s.objectives],

@@ -1057,12 +1057,9 @@ impl Study {
         };
         let designs =
             n.population as f64 * (1.0 + per_generation * (n.generations as f64 - 1.0).max(0.0));
-        let repeats = if self.noise.is_empty() {
-            1
-        } else {
-            self.sampling.repeats
-        };
-        designs * self.sampling.samples as f64 * repeats as f64 * self.load_case.len() as f64
+        // `repeats` is 1 without noise factors (`check_noise` refuses more).
+        let repeats = self.sampling.repeats as f64;
+        designs * self.sampling.samples as f64 * repeats * self.load_case.len() as f64
     }
 
     /// The noise table against the rest: a variable is the product's (a design variable or
