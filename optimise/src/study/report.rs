@@ -35,28 +35,12 @@ pub fn agreement(optimisation: &[f64], validation: &[f64]) -> (f64, f64) {
     } else {
         (errors[n / 2 - 1] + errors[n / 2]) / 2.0
     };
-    let ranks = |values: Vec<f64>| {
-        let mut order: Vec<usize> = (0..values.len()).collect();
-        order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
-        let mut rank = vec![0.0; values.len()];
-        let mut i = 0;
-        while i < order.len() {
-            let mut j = i;
-            while j + 1 < order.len() && values[order[j + 1]] == values[order[i]] {
-                j += 1;
-            }
-            for &k in &order[i..=j] {
-                rank[k] = (i + j) as f64 / 2.0;
-            }
-            i = j + 1;
-        }
-        rank
+    // Spearman: Pearson's correlation of the (tie-averaged) ranks.
+    let rank = |pick: fn(&(f64, f64)) -> f64| {
+        crate::sensitivity::ranks(&pairs.iter().map(pick).collect::<Vec<f64>>())
     };
-    let (a, b) = (
-        ranks(pairs.iter().map(|p| p.0).collect()),
-        ranks(pairs.iter().map(|p| p.1).collect()),
-    );
-    let mean = (n as f64 - 1.0) / 2.0;
+    let (a, b) = (rank(|p| p.0), rank(|p| p.1));
+    let mean = a.iter().sum::<f64>() / n as f64;
     let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
     for (x, y) in a.iter().zip(&b) {
         sab += (x - mean) * (y - mean);
