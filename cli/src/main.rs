@@ -82,16 +82,17 @@ enum Command {
     },
 }
 
-/// The most worker threads a command takes: each owns an FMU instance, and more threads than a
-/// few per core only add memory.
-pub fn check_threads(threads: Option<usize>) -> anyhow::Result<()> {
+/// The worker threads a command runs: `--threads` if given (each owns an FMU instance, and more
+/// than a few per core only add memory, so at most 8 per core), else one per core.
+pub fn check_threads(threads: Option<usize>) -> anyhow::Result<usize> {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     match threads {
         Some(t) if t == 0 || t > 8 * cores => anyhow::bail!(
             "--threads {t}: give 1 to {} (8 per core on this machine's {cores} cores)",
             8 * cores
         ),
-        _ => Ok(()),
+        Some(t) => Ok(t),
+        None => Ok(cores),
     }
 }
 

@@ -264,9 +264,7 @@ fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
         );
     }
     let fmu = Fmu::load(fmu_path).with_context(|| format!("cannot load {}", fmu_path.display()))?;
-    let threads = args
-        .threads
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let threads = crate::check_threads(args.threads)?;
     let compiled = CompiledStudy::new(&study, fmu.model_description())
         .map_err(|e| anyhow!("{origin}: {e}"))?;
     let _lock = OutputLock::acquire(&args.out)?;

@@ -33,7 +33,7 @@ pub struct Args {
 
 /// The command.
 pub fn run(args: &Args) -> Result<()> {
-    crate::check_threads(args.threads)?;
+    let threads = crate::check_threads(args.threads)?;
     let most = optimise::study::schema::limits::SAMPLES;
     if !(4..=most).contains(&args.samples) {
         anyhow::bail!("--samples {}: give 4 to {most}", args.samples);
@@ -45,10 +45,6 @@ pub fn run(args: &Args) -> Result<()> {
     let path = study_fmu(&study);
     let fmu = Fmu::load(std::path::Path::new(path))
         .with_context(|| format!("cannot load {path} (build it with scripts/build-fmu)"))?;
-    let threads = args
-        .threads
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .max(1);
     let compiled = CompiledStudy::new(&study, fmu.model_description())
         .map_err(|e| anyhow!("{origin}: {e}"))?;
     let problem = FmuStudy::new(compiled, &fmu, threads)?;

@@ -44,7 +44,7 @@ pub struct Args {
 
 /// The command.
 pub fn run(args: &Args) -> Result<()> {
-    crate::check_threads(args.threads)?;
+    let threads = crate::check_threads(args.threads)?;
     let (mut study, _, origin) = read_study(args.study.as_deref())?;
     let most = optimise::study::schema::limits::SAMPLES;
     let samples = match args.samples {
@@ -63,10 +63,6 @@ pub fn run(args: &Args) -> Result<()> {
     let compiled = CompiledStudy::new(&study, fmu.model_description())
         .map_err(|e| anyhow!("{origin}: {e}"))?;
     let designs = read_designs(args, &study, &compiled)?;
-    let threads = args
-        .threads
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .max(1);
     let problem = FmuStudy::new(compiled, &fmu, threads)?;
     say!(
         "kingpin validate: {} designs of {} under {origin}, {samples} common samples, seed {}",
