@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{ad177958-3a23-3337-adba-63c016c2356c}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-19T21:50:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{dab91ba2-d789-bd08-73e6-2953c37f8ca0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-19T23:50:13Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -64,6 +64,14 @@
     <Unit name="rad.s2/m">
       <BaseUnit m="-1" s="2" rad="1"/>
       <DisplayUnit name="deg/g" factor="561.8796561619687"/>
+    </Unit>
+    <Unit name="m/rad">
+      <BaseUnit m="1" rad="-1"/>
+      <DisplayUnit name="mm/rev" factor="6283.185307179586"/>
+    </Unit>
+    <Unit name="rad/m">
+      <BaseUnit m="-1" rad="1"/>
+      <DisplayUnit name="deg/mm" factor="0.057295779513082325"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -254,8 +262,8 @@
     <ScalarVariable name="suspension.front.wheel_roll_inertia" valueReference="41" description="Knuckle + wheel inertia about the longitudinal axis (each front corner) [estimated: 15 kg wheel and tyre about a diameter, plus knuckle]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.4" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.roll_steer" valueReference="42" description="Front roll steer C_dphi_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" min="-1" max="1"/>
+    <ScalarVariable name="suspension.fl.static_toe" valueReference="42" description="Front-left static toe-in with the rack centred (ISO 8855: the wheel's front turned inboard positive); sets the tie-rod length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0" min="-0.08726646259971647" max="0.08726646259971647"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.front.roll_rate_slip" valueReference="43" description="Front roll-rate slip C_beta_f (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0" min="-2" max="2"/>
@@ -296,7 +304,7 @@
     <ScalarVariable name="suspension.rear.shear_centre_height" valueReference="55" description="Twist beam: height of the beam's shear centre above the ground [estimated: open-section beam just below the pivot line]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.27" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.roll_steer" valueReference="56" description="Rear roll steer C_dphi_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rear.roll_steer" valueReference="56" description="Rear roll steer C_dphi_r (seed eq 46): the twist beam's steer per body roll from its bushes and arms (the front's follows from the tie rods)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.rear.roll_rate_slip" valueReference="57" description="Rear roll-rate slip C_beta_r (seed eq 46)" causality="parameter" variability="fixed" initial="exact">
@@ -362,11 +370,11 @@
     <ScalarVariable name="tyre.rolling_resistance" valueReference="77" description="Rolling-resistance coefficient f_r (-f_r Fz at each wheel; the front wheels drive against the sum) [estimated: passenger tyres on asphalt, 0.010-0.015]" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.012" min="0" max="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.ratio" valueReference="78" description="Overall steering ratio [estimated: 16-18:1 for rack-and-pinion steering of the class]" causality="parameter" variability="tunable" initial="exact">
-      <Real start="17" min="5" max="40"/>
+    <ScalarVariable name="steering.rack_gain" valueReference="78" description="Rack gain c: rack travel per radian of pinion (steering-wheel) angle [estimated: 47.1 mm per pinion revolution, within 40-55 mm/rev for the class: 18.1:1 on centre]" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/rad" displayUnit="mm/rev" start="0.0075" min="0.002" max="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.ackermann" valueReference="79" description="Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l) [estimated: partial Ackermann, common on passenger cars]" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.6" min="-1" max="2"/>
+    <ScalarVariable name="steering.rack_travel" valueReference="79" description="Rack travel from centre to either lock (the linkage must assemble over all of it) [estimated: 29 deg outer and 38 deg inner wheel at lock: a 10.5 m kerb-to-kerb turning circle, 3.0 turns lock to lock]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.071" min="0.01" max="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="steering.inertia" valueReference="80" description="Inertia at the steering wheel (torque control) [estimated: wheel + column 0.04 kg m² plus reflected rack and road wheels]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.05" min="0.001" max="1"/>
@@ -755,6 +763,84 @@
     <ScalarVariable name="suspension.rr.track_change" valueReference="208" description="Rear-right contact-point lateral movement against the body (outboard positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.fr.static_toe" valueReference="209" description="Front-right static toe-in with the rack centred (ISO 8855: the wheel's front turned inboard positive); sets the tie-rod length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0" min="-0.08726646259971647" max="0.08726646259971647"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.tie_rod_outer_x" valueReference="210" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the ball joint's transverse plane (corner frame) [estimated: steering arm 140 mm behind the ball joint's plane: a rack behind the axle, as on the B0 platform]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.tie_rod_outer_y" valueReference="211" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the arm pivot (corner frame) [estimated: arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.3" min="-0.5" max="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.tie_rod_outer_z" valueReference="212" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the arm pivot (corner frame) [estimated: arm end at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="-0.4" max="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.tie_rod_inner_x" valueReference="213" description="Front-left inner tie-rod joint on the rack, centred: x, forward of the ball joint's transverse plane (corner frame) [estimated: rack square to the car, level with the arm end]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.tie_rod_inner_y" valueReference="214" description="Front-left inner tie-rod joint on the rack, centred: y, outboard of the arm pivot (corner frame) [estimated: rack joints 0.54 m apart, a 352 mm tie rod]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.05" min="-0.5" max="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.tie_rod_inner_z" valueReference="215" description="Front-left inner tie-rod joint on the rack, centred: z, above the arm pivot (corner frame) [estimated: placed for a small bump steer: 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0765" min="-0.4" max="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.tie_rod_outer_x" valueReference="216" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the ball joint's transverse plane (corner frame) [estimated: steering arm 140 mm behind the ball joint's plane: a rack behind the axle, as on the B0 platform]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.tie_rod_outer_y" valueReference="217" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the arm pivot (corner frame) [estimated: arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.3" min="-0.5" max="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.tie_rod_outer_z" valueReference="218" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the arm pivot (corner frame) [estimated: arm end at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="-0.4" max="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.tie_rod_inner_x" valueReference="219" description="Front-right inner tie-rod joint on the rack, centred: x, forward of the ball joint's transverse plane (corner frame) [estimated: rack square to the car, level with the arm end]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.tie_rod_inner_y" valueReference="220" description="Front-right inner tie-rod joint on the rack, centred: y, outboard of the arm pivot (corner frame) [estimated: rack joints 0.54 m apart, a 352 mm tie rod]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.05" min="-0.5" max="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.tie_rod_inner_z" valueReference="221" description="Front-right inner tie-rod joint on the rack, centred: z, above the arm pivot (corner frame) [estimated: placed for a small bump steer: 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0765" min="-0.4" max="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.ratio" valueReference="222" description="Overall steering ratio on centre at the design position, from the rack gain and the tie rods: steering-wheel angle over the mean road-wheel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fl.toe" valueReference="223" description="Front-left toe-in: the road-wheel angle against the body, the wheel's front turned inboard positive (ISO 8855), from the tie rod at the current wheel travel and rack travel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fr.toe" valueReference="224" description="Front-right toe-in (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fl.bump_steer" valueReference="225" description="Front-left bump steer: the toe-in's rate with the wheel-centre travel at the current state" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/m" displayUnit="deg/mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fr.bump_steer" valueReference="226" description="Front-right bump steer: d toe-in / d wheel travel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/m" displayUnit="deg/mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fl.roll_steer" valueReference="227" description="Front-left roll steer C_dphi: the road-wheel angle's rate with body roll (the wheel travelling -t/2 per radian), from the tie rod (seed eq 46's coefficient)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fr.roll_steer" valueReference="228" description="Front-right roll steer C_dphi (the wheel travelling +t/2 per radian of roll)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fl.ratio" valueReference="229" description="Front-left instantaneous ratio: d steering-wheel angle / d road-wheel angle" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fr.ratio" valueReference="230" description="Front-right instantaneous ratio" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fl.tie_rod_force" valueReference="231" description="Front-left tie-rod tension holding the kingpin moment" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.fr.tie_rod_force" valueReference="232" description="Front-right tie-rod tension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.rack_force" valueReference="233" description="Force the pinion applies to the rack to hold it, towards the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.ackermann_percentage" valueReference="234" description="Ackermann percentage at the current steer: 100 (cot d_o - cot d_i) l/w with each wheel's angle from its straight-ahead value (below 5 deg of mean steer, the value at 5 deg)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Manoeuvre" start="4"/>
     </ScalarVariable>
@@ -878,6 +964,18 @@
       <Unknown index="207" dependencies=""/>
       <Unknown index="208" dependencies=""/>
       <Unknown index="209" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies=""/>
+      <Unknown index="229" dependencies=""/>
+      <Unknown index="230" dependencies=""/>
+      <Unknown index="231" dependencies=""/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies=""/>
+      <Unknown index="235" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="107"/>
@@ -981,6 +1079,19 @@
       <Unknown index="207"/>
       <Unknown index="208"/>
       <Unknown index="209"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -136,7 +136,7 @@ fn fmu_step_steer_settles_on_the_oracle_gain() {
 }
 
 #[test]
-fn steering_at_walking_pace_lifts_the_body_and_the_kingpins_return_the_wheel() {
+fn steering_at_walking_pace_lifts_the_front_axle_and_the_kingpins_return_the_wheel() {
     let fmu = common::load();
     let heave_of = |amplitude: f64| {
         let mut inst = common::start(
@@ -146,9 +146,11 @@ fn steering_at_walking_pace_lifts_the_body_and_the_kingpins_return_the_wheel() {
                 ("vehicle.speed", 1.0),
                 ("manoeuvre.steering_amplitude", amplitude),
                 ("manoeuvre.start_time", 0.0),
-                // Exact Ackermann: with less, the front tyres fight each other at this radius,
-                // and their lateral forces jack the body through the roll centre.
-                ("steering.ackermann", 1.0),
+                // Steering arms angled for about 100 % Ackermann at this steer: with less, the
+                // front tyres fight each other at this radius, and their lateral forces jack the
+                // body through the roll centre.
+                ("suspension.fl.tie_rod_outer_y", 0.285),
+                ("suspension.fr.tie_rod_outer_y", 0.285),
             ],
             4,
         );
@@ -171,9 +173,13 @@ fn steering_at_walking_pace_lifts_the_body_and_the_kingpins_return_the_wheel() {
             lift > 2e-4,
             "steering {amplitude} rad lifts the front axle geometry: {lift}"
         );
+        // The body's own height is not asserted: near lock the tie rods' bump steer is large
+        // (3°/100 mm here), so the weight's moment about the steering axes also works on the arms
+        // through it (M ∂δ/∂Ω) and, with this linkage, lowers the body by about a third of the
+        // lift. It stays bounded by the lift.
         assert!(
-            heave > 0.2 * lift,
-            "the body rises: heave {heave} m for lift {lift} m"
+            heave.abs() < lift,
+            "the body moves less than the geometric lift: heave {heave} m for lift {lift} m"
         );
         assert!(
             moment * amplitude < 0.0,

@@ -239,8 +239,8 @@ fn tunable_parameter_takes_effect_at_the_next_communication_point() {
         a.do_step(k as f64 * 0.01, 0.01).expect("step");
         b.do_step(k as f64 * 0.01, 0.01).expect("step");
     }
-    b.set_real_by_name("steering.ratio", 12.0)
-        .expect("the steering ratio is tunable");
+    b.set_real_by_name("steering.rack_gain", 0.0106)
+        .expect("the rack gain is tunable");
     a.do_step(2.0, 0.01).expect("step");
     b.do_step(2.0, 0.01).expect("step");
     let ra = a
@@ -251,7 +251,7 @@ fn tunable_parameter_takes_effect_at_the_next_communication_point() {
         .expect("delta");
     assert!(
         (ra - rb).abs() > 1e-4,
-        "the new ratio must act within the very next step: {ra} vs {rb}"
+        "the new rack gain must act within the very next step: {ra} vs {rb}"
     );
     let err = b
         .set_real_by_name("vehicle.mass", 1300.0)

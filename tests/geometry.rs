@@ -108,11 +108,10 @@ fn settle(p: &VehicleParams, u: f64, steer: f64) -> (SVector<f64, STATES>, Aux) 
 fn the_yaw_gain_includes_the_pneumatic_trail() {
     for trail in [0.0, 0.03] {
         let mut p = logan();
-        // The closed form has no camber thrust or Ackermann.
+        // The closed form has no camber thrust.
         for t in &mut p.tyres {
             t.camber_stiffness = 0.0;
         }
-        p.steering.ackermann = 0.0;
         p.pneumatic_trail = trail;
         p.tyre_model = kingpin::model::tyre::TyreModel::Linear;
         let (l, a) = (p.wheelbase, p.cg_to_front);
@@ -121,7 +120,7 @@ fn the_yaw_gain_includes_the_pneumatic_trail() {
         let k = p.mass * ((l - a + trail) / cf - (a - trail) / cr) / l;
         for u in [20.0, 25.0, 30.0] {
             let delta = 1.5 / (u * u / (l + k * u * u));
-            let (x, _) = settle(&p, u, delta * p.steering.ratio);
+            let (x, _) = settle(&p, u, delta * p.statics().unwrap().ratio);
             let gain = x[vehicle::R] / delta;
             let oracle = u / (l + k * u * u);
             assert!(
@@ -271,11 +270,105 @@ fn a_caster_difference_pulls_towards_the_side_with_less_caster() {
     let height = h.top_mount[2] - h.ball_joint[2];
     let d = h.at(0.0).contact[1] - h.ball_joint[1];
     let fz = p.front_static_load();
-    let hand = fz * d * ((base + 0.001) / height - (base - 0.001) / height) / p.steering.ratio;
+    let hand =
+        fz * d * ((base + 0.001) / height - (base - 0.001) / height) / p.statics().unwrap().ratio;
     assert!(
         (torque / hand - 1.0).abs() < 0.10,
         "holding torque {torque} N m vs hand calculation {hand} N m"
     );
     // Hands off, the car drifts to the right (the side with less caster).
     assert!(drift < 0.0 && yaw < 0.0, "{drift} m, {yaw} rad");
+}
+
+/// The rear roll centre at a travel, by velocities: each wheel carrier turns in roll about the 3-D
+/// line from its pivot to the (moved) shear centre; its contact point's velocity in front view is
+/// square to the line from the contact point to the roll centre. The arms' angles by bisection.
+fn rear_roll_centre_by_velocities(p: &VehicleParams, travel: [f64; 2]) -> f64 {
+    let b = &p.twist_beam;
+    let (r, t2) = (p.rear_wheel_radius, p.track_rear / 2.0);
+    // Side view about the pivot line: (x, z) relative to the pivot, turned by β.
+    let turn = |x: f64, z: f64, beta: f64| {
+        (
+            x * beta.cos() - z * beta.sin(),
+            x * beta.sin() + z * beta.cos(),
+        )
+    };
+    let arm = |rise: f64| {
+        let z0 = r - b.pivot_height;
+        let (mut lo, mut hi) = (-1.0, 1.0);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            // The wheel centre is behind the pivot: a negative β lifts it.
+            if turn(-b.arm_length, z0, mid).1 - z0 > rise {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    };
+    let beta = travel.map(arm);
+    let (sx, sz) = turn(
+        -b.beam_offset,
+        b.shear_centre_height - b.pivot_height,
+        (beta[0] + beta[1]) / 2.0,
+    );
+    let shear = [sx, 0.0, b.pivot_height + sz];
+    let line = |i: usize, sign: f64| {
+        let (wx, wz) = turn(-b.arm_length, r - b.pivot_height, beta[i]);
+        let contact = [wx, sign * t2, b.pivot_height + wz - r];
+        let pivot = [0.0, sign * b.pivot_lateral, b.pivot_height];
+        let a = [
+            shear[0] - pivot[0],
+            shear[1] - pivot[1],
+            shear[2] - pivot[2],
+        ];
+        let d = [
+            contact[0] - pivot[0],
+            contact[1] - pivot[1],
+            contact[2] - pivot[2],
+        ];
+        // v = a × d; front view (y, z), the roll-centre line square to it.
+        let v = [a[2] * d[0] - a[0] * d[2], a[0] * d[1] - a[1] * d[0]];
+        ([contact[1], contact[2]], [-v[1], v[0]])
+    };
+    let (pl, dl) = line(0, 1.0);
+    let (pr, dr) = line(1, -1.0);
+    let det = dl[0] * dr[1] - dl[1] * dr[0];
+    let s = ((pr[0] - pl[0]) * dr[1] - (pr[1] - pl[1]) * dr[0]) / det;
+    let rc = [pl[0] + s * dl[0], pl[1] + s * dl[1]];
+    let g = [pl[0] - pr[0], pl[1] - pr[1]];
+    ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
+}
+
+#[test]
+fn the_rear_roll_centre_follows_the_beam_construction_in_bounce_and_roll() {
+    let p = logan();
+    let (t2, r) = (p.track_rear / 2.0, p.rear_wheel_radius);
+    let at = |travel: [f64; 2]| p.twist_beam.roll_centre_at(t2, r, travel).unwrap();
+    let static_height = p.twist_beam.roll_centre_height(t2);
+    assert!((at([0.0; 2]) - static_height).abs() < 1e-12);
+    let mut worst: f64 = 0.0;
+    for mm in (-80..=80).step_by(10) {
+        let z = f64::from(mm) * 1e-3;
+        for travel in [[z, z], [z, -z], [z, 0.0]] {
+            let reference = rear_roll_centre_by_velocities(&p, travel);
+            worst = worst.max((at(travel) - reference).abs());
+            assert!(
+                (at(travel) - reference).abs() < 1e-4,
+                "travel {travel:?}: {} vs {reference}",
+                at(travel)
+            );
+        }
+    }
+    // In bounce the instant centres rise with the wheels: the height above the ground barely moves
+    // (it was read as the static height less the travel, 47 mm at +11.4 mm).
+    let bounce = at([0.0114; 2]);
+    assert!(
+        (bounce - static_height).abs() < 2e-3,
+        "{bounce} vs {static_height}"
+    );
+    println!(
+        "rear roll centre: static {static_height:.4} m, +11.4 mm bounce {bounce:.4} m, worst difference {worst:.1e} m"
+    );
 }

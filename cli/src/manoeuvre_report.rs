@@ -34,6 +34,24 @@ fn parameter(table: &Table, name: &str) -> Result<f64> {
         .ok_or_else(|| anyhow!("no default for {name}"))
 }
 
+/// The overall steering ratio on centre of the vehicle the run's parameters describe (a calculated
+/// parameter of the linkage, not a start value).
+fn on_centre_ratio(table: &Table) -> Result<f64> {
+    let info = kingpin::fmu::model_info();
+    let reals: Vec<(String, f64)> = table
+        .parameters
+        .iter()
+        .filter(|(n, _)| {
+            info.variables
+                .iter()
+                .any(|v| &v.name == n && matches!(v.kind, Kind::Real { .. }))
+        })
+        .cloned()
+        .collect();
+    let p = kingpin::fmu::vehicle_with(&reals).map_err(|e| anyhow!(e))?;
+    Ok(p.statics()?.ratio)
+}
+
 fn last(table: &Table, name: &str) -> Result<f64> {
     column(table, name)?
         .last()
@@ -106,7 +124,7 @@ pub fn test_metrics(manoeuvre: Option<&str>, table: &Table) -> Result<Value> {
                     &column(table, "handling.roll_angle")?,
                     &column(table, "handling.yaw_rate")?,
                     &u,
-                    parameter(table, "steering.ratio")?,
+                    on_centre_ratio(table)?,
                     parameter(table, "vehicle.wheelbase")?,
                 )
                 .map_err(|e| anyhow!("ISO 4138 gradients: {e}"))?,

@@ -548,7 +548,6 @@ fn handling(dir: &Path) -> Result<Section> {
     for t in &mut p.tyres {
         t.camber_stiffness = 0.0;
     }
-    p.steering.ackermann = 0.0;
     p.tyre_model = TyreModel::Linear;
     let (l, a, t) = (p.wheelbase, p.cg_to_front, p.pneumatic_trail);
     let cf = p.tyres[0].cornering_stiffness + p.tyres[1].cornering_stiffness;
@@ -559,7 +558,7 @@ fn handling(dir: &Path) -> Result<Section> {
     let (mut model, mut worst_gain, mut worst_roll) = (Vec::new(), 0.0f64, 0.0f64);
     for u in [10.0, 15.0, 20.0, 25.0, 30.0, 35.0] {
         let delta = 1.5 / (u * u / (l + k * u * u));
-        let (x, aux) = settle(&p, u, delta * p.steering.ratio)?;
+        let (x, aux) = settle(&p, u, delta * s.ratio)?;
         let gain = x[vehicle::R] / delta;
         model.push((u * 3.6, gain));
         if (20.0..=30.0).contains(&u) {

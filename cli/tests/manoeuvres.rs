@@ -62,7 +62,11 @@ fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
         .expect("system")
         .steady_state(1.0)
         .expect("steady")[1];
-    let gain = num(&m, &["metrics", "yaw_rate_gain"]) * logan::STEERING_RATIO.value;
+    let gain = num(&m, &["metrics", "yaw_rate_gain"])
+        * kingpin::fmu::default_vehicle()
+            .statics()
+            .expect("statics")
+            .ratio;
     assert!(
         (gain / oracle - 1.0).abs() < 0.01,
         "yaw-rate gain {gain} vs linear oracle {oracle} (per rad road wheel)"

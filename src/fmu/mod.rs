@@ -74,6 +74,16 @@ fn units() -> Vec<Unit> {
         ),
         u("N.m.s/rad", [1, 2, -1, 0, 0, 0, 0, -1], &[]),
         u("rad.s2/m", [0, -1, 2, 0, 0, 0, 0, 1], &[("deg/g", deg * G)]),
+        u(
+            "m/rad",
+            [0, 1, 0, 0, 0, 0, 0, -1],
+            &[("mm/rev", 2000.0 * std::f64::consts::PI)],
+        ),
+        u(
+            "rad/m",
+            [0, -1, 0, 0, 0, 0, 0, 1],
+            &[("deg/mm", deg / 1000.0)],
+        ),
     ]
 }
 
@@ -225,6 +235,41 @@ pub fn default_vehicle() -> VehicleParams {
     read_params(&Store::from_start_values(&model_info()))
 }
 
+/// The vehicle with the Real parameters `values` (name, value) set over the start values, as the
+/// FMU reads them. Errors name a value that is not a Real parameter of the FMU or lies outside its
+/// range.
+pub fn vehicle_with(values: &[(String, f64)]) -> Result<VehicleParams, String> {
+    let info = model_info();
+    let mut store = Store::from_start_values(&info);
+    for (name, value) in values {
+        let variable = info
+            .variables
+            .iter()
+            .find(|v| &v.name == name)
+            .ok_or_else(|| format!("{name} is not a variable of the kingpin FMU"))?;
+        let fmi::variables::Kind::Real { min, max, .. } = variable.kind else {
+            return Err(format!("{name} is not a Real variable"));
+        };
+        if variable.causality != fmi::variables::Causality::Parameter {
+            return Err(format!(
+                "{name} is not a parameter (it is {:?})",
+                variable.causality
+            ));
+        }
+        let (lo, hi) = (
+            min.unwrap_or(f64::NEG_INFINITY),
+            max.unwrap_or(f64::INFINITY),
+        );
+        if !(lo..=hi).contains(value) {
+            return Err(format!(
+                "{name} = {value} lies outside its range [{lo}, {hi}]"
+            ));
+        }
+        store.real[variable.vr as usize] = *value;
+    }
+    Ok(read_params(&store))
+}
+
 fn read_settings(s: &Store) -> Settings {
     let r = |v: R| s.real[v as usize];
     let ratio = r(R::SteeringRatio);
@@ -332,6 +377,7 @@ impl KingpinFmu {
                     + params.front_corner(1, statics.loads[1]).wheel_rate())
                     / 2.0;
             store.real[R::RollArmOut as usize] = statics.roll_arm;
+            store.real[R::SteeringRatio as usize] = statics.ratio;
             store.real[R::RollStiffness as usize] = params.roll_stiffness_with_tyres();
             store.real[R::UndersteerGradient as usize] = params.understeer_gradient();
             self.params = Some(params);
@@ -434,6 +480,17 @@ impl KingpinFmu {
             SteerInput::Torque(_) => (x[vehicle::SW], x[vehicle::SW + 1]),
         };
         let spectral = self.spectrum.map_or([0.0; 3], |(_, v)| v);
+        let kc = match (aux.front, aux.tie_rod) {
+            ([Some(fl), Some(fr)], [Some(rl), Some(rr)]) => {
+                s.steering_kinematics_at(&[fl, fr], &[rl, rr], sw, p.track_front, p.wheelbase)
+            }
+            _ => s.steering_kinematics(
+                [x[vehicle::ARM], x[vehicle::ARM + 1]],
+                sw,
+                p.track_front,
+                p.wheelbase,
+            ),
+        };
         let mut o = Outputs {
             ride: Ride {
                 heave: x[vehicle::HEAVE],
@@ -457,7 +514,10 @@ impl KingpinFmu {
                 travel: aux.rear_travel,
                 camber: aux.rear_camber,
                 track: s.rear_track_change(aux.rear_travel),
-                roll_centre: vehicle::rear_roll_centre(s.roll_centres[1], aux.rear_travel),
+                roll_centre: p
+                    .twist_beam
+                    .roll_centre_at(p.track_rear / 2.0, p.rear_wheel_radius, aux.rear_travel)
+                    .unwrap_or(s.roll_centres[1]),
             },
             steering: Steering {
                 road_wheel_angle: aux.delta,
@@ -467,6 +527,13 @@ impl KingpinFmu {
                 wheel_torque: aux.steering_torque,
                 camber_from_steer: aux.camber_from_steer,
                 lift: aux.lift,
+                toe: kc.toe,
+                bump_steer: kc.bump_steer,
+                roll_steer: kc.roll_steer,
+                ratio: kc.ratio,
+                tie_rod_force: aux.tie_rod_force,
+                rack_force: aux.rack_force,
+                ackermann: kc.ackermann,
             },
             handling: Handling {
                 yaw_rate: x[vehicle::R],
@@ -519,7 +586,7 @@ impl KingpinFmu {
         for (i, k) in aux.front.iter().enumerate() {
             let Some(k) = k else { continue };
             let geometry = &p.front[i].geometry;
-            let rest = geometry.at(0.0);
+            let rest = &s.rest()[i];
             f.arm[i] = x[vehicle::ARM + i];
             f.strut[i] = rest.strut_length - k.strut_length;
             f.strut_rate[i] = -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i];
@@ -819,7 +886,7 @@ impl Plant<'_> {
             ),
             _ => ([0.0; 4], [0.0; 4]),
         };
-        let view = driver_view(x, u, self.p);
+        let view = driver_view(x, u, self.p, self.s);
         Inputs {
             speed: u,
             road,
@@ -842,13 +909,13 @@ impl System<STATES> for Plant<'_> {
 }
 
 /// What the preview driver sees.
-fn driver_view(x: &SVector<f64, STATES>, u: f64, p: &VehicleParams) -> DriverView {
+fn driver_view(x: &SVector<f64, STATES>, u: f64, p: &VehicleParams, s: &Statics) -> DriverView {
     let (l, understeer) = (p.wheelbase, p.understeer_gradient());
     DriverView {
         pose: [x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]],
         speed: u,
         wheelbase: l,
-        ratio: p.steering.ratio,
+        ratio: s.ratio,
         understeer,
     }
 }
@@ -1049,6 +1116,10 @@ mod tests {
         let base = Store::from_start_values(&info);
         let read = |s: &Store| {
             let p = read_params(s);
+            // The calculated on-centre ratio, as `refresh` writes it before the settings are read.
+            let mut s = s.clone();
+            s.real[R::SteeringRatio as usize] = p.statics().map_or(f64::NAN, |st| st.ratio);
+            let s = &s;
             let mut settings = Vec::new();
             for solver in [solver_method::DOPRI5, solver_method::RK4] {
                 for m in manoeuvre::EXTERNAL..=manoeuvre::STRAIGHT_ROUGH_ROAD {
@@ -1090,7 +1161,7 @@ mod tests {
         assert_eq!(p.front[1].geometry.lambda_a, logan::LAMBDA_A.value);
         assert_eq!(p.front[1].geometry.wheel_radius, logan::WHEEL_RADIUS.value);
         assert_eq!(p.rear_wheel_radius, logan::WHEEL_RADIUS.value);
-        assert_eq!(p.steering.track, logan::TRACK_FRONT.value);
+        assert_eq!(p.front[1].tie_rod.inner[2], logan::TIE_ROD_INNER_Z.value);
         assert!(p.tyres[1].nominal_load > 2000.0 && p.tyres[3].nominal_load > 1000.0);
     }
 }

@@ -101,6 +101,20 @@ pub struct Steering {
     pub camber_from_steer: [f64; 2],
     /// Front-axle lift from the steering geometry, m.
     pub lift: f64,
+    /// Toe-in fl, fr, rad.
+    pub toe: [f64; 2],
+    /// Bump steer fl, fr, rad/m.
+    pub bump_steer: [f64; 2],
+    /// Roll steer fl, fr, rad/rad.
+    pub roll_steer: [f64; 2],
+    /// Instantaneous ratio fl, fr.
+    pub ratio: [f64; 2],
+    /// Tie-rod tension fl, fr, N.
+    pub tie_rod_force: [f64; 2],
+    /// Force on the rack from the pinion, towards the left, N.
+    pub rack_force: f64,
+    /// Ackermann percentage.
+    pub ackermann: f64,
 }
 
 /// Handling and path.

@@ -106,14 +106,14 @@ reals! {
     RoadZrr: "road.z_rr", Input Continuous, V(0.0), "m" "mm", [-0.5, 0.5], "Road height under the rear-right wheel (road.profile = external)";
     // Vehicle
     Mass: "vehicle.mass", Parameter Fixed, P(MASS), "kg" "", [300.0, 5000.0], "Total mass m" => p.mass;
-    Wheelbase: "vehicle.wheelbase", Parameter Fixed, P(WHEELBASE), "m" "", [1.5, 5.0], "Wheelbase L" => p.wheelbase, p.steering.wheelbase;
+    Wheelbase: "vehicle.wheelbase", Parameter Fixed, P(WHEELBASE), "m" "", [1.5, 5.0], "Wheelbase L" => p.wheelbase;
     CgToFront: "vehicle.cg_to_front_axle", Parameter Fixed, P(CG_TO_FRONT), "m" "", [0.3, 4.0], "Vehicle CG to front axle a" => p.cg_to_front;
     CgHeight: "vehicle.cg_height", Parameter Fixed, P(CG_HEIGHT), "m" "", [0.2, 2.0], "Vehicle CG height above the ground (the sprung CG's height above the roll axis follows from it and the roll centres)" => p.cg_height;
     PitchInertia: "vehicle.pitch_inertia", Parameter Fixed, P(PITCH_INERTIA), "kg.m2" "", [100.0, 20000.0], "Sprung pitch inertia" => p.pitch_inertia;
     RollInertia: "vehicle.roll_inertia", Parameter Fixed, P(ROLL_INERTIA), "kg.m2" "", [10.0, 5000.0], "Sprung roll inertia about its CG I_xs" => p.roll_inertia;
     YawInertia: "vehicle.yaw_inertia", Parameter Fixed, P(YAW_INERTIA), "kg.m2" "", [100.0, 20000.0], "Yaw inertia I_z" => p.yaw_inertia;
     RollYawProduct: "vehicle.roll_yaw_product", Parameter Fixed, V(0.0), "kg.m2" "", [-1000.0, 1000.0], "Roll-yaw product of inertia I_xz" => p.roll_yaw_product;
-    TrackFront: "vehicle.track_front", Parameter Fixed, P(TRACK_FRONT), "m" "", [0.8, 2.5], "Front track" => p.track_front, p.steering.track;
+    TrackFront: "vehicle.track_front", Parameter Fixed, P(TRACK_FRONT), "m" "", [0.8, 2.5], "Front track" => p.track_front;
     TrackRear: "vehicle.track_rear", Parameter Fixed, P(TRACK_REAR), "m" "", [0.8, 2.5], "Rear track" => p.track_rear;
     // Front corners (seed Appendix 1 symbols; corner frame y outboard, z up, origin at the arm pivot O)
     LambdaAFl: "suspension.fl.lambda_a", Parameter Fixed, P(LAMBDA_A), "m" "mm", [0.1, 0.6], "Front-left control-arm length lambda_A = |OW| (seed eq 24)" => p.front[0].geometry.lambda_a;
@@ -141,7 +141,7 @@ reals! {
     // Front axle
     ArbFront: "suspension.front.anti_roll_bar", Parameter Fixed, P(ARB_FRONT), "N.m/rad" "", [0.0, 500000.0], "Front anti-roll bar roll stiffness" => p.arb_front;
     WheelRollInertia: "suspension.front.wheel_roll_inertia", Parameter Fixed, P(WHEEL_ROLL_INERTIA), "kg.m2" "", [0.0, 10.0], "Knuckle + wheel inertia about the longitudinal axis (each front corner)" => p.wheel_roll_inertia;
-    RollSteerFront: "suspension.front.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Front roll steer C_dphi_f (seed eq 46)" => p.roll_steer[0];
+    StaticToeFl: "suspension.fl.static_toe", Parameter Fixed, V(0.0), "rad" "deg", [-5.0 * DEG, 5.0 * DEG], "Front-left static toe-in with the rack centred (ISO 8855: the wheel's front turned inboard positive); sets the tie-rod length" => p.front[0].static_toe;
     RollRateSlipFront: "suspension.front.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Front roll-rate slip C_beta_f (seed eq 46)" => p.roll_rate_slip[0];
     // Rear corners and the twist beam (front view: y from the centreline, z from the ground)
     WheelRateRl: "suspension.rl.wheel_rate", Parameter Fixed, P(WHEEL_RATE_REAR), "N/m" "", [1000.0, 500000.0], "Rear-left vertical wheel rate" => p.rear[0].wheel_rate;
@@ -156,7 +156,7 @@ reals! {
     BeamArmLength: "suspension.rear.arm_length", Parameter Fixed, P(BEAM_ARM_LENGTH), "m" "mm", [0.1, 1.0], "Twist beam: pivots to wheel centres, longitudinal" => p.twist_beam.arm_length;
     BeamOffset: "suspension.rear.beam_offset", Parameter Fixed, P(BEAM_OFFSET), "m" "mm", [0.0, 1.0], "Twist beam: pivots to the beam's shear centre, longitudinal (0: trailing arms; arm_length: rigid axle)" => p.twist_beam.beam_offset;
     BeamShearHeight: "suspension.rear.shear_centre_height", Parameter Fixed, P(BEAM_SHEAR_CENTRE_HEIGHT), "m" "mm", [0.0, 1.0], "Twist beam: height of the beam's shear centre above the ground" => p.twist_beam.shear_centre_height;
-    RollSteerRear: "suspension.rear.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Rear roll steer C_dphi_r (seed eq 46)" => p.roll_steer[1];
+    RollSteerRear: "suspension.rear.roll_steer", Parameter Fixed, V(0.0), "" "", [-1.0, 1.0], "Rear roll steer C_dphi_r (seed eq 46): the twist beam's steer per body roll from its bushes and arms (the front's follows from the tie rods)" => p.rear_roll_steer;
     RollRateSlipRear: "suspension.rear.roll_rate_slip", Parameter Fixed, V(0.0), "m" "", [-2.0, 2.0], "Rear roll-rate slip C_beta_r (seed eq 46)" => p.roll_rate_slip[1];
     // Tyres
     TyreStiffnessFl: "tyre.fl.vertical_stiffness", Parameter Fixed, P(TYRE_STIFFNESS), "N/m" "", [20000.0, 2000000.0], "Front-left tyre vertical stiffness k_t" => p.tyre_stiffness[0];
@@ -180,8 +180,8 @@ reals! {
     PneumaticTrail: "tyre.pneumatic_trail", Parameter Fixed, P(PNEUMATIC_TRAIL), "m" "mm", [0.0, 0.2], "Pneumatic trail t_p: the aligning moment -t_p Fy, in the kingpin moments and the yaw balance" => p.pneumatic_trail;
     RollingResistance: "tyre.rolling_resistance", Parameter Fixed, P(ROLLING_RESISTANCE), "" "", [0.0, 0.1], "Rolling-resistance coefficient f_r (-f_r Fz at each wheel; the front wheels drive against the sum)" => p.rolling_resistance;
     // Steering
-    SteeringRatio: "steering.ratio", Parameter Tunable, P(STEERING_RATIO), "" "", [5.0, 40.0], "Overall steering ratio" => p.steering.ratio;
-    Ackermann: "steering.ackermann", Parameter Fixed, P(ACKERMANN), "" "", [-1.0, 2.0], "Ackermann fraction (1 = 100 %: cot(d_o) - cot(d_i) = w/l)" => p.steering.ackermann;
+    RackGain: "steering.rack_gain", Parameter Tunable, P(RACK_GAIN), "m/rad" "mm/rev", [0.002, 0.03], "Rack gain c: rack travel per radian of pinion (steering-wheel) angle" => p.steering.rack_gain;
+    RackTravel: "steering.rack_travel", Parameter Fixed, P(RACK_TRAVEL), "m" "mm", [0.01, 0.2], "Rack travel from centre to either lock (the linkage must assemble over all of it)" => p.steering.rack_travel;
     SteeringInertia: "steering.inertia", Parameter Fixed, P(STEERING_INERTIA), "kg.m2" "", [0.001, 1.0], "Inertia at the steering wheel (torque control)" => p.steering.inertia;
     SteeringDamping: "steering.damping", Parameter Fixed, P(STEERING_DAMPING), "N.m.s/rad" "", [0.0, 20.0], "Damping at the steering wheel (torque control)" => p.steering.damping;
     SteeringFriction: "steering.friction", Parameter Fixed, P(STEERING_FRICTION), "N.m" "", [0.0, 20.0], "Coulomb friction at the steering wheel, smoothed (torque control)" => p.steering.friction;
@@ -326,6 +326,33 @@ reals! {
     // Outputs: the rear contact points' scrub
     TrackRl: "suspension.rl.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-left contact-point lateral movement against the body from the twist beam's scrub in roll (outboard positive)" <= o.rear.track[0];
     TrackRr: "suspension.rr.track_change", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Rear-right contact-point lateral movement against the body (outboard positive)" <= o.rear.track[1];
+    // The steering linkage: toe, tie rods and rack
+    StaticToeFr: "suspension.fr.static_toe", Parameter Fixed, V(0.0), "rad" "deg", [-5.0 * DEG, 5.0 * DEG], "Front-right static toe-in with the rack centred (ISO 8855: the wheel's front turned inboard positive); sets the tie-rod length" => p.front[1].static_toe;
+    TieRodOuterXFl: "suspension.fl.tie_rod_outer_x", Parameter Fixed, P(TIE_ROD_OUTER_X), "m" "mm", [-0.5, 0.5], "Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the ball joint's transverse plane (corner frame)" => p.front[0].tie_rod.outer[0];
+    TieRodOuterYFl: "suspension.fl.tie_rod_outer_y", Parameter Fixed, P(TIE_ROD_OUTER_Y), "m" "mm", [-0.5, 0.8], "Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the arm pivot (corner frame)" => p.front[0].tie_rod.outer[1];
+    TieRodOuterZFl: "suspension.fl.tie_rod_outer_z", Parameter Fixed, P(TIE_ROD_OUTER_Z), "m" "mm", [-0.4, 0.6], "Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the arm pivot (corner frame)" => p.front[0].tie_rod.outer[2];
+    TieRodInnerXFl: "suspension.fl.tie_rod_inner_x", Parameter Fixed, P(TIE_ROD_INNER_X), "m" "mm", [-0.5, 0.5], "Front-left inner tie-rod joint on the rack, centred: x, forward of the ball joint's transverse plane (corner frame)" => p.front[0].tie_rod.inner[0];
+    TieRodInnerYFl: "suspension.fl.tie_rod_inner_y", Parameter Fixed, P(TIE_ROD_INNER_Y), "m" "mm", [-0.5, 0.8], "Front-left inner tie-rod joint on the rack, centred: y, outboard of the arm pivot (corner frame)" => p.front[0].tie_rod.inner[1];
+    TieRodInnerZFl: "suspension.fl.tie_rod_inner_z", Parameter Fixed, P(TIE_ROD_INNER_Z), "m" "mm", [-0.4, 0.6], "Front-left inner tie-rod joint on the rack, centred: z, above the arm pivot (corner frame)" => p.front[0].tie_rod.inner[2];
+    TieRodOuterXFr: "suspension.fr.tie_rod_outer_x", Parameter Fixed, P(TIE_ROD_OUTER_X), "m" "mm", [-0.5, 0.5], "Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the ball joint's transverse plane (corner frame)" => p.front[1].tie_rod.outer[0];
+    TieRodOuterYFr: "suspension.fr.tie_rod_outer_y", Parameter Fixed, P(TIE_ROD_OUTER_Y), "m" "mm", [-0.5, 0.8], "Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the arm pivot (corner frame)" => p.front[1].tie_rod.outer[1];
+    TieRodOuterZFr: "suspension.fr.tie_rod_outer_z", Parameter Fixed, P(TIE_ROD_OUTER_Z), "m" "mm", [-0.4, 0.6], "Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the arm pivot (corner frame)" => p.front[1].tie_rod.outer[2];
+    TieRodInnerXFr: "suspension.fr.tie_rod_inner_x", Parameter Fixed, P(TIE_ROD_INNER_X), "m" "mm", [-0.5, 0.5], "Front-right inner tie-rod joint on the rack, centred: x, forward of the ball joint's transverse plane (corner frame)" => p.front[1].tie_rod.inner[0];
+    TieRodInnerYFr: "suspension.fr.tie_rod_inner_y", Parameter Fixed, P(TIE_ROD_INNER_Y), "m" "mm", [-0.5, 0.8], "Front-right inner tie-rod joint on the rack, centred: y, outboard of the arm pivot (corner frame)" => p.front[1].tie_rod.inner[1];
+    TieRodInnerZFr: "suspension.fr.tie_rod_inner_z", Parameter Fixed, P(TIE_ROD_INNER_Z), "m" "mm", [-0.4, 0.6], "Front-right inner tie-rod joint on the rack, centred: z, above the arm pivot (corner frame)" => p.front[1].tie_rod.inner[2];
+    SteeringRatio: "steering.ratio", CalculatedParameter Fixed, NoStart, "" "", [-INF, INF], "Overall steering ratio on centre at the design position, from the rack gain and the tie rods: steering-wheel angle over the mean road-wheel angle";
+    ToeFl: "steering.fl.toe", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left toe-in: the road-wheel angle against the body, the wheel's front turned inboard positive (ISO 8855), from the tie rod at the current wheel travel and rack travel" <= o.steering.toe[0];
+    ToeFr: "steering.fr.toe", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-right toe-in (ISO 8855)" <= o.steering.toe[1];
+    BumpSteerFl: "steering.fl.bump_steer", Output Continuous, NoStart, "rad/m" "deg/mm", [-INF, INF], "Front-left bump steer: the toe-in's rate with the wheel-centre travel at the current state" <= o.steering.bump_steer[0];
+    BumpSteerFr: "steering.fr.bump_steer", Output Continuous, NoStart, "rad/m" "deg/mm", [-INF, INF], "Front-right bump steer: d toe-in / d wheel travel" <= o.steering.bump_steer[1];
+    RollSteerFl: "steering.fl.roll_steer", Output Continuous, NoStart, "" "", [-INF, INF], "Front-left roll steer C_dphi: the road-wheel angle's rate with body roll (the wheel travelling -t/2 per radian), from the tie rod (seed eq 46's coefficient)" <= o.steering.roll_steer[0];
+    RollSteerFr: "steering.fr.roll_steer", Output Continuous, NoStart, "" "", [-INF, INF], "Front-right roll steer C_dphi (the wheel travelling +t/2 per radian of roll)" <= o.steering.roll_steer[1];
+    RatioFl: "steering.fl.ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Front-left instantaneous ratio: d steering-wheel angle / d road-wheel angle" <= o.steering.ratio[0];
+    RatioFr: "steering.fr.ratio", Output Continuous, NoStart, "" "", [-INF, INF], "Front-right instantaneous ratio" <= o.steering.ratio[1];
+    TieRodForceFl: "steering.fl.tie_rod_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-left tie-rod tension holding the kingpin moment" <= o.steering.tie_rod_force[0];
+    TieRodForceFr: "steering.fr.tie_rod_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-right tie-rod tension" <= o.steering.tie_rod_force[1];
+    RackForce: "steering.rack_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Force the pinion applies to the rack to hold it, towards the left" <= o.steering.rack_force;
+    AckermannPct: "steering.ackermann_percentage", Output Continuous, NoStart, "" "", [-INF, INF], "Ackermann percentage at the current steer: 100 (cot d_o - cot d_i) l/w with each wheel's angle from its straight-ahead value (below 5 deg of mean steer, the value at 5 deg)" <= o.steering.ackermann;
 }
 
 macro_rules! integers {

@@ -181,3 +181,126 @@ pub fn front_roll_centre(corner: &Hardpoints, pivot: [f64; 2], left: f64, right:
     let g = [pl[0] - pr[0], pl[1] - pr[1]];
     ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
 }
+
+/// One corner's tie-rod joints at the design position (corner frame, m): the outer joint on the
+/// steering arm with the wheel straight ahead, the inner joint on the rack, centred.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TieRodJoints {
+    /// Outer joint.
+    pub outer: V3,
+    /// Inner joint.
+    pub inner: V3,
+}
+
+/// The rotation matrix about the unit axis `u` by `a`: I cos a + (1 − cos a) u uᵀ + sin a [u]×.
+fn rotation_matrix(u: V3, a: f64) -> [[f64; 3]; 3] {
+    let (s, c) = a.sin_cos();
+    let skew = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
+    let mut r = [[0.0; 3]; 3];
+    for (i, row) in r.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            let identity = if i == j { 1.0 } else { 0.0 };
+            *v = identity * c + (1.0 - c) * u[i] * u[j] + s * skew[i][j];
+        }
+    }
+    r
+}
+
+fn apply(r: &[[f64; 3]; 3], v: V3) -> V3 {
+    [0, 1, 2].map(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
+}
+
+impl Hardpoints {
+    /// The knuckle at arm angle `omega` turned by `delta` about its steering axis W–F: where the
+    /// outer tie-rod joint and the wheel's spin axis are.
+    fn steered(&self, rod: &TieRodJoints, omega: f64, delta: f64) -> (V3, V3) {
+        let w = turn_x(self.ball_joint, omega);
+        let f = self.top_mount;
+        let before = (f[2] - self.ball_joint[2]).atan2(f[1] - self.ball_joint[1]);
+        let after = (f[2] - w[2]).atan2(f[1] - w[1]);
+        let turn = after - before;
+        let axis = [f[0] - w[0], f[1] - w[1], f[2] - w[2]];
+        let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+        let r = rotation_matrix(axis.map(|a| a / n), delta);
+        let arm = turn_x(
+            [
+                rod.outer[0] - self.ball_joint[0],
+                rod.outer[1] - self.ball_joint[1],
+                rod.outer[2] - self.ball_joint[2],
+            ],
+            turn,
+        );
+        let t = apply(&r, arm);
+        (
+            [w[0] + t[0], w[1] + t[1], w[2] + t[2]],
+            apply(&r, turn_x([0.0, 1.0, 0.0], turn)),
+        )
+    }
+
+    /// The wheel's heading against the body for the spin axis `e`: the angle of the wheel plane's
+    /// ground line to x, front outboard positive.
+    fn heading_of(e: V3) -> f64 {
+        (-e[0]).atan2(e[1])
+    }
+
+    /// The tie rod's length that sets the wheel at `toe_in` (front inboard positive) with the
+    /// rack centred at the design position (bisection on the rotation for the heading −toe_in).
+    pub fn tie_rod_length(&self, rod: &TieRodJoints, toe_in: f64) -> f64 {
+        let (mut lo, mut hi) = (-0.5, 0.5);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if Self::heading_of(self.steered(rod, 0.0, mid).1) < -toe_in {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let t = self.steered(rod, 0.0, 0.5 * (lo + hi)).0;
+        let d = [
+            t[0] - rod.inner[0],
+            t[1] - rod.inner[1],
+            t[2] - rod.inner[2],
+        ];
+        (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+    }
+
+    /// The wheel's heading (front outboard positive) with the arm at `omega` and the inner joint
+    /// `rack` along y, for a tie rod `length` long: the root of |T(δ) − I| − L nearest to `from`,
+    /// found by scanning δ in steps of 0.01 rad and bisecting the bracket. Returns (δ, heading).
+    pub fn steer(
+        &self,
+        rod: &TieRodJoints,
+        length: f64,
+        omega: f64,
+        rack: f64,
+        from: f64,
+    ) -> (f64, f64) {
+        let inner = [rod.inner[0], rod.inner[1] + rack, rod.inner[2]];
+        let gap = |d: f64| {
+            let t = self.steered(rod, omega, d).0;
+            let v = [t[0] - inner[0], t[1] - inner[1], t[2] - inner[2]];
+            (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() - length
+        };
+        let mut best: Option<(f64, f64)> = None;
+        for j in -150..150 {
+            let (a, b) = (f64::from(j) * 0.01, f64::from(j + 1) * 0.01);
+            if gap(a).signum() == gap(b).signum() {
+                continue;
+            }
+            let (mut lo, mut hi) = (a, b);
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if gap(mid).signum() == gap(lo).signum() {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            let root = 0.5 * (lo + hi);
+            if best.is_none_or(|(r, _)| (root - from).abs() < (r - from).abs()) {
+                best = Some((root, Self::heading_of(self.steered(rod, omega, root).1)));
+            }
+        }
+        best.unwrap_or((f64::NAN, f64::NAN))
+    }
+}

@@ -9,13 +9,16 @@
 //! printed closed forms have typos; docs/model.md §3 re-derives the one kept here as a test, and every
 //! quantity the model uses comes from the rotation itself.
 
-type V3 = [f64; 3];
+/// A 3-vector in a corner frame.
+pub type V3 = [f64; 3];
 
-fn dot(a: V3, b: V3) -> f64 {
+/// a · b.
+pub fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-fn cross(a: V3, b: V3) -> V3 {
+/// a × b.
+pub fn cross(a: V3, b: V3) -> V3 {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -23,7 +26,8 @@ fn cross(a: V3, b: V3) -> V3 {
     ]
 }
 
-fn sub(a: V3, b: V3) -> V3 {
+/// a − b.
+pub fn sub(a: V3, b: V3) -> V3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
@@ -71,6 +75,8 @@ pub struct SteerGeometry {
     pub lever: V3,
     /// Unit axis direction u (W → F).
     pub axis: V3,
+    /// The turned wheel's unit spin axis (its heading is `tie_rod::heading` of it).
+    pub spin: V3,
 }
 
 impl CornerPose {
@@ -106,8 +112,9 @@ impl CornerPose {
         let s = (p[2] - w[2]) / height;
         let ground = [w[0] + s * (f[0] - w[0]), w[1] + s * (f[1] - w[1])];
         AxisAngles {
-            inclination: (w[1] - f[1]).atan2(height),
-            caster: (w[0] - f[0]).atan2(height),
+            // The top mount sits above the ball joint (height > 0): atan of the ratio.
+            inclination: ((w[1] - f[1]) / height).atan(),
+            caster: ((w[0] - f[0]) / height).atan(),
             scrub_radius: p[1] - ground[1],
             caster_trail: ground[0] - p[0],
         }
@@ -121,7 +128,7 @@ impl CornerPose {
     }
 
     /// R(δ) v, with (sin δ, cos δ) given.
-    fn rotate(u: V3, v: V3, (s, c): (f64, f64)) -> V3 {
+    pub fn rotate(u: V3, v: V3, (s, c): (f64, f64)) -> V3 {
         let d = dot(u, v);
         let x = cross(u, v);
         [0, 1, 2].map(|i| v[i] * c + (1.0 - c) * d * u[i] + s * x[i])
@@ -131,7 +138,11 @@ impl CornerPose {
     /// point, the drop's rate (by the envelope theorem the rate of the material point that is lowest,
     /// (u × (P − W))_z), the camber change and the lever of the tyre forces.
     pub fn steer(&self, sin_cos: (f64, f64)) -> SteerGeometry {
-        let u = self.axis();
+        self.steer_about(self.axis(), sin_cos)
+    }
+
+    /// [`CornerPose::steer`] with the axis direction `u` (= `self.axis()`) already known.
+    pub fn steer_about(&self, u: V3, sin_cos: (f64, f64)) -> SteerGeometry {
         let w = self.ball_joint;
         let c = Self::rotate(u, sub(self.wheel_centre, w), sin_cos);
         let e = Self::rotate(u, self.spin_axis, sin_cos);
@@ -147,6 +158,7 @@ impl CornerPose {
             .asin(),
             lever,
             axis: u,
+            spin: e,
         }
     }
 

@@ -104,10 +104,6 @@ pub const ARB_REAR: Preset = estimated(
 pub const CORNERING_FRONT: Preset = estimated(90_000.0, "effective axle value incl. compliance");
 /// Rear axle cornering stiffness (both tyres), N/rad.
 pub const CORNERING_REAR: Preset = estimated(95_000.0, "effective axle value incl. compliance");
-/// Overall steering ratio.
-pub const STEERING_RATIO: Preset =
-    estimated(17.0, "16-18:1 for rack-and-pinion steering of the class");
-
 /// Unsprung mass per front corner, kg.
 pub const UNSPRUNG_FRONT: Preset = estimated(37.0, "35-40 kg per front corner");
 /// Unsprung mass per rear corner, kg.
@@ -229,8 +225,38 @@ pub const MF_SHAPE: Preset = estimated(
 pub const MF_CURVATURE: Preset = estimated(-0.5, "moderate fall-off beyond the peak");
 /// Pneumatic trail, m.
 pub const PNEUMATIC_TRAIL: Preset = estimated(0.03, "20-40 mm at small slip");
-/// Ackermann fraction.
-pub const ACKERMANN: Preset = estimated(0.6, "partial Ackermann, common on passenger cars");
+/// Rack gain c, m of rack travel per radian of pinion angle.
+pub const RACK_GAIN: Preset = estimated(
+    0.0075,
+    "47.1 mm per pinion revolution, within 40-55 mm/rev for the class: 18.1:1 on centre",
+);
+/// Rack travel from centre to either lock, m.
+pub const RACK_TRAVEL: Preset = estimated(
+    0.071,
+    "29 deg outer and 38 deg inner wheel at lock: a 10.5 m kerb-to-kerb turning circle, 3.0 turns lock to lock",
+);
+/// Outer tie-rod joint, corner frame x, m.
+pub const TIE_ROD_OUTER_X: Preset = estimated(
+    -0.14,
+    "steering arm 140 mm behind the ball joint's plane: a rack behind the axle, as on the B0 platform",
+);
+/// Outer tie-rod joint, corner frame y, m.
+pub const TIE_ROD_OUTER_Y: Preset = estimated(
+    0.30,
+    "arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre",
+);
+/// Outer tie-rod joint, corner frame z, m.
+pub const TIE_ROD_OUTER_Z: Preset = estimated(0.06, "arm end at the wheel centre's height");
+/// Inner tie-rod joint, corner frame x, m.
+pub const TIE_ROD_INNER_X: Preset =
+    estimated(-0.14, "rack square to the car, level with the arm end");
+/// Inner tie-rod joint, corner frame y, m.
+pub const TIE_ROD_INNER_Y: Preset = estimated(-0.05, "rack joints 0.54 m apart, a 352 mm tie rod");
+/// Inner tie-rod joint, corner frame z, m.
+pub const TIE_ROD_INNER_Z: Preset = estimated(
+    0.0765,
+    "placed for a small bump steer: 0.1 deg toe-out at 55 mm of bump and of rebound",
+);
 /// Steering inertia at the wheel, kg m².
 pub const STEERING_INERTIA: Preset = estimated(
     0.05,

@@ -176,7 +176,8 @@ impl Linkage {
         CornerKinematics {
             strut_length: lambda,
             strut_length_rate: dlambda,
-            knuckle_rotation: sr.atan2(cr),
+            // The knuckle turns far less than 90° (cr > 0): atan of the ratio, cheaper than atan2.
+            knuckle_rotation: (sr / cr).atan(),
             knuckle_rate: dpsi,
             wheel_centre: centre,
             wheel_centre_rate: dcentre,
@@ -417,6 +418,12 @@ impl CornerDynamics {
     /// the static tyre load held (spring, preload acting through the changing geometry, gravity),
     /// divided by (dz_P/dΩ)².
     pub fn wheel_rate(&self) -> f64 {
+        self.wheel_rate_at(0.0)
+    }
+
+    /// [`CornerDynamics::wheel_rate`] about the arm rotation `omega`, N/m: the local stiffness
+    /// against the contact point's travel there (the static load held).
+    pub fn wheel_rate_at(&self, omega: f64) -> f64 {
         let free = self.free_length();
         let q = |om: f64| {
             let k = self.geometry.at(om);
@@ -425,8 +432,8 @@ impl CornerDynamics {
                 + self.static_load * k.contact_rate[1]
         };
         let e = 1e-6;
-        let stiffness = -(q(e) - q(-e)) / (2.0 * e);
-        stiffness / self.geometry.at(0.0).contact_rate[1].powi(2)
+        let stiffness = -(q(omega + e) - q(omega - e)) / (2.0 * e);
+        stiffness / self.geometry.at(omega).contact_rate[1].powi(2)
     }
 
     /// Linearised unsprung mass seen at the contact point, kg: (m_u |C′|² + I_u ψ′²)/(dz_P/dΩ)².

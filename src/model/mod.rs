@@ -13,6 +13,7 @@ pub mod ride_spectrum;
 pub mod road;
 pub mod solver;
 pub mod steering;
+pub mod tie_rod;
 pub mod twist_beam;
 pub mod tyre;
 pub mod vehicle;

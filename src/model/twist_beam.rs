@@ -65,6 +65,69 @@ impl TwistBeam {
     pub fn roll_centre_height(&self, half_track: f64) -> f64 {
         half_track * self.roll_rates(half_track).0
     }
+
+    /// The roll centre's height above the ground line through the two contact points with the
+    /// wheels `travel` (left, right) up against the body, by the beam's construction at that
+    /// position: each arm turns about the pivot line until its wheel centre has risen by its
+    /// travel; the cross beam turns with the arms' mean (it twists by their difference), carrying
+    /// the shear centre; each carrier's instant centre is its pivot–shear-centre line at its wheel's
+    /// station, and the lines from the contact points (`wheel_radius` below the wheel centres)
+    /// through them meet at the roll centre. In bounce the instant centres rise with the wheels, so
+    /// the height above the ground stays close to the static one. `None` for pure trailing arms.
+    pub fn roll_centre_at(
+        &self,
+        half_track: f64,
+        wheel_radius: f64,
+        travel: [f64; 2],
+    ) -> Option<f64> {
+        if self.beam_offset <= 0.0 {
+            return None;
+        }
+        // Side view about the pivot line (x forward, z up): the wheel centre at (−l_a, R − z_p).
+        let lever = [-self.arm_length, wheel_radius - self.pivot_height];
+        let turn = |v: [f64; 2], b: f64| {
+            let (s, c) = b.sin_cos();
+            [v[0] * c - v[1] * s, v[0] * s + v[1] * c]
+        };
+        // The arm angle that lifts the wheel centre by z: −l_a sin β + dz cos β = dz + z (Newton's
+        // method from the design position; the arm turns well under 90°).
+        let angle = |z: f64| {
+            let mut b = 0.0f64;
+            for _ in 0..30 {
+                let (s, c) = b.sin_cos();
+                let f = lever[0] * s + lever[1] * c - lever[1] - z;
+                b -= f / (lever[0] * c - lever[1] * s);
+            }
+            b
+        };
+        let beta = travel.map(angle);
+        let shear = turn(
+            [
+                -self.beam_offset,
+                self.shear_centre_height - self.pivot_height,
+            ],
+            (beta[0] + beta[1]) / 2.0,
+        );
+        // Front view (y lateral, z up from the static ground) of each side's contact point and
+        // instant centre; the right side is the mirror image.
+        let side = |i: usize, sign: f64| {
+            let w = turn(lever, beta[i]);
+            let tau = w[0] / shear[0];
+            let ic = [
+                sign * self.pivot_lateral * (1.0 - tau),
+                self.pivot_height + tau * shear[1],
+            ];
+            let contact = [sign * half_track, self.pivot_height + w[1] - wheel_radius];
+            (contact, [ic[0] - contact[0], ic[1] - contact[1]])
+        };
+        let (pl, dl) = side(0, 1.0);
+        let (pr, dr) = side(1, -1.0);
+        let det = dl[0] * dr[1] - dl[1] * dr[0];
+        let s = ((pr[0] - pl[0]) * dr[1] - (pr[1] - pl[1]) * dr[0]) / det;
+        let rc = [pl[0] + s * dl[0], pl[1] + s * dl[1]];
+        let g = [pl[0] - pr[0], pl[1] - pr[1]];
+        Some(((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1]))
+    }
 }
 
 #[cfg(test)]

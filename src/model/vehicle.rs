@@ -39,6 +39,7 @@ use crate::model::kingpin::{AxisAngles, CornerPose};
 use crate::model::linear_handling::G;
 use crate::model::macpherson::{CornerDynamics, CornerKinematics, Linkage, MacphersonGeometry};
 use crate::model::steering::Steering;
+use crate::model::tie_rod::{self, TieRod, TieRodPoints, TieRodState};
 use crate::model::twist_beam::TwistBeam;
 use crate::model::tyre::{self, TyreLateral, TyreModel};
 
@@ -102,6 +103,10 @@ pub struct FrontCorner {
     pub strut_damping: f64,
     /// Unsprung mass (knuckle, wheel, half the arm), kg.
     pub unsprung_mass: f64,
+    /// Tie-rod joints (corner frame).
+    pub tie_rod: TieRodPoints,
+    /// Static toe-in with the rack centred, rad: sets the tie-rod length.
+    pub static_toe: f64,
 }
 
 /// One rear (twist-beam) corner's own parameters.
@@ -171,8 +176,9 @@ pub struct VehicleParams {
     pub rolling_resistance: f64,
     /// Overturning coefficients C_T front, rear (seed eq 49), m.
     pub overturning: [f64; 2],
-    /// Roll steer C_δφ front, rear (seed eq 46).
-    pub roll_steer: [f64; 2],
+    /// Rear roll steer C_δφ (seed eq 46): the twist beam's steer per roll angle from its bushes'
+    /// compliance and the arms' geometry (the front's follows from the tie rods).
+    pub rear_roll_steer: f64,
     /// Roll-rate slip C_β front, rear (seed eq 46), m.
     pub roll_rate_slip: [f64; 2],
     /// Seat position ahead of / left of the sprung CG, m.
@@ -201,6 +207,13 @@ pub struct Statics {
     rest: [CornerKinematics; 2],
     front: [CornerDynamics; 2],
     linkage: [Linkage; 2],
+    tie_rods: [TieRod; 2],
+    /// Rack travel towards the left per radian of steering-wheel angle, m/rad: the rack gain with
+    /// the sign that makes a positive steering-wheel angle turn left, whichever side of the axle the
+    /// rack is on.
+    pub rack: f64,
+    /// The overall steering ratio on centre at the design position, dθ_sw over the mean dδ.
+    pub ratio: f64,
     /// Arm pivot O of the front-left corner: lateral from the centreline, height above the ground.
     pub front_pivot: [f64; 2],
     /// Static kinematic roll-centre heights front, rear, m.
@@ -216,6 +229,24 @@ pub struct Statics {
     unsprung_roll_inertia: f64,
     /// Rear: contact lateral movement and camber per unit of roll travel (`TwistBeam::roll_rates`).
     rear_roll_rates: (f64, f64),
+}
+
+/// The steering's kinematics at one state (`Statics::steering_kinematics`), fl and fr.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SteeringKinematics {
+    /// Toe-in (ISO 8855: the wheel's front turned inboard positive), rad.
+    pub toe: [f64; 2],
+    /// d toe/d wheel-centre travel, rad/m.
+    pub bump_steer: [f64; 2],
+    /// d road-wheel angle/d body roll (seed eq 46's C_δφ), rad/rad.
+    pub roll_steer: [f64; 2],
+    /// d steering-wheel angle/d road-wheel angle.
+    pub ratio: [f64; 2],
+    /// Ackermann percentage, 100 (cot δ_o − cot δ_i) l/w.
+    pub ackermann: f64,
+    /// Ackermann error: the outer wheel's angle less the one exact Ackermann gives for the inner
+    /// wheel's, acot(cot δ_i + w/l), rad (positive: towards parallel steer).
+    pub ackermann_error: f64,
 }
 
 /// Where the steering comes from.
@@ -279,31 +310,12 @@ pub struct Aux {
     pub lateral_acceleration: f64,
     /// ISO 2631-1 Wk-weighted vertical accelerations of the sprung mass and the seat, m/s².
     pub weighted: [f64; 2],
-    /// Road-wheel angles of the last steering-wheel angle (bits), reused while it is unchanged.
-    pub steer_cache: Option<(u64, SteerState)>,
-}
-
-/// Road-wheel angles of both front wheels at one steering-wheel angle.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SteerState {
-    /// δ_fl, δ_fr.
-    pub delta: [f64; 2],
-    /// dδ/dθ_sw for fl, fr.
-    pub delta_rate: [f64; 2],
-    /// (sin, cos) of each wheel's angle in its own corner frame: δ_fl, and −δ_fr for the mirrored
-    /// right corner.
-    pub local: [(f64, f64); 2],
-}
-
-impl SteerState {
-    fn at(p: &VehicleParams, theta_sw: f64) -> SteerState {
-        let (delta, delta_rate) = p.steering.wheel_angles(theta_sw);
-        SteerState {
-            delta,
-            delta_rate,
-            local: [delta[0].sin_cos(), (-delta[1]).sin_cos()],
-        }
-    }
+    /// The tie rods fl, fr (corner frames).
+    pub tie_rod: [Option<TieRodState>; 2],
+    /// Tie-rod tension fl, fr, N.
+    pub tie_rod_force: [f64; 2],
+    /// Force the pinion applies to the rack to hold it, towards the left, N.
+    pub rack_force: f64,
 }
 
 /// Standard name of each corner, for messages.
@@ -384,6 +396,56 @@ impl VehicleParams {
             self.front[0].geometry.linkage(),
             self.front[1].geometry.linkage(),
         ];
+        let mut tie_rods = Vec::with_capacity(2);
+        for (i, l) in linkage.iter().enumerate() {
+            let c = &self.front[i];
+            let rod = TieRod::new(&c.tie_rod, &l.pose(&rest[i]), c.static_toe)
+                .map_err(|e| format!("suspension.{}: {e}", CORNER_NAMES[i]))?;
+            tie_rods.push(rod);
+        }
+        let tie_rods = [tie_rods[0], tie_rods[1]];
+        // The static forces' moment about each steering axis (the load, and the front wheels'
+        // drive less their rolling resistance, f_r (W_f + W_r) − f_r W_f, along the wheel) is held
+        // by the tie rod, and with bump steer it also works on the arm (M ∂δ/∂Ω, as in
+        // `derivative`): the strut's preload takes it, so that Ω = 0 stays the static position.
+        let drive = self.rolling_resistance * wr;
+        for i in 0..2 {
+            let pose = linkage[i].pose(&rest[i]);
+            let rod = tie_rods[i].solve(&pose, &rest[i], 0.0);
+            let turned = pose.steer(rod.sin_cos);
+            let e = turned.spin;
+            let n = (e[0] * e[0] + e[1] * e[1]).sqrt();
+            let force = [drive * e[1] / n, -drive * e[0] / n, wf];
+            let moment = CornerPose::moment(&turned, force, 0.0);
+            lambda_free[i] -=
+                moment * rod.arm_rate / (self.front[i].strut_stiffness * rest[i].strut_length_rate);
+        }
+        // The pinion meshes on whichever side of the rack turns the car left for a positive angle.
+        let rack_rate = tie_rods[0]
+            .solve(&linkage[0].pose(&rest[0]), &rest[0], 0.0)
+            .rack_rate;
+        let rack = rack_rate.signum() * self.steering.rack_gain;
+        let lock = self.steering.lock();
+        for i in 0..2 {
+            for j in -20..=20 {
+                let theta = lock * f64::from(j) / 20.0;
+                let side = if i == 0 { 1.0 } else { -1.0 };
+                let t =
+                    tie_rods[i].solve(&linkage[i].pose(&rest[i]), &rest[i], side * rack * theta);
+                if !t.reached || t.lever.abs() < 1e-3 {
+                    return Err(format!(
+                        "steering.rack_travel ({} m) takes suspension.{}'s tie rod past its toggle at {:.1} mm of rack travel: shorten the travel or move the tie-rod joints",
+                        self.steering.rack_travel,
+                        CORNER_NAMES[i],
+                        rack * theta * 1e3
+                    ));
+                }
+            }
+        }
+        let e = 1e-6;
+        let plus = road_wheel_angles(&linkage, &tie_rods, rack, [0.0; 2], e);
+        let minus = road_wheel_angles(&linkage, &tie_rods, rack, [0.0; 2], -e);
+        let ratio = 4.0 * e / (plus[0] - minus[0] + plus[1] - minus[1]);
         // The arm pivot O in vehicle axes: the contact point at the half track, on the ground.
         let front_pivot = [tf - rest[0].contact[0], -rest[0].contact[1]];
         let front_rc = front_roll_centre(&linkage, &rest, front_pivot);
@@ -425,6 +487,9 @@ impl VehicleParams {
             rest,
             front,
             linkage,
+            tie_rods,
+            rack,
+            ratio,
             front_pivot,
             roll_centres: [front_rc, rear_rc],
             roll_axis_height,
@@ -507,12 +572,128 @@ impl Statics {
         front_roll_centre(&self.linkage, k, self.front_pivot)
     }
 
+    /// Front corner `i`'s kinematics, knuckle pose and tie rod with its arm at `omega` and the
+    /// steering wheel at `theta`.
+    pub fn front_wheel(
+        &self,
+        i: usize,
+        omega: f64,
+        theta: f64,
+    ) -> (CornerKinematics, CornerPose, TieRodState) {
+        let k = self.linkage[i].at(omega);
+        let pose = self.linkage[i].pose(&k);
+        let side = if i == 0 { 1.0 } else { -1.0 };
+        let rod = self.tie_rods[i].solve(&pose, &k, side * self.rack * theta);
+        (k, pose, rod)
+    }
+
+    /// Road-wheel angles fl, fr (ISO 8855 steer angles against the body, left positive) with the
+    /// arms at `omega` and the steering wheel at `theta`.
+    pub fn road_wheel_angles(&self, omega: [f64; 2], theta: f64) -> [f64; 2] {
+        road_wheel_angles(&self.linkage, &self.tie_rods, self.rack, omega, theta)
+    }
+
+    /// What a K&C rig reads off the steering at arms `omega` and steering-wheel angle `theta`
+    /// (docs/model.md §3.2): toe, bump steer, roll steer, ratio (from the tie rods' rates) and the
+    /// Ackermann percentage (track `track`, wheelbase `wheelbase`).
+    pub fn steering_kinematics(
+        &self,
+        omega: [f64; 2],
+        theta: f64,
+        track: f64,
+        wheelbase: f64,
+    ) -> SteeringKinematics {
+        let k = [0, 1].map(|i| self.linkage[i].at(omega[i]));
+        let rods = [0, 1].map(|i| {
+            let side = if i == 0 { 1.0 } else { -1.0 };
+            let pose = self.linkage[i].pose(&k[i]);
+            self.tie_rods[i].solve(&pose, &k[i], side * self.rack * theta)
+        });
+        self.steering_kinematics_at(&k, &rods, theta, track, wheelbase)
+    }
+
+    /// [`Statics::steering_kinematics`] with the corners' kinematics `k` and their tie rods `rods`
+    /// already solved at that state (as `derivative` leaves them in [`Aux`]).
+    pub fn steering_kinematics_at(
+        &self,
+        k: &[CornerKinematics; 2],
+        rods: &[TieRodState; 2],
+        theta: f64,
+        track: f64,
+        wheelbase: f64,
+    ) -> SteeringKinematics {
+        let mut out = SteeringKinematics::default();
+        let pose = [0, 1].map(|i| self.linkage[i].pose(&k[i]));
+        // Each wheel's angle (vehicle axes, left positive) at steering-wheel angle t.
+        let angle = |i: usize, t: f64| {
+            let side = if i == 0 { 1.0 } else { -1.0 };
+            let rod = self.tie_rods[i].solve(&pose[i], &k[i], side * self.rack * t);
+            let spin = CornerPose::rotate(rod.axis, pose[i].spin_axis, rod.sin_cos);
+            side * tie_rod::heading(spin)
+        };
+        let mut d = [0.0; 2];
+        for i in 0..2 {
+            let side = if i == 0 { 1.0 } else { -1.0 };
+            let (heading, arm, rack) = self.tie_rods[i].heading_rates(&pose[i], &k[i], &rods[i]);
+            // In both corner frames a positive heading is toe-out.
+            out.toe[i] = -heading;
+            out.bump_steer[i] = -arm / k[i].wheel_centre_rate[1];
+            // Body roll φ moves the left contact point −t/2 φ and the right one +t/2 φ against the
+            // body: dδ/dφ = side · arm · (∓ t/2)/(∂P_z/∂Ω).
+            out.roll_steer[i] = -arm * (track / 2.0) / k[i].contact_rate[1];
+            out.ratio[i] = 1.0 / (rack * self.rack);
+            d[i] = side * heading;
+        }
+        // Ackermann from each wheel's angle against its straight-ahead one; near centre, where
+        // the cotangents' difference is 0/0 and magnifies any left–right difference of the ratios,
+        // the value at 5° of mean steer on the same side.
+        let straight = [angle(0, 0.0), angle(1, 0.0)];
+        d = [d[0] - straight[0], d[1] - straight[1]];
+        let reference = 5f64.to_radians();
+        if ((d[0] + d[1]) / 2.0).abs() < reference {
+            let t = if theta < 0.0 { -reference } else { reference } * self.ratio;
+            d = [angle(0, t) - straight[0], angle(1, t) - straight[1]];
+        }
+        // The inner wheel is the one on the side of the turn.
+        let (inner, outer) = if d[0] + d[1] > 0.0 {
+            (d[0], d[1])
+        } else {
+            (-d[1], -d[0])
+        };
+        out.ackermann = 100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * wheelbase / track;
+        out.ackermann_error = outer - (1.0 / (1.0 / inner.tan() + track / wheelbase)).atan();
+        out
+    }
+
+    /// The front corners' kinematics at the static position, fl and fr.
+    pub fn rest(&self) -> &[CornerKinematics; 2] {
+        &self.rest
+    }
+
     /// The rear contact points' lateral movement against the body (outboard positive, rl, rr) with
     /// the wheels `travel` up: the twist beam's scrub per unit of its roll travel ±(s_l − s_r)/2.
     pub fn rear_track_change(&self, travel: [f64; 2]) -> [f64; 2] {
         let lateral = self.rear_roll_rates.0 * (travel[0] - travel[1]) / 2.0;
         [lateral, -lateral]
     }
+}
+
+/// Road-wheel angles fl, fr (ISO 8855 steer angles against the body, left positive) with the arms
+/// at `omega` and the steering wheel at `theta`: the tie rods' solution and the wheels' headings.
+fn road_wheel_angles(
+    linkage: &[Linkage; 2],
+    rods: &[TieRod; 2],
+    rack: f64,
+    omega: [f64; 2],
+    theta: f64,
+) -> [f64; 2] {
+    [0, 1].map(|i| {
+        let k = linkage[i].at(omega[i]);
+        let pose = linkage[i].pose(&k);
+        let side = if i == 0 { 1.0 } else { -1.0 };
+        let t = rods[i].solve(&pose, &k, side * rack * theta);
+        side * tie_rod::heading(pose.steer(t.sin_cos).spin)
+    })
 }
 
 /// The front kinematic roll-centre height above the ground with the corners at `k` (fl, fr): in
@@ -535,12 +716,6 @@ fn front_roll_centre(linkage: &[Linkage; 2], k: &[CornerKinematics; 2], pivot: [
     ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
 }
 
-/// The rear roll-centre height above the ground line through the rear contact points, with the
-/// wheels `travel` (rl, rr) up against the body: the instant centre is fixed in the body.
-pub fn rear_roll_centre(static_height: f64, travel: [f64; 2]) -> f64 {
-    static_height - (travel[0] + travel[1]) / 2.0
-}
-
 /// ẋ at state `x` with inputs `inp`; `aux` receives the quantities the outputs need.
 pub fn derivative(
     p: &VehicleParams,
@@ -559,16 +734,7 @@ pub fn derivative(
         SteerInput::Angle(a, rate) => (a, rate),
         SteerInput::Torque(_) => (x[SW], x[SW + 1]),
     };
-    let steer = match aux.steer_cache {
-        Some((key, state)) if key == theta_sw.to_bits() => state,
-        _ => {
-            let state = SteerState::at(p, theta_sw);
-            aux.steer_cache = Some((theta_sw.to_bits(), state));
-            state
-        }
-    };
-    let ([dl, dr], [dl_d, dr_d]) = (steer.delta, steer.delta_rate);
-    aux.delta = steer.delta;
+    let rack = s.rack * theta_sw;
 
     // Body inertia (about the sprung CG; roll about the roll axis through the roll centres) and the
     // lateral/yaw coupling. The unsprung masses turn with the body in roll at their wheel-centre
@@ -602,11 +768,15 @@ pub fn derivative(
     let mut travel = [0.0; 2];
     let mut jz = [0.0; 2];
     let mut wheel = [None; 2];
+    let mut heading = [(0.0, 1.0); 2];
+    let mut angle = [0.0; 2];
     for i in 0..2 {
         let g = lever(s.corners[i]);
         let k = s.linkage[i].at(x[ARM + i]);
         let pose = s.linkage[i].pose(&k);
-        let turned = pose.steer(steer.local[i]);
+        // The inner tie-rod joints move with the rack: outboard on the left, inboard on the right.
+        let rod = s.tie_rods[i].solve(&pose, &k, if i == 0 { rack } else { -rack });
+        let turned = pose.steer_about(rod.axis, rod.sin_cos);
         let rows = s.front[i].rows(
             k,
             s.lambda_free[i],
@@ -635,8 +805,18 @@ pub fn derivative(
         aux.tyre_deflection[i] = rows.tyre_deflection;
         aux.front[i] = Some(k);
         aux.camber_from_steer[i] = turned.camber;
+        // The wheel's heading against the body (corner frame: its front turned outboard is
+        // positive), as (sin, cos) from the turned spin axis.
+        let e = turned.spin;
+        let n = (e[0] * e[0] + e[1] * e[1]).sqrt();
+        heading[i] = (-e[0] / n, e[1] / n);
+        angle[i] = tie_rod::heading(e);
+        aux.tie_rod[i] = Some(rod);
         wheel[i] = Some(turned);
     }
+    // Road-wheel angles in vehicle axes (left positive); the right corner's frame is the mirror.
+    let (dl, dr) = (angle[0], -angle[1]);
+    aux.delta = [dl, dr];
     aux.lift = -(wheel[0].map_or(0.0, |w| w.drop) + wheel[1].map_or(0.0, |w| w.drop)) / 2.0;
     // Front anti-roll bar: V = ½ K ((s_l − s_r)/t)².
     let bar = p.arb_front * (travel[0] - travel[1]) / p.track_front.powi(2);
@@ -736,7 +916,11 @@ pub fn derivative(
         let axle = i / 2;
         let tyre = &p.tyres[i];
         let alpha = steer_angle[i]
-            + p.roll_steer[axle] * phi
+            + if axle == 1 {
+                p.rear_roll_steer * phi
+            } else {
+                0.0
+            }
             + p.roll_rate_slip[axle] * roll_rate / u
             - ((ground_v + arm[i] * x[R] + scrub_rate[i]) / (u - s.corners[i][1] * x[R])).atan();
         // Inclination to the road: body roll (left up) leans both wheel tops to the right.
@@ -757,8 +941,8 @@ pub fn derivative(
         // The road-wheel angles' sines and cosines are the steering cache's (the right corner's
         // is of −δ_fr); the rear wheels are straight.
         let (sd, cd) = match i {
-            0 => steer.local[0],
-            1 => (-steer.local[1].0, steer.local[1].1),
+            0 => heading[0],
+            1 => (-heading[1].0, heading[1].1),
             _ => (0.0, 1.0),
         };
         // The wheel's forces in vehicle axes; the aligning moment −t_p F_y acts in yaw.
@@ -796,17 +980,29 @@ pub fn derivative(
     // Kingpin moments, about each instantaneous steering axis: every tyre force at the turned
     // contact point, and the aligning moment (seed eqs 40–45 in 3-D). In the mirrored right corner
     // frame y and the sense of turning flip.
+    // The tie rods hold each moment (tension t with t·lever + M = 0); their pulls on the rack along
+    // the vehicle's y are what the pinion holds, and through it the steering wheel (virtual work:
+    // the torque is the rack force times the rack travel per radian). The moment also works on the
+    // arm through the steer the tie rod imposes as the wheel travels (bump steer), M ∂δ/∂Ω.
+    aux.rack_force = 0.0;
     for (i, turned) in wheel.iter().enumerate() {
-        let Some(w) = turned else { continue };
-        let (sd, cd) = steer.local[i];
+        let (Some(w), Some(rod)) = (turned, aux.tie_rod[i]) else {
+            continue;
+        };
+        let (sd, cd) = heading[i];
         let fy = if i == 0 { aux.fy[i] } else { -aux.fy[i] };
         let fx = aux.fx[i];
         let force = [fx * cd - fy * sd, fx * sd + fy * cd, aux.fz[i]];
         let local = CornerPose::moment(w, force, -p.pneumatic_trail * fy);
         aux.kingpin_moment[i] = if i == 0 { local } else { -local };
+        q[3 + i] += local * rod.arm_rate;
+        let tension = -local / rod.lever;
+        aux.tie_rod_force[i] = tension;
+        let side = if i == 0 { 1.0 } else { -1.0 };
+        aux.rack_force += side * tension * rod.direction[1];
     }
-    let reflected = aux.kingpin_moment[0] * dl_d + aux.kingpin_moment[1] * dr_d;
-    aux.steering_torque = -reflected;
+    let reflected = -aux.rack_force * s.rack;
+    aux.steering_torque = aux.rack_force * s.rack;
 
     let a = solve_arrow(&m, &q);
     let mut dx = SVector::<f64, STATES>::zeros();

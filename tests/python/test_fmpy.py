@@ -88,9 +88,9 @@ def test_parameters_set_through_fmpy_move_results_the_expected_way(fmu):
     # A stiffer front anti-roll bar: less roll.
     stiffer_bar = final(fmu, **{"suspension.front.anti_roll_bar": 40000.0})
     assert 0 < stiffer_bar["handling.roll_angle"] < base["handling.roll_angle"] * 0.9
-    # A quicker steering ratio: more road-wheel angle and yaw for the same steering-wheel step.
+    # A quicker rack (18:1 to about 13:1): more road-wheel angle and yaw for the same steering-wheel step.
     fixed = {"manoeuvre.steering_amplitude": 0.5}
-    slow, quick = final(fmu, **fixed), final(fmu, **fixed, **{"steering.ratio": 12.0})
+    slow, quick = final(fmu, **fixed), final(fmu, **fixed, **{"steering.rack_gain": 0.0106})
     assert quick["handling.yaw_rate"] > slow["handling.yaw_rate"] * 1.3
 
 

@@ -1,0 +1,254 @@
+//! The steering linkage from its hardpoints (docs/model.md §3.2): the road-wheel angles, toe, bump
+//! steer, roll steer, ratio and Ackermann of the tie-rod model against an independent 3-D vector
+//! computation of the tie-rod length constraint (`kingpin::model::hardpoints`: a rotation matrix,
+//! a root scan and bisection, no code shared with `tie_rod`), over ±80 mm of travel, ±4° of roll and
+//! the whole steer range; the tie-rod and rack forces against virtual work.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use kingpin::model::hardpoints::{Hardpoints, TieRodJoints};
+use kingpin::model::vehicle::{Statics, VehicleParams};
+
+fn logan() -> VehicleParams {
+    kingpin::fmu::default_vehicle()
+}
+
+/// A linkage with nothing special: the outer joints moved, a rack ahead of the axle on one car.
+fn variants() -> Vec<VehicleParams> {
+    let mut front_rack = logan();
+    for c in &mut front_rack.front {
+        // Ahead of the axle the arms splay outboard for Ackermann.
+        c.tie_rod.outer = [0.13, 0.41, 0.05];
+        c.tie_rod.inner = [0.12, -0.04, 0.09];
+        c.static_toe = 0.1f64.to_radians();
+    }
+    let mut uneven = logan();
+    uneven.front[0].tie_rod.outer[2] += 0.004;
+    uneven.front[1].tie_rod.inner[1] -= 0.01;
+    uneven.front[1].static_toe = -0.15f64.to_radians();
+    vec![logan(), front_rack, uneven]
+}
+
+/// The independent reference for one corner: hardpoints, tie rod, its length, and the rack's
+/// travel per steering-wheel radian for this corner (its y, outboard), with the sign that turns the
+/// car left for a positive angle.
+struct Reference {
+    h: Hardpoints,
+    rod: TieRodJoints,
+    length: f64,
+    rack: f64,
+    side: f64,
+}
+
+fn references(p: &VehicleParams) -> [Reference; 2] {
+    [0, 1].map(|i| {
+        let h = Hardpoints::from_geometry(&p.front[i].geometry);
+        let rod = TieRodJoints {
+            outer: p.front[i].tie_rod.outer,
+            inner: p.front[i].tie_rod.inner,
+        };
+        let length = h.tie_rod_length(&rod, p.front[i].static_toe);
+        let side = if i == 0 { 1.0 } else { -1.0 };
+        // Which way the rack must move for the left wheel to turn left.
+        let left = Hardpoints::from_geometry(&p.front[0].geometry);
+        let left_rod = TieRodJoints {
+            outer: p.front[0].tie_rod.outer,
+            inner: p.front[0].tie_rod.inner,
+        };
+        let left_length = left.tie_rod_length(&left_rod, p.front[0].static_toe);
+        let e = 1e-4;
+        let sense = (left.steer(&left_rod, left_length, 0.0, e, 0.0).1
+            - left.steer(&left_rod, left_length, 0.0, -e, 0.0).1)
+            .signum();
+        Reference {
+            h,
+            rod,
+            length,
+            rack: side * sense * p.steering.rack_gain,
+            side,
+        }
+    })
+}
+
+impl Reference {
+    /// The road-wheel angle (vehicle axes, left positive) at arm `omega`, steering-wheel `theta`,
+    /// followed from the straight-ahead branch in 40 increments.
+    fn angle(&self, omega: f64, theta: f64) -> f64 {
+        let mut delta = self.h.steer(&self.rod, self.length, omega, 0.0, 0.0).0;
+        for j in 1..=40 {
+            let t = theta * f64::from(j) / 40.0;
+            delta = self
+                .h
+                .steer(&self.rod, self.length, omega, self.rack * t, delta)
+                .0;
+        }
+        self.side
+            * self
+                .h
+                .steer(&self.rod, self.length, omega, self.rack * theta, delta)
+                .1
+    }
+
+    /// The arm angle for a wheel-centre travel `z`.
+    fn arm(&self, z: f64) -> f64 {
+        self.h.arm_for_travel(z)
+    }
+}
+
+fn statics(p: &VehicleParams) -> Statics {
+    p.statics().unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn road_wheel_angles_and_toe_equal_the_vector_computation_over_travel_roll_and_steer() {
+    for p in variants() {
+        let s = statics(&p);
+        let r = references(&p);
+        let lock = p.steering.lock();
+        let mut cases = Vec::new();
+        for mm in (-80..=80).step_by(20) {
+            let z = f64::from(mm) * 1e-3;
+            cases.push([z, z]);
+        }
+        for deg in -4..=4 {
+            // Roll: the left wheel drops against the body, the right rises.
+            let z = p.track_front / 2.0 * f64::from(deg).to_radians().sin();
+            cases.push([-z, z]);
+        }
+        let mut worst: f64 = 0.0;
+        for z in cases {
+            let omega = [r[0].arm(z[0]), r[1].arm(z[1])];
+            for j in -5..=5 {
+                let theta = lock * f64::from(j) / 5.0;
+                let model = s.road_wheel_angles(omega, theta);
+                let kc = s.steering_kinematics(omega, theta, p.track_front, p.wheelbase);
+                for i in 0..2 {
+                    let reference = r[i].angle(omega[i], theta);
+                    worst = worst.max((model[i] - reference).abs());
+                    assert!(
+                        (model[i] - reference).abs() < 1e-9,
+                        "corner {i} at travel {z:?}, θ {theta}: {} vs {reference}",
+                        model[i]
+                    );
+                    // Toe-in is the angle with the wheel's front inboard: −δ on the left, +δ on
+                    // the right.
+                    let toe = -r[i].side * reference;
+                    assert!(
+                        (kc.toe[i] - toe).abs() < 1e-9,
+                        "toe {i}: {} vs {toe}",
+                        kc.toe[i]
+                    );
+                }
+            }
+        }
+        println!("road-wheel angles: largest difference {worst:.2e} rad");
+    }
+}
+
+#[test]
+fn bump_steer_roll_steer_and_ratio_equal_the_vector_computation() {
+    for p in variants() {
+        let s = statics(&p);
+        let r = references(&p);
+        for mm in (-80..=80).step_by(40) {
+            for theta in [0.0, 1.5, -4.0] {
+                let z = f64::from(mm) * 1e-3;
+                let omega = [r[0].arm(z), r[1].arm(z)];
+                let kc = s.steering_kinematics(omega, theta, p.track_front, p.wheelbase);
+                let h = 1e-5;
+                for i in 0..2 {
+                    // Toe against wheel-centre travel, by central differences of the reference.
+                    let toe = |dz: f64| -r[i].side * r[i].angle(r[i].arm(z + dz), theta);
+                    let bump = (toe(h) - toe(-h)) / (2.0 * h);
+                    assert!(
+                        (kc.bump_steer[i] - bump).abs() < 1e-9,
+                        "bump steer {i} at {mm} mm, θ {theta}: {} vs {bump}",
+                        kc.bump_steer[i]
+                    );
+                    let e = 1e-6;
+                    let ratio = 2.0 * e
+                        / (r[i].angle(omega[i], theta + e) - r[i].angle(omega[i], theta - e));
+                    assert!(
+                        (kc.ratio[i] / ratio - 1.0).abs() < 1e-7,
+                        "ratio {i}: {} vs {ratio}",
+                        kc.ratio[i]
+                    );
+                }
+            }
+        }
+        // Roll steer at the design position: the contact points move ∓t/2 per radian of roll.
+        let kc = s.steering_kinematics([0.0; 2], 0.0, p.track_front, p.wheelbase);
+        let e = 1e-5;
+        for (i, reference) in r.iter().enumerate() {
+            let rise = p.track_front / 2.0 * e * if i == 0 { -1.0 } else { 1.0 };
+            let up = reference.angle(reference.h.arm_for_contact_travel(rise), 0.0);
+            let down = reference.angle(reference.h.arm_for_contact_travel(-rise), 0.0);
+            let roll_steer = (up - down) / (2.0 * e);
+            assert!(
+                (kc.roll_steer[i] - roll_steer).abs() < 1e-8,
+                "roll steer {i}: {} vs {roll_steer}",
+                kc.roll_steer[i]
+            );
+        }
+    }
+}
+
+#[test]
+fn ackermann_matches_the_cotangent_rule_from_the_vector_computation() {
+    for p in variants() {
+        let s = statics(&p);
+        let r = references(&p);
+        let lock = p.steering.lock();
+        // Inner and outer wheel at five steering-wheel angles.
+        for j in 1..=5 {
+            let theta = lock * f64::from(j) / 5.0;
+            let model = s.road_wheel_angles([0.0; 2], theta);
+            for i in 0..2 {
+                assert!((model[i] - r[i].angle(0.0, theta)).abs() < 1e-9);
+            }
+        }
+        // The steering-wheel angle that turns the inner (left) wheel 20° from its straight-ahead.
+        let straight = [r[0].angle(0.0, 0.0), r[1].angle(0.0, 0.0)];
+        let target = 20f64.to_radians();
+        let (mut lo, mut hi) = (0.0, lock);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if r[0].angle(0.0, mid) - straight[0] < target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let theta = 0.5 * (lo + hi);
+        let (inner, outer) = (
+            r[0].angle(0.0, theta) - straight[0],
+            r[1].angle(0.0, theta) - straight[1],
+        );
+        let expected =
+            100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * p.wheelbase / p.track_front;
+        let kc = s.steering_kinematics([0.0; 2], theta, p.track_front, p.wheelbase);
+        assert!(
+            (kc.ackermann - expected).abs() < 1e-9 * expected.abs().max(1.0),
+            "Ackermann {} % vs {expected} %",
+            kc.ackermann
+        );
+        assert!(expected > 0.0 && expected < 150.0, "{expected} %");
+        println!("Ackermann at 20° inner: {expected:.2} %");
+    }
+}
+
+#[test]
+fn the_symmetric_preset_has_zero_toe_and_its_mirror_images_mirror() {
+    let p = logan();
+    let s = statics(&p);
+    let kc = s.steering_kinematics([0.0; 2], 0.0, p.track_front, p.wheelbase);
+    assert!(
+        kc.toe[0].abs() < 1e-12 && kc.toe[1].abs() < 1e-12,
+        "{:?}",
+        kc.toe
+    );
+    for theta in [0.3, 2.0, 5.0] {
+        let a = s.road_wheel_angles([0.0; 2], theta);
+        let b = s.road_wheel_angles([0.0; 2], -theta);
+        assert!((a[0] + b[1]).abs() < 1e-12 && (a[1] + b[0]).abs() < 1e-12);
+    }
+}
