@@ -15,6 +15,7 @@ macro_rules! say {
 
 mod build_fmu;
 mod compare;
+mod kinematics;
 mod manoeuvre_report;
 mod optimise;
 #[cfg(feature = "mpi")]
@@ -70,6 +71,9 @@ enum Command {
         #[arg(long)]
         fmu: Option<PathBuf>,
     },
+    /// Kinematics and compliance of the kingpin car's front axle (parallel travel, roll, steer) as
+    /// a suspension rig gives them, with --set parameters against the baseline: CSV and SVG.
+    Kinematics(kinematics::Args),
     /// Standardized regression coefficients (SRC, SRRC) with R² of a study's outputs.
     Sensitivity(sensitivity::Args),
     /// Re-evaluate designs (e.g. a pareto.csv) under a study's uncertainty on one common sample.
@@ -109,6 +113,7 @@ fn main() -> ExitCode {
         Command::Compare(args) => compare::run(&args),
         Command::ValidationReport { out } => validation_report::run(&out),
         Command::Optimise(args) => optimise::run(&args),
+        Command::Kinematics(args) => kinematics::run(&args),
         Command::Sensitivity(args) => sensitivity::run(&args),
         Command::Validate(args) => validate::run(&args),
         Command::Report { dir, fmu } => report::write(&dir, fmu.as_deref())

@@ -4,6 +4,7 @@
 pub mod comfort;
 pub mod hardpoints;
 pub mod kingpin;
+pub mod kinematics;
 pub mod linear_handling;
 pub mod logan;
 pub mod macpherson;

@@ -1,0 +1,270 @@
+//! `kingpin kinematics`: the front axle's kinematics-and-compliance analysis
+//! (`kingpin::model::kinematics`) of the kingpin car with `--set` parameters, against the baseline
+//! (the FMU's start values), as one CSV and one SVG of rig curves.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, anyhow};
+use kingpin::model::kinematics::{Reading, Test, analyse};
+
+use crate::plot::{Axes, Series, Style, panels};
+
+/// `kingpin kinematics` arguments.
+#[derive(clap::Args)]
+pub struct Args {
+    /// A Real parameter of the kingpin FMU in SI units, NAME=VALUE (repeatable), e.g.
+    /// `--set suspension.fl.tie_rod_outer_z=0.062`.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Output folder for kinematics.csv and kinematics.svg.
+    #[arg(long, default_value = "target/kinematics")]
+    pub out: PathBuf,
+}
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// One column of the table: its header (with the unit) and how to read it off a reading.
+type Column = (&'static str, fn(&Reading) -> f64);
+
+/// Every quantity, in display units; one list for the CSV and the plots.
+const COLUMNS: &[Column] = &[
+    ("travel_fl [mm]", |r| r.travel[0] * 1e3),
+    ("travel_fr [mm]", |r| r.travel[1] * 1e3),
+    ("toe_fl [deg]", |r| r.toe[0] * DEG),
+    ("toe_fr [deg]", |r| r.toe[1] * DEG),
+    ("camber_fl [deg]", |r| r.camber[0] * DEG),
+    ("camber_fr [deg]", |r| r.camber[1] * DEG),
+    ("caster_fl [deg]", |r| r.caster[0] * DEG),
+    ("caster_fr [deg]", |r| r.caster[1] * DEG),
+    ("inclination_fl [deg]", |r| r.inclination[0] * DEG),
+    ("inclination_fr [deg]", |r| r.inclination[1] * DEG),
+    ("scrub_fl [mm]", |r| r.scrub[0] * 1e3),
+    ("scrub_fr [mm]", |r| r.scrub[1] * 1e3),
+    ("trail_fl [mm]", |r| r.trail[0] * 1e3),
+    ("trail_fr [mm]", |r| r.trail[1] * 1e3),
+    ("track_change_fl [mm]", |r| r.track[0] * 1e3),
+    ("track_change_fr [mm]", |r| r.track[1] * 1e3),
+    ("roll_centre_front [mm]", |r| r.roll_centre_front * 1e3),
+    ("roll_centre_rear [mm]", |r| r.roll_centre_rear * 1e3),
+    ("wheel_rate_fl [N/mm]", |r| r.wheel_rate[0] * 1e-3),
+    ("wheel_rate_fr [N/mm]", |r| r.wheel_rate[1] * 1e-3),
+    ("bump_steer_fl [deg/100mm]", |r| r.bump_steer[0] * DEG * 0.1),
+    ("bump_steer_fr [deg/100mm]", |r| r.bump_steer[1] * DEG * 0.1),
+    ("roll_steer_fl [deg/deg]", |r| r.roll_steer[0]),
+    ("roll_steer_fr [deg/deg]", |r| r.roll_steer[1]),
+    ("ratio_fl", |r| r.ratio[0]),
+    ("ratio_fr", |r| r.ratio[1]),
+    ("ackermann [%]", |r| r.ackermann),
+    ("ackermann_error [deg]", |r| r.ackermann_error * DEG),
+];
+
+/// The test's input in display units, with its label.
+fn input(r: &Reading) -> (f64, &'static str) {
+    match r.test {
+        Test::ParallelTravel => (r.input * 1e3, "wheel travel [mm]"),
+        Test::Roll => (r.input * DEG, "body roll [deg]"),
+        Test::Steer => (r.input * DEG, "steering-wheel angle [deg]"),
+    }
+}
+
+/// `NAME=VALUE` pairs as numbers; errors name the offending argument.
+fn parse(set: &[String]) -> Result<Vec<(String, f64)>> {
+    set.iter()
+        .map(|a| {
+            let (name, value) = a
+                .split_once('=')
+                .with_context(|| format!("--set {a}: expected NAME=VALUE"))?;
+            let v: f64 = value
+                .trim()
+                .parse()
+                .map_err(|_| anyhow!("--set {name}: \"{value}\" is not a number (SI units)"))?;
+            if !v.is_finite() {
+                return Err(anyhow!("--set {name}: {v} is not a finite number"));
+            }
+            Ok((name.trim().to_string(), v))
+        })
+        .collect()
+}
+
+/// Run the analysis for the design and the baseline and write the files.
+pub fn run(args: &Args) -> Result<()> {
+    let values = parse(&args.set)?;
+    let design = kingpin::fmu::vehicle_with(&values).map_err(|e| anyhow!("--set {e}"))?;
+    let design = analyse(&design).map_err(|e| anyhow!("the design: {e}"))?;
+    let baseline = analyse(&kingpin::fmu::default_vehicle())?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    write_csv(&args.out.join("kinematics.csv"), &design, &baseline)?;
+    write_svg(&args.out.join("kinematics.svg"), &design, &baseline)?;
+    say!(
+        "wrote {} and {}",
+        args.out.join("kinematics.csv").display(),
+        args.out.join("kinematics.svg").display()
+    )
+}
+
+fn write_csv(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {
+    let mut csv =
+        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
+    let mut header = vec!["car", "test", "input", "input_unit"];
+    header.extend(COLUMNS.iter().map(|c| c.0));
+    csv.write_record(&header)?;
+    for (car, readings) in [("design", design), ("baseline", baseline)] {
+        for r in readings {
+            let (x, label) = input(r);
+            let mut row = vec![
+                car.to_string(),
+                r.test.name().into(),
+                format!("{x}"),
+                label.into(),
+            ];
+            row.extend(COLUMNS.iter().map(|c| format!("{}", (c.1)(r))));
+            csv.write_record(&row)?;
+        }
+    }
+    csv.flush()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// The rig curves: each chart one quantity against one test's input, the design's front-left and
+/// front-right lines against the baseline's.
+const CHARTS: &[(Test, &str, &str, &str)] = &[
+    (
+        Test::ParallelTravel,
+        "Toe in parallel travel (bump steer)",
+        "toe_fl [deg]",
+        "toe_fr [deg]",
+    ),
+    (
+        Test::ParallelTravel,
+        "Camber in parallel travel",
+        "camber_fl [deg]",
+        "camber_fr [deg]",
+    ),
+    (
+        Test::ParallelTravel,
+        "Track change in parallel travel",
+        "track_change_fl [mm]",
+        "track_change_fr [mm]",
+    ),
+    (
+        Test::ParallelTravel,
+        "Caster in parallel travel",
+        "caster_fl [deg]",
+        "caster_fr [deg]",
+    ),
+    (
+        Test::ParallelTravel,
+        "Kingpin inclination in parallel travel",
+        "inclination_fl [deg]",
+        "inclination_fr [deg]",
+    ),
+    (
+        Test::ParallelTravel,
+        "Scrub radius in parallel travel",
+        "scrub_fl [mm]",
+        "scrub_fr [mm]",
+    ),
+    (
+        Test::ParallelTravel,
+        "Caster trail in parallel travel",
+        "trail_fl [mm]",
+        "trail_fr [mm]",
+    ),
+    (
+        Test::ParallelTravel,
+        "Wheel rate in parallel travel",
+        "wheel_rate_fl [N/mm]",
+        "wheel_rate_fr [N/mm]",
+    ),
+    (
+        Test::ParallelTravel,
+        "Roll-centre heights in parallel travel",
+        "roll_centre_front [mm]",
+        "roll_centre_rear [mm]",
+    ),
+    (
+        Test::Roll,
+        "Toe in roll (roll steer)",
+        "toe_fl [deg]",
+        "toe_fr [deg]",
+    ),
+    (
+        Test::Roll,
+        "Camber in roll (against the body)",
+        "camber_fl [deg]",
+        "camber_fr [deg]",
+    ),
+    (
+        Test::Roll,
+        "Roll-centre heights in roll",
+        "roll_centre_front [mm]",
+        "roll_centre_rear [mm]",
+    ),
+    (
+        Test::Steer,
+        "Ackermann error of the outer wheel",
+        "ackermann_error [deg]",
+        "ackermann [%]",
+    ),
+    (
+        Test::Steer,
+        "Overall ratio over the steer range",
+        "ratio_fl",
+        "ratio_fr",
+    ),
+    (
+        Test::Steer,
+        "Camber from steer",
+        "camber_fl [deg]",
+        "camber_fr [deg]",
+    ),
+];
+
+fn write_svg(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {
+    let column = |name: &str| {
+        COLUMNS
+            .iter()
+            .find(|c| c.0 == name)
+            .map(|c| c.1)
+            .ok_or_else(|| anyhow!("no column {name}"))
+    };
+    let mut charts = Vec::new();
+    for &(test, title, a, b) in CHARTS {
+        let x_label = design
+            .iter()
+            .find(|r| r.test == test)
+            .map_or("", |r| input(r).1);
+        let mut series = Vec::new();
+        for (car, readings, style) in [
+            ("design", design, Style::Line),
+            ("baseline", baseline, Style::Points),
+        ] {
+            for name in [a, b] {
+                let f = column(name)?;
+                series.push(Series {
+                    name: format!("{car}: {name}"),
+                    points: readings
+                        .iter()
+                        .filter(|r| r.test == test)
+                        .map(|r| (input(r).0, f(r)))
+                        .collect(),
+                    style,
+                });
+            }
+        }
+        charts.push((
+            Axes {
+                title,
+                x: x_label,
+                y: a,
+                log_x: false,
+                log_y: false,
+            },
+            series,
+        ));
+    }
+    let refs: Vec<(&Axes<'_>, &[Series])> = charts.iter().map(|(a, s)| (a, s.as_slice())).collect();
+    panels(path, &refs, (760, 320))
+}
