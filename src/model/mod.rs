@@ -3,8 +3,8 @@
 
 pub mod comfort;
 pub mod hardpoints;
-pub mod kingpin;
 pub mod kinematics;
+pub mod kingpin;
 pub mod linear_handling;
 pub mod logan;
 pub mod macpherson;
