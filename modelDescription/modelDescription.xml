@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{dab91ba2-d789-bd08-73e6-2953c37f8ca0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-19T23:50:13Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{02cf8bd4-e2de-ea14-b8ea-5f029314ab88}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-20T00:01:04Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -838,7 +838,10 @@
     <ScalarVariable name="steering.rack_force" valueReference="233" description="Force the pinion applies to the rack to hold it, towards the left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.ackermann_percentage" valueReference="234" description="Ackermann percentage at the current steer: 100 (cot d_o - cot d_i) l/w with each wheel's angle from its straight-ahead value (below 5 deg of mean steer, the value at 5 deg)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.bump_steer_difference" valueReference="234" description="Front bump-steer difference, left less right: the axle steer (left positive) per metre of heave is minus half of it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/m" displayUnit="deg/mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.ackermann_percentage" valueReference="235" description="Ackermann percentage at the current steer: 100 (cot d_o - cot d_i) l/w with each wheel's angle from its straight-ahead value (below 5 deg of mean steer, the value at 5 deg)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
@@ -976,6 +979,7 @@
       <Unknown index="233" dependencies=""/>
       <Unknown index="234" dependencies=""/>
       <Unknown index="235" dependencies=""/>
+      <Unknown index="236" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="107"/>
@@ -1092,6 +1096,7 @@
       <Unknown index="233"/>
       <Unknown index="234"/>
       <Unknown index="235"/>
+      <Unknown index="236"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

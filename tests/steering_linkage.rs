@@ -5,6 +5,8 @@
 //! the whole steer range; the tie-rod and rack forces against virtual work.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use kingpin::model::hardpoints::{Hardpoints, TieRodJoints};
 use kingpin::model::vehicle::{Statics, VehicleParams};
 
@@ -251,4 +253,136 @@ fn the_symmetric_preset_has_zero_toe_and_its_mirror_images_mirror() {
         let b = s.road_wheel_angles([0.0; 2], -theta);
         assert!((a[0] + b[1]).abs() < 1e-12 && (a[1] + b[0]).abs() < 1e-12);
     }
+}
+
+/// Straight pull through the FMU (the wheel held to 3 s, then hands off): the holding torque and the
+/// lateral drift over the next 100 m, on a smooth road or on the class-C road of `seed`.
+fn pull(fmu: &fmi::import::Fmu, reals: &[(&str, f64)], seed: Option<i32>) -> (f64, f64) {
+    let mut inst = fmu.instantiate("pull", false).expect("instantiate");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
+    for (n, v) in reals {
+        inst.set_real_by_name(n, *v).expect("set start value");
+    }
+    let mut integers = vec![("manoeuvre", 9)];
+    if let Some(seed) = seed {
+        integers.extend([("road.profile", 2), ("road.class", 3), ("road.seed", seed)]);
+    }
+    for (n, v) in integers {
+        let (vr, _) = inst.lookup(n).expect(n);
+        inst.set_integer(&[vr], &[v]).expect(n);
+    }
+    inst.enter_initialization_mode().expect("enter init");
+    inst.exit_initialization_mode().expect("exit init");
+    for k in 0..900 {
+        inst.do_step(k as f64 * 0.01, 0.01).expect("step");
+    }
+    (
+        inst.get_real_by_name("pull.holding_torque")
+            .expect("torque"),
+        inst.get_real_by_name("pull.lateral_drift").expect("drift"),
+    )
+}
+
+#[test]
+fn mirror_image_tie_rod_offsets_give_mirror_image_pull() {
+    let fmu = common::load();
+    // A shorter steering arm on one side (outer joint 3 mm further inboard): that wheel's moment
+    // reaches the rack with more leverage, so the two wheels' moments no longer cancel at the wheel.
+    let y = logan().front[0].tie_rod.outer[1] - 0.003;
+    // The driver's seat on the centreline: the car's only other asymmetry.
+    let (tl, dl) = pull(
+        &fmu,
+        &[("suspension.fl.tie_rod_outer_y", y), ("seat.y", 0.0)],
+        None,
+    );
+    let (tr, dr) = pull(
+        &fmu,
+        &[("suspension.fr.tie_rod_outer_y", y), ("seat.y", 0.0)],
+        None,
+    );
+    // Small (the moments at zero steer are), but a pull, and mirrored to 1e-12 (N m, m).
+    assert!(
+        tl.abs() > 1e-5 && dl.abs() > 1e-5,
+        "a pull: {tl} N m, {dl} m"
+    );
+    assert!(
+        (tl + tr).abs() < 1e-12 && (dl + dr).abs() < 1e-12,
+        "mirror images: {tl} vs {tr} N m, {dl} vs {dr} m"
+    );
+}
+
+/// docs/model.md §3.2: raising one outer joint makes that wheel toe out in bump (its tie rod, behind
+/// the axle, pulls the arm inboard as the knuckle rises), by about Δz/(L a) per metre of travel for a
+/// rod of length L and a steering arm a; the axle then steers towards the raised side in heave, and on
+/// a rough road, where the body sits a little lower on average, the car drifts that way.
+#[test]
+fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_the_argued_sign() {
+    let p = logan();
+    let raise = |dz: f64| {
+        let mut q = p.clone();
+        q.front[0].tie_rod.outer[2] += dz;
+        q.front[1].tie_rod.outer[2] -= dz;
+        q
+    };
+    let bump = |q: &VehicleParams| {
+        let kc = statics(q).steering_kinematics([0.0; 2], 0.0, q.track_front, q.wheelbase);
+        kc.bump_steer[0] - kc.bump_steer[1]
+    };
+    let difference = bump(&raise(0.001)) - bump(&p);
+    // The hand estimate: 2 mm over the rod length and the steering arm's lever about the axis.
+    let rod = p.front[0].tie_rod;
+    let length = (0..3)
+        .map(|j| (rod.outer[j] - rod.inner[j]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let arm = -rod.outer[0];
+    let hand = -0.002 / (length * arm);
+    assert!(
+        difference < 0.0,
+        "left more toe-out in bump: {difference} rad/m"
+    );
+    assert!(
+        (difference / hand - 1.0).abs() < 0.3,
+        "bump-steer difference {difference} rad/m vs hand estimate {hand} rad/m"
+    );
+    // On class-C roads, paired (the same road both ways): left raised against right raised.
+    let fmu = common::load();
+    let z = rod.outer[2];
+    let mut pairs = Vec::new();
+    for seed in 1..=36 {
+        let left = pull(
+            &fmu,
+            &[
+                ("suspension.fl.tie_rod_outer_z", z + 0.001),
+                ("suspension.fr.tie_rod_outer_z", z - 0.001),
+            ],
+            Some(seed),
+        )
+        .1;
+        let right = pull(
+            &fmu,
+            &[
+                ("suspension.fl.tie_rod_outer_z", z - 0.001),
+                ("suspension.fr.tie_rod_outer_z", z + 0.001),
+            ],
+            Some(seed),
+        )
+        .1;
+        pairs.push(left - right);
+    }
+    let n = pairs.len() as f64;
+    let mean = pairs.iter().sum::<f64>() / n;
+    let sd = (pairs.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    println!(
+        "bump-steer difference {:.4} deg/100 mm (hand {:.4}); drift, left raised less right raised: {:.1} ± {:.1} mm (n = 36)",
+        difference.to_degrees() * 0.1,
+        hand.to_degrees() * 0.1,
+        mean * 1e3,
+        sd / n.sqrt() * 1e3
+    );
+    assert!(
+        mean > sd / n.sqrt(),
+        "towards the raised side: {mean} m, standard error {}",
+        sd / n.sqrt()
+    );
 }

@@ -529,6 +529,7 @@ impl KingpinFmu {
                 lift: aux.lift,
                 toe: kc.toe,
                 bump_steer: kc.bump_steer,
+                bump_steer_difference: kc.bump_steer[0] - kc.bump_steer[1],
                 roll_steer: kc.roll_steer,
                 ratio: kc.ratio,
                 tie_rod_force: aux.tie_rod_force,

@@ -105,6 +105,8 @@ pub struct Steering {
     pub toe: [f64; 2],
     /// Bump steer fl, fr, rad/m.
     pub bump_steer: [f64; 2],
+    /// Bump steer fl less fr, rad/m.
+    pub bump_steer_difference: f64,
     /// Roll steer fl, fr, rad/rad.
     pub roll_steer: [f64; 2],
     /// Instantaneous ratio fl, fr.

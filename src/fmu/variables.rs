@@ -352,6 +352,7 @@ reals! {
     TieRodForceFl: "steering.fl.tie_rod_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-left tie-rod tension holding the kingpin moment" <= o.steering.tie_rod_force[0];
     TieRodForceFr: "steering.fr.tie_rod_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Front-right tie-rod tension" <= o.steering.tie_rod_force[1];
     RackForce: "steering.rack_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Force the pinion applies to the rack to hold it, towards the left" <= o.steering.rack_force;
+    BumpSteerDifference: "steering.bump_steer_difference", Output Continuous, NoStart, "rad/m" "deg/mm", [-INF, INF], "Front bump-steer difference, left less right: the axle steer (left positive) per metre of heave is minus half of it" <= o.steering.bump_steer_difference;
     AckermannPct: "steering.ackermann_percentage", Output Continuous, NoStart, "" "", [-INF, INF], "Ackermann percentage at the current steer: 100 (cot d_o - cot d_i) l/w with each wheel's angle from its straight-ahead value (below 5 deg of mean steer, the value at 5 deg)" <= o.steering.ackermann;
 }
 
