@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{02cf8bd4-e2de-ea14-b8ea-5f029314ab88}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-20T00:01:04Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{c087725d-0e63-feae-2f3f-a2bfc2646668}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-20T00:09:59Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -766,14 +766,14 @@
     <ScalarVariable name="suspension.fr.static_toe" valueReference="209" description="Front-right static toe-in with the rack centred (ISO 8855: the wheel's front turned inboard positive); sets the tie-rod length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0" min="-0.08726646259971647" max="0.08726646259971647"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.tie_rod_outer_x" valueReference="210" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the ball joint's transverse plane (corner frame) [estimated: steering arm 140 mm behind the ball joint's plane: a rack behind the axle, as on the B0 platform]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fl.tie_rod_outer_x" valueReference="210" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the lower ball joint W [estimated: steering arm 140 mm behind the ball joint: a rack behind the axle, as on the B0 platform]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.tie_rod_outer_y" valueReference="211" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the arm pivot (corner frame) [estimated: arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.3" min="-0.5" max="0.8"/>
+    <ScalarVariable name="suspension.fl.tie_rod_outer_y" valueReference="211" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the lower ball joint W [estimated: arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0586" min="-0.4" max="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.tie_rod_outer_z" valueReference="212" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the arm pivot (corner frame) [estimated: arm end at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="-0.4" max="0.6"/>
+    <ScalarVariable name="suspension.fl.tie_rod_outer_z" valueReference="212" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the lower ball joint W (the joint moves with the knuckle) [estimated: arm end 91 mm above the ball joint, at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0914" min="-0.4" max="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.fl.tie_rod_inner_x" valueReference="213" description="Front-left inner tie-rod joint on the rack, centred: x, forward of the ball joint's transverse plane (corner frame) [estimated: rack square to the car, level with the arm end]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
@@ -784,14 +784,14 @@
     <ScalarVariable name="suspension.fl.tie_rod_inner_z" valueReference="215" description="Front-left inner tie-rod joint on the rack, centred: z, above the arm pivot (corner frame) [estimated: placed for a small bump steer: 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0765" min="-0.4" max="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.tie_rod_outer_x" valueReference="216" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the ball joint's transverse plane (corner frame) [estimated: steering arm 140 mm behind the ball joint's plane: a rack behind the axle, as on the B0 platform]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fr.tie_rod_outer_x" valueReference="216" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the lower ball joint W [estimated: steering arm 140 mm behind the ball joint: a rack behind the axle, as on the B0 platform]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.tie_rod_outer_y" valueReference="217" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the arm pivot (corner frame) [estimated: arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.3" min="-0.5" max="0.8"/>
+    <ScalarVariable name="suspension.fr.tie_rod_outer_y" valueReference="217" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the lower ball joint W [estimated: arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0586" min="-0.4" max="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.tie_rod_outer_z" valueReference="218" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the arm pivot (corner frame) [estimated: arm end at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="-0.4" max="0.6"/>
+    <ScalarVariable name="suspension.fr.tie_rod_outer_z" valueReference="218" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the lower ball joint W (the joint moves with the knuckle) [estimated: arm end 91 mm above the ball joint, at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0914" min="-0.4" max="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.fr.tie_rod_inner_x" valueReference="219" description="Front-right inner tie-rod joint on the rack, centred: x, forward of the ball joint's transverse plane (corner frame) [estimated: rack square to the car, level with the arm end]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>

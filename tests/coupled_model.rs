@@ -149,8 +149,8 @@ fn steering_at_walking_pace_lifts_the_front_axle_and_the_kingpins_return_the_whe
                 // Steering arms angled for about 100 % Ackermann at this steer: with less, the
                 // front tyres fight each other at this radius, and their lateral forces jack the
                 // body through the roll centre.
-                ("suspension.fl.tie_rod_outer_y", 0.285),
-                ("suspension.fr.tie_rod_outer_y", 0.285),
+                ("suspension.fl.tie_rod_outer_y", -0.0736),
+                ("suspension.fr.tie_rod_outer_y", -0.0736),
             ],
             4,
         );

@@ -19,7 +19,7 @@ fn variants() -> Vec<VehicleParams> {
     let mut front_rack = logan();
     for c in &mut front_rack.front {
         // Ahead of the axle the arms splay outboard for Ackermann.
-        c.tie_rod.outer = [0.13, 0.41, 0.05];
+        c.tie_rod.outer = [0.13, 0.05, 0.08];
         c.tie_rod.inner = [0.12, -0.04, 0.09];
         c.static_toe = 0.1f64.to_radians();
     }
@@ -122,7 +122,7 @@ fn road_wheel_angles_and_toe_equal_the_vector_computation_over_travel_roll_and_s
             for j in -5..=5 {
                 let theta = lock * f64::from(j) / 5.0;
                 let model = s.road_wheel_angles(omega, theta);
-                let kc = s.steering_kinematics(omega, theta, p.track_front, p.wheelbase);
+                let kc = s.steering_kinematics(omega, theta);
                 for i in 0..2 {
                     let reference = r[i].angle(omega[i], theta);
                     worst = worst.max((model[i] - reference).abs());
@@ -155,7 +155,7 @@ fn bump_steer_roll_steer_and_ratio_equal_the_vector_computation() {
             for theta in [0.0, 1.5, -4.0] {
                 let z = f64::from(mm) * 1e-3;
                 let omega = [r[0].arm(z), r[1].arm(z)];
-                let kc = s.steering_kinematics(omega, theta, p.track_front, p.wheelbase);
+                let kc = s.steering_kinematics(omega, theta);
                 let h = 1e-5;
                 for i in 0..2 {
                     // Toe against wheel-centre travel, by central differences of the reference.
@@ -178,7 +178,7 @@ fn bump_steer_roll_steer_and_ratio_equal_the_vector_computation() {
             }
         }
         // Roll steer at the design position: the contact points move ∓t/2 per radian of roll.
-        let kc = s.steering_kinematics([0.0; 2], 0.0, p.track_front, p.wheelbase);
+        let kc = s.steering_kinematics([0.0; 2], 0.0);
         let e = 1e-5;
         for (i, reference) in r.iter().enumerate() {
             let rise = p.track_front / 2.0 * e * if i == 0 { -1.0 } else { 1.0 };
@@ -227,7 +227,7 @@ fn ackermann_matches_the_cotangent_rule_from_the_vector_computation() {
         );
         let expected =
             100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * p.wheelbase / p.track_front;
-        let kc = s.steering_kinematics([0.0; 2], theta, p.track_front, p.wheelbase);
+        let kc = s.steering_kinematics([0.0; 2], theta);
         assert!(
             (kc.ackermann - expected).abs() < 1e-9 * expected.abs().max(1.0),
             "Ackermann {} % vs {expected} %",
@@ -242,7 +242,7 @@ fn ackermann_matches_the_cotangent_rule_from_the_vector_computation() {
 fn the_symmetric_preset_has_zero_toe_and_its_mirror_images_mirror() {
     let p = logan();
     let s = statics(&p);
-    let kc = s.steering_kinematics([0.0; 2], 0.0, p.track_front, p.wheelbase);
+    let kc = s.steering_kinematics([0.0; 2], 0.0);
     assert!(
         kc.toe[0].abs() < 1e-12 && kc.toe[1].abs() < 1e-12,
         "{:?}",
@@ -313,8 +313,9 @@ fn mirror_image_tie_rod_offsets_give_mirror_image_pull() {
 
 /// docs/model.md §3.2: raising one outer joint makes that wheel toe out in bump (its tie rod, behind
 /// the axle, pulls the arm inboard as the knuckle rises), by about Δz/(L a) per metre of travel for a
-/// rod of length L and a steering arm a; the axle then steers towards the raised side in heave, and on
-/// a rough road, where the body sits a little lower on average, the car drifts that way.
+/// rod of length L and a steering arm a; the axle then steers towards the raised side in heave. On
+/// class-C roads the car drifts towards the raised side, a second-order effect measured over paired
+/// roads (its sign is not argued by hand).
 #[test]
 fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_the_argued_sign() {
     let p = logan();
@@ -325,14 +326,15 @@ fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_
         q
     };
     let bump = |q: &VehicleParams| {
-        let kc = statics(q).steering_kinematics([0.0; 2], 0.0, q.track_front, q.wheelbase);
+        let kc = statics(q).steering_kinematics([0.0; 2], 0.0);
         kc.bump_steer[0] - kc.bump_steer[1]
     };
     let difference = bump(&raise(0.001)) - bump(&p);
     // The hand estimate: 2 mm over the rod length and the steering arm's lever about the axis.
     let rod = p.front[0].tie_rod;
+    let w = Hardpoints::from_geometry(&p.front[0].geometry).ball_joint;
     let length = (0..3)
-        .map(|j| (rod.outer[j] - rod.inner[j]).powi(2))
+        .map(|j| (w[j] + rod.outer[j] - rod.inner[j]).powi(2))
         .sum::<f64>()
         .sqrt();
     let arm = -rod.outer[0];

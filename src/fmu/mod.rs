@@ -482,14 +482,9 @@ impl KingpinFmu {
         let spectral = self.spectrum.map_or([0.0; 3], |(_, v)| v);
         let kc = match (aux.front, aux.tie_rod) {
             ([Some(fl), Some(fr)], [Some(rl), Some(rr)]) => {
-                s.steering_kinematics_at(&[fl, fr], &[rl, rr], sw, p.track_front, p.wheelbase)
+                s.steering_kinematics_at(&[fl, fr], &[rl, rr], sw)
             }
-            _ => s.steering_kinematics(
-                [x[vehicle::ARM], x[vehicle::ARM + 1]],
-                sw,
-                p.track_front,
-                p.wheelbase,
-            ),
+            _ => s.steering_kinematics([x[vehicle::ARM], x[vehicle::ARM + 1]], sw),
         };
         let mut o = Outputs {
             ride: Ride {

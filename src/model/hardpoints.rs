@@ -182,11 +182,12 @@ pub fn front_roll_centre(corner: &Hardpoints, pivot: [f64; 2], left: f64, right:
     ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
 }
 
-/// One corner's tie-rod joints at the design position (corner frame, m): the outer joint on the
-/// steering arm with the wheel straight ahead, the inner joint on the rack, centred.
+/// One corner's tie-rod joints at the design position (m): the outer joint on the steering arm
+/// relative to the lower ball joint, with the wheel straight ahead; the inner joint on the rack,
+/// centred, in the corner frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TieRodJoints {
-    /// Outer joint.
+    /// Outer joint less the ball joint.
     pub outer: V3,
     /// Inner joint.
     pub inner: V3,
@@ -222,14 +223,7 @@ impl Hardpoints {
         let axis = [f[0] - w[0], f[1] - w[1], f[2] - w[2]];
         let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
         let r = rotation_matrix(axis.map(|a| a / n), delta);
-        let arm = turn_x(
-            [
-                rod.outer[0] - self.ball_joint[0],
-                rod.outer[1] - self.ball_joint[1],
-                rod.outer[2] - self.ball_joint[2],
-            ],
-            turn,
-        );
+        let arm = turn_x(rod.outer, turn);
         let t = apply(&r, arm);
         (
             [w[0] + t[0], w[1] + t[1], w[2] + t[2]],

@@ -149,7 +149,7 @@ fn reading(
 ) -> Reading {
     let k = [0, 1].map(|i| linkage[i].at(omega[i]));
     let rest = s.rest();
-    let steer = s.steering_kinematics(omega, theta, p.track_front, p.wheelbase);
+    let steer = s.steering_kinematics(omega, theta);
     let loads = s.loads;
     let mut r = Reading {
         test,

@@ -235,18 +235,21 @@ pub const RACK_TRAVEL: Preset = estimated(
     0.071,
     "29 deg outer and 38 deg inner wheel at lock: a 10.5 m kerb-to-kerb turning circle, 3.0 turns lock to lock",
 );
-/// Outer tie-rod joint, corner frame x, m.
+/// Outer tie-rod joint less the lower ball joint, x, m.
 pub const TIE_ROD_OUTER_X: Preset = estimated(
     -0.14,
-    "steering arm 140 mm behind the ball joint's plane: a rack behind the axle, as on the B0 platform",
+    "steering arm 140 mm behind the ball joint: a rack behind the axle, as on the B0 platform",
 );
-/// Outer tie-rod joint, corner frame y, m.
+/// Outer tie-rod joint less the lower ball joint, y, m.
 pub const TIE_ROD_OUTER_Y: Preset = estimated(
-    0.30,
+    -0.0586,
     "arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre",
 );
-/// Outer tie-rod joint, corner frame z, m.
-pub const TIE_ROD_OUTER_Z: Preset = estimated(0.06, "arm end at the wheel centre's height");
+/// Outer tie-rod joint less the lower ball joint, z, m.
+pub const TIE_ROD_OUTER_Z: Preset = estimated(
+    0.0914,
+    "arm end 91 mm above the ball joint, at the wheel centre's height",
+);
 /// Inner tie-rod joint, corner frame x, m.
 pub const TIE_ROD_INNER_X: Preset =
     estimated(-0.14, "rack square to the car, level with the arm end");

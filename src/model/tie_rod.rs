@@ -23,13 +23,14 @@ use serde::{Deserialize, Serialize};
 use crate::model::kingpin::{CornerPose, V3, cross, dot, sub};
 use crate::model::macpherson::CornerKinematics;
 
-/// One corner's tie-rod joints at the design position (corner frame, m): the outer joint with the
-/// wheel straight ahead against the body, the inner joint with the rack centred.
+/// One corner's tie-rod joints at the design position (corner frame axes, m).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct TieRodPoints {
-    /// Outer joint T on the steering arm.
+    /// Outer joint T on the steering arm, relative to the lower ball joint W, with the wheel
+    /// straight ahead against the body: a point of the knuckle, so it moves with it when the arm's
+    /// static angle or length changes.
     pub outer: V3,
-    /// Inner joint I on the rack.
+    /// Inner joint I on the rack, centred (fixed in the body, origin at the arm pivot O).
     pub inner: V3,
 }
 
@@ -78,7 +79,7 @@ impl TieRod {
     /// rack centred. Errors say why the linkage cannot be assembled.
     pub fn new(points: &TieRodPoints, design: &CornerPose, toe_in: f64) -> Result<TieRod, String> {
         let w = design.ball_joint;
-        let arm = sub(points.outer, w);
+        let arm = points.outer;
         let u = design.axis();
         // The outer joint's distance from the axis: the steering arm's length.
         let along = dot(arm, u);
@@ -90,7 +91,7 @@ impl TieRod {
             ));
         }
         let delta = rotation_for_heading(design, -toe_in);
-        let outer = design.turned_point(points.outer, delta.sin_cos());
+        let outer = design.turned_point([0, 1, 2].map(|j| w[j] + arm[j]), delta.sin_cos());
         let rod = sub(outer, points.inner);
         let length2 = dot(rod, rod);
         if length2.sqrt() < 0.05 {

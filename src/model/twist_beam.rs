@@ -89,16 +89,14 @@ impl TwistBeam {
             let (s, c) = b.sin_cos();
             [v[0] * c - v[1] * s, v[0] * s + v[1] * c]
         };
-        // The arm angle that lifts the wheel centre by z: −l_a sin β + dz cos β = dz + z (Newton's
-        // method from the design position; the arm turns well under 90°).
+        // The arm angle that lifts the wheel centre by z: with the lever (l_x, l_z) = r (cos φ,
+        // sin φ), l_x sin β + l_z cos β = r sin(β + φ) = l_z + z, on the branch through β = 0 (the
+        // lever points back, so φ is in the left half-plane and β + φ = π − asin(…)).
+        let r = lever[0].hypot(lever[1]);
+        let phase = lever[1].atan2(lever[0]);
         let angle = |z: f64| {
-            let mut b = 0.0f64;
-            for _ in 0..30 {
-                let (s, c) = b.sin_cos();
-                let f = lever[0] * s + lever[1] * c - lever[1] - z;
-                b -= f / (lever[0] * c - lever[1] * s);
-            }
-            b
+            let b = std::f64::consts::PI - ((lever[1] + z) / r).clamp(-1.0, 1.0).asin() - phase;
+            (b + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
         };
         let beta = travel.map(angle);
         let shear = turn(

@@ -214,6 +214,12 @@ pub struct Statics {
     pub rack: f64,
     /// The overall steering ratio on centre at the design position, dθ_sw over the mean dδ.
     pub ratio: f64,
+    /// Front track and wheelbase, m (for the Ackermann rule and the roll steer).
+    track: f64,
+    wheelbase: f64,
+    /// The Ackermann percentage and error at the design position at ±`ACKERMANN_REFERENCE` of mean
+    /// steer (left, right turn): the values reported nearer centre.
+    on_centre_ackermann: [[f64; 2]; 2],
     /// Arm pivot O of the front-left corner: lateral from the centreline, height above the ground.
     pub front_pivot: [f64; 2],
     /// Static kinematic roll-centre heights front, rear, m.
@@ -317,6 +323,10 @@ pub struct Aux {
     /// Force the pinion applies to the rack to hold it, towards the left, N.
     pub rack_force: f64,
 }
+
+/// The mean road-wheel angle below which the Ackermann outputs are the design position's at this
+/// angle (the cotangent rule is 0/0 on centre), rad.
+const ACKERMANN_REFERENCE: f64 = 5.0 * std::f64::consts::PI / 180.0;
 
 /// Standard name of each corner, for messages.
 const CORNER_NAMES: [&str; 4] = ["fl", "fr", "rl", "rr"];
@@ -477,7 +487,7 @@ impl VehicleParams {
                 self.cg_height
             ));
         }
-        Ok(Statics {
+        let mut statics = Statics {
             loads: [wf, wf, wr, wr],
             sprung_mass: sprung,
             body_mass,
@@ -490,6 +500,9 @@ impl VehicleParams {
             tie_rods,
             rack,
             ratio,
+            track: self.track_front,
+            wheelbase: self.wheelbase,
+            on_centre_ackermann: [[0.0; 2]; 2],
             front_pivot,
             roll_centres: [front_rc, rear_rc],
             roll_axis_height,
@@ -497,7 +510,15 @@ impl VehicleParams {
             unsprung_roll_lever,
             unsprung_roll_inertia,
             rear_roll_rates: self.twist_beam.roll_rates(tr),
-        })
+        };
+        for (j, sign) in [1.0, -1.0].into_iter().enumerate() {
+            let theta = sign * ACKERMANN_REFERENCE * ratio;
+            let at = statics.road_wheel_angles([0.0; 2], theta);
+            let straight = statics.road_wheel_angles([0.0; 2], 0.0);
+            statics.on_centre_ackermann[j] =
+                statics.ackermann([at[0] - straight[0], at[1] - straight[1]]);
+        }
+        Ok(statics)
     }
 
     /// Front corner `i`'s dynamic description under static load `load`.
@@ -595,21 +616,15 @@ impl Statics {
 
     /// What a K&C rig reads off the steering at arms `omega` and steering-wheel angle `theta`
     /// (docs/model.md §3.2): toe, bump steer, roll steer, ratio (from the tie rods' rates) and the
-    /// Ackermann percentage (track `track`, wheelbase `wheelbase`).
-    pub fn steering_kinematics(
-        &self,
-        omega: [f64; 2],
-        theta: f64,
-        track: f64,
-        wheelbase: f64,
-    ) -> SteeringKinematics {
+    /// Ackermann percentage and error.
+    pub fn steering_kinematics(&self, omega: [f64; 2], theta: f64) -> SteeringKinematics {
         let k = [0, 1].map(|i| self.linkage[i].at(omega[i]));
         let rods = [0, 1].map(|i| {
             let side = if i == 0 { 1.0 } else { -1.0 };
             let pose = self.linkage[i].pose(&k[i]);
             self.tie_rods[i].solve(&pose, &k[i], side * self.rack * theta)
         });
-        self.steering_kinematics_at(&k, &rods, theta, track, wheelbase)
+        self.steering_kinematics_at(&k, &rods, theta)
     }
 
     /// [`Statics::steering_kinematics`] with the corners' kinematics `k` and their tie rods `rods`
@@ -619,8 +634,6 @@ impl Statics {
         k: &[CornerKinematics; 2],
         rods: &[TieRodState; 2],
         theta: f64,
-        track: f64,
-        wheelbase: f64,
     ) -> SteeringKinematics {
         let mut out = SteeringKinematics::default();
         let pose = [0, 1].map(|i| self.linkage[i].pose(&k[i]));
@@ -640,29 +653,34 @@ impl Statics {
             out.bump_steer[i] = -arm / k[i].wheel_centre_rate[1];
             // Body roll φ moves the left contact point −t/2 φ and the right one +t/2 φ against the
             // body: dδ/dφ = side · arm · (∓ t/2)/(∂P_z/∂Ω).
-            out.roll_steer[i] = -arm * (track / 2.0) / k[i].contact_rate[1];
+            out.roll_steer[i] = -arm * (self.track / 2.0) / k[i].contact_rate[1];
             out.ratio[i] = 1.0 / (rack * self.rack);
             d[i] = side * heading;
         }
-        // Ackermann from each wheel's angle against its straight-ahead one; near centre, where
-        // the cotangents' difference is 0/0 and magnifies any left–right difference of the ratios,
-        // the value at 5° of mean steer on the same side.
-        let straight = [angle(0, 0.0), angle(1, 0.0)];
-        d = [d[0] - straight[0], d[1] - straight[1]];
-        let reference = 5f64.to_radians();
-        if ((d[0] + d[1]) / 2.0).abs() < reference {
-            let t = if theta < 0.0 { -reference } else { reference } * self.ratio;
-            d = [angle(0, t) - straight[0], angle(1, t) - straight[1]];
-        }
-        // The inner wheel is the one on the side of the turn.
+        // Near centre, where the cotangents' difference is 0/0 and magnifies any left–right
+        // difference of the ratios, the design position's value at 5° of mean steer on that side.
+        [out.ackermann, out.ackermann_error] = if theta.abs() < ACKERMANN_REFERENCE * self.ratio {
+            self.on_centre_ackermann[usize::from(theta < 0.0)]
+        } else {
+            let straight = [angle(0, 0.0), angle(1, 0.0)];
+            self.ackermann([d[0] - straight[0], d[1] - straight[1]])
+        };
+        out
+    }
+
+    /// The Ackermann percentage and error of the road-wheel angles `d` (fl, fr, each from its
+    /// straight-ahead value): the inner wheel is the one on the side of the turn.
+    fn ackermann(&self, d: [f64; 2]) -> [f64; 2] {
         let (inner, outer) = if d[0] + d[1] > 0.0 {
             (d[0], d[1])
         } else {
             (-d[1], -d[0])
         };
-        out.ackermann = 100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * wheelbase / track;
-        out.ackermann_error = outer - (1.0 / (1.0 / inner.tan() + track / wheelbase)).atan();
-        out
+        let (l, w) = (self.wheelbase, self.track);
+        [
+            100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * l / w,
+            outer - (1.0 / (1.0 / inner.tan() + w / l)).atan(),
+        ]
     }
 
     /// The front corners' kinematics at the static position, fl and fr.
