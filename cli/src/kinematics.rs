@@ -60,11 +60,29 @@ const COLUMNS: &[Column] = &[
 
 /// The test's input in display units, with its label.
 fn input(r: &Reading) -> (f64, &'static str) {
+    (input_value(r), input_label(r.test))
+}
+
+/// The reading's input in display units.
+pub fn input_value(r: &Reading) -> f64 {
     match r.test {
-        Test::ParallelTravel => (r.input * 1e3, "wheel travel [mm]"),
-        Test::Roll => (r.input * DEG, "body roll [deg]"),
-        Test::Steer => (r.input * DEG, "steering-wheel angle [deg]"),
+        Test::ParallelTravel => r.input * 1e3,
+        Test::Roll | Test::Steer => r.input * DEG,
     }
+}
+
+/// The label (with unit) of a test's input.
+pub fn input_label(test: Test) -> &'static str {
+    match test {
+        Test::ParallelTravel => "wheel travel [mm]",
+        Test::Roll => "body roll [deg]",
+        Test::Steer => "steering-wheel angle [deg]",
+    }
+}
+
+/// The column called `name`.
+pub fn column(name: &str) -> Option<fn(&Reading) -> f64> {
+    COLUMNS.iter().find(|c| c.0 == name).map(|c| c.1)
 }
 
 /// `NAME=VALUE` pairs as numbers; errors name the offending argument.
@@ -129,7 +147,7 @@ fn write_csv(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()
 
 /// The rig curves: each chart one quantity against one test's input, the design's front-left and
 /// front-right lines against the baseline's.
-const CHARTS: &[(Test, &str, &str, &str)] = &[
+pub const CHARTS: &[(Test, &str, &str, &str)] = &[
     (
         Test::ParallelTravel,
         "Toe in parallel travel (bump steer)",
@@ -223,19 +241,10 @@ const CHARTS: &[(Test, &str, &str, &str)] = &[
 ];
 
 fn write_svg(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {
-    let column = |name: &str| {
-        COLUMNS
-            .iter()
-            .find(|c| c.0 == name)
-            .map(|c| c.1)
-            .ok_or_else(|| anyhow!("no column {name}"))
-    };
+    let column = |name: &str| column(name).ok_or_else(|| anyhow!("no column {name}"));
     let mut charts = Vec::new();
     for &(test, title, a, b) in CHARTS {
-        let x_label = design
-            .iter()
-            .find(|r| r.test == test)
-            .map_or("", |r| input(r).1);
+        let x_label = input_label(test);
         let mut series = Vec::new();
         for (car, readings, style) in [
             ("design", design, Style::Line),

@@ -22,6 +22,7 @@ mod optimise;
 mod optimise_mpi;
 mod plot;
 mod report;
+mod report_kinematics;
 mod sensitivity;
 mod simulate;
 mod validate;

@@ -278,6 +278,35 @@ function details() {
   for (const f of D.nominal_failures) html("p", { class: "note" }, s, `no nominal run: ${f}`);
 }
 
+function kinematics() {
+  const K = D.kinematics;
+  if (!K) return;
+  const s = section("kinematics", "Kinematics and compliance (front axle)",
+    "The front axle on a suspension rig, body held (kingpin kinematics): parallel wheel travel, body roll and a steering sweep, from the design variables over the FMU's start values. The selected design (red: the first quantity solid, the second dotted) against the baseline (dashed).");
+  const base = K.designs.length - 1;
+  const pts = (d, ci, j) => (Array.isArray(K.designs[d]) ? K.designs[d][ci] : []).map((p) => [p[0], p[j]]);
+  const panels = html("div", { class: "panels", id: "kinematics-panels" }, s);
+  K.charts.forEach((c, ci) => {
+    const svg = el("svg", { width: 400, height: 260, class: "history" }, panels);
+    const ys = K.designs.flatMap((_, d) => [...pts(d, ci, 1), ...pts(d, ci, 2)].map((p) => p[1]))
+      .filter((v) => Number.isFinite(v));
+    const [sx, sy] = frame(svg, [64, 24, 320, 180], extent(pts(base, ci, 1).map((p) => p[0])), extent(ys),
+      c.x, `${c.a}, ${c.b}`, c.title);
+    const path = (p) => p.filter((q) => Number.isFinite(q[1])).map((q, k) => `${k ? "L" : "M"}${sx(q[0])},${sy(q[1])}`).join(" ");
+    el("path", { d: path(pts(base, ci, 1)), class: "line base" }, svg);
+    el("path", { d: path(pts(base, ci, 2)), class: "line base" }, svg);
+    const a = el("path", { d: "", class: "line selected" }, svg);
+    const b = el("path", { d: "", class: "line selected second" }, svg);
+    listeners.push(() => {
+      a.setAttribute("d", path(pts(selected, ci, 1)));
+      b.setAttribute("d", path(pts(selected, ci, 2)));
+    });
+  });
+  K.designs.forEach((d, i) => {
+    if (!Array.isArray(d)) html("p", { class: "note" }, s, `${i === base ? "baseline" : `design ${i}`}: ${d.error}`);
+  });
+}
+
 function sensitivity() {
   if (!D.sensitivity) return;
   const s = section("sensitivity", "Sensitivity", "From kingpin sensitivity in this folder: regression and variance-based indices of each output.");
@@ -326,6 +355,7 @@ parallel();
 convergence();
 validation();
 details();
+kinematics();
 sensitivity();
 footer();
 // A link may name the design to show: report.html#design=3.

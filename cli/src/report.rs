@@ -443,6 +443,17 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
     } else {
         Value::Null
     };
+    let designs: Vec<Vec<f64>> = (0..n)
+        .map(|i| at(&xs, i))
+        .chain([baseline.clone()])
+        .collect();
+    let kinematics = crate::report_kinematics::curves(
+        &study,
+        &designs,
+        md.co_simulation
+            .as_ref()
+            .map_or("", |c| c.model_identifier.as_str()),
+    );
     let data = json!({
         "title": study_path.display().to_string(),
         "design": design_info,
@@ -460,6 +471,7 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         "nominal_failures": failures,
         "metrics": metrics,
         "sensitivity": sensitivity,
+        "kinematics": kinematics,
         "study_text": text,
         "seed": seed,
         "summary": summary,

@@ -752,7 +752,12 @@ pub fn derivative(
         SteerInput::Angle(a, rate) => (a, rate),
         SteerInput::Torque(_) => (x[SW], x[SW + 1]),
     };
-    let rack = s.rack * theta_sw;
+    // The rack stops at its travel: beyond lock the steering wheel turns the wheels no further and
+    // the end stop, not the driver, holds them.
+    let free_rack = s.rack * theta_sw;
+    let travel = p.steering.rack_travel;
+    let rack = free_rack.clamp(-travel, travel);
+    let at_stop = rack != free_rack;
 
     // Body inertia (about the sprung CG; roll about the roll axis through the roll centres) and the
     // lateral/yaw coupling. The unsprung masses turn with the body in roll at their wheel-centre
@@ -1019,8 +1024,9 @@ pub fn derivative(
         let side = if i == 0 { 1.0 } else { -1.0 };
         aux.rack_force += side * tension * rod.direction[1];
     }
-    let reflected = -aux.rack_force * s.rack;
-    aux.steering_torque = aux.rack_force * s.rack;
+    let through_pinion = if at_stop { 0.0 } else { s.rack };
+    let reflected = -aux.rack_force * through_pinion;
+    aux.steering_torque = aux.rack_force * through_pinion;
 
     let a = solve_arrow(&m, &q);
     let mut dx = SVector::<f64, STATES>::zeros();
