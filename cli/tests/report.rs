@@ -150,6 +150,8 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
         "selected",
         "metrics",
         "histories",
+        "kinematics",
+        "kinematics-panels",
         "sensitivity",
         "footer",
     ] {

@@ -515,7 +515,7 @@ impl KingpinFmu {
                     .unwrap_or(s.roll_centres[1]),
             },
             steering: Steering {
-                road_wheel_angle: aux.delta,
+                road_wheel_angle: aux.heading.map(|(s, c)| s.atan2(c)),
                 wheel_angle: sw,
                 wheel_rate: sw_rate,
                 kingpin_moment: aux.kingpin_moment,

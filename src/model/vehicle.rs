@@ -292,8 +292,8 @@ pub struct Aux {
     pub fy: [f64; 4],
     /// Longitudinal tyre forces (drive less rolling resistance), N.
     pub fx: [f64; 4],
-    /// Road-wheel angles fl, fr, rad.
-    pub delta: [f64; 2],
+    /// Road-wheel angles fl, fr as (sin, cos), vehicle axes (left positive).
+    pub heading: [(f64, f64); 2],
     /// Front kinematics fl, fr.
     pub front: [Option<CornerKinematics>; 2],
     /// Rear suspension travel (wheel relative to body, up), m.
@@ -792,7 +792,6 @@ pub fn derivative(
     let mut jz = [0.0; 2];
     let mut wheel = [None; 2];
     let mut heading = [(0.0, 1.0); 2];
-    let mut angle = [0.0; 2];
     for i in 0..2 {
         let g = lever(s.corners[i]);
         let k = s.linkage[i].at(x[ARM + i]);
@@ -833,13 +832,12 @@ pub fn derivative(
         let e = turned.spin;
         let n = (e[0] * e[0] + e[1] * e[1]).sqrt();
         heading[i] = (-e[0] / n, e[1] / n);
-        angle[i] = tie_rod::heading(e);
         aux.tie_rod[i] = Some(rod);
         wheel[i] = Some(turned);
     }
-    // Road-wheel angles in vehicle axes (left positive); the right corner's frame is the mirror.
-    let (dl, dr) = (angle[0], -angle[1]);
-    aux.delta = [dl, dr];
+    // Road-wheel angles in vehicle axes (left positive; the right corner's frame is the mirror),
+    // as (sin, cos): the angles themselves are only read at the outputs.
+    aux.heading = [heading[0], (-heading[1].0, heading[1].1)];
     aux.lift = -(wheel[0].map_or(0.0, |w| w.drop) + wheel[1].map_or(0.0, |w| w.drop)) / 2.0;
     // Front anti-roll bar: V = ½ K ((s_l − s_r)/t)².
     let bar = p.arb_front * (travel[0] - travel[1]) / p.track_front.powi(2);
@@ -904,16 +902,22 @@ pub fn derivative(
     // axis), and against the body by the suspension's scrub, ∂P_y/∂(travel) × the travel rate (the
     // same lateral motion the jacking forces below do work on). A contact patch at (x_i, y_i) thus
     // moves at (u − y_i r, v + h_ra φ̇ + x_i r + scrub_i), and its slip is the full kinematic one,
-    // δ_i − atan of that velocity's direction (seed eq 46 is its small-angle form; atan of the
-    // ratio, since the forward speed is positive, costs less than atan2 on this hot path), with each
-    // wheel's own forward speed, which sets the Ackermann geometry at tight radii.
+    // δ_i − atan of that velocity's direction (seed eq 46 is its small-angle form), with each
+    // wheel's own forward speed, which sets the Ackermann geometry at tight radii. On this hot path
+    // it is one atan of tan(δ_i − β_i) = (tan δ_i − tan β_i)/(1 + tan δ_i tan β_i), not atan2: the
+    // forward speed is positive and |δ_i − β_i| < 90°.
     let arm = [
         p.cg_to_front,
         p.cg_to_front,
         p.cg_to_front - p.wheelbase,
         p.cg_to_front - p.wheelbase,
     ];
-    let steer_angle = [dl, dr, 0.0, 0.0];
+    let steer_tangent = [
+        aux.heading[0].0 / aux.heading[0].1,
+        aux.heading[1].0 / aux.heading[1].1,
+        0.0,
+        0.0,
+    ];
     let camber_susp = [
         aux.front[0].map_or(0.0, |k| -k.knuckle_rotation) + aux.camber_from_steer[0],
         aux.front[1].map_or(0.0, |k| -k.knuckle_rotation) + aux.camber_from_steer[1],
@@ -938,14 +942,15 @@ pub fn derivative(
     for i in 0..4 {
         let axle = i / 2;
         let tyre = &p.tyres[i];
-        let alpha = steer_angle[i]
+        let direction = (ground_v + arm[i] * x[R] + scrub_rate[i]) / (u - s.corners[i][1] * x[R]);
+        let t = steer_tangent[i];
+        let alpha = ((t - direction) / (1.0 + t * direction)).atan()
             + if axle == 1 {
                 p.rear_roll_steer * phi
             } else {
                 0.0
             }
-            + p.roll_rate_slip[axle] * roll_rate / u
-            - ((ground_v + arm[i] * x[R] + scrub_rate[i]) / (u - s.corners[i][1] * x[R])).atan();
+            + p.roll_rate_slip[axle] * roll_rate / u;
         // Inclination to the road: body roll (left up) leans both wheel tops to the right.
         let left = i % 2 == 0;
         let gamma = if left {
@@ -963,10 +968,10 @@ pub fn derivative(
         let fx = if axle == 0 { drive } else { 0.0 } - p.rolling_resistance * aux.fz[i];
         // The road-wheel angles' sines and cosines are the steering cache's (the right corner's
         // is of −δ_fr); the rear wheels are straight.
-        let (sd, cd) = match i {
-            0 => heading[0],
-            1 => (-heading[1].0, heading[1].1),
-            _ => (0.0, 1.0),
+        let (sd, cd) = if axle == 0 {
+            aux.heading[i]
+        } else {
+            (0.0, 1.0)
         };
         // The wheel's forces in vehicle axes; the aligning moment −t_p F_y acts in yaw.
         let (fx_v, fy_v) = (fx * cd - fy * sd, fx * sd + fy * cd);
