@@ -83,8 +83,8 @@ impl CornerPose {
     /// Unit direction of the steering axis, W → F.
     pub fn axis(&self) -> V3 {
         let d = sub(self.top_mount, self.ball_joint);
-        let n = dot(d, d).sqrt();
-        [d[0] / n, d[1] / n, d[2] / n]
+        let inverse = 1.0 / dot(d, d).sqrt();
+        [d[0] * inverse, d[1] * inverse, d[2] * inverse]
     }
 
     /// The lowest point of the wheel disc of centre `c` and spin axis `e`: where it meets the road.
@@ -131,7 +131,12 @@ impl CornerPose {
     pub fn rotate(u: V3, v: V3, (s, c): (f64, f64)) -> V3 {
         let d = dot(u, v);
         let x = cross(u, v);
-        [0, 1, 2].map(|i| v[i] * c + (1.0 - c) * d * u[i] + s * x[i])
+        let k = (1.0 - c) * d;
+        [
+            v[0] * c + k * u[0] + s * x[0],
+            v[1] * c + k * u[1] + s * x[1],
+            v[2] * c + k * u[2] + s * x[2],
+        ]
     }
 
     /// The wheel turned by δ about the axis, with `sin_cos` = δ.sin_cos(): the drop of its lowest

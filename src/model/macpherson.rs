@@ -168,7 +168,10 @@ impl Linkage {
             dw[0] + g.lambda_c * dpsi * n[0],
             dw[1] + g.lambda_c * dpsi * n[1],
         ];
-        let ddcentre = [0, 1].map(|j| -w[j] + g.lambda_c * (ddpsi * n[j] - dpsi * dpsi * e[j]));
+        let ddcentre = [
+            -w[0] + g.lambda_c * (ddpsi * n[0] - dpsi * dpsi * e[0]),
+            -w[1] + g.lambda_c * (ddpsi * n[1] - dpsi * dpsi * e[1]),
+        ];
         // Knuckle rotation from static: the angle from the static to the current strut direction.
         let [c0, s0] = self.rest_direction;
         let (sr, cr) = (spsi * c0 - cpsi * s0, cpsi * c0 + spsi * s0);

@@ -136,12 +136,12 @@ impl TieRod {
     pub fn solve(&self, pose: &CornerPose, k: &CornerKinematics, rack: f64) -> TieRodState {
         let u = pose.axis();
         let (a, b, c, r0) = self.coefficients(pose, u, rack);
-        let rho = (a * a + b * b).sqrt();
-        let ratio = c / rho;
+        let inverse_rho = 1.0 / (a * a + b * b).sqrt();
+        let ratio = c * inverse_rho;
         let reached = ratio.abs() <= 1.0;
         let cg = ratio.clamp(-1.0, 1.0);
         let sg = self.branch * (1.0 - cg * cg).sqrt();
-        let (cb, sb) = (a / rho, b / rho);
+        let (cb, sb) = (a * inverse_rho, b * inverse_rho);
         let sin_cos = (sb * cg + cb * sg, cb * cg - sb * sg);
         let w = pose.ball_joint;
         let turned = CornerPose::rotate(u, r0, sin_cos);
@@ -155,15 +155,20 @@ impl TieRod {
         let (dw, du) = axis_rates(pose, u);
         let dr0 = [0.0, -k.knuckle_rate * r0[2], k.knuckle_rate * r0[1]];
         let dturned = rotation_rate(u, du, r0, dr0, sin_cos);
-        let dt = [0, 1, 2].map(|j| dw[j] + dturned[j]);
-        let length = dot(m, m).sqrt();
+        let dt = [dw[0] + dturned[0], dw[1] + dturned[1], dw[2] + dturned[2]];
+        let inverse_length = 1.0 / dot(m, m).sqrt();
+        let inverse_f = 1.0 / f_delta;
         TieRodState {
             sin_cos,
             axis: u,
-            rack_rate: m[1] / f_delta,
-            arm_rate: -dot(m, dt) / f_delta,
-            lever: -f_delta / length,
-            direction: m.map(|x| -x / length),
+            rack_rate: m[1] * inverse_f,
+            arm_rate: -dot(m, dt) * inverse_f,
+            lever: -f_delta * inverse_length,
+            direction: [
+                -m[0] * inverse_length,
+                -m[1] * inverse_length,
+                -m[2] * inverse_length,
+            ],
             reached,
         }
     }
@@ -199,9 +204,16 @@ fn axis_rates(pose: &CornerPose, u: V3) -> (V3, V3) {
     let w = pose.ball_joint;
     let dw = [0.0, -w[2], w[1]];
     let q = sub(pose.top_mount, w);
-    let lq = dot(q, q).sqrt();
+    let inverse = 1.0 / dot(q, q).sqrt();
     let uq = -dot(u, dw);
-    (dw, [0, 1, 2].map(|j| (-dw[j] - u[j] * uq) / lq))
+    (
+        dw,
+        [
+            (-dw[0] - u[0] * uq) * inverse,
+            (-dw[1] - u[1] * uq) * inverse,
+            (-dw[2] - u[2] * uq) * inverse,
+        ],
+    )
 }
 
 /// ∂/∂Ω of R(u, δ) v at fixed δ (`sin_cos`), for u and v with rates `du`, `dv`: from
@@ -211,7 +223,12 @@ fn rotation_rate(u: V3, du: V3, v: V3, dv: V3, (s, c): (f64, f64)) -> V3 {
     let dh = dot(du, v) + dot(u, dv);
     let x1 = cross(du, v);
     let x2 = cross(u, dv);
-    [0, 1, 2].map(|j| dv[j] * c + (1.0 - c) * (dh * u[j] + h * du[j]) + s * (x1[j] + x2[j]))
+    let k = 1.0 - c;
+    [
+        dv[0] * c + k * (dh * u[0] + h * du[0]) + s * (x1[0] + x2[0]),
+        dv[1] * c + k * (dh * u[1] + h * du[1]) + s * (x1[1] + x2[1]),
+        dv[2] * c + k * (dh * u[2] + h * du[2]) + s * (x1[2] + x2[2]),
+    ]
 }
 
 /// The wheel's heading against the body from its spin axis e (corner frame): the angle of the wheel

@@ -1042,8 +1042,9 @@ pub fn derivative(
     dx[V] = a[8];
     dx[R] = a[9];
     let psi = x[PATH + 2];
-    dx[PATH] = u * psi.cos() - x[V] * psi.sin();
-    dx[PATH + 1] = u * psi.sin() + x[V] * psi.cos();
+    let (sin_psi, cos_psi) = psi.sin_cos();
+    dx[PATH] = u * cos_psi - x[V] * sin_psi;
+    dx[PATH + 1] = u * sin_psi + x[V] * cos_psi;
     dx[PATH + 2] = x[R];
     if let SteerInput::Torque(t) = inp.steer {
         dx[SW] = omega_sw;
