@@ -156,6 +156,7 @@ fn the_wheel_loads_carry_the_sprung_and_unsprung_overturning_moments() {
         p.rear_wheel_radius,
     ];
     let sprung_height = s.roll_axis_height + s.roll_arm;
+    let mut linear = 0;
     for steer in [0.3, 0.6, 1.0] {
         let (x, aux) = settle(&p, 22.0, steer);
         let ay = aux.lateral_acceleration;
@@ -200,8 +201,10 @@ fn the_wheel_loads_carry_the_sprung_and_unsprung_overturning_moments() {
                 (phi / oracle - 1.0).abs() < 0.03,
                 "δ_sw {steer}: roll {phi} vs {oracle} (a_y {ay})"
             );
+            linear += 1;
         }
     }
+    assert!(linear >= 2, "{linear} steer angles in the linear range");
 }
 
 #[test]

@@ -33,8 +33,16 @@ fn steady_state_matches_the_closed_forms() {
             "{roll_gradient} vs {oracle}"
         );
     }
-    // The notes' Logan figures: K = 3.34e-3 rad/(m/s²), 5.19 1/s at 80 km/h (docs/logan.md, §3.2).
-    assert!((k - 3.34e-3).abs() < 0.01e-3, "{k}");
+    // The Logan preset's gradient from its published and estimated figures alone (docs/logan.md,
+    // "Estimates": m = 1250 kg, a = 1.026 m of L = 2.630 m, axle cornering stiffnesses 90 and
+    // 95 kN/rad): K = m (b/C_f − a/C_r)/L = 3.3375e-3 rad/(m/s²), the table's 1.9 °/g rounded.
+    let by_hand = 1250.0 * ((2.630 - 1.026) / 90_000.0 - 1.026 / 95_000.0) / 2.630;
+    assert!((k / by_hand - 1.0).abs() < 1e-12, "{k} vs {by_hand}");
+    assert!(
+        (by_hand.to_degrees() * G - 1.9).abs() < 0.05,
+        "{} deg/g",
+        by_hand.to_degrees() * G
+    );
 }
 
 #[test]

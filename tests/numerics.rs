@@ -165,6 +165,7 @@ fn manoeuvres() -> Vec<(Run, &'static [&'static str], [f64; 3])> {
 #[test]
 fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5() {
     let fmu = common::load();
+    let mut orders = 0;
     for (base, outputs, [coarse_step, fine_step, reference_step]) in manoeuvres() {
         let reference = simulate(&fmu, &base.rk4(reference_step), outputs);
         let error = |run: &Run| relative_errors(&simulate(&fmu, run, outputs), &reference);
@@ -178,6 +179,7 @@ fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5()
             // the asymptotic range). Below 1e-8 the rounding of some 10⁵
             // steps is part of the error.
             if coarse[j] > 1e-8 {
+                orders += 1;
                 let order = (coarse[j] / fine[j]).log2();
                 assert!(
                     (3.5..=6.0).contains(&order),
@@ -205,6 +207,15 @@ fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5()
             );
         }
     }
+    // The order check runs where the coarse step's error is above rounding (1e-8): 5 of the 63
+    // outputs; the others are already within 1e-8 of the reference at the coarse step. Counted, so
+    // that a change which silences the check shows.
+    let total: usize = manoeuvres().iter().map(|m| m.1.len()).sum();
+    println!("fourth order checked on {orders} of {total} outputs");
+    assert!(
+        orders >= 5,
+        "the order was checked on {orders} of {total} outputs"
+    );
 }
 
 #[test]

@@ -1034,7 +1034,10 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
         (vec!["--population", "6"], "nsga2.population"),
         (vec!["--generations", "0"], "nsga2.generations"),
         (vec!["--budget", "huge"], "--budget huge"),
-        (vec!["--mpi-batch", "0", "--mpi"], "mpi"),
+        (
+            vec!["--mpi-batch", "0", "--mpi"],
+            "--mpi-batch 0: give at least 1 run",
+        ),
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
             .arg("optimise")

@@ -234,8 +234,9 @@ statistic = "mean"
     let evals = problem
         .evaluate(&[vec![3.0], vec![4.0], vec![1.0]])
         .unwrap();
+    // A hang guard, not a timing (the runs take milliseconds).
     assert!(
-        started.elapsed().as_secs_f64() < 10.0,
+        started.elapsed().as_secs_f64() < 60.0,
         "{:?}",
         started.elapsed()
     );

@@ -52,11 +52,36 @@ fn turn_x(v: V3, a: f64) -> V3 {
     [v[0], c * v[1] - s * v[2], s * v[1] + c * v[2]]
 }
 
-/// The intersection of the lines p + s d and q + t e in a plane.
+/// The point of a plane nearest to both lines p + s d and q + t e in the least-squares sense (their
+/// intersection when they cross): X solves Σ (I − n̂ n̂ᵀ)(X − point) = 0 over the lines, with n̂
+/// each line's unit direction, a 2 × 2 system solved by Cramer's rule.
 pub fn intersect(p: [f64; 2], d: [f64; 2], q: [f64; 2], e: [f64; 2]) -> [f64; 2] {
-    let det = d[0] * e[1] - d[1] * e[0];
-    let s = ((q[0] - p[0]) * e[1] - (q[1] - p[1]) * e[0]) / det;
-    [p[0] + s * d[0], p[1] + s * d[1]]
+    let mut a = [[0.0; 2]; 2];
+    let mut b = [0.0; 2];
+    for (point, dir) in [(p, d), (q, e)] {
+        let n = dir[0].hypot(dir[1]);
+        let u = [dir[0] / n, dir[1] / n];
+        for i in 0..2 {
+            for j in 0..2 {
+                let projector = if i == j { 1.0 } else { 0.0 } - u[i] * u[j];
+                a[i][j] += projector;
+                b[i] += projector * point[j];
+            }
+        }
+    }
+    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    [
+        (b[0] * a[1][1] - a[0][1] * b[1]) / det,
+        (a[0][0] * b[1] - b[0] * a[1][0]) / det,
+    ]
+}
+
+/// The signed angle from the upward vertical to the plane vector `v` = (lateral, vertical), positive
+/// when `v` leans towards negative lateral: acos of the projection onto the vertical.
+fn lean(v: [f64; 2]) -> f64 {
+    let n = v[0].hypot(v[1]);
+    let angle = (v[1] / n).clamp(-1.0, 1.0).acos();
+    if v[0] > 0.0 { -angle } else { angle }
 }
 
 impl Hardpoints {
@@ -112,9 +137,21 @@ impl Hardpoints {
             c[1] + self.wheel_radius * down[1],
             c[2] + self.wheel_radius * down[2],
         ];
-        // The axis W → F reaches the contact point's height at W + s (F − W).
-        let s = (p[2] - w[2]) / (f[2] - w[2]);
+        // Where the axis W → F reaches the contact point's height: bisection along the line.
+        let (mut lo, mut hi) = (-10.0, 10.0);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if w[2] + mid * (f[2] - w[2]) < p[2] {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let s = 0.5 * (lo + hi);
         let ground = [w[0] + s * (f[0] - w[0]), w[1] + s * (f[1] - w[1])];
+        // The axis projected on the front view (y, z) and on the side view (x, z): its lean from
+        // the vertical, top inboard (towards −y) and top rearward (towards −x) positive.
+        let axis = [f[0] - w[0], f[1] - w[1], f[2] - w[2]];
         // Instant centre: the arm line through O and W, and the normal to the strut at F.
         let strut = [f[1] - w[1], f[2] - w[2]];
         let ic = intersect(
@@ -127,8 +164,8 @@ impl Hardpoints {
             wheel_centre: c,
             contact: p,
             camber: -turn,
-            inclination: ((w[1] - f[1]) / (f[2] - w[2])).atan(),
-            caster: ((w[0] - f[0]) / (f[2] - w[2])).atan(),
+            inclination: lean([axis[1], axis[2]]),
+            caster: lean([axis[0], axis[2]]),
             scrub_radius: p[1] - ground[1],
             caster_trail: ground[0] - p[0],
             instant_centre: ic,
@@ -178,8 +215,14 @@ pub fn front_roll_centre(corner: &Hardpoints, pivot: [f64; 2], left: f64, right:
     let (pl, dl) = line(1.0, left);
     let (pr, dr) = line(-1.0, right);
     let rc = intersect(pl, dl, pr, dr);
-    let g = [pl[0] - pr[0], pl[1] - pr[1]];
-    ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
+    // Its height: the distance to its foot on the ground line through the contact points, upward
+    // positive.
+    let n = (pl[0] - pr[0]).hypot(pl[1] - pr[1]);
+    let g = [(pl[0] - pr[0]) / n, (pl[1] - pr[1]) / n];
+    let along = (rc[0] - pr[0]) * g[0] + (rc[1] - pr[1]) * g[1];
+    let foot = [pr[0] + along * g[0], pr[1] + along * g[1]];
+    let up = rc[1] - foot[1];
+    (rc[0] - foot[0]).hypot(up).copysign(up)
 }
 
 /// One corner's tie-rod joints at the design position (m): the outer joint on the steering arm
