@@ -40,7 +40,7 @@ pub struct Args {
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     set: Vec<String>,
     /// Communication step of the runs, s (default: the FMU's DefaultExperiment).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     step: Option<f64>,
     /// Seconds added to the measured times to put them on the simulation's clock.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]

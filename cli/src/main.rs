@@ -87,6 +87,20 @@ enum Command {
     },
 }
 
+/// A clap value parser for a count or a seed: a whole number, a negative one refused with the range
+/// (clap alone would read `-1` as an unknown flag or as an unparsable digit).
+pub fn whole<T: TryFrom<u64>>(s: &str) -> Result<T, String> {
+    let short: String = s.chars().take(40).collect();
+    match s.trim().parse::<i128>() {
+        Ok(v) if v < 0 => Err(format!("{v} is negative: give a whole number from 0 up")),
+        Ok(v) => u64::try_from(v)
+            .ok()
+            .and_then(|v| T::try_from(v).ok())
+            .ok_or_else(|| format!("{v} is too large for a whole number here")),
+        Err(_) => Err(format!("\"{short}\" is not a whole number")),
+    }
+}
+
 /// The worker threads a command runs: `--threads` if given (each owns an FMU instance, and more
 /// than a few per core only add memory, so at most 8 per core), else one per core.
 pub fn check_threads(threads: Option<usize>) -> anyhow::Result<usize> {

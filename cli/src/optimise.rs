@@ -30,17 +30,17 @@ pub struct Args {
     #[arg(long)]
     pub problem: Option<String>,
     /// Random seed (default: the study's; 1 for benchmarks). Every random choice flows from it.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::whole::<u64>, allow_negative_numbers = true)]
     pub seed: Option<u64>,
     /// Population size (a multiple of 4; default: the study's, 100 for benchmarks).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::whole::<usize>, allow_negative_numbers = true)]
     pub population: Option<usize>,
     /// Generations (default: the study's, 250 for benchmarks).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::whole::<usize>, allow_negative_numbers = true)]
     pub generations: Option<usize>,
     /// Worker threads, each with its own FMU instance (default: all cores; with --mpi, per worker
     /// rank, default 1).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::whole::<usize>, allow_negative_numbers = true)]
     pub threads: Option<usize>,
     /// Continue the run whose checkpoint is in the output folder (same study and settings).
     #[arg(long)]
@@ -57,7 +57,7 @@ pub struct Args {
     pub mpi: bool,
     /// With --mpi: runs per message to a worker (default: about 1/16 of a generation's runs per
     /// worker, at least the worker's threads).
-    #[arg(long, requires = "mpi")]
+    #[arg(long, requires = "mpi", value_parser = crate::whole::<usize>, allow_negative_numbers = true)]
     pub mpi_batch: Option<usize>,
 }
 

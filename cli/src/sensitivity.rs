@@ -17,14 +17,14 @@ pub struct Args {
     /// Study file (TOML); without it, the embedded default study.
     study: Option<PathBuf>,
     /// Latin-hypercube samples for the regression.
-    #[arg(long, default_value_t = 128)]
+    #[arg(long, default_value_t = 128, value_parser = crate::whole::<usize>, allow_negative_numbers = true)]
     samples: usize,
     /// Base sample size N of Saltelli's design for the Sobol' indices: N (k + 2) samples for k
     /// inputs; 0 skips them.
-    #[arg(long, default_value_t = 128)]
+    #[arg(long, default_value_t = 128, value_parser = crate::whole::<usize>, allow_negative_numbers = true)]
     sobol: usize,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::whole::<usize>, allow_negative_numbers = true)]
     threads: Option<usize>,
     /// Output folder (sensitivity.csv, sensitivity.svg).
     #[arg(long, default_value = "target/sensitivity")]

@@ -29,16 +29,16 @@ pub struct Args {
     #[arg(long)]
     pub input: Option<PathBuf>,
     /// Start time in s (default: the FMU's DefaultExperiment).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub start_time: Option<f64>,
     /// Stop time in s (default: the FMU's DefaultExperiment).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub stop_time: Option<f64>,
     /// Communication step in s (default: the FMU's DefaultExperiment).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub step: Option<f64>,
     /// Integration tolerance for fmi2SetupExperiment, in (0, 1) (default: the FMU's own).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
     /// Output CSV (default: standard output, unless --plot or --metrics is given).
     #[arg(long)]

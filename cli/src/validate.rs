@@ -35,7 +35,7 @@ pub struct Args {
     #[arg(long, allow_negative_numbers = true)]
     seed: Option<i64>,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::whole::<usize>, allow_negative_numbers = true)]
     threads: Option<usize>,
     /// Where to write the table.
     #[arg(long, default_value = "target/validation.csv")]

@@ -1030,6 +1030,16 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
     std::fs::write(&file, base()).unwrap();
     for (args, needle) in [
         (vec!["--threads", "0"], "--threads 0"),
+        (
+            vec!["--threads", "-1"],
+            "'-1' for '--threads <THREADS>': -1 is negative",
+        ),
+        (
+            vec!["--seed", "-1"],
+            "'-1' for '--seed <SEED>': -1 is negative",
+        ),
+        (vec!["--population", "-8"], "-8 is negative"),
+        (vec!["--seed", "1e3"], "\"1e3\" is not a whole number"),
         (vec!["--threads", "100000"], "--threads 100000"),
         (vec!["--population", "6"], "nsga2.population"),
         (vec!["--generations", "0"], "nsga2.generations"),
@@ -1067,7 +1077,10 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
         ),
         (vec!["--step", "nan"], "positive step"),
         (vec!["--stop-time", "inf"], "finite times"),
-        (vec!["--step", "-1"], "'-1'"),
+        (
+            vec!["--step", "-1"],
+            "a positive step (got start 0, stop 5, step -1)",
+        ),
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
             .arg("simulate")
