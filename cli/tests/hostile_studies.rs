@@ -288,7 +288,17 @@ fn cases() -> Vec<Case> {
         (
             "linked parameter's range",
             "name = \"suspension.fl.omega0\"\nalso = [\"suspension.fr.phi\"]\nmin = \"0 deg\"\nmax = \"6 deg\"",
-            "outside the variable's range",
+            "design[0] (suspension.fl.omega0).min, for design[0].also[0] (suspension.fr.phi): 0 rad is outside the variable's range",
+        ),
+        (
+            "linked across dimensions",
+            "name = \"suspension.fl.strut_damping\"\nalso = [\"vehicle.mass\"]\nmin = 1000\nmax = 2000",
+            "design[0].also[0] (vehicle.mass): its unit kg is not of the dimension of suspension.fl.strut_damping's N.s/m",
+        ),
+        (
+            "linked across dimensions on purpose, out of range",
+            "name = \"suspension.fl.strut_damping\"\nalso = [\"vehicle.mass\"]\nalso_any_unit = true\nmin = 10\nmax = 2000",
+            "design[0] (suspension.fl.strut_damping).min, for design[0].also[0] (vehicle.mass): 10 kg is outside the variable's range [300, 5000] kg",
         ),
         (
             "unknown field",

@@ -18,6 +18,7 @@
 //! [[design]]
 //! name = "suspension.fl.top_mount_offset"
 //! also = ["suspension.fr.top_mount_offset"]  # the same value on the right: a symmetric design
+//! # also_any_unit = false                  # linking variables of different unit dimensions needs true
 //! min = "0 mm"
 //! max = "60 mm"
 //! [[uncertain]]                       # a tolerance on a design value: no mean
@@ -187,6 +188,10 @@ pub struct Design {
     /// variable is one number, set on each).
     #[serde(default)]
     pub also: Vec<String>,
+    /// Link `also` variables of another unit dimension (e.g. a stiffness and a mass): refused
+    /// unless set, since it is almost surely a mistake.
+    #[serde(default)]
+    pub also_any_unit: bool,
     /// Lower bound.
     pub min: Quantity,
     /// Upper bound.
@@ -743,15 +748,28 @@ impl Study {
             if earlier(&d.name) || d.also.contains(&d.name) {
                 return fail(format!("{field}: listed twice"));
             }
+            let unit = expected(md, real);
             let mut linked = Vec::new();
             for (j, name) in d.also.iter().enumerate() {
-                let at = format!("design[{i}].also[{j}]");
-                linked.push(real_parameter(md, &at, name)?.1);
+                let at = format!("design[{i}].also[{j}] ({})", shown(name));
+                let other = real_parameter(md, &format!("design[{i}].also[{j}]"), name)?.1;
                 if earlier(name) || d.also[..j].contains(name) {
-                    return fail(format!("{at} ({}): listed twice", shown(name)));
+                    return fail(format!("{at}: listed twice"));
                 }
+                let theirs = expected(md, other);
+                let dimension =
+                    |e: &Option<super::units::Expected>| e.as_ref().map(|e| e.dimension);
+                if !d.also_any_unit && dimension(&theirs) != dimension(&unit) {
+                    let name_of = |r: &RealXml| r.unit.clone().unwrap_or_else(|| "1".into());
+                    return fail(format!(
+                        "{at}: its unit {} is not of the dimension of {}'s {}; linking variables of different dimensions is almost surely a mistake (set also_any_unit = true to link them anyway)",
+                        name_of(other),
+                        shown(&d.name),
+                        name_of(real)
+                    ));
+                }
+                linked.push((at, other));
             }
-            let unit = expected(md, real);
             let (lo, hi) = (
                 d.min.si_as(&format!("{field}.min"), unit.as_ref())?,
                 d.max.si_as(&format!("{field}.max"), unit.as_ref())?,
@@ -759,9 +777,11 @@ impl Study {
             if lo >= hi {
                 return fail(format!("{field}: min {lo} is not below max {hi}"));
             }
-            for r in std::iter::once(real).chain(linked) {
-                in_range(&format!("{field}.min"), lo, r)?;
-                in_range(&format!("{field}.max"), hi, r)?;
+            in_range(&format!("{field}.min"), lo, real)?;
+            in_range(&format!("{field}.max"), hi, real)?;
+            for (at, r) in linked {
+                in_range(&format!("{field}.min, for {at}"), lo, r)?;
+                in_range(&format!("{field}.max, for {at}"), hi, r)?;
             }
         }
         self.check_noise()?;
