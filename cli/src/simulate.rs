@@ -272,8 +272,12 @@ pub fn simulate_with(args: &Args, fmu: &Fmu, inputs: Option<&InputTable>) -> Res
         );
     }
     if let Some(tol) = args.tolerance {
-        if !(tol > 0.0 && tol < 1.0) {
-            bail!("--tolerance {tol} is not a number in (0, 1)");
+        let floor = optimise::study::schema::limits::TOLERANCE;
+        if !(floor..1.0).contains(&tol) {
+            bail!(
+                "--tolerance {} is not a number in [{floor:e}, 1)",
+                optimise::study::schema::short(tol)
+            );
         }
     }
     let steps = (stop - start) / step;

@@ -497,7 +497,7 @@ fn cases() -> Vec<Case> {
         "step = 1e-8",
         "communication steps",
     ));
-    for bad in ["0", "-1e-6", "1", "nan", "inf"] {
+    for bad in ["0", "-1e-6", "1", "nan", "inf", "1e-300", "1e-13"] {
         c.push(case(
             "tolerance",
             "step = 0.01",
@@ -505,6 +505,12 @@ fn cases() -> Vec<Case> {
             "tolerance",
         ));
     }
+    c.push(case(
+        "tolerance below the floor",
+        "step = 0.01",
+        "step = 0.01\ntolerance = 1e-300",
+        ".tolerance: 1e-300 is not a number in [1e-12, 1)",
+    ));
     for (what, to, needle) in [
         (
             "unknown variable",
@@ -1075,15 +1081,19 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
         (vec!["--step", "1e-300"], "communication steps"),
         (
             vec!["--tolerance", "0"],
-            "--tolerance 0 is not a number in (0, 1)",
+            "--tolerance 0 is not a number in [1e-12, 1)",
         ),
         (
             vec!["--tolerance", "nan"],
-            "--tolerance NaN is not a number in (0, 1)",
+            "--tolerance NaN is not a number in [1e-12, 1)",
         ),
         (
             vec!["--tolerance", "2"],
-            "--tolerance 2 is not a number in (0, 1)",
+            "--tolerance 2 is not a number in [1e-12, 1)",
+        ),
+        (
+            vec!["--tolerance", "1e-300"],
+            "--tolerance 1e-300 is not a number in [1e-12, 1)",
         ),
         (vec!["--step", "nan"], "positive step"),
         (vec!["--stop-time", "inf"], "finite times"),

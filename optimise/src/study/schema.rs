@@ -451,6 +451,9 @@ pub mod limits {
     pub const INPUT_BYTES: u64 = 256 << 20;
     /// Noise draws per uncertainty sample (`sampling.repeats`).
     pub const REPEATS: usize = 64;
+    /// The tightest integration tolerance a load case may ask for: below it the solver spends its
+    /// step budget on rounding (a double's 1e-16 relative precision over 10⁵–10⁶ steps).
+    pub const TOLERANCE: f64 = 1e-12;
 }
 
 /// `name` for a message, cut to [`limits::NAME`] characters.
@@ -527,7 +530,21 @@ fn finite(field: &str, value: f64, what: &str, ok: bool) -> Result<(), StudyErro
     if value.is_finite() && ok {
         Ok(())
     } else {
-        Err(StudyError::new(format!("{field}: {value} is not {what}")))
+        Err(StudyError::new(format!(
+            "{field}: {} is not {what}",
+            short(value)
+        )))
+    }
+}
+
+/// `x` in short form for a message: as Rust prints it, or in exponent form when that is longer
+/// than 12 characters (1e-300, not 300 digits).
+pub fn short(x: f64) -> String {
+    let plain = format!("{x}");
+    if plain.len() > 12 {
+        format!("{x:e}")
+    } else {
+        plain
     }
 }
 
@@ -887,8 +904,8 @@ impl Study {
                 finite(
                     &format!("{field}.tolerance"),
                     tol,
-                    "a number in (0, 1)",
-                    tol > 0.0 && tol < 1.0,
+                    &format!("a number in [{:e}, 1)", limits::TOLERANCE),
+                    (limits::TOLERANCE..1.0).contains(&tol),
                 )?;
             }
             if let Some(limit) = c.time_limit {
