@@ -355,6 +355,21 @@ fn cases() -> Vec<Case> {
             "uncertain[0] (vehicle.mass).normal.sd",
         ),
         (
+            "a normal law centred outside the range",
+            "name = \"vehicle.mass\"\nnormal = { mean = -1250, sd = 40 }",
+            "uncertain[0] (vehicle.mass): the law puts 1 of its draws outside the variable's range [300, 5000]",
+        ),
+        (
+            "a uniform law below the range",
+            "name = \"vehicle.mass\"\nuniform = { min = 100, max = 200 }",
+            "uncertain[0] (vehicle.mass): the law puts 1 of its draws outside",
+        ),
+        (
+            "a normal law reaching past the range",
+            "name = \"vehicle.mass\"\nnormal = { mean = 400, sd = 40 }",
+            "the law puts 6.2",
+        ),
+        (
             "discrete law on a Real",
             "name = \"vehicle.mass\"\ndiscrete_uniform = { min = 1, max = 3 }",
             "discrete_uniform draws Integer and Enumeration parameters",

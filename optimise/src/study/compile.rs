@@ -61,6 +61,59 @@ pub enum Dist {
 }
 
 impl Dist {
+    /// The probability that a draw centred on `centre` (where no centre is stated) falls outside
+    /// `[lo, hi]`.
+    pub fn mass_outside(&self, (lo, hi): (f64, f64), centre: f64) -> f64 {
+        let of = |m: Option<f64>| m.unwrap_or(centre);
+        let interval = |a: f64, b: f64| {
+            if b <= a {
+                return if a >= lo && a <= hi { 0.0 } else { 1.0 };
+            }
+            let inside = (b.min(hi) - a.max(lo)).max(0.0);
+            1.0 - inside / (b - a)
+        };
+        let normal =
+            |m: f64, sd: f64| normal_cdf((lo - m) / sd) + (1.0 - normal_cdf((hi - m) / sd));
+        match *self {
+            Dist::Normal { mean, sd } => normal(of(mean), sd),
+            Dist::Uniform { lo: a, hi: b } => interval(a, b),
+            Dist::UniformAround { half } => interval(centre - half, centre + half),
+            Dist::LogNormal { median, sigma } => {
+                let m = of(median);
+                if m <= 0.0 {
+                    return 1.0;
+                }
+                let below = if lo > 0.0 {
+                    normal_cdf((lo / m).ln() / sigma)
+                } else {
+                    0.0
+                };
+                let above = if hi.is_finite() {
+                    1.0 - normal_cdf((hi / m).ln() / sigma)
+                } else {
+                    0.0
+                };
+                below + above
+            }
+            Dist::Truncated {
+                mean,
+                sd,
+                lo: a,
+                hi: b,
+            } => {
+                let m = of(mean);
+                let cdf = |x: f64| normal_cdf((x - m) / sd);
+                let total = cdf(b) - cdf(a);
+                let (from, to) = (a.max(lo), b.min(hi));
+                if total <= 0.0 || to <= from {
+                    return 1.0;
+                }
+                1.0 - (cdf(to) - cdf(from)) / total
+            }
+            Dist::Discrete(_) => 0.0,
+        }
+    }
+
     /// The value at u ∈ (0, 1), `centre` giving the mean where none is stated.
     pub fn at(&self, u: f64, centre: impl Fn(Option<f64>) -> f64) -> f64 {
         match *self {
@@ -368,7 +421,7 @@ impl CompiledStudy {
             }
             let (vr, default) = real_vr(md, &u.name, &field)?;
             let (law, d) = u.law(&field)?;
-            uncertain.push(UncertainParam {
+            let param = UncertainParam {
                 vr,
                 integer: false,
                 dist: dist(d, law, &field)?,
@@ -377,7 +430,42 @@ impl CompiledStudy {
                     .iter()
                     .position(|x| x.name == u.name || x.also.contains(&u.name)),
                 default,
-            });
+            };
+            // The law's mass outside the variable's declared range, at every centre it can have
+            // (the design bounds, or the stated or default centre): each such draw would fail.
+            let range = md.variable(&u.name).and_then(|v| v.real.as_ref()).map_or(
+                (f64::NEG_INFINITY, f64::INFINITY),
+                |r| {
+                    (
+                        r.min.unwrap_or(f64::NEG_INFINITY),
+                        r.max.unwrap_or(f64::INFINITY),
+                    )
+                },
+            );
+            let centres = match param.design {
+                Some(j) => vec![bounds[j].0, bounds[j].1],
+                None => vec![default],
+            };
+            for c in centres {
+                let outside = param.dist.mass_outside(range, c);
+                if outside > super::schema::limits::LAW_OUTSIDE {
+                    return Err(StudyError::new(format!(
+                        "{field}: the law puts {} of its draws outside the variable's range [{}, {}]{}; narrow it, move it, or use a truncated_normal law within the range",
+                        crate::study::schema::short(outside),
+                        range.0,
+                        range.1,
+                        if param.design.is_some() {
+                            format!(
+                                " around the design value {}",
+                                crate::study::schema::short(c)
+                            )
+                        } else {
+                            String::new()
+                        }
+                    )));
+                }
+            }
+            uncertain.push(param);
         }
         let mut cases = Vec::new();
         for (i, c) in study.load_case.iter().enumerate() {

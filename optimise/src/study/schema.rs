@@ -451,6 +451,9 @@ pub mod limits {
     pub const INPUT_BYTES: u64 = 256 << 20;
     /// Noise draws per uncertainty sample (`sampling.repeats`).
     pub const REPEATS: usize = 64;
+    /// The largest share of an uncertain law's draws that may fall outside its variable's declared
+    /// range (each such draw would fail its runs): a normal law 4.9 sd from the nearer bound.
+    pub const LAW_OUTSIDE: f64 = 1e-6;
     /// The tightest integration tolerance a load case may ask for: below it the solver spends its
     /// step budget on rounding (a double's 1e-16 relative precision over 10⁵–10⁶ steps).
     pub const TOLERANCE: f64 = 1e-12;
