@@ -1263,6 +1263,23 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("row 3") && err.contains("finite"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
+    // An input table asking for 100 rad of steering: refused before any step, naming the cell.
+    std::fs::write(&table, "time,steering.wheel_angle\n0,0\n1,100\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .arg("simulate")
+        .arg(common::fmu_path())
+        .args(["--set", "manoeuvre=external", "--input"])
+        .arg(&table)
+        .output()
+        .expect("run");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(
+            "row 3, column \"steering.wheel_angle\": 100 rad is outside the input's range"
+        ),
+        "{err}"
+    );
     // sensitivity --samples beyond what it can hold.
     for samples in ["1e12", "1000000000000", "2"] {
         let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))

@@ -221,6 +221,7 @@ impl InputTable {
         only_inputs: bool,
     ) -> Result<InputTable, InputError> {
         let mut vrs = Vec::new();
+        let mut ranges = Vec::new();
         let series = TimeSeries::parse(text, source, |name, unit| {
             let variable = md.variable(name);
             let input = variable.filter(|v| {
@@ -236,10 +237,31 @@ impl InputTable {
                 )),
                 (Some(v), _) => {
                     vrs.push(v.value_reference);
+                    let real = v.real.as_ref();
+                    ranges.push((
+                        real.and_then(|r| r.min).unwrap_or(f64::NEG_INFINITY),
+                        real.and_then(|r| r.max).unwrap_or(f64::INFINITY),
+                        real.and_then(|r| r.unit.clone()).unwrap_or_default(),
+                    ));
                     unit_conversion(md, name, unit).map(Some)
                 }
             }
         })?;
+        // Every value within its input's declared range: a run would otherwise fail at the first
+        // fmi2SetReal of it, after the work before.
+        for (i, row) in series.rows.iter().enumerate() {
+            for ((value, (lo, hi, unit)), name) in row.iter().zip(&ranges).zip(&series.names) {
+                if !(*lo..=*hi).contains(value) {
+                    return Err(InputError {
+                        source_name: source.to_string(),
+                        message: format!(
+                            "row {}, column \"{name}\": {value} {unit} is outside the input's range [{lo}, {hi}] {unit}",
+                            i + 2
+                        ),
+                    });
+                }
+            }
+        }
         Ok(InputTable {
             names: series.names,
             vrs,
