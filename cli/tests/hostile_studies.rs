@@ -1249,6 +1249,30 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
         "{}",
         &err[..err.len().min(300)]
     );
+    // A 1 MB quantity string: refused at once, its echo cut to 200 characters with its length.
+    let huge = dir.join("huge-unit.toml");
+    std::fs::write(
+        &huge,
+        base().replacen(
+            "min = \"0 deg\"",
+            &format!("min = \"{} deg\"", "1".repeat(1_000_000)),
+            1,
+        ),
+    )
+    .unwrap();
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("optimise")
+        .arg(&huge)
+        .arg("--out")
+        .arg(dir.join("huge-out"));
+    let out = within(cmd, 60).expect("a 1 MB quantity must not take a minute");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{}", &err[..err.len().min(300)]);
+    assert!(
+        err.len() < 1000 && err.contains("(1000004 characters)"),
+        "{}",
+        &err[..err.len().min(400)]
+    );
     // NaN in an input table's time column.
     let table = dir.join("input.csv");
     std::fs::write(&table, "time,steering.wheel_angle\n0,0\nnan,0.1\n1,0.2\n").unwrap();

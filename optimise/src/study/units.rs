@@ -96,6 +96,20 @@ pub fn expected(md: &ModelDescription, real: &RealXml) -> Option<Expected> {
     })
 }
 
+/// The longest quantity text (`"1.6e1 deg"`), characters.
+const QUANTITY_CHARS: usize = 64;
+
+/// A user's text for a message: whole up to 200 characters, else its first 200 and its length.
+pub fn echo(text: &str) -> String {
+    let n = text.chars().count();
+    if n <= 200 {
+        format!("\"{text}\"")
+    } else {
+        let head: String = text.chars().take(200).collect();
+        format!("\"{head}…\" ({n} characters)")
+    }
+}
+
 impl Quantity {
     /// The SI value; `field` names the study field in errors.
     pub fn si(&self, field: &str) -> Result<f64, StudyError> {
@@ -140,6 +154,14 @@ impl Quantity {
             Quantity::Number(v) => (*v, None),
             Quantity::Text(t) => {
                 let t = t.trim();
+                // A quantity is a few characters; a longer text is refused before it is parsed
+                // (the number's end is found by trying each prefix) or echoed.
+                if t.chars().count() > QUANTITY_CHARS {
+                    return Err(StudyError::new(format!(
+                        "{field}: {} is not a number with an optional unit (at most {QUANTITY_CHARS} characters)",
+                        echo(t)
+                    )));
+                }
                 let bad = || {
                     StudyError::new(format!(
                         "{field}: \"{t}\" is not a number with an optional unit"
