@@ -1249,6 +1249,29 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
         "{}",
         &err[..err.len().min(300)]
     );
+    // A 100 000-character dotted key: the parser's reason (its recursion limit) is kept whole and
+    // the quoted line is cut.
+    let dotted = dir.join("dotted.toml");
+    std::fs::write(
+        &dotted,
+        format!("{}\n{} = [1, 2\n", base(), vec!["a"; 50_000].join(".")),
+    )
+    .unwrap();
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("optimise")
+        .arg(&dotted)
+        .arg("--out")
+        .arg(dir.join("dotted-out"));
+    let out = within(cmd, 60).expect("a long dotted key must not take a minute");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{}", &err[..err.len().min(300)]);
+    assert!(
+        err.len() < 1000
+            && err.contains("max recursion depth met")
+            && err.contains("the line reads: a.a.a"),
+        "{}",
+        &err[..err.len().min(400)]
+    );
     // A 1 MB quantity string: refused at once, its echo cut to 200 characters with its length.
     let huge = dir.join("huge-unit.toml");
     std::fs::write(
