@@ -300,7 +300,11 @@ fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
 
     // MPI run, rank 2 killed with SIGKILL after generation 2; then resumed with threads.
     let killed = out("mpi-killed");
+    // Open MPI sends SIGTERM to the other ranks when one dies and SIGKILL 1 s later: on a loaded
+    // CI machine rank 0 was once killed before it had written its report. Ten seconds of grace
+    // make the check one of rank 0's message, not of the machine's load (MPICH ignores it).
     let mut child = mpi(3)
+        .env("OMPI_MCA_odls_base_sigkill_timeout", "10")
         .args(["optimise", &file, "--mpi", "--out"])
         .arg(&killed)
         .stdout(Stdio::piped())
