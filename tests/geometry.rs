@@ -335,13 +335,7 @@ fn rear_roll_centre_by_velocities(p: &VehicleParams, travel: [f64; 2]) -> f64 {
         let v = [a[2] * d[0] - a[0] * d[2], a[0] * d[1] - a[1] * d[0]];
         ([contact[1], contact[2]], [-v[1], v[0]])
     };
-    let (pl, dl) = line(0, 1.0);
-    let (pr, dr) = line(1, -1.0);
-    let det = dl[0] * dr[1] - dl[1] * dr[0];
-    let s = ((pr[0] - pl[0]) * dr[1] - (pr[1] - pl[1]) * dr[0]) / det;
-    let rc = [pl[0] + s * dl[0], pl[1] + s * dl[1]];
-    let g = [pl[0] - pr[0], pl[1] - pr[1]];
-    ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
+    kingpin::model::hardpoints::roll_centre_of_lines(line(0, 1.0), line(1, -1.0))
 }
 
 #[test]

@@ -212,8 +212,14 @@ pub fn front_roll_centre(corner: &Hardpoints, pivot: [f64; 2], left: f64, right:
         let ic = place(side, r.instant_centre[0], r.instant_centre[1]);
         (p, [ic[0] - p[0], ic[1] - p[1]])
     };
-    let (pl, dl) = line(1.0, left);
-    let (pr, dr) = line(-1.0, right);
+    roll_centre_of_lines(line(1.0, left), line(-1.0, right))
+}
+
+/// The roll centre's height from the left and right (contact point, line direction) pairs, by
+/// this module's own construction: the least-squares meeting point and its distance to its foot on
+/// the ground line, upward positive.
+pub fn roll_centre_of_lines(left: ([f64; 2], [f64; 2]), right: ([f64; 2], [f64; 2])) -> f64 {
+    let ((pl, dl), (pr, dr)) = (left, right);
     let rc = intersect(pl, dl, pr, dr);
     // Its height: the distance to its foot on the ground line through the contact points, upward
     // positive.

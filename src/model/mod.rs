@@ -19,6 +19,19 @@ pub mod twist_beam;
 pub mod tyre;
 pub mod vehicle;
 
+/// The kinematic roll centre's height above the ground line through the two contact points, in
+/// front view: each side is (contact point, direction of the line from it through its instant
+/// centre), left then right; the roll centre is where the two lines meet, and its height is
+/// measured square to the ground line.
+pub fn roll_centre_height(left: ([f64; 2], [f64; 2]), right: ([f64; 2], [f64; 2])) -> f64 {
+    let ((pl, dl), (pr, dr)) = (left, right);
+    let det = dl[0] * dr[1] - dl[1] * dr[0];
+    let s = ((pr[0] - pl[0]) * dr[1] - (pr[1] - pl[1]) * dr[0]) / det;
+    let rc = [pl[0] + s * dl[0], pl[1] + s * dl[1]];
+    let g = [pl[0] - pr[0], pl[1] - pr[1]];
+    ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
+}
+
 /// A parameter set the model cannot run with; the message names the parameters and their values.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{0}")]

@@ -118,13 +118,10 @@ impl TwistBeam {
             let contact = [sign * half_track, self.pivot_height + w[1] - wheel_radius];
             (contact, [ic[0] - contact[0], ic[1] - contact[1]])
         };
-        let (pl, dl) = side(0, 1.0);
-        let (pr, dr) = side(1, -1.0);
-        let det = dl[0] * dr[1] - dl[1] * dr[0];
-        let s = ((pr[0] - pl[0]) * dr[1] - (pr[1] - pl[1]) * dr[0]) / det;
-        let rc = [pl[0] + s * dl[0], pl[1] + s * dl[1]];
-        let g = [pl[0] - pr[0], pl[1] - pr[1]];
-        Some(((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1]))
+        Some(crate::model::roll_centre_height(
+            side(0, 1.0),
+            side(1, -1.0),
+        ))
     }
 }
 

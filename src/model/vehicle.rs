@@ -452,10 +452,6 @@ impl VehicleParams {
                 }
             }
         }
-        let e = 1e-6;
-        let plus = road_wheel_angles(&linkage, &tie_rods, rack, [0.0; 2], e);
-        let minus = road_wheel_angles(&linkage, &tie_rods, rack, [0.0; 2], -e);
-        let ratio = 4.0 * e / (plus[0] - minus[0] + plus[1] - minus[1]);
         // The arm pivot O in vehicle axes: the contact point at the half track, on the ground.
         let front_pivot = [tf - rest[0].contact[0], -rest[0].contact[1]];
         let front_rc = front_roll_centre(&linkage, &rest, front_pivot);
@@ -499,7 +495,7 @@ impl VehicleParams {
             linkage,
             tie_rods,
             rack,
-            ratio,
+            ratio: 0.0,
             track: self.track_front,
             wheelbase: self.wheelbase,
             on_centre_ackermann: [[0.0; 2]; 2],
@@ -511,8 +507,13 @@ impl VehicleParams {
             unsprung_roll_inertia,
             rear_roll_rates: self.twist_beam.roll_rates(tr),
         };
+        // The on-centre ratio, then the Ackermann figures near centre, from the finished linkage.
+        let e = 1e-6;
+        let plus = statics.road_wheel_angles([0.0; 2], e);
+        let minus = statics.road_wheel_angles([0.0; 2], -e);
+        statics.ratio = 4.0 * e / (plus[0] - minus[0] + plus[1] - minus[1]);
         for (j, sign) in [1.0, -1.0].into_iter().enumerate() {
-            let theta = sign * ACKERMANN_REFERENCE * ratio;
+            let theta = sign * ACKERMANN_REFERENCE * statics.ratio;
             let at = statics.road_wheel_angles([0.0; 2], theta);
             let straight = statics.road_wheel_angles([0.0; 2], 0.0);
             statics.on_centre_ackermann[j] =
@@ -611,7 +612,11 @@ impl Statics {
     /// Road-wheel angles fl, fr (ISO 8855 steer angles against the body, left positive) with the
     /// arms at `omega` and the steering wheel at `theta`.
     pub fn road_wheel_angles(&self, omega: [f64; 2], theta: f64) -> [f64; 2] {
-        road_wheel_angles(&self.linkage, &self.tie_rods, self.rack, omega, theta)
+        [0, 1].map(|i| {
+            let (_, pose, rod) = self.front_wheel(i, omega[i], theta);
+            let side = if i == 0 { 1.0 } else { -1.0 };
+            side * tie_rod::heading(pose.steer_about(rod.axis, rod.sin_cos).spin)
+        })
     }
 
     /// What a K&C rig reads off the steering at arms `omega` and steering-wheel angle `theta`
@@ -696,24 +701,6 @@ impl Statics {
     }
 }
 
-/// Road-wheel angles fl, fr (ISO 8855 steer angles against the body, left positive) with the arms
-/// at `omega` and the steering wheel at `theta`: the tie rods' solution and the wheels' headings.
-fn road_wheel_angles(
-    linkage: &[Linkage; 2],
-    rods: &[TieRod; 2],
-    rack: f64,
-    omega: [f64; 2],
-    theta: f64,
-) -> [f64; 2] {
-    [0, 1].map(|i| {
-        let k = linkage[i].at(omega[i]);
-        let pose = linkage[i].pose(&k);
-        let side = if i == 0 { 1.0 } else { -1.0 };
-        let t = rods[i].solve(&pose, &k, side * rack * theta);
-        side * tie_rod::heading(pose.steer(t.sin_cos).spin)
-    })
-}
-
 /// The front kinematic roll-centre height above the ground with the corners at `k` (fl, fr): in
 /// the body's front view, the lines from each contact point through its knuckle's instant centre
 /// meet at the roll centre; its height is measured square to the ground line through the two
@@ -725,13 +712,7 @@ fn front_roll_centre(linkage: &[Linkage; 2], k: &[CornerKinematics; 2], pivot: [
         let ic = place(side, linkage[i].instant_centre(&k[i]));
         (p, [ic[0] - p[0], ic[1] - p[1]])
     };
-    let (pl, dl) = line(0, 1.0);
-    let (pr, dr) = line(1, -1.0);
-    let det = dl[0] * dr[1] - dl[1] * dr[0];
-    let s = ((pr[0] - pl[0]) * dr[1] - (pr[1] - pl[1]) * dr[0]) / det;
-    let rc = [pl[0] + s * dl[0], pl[1] + s * dl[1]];
-    let g = [pl[0] - pr[0], pl[1] - pr[1]];
-    ((rc[1] - pr[1]) * g[0] - (rc[0] - pr[0]) * g[1]) / g[0].hypot(g[1])
+    crate::model::roll_centre_height(line(0, 1.0), line(1, -1.0))
 }
 
 /// ẋ at state `x` with inputs `inp`; `aux` receives the quantities the outputs need.
