@@ -31,17 +31,31 @@ pub fn gain_squared(f: f64) -> f64 {
 pub fn wk(q: &[f64], u: f64) -> ([f64; STATES], f64) {
     let mut dq = [0.0; STATES];
     let mut input = u;
-    for (k, (b, a)) in sections().iter().enumerate() {
-        // (b2 s² + b1 s + b0)/(a2 s² + a1 s + a0): x1′ = x2, x2′ = (u − a0 x1 − a1 x2)/a2,
-        // y = (b0 − b2 a0/a2) x1 + (b1 − b2 a1/a2) x2 + (b2/a2) u.
+    for (k, (a, c)) in canonical().iter().enumerate() {
         let (x1, x2) = (q[2 * k], q[2 * k + 1]);
         dq[2 * k] = x2;
         dq[2 * k + 1] = (input - a[0] * x1 - a[1] * x2) / a[2];
-        input = (b[0] - b[2] * a[0] / a[2]) * x1
-            + (b[1] - b[2] * a[1] / a[2]) * x2
-            + b[2] / a[2] * input;
+        input = c[0] * x1 + c[1] * x2 + c[2] * input;
     }
     (dq, input)
+}
+
+/// Each section (b2 s² + b1 s + b0)/(a2 s² + a1 s + a0) in controllable canonical form, x1′ = x2,
+/// x2′ = (u − a0 x1 − a1 x2)/a2, y = c0 x1 + c1 x2 + c2 u with c = (b0 − b2 a0/a2, b1 − b2 a1/a2,
+/// b2/a2): the denominators and the output row, worked out once (the filter runs in every
+/// derivative call).
+fn canonical() -> &'static [([f64; 3], [f64; 3]); 3] {
+    static CANONICAL: std::sync::OnceLock<[([f64; 3], [f64; 3]); 3]> = std::sync::OnceLock::new();
+    CANONICAL.get_or_init(|| {
+        sections().map(|(b, a)| {
+            let c = [
+                b[0] - b[2] * a[0] / a[2],
+                b[1] - b[2] * a[1] / a[2],
+                b[2] / a[2],
+            ];
+            (a, c)
+        })
+    })
 }
 
 #[cfg(test)]
