@@ -76,10 +76,10 @@ fn macpherson(dir: &Path) -> Result<Section> {
         let k = g.at(om);
         let (len, centre, camber) = from_hardpoints_by_vectors(o, w, f, c, om);
         err_len = err_len.max((k.strut_length - len).abs());
-        err_cam = err_cam.max((-k.knuckle_rotation - camber).abs());
+        err_cam = err_cam.max((-k.knuckle_rotation() - camber).abs());
         err_travel = err_travel.max((k.wheel_centre[1] - centre[1]).abs());
         let travel = (k.wheel_centre[1] - g.at(0.0).wheel_centre[1]) * 1000.0;
-        closed.push((travel, (-k.knuckle_rotation).to_degrees()));
+        closed.push((travel, (-k.knuckle_rotation()).to_degrees()));
         if i % 5 == 0 {
             vectors.push(((centre[1] - c[1]) * 1000.0, camber.to_degrees()));
         }
@@ -316,7 +316,7 @@ fn kinematics(dir: &Path) -> Result<Section> {
         let (kl, kr) = (g.at(left), p.front[1].geometry.at(right));
         let a = linkage.pose(&kl).angles();
         let model = (
-            [a.inclination, a.caster, -kl.knuckle_rotation].map(f64::to_degrees),
+            [a.inclination, a.caster, -kl.knuckle_rotation()].map(f64::to_degrees),
             [
                 a.scrub_radius,
                 a.caster_trail,

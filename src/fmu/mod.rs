@@ -118,6 +118,8 @@ struct Settings {
     footprint: [f64; 2],
     /// When the ride RMS integrals start, s.
     measurement_start: f64,
+    /// The tyres' understeer gradient K (rad s²/m), which the preview driver allows for.
+    understeer: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -201,6 +203,10 @@ pub struct KingpinFmu {
     /// the parameters differ.
     #[serde(skip)]
     spectrum: Option<(u64, [f64; 3])>,
+    /// The lane change's cones for the course they were laid out for (the hit test runs after
+    /// every internal step). Only a cache.
+    #[serde(skip)]
+    cones: Option<(LaneChange, Vec<[f64; 2]>)>,
 }
 
 /// The value references of the input variables (from the table, found once).
@@ -354,6 +360,7 @@ fn read_settings(s: &Store) -> Settings {
         max_steps: s.integer[I::SolverMaxSteps as usize].max(1) as u64,
         footprint: [r(R::VehicleLength), r(R::VehicleWidth)],
         measurement_start: r(R::MeasurementStart),
+        understeer: k,
     }
 }
 
@@ -409,6 +416,7 @@ impl KingpinFmu {
             return;
         };
         let x = SVector::<f64, STATES>::from_column_slice(&self.x);
+        let mut aux = Aux::default();
         let mut plant = Plant {
             p,
             s,
@@ -418,11 +426,10 @@ impl KingpinFmu {
             origin: (t, self.distance),
             released: self.online.released.is_some(),
             measuring: t + CLOCK_TOLERANCE * t.abs().max(1.0) >= settings.measurement_start,
-            aux: Aux::default(),
+            aux: &mut aux,
         };
         let inputs = plant.inputs(t, &x);
         plant.derivative(t, &x);
-        let aux = plant.aux;
         self.update_spectrum(store, inputs.speed);
         self.write_outputs(store, t, &aux, &inputs);
     }
@@ -520,7 +527,9 @@ impl KingpinFmu {
                 wheel_rate: sw_rate,
                 kingpin_moment: aux.kingpin_moment,
                 wheel_torque: aux.steering_torque,
-                camber_from_steer: aux.camber_from_steer,
+                // The camber steer adds to the knuckle's in travel.
+                camber_from_steer: [0, 1]
+                    .map(|i| aux.camber[i] + aux.front[i].map_or(0.0, |k| k.knuckle_rotation())),
                 lift: aux.lift,
                 toe: kc.toe,
                 bump_steer: kc.bump_steer,
@@ -587,7 +596,7 @@ impl KingpinFmu {
             f.strut[i] = rest.strut_length - k.strut_length;
             f.strut_rate[i] = -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i];
             f.travel[i] = k.wheel_centre[1] - rest.wheel_centre[1];
-            f.camber[i] = -k.knuckle_rotation;
+            f.camber[i] = -k.knuckle_rotation();
             f.track[i] = k.contact[0] - rest.contact[0];
             f.motion_ratio[i] = geometry.motion_ratio(k);
             let a = s.axis_angles(i, k);
@@ -623,6 +632,7 @@ impl Model for KingpinFmu {
             fsal: None,
             fsal_inputs: Vec::new(),
             spectrum: None,
+            cones: None,
         }
     }
 
@@ -727,6 +737,15 @@ impl Model for KingpinFmu {
             && (input_refs().iter().zip(&self.fsal_inputs))
                 .all(|(&i, seen)| store.real[i].to_bits() == seen.to_bits());
         let mut fsal = self.fsal.take().filter(|_| !reread && same_inputs);
+        let cones: &[[f64; 2]] = match settings.manoeuvre {
+            Manoeuvre::LaneChange { course, .. } => {
+                if self.cones.as_ref().is_none_or(|(laid, _)| *laid != course) {
+                    self.cones = Some((course, course.cones()));
+                }
+                self.cones.as_ref().map_or(&[], |(_, c)| c.as_slice())
+            }
+            _ => &[],
+        };
         let mut online = std::mem::take(&mut self.online);
         let mut x = SVector::<f64, STATES>::from_column_slice(&self.x);
         let mut method = self.method;
@@ -741,7 +760,7 @@ impl Model for KingpinFmu {
             origin,
             released: online.released.is_some(),
             measuring: t + eps >= settings.measurement_start,
-            aux: std::mem::take(&mut self.scratch),
+            aux: &mut self.scratch,
         };
         let mut from = t;
         let mut failure = None;
@@ -780,10 +799,10 @@ impl Model for KingpinFmu {
                 &mut fsal,
                 &mut budget,
                 |plant, step| {
-                    if let Some(reason) = divergence(step.x1, &plant.aux) {
+                    if let Some(reason) = divergence(step.x1, plant.aux) {
                         return Err((step.t0, reason));
                     }
-                    update_online(&mut online, &settings, &step, &plant.aux);
+                    update_online(&mut online, &settings, cones, &step, plant.aux);
                     let travelled = origin.1 + settings.manoeuvre.distance(t, step.t1, input_speed);
                     if let Some(road) = plant.road.as_deref_mut() {
                         road.passed(travelled);
@@ -818,10 +837,7 @@ impl Model for KingpinFmu {
         }
         // After a completed step the solver's last derivative call was at (end, x): its quantities
         // are the outputs'.
-        let at_end = failure
-            .is_none()
-            .then(|| (plant.inputs(end, &x), plant.aux.clone()));
-        self.scratch = std::mem::take(&mut plant.aux);
+        let at_end = failure.is_none().then(|| plant.inputs(end, &x));
         self.online = online;
         self.method = method;
         self.x.copy_from_slice(x.as_slice());
@@ -832,12 +848,12 @@ impl Model for KingpinFmu {
         };
         self.distance = origin.1 + settings.manoeuvre.distance(t, reached, input_speed);
         match at_end {
-            Some((inputs, aux)) => {
+            Some(inputs) => {
                 self.fsal = fsal;
                 self.fsal_inputs.clear();
                 (self.fsal_inputs).extend(input_refs().iter().map(|&i| store.real[i]));
                 self.update_spectrum(store, inputs.speed);
-                self.write_outputs(store, end, &aux, &inputs);
+                self.write_outputs(store, end, &self.scratch, &inputs);
             }
             None => self.evaluate_and_write(store, reached),
         }
@@ -859,7 +875,7 @@ struct Plant<'a> {
     /// Past `ride.measurement_start`: the ride RMS integrals accumulate.
     measuring: bool,
     /// The quantities of the last derivative call.
-    aux: Aux,
+    aux: &'a mut Aux,
 }
 
 impl Plant<'_> {
@@ -882,7 +898,7 @@ impl Plant<'_> {
             ),
             _ => ([0.0; 4], [0.0; 4]),
         };
-        let view = driver_view(x, u, self.p, self.s);
+        let view = driver_view(x, u, self.p, self.s, self.settings.understeer);
         Inputs {
             speed: u,
             road,
@@ -896,7 +912,7 @@ impl Plant<'_> {
 impl System<STATES> for Plant<'_> {
     fn derivative(&mut self, t: f64, x: &SVector<f64, STATES>) -> SVector<f64, STATES> {
         let inputs = self.inputs(t, x);
-        derivative(self.p, self.s, x, &inputs, &mut self.aux)
+        derivative(self.p, self.s, x, &inputs, self.aux)
     }
 
     fn nominal(&self) -> SVector<f64, STATES> {
@@ -905,12 +921,17 @@ impl System<STATES> for Plant<'_> {
 }
 
 /// What the preview driver sees.
-fn driver_view(x: &SVector<f64, STATES>, u: f64, p: &VehicleParams, s: &Statics) -> DriverView {
-    let (l, understeer) = (p.wheelbase, p.understeer_gradient());
+fn driver_view(
+    x: &SVector<f64, STATES>,
+    u: f64,
+    p: &VehicleParams,
+    s: &Statics,
+    understeer: f64,
+) -> DriverView {
     DriverView {
         pose: [x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]],
         speed: u,
-        wheelbase: l,
+        wheelbase: p.wheelbase,
         ratio: s.ratio,
         understeer,
     }
@@ -937,7 +958,13 @@ fn steer_input(
 
 /// Peaks, cones touched, and the returnability clock (ISO 3888-1 and release metrics online), after
 /// each internal step.
-fn update_online(online: &mut Online, settings: &Settings, step: &Accepted<'_, STATES>, aux: &Aux) {
+fn update_online(
+    online: &mut Online,
+    settings: &Settings,
+    cones: &[[f64; 2]],
+    step: &Accepted<'_, STATES>,
+    aux: &Aux,
+) {
     let x = step.x1;
     online.peak_lateral_acceleration = online
         .peak_lateral_acceleration
@@ -947,12 +974,11 @@ fn update_online(online: &mut Online, settings: &Settings, step: &Accepted<'_, S
         let ltr = (2.0 * (aux.fz[1] + aux.fz[3]) - total) / total;
         online.peak_load_transfer = online.peak_load_transfer.max(ltr.abs());
     }
-    if let Manoeuvre::LaneChange { course, .. } = settings.manoeuvre {
-        let cones = course.cones();
+    if !cones.is_empty() {
         online.cones_touched.resize(cones.len(), false);
         let [length, width] = settings.footprint;
         let (px, py, yaw) = (x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]);
-        for i in cones_touched(&cones, px, py, yaw, length, width) {
+        for i in cones_touched(cones, px, py, yaw, length, width) {
             online.cones_touched[i] = true;
         }
     }

@@ -180,7 +180,7 @@ fn reading(
         r.trail[i] = a.caster_trail;
         // The knuckle's camber in travel plus the camber its steer adds.
         let (_, _, rod) = s.front_wheel(i, omega[i], theta);
-        r.camber[i] = -k[i].knuckle_rotation + pose.steer(rod.sin_cos).camber;
+        r.camber[i] = pose.steer(rod.sin_cos).camber();
     }
     // The rear axle at the same travels (parallel) or roll.
     let rear_travel = match test {

@@ -69,8 +69,6 @@ pub struct SteerGeometry {
     pub drop: f64,
     /// d drop/dδ, m/rad.
     pub drop_rate: f64,
-    /// Camber change from steer, rad (top outboard positive).
-    pub camber: f64,
     /// The turned wheel's lowest point (where the tyre forces act) less the ball joint, m.
     pub lever: V3,
     /// Unit axis direction u (W → F).
@@ -79,12 +77,26 @@ pub struct SteerGeometry {
     pub spin: V3,
 }
 
+impl SteerGeometry {
+    /// The turned wheel's camber against the corner frame's y axis, top outboard positive: the spin
+    /// axis' tilt, −asin e_z. For a pose of the linkage (its spin axis turned by the knuckle's
+    /// rotation from rest) that is the camber change from travel and steer together.
+    pub fn camber(&self) -> f64 {
+        -self.spin[2].asin()
+    }
+}
+
 impl CornerPose {
     /// Unit direction of the steering axis, W → F.
     pub fn axis(&self) -> V3 {
+        self.axis_and_span().0
+    }
+
+    /// The axis' unit direction and 1/|F − W| (its rate with the arm needs both).
+    pub fn axis_and_span(&self) -> (V3, f64) {
         let d = sub(self.top_mount, self.ball_joint);
         let inverse = 1.0 / dot(d, d).sqrt();
-        [d[0] * inverse, d[1] * inverse, d[2] * inverse]
+        ([d[0] * inverse, d[1] * inverse, d[2] * inverse], inverse)
     }
 
     /// The lowest point of the wheel disc of centre `c` and spin axis `e`: where it meets the road.
@@ -157,10 +169,6 @@ impl CornerPose {
         SteerGeometry {
             drop: low[2] - self.contact()[2],
             drop_rate: cross(u, lever)[2],
-            // The spin axis' tilt against its own at δ = 0: camber is asin(−e_z) with e_z = sin γ.
-            camber: (self.spin_axis[2] * (1.0 - e[2] * e[2]).sqrt()
-                - e[2] * (1.0 - self.spin_axis[2].powi(2)).sqrt())
-            .asin(),
             lever,
             axis: u,
             spin: e,
@@ -266,9 +274,9 @@ mod tests {
         assert!((g.drop + 2.58e-3).abs() < 0.05e-3, "{}", g.drop);
         assert!((turned_contact(&ex, d)[2].abs() - 1.78e-3).abs() < 0.05e-3);
         assert!(
-            (g.camber.to_degrees() - 1.76).abs() < 0.05,
+            (g.camber().to_degrees() - 1.76).abs() < 0.05,
             "{}",
-            g.camber.to_degrees()
+            g.camber().to_degrees()
         );
     }
 

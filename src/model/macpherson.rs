@@ -51,8 +51,6 @@ pub struct CornerKinematics {
     pub strut_length: f64,
     /// dλ/dΩ.
     pub strut_length_rate: f64,
-    /// Knuckle angle change ψ − ψ0.
-    pub knuckle_rotation: f64,
     /// dψ/dΩ.
     pub knuckle_rate: f64,
     /// Wheel centre (y, z) in the corner frame.
@@ -71,6 +69,16 @@ pub struct CornerKinematics {
     pub ball_joint: [f64; 2],
     /// (cos, sin) of the knuckle rotation ψ − ψ0: the wheel's spin axis in front view.
     pub spin_direction: [f64; 2],
+}
+
+impl CornerKinematics {
+    /// Knuckle angle change ψ − ψ0 (the front-view camber change from travel is its negative). The
+    /// knuckle turns far less than 90° (cos > 0): atan of the ratio, cheaper than atan2. Not on the
+    /// hot path: the derivative takes the wheel's camber from its turned spin axis.
+    pub fn knuckle_rotation(&self) -> f64 {
+        let [c, s] = self.spin_direction;
+        (s / c).atan()
+    }
 }
 
 impl MacphersonGeometry {
@@ -179,8 +187,6 @@ impl Linkage {
         CornerKinematics {
             strut_length: lambda,
             strut_length_rate: dlambda,
-            // The knuckle turns far less than 90° (cr > 0): atan of the ratio, cheaper than atan2.
-            knuckle_rotation: (sr / cr).atan(),
             knuckle_rate: dpsi,
             wheel_centre: centre,
             wheel_centre_rate: dcentre,
@@ -274,7 +280,7 @@ mod tests {
                     && (k.wheel_centre[1] - centre[1]).abs() < 1e-9
             );
             assert!(
-                (-k.knuckle_rotation - camber).abs() < 1e-9,
+                (-k.knuckle_rotation() - camber).abs() < 1e-9,
                 "camber at {omega}"
             );
         }
@@ -293,7 +299,7 @@ mod tests {
             let (a, b, k) = (g.at(omega + e), g.at(omega - e), g.at(omega));
             let fd = |x: f64, y: f64| (x - y) / (2.0 * e);
             assert!((k.strut_length_rate - fd(a.strut_length, b.strut_length)).abs() < 1e-8);
-            assert!((k.knuckle_rate - fd(a.knuckle_rotation, b.knuckle_rotation)).abs() < 1e-8);
+            assert!((k.knuckle_rate - fd(a.knuckle_rotation(), b.knuckle_rotation())).abs() < 1e-8);
             assert!((k.knuckle_curvature - fd(a.knuckle_rate, b.knuckle_rate)).abs() < 1e-7);
             for j in 0..2 {
                 assert!(

@@ -134,7 +134,7 @@ impl TieRod {
     /// The knuckle's rotation about the steering axis at `pose` (the corner's kinematics `k`) with
     /// the inner joint moved `rack` along the corner's y, and its rates.
     pub fn solve(&self, pose: &CornerPose, k: &CornerKinematics, rack: f64) -> TieRodState {
-        let u = pose.axis();
+        let (u, inverse_span) = pose.axis_and_span();
         let (a, b, c, r0) = self.coefficients(pose, u, rack);
         let inverse_rho = 1.0 / (a * a + b * b).sqrt();
         let ratio = c * inverse_rho;
@@ -152,7 +152,7 @@ impl TieRod {
         ];
         let f_delta = dot(m, cross(u, turned));
         // ∂T/∂Ω at fixed δ: the ball joint's motion about O's x axis and the turned r0's.
-        let (dw, du) = axis_rates(pose, u);
+        let (dw, du) = axis_rates(pose, u, inverse_span);
         let dr0 = [0.0, -k.knuckle_rate * r0[2], k.knuckle_rate * r0[1]];
         let dturned = rotation_rate(u, du, r0, dr0, sin_cos);
         let dt = [dw[0] + dturned[0], dw[1] + dturned[1], dw[2] + dturned[2]];
@@ -186,7 +186,7 @@ impl TieRod {
         let u = state.axis;
         let e0 = pose.spin_axis;
         let e = CornerPose::rotate(u, e0, state.sin_cos);
-        let (_, du) = axis_rates(pose, u);
+        let (_, du) = axis_rates(pose, u, pose.axis_and_span().1);
         let de0 = [0.0, -k.knuckle_rate * e0[2], k.knuckle_rate * e0[1]];
         let spin = cross(u, e);
         let de_omega = rotation_rate(u, du, e0, de0, state.sin_cos);
@@ -199,12 +199,10 @@ impl TieRod {
 }
 
 /// The ball joint's rate W′ = ∂W/∂Ω (it turns about O's x axis) and the steering axis' rate
-/// u′ = (q′ − u (u·q′))/|q| for q = F − W, q′ = −W′.
-fn axis_rates(pose: &CornerPose, u: V3) -> (V3, V3) {
+/// u′ = (q′ − u (u·q′))/|q| for q = F − W, q′ = −W′ (`inverse` = 1/|q|).
+fn axis_rates(pose: &CornerPose, u: V3, inverse: f64) -> (V3, V3) {
     let w = pose.ball_joint;
     let dw = [0.0, -w[2], w[1]];
-    let q = sub(pose.top_mount, w);
-    let inverse = 1.0 / dot(q, q).sqrt();
     let uq = -dot(u, dw);
     (
         dw,

@@ -304,8 +304,8 @@ pub struct Aux {
     pub kingpin_moment: [f64; 2],
     /// Steering-wheel torque needed to hold the wheel, N m.
     pub steering_torque: f64,
-    /// Camber from steer fl, fr, rad.
-    pub camber_from_steer: [f64; 2],
+    /// Camber change of the front wheels against the body from travel and steer, fl, fr, rad.
+    pub camber: [f64; 2],
     /// Geometric lift of the front axle from steer, m.
     pub lift: f64,
     /// Overturning moments front, rear axle (C_T F_y), N m.
@@ -807,7 +807,7 @@ pub fn derivative(
         aux.fz[i] = rows.tyre_load;
         aux.tyre_deflection[i] = rows.tyre_deflection;
         aux.front[i] = Some(k);
-        aux.camber_from_steer[i] = turned.camber;
+        aux.camber[i] = turned.camber();
         // The wheel's heading against the body (corner frame: its front turned outboard is
         // positive), as (sin, cos) from the turned spin axis.
         let e = turned.spin;
@@ -900,8 +900,8 @@ pub fn derivative(
         0.0,
     ];
     let camber_susp = [
-        aux.front[0].map_or(0.0, |k| -k.knuckle_rotation) + aux.camber_from_steer[0],
-        aux.front[1].map_or(0.0, |k| -k.knuckle_rotation) + aux.camber_from_steer[1],
+        aux.camber[0],
+        aux.camber[1],
         aux.rear_camber[0],
         aux.rear_camber[1],
     ];
