@@ -311,11 +311,25 @@ fn mirror_image_tie_rod_offsets_give_mirror_image_pull() {
     );
 }
 
-/// docs/model.md §3.2: raising one outer joint makes that wheel toe out in bump (its tie rod, behind
-/// the axle, pulls the arm inboard as the knuckle rises), by about Δz/(L a) per metre of travel for a
-/// rod of length L and a steering arm a; the axle then steers towards the raised side in heave. On
-/// class-C roads the car drifts towards the raised side, a second-order effect measured over paired
-/// roads (its sign is not argued by hand).
+/// One output of the kingpin FMU just after initialisation, with `reals` set.
+fn at_start(fmu: &fmi::import::Fmu, reals: &[(&str, f64)], name: &str) -> f64 {
+    let mut inst = fmu.instantiate("start", false).expect("instantiate");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
+    for (n, v) in reals {
+        inst.set_real_by_name(n, *v).expect("set start value");
+    }
+    inst.enter_initialization_mode().expect("enter init");
+    inst.exit_initialization_mode().expect("exit init");
+    inst.get_real_by_name(name).expect(name)
+}
+
+/// docs/model.md §3.2, "one outer joint higher", step by step. Bump steer: raising one outer joint
+/// makes that wheel toe out in bump (its tie rod, behind the axle, pulls the arm inboard as the
+/// knuckle rises), by about Δz/(L a) per metre of travel. Drift: each wheel's load turns it towards
+/// toe-in with F_z (d sin τ + t sin σ); raising the joint cuts that arm's leverage, the ratio rising
+/// by Δz (sin σ/L − sin τ/a); so the lowered side's toe-in wins at the rack and the axle steers
+/// towards the raised side. The column's friction holds most of that on a smooth road; a rough road
+/// dithers the friction, and the car drifts as with a frictionless column.
 #[test]
 fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_the_argued_sign() {
     let p = logan();
@@ -325,11 +339,10 @@ fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_
         q.front[1].tie_rod.outer[2] -= dz;
         q
     };
-    let bump = |q: &VehicleParams| {
-        let kc = statics(q).steering_kinematics([0.0; 2], 0.0);
-        kc.bump_steer[0] - kc.bump_steer[1]
-    };
-    let difference = bump(&raise(0.001)) - bump(&p);
+    let centred = |q: &VehicleParams| statics(q).steering_kinematics([0.0; 2], 0.0);
+    let (base, raised) = (centred(&p), centred(&raise(0.001)));
+    let difference =
+        (raised.bump_steer[0] - raised.bump_steer[1]) - (base.bump_steer[0] - base.bump_steer[1]);
     // The hand estimate: 2 mm over the rod length and the steering arm's lever about the axis.
     let rod = p.front[0].tie_rod;
     let w = Hardpoints::from_geometry(&p.front[0].geometry).ball_joint;
@@ -347,44 +360,93 @@ fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_
         (difference / hand - 1.0).abs() < 0.3,
         "bump-steer difference {difference} rad/m vs hand estimate {hand} rad/m"
     );
-    // On class-C roads, paired (the same road both ways): left raised against right raised.
+
+    // 1. The load's moment about each steering axis, towards toe-in (the left wheel's front turned
+    //    right: negative in vehicle axes), against F_z (d sin τ + t sin σ).
+    let s = statics(&p);
+    let angles = s.axis_angles(0, &s.rest()[0]);
+    let toe_in = s.loads[0]
+        * (angles.scrub_radius * angles.caster.sin()
+            + angles.caster_trail * angles.inclination.sin());
     let fmu = common::load();
+    let moment = at_start(&fmu, &[], "steering.kingpin_moment_fl");
+    assert!(
+        moment < 0.0 && (-moment / toe_in - 1.0).abs() < 0.05,
+        "toe-in moment {moment} N m, hand {toe_in} N m"
+    );
+    // 2. The raised arm's ratio rises (less leverage), the lowered one's falls, by about
+    //    Δz (sin σ/L − sin τ/a) of the ratio per metre.
+    let per_metre = angles.inclination.sin() / length - angles.caster.sin() / arm;
+    let rise = [0, 1].map(|i| (raised.ratio[i] / base.ratio[i] - 1.0) / 0.001);
+    assert!(
+        rise[0] > 0.0 && rise[1] < 0.0,
+        "ratio per metre of height: {rise:?}"
+    );
+    assert!(
+        ((rise[0] - rise[1]) / (2.0 * per_metre) - 1.0).abs() < 0.15,
+        "ratio rise {rise:?} per metre vs hand {per_metre}"
+    );
+    // 3. The lowered side's toe-in moment wins: held straight on a smooth road, the driver holds the
+    //    axle against a pull to the left (a negative, clockwise torque) of 2 Δz × that × M / i.
     let z = rod.outer[2];
+    let left_up = [
+        ("suspension.fl.tie_rod_outer_z", z + 0.001),
+        ("suspension.fr.tie_rod_outer_z", z - 0.001),
+    ];
+    let right_up = [
+        ("suspension.fl.tie_rod_outer_z", z - 0.001),
+        ("suspension.fr.tie_rod_outer_z", z + 0.001),
+    ];
+    let (held, smooth) = pull(&fmu, &left_up, None);
+    let holding_hand = -0.002 * per_metre * moment.abs() / base.ratio[0];
+    assert!(
+        held < 0.0 && (held / holding_hand - 1.0).abs() < 0.15,
+        "holding torque {held} N m, hand {holding_hand} N m"
+    );
+    // 4. Let go, the car drifts towards the raised side, a little with the column's friction and
+    //    more without.
+    let frictionless = |reals: &[(&str, f64)]| {
+        let mut r = reals.to_vec();
+        r.push(("steering.friction", 0.0));
+        pull(&fmu, &r, None).1
+    };
+    let smooth_pair = smooth - pull(&fmu, &right_up, None).1;
+    let free_pair = frictionless(&left_up) - frictionless(&right_up);
+    assert!(
+        smooth_pair > 0.0 && free_pair > 2.0 * smooth_pair,
+        "smooth road: {smooth_pair} m with friction, {free_pair} m without"
+    );
+    // On class-C roads, paired (the same road both ways): left raised against right raised.
     let mut pairs = Vec::new();
     for seed in 1..=36 {
-        let left = pull(
-            &fmu,
-            &[
-                ("suspension.fl.tie_rod_outer_z", z + 0.001),
-                ("suspension.fr.tie_rod_outer_z", z - 0.001),
-            ],
-            Some(seed),
-        )
-        .1;
-        let right = pull(
-            &fmu,
-            &[
-                ("suspension.fl.tie_rod_outer_z", z - 0.001),
-                ("suspension.fr.tie_rod_outer_z", z + 0.001),
-            ],
-            Some(seed),
-        )
-        .1;
+        let left = pull(&fmu, &left_up, Some(seed)).1;
+        let right = pull(&fmu, &right_up, Some(seed)).1;
         pairs.push(left - right);
     }
     let n = pairs.len() as f64;
     let mean = pairs.iter().sum::<f64>() / n;
-    let sd = (pairs.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let se = (pairs.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0) / n).sqrt();
     println!(
-        "bump-steer difference {:.4} deg/100 mm (hand {:.4}); drift, left raised less right raised: {:.1} ± {:.1} mm (n = 36)",
+        "bump-steer difference {:.4} deg/100 mm (hand {:.4}); toe-in moment {:.2} N m (hand {:.2}); \
+         ratio {:.4} %/mm (hand {:.4}); holding torque {:.3} mN m (hand {:.3}); drift over 100 m, \
+         left raised less right raised: smooth {:.2} mm, frictionless {:.2} mm, class C {:.1} ± {:.1} mm \
+         (n = 36)",
         difference.to_degrees() * 0.1,
         hand.to_degrees() * 0.1,
+        -moment,
+        toe_in,
+        (rise[0] - rise[1]) / 2.0 * 1e-1,
+        per_metre * 1e-1,
+        held * 1e3,
+        holding_hand * 1e3,
+        smooth_pair * 1e3,
+        free_pair * 1e3,
         mean * 1e3,
-        sd / n.sqrt() * 1e3
+        se * 1e3
     );
     assert!(
-        mean > sd / n.sqrt(),
-        "towards the raised side: {mean} m, standard error {}",
-        sd / n.sqrt()
+        mean > se && (mean - free_pair).abs() < 2.0 * se,
+        "towards the raised side, as a frictionless column: {mean} m (standard error {se} m), \
+         frictionless smooth road {free_pair} m"
     );
 }
