@@ -7,10 +7,12 @@
 //! - [`model_description`]: modelDescription.xml types with a writer and a reader;
 //! - [`documentation`]: the generated `documentation/index.html`;
 //! - [`package`]: the `.fmu` packager;
-//! - [`import`]: load any FMI 2.0 CS `.fmu` and drive it through a safe API.
+//! - [`import`]: load any FMI 2.0 CS `.fmu` and drive it through a safe API;
+//! - [`files`]: bounded, non-blocking reads of the files a user hands in.
 
 pub mod documentation;
 pub mod export;
+pub mod files;
 pub mod guid;
 pub mod import;
 pub mod model_description;

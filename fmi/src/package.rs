@@ -30,6 +30,9 @@ pub enum PackageError {
     /// Zip or XML writing failed.
     #[error("{0}")]
     Write(String),
+    /// The shared library could not be read.
+    #[error(transparent)]
+    Read(#[from] crate::files::FileError),
 }
 
 /// Write `out` (a `.fmu`) from the model's table, its compiled shared library and extra HTML for the
@@ -51,7 +54,11 @@ pub fn package(
     let xml = from_info(info, &utc_timestamp())
         .to_xml()
         .map_err(|e| PackageError::Write(e.to_string()))?;
-    let binary = std::fs::read(shared_library).map_err(io(shared_library))?;
+    let binary = crate::files::read(
+        shared_library,
+        "a shared library",
+        crate::import::MAX_UNPACKED_BYTES,
+    )?;
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(io(dir))?;
     }

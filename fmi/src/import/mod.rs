@@ -104,6 +104,8 @@ fn suggest(s: &[String]) -> String {
 pub const MAX_ENTRIES: usize = 10_000;
 /// At most this many bytes unpacked from an FMU archive (kingpin's own unpacks to about 12 MiB).
 pub const MAX_UNPACKED_BYTES: u64 = 512 << 20;
+/// At most this many bytes of FMU archive (kingpin's own is about 3 MiB).
+pub const MAX_ARCHIVE_BYTES: u64 = 512 << 20;
 
 /// A directory removed when dropped.
 struct TempDir(PathBuf);
@@ -183,8 +185,8 @@ impl Fmu {
         if path.is_dir() {
             return Fmu::from_dir(path.to_path_buf(), None);
         }
-        let file = std::fs::File::open(path)
-            .map_err(|e| ImportError::Io(format!("{}: {e}", path.display())))?;
+        let (file, _) = crate::files::open(path, "an FMU archive", MAX_ARCHIVE_BYTES)
+            .map_err(|e| ImportError::Io(e.to_string()))?;
         let stem = path
             .file_stem()
             .map_or("fmu".into(), |s| s.to_string_lossy().into_owned());
@@ -265,8 +267,8 @@ impl Fmu {
 
     fn from_dir(root: PathBuf, temp: Option<TempDir>) -> Result<Fmu, ImportError> {
         let md_path = root.join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&md_path)
-            .map_err(|e| ImportError::ModelDescription(format!("{}: {e}", md_path.display())))?;
+        let xml = crate::files::read_text(&md_path, "a modelDescription.xml", MAX_UNPACKED_BYTES)
+            .map_err(|e| ImportError::ModelDescription(e.to_string()))?;
         let md = ModelDescription::from_xml(&xml)
             .map_err(|e| ImportError::ModelDescription(e.to_string()))?;
         let Some(cs) = &md.co_simulation else {
