@@ -218,9 +218,15 @@ pub fn read<T: Serialize + for<'de> Deserialize<'de>>(path: &Path) -> Result<T, 
             path.display()
         ))
     };
-    let bytes = std::fs::read(path).map_err(|e| refuse(format!("cannot be read ({e})")))?;
-    let sealed: Sealed<T> = serde_json::from_slice(&bytes)
-        .map_err(|e| refuse(format!("is not a kingpin checkpoint ({e})")))?;
+    let bytes = fmi::files::read(path, "a checkpoint", crate::study::limits::CHECKPOINT_BYTES)
+        .map_err(|e| Error::Checkpoint(format!("--resume: {e}; nothing was changed")))?;
+    let sealed: Sealed<T> = serde_json::from_slice(&bytes).map_err(|e| {
+        let at = offset(&bytes, e.line(), e.column());
+        refuse(format!(
+            "is not a kingpin checkpoint: at {}: {e}",
+            path_at(&bytes, at)
+        ))
+    })?;
     if sealed.format != FORMAT {
         return Err(refuse(format!(
             "has format \"{}\"; this kingpin reads \"{FORMAT}\"",
@@ -233,4 +239,122 @@ pub fn read<T: Serialize + for<'de> Deserialize<'de>>(path: &Path) -> Result<T, 
         ));
     }
     Ok(sealed.state)
+}
+
+/// The byte offset of serde_json's 1-based (line, column).
+fn offset(json: &[u8], line: usize, column: usize) -> usize {
+    let start: usize = json
+        .split(|&b| b == b'\n')
+        .take(line.saturating_sub(1))
+        .map(|l| l.len() + 1)
+        .sum();
+    (start + column.saturating_sub(1)).min(json.len())
+}
+
+/// Where byte `at` of a JSON text sits, as a path of keys and indices (`state.evaluations[3][1]`),
+/// so that a refusal names the field and not only a column.
+fn path_at(json: &[u8], at: usize) -> String {
+    enum Frame {
+        Object { key: String, expecting_key: bool },
+        Array { index: usize },
+    }
+    let mut stack: Vec<Frame> = Vec::new();
+    let (mut in_string, mut escaped, mut text) = (false, false, Vec::new());
+    for &b in &json[..at.min(json.len())] {
+        if in_string {
+            match (escaped, b) {
+                (true, _) => escaped = false,
+                (false, b'\\') => escaped = true,
+                (false, b'"') => {
+                    in_string = false;
+                    if let Some(Frame::Object {
+                        key,
+                        expecting_key: expecting @ true,
+                    }) = stack.last_mut()
+                    {
+                        *key = String::from_utf8_lossy(&text).into_owned();
+                        *expecting = false;
+                    }
+                }
+                (false, _) => text.push(b),
+            }
+            continue;
+        }
+        match b {
+            b'"' => {
+                in_string = true;
+                text.clear();
+            }
+            b'{' => stack.push(Frame::Object {
+                key: String::new(),
+                expecting_key: true,
+            }),
+            b'[' => stack.push(Frame::Array { index: 0 }),
+            b'}' | b']' => {
+                stack.pop();
+            }
+            b',' => match stack.last_mut() {
+                Some(Frame::Array { index }) => *index += 1,
+                Some(Frame::Object { expecting_key, .. }) => *expecting_key = true,
+                None => {}
+            },
+            _ => {}
+        }
+    }
+    let mut path = String::new();
+    for frame in &stack {
+        match frame {
+            Frame::Object { key, .. } if !key.is_empty() => {
+                if !path.is_empty() {
+                    path.push('.');
+                }
+                path.push_str(key);
+            }
+            Frame::Object { .. } => {}
+            Frame::Array { index } => path.push_str(&format!("[{index}]")),
+        }
+    }
+    if path.is_empty() {
+        "the top level".into()
+    } else {
+        path
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_parse_error_is_placed_by_its_path() {
+        let json = br#"{"format":"x","state":{"a":[1,2,{"b":"q\"}","c":[7,"oops"]}]}}"#;
+        let at = json
+            .windows(6)
+            .position(|w| w == b"\"oops\"")
+            .unwrap_or_default();
+        assert_eq!(path_at(json, at), "state.a[2].c[1]");
+        assert_eq!(path_at(json, 1), "the top level");
+        // serde_json's own position of a type error lands on the same field.
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct Inner {
+            b: String,
+            c: Vec<u64>,
+        }
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct State {
+            a: (u64, u64, Inner),
+        }
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct File {
+            format: String,
+            state: State,
+        }
+        let e = serde_json::from_slice::<File>(json)
+            .err()
+            .map(|e| path_at(json, offset(json, e.line(), e.column())));
+        assert_eq!(e.as_deref(), Some("state.a[2].c[1]"));
+    }
 }

@@ -80,7 +80,7 @@ pub mod units;
 pub use compile::CompiledStudy;
 pub use run::{Options, StudyOutcome, optimise};
 pub use runner::FmuStudy;
-pub use schema::Study;
+pub use schema::{Study, limits};
 
 /// A study field that is wrong: the message names the field, its value and what is allowed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -6,7 +6,7 @@
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 
-use super::runner::{Draws, FmuStudy};
+use super::runner::{Draws, FmuStudy, moments_per_term};
 use super::schema::Study;
 use crate::Error;
 use crate::checkpoint::{self, Evaluated, StudyState, bits, floats};
@@ -80,19 +80,21 @@ fn fingerprint(text: &str, study: &Study, settings: &Settings, guid: &str) -> u6
 }
 
 /// Checks of a checkpoint's content against the run it claims to continue (its checksum already
-/// matched: this catches a checkpoint sealed by other code).
+/// matched: this catches a checkpoint sealed by other code). Every length is checked against the
+/// study, and each refusal names the field as a path into the file's `state`.
 fn check_state(state: &StudyState, settings: &Settings, problem: &FmuStudy) -> Result<(), String> {
     let g = state.algorithm.generation;
     if !(1..=settings.generations).contains(&g) {
         return Err(format!(
-            "generation {g} is not within 1 … {}",
+            "state.algorithm.generation = {g} is not within 1 … {}",
             settings.generations
         ));
     }
-    if state.algorithm.population.len() != settings.population {
+    let population = &state.algorithm.population;
+    if population.len() != settings.population {
         return Err(format!(
-            "{} population members, the run has {}",
-            state.algorithm.population.len(),
+            "state.algorithm.population has {} members; the run has {}",
+            population.len(),
             settings.population
         ));
     }
@@ -100,41 +102,111 @@ fn check_state(state: &StudyState, settings: &Settings, problem: &FmuStudy) -> R
     // its parents again).
     let per_generation = if settings.reestimate_parents { 2 } else { 1 };
     let evaluated = settings.population * (1 + per_generation * (g - 1));
-    if state.history.len() != g || state.evaluations.len() != evaluated {
+    if state.history.len() != g {
         return Err(format!(
-            "{} hypervolumes and {} evaluations for {g} generations (the run makes {evaluated})",
-            state.history.len(),
+            "state.history has {} hypervolumes for {g} generations",
+            state.history.len()
+        ));
+    }
+    if state.evaluations.len() != evaluated {
+        return Err(format!(
+            "state.evaluations has {} records; {g} generations make {evaluated}",
             state.evaluations.len()
         ));
     }
-    let terms = problem.terms().len();
-    let dims = crate::problem::Problem::bounds(problem).len();
+    let study = problem.study();
+    let terms = study.terms.len();
+    let objectives = study.objectives;
+    let lengths = [
+        ("objectives", objectives),
+        ("constraints", terms - objectives),
+        ("moments", moments_per_term(study) * terms),
+    ];
+    let bounds = crate::problem::Problem::bounds(problem);
+    let within = |x: &[f64]| {
+        x.iter()
+            .zip(bounds)
+            .all(|(v, (lo, hi))| *lo <= *v && *v <= *hi)
+    };
+    let design = |field: &str, x: &[f64]| {
+        if x.len() != bounds.len() {
+            Err(format!(
+                "{field} has {} design variables; the study has {}",
+                x.len(),
+                bounds.len()
+            ))
+        } else if !within(x) {
+            Err(format!("{field} is outside the design bounds"))
+        } else {
+            Ok(())
+        }
+    };
+    let count = |field: String, have: usize, want: usize| {
+        if have == want {
+            Ok(())
+        } else {
+            Err(format!("{field} has {have} values; the study has {want}"))
+        }
+    };
+    for (i, member) in population.iter().enumerate() {
+        let field = format!("state.algorithm.population[{i}]");
+        design(&format!("{field}.x"), &member.design())?;
+        let m = member.clone().into_individual();
+        for ((name, want), have) in lengths.iter().zip([
+            m.eval.objectives.len(),
+            m.eval.constraints.len(),
+            m.eval.moments.len(),
+        ]) {
+            count(format!("{field}.{name}"), have, *want)?;
+        }
+        if m.rank >= settings.population {
+            return Err(format!(
+                "{field}.rank = {}; a population of {} has ranks 0 … {}",
+                m.rank,
+                settings.population,
+                settings.population - 1
+            ));
+        }
+    }
+    let mut last = 1;
+    for (k, (generation, x, obj, _, constraints, _, moments)) in
+        state.evaluations.iter().enumerate()
+    {
+        let field = format!("state.evaluations[{k}]");
+        if !(last..=g).contains(generation) {
+            return Err(format!(
+                "{field}: generation {generation}; the records run in order through 1 … {g}"
+            ));
+        }
+        last = *generation;
+        design(&format!("{field} (the design)"), &floats(x))?;
+        for ((name, want), have) in
+            lengths
+                .iter()
+                .zip([obj.len(), constraints.len(), moments.len()])
+        {
+            count(format!("{field} ({name})"), have, *want)?;
+        }
+    }
+    if let Some(reference) = &state.reference {
+        count("state.reference".into(), reference.len(), objectives)?;
+    }
     if state.pool.len() > 2 * settings.population {
         return Err(format!(
-            "{} pooled designs; a batch has at most {}",
+            "state.pool has {} designs; a batch has at most {}",
             state.pool.len(),
             2 * settings.population
         ));
     }
     for (i, (x, values, _)) in state.pool.iter().enumerate() {
-        if x.len() != dims || values.len() != terms {
+        let field = format!("state.pool[{i}]");
+        design(&format!("{field} (the design)"), &floats(x))?;
+        count(format!("{field} (its terms)"), values.len(), terms)?;
+        let draws = values.first().map_or(0, Vec::len);
+        if let Some(t) = values.iter().position(|v| v.len() != draws) {
             return Err(format!(
-                "pooled design {i} has {} variables and {} terms; the study has {dims} and {terms}",
-                x.len(),
-                values.len()
-            ));
-        }
-    }
-    let bounds = crate::problem::Problem::bounds(problem);
-    for (i, member) in state.algorithm.population.iter().enumerate() {
-        let x = member.design();
-        if x.len() != bounds.len()
-            || x.iter()
-                .zip(bounds)
-                .any(|(v, (lo, hi))| !(lo <= v && v <= hi))
-        {
-            return Err(format!(
-                "population member {i} is outside the design bounds"
+                "{field}: term {t} has {} draws, term 0 {draws}",
+                values[t].len()
             ));
         }
     }

@@ -447,8 +447,18 @@ pub mod limits {
     pub const STEPS: f64 = 1e7;
     /// Characters of a name shown in a message.
     pub const NAME: usize = 80;
-    /// Bytes of one load case's input table.
-    pub const INPUT_BYTES: u64 = 256 << 20;
+    /// Bytes of one load case's input table (a million rows of a dozen columns).
+    pub const INPUT_BYTES: u64 = 64 << 20;
+    /// Bytes of a study file (a long one is a few KiB).
+    pub const STUDY_BYTES: u64 = 4 << 20;
+    /// Bytes of a checkpoint: [`EVALUATIONS`] of about 400 bytes each, and the population.
+    pub const CHECKPOINT_BYTES: u64 = 1 << 30;
+    /// Bytes of a results folder's `evaluations.csv`: [`EVALUATIONS`] rows of about 200 bytes.
+    pub const EVALUATIONS_BYTES: u64 = 256 << 20;
+    /// Bytes of a results folder's `pareto.csv` (one row per front design).
+    pub const PARETO_BYTES: u64 = 64 << 20;
+    /// Bytes of a results folder's `summary.json` or `sensitivity.csv`.
+    pub const SUMMARY_BYTES: u64 = 16 << 20;
     /// Noise draws per uncertainty sample (`sampling.repeats`).
     pub const REPEATS: usize = 64;
     /// The largest share of an uncertain law's draws that may fall outside its variable's declared
@@ -741,17 +751,12 @@ impl Study {
         for (i, c) in self.load_case.iter().enumerate() {
             let Some(path) = &c.input else { continue };
             let field = format!("load_case[{i}] ({}).input", shown(&c.name));
-            let size = std::fs::metadata(path)
-                .map_err(|e| StudyError::new(format!("{field}: cannot read {path}: {e}")))?
-                .len();
-            if size > limits::INPUT_BYTES {
-                return Err(StudyError::new(format!(
-                    "{field}: {path} has {size} bytes; an input table may have at most {}",
-                    limits::INPUT_BYTES
-                )));
-            }
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| StudyError::new(format!("{field}: cannot read {path}: {e}")))?;
+            let text = fmi::files::read_text(
+                std::path::Path::new(path),
+                "an input table",
+                limits::INPUT_BYTES,
+            )
+            .map_err(|e| StudyError::new(format!("{field}: {e}")))?;
             self.inputs.insert(path.clone(), text);
         }
         Ok(())
