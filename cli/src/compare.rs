@@ -11,8 +11,8 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use fmi::import::Fmu;
 use fmi::import::input::InputTable;
+use fmi::model_description::ModelDescription;
 use serde_json::{Value, json};
 
 use crate::plot::{Axes, Series, Style, panels};
@@ -156,13 +156,49 @@ pub fn flatten(prefix: &str, value: &Value, out: &mut Vec<(String, f64)>) {
     }
 }
 
+/// `--offset` puts the measured test on the simulation's clock, which runs from 0 to `stop`: refused
+/// when nothing of the test is left after 0 s, or when the runs to `stop` would exceed the
+/// communication steps a run may have (the refusal names the offset, not the step it implies).
+fn check_offset(args: &Args, measured: &Table, md: &ModelDescription, stop: f64) -> Result<()> {
+    let short = optimise::study::schema::short;
+    let first = measured.time.first().copied().unwrap_or(0.0) + args.offset;
+    if stop <= 0.0 {
+        bail!(
+            "--offset {} s puts the measured test at {} … {} s on the simulation's clock, which starts at 0 s: give an offset that leaves part of the test after 0",
+            short(args.offset),
+            short(first),
+            short(stop)
+        );
+    }
+    let step = args
+        .step
+        .or(md.default_experiment.as_ref().and_then(|d| d.step_size))
+        .unwrap_or(stop / 500.0);
+    let steps = stop / step;
+    let most = optimise::study::limits::STEPS;
+    if steps > most {
+        bail!(
+            "--offset {} s: the runs would last to {} s, {} communication steps of {} s; a run may have at most {}: give an offset of the order of the test's own length ({} s)",
+            short(args.offset),
+            short(stop),
+            short(steps.round()),
+            short(step),
+            short(most),
+            short(
+                measured.time.last().copied().unwrap_or(0.0)
+                    - measured.time.first().copied().unwrap_or(0.0)
+            )
+        );
+    }
+    Ok(())
+}
+
 /// Run the comparison and write what it found.
 pub fn run(args: &Args) -> Result<()> {
     if !args.offset.is_finite() {
         bail!("--offset {}: give a finite number of seconds", args.offset);
     }
-    let fmu =
-        Fmu::load(&args.fmu).with_context(|| format!("cannot load {}", args.fmu.display()))?;
+    let fmu = crate::load_fmu(&args.fmu, "")?;
     let md = fmu.model_description();
     let measured = Table::read_csv(&args.measured, md)?;
     let inputs = InputTable::inputs_of(
@@ -202,6 +238,7 @@ pub fn run(args: &Args) -> Result<()> {
         bail!("two simulations are labelled \"{label}\": give each its own label");
     }
     let stop = measured.time.last().copied().unwrap_or(0.0) + args.offset;
+    check_offset(args, &measured, md, stop)?;
     for (label, sets) in runs {
         let mut set = args.set.clone();
         set.extend(sets);

@@ -101,6 +101,19 @@ pub fn whole<T: TryFrom<u64>>(s: &str) -> Result<T, String> {
     }
 }
 
+/// The FMU at `path`, or why not: the importer's reason names the file where it can; else the
+/// message says which (one place, so that no message names it twice). `hint` follows the reason.
+pub fn load_fmu(path: &std::path::Path, hint: &str) -> anyhow::Result<fmi::import::Fmu> {
+    fmi::import::Fmu::load(path).map_err(|e| {
+        let (reason, shown) = (e.to_string(), path.display().to_string());
+        if reason.contains(&shown) {
+            anyhow::anyhow!("{reason}{hint}")
+        } else {
+            anyhow::anyhow!("cannot load {shown}: {reason}{hint}")
+        }
+    })
+}
+
 /// The worker threads a command runs: `--threads` if given (each owns an FMU instance, and more
 /// than a few per core only add memory, so at most 8 per core), else one per core.
 pub fn check_threads(threads: Option<usize>) -> anyhow::Result<usize> {

@@ -6,7 +6,6 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use anyhow::{Context, Result, anyhow, bail};
-use fmi::import::Fmu;
 use optimise::benchmarks::{Benchmark, solve};
 use optimise::dispatch::Dispatch;
 use optimise::lock::OutputLock;
@@ -65,8 +64,7 @@ pub struct Args {
 pub fn study_text(path: Option<&Path>) -> Result<(String, String)> {
     Ok(match path {
         Some(p) => (
-            std::fs::read_to_string(p)
-                .with_context(|| format!("cannot read the study {}", p.display()))?,
+            fmi::files::read_text(p, "a study file", optimise::study::limits::STUDY_BYTES)?,
             p.display().to_string(),
         ),
         None => (DEFAULT_STUDY.to_string(), "the default study".to_string()),
@@ -263,7 +261,7 @@ fn run_study(args: &Args, dispatch: Option<Arc<dyn Dispatch>>) -> Result<()> {
             fmu_path.display()
         );
     }
-    let fmu = Fmu::load(fmu_path).with_context(|| format!("cannot load {}", fmu_path.display()))?;
+    let fmu = crate::load_fmu(fmu_path, "")?;
     let threads = crate::check_threads(args.threads)?;
     let compiled = CompiledStudy::new(&study, fmu.model_description())
         .map_err(|e| anyhow!("{origin}: {e}"))?;

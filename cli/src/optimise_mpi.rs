@@ -2,6 +2,7 @@
 //! runs NSGA-II with its runs dispatched to the worker ranks; the other ranks serve. A rank that has
 //! lost a peer leaves without MPI_Finalize, which would wait for the dead rank.
 
+use std::path::Path;
 use std::sync::Arc;
 
 use anyhow::{Result, anyhow, bail};
@@ -25,11 +26,12 @@ fn setup(args: &Args) -> Result<(Setup, Vec<u8>)> {
     }
     let (study, text, origin) = load_study(args)?;
     let path = study_fmu(&study);
-    let fmu = std::fs::read(path).map_err(|e| {
-        anyhow!(
-            "fmu: cannot read {path} ({e}); build it with scripts/build-fmu, or set fmu in the study"
-        )
-    })?;
+    let fmu = fmi::files::read(
+        Path::new(path),
+        "an FMU archive",
+        fmi::import::MAX_ARCHIVE_BYTES,
+    )
+    .map_err(|e| anyhow!("fmu: {e}; build it with scripts/build-fmu, or set fmu in the study"))?;
     let inputs = study.inputs.clone();
     Ok((
         Setup::Study {

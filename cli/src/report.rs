@@ -11,22 +11,28 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use anyhow::{Context, Result, anyhow, bail};
-use fmi::import::Fmu;
 use optimise::problem::Problem;
 use optimise::study::report::signs;
 use optimise::study::runner::{CaseRun, record_case};
 
 use crate::simulate::Table;
-use optimise::study::{CompiledStudy, FmuStudy, Study};
+use optimise::study::{CompiledStudy, FmuStudy, Study, limits};
 use serde_json::{Value, json};
 
 /// Points a history keeps: enough for a smooth line at the page's width.
 const POINTS: usize = 400;
 
-/// A CSV file as its header and rows of cells.
-fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<String>>)> {
-    let mut reader =
-        csv::Reader::from_path(path).with_context(|| format!("cannot read {}", path.display()))?;
+/// A CSV file of at most `limit` bytes as its header and rows of cells.
+fn read_csv(path: &Path, limit: u64) -> Result<(Vec<String>, Vec<Vec<String>>)> {
+    let bytes = fmi::files::read(path, "a results file", limit)?;
+    // kingpin ends every row with a newline: a file that does not was cut short.
+    if bytes.last().is_some_and(|&b| b != b'\n') {
+        bail!(
+            "{}: ends inside a row: the file was cut short",
+            path.display()
+        );
+    }
+    let mut reader = csv::Reader::from_reader(bytes.as_slice());
     let header = reader
         .headers()
         .with_context(|| format!("{}", path.display()))?
@@ -159,32 +165,56 @@ fn thin(v: &[f64]) -> Vec<f64> {
 /// histories and the baseline; returns the normalised hypervolume per generation.
 pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
     let study_path = dir.join("study.toml");
-    let text = std::fs::read_to_string(&study_path).with_context(|| {
-        format!(
-            "cannot read {} (kingpin optimise writes it beside pareto.csv)",
-            study_path.display()
-        )
-    })?;
+    let text = fmi::files::read_text(&study_path, "a study file", limits::STUDY_BYTES)
+        .context("kingpin optimise writes study.toml beside pareto.csv")?;
     let mut study = Study::parse(&text, &study_path.display().to_string())?;
     study.read_inputs()?;
     let fmu_path = fmu.map_or_else(
         || Path::new(crate::optimise::study_fmu(&study)).to_path_buf(),
         Path::to_path_buf,
     );
-    let fmu =
-        Fmu::load(&fmu_path).with_context(|| format!("cannot load {}", fmu_path.display()))?;
+    let fmu = crate::load_fmu(&fmu_path, "")?;
     let md = fmu.model_description().clone();
     let compiled = CompiledStudy::new(&study, &md)?;
     let (design_labels, objective_labels, constraint_labels) = compiled.labels.clone();
     let sign = signs(&study);
-    let summary: Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.join("summary.json"))
-            .with_context(|| format!("cannot read {}", dir.join("summary.json").display()))?,
-    )
-    .context("summary.json")?;
+    let summary_path = dir.join("summary.json");
+    let summary: Value = serde_json::from_str(&fmi::files::read_text(
+        &summary_path,
+        "a results file",
+        limits::SUMMARY_BYTES,
+    )?)
+    .with_context(|| format!("{}: not JSON", summary_path.display()))?;
+    // The settings in force (a --budget or --population changes them from the study text).
+    let setting = |path: &[&str], default: usize| {
+        path.iter()
+            .try_fold(&summary["study"], |v, k| v.get(k))
+            .and_then(Value::as_u64)
+            .map_or(default, |v| v as usize)
+    };
+    let generations = setting(&["generations"], study.nsga2.generations);
+    if generations == 0 || generations > limits::EVALUATIONS {
+        bail!(
+            "{}: study.generations = {generations}; a run has 1 … {} generations",
+            summary_path.display(),
+            limits::EVALUATIONS
+        );
+    }
+    let designed: Vec<&str> = study.design.iter().map(|d| d.name.as_str()).collect();
+    let recorded: Option<Vec<&str>> = summary["study"]["design"]
+        .as_array()
+        .map(|a| a.iter().filter_map(Value::as_str).collect());
+    if recorded.as_ref().is_some_and(|r| *r != designed) {
+        bail!(
+            "{}: the design variables {:?} are not those of {} ({designed:?}): the files are of different runs",
+            summary_path.display(),
+            recorded.unwrap_or_default(),
+            study_path.display()
+        );
+    }
 
     // The front, as the files give it (objectives in the user's sense).
-    let (ph, pr) = read_csv(&dir.join("pareto.csv"))?;
+    let (ph, pr) = read_csv(&dir.join("pareto.csv"), limits::PARETO_BYTES)?;
     let pc = |label: &str| column(&ph, &pr, label, "pareto.csv");
     let xs: Vec<Vec<f64>> = design_labels.iter().map(|l| pc(l)).collect::<Result<_>>()?;
     let terms: Vec<&String> = objective_labels.iter().chain(&constraint_labels).collect();
@@ -239,9 +269,23 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         .collect();
 
     // Convergence from evaluations.csv.
-    let (eh, er) = read_csv(&dir.join("evaluations.csv"))?;
+    let evaluations_path = dir.join("evaluations.csv");
+    let (eh, er) = read_csv(&evaluations_path, limits::EVALUATIONS_BYTES)?;
     let ec = |label: &str| column(&eh, &er, label, "evaluations.csv");
     let generation = ec("generation")?;
+    // The convergence history has one entry per generation: a generation is checked before it
+    // sizes anything.
+    if let Some((k, g)) = generation
+        .iter()
+        .enumerate()
+        .find(|(_, g)| !(g.fract() == 0.0 && (1.0..=generations as f64).contains(*g)))
+    {
+        bail!(
+            "{}: row {}: generation {g}; the run had generations 1 … {generations}",
+            evaluations_path.display(),
+            k + 1
+        );
+    }
     let violation = ec("constraint violation")?;
     let failure = eh.iter().position(|h| h == "failure");
     let eval_objectives: Vec<Vec<f64>> = {
@@ -264,13 +308,6 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         })
         .collect();
     let (hv, ideal, nadir) = convergence(&generation, &eval_objectives, &feasible, &front_min);
-    // The settings in force (a --budget or --population changes them from the study text).
-    let setting = |path: &[&str], default: usize| {
-        path.iter()
-            .try_fold(&summary["study"], |v, k| v.get(k))
-            .and_then(Value::as_u64)
-            .map_or(default, |v| v as usize)
-    };
     let mut run_study = study.clone();
     run_study.nsga2.population = setting(&["population"], study.nsga2.population);
     run_study.sampling.samples = setting(&["sampling", "samples"], study.sampling.samples);
@@ -438,7 +475,7 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         .collect();
     let sensitivity = dir.join("sensitivity.csv");
     let sensitivity = if sensitivity.exists() {
-        let (header, rows) = read_csv(&sensitivity)?;
+        let (header, rows) = read_csv(&sensitivity, limits::SUMMARY_BYTES)?;
         json!({"header": header, "rows": rows})
     } else {
         Value::Null

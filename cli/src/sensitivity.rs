@@ -5,8 +5,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, anyhow};
-use fmi::import::Fmu;
+use anyhow::{Result, anyhow};
 use optimise::study::{CompiledStudy, FmuStudy};
 
 use crate::optimise::{read_study, study_fmu};
@@ -43,8 +42,10 @@ pub fn run(args: &Args) -> Result<()> {
     }
     let (study, _, origin) = read_study(args.study.as_deref())?;
     let path = study_fmu(&study);
-    let fmu = Fmu::load(std::path::Path::new(path))
-        .with_context(|| format!("cannot load {path} (build it with scripts/build-fmu)"))?;
+    let fmu = crate::load_fmu(
+        std::path::Path::new(path),
+        " (build it with scripts/build-fmu)",
+    )?;
     let compiled = CompiledStudy::new(&study, fmu.model_description())
         .map_err(|e| anyhow!("{origin}: {e}"))?;
     let problem = FmuStudy::new(compiled, &fmu, threads)?;

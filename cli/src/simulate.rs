@@ -184,22 +184,15 @@ pub fn read_input(path: &Path, md: &ModelDescription) -> Result<InputTable> {
     )?)
 }
 
-/// The text of a CSV file, refused beyond [`MAX_CSV_BYTES`].
+/// The text of a CSV table (an input table, measured data), refused beyond the study's limit for
+/// input tables, [`optimise::study::limits::INPUT_BYTES`].
 pub fn read_text(path: &Path) -> Result<String> {
-    let size = std::fs::metadata(path)
-        .with_context(|| format!("cannot read {}", path.display()))?
-        .len();
-    if size > MAX_CSV_BYTES {
-        bail!(
-            "{}: {size} bytes; a table may have at most {MAX_CSV_BYTES}",
-            path.display()
-        );
-    }
-    std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))
+    Ok(fmi::files::read_text(
+        path,
+        "a table",
+        optimise::study::limits::INPUT_BYTES,
+    )?)
 }
-
-/// The largest CSV file read whole.
-const MAX_CSV_BYTES: u64 = 1 << 30;
 
 /// Run the simulation and write what was asked for.
 pub fn run(args: &Args) -> Result<()> {
@@ -241,8 +234,7 @@ pub fn run(args: &Args) -> Result<()> {
 
 /// Run the FMU and collect every Real output at every communication point.
 pub fn simulate(args: &Args) -> Result<Table> {
-    let fmu =
-        Fmu::load(&args.fmu).with_context(|| format!("cannot load {}", args.fmu.display()))?;
+    let fmu = crate::load_fmu(&args.fmu, "")?;
     let inputs = args
         .input
         .as_ref()

@@ -7,7 +7,6 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, anyhow, bail};
-use fmi::import::Fmu;
 use optimise::study::report::{Columns, evaluations_csv};
 use optimise::study::{CompiledStudy, FmuStudy};
 
@@ -58,8 +57,10 @@ pub fn run(args: &Args) -> Result<()> {
         Some(s) => bail!("--seed {s}: give a whole number from 0 to {}", u64::MAX),
     }
     let path = study_fmu(&study);
-    let fmu = Fmu::load(std::path::Path::new(path))
-        .with_context(|| format!("cannot load {path} (build it with scripts/build-fmu)"))?;
+    let fmu = crate::load_fmu(
+        std::path::Path::new(path),
+        " (build it with scripts/build-fmu)",
+    )?;
     let compiled = CompiledStudy::new(&study, fmu.model_description())
         .map_err(|e| anyhow!("{origin}: {e}"))?;
     let designs = read_designs(args, &study, &compiled)?;
