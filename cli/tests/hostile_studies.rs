@@ -1210,8 +1210,8 @@ fn a_full_standard_output_or_a_closed_pipe_ends_without_a_panic() {
 #[test]
 fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
     let dir = scratch("huge");
-    // A 10 MB variable name: refused, with a short message.
-    let name = "x".repeat(10 << 20);
+    // A 3 MB variable name (within the 4 MiB a study file may have): refused, with a short message.
+    let name = "x".repeat(3 << 20);
     let file = dir.join("huge.toml");
     std::fs::write(
         &file,

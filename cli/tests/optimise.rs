@@ -292,7 +292,10 @@ fn a_load_case_is_driven_by_its_input_table() {
     }
     // A table that is missing, or names a parameter, is refused before any run.
     for (bad, says) in [
-        (format!("{}", dir.join("none.csv").display()), "cannot read"),
+        (
+            format!("{}", dir.join("none.csv").display()),
+            "cannot be read",
+        ),
         (
             format!("{}", dir.join("mass.csv").display()),
             "only Real inputs",
@@ -541,7 +544,7 @@ fn damaged_or_foreign_checkpoints_are_refused_and_leave_every_output_untouched()
         (
             "resealed without a member",
             reseal(dropped),
-            "7 population members, the run has 8",
+            "state.algorithm.population has 7 members; the run has 8",
         ),
         (
             "resealed with generation 2^63",
