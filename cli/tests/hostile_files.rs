@@ -8,66 +8,14 @@
 
 #[path = "../../tests/common/mod.rs"]
 mod common;
+mod limited;
 
-use std::ffi::OsString;
-use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+
+use limited::{args, changed, kingpin, scratch, snapshot};
 
 use serde_json::Value;
-
-const MEMORY: u64 = 512 << 20;
-const SECONDS: u64 = 10;
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("kingpin-files-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// `kingpin ARGS` with at most [`MEMORY`] of data and [`SECONDS`] of time: (exit code, stderr).
-/// A child still running then is killed and reported as None.
-fn kingpin(args: &[OsString]) -> (Option<i32>, String) {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
-    cmd.args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped());
-    // SAFETY: setrlimit is async-signal-safe; nothing else runs between fork and exec.
-    unsafe {
-        cmd.pre_exec(|| {
-            let limit = libc::rlimit {
-                rlim_cur: MEMORY,
-                rlim_max: MEMORY,
-            };
-            if libc::setrlimit(libc::RLIMIT_DATA, &limit) != 0 {
-                return Err(std::io::Error::last_os_error());
-            }
-            Ok(())
-        });
-    }
-    let mut child = cmd.spawn().expect("spawn kingpin");
-    let start = Instant::now();
-    while child.try_wait().expect("wait").is_none() {
-        if start.elapsed() > Duration::from_secs(SECONDS) {
-            let _ = child.kill();
-            let _ = child.wait();
-            return (None, format!("still running after {SECONDS} s"));
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    }
-    let out = child.wait_with_output().expect("output");
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn args(list: &[&dyn AsRef<std::ffi::OsStr>]) -> Vec<OsString> {
-    list.iter().map(|a| a.as_ref().to_os_string()).collect()
-}
 
 /// Exit code 2, `needle` in the message, no panic.
 fn refused(what: &str, (code, err): (Option<i32>, String), needle: &str) {
@@ -153,40 +101,6 @@ fn results() -> &'static (PathBuf, PathBuf, PathBuf) {
         assert!(status.success(), "the small study runs");
         (dir, study, out)
     })
-}
-
-/// Every output file of `dir` with its bytes (what a refusal must leave as it was; the hidden
-/// lock file holds the pid of whoever last held the folder).
-fn snapshot(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
-    let mut files: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| std::fs::symlink_metadata(p).is_ok_and(|m| m.is_file()))
-        .filter(|p| {
-            !p.file_name()
-                .is_some_and(|n| n.to_string_lossy().starts_with('.'))
-        })
-        .map(|p| {
-            let bytes = std::fs::read(&p).unwrap();
-            (p, bytes)
-        })
-        .collect();
-    files.sort();
-    files
-}
-
-/// The files that differ between two snapshots, by name.
-fn changed(before: &[(PathBuf, Vec<u8>)], after: &[(PathBuf, Vec<u8>)]) -> Vec<String> {
-    let names = |s: &[(PathBuf, Vec<u8>)]| s.iter().map(|(p, _)| p.clone()).collect::<Vec<_>>();
-    if names(before) != names(after) {
-        return vec![format!("{:?} became {:?}", names(before), names(after))];
-    }
-    before
-        .iter()
-        .zip(after)
-        .filter(|(a, b)| a.1 != b.1)
-        .map(|(a, _)| a.0.display().to_string())
-        .collect()
 }
 
 /// A copy of the finished results folder in `to` (regular files only).
