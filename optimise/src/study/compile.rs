@@ -114,6 +114,46 @@ impl Dist {
         }
     }
 
+    /// The cumulative probability at `x` (a continuous law; `centre` as in [`Dist::at`]).
+    fn cdf(&self, x: f64, centre: impl Fn(Option<f64>) -> f64) -> f64 {
+        let linear = |a: f64, b: f64| ((x - a) / (b - a)).clamp(0.0, 1.0);
+        match *self {
+            Dist::Normal { mean, sd } => normal_cdf((x - centre(mean)) / sd),
+            Dist::Uniform { lo, hi } => linear(lo, hi),
+            Dist::UniformAround { half } => linear(centre(None) - half, centre(None) + half),
+            Dist::LogNormal { median, sigma } => {
+                if x <= 0.0 {
+                    0.0
+                } else {
+                    normal_cdf((x / centre(median)).ln() / sigma)
+                }
+            }
+            Dist::Truncated { mean, sd, lo, hi } => {
+                let m = centre(mean);
+                let (a, b) = (normal_cdf((lo - m) / sd), normal_cdf((hi - m) / sd));
+                ((normal_cdf((x.clamp(lo, hi) - m) / sd) - a) / (b - a)).clamp(0.0, 1.0)
+            }
+            Dist::Discrete(_) => f64::NAN,
+        }
+    }
+
+    /// [`Dist::at`] of the law conditioned on `within` (`truncate = true`): the quantile at
+    /// F(lo) + u (F(hi) − F(lo)), so every draw falls in the range and keeps the law's shape there.
+    pub fn at_within(
+        &self,
+        u: f64,
+        centre: impl Fn(Option<f64>) -> f64 + Copy,
+        within: Option<(f64, f64)>,
+    ) -> f64 {
+        match within {
+            Some((lo, hi)) if !matches!(self, Dist::Discrete(_)) => {
+                let (a, b) = (self.cdf(lo, centre), self.cdf(hi, centre));
+                self.at(a + u * (b - a), centre)
+            }
+            _ => self.at(u, centre),
+        }
+    }
+
     /// The value at u ∈ (0, 1), `centre` giving the mean where none is stated.
     pub fn at(&self, u: f64, centre: impl Fn(Option<f64>) -> f64) -> f64 {
         match *self {
@@ -149,6 +189,8 @@ pub struct UncertainParam {
     pub default: f64,
     /// Whether it is set as an Integer (an Integer or Enumeration variable).
     pub integer: bool,
+    /// With `truncate = true`, the variable's declared range, within which the law is drawn.
+    pub within: Option<(f64, f64)>,
 }
 
 /// A start value of a load case.
@@ -406,6 +448,11 @@ impl CompiledStudy {
         {
             let field = format!("{table}[{i}] ({})", u.name);
             if let Some(d) = &u.discrete_uniform {
+                if u.truncate {
+                    return Err(StudyError::new(format!(
+                        "{field}: truncate = true applies to continuous laws; a discrete_uniform law draws only from its own values"
+                    )));
+                }
                 let vr = md
                     .variable(&u.name)
                     .map(|v| v.value_reference)
@@ -416,12 +463,13 @@ impl CompiledStudy {
                     design: None,
                     default: 0.0,
                     integer: true,
+                    within: None,
                 });
                 continue;
             }
             let (vr, default) = real_vr(md, &u.name, &field)?;
             let (law, d) = u.law(&field)?;
-            let param = UncertainParam {
+            let mut param = UncertainParam {
                 vr,
                 integer: false,
                 dist: dist(d, law, &field)?,
@@ -430,6 +478,7 @@ impl CompiledStudy {
                     .iter()
                     .position(|x| x.name == u.name || x.also.contains(&u.name)),
                 default,
+                within: None,
             };
             // The law's mass outside the variable's declared range, at every centre it can have
             // (the design bounds, or the stated or default centre): each such draw would fail.
@@ -446,24 +495,40 @@ impl CompiledStudy {
                 Some(j) => vec![bounds[j].0, bounds[j].1],
                 None => vec![default],
             };
-            for c in centres {
+            let around = |c: f64| {
+                if param.design.is_some() {
+                    format!(
+                        " around the design value {}",
+                        crate::study::schema::short(c)
+                    )
+                } else {
+                    String::new()
+                }
+            };
+            for &c in &centres {
                 let outside = param.dist.mass_outside(range, c);
-                if outside > super::schema::limits::LAW_OUTSIDE {
+                let limit = super::schema::limits::LAW_OUTSIDE;
+                if u.truncate && 1.0 - outside < limit {
                     return Err(StudyError::new(format!(
-                        "{field}: the law puts {} of its draws outside the variable's range [{}, {}]{}; narrow it, move it, or use a truncated_normal law within the range",
+                        "{field}: truncate = true, but the law has only {} of its mass within the variable's range [{}, {}]{}: there is nothing to draw from; move it into the range",
+                        crate::study::schema::short(1.0 - outside),
+                        range.0,
+                        range.1,
+                        around(c)
+                    )));
+                }
+                if !u.truncate && outside > limit {
+                    return Err(StudyError::new(format!(
+                        "{field}: the law puts {} of its draws outside the variable's range [{}, {}]{}; narrow it, move it, or set truncate = true to draw it within the range",
                         crate::study::schema::short(outside),
                         range.0,
                         range.1,
-                        if param.design.is_some() {
-                            format!(
-                                " around the design value {}",
-                                crate::study::schema::short(c)
-                            )
-                        } else {
-                            String::new()
-                        }
+                        around(c)
                     )));
                 }
+            }
+            if u.truncate {
+                param.within = Some(range);
             }
             uncertain.push(param);
         }
@@ -651,8 +716,50 @@ impl CompiledStudy {
             .map(|(p, &u)| {
                 let centre =
                     |given: Option<f64>| given.or(p.design.map(|d| design[d])).unwrap_or(p.default);
-                (p.vr, p.dist.at(u, centre))
+                (p.vr, p.dist.at_within(u, centre, p.within))
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_law_drawn_within_a_range_is_its_conditional_law_there() {
+        let none = |c: Option<f64>| c.unwrap_or(10.0);
+        // A normal law within [9, 13] is the truncated normal on [9, 13].
+        let normal = Dist::Normal {
+            mean: None,
+            sd: 2.0,
+        };
+        let truncated = Dist::Truncated {
+            mean: None,
+            sd: 2.0,
+            lo: 9.0,
+            hi: 13.0,
+        };
+        // A uniform law over [5, 15] within [9, 13] is uniform on [9, 13].
+        let uniform = Dist::Uniform { lo: 5.0, hi: 15.0 };
+        // A lognormal law of median 1 within [1/2, 2], symmetric in log: its median stays 1.
+        let lognormal = Dist::LogNormal {
+            median: Some(1.0),
+            sigma: 1.0,
+        };
+        for k in 1..100 {
+            let u = k as f64 / 100.0;
+            let a = normal.at_within(u, none, Some((9.0, 13.0)));
+            assert!((a - truncated.at(u, none)).abs() < 1e-12, "{u}: {a}");
+            let b = uniform.at_within(u, none, Some((9.0, 13.0)));
+            assert!((b - (9.0 + 4.0 * u)).abs() < 1e-12, "{u}: {b}");
+            let c = lognormal.at_within(u, none, Some((0.5, 2.0)));
+            assert!((0.5..=2.0).contains(&c), "{u}: {c}");
+        }
+        // To normal_cdf's accuracy (its erfc fit is good to 1.2e-7).
+        let median = lognormal.at_within(0.5, none, Some((0.5, 2.0)));
+        assert!((median - 1.0).abs() < 1e-6, "{median}");
+        // Without a range, the law itself.
+        assert_eq!(normal.at_within(0.3, none, None), normal.at(0.3, none));
     }
 }

@@ -24,6 +24,7 @@
 //! [[uncertain]]                       # a tolerance on a design value: no mean
 //! name = "suspension.fl.top_mount_offset"
 //! normal = { sd = "1 mm" }
+//! # truncate = false                  # true: draw the law within the variable's declared range
 //! [[load_case]]
 //! name = "ride"
 //! manoeuvre = "straight_rough_road"
@@ -256,6 +257,10 @@ pub struct Uncertain {
     /// Every integer of [min, max] equally likely (an Integer or Enumeration variable), or every
     /// item named in `items` (an Enumeration).
     pub discrete_uniform: Option<Discrete>,
+    /// Draw the law within the variable's declared range (its conditional law there) instead of
+    /// refusing a law that reaches outside it.
+    #[serde(default)]
+    pub truncate: bool,
 }
 
 /// `discrete_uniform = { min = 1, max = 1000 }` or `{ items = ["C", "D"] }`.
