@@ -6,6 +6,7 @@
 
 #[path = "../../tests/common/mod.rs"]
 mod common;
+mod limited;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -368,6 +369,21 @@ fn cases() -> Vec<Case> {
             "a normal law reaching past the range",
             "name = \"vehicle.mass\"\nnormal = { mean = 400, sd = 40 }",
             "the law puts 6.2",
+        ),
+        (
+            "a truncated law with nothing in the range",
+            "name = \"vehicle.mass\"\nnormal = { mean = -1250, sd = 40 }\ntruncate = true",
+            "uncertain[0] (vehicle.mass): truncate = true, but the law has only 0 of its mass within the variable's range [300, 5000]",
+        ),
+        (
+            "truncate on a discrete law",
+            "name = \"road.seed\"\ndiscrete_uniform = { min = 1, max = 3 }\ntruncate = true",
+            "uncertain[0] (road.seed): truncate = true applies to continuous laws",
+        ),
+        (
+            "truncate not a boolean",
+            "name = \"vehicle.mass\"\nnormal = { mean = 1250, sd = 40 }\ntruncate = \"yes\"",
+            "expected a boolean",
         ),
         (
             "discrete law on a Real",
@@ -946,7 +962,8 @@ fn refuse_one(dir: &Path, k: usize, (what, from, to, needle): &Case, text: &str)
         .arg(&file)
         .arg("--out")
         .arg(dir.join(format!("out{k}")));
-    let out = within(cmd, 60).unwrap_or_else(|| panic!("case {k} ({what}) ran for a minute"));
+    let out = within(cmd, limited::SECONDS)
+        .unwrap_or_else(|| panic!("case {k} ({what}) ran for {} s", limited::SECONDS));
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "case {k} ({what}): {err}");
     assert!(
@@ -960,8 +977,10 @@ fn refuse_one(dir: &Path, k: usize, (what, from, to, needle): &Case, text: &str)
     );
 }
 
-/// Run `cmd` to its end, or kill it after `seconds` (None): a refusal must come before any run.
+/// Run `cmd` to its end with at most 512 MiB of data, or kill it after `seconds` (None): a refusal
+/// must come before any run.
 fn within(mut cmd: Command, seconds: u64) -> Option<std::process::Output> {
+    limited::limit(&mut cmd);
     let mut child = cmd
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
@@ -1019,6 +1038,11 @@ fn valid_edge_cases_run() {
             .replace("crossover_probability = 0.9", "crossover_probability = 0")
             .replace("mutation_eta = 20", "mutation_eta = 0"),
         base().replace("step = 0.01", "step = 2"),
+        // A law reaching past its variable's range, drawn within it.
+        base().replace(
+            "name = \"vehicle.mass\"\nnormal = { mean = 1250, sd = 40 }",
+            "name = \"vehicle.mass\"\nnormal = { mean = 400, sd = 80 }\ntruncate = true",
+        ),
         // The most noise draws allowed, on a single sample.
         format!(
             "{}[[noise]]\nname = \"road.seed\"\ndiscrete_uniform = {{ min = 1, max = 9 }}\n",
@@ -1127,6 +1151,41 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
     }
+    // compare: an offset that leaves nothing of the test after 0 s, or needs 10^302 steps, is
+    // blamed on --offset in short numbers.
+    let measured = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/examples/measured-step.csv");
+    for (args, needle) in [
+        (
+            vec!["--offset", "1e300"],
+            "--offset 1e300 s: the runs would last to 1e300 s, 1e302 communication steps",
+        ),
+        (
+            vec!["--offset", "-1e300"],
+            "--offset -1e300 s puts the measured test at -1e300 … -1e300 s",
+        ),
+        (
+            vec!["--offset", "nan"],
+            "--offset NaN: give a finite number",
+        ),
+        (
+            vec!["--step", "-1"],
+            "a positive step (got start 0, stop 6, step -1)",
+        ),
+    ] {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+        cmd.arg("compare")
+            .arg(&measured)
+            .arg("--fmu")
+            .arg(common::fmu_path())
+            .arg("--out")
+            .arg(dir.join("compare"))
+            .args(&args);
+        let out = within(cmd, limited::SECONDS).expect("compare must not take 10 s");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
+        assert!(err.len() < 400, "{args:?}: a {} byte message", err.len());
+    }
     // A TMPDIR that does not exist is an error, not created with its parents.
     let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
         .arg("simulate")
@@ -1226,7 +1285,7 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
         .arg(&file)
         .arg("--out")
         .arg(dir.join("out"));
-    let out = within(cmd, 60).expect("a huge name must not take a minute");
+    let out = within(cmd, limited::SECONDS).expect("a huge name must not take 10 s");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{}", &err[..err.len().min(300)]);
     assert!(
@@ -1241,7 +1300,7 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
         .arg(common::fmu_path())
         .arg("--set")
         .arg(format!("{}=1", &name[..100_000]));
-    let out = within(cmd, 60).expect("a huge --set name must not take a minute");
+    let out = within(cmd, limited::SECONDS).expect("a huge --set name must not take 10 s");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2));
     assert!(
@@ -1262,7 +1321,7 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
         .arg(&dotted)
         .arg("--out")
         .arg(dir.join("dotted-out"));
-    let out = within(cmd, 60).expect("a long dotted key must not take a minute");
+    let out = within(cmd, limited::SECONDS).expect("a long dotted key must not take 10 s");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{}", &err[..err.len().min(300)]);
     assert!(
@@ -1288,7 +1347,7 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
         .arg(&huge)
         .arg("--out")
         .arg(dir.join("huge-out"));
-    let out = within(cmd, 60).expect("a 1 MB quantity must not take a minute");
+    let out = within(cmd, limited::SECONDS).expect("a 1 MB quantity must not take 10 s");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{}", &err[..err.len().min(300)]);
     assert!(

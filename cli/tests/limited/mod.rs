@@ -26,6 +26,12 @@ pub fn spawn(args: &[OsString]) -> Child {
         .stdin(Stdio::null())
         .stdout(Stdio::null())
         .stderr(Stdio::piped());
+    limit(&mut cmd);
+    cmd.spawn().expect("spawn kingpin")
+}
+
+/// At most [`MEMORY`] of data for the process `cmd` starts.
+pub fn limit(cmd: &mut Command) {
     // SAFETY: setrlimit is async-signal-safe; nothing else runs between fork and exec.
     unsafe {
         cmd.pre_exec(|| {
@@ -39,7 +45,6 @@ pub fn spawn(args: &[OsString]) -> Child {
             Ok(())
         });
     }
-    cmd.spawn().expect("spawn kingpin")
 }
 
 /// How a limited run ended.
