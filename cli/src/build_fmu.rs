@@ -31,7 +31,13 @@ pub fn run(out: &Path, library: Option<PathBuf>) -> Result<()> {
 }
 
 /// Print the modelDescription.
-pub fn describe() -> Result<()> {
-    print!("{}", from_info(&model_info(), &utc_timestamp()).to_xml()?);
+pub fn describe(version: u8) -> Result<()> {
+    let (info, at) = (model_info(), utc_timestamp());
+    let xml = if version == 3 {
+        fmi::model_description::v3::from_info3(&info, &at)?.to_xml()?
+    } else {
+        from_info(&info, &at).to_xml()?
+    };
+    print!("{xml}");
     Ok(())
 }

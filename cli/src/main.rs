@@ -56,7 +56,12 @@ enum Command {
         library: Option<PathBuf>,
     },
     /// Print the modelDescription.xml of the kingpin FMU.
-    Describe,
+    Describe {
+        /// The FMI version to describe it in: 2 (the FMU kingpin builds) or 3 (the FMI 3.0
+        /// modelDescription of the same variable table).
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+        fmi: u8,
+    },
     /// Simulate an FMU (default: target/fmu/kingpin.fmu) and write the outputs as CSV.
     Simulate(simulate::Args),
     /// Compare simulations (CSV files or FMU runs) with a measured test: errors, ISO metrics, overlay.
@@ -136,7 +141,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::BuildFmu { out, library } => build_fmu::run(&out, library),
-        Command::Describe => build_fmu::describe(),
+        Command::Describe { fmi } => build_fmu::describe(fmi),
         Command::Simulate(args) => simulate::run(&args),
         Command::Compare(args) => compare::run(&args),
         Command::ValidationReport { out } => validation_report::run(&out),

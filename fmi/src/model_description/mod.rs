@@ -7,6 +7,7 @@
 
 mod from_info;
 mod time;
+pub mod v3;
 
 pub use from_info::from_info;
 pub use time::utc_timestamp;
