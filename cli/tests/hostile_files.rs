@@ -455,3 +455,39 @@ fn resealed_checkpoints_that_cannot_fit_the_run_are_refused_naming_the_field() {
         );
     }
 }
+
+#[test]
+fn a_table_s_huge_cell_or_column_name_is_echoed_cut_with_its_length() {
+    let dir = scratch("huge-cells");
+    let fmu = common::fmu_path();
+    let long = "x".repeat(50_000_000);
+    for (what, text, needle) in [
+        (
+            "a 50 MB cell",
+            format!("time,steering.wheel_angle\n0,{long}\n"),
+            "row 2, column \"steering.wheel_angle\": \"xxx",
+        ),
+        (
+            "a 50 MB column name",
+            format!("time,{long}\n0,1\n"),
+            "column \"xxx",
+        ),
+    ] {
+        let table = dir.join("table.csv");
+        std::fs::write(&table, text).unwrap();
+        let (code, err) = kingpin(&args(&[
+            &"simulate",
+            &fmu,
+            &"--set",
+            &"manoeuvre=external",
+            &"--input",
+            &table,
+        ]));
+        refused(what, (code, err.clone()), needle);
+        assert!(
+            err.contains("(50000000 characters)") && err.len() < 1000,
+            "{what}: a {} byte message",
+            err.len()
+        );
+    }
+}

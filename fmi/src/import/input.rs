@@ -5,6 +5,7 @@
 //! Between rows the values are interpolated linearly, and beyond the ends held, as FMPy's `input`
 //! does; within one communication step an input is constant (FMI 2.0 §4.2.2, no input derivatives).
 
+use crate::import::names::echo;
 use crate::model_description::{ModelDescription, VariableType};
 use crate::variables::Causality;
 
@@ -58,7 +59,8 @@ pub fn unit_conversion(
             Ok((1.0, 0.0))
         } else {
             Err(format!(
-                "{variable} has no unit, so [{unit}] cannot be converted"
+                "{variable} has no unit, so the unit {} cannot be converted",
+                echo(unit)
             ))
         };
     };
@@ -77,7 +79,8 @@ pub fn unit_conversion(
             let mut allowed = vec![declared.clone()];
             allowed.extend(display.iter().map(|d| d.name.clone()));
             Err(format!(
-                "{variable} is in {declared}; [{unit}] is not one of its units ({})",
+                "{variable} is in {declared}; {} is not one of its units ({})",
+                echo(unit),
                 allowed.join(", ")
             ))
         }
@@ -123,8 +126,8 @@ impl TimeSeries {
             Some(("time", None | Some("s")))
         ) {
             return Err(fail(format!(
-                "the first column is \"{}\"; it must be time (in s)",
-                headers.get(0).unwrap_or("")
+                "the first column is {}; it must be time (in s)",
+                echo(headers.get(0).unwrap_or(""))
             )));
         }
         let mut series = TimeSeries {
@@ -137,12 +140,12 @@ impl TimeSeries {
         for (k, cell) in headers.iter().enumerate().skip(1) {
             let (name, unit) = split_header(cell);
             let Some(conversion) =
-                select(name, unit).map_err(|m| fail(format!("column \"{name}\": {m}")))?
+                select(name, unit).map_err(|m| fail(format!("column {}: {m}", echo(name))))?
             else {
                 continue;
             };
             if series.names.iter().any(|n| n == name) {
-                return Err(fail(format!("column \"{name}\" appears twice")));
+                return Err(fail(format!("column {} appears twice", echo(name))));
             }
             series.names.push(name.to_string());
             series.units.push(unit.map(str::to_string));
@@ -160,10 +163,13 @@ impl TimeSeries {
                 match cell.parse::<f64>() {
                     Ok(v) if v.is_finite() => Ok(v),
                     Ok(v) => Err(fail(format!(
-                        "row {row}, column \"{column}\": {v}; every value must be a finite number"
+                        "row {row}, column {}: {v}; every value must be a finite number",
+                        echo(column)
                     ))),
                     Err(_) => Err(fail(format!(
-                        "row {row}, column \"{column}\": \"{cell}\" is not a number"
+                        "row {row}, column {}: {} is not a number",
+                        echo(column),
+                        echo(cell)
                     ))),
                 }
             };
@@ -255,8 +261,9 @@ impl InputTable {
                     return Err(InputError {
                         source_name: source.to_string(),
                         message: format!(
-                            "row {}, column \"{name}\": {value} {unit} is outside the input's range [{lo}, {hi}] {unit}",
-                            i + 2
+                            "row {}, column {}: {value} {unit} is outside the input's range [{lo}, {hi}] {unit}",
+                            i + 2,
+                            echo(name)
                         ),
                     });
                 }

@@ -9,7 +9,7 @@ mod names;
 pub mod simulation;
 
 pub use instance::{FmuState, Instance, LogMessage, StepOutcome};
-pub use names::close_matches;
+pub use names::{close_matches, echo};
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

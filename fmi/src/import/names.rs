@@ -1,5 +1,17 @@
 //! "Did you mean …?" for variable names: the candidates within a small edit distance, best first.
 
+/// A user's text for a message: whole and quoted up to 200 characters, else its first 200 and its
+/// length, so that no message grows with what it quotes.
+pub fn echo(text: &str) -> String {
+    let n = text.chars().count();
+    if n <= 200 {
+        format!("\"{text}\"")
+    } else {
+        let head: String = text.chars().take(200).collect();
+        format!("\"{head}…\" ({n} characters)")
+    }
+}
+
 /// Names longer than this get no suggestions: the edit distance is quadratic in the length, and no
 /// variable name is that long.
 pub const LONGEST_NAME: usize = 200;

@@ -99,16 +99,7 @@ pub fn expected(md: &ModelDescription, real: &RealXml) -> Option<Expected> {
 /// The longest quantity text (`"1.6e1 deg"`), characters.
 const QUANTITY_CHARS: usize = 64;
 
-/// A user's text for a message: whole up to 200 characters, else its first 200 and its length.
-pub fn echo(text: &str) -> String {
-    let n = text.chars().count();
-    if n <= 200 {
-        format!("\"{text}\"")
-    } else {
-        let head: String = text.chars().take(200).collect();
-        format!("\"{head}…\" ({n} characters)")
-    }
-}
+pub use fmi::import::echo;
 
 impl Quantity {
     /// The SI value; `field` names the study field in errors.
