@@ -193,11 +193,11 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
             .map_or(default, |v| v as usize)
     };
     let generations = setting(&["generations"], study.nsga2.generations);
-    if generations == 0 || generations > limits::EVALUATIONS {
+    let most = optimise::nsga2::MAX_GENERATIONS;
+    if generations == 0 || generations > most {
         bail!(
-            "{}: study.generations = {generations}; a run has 1 … {} generations",
-            summary_path.display(),
-            limits::EVALUATIONS
+            "{}: study.generations = {generations}; a run has 1 … {most} generations",
+            summary_path.display()
         );
     }
     let designed: Vec<&str> = study.design.iter().map(|d| d.name.as_str()).collect();
@@ -274,7 +274,7 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
     let ec = |label: &str| column(&eh, &er, label, "evaluations.csv");
     let generation = ec("generation")?;
     // The convergence history has one entry per generation: a generation is checked before it
-    // sizes anything.
+    // sizes anything. Rows are counted as in the file, the header being row 1.
     if let Some((k, g)) = generation
         .iter()
         .enumerate()
@@ -283,7 +283,7 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         bail!(
             "{}: row {}: generation {g}; the run had generations 1 … {generations}",
             evaluations_path.display(),
-            k + 1
+            k + 2
         );
     }
     let violation = ec("constraint violation")?;

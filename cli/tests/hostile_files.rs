@@ -284,7 +284,7 @@ fn a_results_folder_s_damaged_files_are_refused_naming_the_file() {
             "evaluations.csv",
             "generation 1e9",
             huge_generation.join("\n") + "\n",
-            "row 1: generation 1000000000",
+            "row 2: generation 1000000000",
         ),
         ("summary.json", "empty", String::new(), "not JSON"),
         (
