@@ -1104,14 +1104,13 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
             "--mpi-batch 0: give at least 1 run",
         ),
     ] {
-        let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-            .arg("optimise")
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+        cmd.arg("optimise")
             .arg(&file)
             .arg("--out")
             .arg(dir.join("out"))
-            .args(&args)
-            .output()
-            .expect("run kingpin");
+            .args(&args);
+        let out = within(cmd, limited::SECONDS).expect("a refusal within 10 s");
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
@@ -1141,12 +1140,9 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
             "a positive step (got start 0, stop 5, step -1)",
         ),
     ] {
-        let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-            .arg("simulate")
-            .arg(common::fmu_path())
-            .args(&args)
-            .output()
-            .expect("run kingpin");
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+        cmd.arg("simulate").arg(common::fmu_path()).args(&args);
+        let out = within(cmd, limited::SECONDS).expect("a refusal within 10 s");
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
@@ -1187,13 +1183,12 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
         assert!(err.len() < 400, "{args:?}: a {} byte message", err.len());
     }
     // A TMPDIR that does not exist is an error, not created with its parents.
-    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("simulate")
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("simulate")
         .arg(common::fmu_path())
         .args(["--stop-time", "0.1"])
-        .env("TMPDIR", "/nonexistent/kingpin-tmp")
-        .output()
-        .expect("run kingpin");
+        .env("TMPDIR", "/nonexistent/kingpin-tmp");
+    let out = within(cmd, limited::SECONDS).expect("a refusal within 10 s");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(
@@ -1202,12 +1197,14 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
     );
     assert!(!Path::new("/nonexistent").exists());
     // A negative number is a value, not an option.
-    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("simulate")
-        .arg(common::fmu_path())
-        .args(["--set", "vehicle.speed=-1", "--stop-time", "0.1"])
-        .output()
-        .expect("run kingpin");
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("simulate").arg(common::fmu_path()).args([
+        "--set",
+        "vehicle.speed=-1",
+        "--stop-time",
+        "0.1",
+    ]);
+    let out = within(cmd, limited::SECONDS).expect("a refusal within 10 s");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(
@@ -1358,26 +1355,24 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
     // NaN in an input table's time column.
     let table = dir.join("input.csv");
     std::fs::write(&table, "time,steering.wheel_angle\n0,0\nnan,0.1\n1,0.2\n").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("simulate")
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("simulate")
         .arg(common::fmu_path())
         .args(["--set", "manoeuvre=external", "--input"])
-        .arg(&table)
-        .output()
-        .expect("run");
+        .arg(&table);
+    let out = within(cmd, limited::SECONDS).expect("a refusal within 10 s");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("row 3") && err.contains("finite"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
     // An input table asking for 100 rad of steering: refused before any step, naming the cell.
     std::fs::write(&table, "time,steering.wheel_angle\n0,0\n1,100\n").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .arg("simulate")
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+    cmd.arg("simulate")
         .arg(common::fmu_path())
         .args(["--set", "manoeuvre=external", "--input"])
-        .arg(&table)
-        .output()
-        .expect("run");
+        .arg(&table);
+    let out = within(cmd, limited::SECONDS).expect("a refusal within 10 s");
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(
@@ -1388,10 +1383,9 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
     );
     // sensitivity --samples beyond what it can hold.
     for samples in ["1e12", "1000000000000", "2"] {
-        let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-            .args(["sensitivity", "--samples", samples])
-            .output()
-            .expect("run");
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
+        cmd.args(["sensitivity", "--samples", samples]);
+        let out = within(cmd, limited::SECONDS).expect("a refusal within 10 s");
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "--samples {samples}: {err}");
         assert!(err.contains("samples"), "{err}");
