@@ -977,6 +977,17 @@ fn refuse_one(dir: &Path, k: usize, (what, from, to, needle): &Case, text: &str)
     );
 }
 
+/// Run `cmd` under the limits and check it is refused: exit code 2 with `needle` in its message,
+/// which is returned.
+fn refused_command(cmd: Command, what: &str, needle: &str) -> String {
+    let out = within(cmd, limited::SECONDS)
+        .unwrap_or_else(|| panic!("{what}: not refused within {} s", limited::SECONDS));
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(2), "{what}: {err}");
+    assert!(err.contains(needle), "{what}: {needle:?} not in {err}");
+    err
+}
+
 /// Run `cmd` to its end with at most 512 MiB of data, or kill it after `seconds` (None): a refusal
 /// must come before any run.
 fn within(mut cmd: Command, seconds: u64) -> Option<std::process::Output> {
@@ -1110,10 +1121,7 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
             .arg("--out")
             .arg(dir.join("out"))
             .args(&args);
-        let out = within(cmd, limited::SECONDS).expect("a refusal within 10 s");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
+        refused_command(cmd, &format!("{args:?}"), needle);
     }
     for (args, needle) in [
         (vec!["--step", "1e-300"], "communication steps"),
@@ -1142,10 +1150,7 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
     ] {
         let mut cmd = Command::new(env!("CARGO_BIN_EXE_kingpin"));
         cmd.arg("simulate").arg(common::fmu_path()).args(&args);
-        let out = within(cmd, limited::SECONDS).expect("a refusal within 10 s");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
+        refused_command(cmd, &format!("{args:?}"), needle);
     }
     // compare: an offset that leaves nothing of the test after 0 s, or needs 10^302 steps, is
     // blamed on --offset in short numbers.
@@ -1176,10 +1181,7 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
             .arg("--out")
             .arg(dir.join("compare"))
             .args(&args);
-        let out = within(cmd, limited::SECONDS).expect("compare must not take 10 s");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
+        let err = refused_command(cmd, &format!("{args:?}"), needle);
         assert!(err.len() < 400, "{args:?}: a {} byte message", err.len());
     }
     // A TMPDIR that does not exist is an error, not created with its parents.

@@ -460,17 +460,23 @@ pub enum XmlError {
     Unsupported(String),
 }
 
+/// `description` as an indented XML document with its declaration (the 2.0 and 3.0 writers).
+fn xml_document(description: &impl Serialize) -> Result<String, XmlError> {
+    let mut body = String::new();
+    let mut ser = quick_xml::se::Serializer::new(&mut body);
+    ser.indent(' ', 2);
+    description
+        .serialize(ser)
+        .map_err(|e| XmlError::Write(e.to_string()))?;
+    Ok(format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
+    ))
+}
+
 impl ModelDescription {
     /// Write as an indented XML document.
     pub fn to_xml(&self) -> Result<String, XmlError> {
-        let mut body = String::new();
-        let mut ser = quick_xml::se::Serializer::new(&mut body);
-        ser.indent(' ', 2);
-        self.serialize(ser)
-            .map_err(|e| XmlError::Write(e.to_string()))?;
-        Ok(format!(
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
-        ))
+        xml_document(self)
     }
 
     /// Read a modelDescription.xml; checks that it is FMI 2.0 with a CoSimulation element.

@@ -253,19 +253,9 @@ pub struct Unknown3 {
     pub dependencies: Option<String>,
 }
 
-/// The base type a variable's value reference belongs to in FMI 2.0.
-fn base_type(kind: &Kind) -> BaseType {
-    match kind {
-        Kind::Real { .. } => BaseType::Real,
-        Kind::Integer { .. } | Kind::Enumeration { .. } => BaseType::Integer,
-        Kind::Boolean { .. } => BaseType::Boolean,
-        Kind::String { .. } => BaseType::String,
-    }
-}
-
 /// The 3.0 value reference of `v`, or why it has none.
 fn reference_of(v: &Variable) -> Result<u32, XmlError> {
-    value_reference(base_type(&v.kind), v.vr).ok_or_else(|| {
+    value_reference(v.kind.base_type(), v.vr).ok_or_else(|| {
         XmlError::Write(format!(
             "{}: value reference {} is beyond FMI 3.0's blocks of 2^{BLOCK_BITS}",
             v.name, v.vr
@@ -417,14 +407,7 @@ pub fn from_info3(info: &ModelInfo, generated_at: &str) -> Result<ModelDescripti
 impl ModelDescription3 {
     /// Write as an indented XML document.
     pub fn to_xml(&self) -> Result<String, XmlError> {
-        let mut body = String::new();
-        let mut ser = quick_xml::se::Serializer::new(&mut body);
-        ser.indent(' ', 2);
-        self.serialize(ser)
-            .map_err(|e| XmlError::Write(e.to_string()))?;
-        Ok(format!(
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
-        ))
+        super::xml_document(self)
     }
 }
 
