@@ -427,6 +427,7 @@ impl KingpinFmu {
             released: self.online.released.is_some(),
             measuring: t + CLOCK_TOLERANCE * t.abs().max(1.0) >= settings.measurement_start,
             aux: &mut aux,
+            inside: t,
         };
         let inputs = plant.inputs(t, &x);
         plant.derivative(t, &x);
@@ -761,6 +762,7 @@ impl Model for KingpinFmu {
             released: online.released.is_some(),
             measuring: t + eps >= settings.measurement_start,
             aux: &mut self.scratch,
+            inside: 0.5 * (t + cuts[0]),
         };
         let mut from = t;
         let mut failure = None;
@@ -784,6 +786,12 @@ impl Model for KingpinFmu {
                     plant.released = true;
                     fsal = None;
                 }
+            }
+            // An interval that starts at an event integrates a new piece of the inputs: the last
+            // derivative belonged to the piece before it.
+            plant.inside = 0.5 * (from + to);
+            if events.iter().any(|e| (e - from).abs() <= eps) {
+                fsal = None;
             }
             // The ride integrals run from the measurement start: a new derivative past it.
             let measuring = from + eps >= settings.measurement_start;
@@ -876,6 +884,9 @@ struct Plant<'a> {
     measuring: bool,
     /// The quantities of the last derivative call.
     aux: &'a mut Aux,
+    /// A time inside the interval being integrated: it picks the piece of a piecewise input
+    /// ([`Manoeuvre::steer`]).
+    inside: f64,
 }
 
 impl Plant<'_> {
@@ -903,7 +914,7 @@ impl Plant<'_> {
             speed: u,
             road,
             road_rate,
-            steer: steer_input(self.settings, self.store, t, &view, self.released),
+            steer: steer_input(self.settings, self.store, t, self.inside, &view, self.released),
             measuring: self.measuring,
         }
     }
@@ -943,6 +954,7 @@ fn steer_input(
     settings: &Settings,
     store: &Store,
     t: f64,
+    inside: f64,
     view: &DriverView,
     released: bool,
 ) -> SteerInput {
@@ -952,7 +964,7 @@ fn steer_input(
     }
     let (a, rate) = settings
         .manoeuvre
-        .steer(t, store.real[R::SteeringWheelAngle as usize], view);
+        .steer(t, inside, store.real[R::SteeringWheelAngle as usize], view);
     SteerInput::Angle(a, rate)
 }
 

@@ -103,14 +103,16 @@ pub struct DriverView {
     pub understeer: f64,
 }
 
-fn ramp(t: f64, start: f64, rate: f64, to: f64) -> (f64, f64) {
-    let x = (t - start) * rate;
+/// A ramp from 0 at `start` to `to` at `rate`, at `t`, on the piece (before, on or after the ramp)
+/// that holds at `inside`.
+fn ramp(t: f64, inside: f64, start: f64, rate: f64, to: f64) -> (f64, f64) {
+    let x = (inside - start) * rate;
     if x <= 0.0 {
         (0.0, 0.0)
     } else if x >= to.abs() {
         (to, 0.0)
     } else {
-        (x.copysign(to), rate.copysign(to))
+        (((t - start) * rate).copysign(to), rate.copysign(to))
     }
 }
 
@@ -178,7 +180,12 @@ impl Manoeuvre {
     /// Steering-wheel angle and rate at `t`; `held` is the steering-wheel input, `view` what the
     /// driver sees now. After the [`Manoeuvre::release_time`] the FMU integrates the free column
     /// instead.
-    pub fn steer(&self, t: f64, held: f64, view: &DriverView) -> (f64, f64) {
+    ///
+    /// `inside` is a time inside the interval being integrated (between two [`Manoeuvre::events`]):
+    /// the piece of a piecewise input is the one that holds there, so a solver stage at the
+    /// interval's end sees the interval's own rate, not the one that starts at the event (RK4
+    /// weights that stage; a ramp's rate jumps there).
+    pub fn steer(&self, t: f64, inside: f64, held: f64, view: &DriverView) -> (f64, f64) {
         match *self {
             Manoeuvre::External => (held, 0.0),
             Manoeuvre::StraightRoughRoad | Manoeuvre::StraightPull { .. } => (0.0, 0.0),
@@ -186,10 +193,10 @@ impl Manoeuvre {
                 amplitude,
                 start,
                 rate,
-            } => ramp(t, start, rate, amplitude),
+            } => ramp(t, inside, start, rate, amplitude),
             Manoeuvre::ConstantSteer { angle, .. } | Manoeuvre::SteeringRelease { angle, .. } => {
                 // Reached by a 1 s ramp (held before a release).
-                ramp(t, 0.0, angle.abs(), angle)
+                ramp(t, inside, 0.0, angle.abs(), angle)
             }
             Manoeuvre::Sine {
                 amplitude,
@@ -198,7 +205,7 @@ impl Manoeuvre {
             } => {
                 let w = 2.0 * std::f64::consts::PI * frequency;
                 let s = t - start;
-                if s <= 0.0 || s >= 1.0 / frequency {
+                if inside <= start || inside >= start + 1.0 / frequency {
                     (0.0, 0.0)
                 } else {
                     (amplitude * (w * s).sin(), amplitude * w * (w * s).cos())
