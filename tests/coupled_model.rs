@@ -14,7 +14,7 @@ use metrics::analysis::crossing_frequency;
 use nalgebra::SVector;
 
 fn quarter(damped: bool) -> QuarterCar {
-    QuarterCar::front_of(&kingpin::fmu::default_vehicle(), damped)
+    QuarterCar::front_of(&kingpin::fmu::default_vehicle(), damped).unwrap()
 }
 
 #[test]
@@ -43,7 +43,8 @@ fn small_amplitude_frequencies_match_the_linearised_two_dof_values() {
     );
     // Excite each mode by its own eigenvector (computed from the same linearised 2-DOF system) and
     // measure the simulated frequency.
-    let kp = car.corner.geometry.at(0.0).contact_rate[1];
+    let rest = car.corner.corner.solve(0.0, 0.0);
+    let kp = rest.velocity(rest.contact)[2];
     let (ms, mu, kw) = (
         car.sprung_mass,
         car.corner.effective_unsprung_mass(),

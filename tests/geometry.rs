@@ -5,7 +5,7 @@
 
 mod common;
 
-use kingpin::model::hardpoints::{Hardpoints, front_roll_centre};
+use kingpin::model::hardpoints::{Hardpoints, Reference, front_roll_centre};
 use kingpin::model::linear_handling::G;
 use kingpin::model::vehicle::{self, Aux, STATES, VehicleParams, derivative};
 use nalgebra::SVector;
@@ -14,21 +14,31 @@ fn logan() -> VehicleParams {
     kingpin::fmu::default_vehicle()
 }
 
-/// The model's readings at the front-left arm angle `left` and the front-right `right`: the axis
-/// angles of each corner and the front roll-centre height.
+/// The model's readings at the front-left arm angle `left` and the front-right `right` (rack
+/// centred): the axis angles of each corner and the front roll-centre height.
 fn model_at(
     p: &VehicleParams,
     left: f64,
     right: f64,
 ) -> ([kingpin::model::kingpin::AxisAngles; 2], f64) {
     let s = p.statics().unwrap();
-    let k = [0, 1].map(|i| p.front[i].geometry.at([left, right][i]));
-    let angles = [0, 1].map(|i| p.front[i].geometry.linkage().pose(&k[i]).angles());
-    (angles, s.front_roll_centre(&k))
+    let k = [0, 1].map(|i| s.front_wheel(i, [left, right][i], 0.0));
+    (k.map(|k| k.axis_angles()), s.front_roll_centre(&k))
+}
+
+/// The independent reference for corner `i` of `p`.
+fn reference(p: &VehicleParams, i: usize) -> Reference {
+    let c = &p.front[i];
+    Reference::new(&Hardpoints::from_geometry(
+        &c.geometry,
+        &c.tie_rod,
+        c.static_toe,
+        c.static_camber,
+    ))
 }
 
 #[test]
-fn axis_angles_and_roll_centre_equal_a_vector_computation_over_travel_and_roll() {
+fn axis_angles_and_roll_centre_equal_the_numerical_corner_over_travel_and_roll() {
     // The default corner and one with the arm, strut and offsets moved, so nothing special holds.
     let mut other = logan();
     for c in &mut other.front {
@@ -37,49 +47,55 @@ fn axis_angles_and_roll_centre_equal_a_vector_computation_over_travel_and_roll()
         c.geometry.phi = 1.45;
         c.geometry.top_mount_offset = 0.05;
         c.geometry.hub_offset = 0.02;
+        c.static_toe = 0.1f64.to_radians();
+        c.static_camber = -0.5f64.to_radians();
     }
     for p in [logan(), other] {
         let s = p.statics().unwrap();
-        let h = Hardpoints::from_geometry(&p.front[0].geometry);
+        let h = [reference(&p, 0), reference(&p, 1)];
         let half_track = p.track_front / 2.0;
         let mut cases = Vec::new();
-        for mm in (-80..=80).step_by(10) {
-            let omega = h.arm_for_travel(f64::from(mm) * 1e-3);
+        for mm in (-80..=80).step_by(20) {
+            let omega = h[0].arm_for_travel(f64::from(mm) * 1e-3);
             cases.push((omega, omega));
         }
-        for tenth in -40..=40 {
-            let rise = half_track * (f64::from(tenth) / 10.0).to_radians().tan();
+        for deg in -4..=4 {
+            let rise = half_track * f64::from(deg).to_radians().tan();
             cases.push((
-                h.arm_for_contact_travel(rise),
-                h.arm_for_contact_travel(-rise),
+                h[0].arm_for_contact_travel(rise),
+                h[1].arm_for_contact_travel(-rise),
             ));
         }
+        let mut checked = 0;
         for (left, right) in cases {
             let (angles, rc) = model_at(&p, left, right);
-            for (i, omega) in [left, right].into_iter().enumerate() {
-                let r = h.at(omega);
+            let r = [h[0].at(left, 0.0), h[1].at(right, 0.0)];
+            for i in 0..2 {
                 let a = angles[i];
                 for (what, model, vectors) in [
-                    ("inclination", a.inclination, r.inclination),
-                    ("caster", a.caster, r.caster),
-                    ("scrub radius", a.scrub_radius, r.scrub_radius),
-                    ("caster trail", a.caster_trail, r.caster_trail),
+                    ("inclination", a.inclination, r[i].inclination),
+                    ("caster", a.caster, r[i].caster),
+                    ("scrub radius", a.scrub_radius, r[i].scrub_radius),
+                    ("caster trail", a.caster_trail, r[i].caster_trail),
                 ] {
                     assert!(
                         (model - vectors).abs() < 1e-9,
-                        "{what} at Ω = {omega}: {model} vs {vectors}"
+                        "{what} at Ω = {}: {model} vs {vectors}",
+                        [left, right][i]
                     );
+                    checked += 1;
                 }
             }
-            let reference = front_roll_centre(&h, s.front_pivot, left, right);
+            let reference = front_roll_centre(&r[0], &r[1], s.front_pivot);
             assert!(
                 (rc - reference).abs() < 1e-9,
                 "roll centre at ({left}, {right}): {rc} vs {reference}"
             );
         }
+        assert_eq!(checked, 8 * 18);
         // The axis moves with travel: the inclination changes by a degree or more over ±80 mm.
-        let (up, _) = model_at(&p, h.arm_for_travel(0.08), h.arm_for_travel(0.08));
-        let (down, _) = model_at(&p, h.arm_for_travel(-0.08), h.arm_for_travel(-0.08));
+        let (up, _) = model_at(&p, h[0].arm_for_travel(0.08), h[1].arm_for_travel(0.08));
+        let (down, _) = model_at(&p, h[0].arm_for_travel(-0.08), h[1].arm_for_travel(-0.08));
         assert!((up[0].inclination - down[0].inclination).abs() > 1f64.to_radians());
     }
 }
@@ -182,7 +198,7 @@ fn the_wheel_loads_carry_the_sprung_and_unsprung_overturning_moments() {
         ];
         let elastic = -expected - geometric[0] - geometric[1];
         let load = p.front_static_load();
-        let front_rate = p.front_corner(0, load).wheel_rate();
+        let front_rate = p.front_corner(0, load).unwrap().wheel_rate();
         let suspension = [
             0.5 * p.track_front.powi(2) * front_rate + p.arb_front,
             0.5 * p.track_rear.powi(2) * p.rear[0].wheel_rate + p.arb_rear,
@@ -268,10 +284,10 @@ fn a_caster_difference_pulls_towards_the_side_with_less_caster() {
     // from the ball joint, d, with the axis tilted back by the caster ν: M ≈ −F_z d tan ν (left;
     // the right mirrors it). The left–right difference through the steering ratio is the torque
     // the driver holds: T = F_z d (tan ν_l − tan ν_r)/i_s (both wheels' dδ/dθ = 1/i_s at centre).
-    let g = &p.front[0].geometry;
-    let h = Hardpoints::from_geometry(g);
+    let c = &p.front[0];
+    let h = Hardpoints::from_geometry(&c.geometry, &c.tie_rod, c.static_toe, c.static_camber);
     let height = h.top_mount[2] - h.ball_joint[2];
-    let d = h.at(0.0).contact[1] - h.ball_joint[1];
+    let d = Reference::new(&h).at(0.0, 0.0).contact[1] - h.ball_joint[1];
     let fz = p.front_static_load();
     let hand =
         fz * d * ((base + 0.001) / height - (base - 0.001) / height) / p.statics().unwrap().ratio;

@@ -1,13 +1,14 @@
 //! The steering linkage from its hardpoints (docs/model.md §3.2): the road-wheel angles, toe, bump
 //! steer, roll steer, ratio and Ackermann of the tie-rod model against an independent 3-D vector
-//! computation of the tie-rod length constraint (`kingpin::model::hardpoints`: a rotation matrix,
-//! a root scan and bisection, no code shared with `tie_rod`), over ±80 mm of travel, ±4° of roll and
-//! the whole steer range; the tie-rod and rack forces against virtual work.
+//! numerical solution of the corner's constraint equations (`kingpin::model::hardpoints`: the
+//! knuckle placed by Gauss–Newton on its joints' residuals, no code shared with `corner`), over
+//! ±80 mm of travel, ±4° of roll and the whole steer range; the tie-rod and rack forces against
+//! virtual work.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 
-use kingpin::model::hardpoints::{Hardpoints, TieRodJoints};
+use kingpin::model::hardpoints::{Hardpoints, Reference as Corner};
 use kingpin::model::vehicle::{Statics, VehicleParams};
 
 fn logan() -> VehicleParams {
@@ -30,41 +31,33 @@ fn variants() -> Vec<VehicleParams> {
     vec![logan(), front_rack, uneven]
 }
 
-/// The independent reference for one corner: hardpoints, tie rod, its length, and the rack's
-/// travel per steering-wheel radian for this corner (its y, outboard), with the sign that turns the
-/// car left for a positive angle.
+/// The independent reference for one corner, and the rack's travel per steering-wheel radian for
+/// this corner (its y, outboard), with the sign that turns the car left for a positive angle.
 struct Reference {
-    h: Hardpoints,
-    rod: TieRodJoints,
-    length: f64,
+    h: Corner,
     rack: f64,
     side: f64,
 }
 
+fn corner(p: &VehicleParams, i: usize) -> Corner {
+    let c = &p.front[i];
+    Corner::new(&Hardpoints::from_geometry(
+        &c.geometry,
+        &c.tie_rod,
+        c.static_toe,
+        c.static_camber,
+    ))
+}
+
 fn references(p: &VehicleParams) -> [Reference; 2] {
+    // Which way the rack must move for the left wheel to turn left.
+    let left = corner(p, 0);
+    let e = 1e-4;
+    let sense = (left.at(0.0, -e).toe - left.at(0.0, e).toe).signum();
     [0, 1].map(|i| {
-        let h = Hardpoints::from_geometry(&p.front[i].geometry);
-        let rod = TieRodJoints {
-            outer: p.front[i].tie_rod.outer,
-            inner: p.front[i].tie_rod.inner,
-        };
-        let length = h.tie_rod_length(&rod, p.front[i].static_toe);
         let side = if i == 0 { 1.0 } else { -1.0 };
-        // Which way the rack must move for the left wheel to turn left.
-        let left = Hardpoints::from_geometry(&p.front[0].geometry);
-        let left_rod = TieRodJoints {
-            outer: p.front[0].tie_rod.outer,
-            inner: p.front[0].tie_rod.inner,
-        };
-        let left_length = left.tie_rod_length(&left_rod, p.front[0].static_toe);
-        let e = 1e-4;
-        let sense = (left.steer(&left_rod, left_length, 0.0, e, 0.0).1
-            - left.steer(&left_rod, left_length, 0.0, -e, 0.0).1)
-            .signum();
         Reference {
-            h,
-            rod,
-            length,
+            h: corner(p, i),
             rack: side * sense * p.steering.rack_gain,
             side,
         }
@@ -72,22 +65,9 @@ fn references(p: &VehicleParams) -> [Reference; 2] {
 }
 
 impl Reference {
-    /// The road-wheel angle (vehicle axes, left positive) at arm `omega`, steering-wheel `theta`,
-    /// followed from the straight-ahead branch in 40 increments.
+    /// The road-wheel angle (vehicle axes, left positive) at arm `omega`, steering-wheel `theta`.
     fn angle(&self, omega: f64, theta: f64) -> f64 {
-        let mut delta = self.h.steer(&self.rod, self.length, omega, 0.0, 0.0).0;
-        for j in 1..=40 {
-            let t = theta * f64::from(j) / 40.0;
-            delta = self
-                .h
-                .steer(&self.rod, self.length, omega, self.rack * t, delta)
-                .0;
-        }
-        self.side
-            * self
-                .h
-                .steer(&self.rod, self.length, omega, self.rack * theta, delta)
-                .1
+        -self.side * self.h.at(omega, self.rack * theta).toe
     }
 
     /// The arm angle for a wheel-centre travel `z`.
@@ -158,9 +138,11 @@ fn bump_steer_roll_steer_and_ratio_equal_the_vector_computation() {
                 let kc = s.steering_kinematics(omega, theta);
                 let h = 1e-5;
                 for i in 0..2 {
-                    // Toe against wheel-centre travel, by central differences of the reference.
-                    let toe = |dz: f64| -r[i].side * r[i].angle(r[i].arm(z + dz), theta);
-                    let bump = (toe(h) - toe(-h)) / (2.0 * h);
+                    // Toe against the steered wheel's own wheel-centre travel, the rack held, by
+                    // central differences of the reference.
+                    let at = |d: f64| r[i].h.at(omega[i] + d, r[i].rack * theta);
+                    let (up, down) = (at(h), at(-h));
+                    let bump = (up.toe - down.toe) / (up.wheel_centre[2] - down.wheel_centre[2]);
                     assert!(
                         (kc.bump_steer[i] - bump).abs() < 1e-9,
                         "bump steer {i} at {mm} mm, θ {theta}: {} vs {bump}",
@@ -345,7 +327,8 @@ fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_
         (raised.bump_steer[0] - raised.bump_steer[1]) - (base.bump_steer[0] - base.bump_steer[1]);
     // The hand estimate: 2 mm over the rod length and the steering arm's lever about the axis.
     let rod = p.front[0].tie_rod;
-    let w = Hardpoints::from_geometry(&p.front[0].geometry).ball_joint;
+    let c = &p.front[0];
+    let w = Hardpoints::from_geometry(&c.geometry, &c.tie_rod, 0.0, 0.0).ball_joint;
     let length = (0..3)
         .map(|j| (w[j] + rod.outer[j] - rod.inner[j]).powi(2))
         .sum::<f64>()
@@ -364,7 +347,7 @@ fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_
     // 1. The load's moment about each steering axis, towards toe-in (the left wheel's front turned
     //    right: negative in vehicle axes), against F_z (d sin τ + t sin σ).
     let s = statics(&p);
-    let angles = s.axis_angles(0, &s.rest()[0]);
+    let angles = s.rest()[0].axis_angles();
     let toe_in = s.loads[0]
         * (angles.scrub_radius * angles.caster.sin()
             + angles.caster_trail * angles.inclination.sin());

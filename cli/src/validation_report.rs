@@ -6,11 +6,14 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use kingpin::model::hardpoints::{Hardpoints, front_roll_centre};
-use kingpin::model::kingpin::AxisAngles;
+use kingpin::model::corner::Corner;
+use kingpin::model::hardpoints::{Hardpoints, Reference, front_roll_centre};
+use kingpin::model::kingpin::{cross, dot, turned_contact_height};
 use kingpin::model::linear_handling::{G, system};
 use kingpin::model::logan;
-use kingpin::model::macpherson::{MacphersonGeometry, from_hardpoints_by_vectors};
+use kingpin::model::macpherson::{
+    CornerDynamics, MacphersonGeometry, TieRodPoints, from_hardpoints_by_vectors,
+};
 use kingpin::model::quarter_car::{QuarterCar, rk4 as quarter_rk4};
 use kingpin::model::road::{N0, RoadProfile, class_psd, stationary_variance};
 use kingpin::model::tyre::TyreModel;
@@ -69,17 +72,20 @@ const HUREL: [[f64; 2]; 4] = [
 fn macpherson(dir: &Path) -> Result<Section> {
     let [o, w, f, c] = HUREL;
     let g = MacphersonGeometry::from_hardpoints(o, w, f, c, 0.29);
+    let corner = Corner::new(&g.points(&TieRodPoints::parallel_to_the_arm()), 0.0, 0.0)
+        .map_err(|e| anyhow::anyhow!("Hurel's corner: {e}"))?;
     let (mut err_len, mut err_cam, mut err_travel) = (0.0f64, 0.0f64, 0.0f64);
     let (mut closed, mut vectors) = (Vec::new(), Vec::new());
+    let k0 = corner.solve(0.0, 0.0);
     for i in -40..=40 {
         let om = f64::from(i) * 0.005;
-        let k = g.at(om);
+        let k = corner.solve(om, 0.0);
         let (len, centre, camber) = from_hardpoints_by_vectors(o, w, f, c, om);
         err_len = err_len.max((k.strut_length - len).abs());
-        err_cam = err_cam.max((-k.knuckle_rotation() - camber).abs());
-        err_travel = err_travel.max((k.wheel_centre[1] - centre[1]).abs());
-        let travel = (k.wheel_centre[1] - g.at(0.0).wheel_centre[1]) * 1000.0;
-        closed.push((travel, (-k.knuckle_rotation()).to_degrees()));
+        err_cam = err_cam.max((k.camber() - camber).abs());
+        err_travel = err_travel.max((k.wheel_centre[2] - centre[1]).abs());
+        let travel = (k.wheel_centre[2] - k0.wheel_centre[2]) * 1000.0;
+        closed.push((travel, k.camber().to_degrees()));
         if i % 5 == 0 {
             vectors.push(((centre[1] - c[1]) * 1000.0, camber.to_degrees()));
         }
@@ -92,22 +98,21 @@ fn macpherson(dir: &Path) -> Result<Section> {
             "camber change [deg]",
         ),
         &[
-            line("closed form (seed eqs 24-29, knuckle rigid)", closed),
+            line("3-D mechanism (seed eqs 24-29, knuckle rigid)", closed),
             dots("direct vector computation", vectors),
         ],
     )?;
-    let k0 = g.at(0.0);
     Ok(Section {
         title: "Macpherson kinematics",
         text: format!(
-            "Closed-form kinematics from the seed's symbols (λ_A = {:.4} m, λ_B = {:.4} m, Φ = {:.2}°, Ω0 = {:.2}°) against a direct vector computation from the Hurel et al. hardpoints, for arm rotations of ±0.2 rad. Static strut length {:.4} m, dz_C/dΩ = {:.3} m/rad, motion ratio {:.3} (docs/model.md §1: 0.6587 m, 0.270 m/rad, 0.852).",
+            "The 3-D corner's closed-form kinematics from the seed's symbols, with a tie rod parallel to the arm (so the wheel does not steer), (λ_A = {:.4} m, λ_B = {:.4} m, Φ = {:.2}°, Ω0 = {:.2}°) against a direct vector computation from the Hurel et al. hardpoints, for arm rotations of ±0.2 rad. Static strut length {:.4} m, dz_C/dΩ = {:.3} m/rad, motion ratio {:.3} (docs/model.md §1: 0.6587 m, 0.270 m/rad, 0.852).",
             g.lambda_a,
             g.lambda_b,
             g.phi.to_degrees(),
             g.omega0.to_degrees(),
             k0.strut_length,
-            k0.wheel_centre_rate[1],
-            g.motion_ratio(&k0)
+            k0.velocity(k0.wheel_centre)[2],
+            CornerDynamics::motion_ratio(&k0)
         ),
         rows: vec![
             row(
@@ -133,12 +138,15 @@ fn macpherson(dir: &Path) -> Result<Section> {
     })
 }
 
-fn quarter_car(damped: bool) -> QuarterCar {
-    QuarterCar::front_of(&kingpin::fmu::default_vehicle(), damped)
+fn quarter_car(damped: bool) -> Result<QuarterCar> {
+    Ok(QuarterCar::front_of(
+        &kingpin::fmu::default_vehicle(),
+        damped,
+    )?)
 }
 
 fn energy(dir: &Path) -> Result<Section> {
-    let car = quarter_car(false);
+    let car = quarter_car(false)?;
     let mut x = [0.003, 0.012, 0.0, 0.0];
     let e0 = car.energy(&x);
     let dt = 2.5e-4;
@@ -175,10 +183,11 @@ fn energy(dir: &Path) -> Result<Section> {
     })
 }
 
-fn frequencies() -> Section {
-    let car = quarter_car(false);
+fn frequencies() -> Result<Section> {
+    let car = quarter_car(false)?;
     let (fb, fh) = car.linear_frequencies();
-    let kp = car.corner.geometry.at(0.0).contact_rate[1];
+    let rest = car.corner.corner.solve(0.0, 0.0);
+    let kp = rest.velocity(rest.contact)[2];
     let (ms, kw) = (car.sprung_mass, car.corner.wheel_rate());
     let dt = 2e-4;
     let mut rows = Vec::new();
@@ -203,7 +212,7 @@ fn frequencies() -> Section {
             (measured / f - 1.0).abs() < 0.02,
         ));
     }
-    Section {
+    Ok(Section {
         title: "Ride frequencies of the front corner",
         text: format!(
             "Free small-amplitude response of each mode (started on its eigenvector) against the 2-DOF values from the linearised wheel rate {kw:.0} N/m and effective unsprung mass {:.1} kg at the contact point.",
@@ -211,41 +220,45 @@ fn frequencies() -> Section {
         ),
         rows,
         plots: &[],
-    }
-}
-
-/// The closed-form height of the turned contact point (docs/model.md §3) for a vertical wheel:
-/// z = (1 − cos δ)(s_a tan ν − s_b tan σ)/N² − sin δ (s_b tan ν + s_a tan σ)/N.
-fn contact_height_closed_form(a: &AxisAngles, delta: f64) -> f64 {
-    let (tn, ts) = (a.caster.tan(), a.inclination.tan());
-    let n = (1.0 + tn * tn + ts * ts).sqrt();
-    (1.0 - delta.cos()) * (a.caster_trail * tn - a.scrub_radius * ts) / (n * n)
-        - delta.sin() * (a.scrub_radius * tn + a.caster_trail * ts) / n
+    })
 }
 
 fn kingpin_axis(dir: &Path) -> Result<Section> {
     let p = kingpin::fmu::default_vehicle();
-    let g = &p.front[0].geometry;
-    let pose = g.linkage().pose(&g.at(0.0));
-    let a = pose.angles();
-    let contact = pose.contact();
+    let s = p.statics()?;
+    let rest = *s.rest();
+    let a = rest[0].axis_angles();
+    let corner = s.front_dynamics(0).corner;
+    let (u, e0) = (rest[0].axis, rest[0].spin);
+    let across = [0, 1, 2].map(|j| e0[j] - u[j] * dot(u, e0));
+    let lock = p.steering.lock();
+    let load = p.front_static_load();
     let mut worst = 0.0f64;
     let (mut lift, mut moment) = (Vec::new(), Vec::new());
-    let load = p.front_static_load();
     for i in -40..=40 {
-        let d = f64::from(i).to_radians();
-        let turned = pose.turned_point(contact, d.sin_cos())[2] - contact[2];
-        worst = worst.max((turned - contact_height_closed_form(&a, d)).abs());
-        // Both wheels steered by δ: the right corner is the mirror image, turned by −δ.
-        let (left, right) = (pose.steer(d.sin_cos()), pose.steer((-d).sin_cos()));
-        lift.push((f64::from(i), -(left.drop + right.drop) / 2.0 * 1000.0));
-        moment.push((f64::from(i), load * (left.drop_rate - right.drop_rate)));
+        let theta = lock * f64::from(i) / 40.0;
+        let k = [0, 1].map(|j| s.front_wheel(j, 0.0, theta));
+        // The arm held, the knuckle turns about the fixed axis: δ from the spin axis.
+        let delta = dot(u, cross(e0, k[0].spin)).atan2(dot(across, k[0].spin));
+        let turned = k[0].carry(rest[0].contact, corner.points())[2] - rest[0].contact[2];
+        worst = worst.max((turned - turned_contact_height(&a, delta)).abs());
+        let rise = -(k[0].contact[2] - rest[0].contact[2] + k[1].contact[2] - rest[1].contact[2]);
+        let deg = theta.to_degrees();
+        lift.push((deg, rise / 2.0 * 1000.0));
+        // The static loads' virtual work per radian of steering-wheel angle (the rack moves the
+        // right corner's inner joint by −s in its mirrored frame).
+        let work: f64 = [1.0, -1.0]
+            .iter()
+            .zip(&k)
+            .map(|(side, k)| side * s.rack * load * k.rack_velocity(k.contact)[2])
+            .sum();
+        moment.push((deg, work));
     }
     line_chart(
         &dir.join("kingpin_lift.svg"),
         &axes(
-            "Front-axle lift from the steering axes (Logan defaults)",
-            "road-wheel angle [deg]",
+            "Front-axle lift from the steering axes, body held (Logan defaults)",
+            "steering-wheel angle [deg]",
             "lift [mm]",
         ),
         &[line(
@@ -256,11 +269,11 @@ fn kingpin_axis(dir: &Path) -> Result<Section> {
     line_chart(
         &dir.join("kingpin_moment.svg"),
         &axes(
-            "Weight-returning moment of both steering axes at the static load",
-            "road-wheel angle [deg]",
-            "moment [N m]",
+            "Weight-returning torque at the steering wheel, static loads",
+            "steering-wheel angle [deg]",
+            "torque [N m]",
         ),
-        &[line("F_z (dz/dδ left + right)", moment.clone())],
+        &[line("F_z ∂z_P/∂θ, left + right", moment.clone())],
     )?;
     let rises = lift
         .iter()
@@ -270,16 +283,16 @@ fn kingpin_axis(dir: &Path) -> Result<Section> {
     Ok(Section {
         title: "Steering axis (kingpin) geometry",
         text: format!(
-            "The steering axis is the line from the lower ball joint W to the strut top mount F. At the design position the default hardpoints give KPI {:.2}°, caster {:.2}°, caster trail {:.1} mm, scrub radius {:.1} mm, R_w {:.3} m. The height of the turned contact point from the re-derived closed form (docs/model.md §3; the seed's eqs 40–45 have typos) against the Rodrigues rotation; plots: the lift and the weight-returning moment for both front wheels steered together.",
+            "The steering axis is the line from the lower ball joint W to the strut top mount F. At the design position the default hardpoints give KPI {:.2}°, caster {:.2}°, caster trail {:.1} mm, scrub radius {:.1} mm, R_w {:.3} m. The height of the turned contact point from the re-derived closed form (docs/model.md §3; the seed's eqs 40–45 have typos) against the corner's mechanism turning the knuckle with the rack, arm held; plots: the lift and the weight-returning torque for both front wheels steered by the linkage, lock to lock.",
             a.inclination.to_degrees(),
             a.caster.to_degrees(),
             a.caster_trail * 1000.0,
             a.scrub_radius * 1000.0,
-            g.wheel_radius
+            corner.points().wheel_radius
         ),
         rows: vec![
             row(
-                "closed form vs Rodrigues, max difference over ±40°",
+                "closed form vs mechanism, max difference lock to lock",
                 format!("{worst:.1e} m"),
                 "≤ 1e-9 m",
                 worst <= 1e-9,
@@ -308,31 +321,38 @@ type Reading = ([f64; 3], [f64; 4]);
 fn kinematics(dir: &Path) -> Result<Section> {
     let p = kingpin::fmu::default_vehicle();
     let s = p.statics()?;
-    let g = p.front[0].geometry;
-    let linkage = g.linkage();
-    let h = Hardpoints::from_geometry(&g);
-    let (model_rest, vector_rest) = (g.at(0.0), h.at(0.0));
+    let reference = [0, 1].map(|i| {
+        let c = &p.front[i];
+        Reference::new(&Hardpoints::from_geometry(
+            &c.geometry,
+            &c.tie_rod,
+            c.static_toe,
+            c.static_camber,
+        ))
+    });
+    let h = &reference[0];
+    let (model_rest, vector_rest) = (s.rest()[0], h.at(0.0, 0.0));
     let reading = |left: f64, right: f64| -> (Reading, Reading) {
-        let (kl, kr) = (g.at(left), p.front[1].geometry.at(right));
-        let a = linkage.pose(&kl).angles();
+        let (kl, kr) = (s.front_wheel(0, left, 0.0), s.front_wheel(1, right, 0.0));
+        let a = kl.axis_angles();
         let model = (
-            [a.inclination, a.caster, -kl.knuckle_rotation()].map(f64::to_degrees),
+            [a.inclination, a.caster, kl.camber() - model_rest.camber()].map(f64::to_degrees),
             [
                 a.scrub_radius,
                 a.caster_trail,
-                kl.contact[0] - model_rest.contact[0],
+                kl.contact[1] - model_rest.contact[1],
                 s.front_roll_centre(&[kl, kr]),
             ]
             .map(|v| v * 1000.0),
         );
-        let r = h.at(left);
+        let (r, rr) = (h.at(left, 0.0), reference[1].at(right, 0.0));
         let vectors = (
-            [r.inclination, r.caster, r.camber].map(f64::to_degrees),
+            [r.inclination, r.caster, r.camber - vector_rest.camber].map(f64::to_degrees),
             [
                 r.scrub_radius,
                 r.caster_trail,
                 r.contact[1] - vector_rest.contact[1],
-                front_roll_centre(&h, s.front_pivot, left, right),
+                front_roll_centre(&r, &rr, s.front_pivot),
             ]
             .map(|v| v * 1000.0),
         );
@@ -441,7 +461,7 @@ fn kinematics(dir: &Path) -> Result<Section> {
     Ok(Section {
         title: "Suspension kinematics against travel and roll",
         text: format!(
-            "The curves a suspension engineer reads, from the model's closed forms (lines) and from a direct vector computation on the 3-D hardpoints (dots; `kingpin::model::hardpoints`: the ball joint rotated about the arm pivot, the knuckle turned with the strut line, line intersections): both front wheels through ±80 mm of wheel-centre travel, and the body through ±4° of roll (contact points ±(t/2) tan φ against the body). Static front roll centre {:.0} mm, rear (twist beam) {:.0} mm, sprung CG {:.0} mm above the roll axis. Over +80 / −80 mm: inclination {:.2}° / {:.2}°, scrub {:.1} / {:.1} mm, caster {:.2}° / {:.2}°, roll centre {:.0} / {:.0} mm.",
+            "The curves a suspension engineer reads, from the model's closed forms (lines) and from an independent numerical solution of the 3-D corner's constraint equations (dots; `kingpin::model::hardpoints`: the knuckle placed by Gauss–Newton on its joints' residuals, continued from the design position; leans, bisection and least-squares line intersections): both front wheels through ±80 mm of wheel-centre travel, and the body through ±4° of roll (contact points ±(t/2) tan φ against the body). Static front roll centre {:.0} mm, rear (twist beam) {:.0} mm, sprung CG {:.0} mm above the roll axis. Over +80 / −80 mm: inclination {:.2}° / {:.2}°, scrub {:.1} / {:.1} mm, caster {:.2}° / {:.2}°, roll centre {:.0} / {:.0} mm.",
             s.roll_centres[0] * 1000.0,
             s.roll_centres[1] * 1000.0,
             s.roll_arm * 1000.0,
@@ -639,9 +659,8 @@ fn roll_gradient_by_axle(p: &VehicleParams, s: &vehicle::Statics) -> f64 {
     ];
     let wheels: f64 = (0..4).map(|i| unsprung[i] * ay * radius[i]).sum();
     let total = s.sprung_mass * ay * (s.roll_axis_height + s.roll_arm) + wheels;
-    let load = p.front_static_load();
     let suspension = [
-        0.5 * p.track_front.powi(2) * p.front_corner(0, load).wheel_rate() + p.arb_front,
+        0.5 * p.track_front.powi(2) * s.front_dynamics(0).wheel_rate() + p.arb_front,
         0.5 * p.track_rear.powi(2) * p.rear[0].wheel_rate + p.arb_rear,
     ];
     let tyres = [
@@ -744,7 +763,7 @@ pub fn run(dir: &Path) -> Result<()> {
     let sections = vec![
         macpherson(dir)?,
         energy(dir)?,
-        frequencies(),
+        frequencies()?,
         kingpin_axis(dir)?,
         kinematics(dir)?,
         road(dir)?,

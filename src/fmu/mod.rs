@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::ParameterError;
 use crate::model::linear_handling::G;
+use crate::model::macpherson::CornerDynamics;
 use crate::model::manoeuvres::{DriverView, Manoeuvre};
 use crate::model::ride_spectrum;
 use crate::model::road::{RoadProfile, class_psd};
@@ -379,10 +380,9 @@ impl KingpinFmu {
             };
             let statics = params.statics()?;
             store.real[R::SprungMass as usize] = statics.sprung_mass;
-            store.real[R::FrontWheelRate as usize] =
-                (params.front_corner(0, statics.loads[0]).wheel_rate()
-                    + params.front_corner(1, statics.loads[1]).wheel_rate())
-                    / 2.0;
+            store.real[R::FrontWheelRate as usize] = (statics.front_dynamics(0).wheel_rate()
+                + statics.front_dynamics(1).wheel_rate())
+                / 2.0;
             store.real[R::RollArmOut as usize] = statics.roll_arm;
             store.real[R::SteeringRatio as usize] = statics.ratio;
             store.real[R::RollStiffness as usize] = params.roll_stiffness_with_tyres();
@@ -488,12 +488,12 @@ impl KingpinFmu {
             SteerInput::Torque(_) => (x[vehicle::SW], x[vehicle::SW + 1]),
         };
         let spectral = self.spectrum.map_or([0.0; 3], |(_, v)| v);
-        let kc = match (aux.front, aux.tie_rod) {
-            ([Some(fl), Some(fr)], [Some(rl), Some(rr)]) => {
-                s.steering_kinematics_at(&[fl, fr], &[rl, rr], sw)
-            }
+        let kc = match aux.front {
+            [Some(fl), Some(fr)] => s.steering_kinematics_at(&[fl, fr], sw),
             _ => s.steering_kinematics([x[vehicle::ARM], x[vehicle::ARM + 1]], sw),
         };
+        // The same arms with the rack centred: what the travel does, apart from the steer.
+        let centred = [0, 1].map(|i| s.front_wheel(i, x[vehicle::ARM + i], 0.0));
         let mut o = Outputs {
             ride: Ride {
                 heave: x[vehicle::HEAVE],
@@ -528,10 +528,12 @@ impl KingpinFmu {
                 wheel_rate: sw_rate,
                 kingpin_moment: aux.kingpin_moment,
                 wheel_torque: aux.steering_torque,
-                // The camber steer adds to the knuckle's in travel.
-                camber_from_steer: [0, 1]
-                    .map(|i| aux.camber[i] + aux.front[i].map_or(0.0, |k| k.knuckle_rotation())),
-                lift: aux.lift,
+                camber_from_steer: [0, 1].map(|i| aux.camber[i] - centred[i].camber()),
+                lift: -[0, 1]
+                    .map(|i| aux.front[i].map_or(0.0, |k| k.contact[2] - centred[i].contact[2]))
+                    .iter()
+                    .sum::<f64>()
+                    / 2.0,
                 toe: kc.toe,
                 bump_steer: kc.bump_steer,
                 bump_steer_difference: kc.bump_steer[0] - kc.bump_steer[1],
@@ -591,16 +593,15 @@ impl KingpinFmu {
         let f = &mut o.front;
         for (i, k) in aux.front.iter().enumerate() {
             let Some(k) = k else { continue };
-            let geometry = &p.front[i].geometry;
             let rest = &s.rest()[i];
             f.arm[i] = x[vehicle::ARM + i];
             f.strut[i] = rest.strut_length - k.strut_length;
             f.strut_rate[i] = -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i];
-            f.travel[i] = k.wheel_centre[1] - rest.wheel_centre[1];
-            f.camber[i] = -k.knuckle_rotation();
-            f.track[i] = k.contact[0] - rest.contact[0];
-            f.motion_ratio[i] = geometry.motion_ratio(k);
-            let a = s.axis_angles(i, k);
+            f.travel[i] = k.wheel_centre[2] - rest.wheel_centre[2];
+            f.camber[i] = centred[i].camber() - rest.camber();
+            f.track[i] = k.contact[1] - rest.contact[1];
+            f.motion_ratio[i] = CornerDynamics::motion_ratio(k);
+            let a = k.axis_angles();
             f.inclination[i] = a.inclination;
             f.scrub[i] = a.scrub_radius;
             f.caster[i] = a.caster;
@@ -914,7 +915,14 @@ impl Plant<'_> {
             speed: u,
             road,
             road_rate,
-            steer: steer_input(self.settings, self.store, t, self.inside, &view, self.released),
+            steer: steer_input(
+                self.settings,
+                self.store,
+                t,
+                self.inside,
+                &view,
+                self.released,
+            ),
             measuring: self.measuring,
         }
     }
@@ -962,9 +970,10 @@ fn steer_input(
     if settings.torque_control || released {
         return torque;
     }
-    let (a, rate) = settings
-        .manoeuvre
-        .steer(t, inside, store.real[R::SteeringWheelAngle as usize], view);
+    let (a, rate) =
+        settings
+            .manoeuvre
+            .steer(t, inside, store.real[R::SteeringWheelAngle as usize], view);
     SteerInput::Angle(a, rate)
 }
 

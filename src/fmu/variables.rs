@@ -354,6 +354,9 @@ reals! {
     RackForce: "steering.rack_force", Output Continuous, NoStart, "N" "", [-INF, INF], "Force the pinion applies to the rack to hold it, towards the left" <= o.steering.rack_force;
     BumpSteerDifference: "steering.bump_steer_difference", Output Continuous, NoStart, "rad/m" "deg/mm", [-INF, INF], "Front bump-steer difference, left less right: the axle steer (left positive) per metre of heave is minus half of it" <= o.steering.bump_steer_difference;
     AckermannPct: "steering.ackermann_percentage", Output Continuous, NoStart, "" "", [-INF, INF], "Ackermann percentage at the current steer: 100 (cot d_o - cot d_i) l/w with each wheel's angle from its straight-ahead value (below 5 deg of mean steer, the value at 5 deg)" <= o.steering.ackermann;
+    // The wheels' static camber (a knuckle or hub property)
+    StaticCamberFl: "suspension.fl.static_camber", Parameter Fixed, V(0.0), "rad" "deg", [-5.0 * DEG, 5.0 * DEG], "Front-left static camber at the design position, top outboard positive (ISO 8855); with the static toe it sets the wheel's spin axis on the knuckle" => p.front[0].static_camber;
+    StaticCamberFr: "suspension.fr.static_camber", Parameter Fixed, V(0.0), "rad" "deg", [-5.0 * DEG, 5.0 * DEG], "Front-right static camber at the design position, top outboard positive (ISO 8855)" => p.front[1].static_camber;
 }
 
 macro_rules! integers {

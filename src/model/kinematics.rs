@@ -6,7 +6,7 @@
 //! roll steer, the ratio and the Ackermann percentage and error.
 
 use crate::model::ParameterError;
-use crate::model::macpherson::{CornerKinematics, Linkage};
+use crate::model::corner::{Corner, Pose};
 use crate::model::vehicle::{Statics, VehicleParams};
 
 /// The three rig tests.
@@ -73,13 +73,13 @@ pub struct Reading {
     pub ackermann_error: f64,
 }
 
-/// The arm rotation at which `height` of the corner's kinematics has risen by `rise` from the
-/// design position (Newton's method on the closed form, with the height's own rate).
-fn arm_for(linkage: &Linkage, rise: f64, height: impl Fn(&CornerKinematics) -> (f64, f64)) -> f64 {
-    let base = height(&linkage.at(0.0)).0;
+/// The arm rotation at which `height` of the corner's pose (rack centred) has risen by `rise`
+/// from the design position (Newton's method on the closed form, with the height's own rate).
+fn arm_for(corner: &Corner, rise: f64, height: impl Fn(&Pose) -> (f64, f64)) -> f64 {
+    let base = height(&corner.solve(0.0, 0.0)).0;
     let mut omega = 0.0;
     for _ in 0..40 {
-        let (z, rate) = height(&linkage.at(omega));
+        let (z, rate) = height(&corner.solve(omega, 0.0));
         let step = (z - base - rise) / rate;
         omega -= step;
         if step.abs() < 1e-15 {
@@ -93,47 +93,31 @@ fn arm_for(linkage: &Linkage, rise: f64, height: impl Fn(&CornerKinematics) -> (
 /// +4°) and 41 of steer (lock to lock).
 pub fn analyse(p: &VehicleParams) -> Result<Vec<Reading>, ParameterError> {
     let s = p.statics()?;
-    let linkage = [p.front[0].geometry.linkage(), p.front[1].geometry.linkage()];
+    let corner = [0, 1].map(|i| s.front_dynamics(i).corner);
     let mut out = Vec::new();
     for j in -16..=16 {
         let z = f64::from(j) * 0.005;
         let omega = [0, 1].map(|i| {
-            arm_for(&linkage[i], z, |k| {
-                (k.wheel_centre[1], k.wheel_centre_rate[1])
+            arm_for(&corner[i], z, |k| {
+                (k.wheel_centre[2], k.velocity(k.wheel_centre)[2])
             })
         });
-        out.push(reading(
-            p,
-            &s,
-            &linkage,
-            Test::ParallelTravel,
-            z,
-            omega,
-            0.0,
-        ));
+        out.push(reading(p, &s, Test::ParallelTravel, z, omega, 0.0));
     }
     for j in -16..=16 {
         let phi = (f64::from(j) * 0.25).to_radians();
         let rise = p.track_front / 2.0 * phi.sin();
-        let contact = |k: &CornerKinematics| (k.contact[1], k.contact_rate[1]);
+        let contact = |k: &Pose| (k.contact[2], k.velocity(k.contact)[2]);
         let omega = [
-            arm_for(&linkage[0], -rise, contact),
-            arm_for(&linkage[1], rise, contact),
+            arm_for(&corner[0], -rise, contact),
+            arm_for(&corner[1], rise, contact),
         ];
-        out.push(reading(p, &s, &linkage, Test::Roll, phi, omega, 0.0));
+        out.push(reading(p, &s, Test::Roll, phi, omega, 0.0));
     }
     let lock = p.steering.lock();
     for j in -20..=20 {
         let theta = lock * f64::from(j) / 20.0;
-        out.push(reading(
-            p,
-            &s,
-            &linkage,
-            Test::Steer,
-            theta,
-            [0.0; 2],
-            theta,
-        ));
+        out.push(reading(p, &s, Test::Steer, theta, [0.0; 2], theta));
     }
     Ok(out)
 }
@@ -141,47 +125,35 @@ pub fn analyse(p: &VehicleParams) -> Result<Vec<Reading>, ParameterError> {
 fn reading(
     p: &VehicleParams,
     s: &Statics,
-    linkage: &[Linkage; 2],
     test: Test,
     input: f64,
     omega: [f64; 2],
     theta: f64,
 ) -> Reading {
-    let k = [0, 1].map(|i| linkage[i].at(omega[i]));
+    let k = [0, 1].map(|i| s.front_wheel(i, omega[i], theta));
     let rest = s.rest();
-    let steer = s.steering_kinematics(omega, theta);
-    let loads = s.loads;
+    let steer = s.steering_kinematics_at(&k, theta);
+    let angles = k.map(|k| k.axis_angles());
     let mut r = Reading {
         test,
         input,
-        travel: [0, 1].map(|i| k[i].wheel_centre[1] - rest[i].wheel_centre[1]),
+        travel: [0, 1].map(|i| k[i].wheel_centre[2] - rest[i].wheel_centre[2]),
         toe: steer.toe,
-        camber: [0.0; 2],
-        caster: [0.0; 2],
-        inclination: [0.0; 2],
-        scrub: [0.0; 2],
-        trail: [0.0; 2],
-        track: [0, 1].map(|i| k[i].contact[0] - rest[i].contact[0]),
+        camber: k.map(|k| k.camber()),
+        caster: angles.map(|a| a.caster),
+        inclination: angles.map(|a| a.inclination),
+        scrub: angles.map(|a| a.scrub_radius),
+        trail: angles.map(|a| a.caster_trail),
+        track: [0, 1].map(|i| k[i].contact[1] - rest[i].contact[1]),
         roll_centre_front: s.front_roll_centre(&k),
         roll_centre_rear: 0.0,
-        wheel_rate: [0, 1].map(|i| p.front_corner(i, loads[i]).wheel_rate_at(omega[i])),
+        wheel_rate: [0, 1].map(|i| s.front_dynamics(i).wheel_rate_at(omega[i])),
         bump_steer: steer.bump_steer,
         roll_steer: steer.roll_steer,
         ratio: steer.ratio,
         ackermann: steer.ackermann,
         ackermann_error: steer.ackermann_error,
     };
-    for i in 0..2 {
-        let pose = linkage[i].pose(&k[i]);
-        let a = pose.angles();
-        r.caster[i] = a.caster;
-        r.inclination[i] = a.inclination;
-        r.scrub[i] = a.scrub_radius;
-        r.trail[i] = a.caster_trail;
-        // The knuckle's camber in travel plus the camber its steer adds.
-        let (_, _, rod) = s.front_wheel(i, omega[i], theta);
-        r.camber[i] = pose.steer(rod.sin_cos).camber();
-    }
     // The rear axle at the same travels (parallel) or roll.
     let rear_travel = match test {
         Test::ParallelTravel => [input; 2],

@@ -2,6 +2,7 @@
 //! FMI types live here; `crate::fmu` maps FMU variables onto these.
 
 pub mod comfort;
+pub mod corner;
 pub mod hardpoints;
 pub mod kinematics;
 pub mod kingpin;
@@ -14,7 +15,6 @@ pub mod ride_spectrum;
 pub mod road;
 pub mod solver;
 pub mod steering;
-pub mod tie_rod;
 pub mod twist_beam;
 pub mod tyre;
 pub mod vehicle;

@@ -4,7 +4,9 @@
 
 use nalgebra::{Matrix2, Vector2};
 
-use crate::model::macpherson::{CornerDynamics, CornerKinematics};
+use crate::model::corner::Pose;
+use crate::model::macpherson::CornerDynamics;
+use crate::model::vehicle::VehicleParams;
 
 /// Standard gravity, m/s².
 const G: f64 = 9.80665;
@@ -23,37 +25,47 @@ pub type QuarterState = [f64; 4];
 
 impl QuarterCar {
     /// The front corner of `vehicle` with its share of the sprung mass; `damped = false` turns the strut
-    /// and tyre damping off (for the energy check).
-    pub fn front_of(vehicle: &crate::model::vehicle::VehicleParams, damped: bool) -> QuarterCar {
+    /// and tyre damping off (for the energy check). The tyre carries its load only (no drive, no
+    /// lateral force): the seed's vertical quarter car.
+    pub fn front_of(
+        vehicle: &VehicleParams,
+        damped: bool,
+    ) -> Result<QuarterCar, crate::model::ParameterError> {
         let load = vehicle.front_static_load();
-        let mut corner = vehicle.front_corner(0, load);
+        let mut corner = vehicle.front_corner(0, load)?;
+        corner.static_force = [0.0, 0.0, load];
+        corner.static_aligning = 0.0;
         if !damped {
             corner.strut_damping = 0.0;
             corner.tyre_damping = 0.0;
         }
-        QuarterCar {
+        Ok(QuarterCar {
             corner,
             sprung_mass: load / G - vehicle.front[0].unsprung_mass,
-        }
+        })
     }
 
-    fn rest(&self) -> (f64, CornerKinematics) {
-        (self.corner.free_length(), self.corner.geometry.at(0.0))
+    fn rest(&self) -> (f64, Pose) {
+        (
+            self.corner.free_length(),
+            self.corner.corner.solve(0.0, 0.0),
+        )
     }
 
     /// [ż_s, Ω̇, z̈_s, Ω̈] with the road at height `road` (rate `road_rate`).
     pub fn derivative(&self, x: &QuarterState, road: f64, road_rate: f64) -> QuarterState {
         let (free, rest) = self.rest();
+        let k = self.corner.corner.solve(x[1], 0.0);
         let rows = self.corner.rows(
-            self.corner.geometry.at(x[1]),
+            &k,
             free,
-            &rest,
+            rest.contact[2],
             x[3],
+            0.0,
             x[0],
             x[2],
             road,
             road_rate,
-            0.0,
         );
         let mu = self.corner.unsprung_mass;
         let m = Matrix2::new(
@@ -62,7 +74,10 @@ impl QuarterCar {
             rows.coupling,
             rows.arm_mass,
         );
-        let q = Vector2::new(rows.body_force - self.sprung_mass * G, rows.arm_force);
+        let q = Vector2::new(
+            rows.body_force + rows.tyre_load - self.sprung_mass * G,
+            rows.arm_force + k.arm_work([0.0, 0.0, rows.tyre_load], 0.0),
+        );
         let a = m
             .lu()
             .solve(&q)
@@ -75,17 +90,16 @@ impl QuarterCar {
     pub fn energy(&self, x: &QuarterState) -> f64 {
         let (free, rest) = self.rest();
         let c = &self.corner;
-        let k = c.geometry.at(x[1]);
-        let j = k.wheel_centre_rate;
-        let vz = x[2] + j[1] * x[3];
-        let vy = j[0] * x[3];
+        let k = c.corner.solve(x[1], 0.0);
+        let j = k.velocity(k.wheel_centre);
+        let v = [j[0] * x[3], j[1] * x[3], x[2] + j[2] * x[3]];
         let kinetic = 0.5 * self.sprung_mass * x[2] * x[2]
-            + 0.5 * c.unsprung_mass * (vz * vz + vy * vy)
-            + 0.5 * c.wheel_roll_inertia * (k.knuckle_rate * x[3]).powi(2);
+            + 0.5 * c.unsprung_mass * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+            + 0.5 * c.wheel_roll_inertia * (k.angular_rate[0] * x[3]).powi(2);
         let deflection = crate::model::tyre::static_deflection(c.tyre_stiffness, c.static_load)
-            - (x[0] + k.contact[1] - rest.contact[1]);
+            - (x[0] + k.contact[2] - rest.contact[2]);
         let potential = 0.5 * c.strut_stiffness * (k.strut_length - free).powi(2)
-            + c.unsprung_mass * G * (x[0] + k.wheel_centre[1] - rest.wheel_centre[1])
+            + c.unsprung_mass * G * (x[0] + k.wheel_centre[2] - rest.wheel_centre[2])
             + self.sprung_mass * G * x[0]
             + 0.5 * c.tyre_stiffness * deflection.max(0.0).powi(2);
         kinetic + potential

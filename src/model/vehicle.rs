@@ -35,11 +35,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::ParameterError;
 use crate::model::comfort;
-use crate::model::kingpin::{AxisAngles, CornerPose};
+use crate::model::corner::{self, Corner, Pose};
+use crate::model::kingpin::V3;
 use crate::model::linear_handling::G;
-use crate::model::macpherson::{CornerDynamics, CornerKinematics, Linkage, MacphersonGeometry};
+use crate::model::macpherson::{CornerDynamics, MacphersonGeometry, TieRodPoints};
 use crate::model::steering::Steering;
-use crate::model::tie_rod::{self, TieRod, TieRodPoints, TieRodState};
 use crate::model::twist_beam::TwistBeam;
 use crate::model::tyre::{self, TyreLateral, TyreModel};
 
@@ -107,6 +107,9 @@ pub struct FrontCorner {
     pub tie_rod: TieRodPoints,
     /// Static toe-in with the rack centred, rad: sets the tie-rod length.
     pub static_toe: f64,
+    /// Static camber at the design position (before the static toe turns the wheel), top outboard
+    /// positive, rad.
+    pub static_camber: f64,
 }
 
 /// One rear (twist-beam) corner's own parameters.
@@ -204,10 +207,8 @@ pub struct Statics {
     pub corners: [[f64; 2]; 4],
     body_cg: [f64; 2],
     lambda_free: [f64; 2],
-    rest: [CornerKinematics; 2],
+    rest: [Pose; 2],
     front: [CornerDynamics; 2],
-    linkage: [Linkage; 2],
-    tie_rods: [TieRod; 2],
     /// Rack travel towards the left per radian of steering-wheel angle, m/rad: the rack gain with
     /// the sign that makes a positive steering-wheel angle turn left, whichever side of the axle the
     /// rack is on.
@@ -294,8 +295,8 @@ pub struct Aux {
     pub fx: [f64; 4],
     /// Road-wheel angles fl, fr as (sin, cos), vehicle axes (left positive).
     pub heading: [(f64, f64); 2],
-    /// Front kinematics fl, fr.
-    pub front: [Option<CornerKinematics>; 2],
+    /// Front corners' poses fl, fr.
+    pub front: [Option<Pose>; 2],
     /// Rear suspension travel (wheel relative to body, up), m.
     pub rear_travel: [f64; 2],
     /// Rear camber against the body rl, rr (top outboard), rad.
@@ -306,8 +307,6 @@ pub struct Aux {
     pub steering_torque: f64,
     /// Camber change of the front wheels against the body from travel and steer, fl, fr, rad.
     pub camber: [f64; 2],
-    /// Geometric lift of the front axle from steer, m.
-    pub lift: f64,
     /// Overturning moments front, rear axle (C_T F_y), N m.
     pub overturning: [f64; 2],
     /// Accelerations of coordinates 0..7, then v̇, ṙ.
@@ -316,8 +315,6 @@ pub struct Aux {
     pub lateral_acceleration: f64,
     /// ISO 2631-1 Wk-weighted vertical accelerations of the sprung mass and the seat, m/s².
     pub weighted: [f64; 2],
-    /// The tie rods fl, fr (corner frames).
-    pub tie_rod: [Option<TieRodState>; 2],
     /// Tie-rod tension fl, fr, N.
     pub tie_rod_force: [f64; 2],
     /// Force the pinion applies to the rack to hold it, towards the left, N.
@@ -373,12 +370,9 @@ impl VehicleParams {
             -self.seat_mass * self.seat_position[0] / body_mass,
             -(self.seat_mass * self.seat_position[1] + lateral) / body_mass,
         ];
-        let mut front = [CornerDynamics::default(); 2];
-        let mut rest = [CornerKinematics::default(); 2];
-        let mut lambda_free = [0.0; 2];
-        for i in 0..2 {
+        let mut front = Vec::with_capacity(2);
+        for (i, name) in CORNER_NAMES.iter().take(2).enumerate() {
             let m = &self.front[i].geometry;
-            let name = CORNER_NAMES[i];
             let gap = m.phi - m.omega0;
             if !(0.05..3.09).contains(&gap.abs()) || m.lambda_a <= 0.0 || m.lambda_b <= 0.0 {
                 return Err(format!(
@@ -386,63 +380,27 @@ impl VehicleParams {
                     m.lambda_a, m.lambda_b, m.phi, m.omega0
                 ));
             }
-            rest[i] = m.at(0.0);
-            if rest[i].strut_length_rate.abs() < 1e-6 || rest[i].wheel_centre_rate[1] <= 0.0 {
+            let dynamics = self.front_corner(i, wf).map_err(|e| e.0)?;
+            let rest = dynamics.corner.solve(0.0, 0.0);
+            if rest.strut_length_rate.abs() < 1e-6 || rest.velocity(rest.wheel_centre)[2] <= 0.0 {
                 return Err(format!(
                     "suspension.{name}: this geometry does not move the wheel up when the arm rotates up"
                 ));
             }
-            let top = [m.lambda_b * m.phi.cos(), m.lambda_b * m.phi.sin()];
-            if top[1] - rest[i].ball_joint[1] < 0.05 {
-                return Err(format!(
-                    "suspension.{name}: the strut top mount must sit above the ball joint (phi {} rad, lambda_b {} m)",
-                    m.phi, m.lambda_b
-                ));
-            }
-            front[i] = self.front_corner(i, wf);
-            lambda_free[i] = front[i].free_length();
+            front.push(dynamics);
         }
-        let linkage = [
-            self.front[0].geometry.linkage(),
-            self.front[1].geometry.linkage(),
-        ];
-        let mut tie_rods = Vec::with_capacity(2);
-        for (i, l) in linkage.iter().enumerate() {
-            let c = &self.front[i];
-            let rod = TieRod::new(&c.tie_rod, &l.pose(&rest[i]), c.static_toe)
-                .map_err(|e| format!("suspension.{}: {e}", CORNER_NAMES[i]))?;
-            tie_rods.push(rod);
-        }
-        let tie_rods = [tie_rods[0], tie_rods[1]];
-        // The static forces' moment about each steering axis (the load, and the front wheels'
-        // drive less their rolling resistance, f_r (W_f + W_r) − f_r W_f, along the wheel) is held
-        // by the tie rod, and with bump steer it also works on the arm (M ∂δ/∂Ω, as in
-        // `derivative`): the strut's preload takes it, so that Ω = 0 stays the static position.
-        let drive = self.rolling_resistance * wr;
-        for i in 0..2 {
-            let pose = linkage[i].pose(&rest[i]);
-            let rod = tie_rods[i].solve(&pose, &rest[i], 0.0);
-            let turned = pose.steer(rod.sin_cos);
-            let e = turned.spin;
-            let n = (e[0] * e[0] + e[1] * e[1]).sqrt();
-            let force = [drive * e[1] / n, -drive * e[0] / n, wf];
-            let moment = CornerPose::moment(&turned, force, 0.0);
-            lambda_free[i] -=
-                moment * rod.arm_rate / (self.front[i].strut_stiffness * rest[i].strut_length_rate);
-        }
+        let front = [front[0], front[1]];
+        let rest = [0, 1].map(|i| front[i].corner.solve(0.0, 0.0));
+        let lambda_free = [0, 1].map(|i| front[i].free_length());
         // The pinion meshes on whichever side of the rack turns the car left for a positive angle.
-        let rack_rate = tie_rods[0]
-            .solve(&linkage[0].pose(&rest[0]), &rest[0], 0.0)
-            .rack_rate;
-        let rack = rack_rate.signum() * self.steering.rack_gain;
+        let rack = rest[0].heading_rates().2.signum() * self.steering.rack_gain;
         let lock = self.steering.lock();
         for i in 0..2 {
             for j in -20..=20 {
                 let theta = lock * f64::from(j) / 20.0;
                 let side = if i == 0 { 1.0 } else { -1.0 };
-                let t =
-                    tie_rods[i].solve(&linkage[i].pose(&rest[i]), &rest[i], side * rack * theta);
-                if !t.reached || t.lever.abs() < 1e-3 {
+                let t = front[i].corner.solve(0.0, side * rack * theta);
+                if !t.reached || t.tie_rod().0.abs() < 1e-3 {
                     return Err(format!(
                         "steering.rack_travel ({} m) takes suspension.{}'s tie rod past its toggle at {:.1} mm of rack travel: shorten the travel or move the tie-rod joints",
                         self.steering.rack_travel,
@@ -453,8 +411,8 @@ impl VehicleParams {
             }
         }
         // The arm pivot O in vehicle axes: the contact point at the half track, on the ground.
-        let front_pivot = [tf - rest[0].contact[0], -rest[0].contact[1]];
-        let front_rc = front_roll_centre(&linkage, &rest, front_pivot);
+        let front_pivot = [tf - rest[0].contact[1], -rest[0].contact[2]];
+        let front_rc = front_roll_centre(&rest, front_pivot);
         let rear_rc = self.twist_beam.roll_centre_height(tr);
         if !front_rc.is_finite() || !rear_rc.is_finite() {
             return Err("suspension: the roll centre is not defined (the arm line is parallel to the strut's normal, or the twist beam's instant centre lies on its contact point)".into());
@@ -492,8 +450,6 @@ impl VehicleParams {
             lambda_free,
             rest,
             front,
-            linkage,
-            tie_rods,
             rack,
             ratio: 0.0,
             track: self.track_front,
@@ -522,11 +478,21 @@ impl VehicleParams {
         Ok(statics)
     }
 
-    /// Front corner `i`'s dynamic description under static load `load`.
-    pub fn front_corner(&self, i: usize, load: f64) -> CornerDynamics {
+    /// Front corner `i`'s mechanism and dynamic description under the static load `load`, with the
+    /// tyre's other static forces on it (`static_tyre_force`); errors say why it cannot be
+    /// assembled.
+    pub fn front_corner(&self, i: usize, load: f64) -> Result<CornerDynamics, ParameterError> {
         let c = &self.front[i];
-        CornerDynamics {
-            geometry: c.geometry,
+        let corner = Corner::new(
+            &c.geometry.points(&c.tie_rod),
+            c.static_toe,
+            c.static_camber,
+        )
+        .map_err(|e| ParameterError(format!("suspension.{}: {e}", CORNER_NAMES[i])))?;
+        let (static_force, static_aligning) =
+            self.static_tyre_force(i, &corner.solve(0.0, 0.0), load);
+        Ok(CornerDynamics {
+            corner,
             strut_stiffness: c.strut_stiffness,
             strut_damping: c.strut_damping,
             unsprung_mass: c.unsprung_mass,
@@ -534,7 +500,30 @@ impl VehicleParams {
             tyre_stiffness: self.tyre_stiffness[i],
             tyre_damping: self.tyre_damping,
             static_load: load,
-        }
+            static_force,
+            static_aligning,
+        })
+    }
+
+    /// The tyre's force on front corner `i`'s knuckle (corner frame) and its aligning moment at
+    /// the design position `rest` under the load `load`, as `derivative` computes them in straight
+    /// running: the slip the static toe gives, the camber thrust of the static camber, and the
+    /// drive less the rolling resistance (the front wheels drive against f_r m g).
+    fn static_tyre_force(&self, i: usize, rest: &Pose, load: f64) -> (V3, f64) {
+        let side = if i == 0 { 1.0 } else { -1.0 };
+        let heading = wheel_heading(rest.spin);
+        let slip = side * heading.0.atan2(heading.1);
+        let fy = self.tyres[i].force(self.tyre_model, slip, load)
+            + side
+                * self.tyres[i].camber_stiffness
+                * rest.camber()
+                * tyre::in_contact(self.tyre_stiffness[i], load);
+        let fx = self.rolling_resistance * (self.mass * G / 2.0 - load);
+        let fy = side * fy;
+        (
+            knuckle_force(heading, fx, fy, load),
+            -self.pneumatic_trail * fy,
+        )
     }
 
     /// Use the static loads as the tyres' nominal loads (the cornering stiffness parameters are at the
@@ -568,9 +557,11 @@ impl VehicleParams {
     /// model shows in steady roll.
     pub fn roll_stiffness_with_tyres(&self) -> f64 {
         let load = self.front_static_load();
-        let front_rate = (self.front_corner(0, load).wheel_rate()
-            + self.front_corner(1, load).wheel_rate())
-            / 2.0;
+        let rate = |i: usize| {
+            self.front_corner(i, load)
+                .map_or(f64::NAN, |c| c.wheel_rate())
+        };
+        let front_rate = (rate(0) + rate(1)) / 2.0;
         let rear_rate = (self.rear[0].wheel_rate + self.rear[1].wheel_rate) / 2.0;
         let kf = 0.5 * self.track_front.powi(2) * front_rate + self.arb_front;
         let kr = 0.5 * self.track_rear.powi(2) * rear_rate + self.arb_rear;
@@ -582,83 +573,56 @@ impl VehicleParams {
 }
 
 impl Statics {
-    /// Front corner `i`'s steering-axis angles and offsets at its kinematics `k` (relative to the
-    /// body, at δ = 0).
-    pub fn axis_angles(&self, i: usize, k: &CornerKinematics) -> AxisAngles {
-        self.linkage[i].pose(k).angles()
-    }
-
     /// The front kinematic roll-centre height above the ground line through the front contact
     /// points, with the corners at `k` (fl, fr).
-    pub fn front_roll_centre(&self, k: &[CornerKinematics; 2]) -> f64 {
-        front_roll_centre(&self.linkage, k, self.front_pivot)
+    pub fn front_roll_centre(&self, k: &[Pose; 2]) -> f64 {
+        front_roll_centre(k, self.front_pivot)
     }
 
-    /// Front corner `i`'s kinematics, knuckle pose and tie rod with its arm at `omega` and the
-    /// steering wheel at `theta`.
-    pub fn front_wheel(
-        &self,
-        i: usize,
-        omega: f64,
-        theta: f64,
-    ) -> (CornerKinematics, CornerPose, TieRodState) {
-        let k = self.linkage[i].at(omega);
-        let pose = self.linkage[i].pose(&k);
+    /// Front corner `i`'s dynamic description (its mechanism, strut, masses, tyre).
+    pub fn front_dynamics(&self, i: usize) -> &CornerDynamics {
+        &self.front[i]
+    }
+
+    /// Front corner `i`'s pose with its arm at `omega` and the steering wheel at `theta` (the rack
+    /// free of its stops).
+    pub fn front_wheel(&self, i: usize, omega: f64, theta: f64) -> Pose {
         let side = if i == 0 { 1.0 } else { -1.0 };
-        let rod = self.tie_rods[i].solve(&pose, &k, side * self.rack * theta);
-        (k, pose, rod)
+        self.front[i].corner.solve(omega, side * self.rack * theta)
     }
 
     /// Road-wheel angles fl, fr (ISO 8855 steer angles against the body, left positive) with the
     /// arms at `omega` and the steering wheel at `theta`.
     pub fn road_wheel_angles(&self, omega: [f64; 2], theta: f64) -> [f64; 2] {
         [0, 1].map(|i| {
-            let (_, pose, rod) = self.front_wheel(i, omega[i], theta);
             let side = if i == 0 { 1.0 } else { -1.0 };
-            side * tie_rod::heading(pose.steer_about(rod.axis, rod.sin_cos).spin)
+            side * corner::heading(self.front_wheel(i, omega[i], theta).spin)
         })
     }
 
     /// What a K&C rig reads off the steering at arms `omega` and steering-wheel angle `theta`
-    /// (docs/model.md §3.2): toe, bump steer, roll steer, ratio (from the tie rods' rates) and the
-    /// Ackermann percentage and error.
+    /// (docs/model.md §3.2): toe, bump steer, roll steer, ratio and the Ackermann percentage and
+    /// error.
     pub fn steering_kinematics(&self, omega: [f64; 2], theta: f64) -> SteeringKinematics {
-        let k = [0, 1].map(|i| self.linkage[i].at(omega[i]));
-        let rods = [0, 1].map(|i| {
-            let side = if i == 0 { 1.0 } else { -1.0 };
-            let pose = self.linkage[i].pose(&k[i]);
-            self.tie_rods[i].solve(&pose, &k[i], side * self.rack * theta)
-        });
-        self.steering_kinematics_at(&k, &rods, theta)
+        let k = [0, 1].map(|i| self.front_wheel(i, omega[i], theta));
+        self.steering_kinematics_at(&k, theta)
     }
 
-    /// [`Statics::steering_kinematics`] with the corners' kinematics `k` and their tie rods `rods`
-    /// already solved at that state (as `derivative` leaves them in [`Aux`]).
-    pub fn steering_kinematics_at(
-        &self,
-        k: &[CornerKinematics; 2],
-        rods: &[TieRodState; 2],
-        theta: f64,
-    ) -> SteeringKinematics {
+    /// [`Statics::steering_kinematics`] with the corners' poses `k` already solved at that state
+    /// (as `derivative` leaves them in [`Aux`]).
+    pub fn steering_kinematics_at(&self, k: &[Pose; 2], theta: f64) -> SteeringKinematics {
         let mut out = SteeringKinematics::default();
-        let pose = [0, 1].map(|i| self.linkage[i].pose(&k[i]));
-        // Each wheel's angle (vehicle axes, left positive) at steering-wheel angle t.
-        let angle = |i: usize, t: f64| {
-            let side = if i == 0 { 1.0 } else { -1.0 };
-            let rod = self.tie_rods[i].solve(&pose[i], &k[i], side * self.rack * t);
-            let spin = CornerPose::rotate(rod.axis, pose[i].spin_axis, rod.sin_cos);
-            side * tie_rod::heading(spin)
-        };
         let mut d = [0.0; 2];
         for i in 0..2 {
             let side = if i == 0 { 1.0 } else { -1.0 };
-            let (heading, arm, rack) = self.tie_rods[i].heading_rates(&pose[i], &k[i], &rods[i]);
+            let (heading, arm, rack) = k[i].heading_rates();
+            let travel = k[i].velocity(k[i].wheel_centre)[2];
             // In both corner frames a positive heading is toe-out.
             out.toe[i] = -heading;
-            out.bump_steer[i] = -arm / k[i].wheel_centre_rate[1];
+            out.bump_steer[i] = -arm / travel;
             // Body roll φ moves the left contact point −t/2 φ and the right one +t/2 φ against the
             // body: dδ/dφ = side · arm · (∓ t/2)/(∂P_z/∂Ω).
-            out.roll_steer[i] = -arm * (self.track / 2.0) / k[i].contact_rate[1];
+            out.roll_steer[i] = -arm * (self.track / 2.0) / k[i].velocity(k[i].contact)[2];
             out.ratio[i] = 1.0 / (rack * self.rack);
             d[i] = side * heading;
         }
@@ -667,7 +631,10 @@ impl Statics {
         [out.ackermann, out.ackermann_error] = if theta.abs() < ACKERMANN_REFERENCE * self.ratio {
             self.on_centre_ackermann[usize::from(theta < 0.0)]
         } else {
-            let straight = [angle(0, 0.0), angle(1, 0.0)];
+            let straight = [0, 1].map(|i| {
+                let side = if i == 0 { 1.0 } else { -1.0 };
+                side * corner::heading(self.front[i].corner.solve(k[i].arm, 0.0).spin)
+            });
             self.ackermann([d[0] - straight[0], d[1] - straight[1]])
         };
         out
@@ -688,8 +655,8 @@ impl Statics {
         ]
     }
 
-    /// The front corners' kinematics at the static position, fl and fr.
-    pub fn rest(&self) -> &[CornerKinematics; 2] {
+    /// The front corners' poses at the design position, fl and fr.
+    pub fn rest(&self) -> &[Pose; 2] {
         &self.rest
     }
 
@@ -701,16 +668,35 @@ impl Statics {
     }
 }
 
+/// The wheel's heading against the body (corner frame: its front turned outboard positive) as
+/// (sin, cos), from its spin axis `e`.
+fn wheel_heading(e: V3) -> (f64, f64) {
+    let n = (e[0] * e[0] + e[1] * e[1]).sqrt();
+    (-e[0] / n, e[1] / n)
+}
+
+/// A tyre's force on the knuckle in the corner frame: the longitudinal force `fx` along the
+/// wheel's heading (sin, cos) on the ground, the lateral `fy` (corner frame, outboard positive)
+/// square to it, and the vertical load `fz`.
+fn knuckle_force((sd, cd): (f64, f64), fx: f64, fy: f64, fz: f64) -> V3 {
+    [fx * cd - fy * sd, fx * sd + fy * cd, fz]
+}
+
 /// The front kinematic roll-centre height above the ground with the corners at `k` (fl, fr): in
-/// the body's front view, the lines from each contact point through its knuckle's instant centre
-/// meet at the roll centre; its height is measured square to the ground line through the two
-/// contact points. `pivot` places the left arm pivot O (lateral, height); the right is its mirror.
-fn front_roll_centre(linkage: &[Linkage; 2], k: &[CornerKinematics; 2], pivot: [f64; 2]) -> f64 {
-    let place = |side: f64, p: [f64; 2]| [side * (pivot[0] + p[0]), pivot[1] + p[1]];
+/// the body's front view, each contact point moves square to the line from it through its
+/// instant centre, so the lines square to the contact points' front-view velocities meet at the
+/// roll centre (the point a lateral force at the contact points acts through on the body without
+/// working on the arms, SAE J670); its height is measured square to the ground line through the
+/// two contact points. `pivot` places the left corner frame's origin (lateral, height); the right
+/// is its mirror.
+fn front_roll_centre(k: &[Pose; 2], pivot: [f64; 2]) -> f64 {
     let line = |i: usize, side: f64| {
-        let p = place(side, k[i].contact);
-        let ic = place(side, linkage[i].instant_centre(&k[i]));
-        (p, [ic[0] - p[0], ic[1] - p[1]])
+        let p = k[i].contact;
+        let v = k[i].velocity(p);
+        (
+            [side * (pivot[0] + p[1]), pivot[1] + p[2]],
+            [-side * v[2], v[1]],
+        )
     };
     crate::model::roll_centre_height(line(0, 1.0), line(1, -1.0))
 }
@@ -767,29 +753,27 @@ pub fn derivative(
     let body_point =
         |g: &[f64; 3], base: usize| g[0] * x[base] + g[1] * x[base + 1] + g[2] * x[base + 2];
 
-    // Front corners: the Macpherson rows (Lagrangian, `macpherson::CornerDynamics::rows`), with the
-    // wheel turned about its instantaneous steering axis.
+    // Front corners: the Macpherson rows (Lagrangian, `macpherson::CornerDynamics::rows`) on the
+    // 3-D mechanism, the inner tie-rod joints moving with the rack: outboard on the left, inboard
+    // on the right.
+    let rack_rate = if at_stop { 0.0 } else { s.rack * omega_sw };
     let mut travel = [0.0; 2];
     let mut jz = [0.0; 2];
-    let mut wheel = [None; 2];
     let mut heading = [(0.0, 1.0); 2];
     for i in 0..2 {
         let g = lever(s.corners[i]);
-        let k = s.linkage[i].at(x[ARM + i]);
-        let pose = s.linkage[i].pose(&k);
-        // The inner tie-rod joints move with the rack: outboard on the left, inboard on the right.
-        let rod = s.tie_rods[i].solve(&pose, &k, if i == 0 { rack } else { -rack });
-        let turned = pose.steer_about(rod.axis, rod.sin_cos);
+        let side = if i == 0 { 1.0 } else { -1.0 };
+        let k = s.front[i].corner.solve(x[ARM + i], side * rack);
         let rows = s.front[i].rows(
-            k,
+            &k,
             s.lambda_free[i],
-            &s.rest[i],
+            s.rest[i].contact[2],
             x[NQ + ARM + i],
+            side * rack_rate,
             body_point(&g, 0),
             body_point(&g, NQ),
             inp.road[i],
             inp.road_rate[i],
-            turned.drop,
         );
         for a in 0..3 {
             for b in 0..3 {
@@ -797,29 +781,22 @@ pub fn derivative(
             }
             m[(a, 3 + i)] += rows.coupling * g[a];
             m[(3 + i, a)] += rows.coupling * g[a];
-            q[a] += rows.body_force * g[a];
+            q[a] += (rows.body_force + rows.tyre_load) * g[a];
         }
         m[(3 + i, 3 + i)] = rows.arm_mass;
         q[3 + i] += rows.arm_force;
         // The bar acts on the contact-point travel, so that it adds exactly its K to the roll stiffness.
-        travel[i] = k.contact[1] - s.rest[i].contact[1];
-        jz[i] = k.contact_rate[1];
+        travel[i] = k.contact[2] - s.rest[i].contact[2];
+        jz[i] = k.velocity(k.contact)[2];
         aux.fz[i] = rows.tyre_load;
         aux.tyre_deflection[i] = rows.tyre_deflection;
+        aux.camber[i] = k.camber();
+        heading[i] = wheel_heading(k.spin);
         aux.front[i] = Some(k);
-        aux.camber[i] = turned.camber();
-        // The wheel's heading against the body (corner frame: its front turned outboard is
-        // positive), as (sin, cos) from the turned spin axis.
-        let e = turned.spin;
-        let n = (e[0] * e[0] + e[1] * e[1]).sqrt();
-        heading[i] = (-e[0] / n, e[1] / n);
-        aux.tie_rod[i] = Some(rod);
-        wheel[i] = Some(turned);
     }
     // Road-wheel angles in vehicle axes (left positive; the right corner's frame is the mirror),
     // as (sin, cos): the angles themselves are only read at the outputs.
     aux.heading = [heading[0], (-heading[1].0, heading[1].1)];
-    aux.lift = -(wheel[0].map_or(0.0, |w| w.drop) + wheel[1].map_or(0.0, |w| w.drop)) / 2.0;
     // Front anti-roll bar: V = ½ K ((s_l − s_r)/t)².
     let bar = p.arb_front * (travel[0] - travel[1]) / p.track_front.powi(2);
     q[3] -= bar * jz[0];
@@ -907,12 +884,17 @@ pub fn derivative(
     ];
     let drive = p.rolling_resistance * aux.fz.iter().sum::<f64>() / 2.0;
     let ground_v = x[V] + s.roll_axis_height * roll_rate;
-    // The contact patches' lateral velocity against the body (ISO y): front, ∂P_y/∂Ω Ω̇ outboard;
-    // rear, the twist beam's scrub per unit of roll travel times the roll travel's rate.
+    // The contact patches' lateral velocity against the body (ISO y): front, the knuckle's material
+    // point at the contact moving with the arm and with the rack (the right corner's frame is
+    // mirrored, its rack coordinate −s); rear, the twist beam's scrub per unit of roll travel
+    // times the roll travel's rate.
     let rear_scrub_rate = rear_scrub * (rear_rel_rate[0] - rear_rel_rate[1]) / 2.0;
+    let front_scrub = |k: &Pose, arm_rate: f64, side: f64| {
+        side * (k.velocity(k.contact)[1] * arm_rate) + k.rack_velocity(k.contact)[1] * rack_rate
+    };
     let scrub_rate = [
-        aux.front[0].map_or(0.0, |k| k.contact_rate[0] * x[NQ + ARM]),
-        aux.front[1].map_or(0.0, |k| -k.contact_rate[0] * x[NQ + ARM + 1]),
+        aux.front[0].map_or(0.0, |k| front_scrub(&k, x[NQ + ARM], 1.0)),
+        aux.front[1].map_or(0.0, |k| front_scrub(&k, x[NQ + ARM + 1], -1.0)),
         rear_scrub_rate,
         rear_scrub_rate,
     ];
@@ -966,16 +948,10 @@ pub fn derivative(
     }
     q[2] += aux.overturning[0] + aux.overturning[1];
     // The lateral forces at the ground: on the roll axis h_ra above them (the corner turning with
-    // the body), and on each suspension's own motion, the contact points' lateral scrub with travel
-    // (the jacking forces that carry the geometric load transfer). Front: ∂P_y/∂Ω; rear: the roll
-    // travel's scrub, acting on both wheels and, through their travel, on the body.
+    // the body), and on each suspension's own motion (the jacking forces that carry the geometric
+    // load transfer): front, in the tyre's work on the arm below; rear, the roll travel's scrub,
+    // acting on both wheels and, through their travel, on the body.
     q[2] += s.roll_axis_height * force_y.iter().sum::<f64>();
-    for i in 0..2 {
-        if let Some(k) = aux.front[i] {
-            let outboard = if i == 0 { force_y[i] } else { -force_y[i] };
-            q[3 + i] += outboard * k.contact_rate[0];
-        }
-    }
     let rear_jack = rear_scrub * (force_y[2] + force_y[3]) / 2.0;
     q[5] += rear_jack;
     q[6] -= rear_jack;
@@ -986,29 +962,30 @@ pub fn derivative(
     q[8] += lateral - p.mass * u * x[R];
     q[9] += yaw_moment;
 
-    // Kingpin moments, about each instantaneous steering axis: every tyre force at the turned
-    // contact point, and the aligning moment (seed eqs 40–45 in 3-D). In the mirrored right corner
-    // frame y and the sense of turning flip.
-    // The tie rods hold each moment (tension t with t·lever + M = 0); their pulls on the rack along
-    // the vehicle's y are what the pinion holds, and through it the steering wheel (virtual work:
-    // the torque is the rack force times the rack travel per radian). The moment also works on the
-    // arm through the steer the tie rod imposes as the wheel travels (bump steer), M ∂δ/∂Ω.
+    // The tyre's whole force at the steered contact point and its aligning moment, on each knuckle:
+    // their virtual work on the arm (the vertical load's, the jacking force's, and through the steer
+    // the tie rod imposes as the arm moves, the kingpin moment's), and their moment about the
+    // instantaneous steering axis (seed eqs 40–45 in 3-D), which the tie rod holds (tension t with
+    // t·lever + M = 0). The rods' pulls on the rack along the vehicle's y are what the pinion
+    // holds, and through it the steering wheel (virtual work: the torque is the rack force times
+    // the rack travel per radian). In the mirrored right corner frame y and the sense of turning
+    // flip.
     aux.rack_force = 0.0;
-    for (i, turned) in wheel.iter().enumerate() {
-        let (Some(w), Some(rod)) = (turned, aux.tie_rod[i]) else {
+    for i in 0..2 {
+        let Some(k) = &aux.front[i] else {
             continue;
         };
-        let (sd, cd) = heading[i];
-        let fy = if i == 0 { aux.fy[i] } else { -aux.fy[i] };
-        let fx = aux.fx[i];
-        let force = [fx * cd - fy * sd, fx * sd + fy * cd, aux.fz[i]];
-        let local = CornerPose::moment(w, force, -p.pneumatic_trail * fy);
-        aux.kingpin_moment[i] = if i == 0 { local } else { -local };
-        q[3 + i] += local * rod.arm_rate;
-        let tension = -local / rod.lever;
-        aux.tie_rod_force[i] = tension;
         let side = if i == 0 { 1.0 } else { -1.0 };
-        aux.rack_force += side * tension * rod.direction[1];
+        let fy = side * aux.fy[i];
+        let force = knuckle_force(heading[i], aux.fx[i], fy, aux.fz[i]);
+        let aligning = -p.pneumatic_trail * fy;
+        q[3 + i] += k.arm_work(force, aligning);
+        let local = k.axis_moment(force, aligning);
+        aux.kingpin_moment[i] = side * local;
+        let (lever, n) = k.tie_rod();
+        let tension = -local / lever;
+        aux.tie_rod_force[i] = tension;
+        aux.rack_force += side * tension * n[1];
     }
     let through_pinion = if at_stop { 0.0 } else { s.rack };
     let reflected = -aux.rack_force * through_pinion;

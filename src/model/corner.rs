@@ -1,0 +1,713 @@
+//! The Macpherson front corner as a rigid 3-D mechanism (docs/model.md §1): its bodies, joints and
+//! the hardpoints they sit at, and the closure that places every body for one arm rotation Ω and
+//! one rack travel s, with the first and second rates the equations of motion need.
+//!
+//! Corner frame: x forward, y outboard, z up, fixed in the body (the right corner is described in
+//! the mirror image of the left). The mechanism:
+//!
+//! | body | joint | where |
+//! |---|---|---|
+//! | lower arm | revolute to the body | the line through `arm_front` and `arm_rear` (any direction) |
+//! | knuckle with the lower strut | spherical to the arm | `ball_joint` W |
+//! | upper strut | spherical to the body; slides along the knuckle's strut axis | `top_mount` F; the axis through `strut_lower` and F at design |
+//! | tie rod | spherical at both ends: keeps its length | `tie_rod_outer` T (knuckle), `tie_rod_inner` I (rack) |
+//! | rack | prismatic along y | I moves by s |
+//!
+//! The knuckle has six degrees of freedom and five constraints once Ω and s are given (W on the
+//! arm: 3; F on the strut axis: 2; the rod's length: 1 counts as the sixth), so its pose follows in
+//! closed form:
+//!
+//! 1. W turns about the arm axis by Ω (Rodrigues).
+//! 2. The strut axis keeps its distance e from W (a knuckle property), so F, on that axis, sits at
+//!    τ = √(|F − W|² − e²) along it from the foot of W's perpendicular: τ is the strut's length.
+//! 3. The knuckle vector from W to that point of the axis must turn onto F − W: the smallest
+//!    rotation that does it, R_a, leaves one freedom, a turn δ about the axis u = (F − W)/|F − W|
+//!    (the steering axis), and R = R(u, δ) R_a.
+//! 4. The tie rod's length gives δ: with r0 = R_a (T_d − W_d) and d = W − I,
+//!    A cos δ + B sin δ = C, A = d·r0 − h (u·d), B = d·(u × r0),
+//!    C = (L² − |d|² − |r0|²)/2 − h (u·d), h = u·r0, solved as δ = β + γ,
+//!    (cos β, sin β) = (A, B)/ρ, cos γ = C/ρ, the sign of sin γ (the assembly branch) kept from the
+//!    design position.
+//!
+//! The rates come from differentiating the constraints, not the closed form: with ω the knuckle's
+//! angular velocity per unit Ω̇ and τ′ the strut's sliding rate, F fixed on the sliding axis gives
+//! W′ + ω × q + τ′ d = 0 (q = F − W, d the strut's direction), and the rod's length
+//! m·(W′ + ω × r) = 0 (m = T − I, r = T − W). Dotting the first with q gives τ′, its cross product
+//! the part of ω normal to q, and the rod the part along u. Differentiating once more gives the
+//! angular acceleration α and τ″ from the same two steps. Every knuckle point p then moves at
+//! W′ + ω × (p − W) per unit Ω̇ (`Pose::velocity`), which is what the virtual work of every force
+//! acting on the knuckle needs.
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::kingpin::{AxisAngles, V3, cross, dot, sub};
+
+/// One front corner's hardpoints at the design position, in its corner frame (m).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct CornerPoints {
+    /// A point of the lower arm's pivot axis (the front bushing).
+    pub arm_front: V3,
+    /// A second point of the pivot axis (the rear bushing).
+    pub arm_rear: V3,
+    /// Lower ball joint W, between the arm and the knuckle.
+    pub ball_joint: V3,
+    /// A knuckle point on the strut's axis (the axis runs from it through the top mount).
+    pub strut_lower: V3,
+    /// Strut top mount F (body): the upper strut's pivot.
+    pub top_mount: V3,
+    /// Outer tie-rod joint T on the steering arm, with the wheel straight ahead.
+    pub tie_rod_outer: V3,
+    /// Inner tie-rod joint I on the rack, centred.
+    pub tie_rod_inner: V3,
+    /// Wheel centre C, with the wheel straight ahead.
+    pub wheel_centre: V3,
+    /// Loaded wheel radius R_w.
+    pub wheel_radius: f64,
+}
+
+type M3 = [[f64; 3]; 3];
+
+fn add(a: V3, b: V3) -> V3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+fn scale(a: V3, k: f64) -> V3 {
+    [a[0] * k, a[1] * k, a[2] * k]
+}
+
+fn apply(r: &M3, v: V3) -> V3 {
+    [
+        r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
+        r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
+        r[2][0] * v[0] + r[2][1] * v[1] + r[2][2] * v[2],
+    ]
+}
+
+fn multiply(a: &M3, b: &M3) -> M3 {
+    let mut m = [[0.0; 3]; 3];
+    for (i, row) in m.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            *v = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+        }
+    }
+    m
+}
+
+/// The rotation about the unit axis `u` by the angle whose (sin, cos) is given:
+/// I cos δ + (1 − cos δ) u uᵀ + sin δ \[u\]× (Rodrigues).
+pub fn rotation(u: V3, (s, c): (f64, f64)) -> M3 {
+    let k = 1.0 - c;
+    [
+        [
+            c + k * u[0] * u[0],
+            k * u[0] * u[1] - s * u[2],
+            k * u[0] * u[2] + s * u[1],
+        ],
+        [
+            k * u[1] * u[0] + s * u[2],
+            c + k * u[1] * u[1],
+            k * u[1] * u[2] - s * u[0],
+        ],
+        [
+            k * u[2] * u[0] - s * u[1],
+            k * u[2] * u[1] + s * u[0],
+            c + k * u[2] * u[2],
+        ],
+    ]
+}
+
+/// The smallest rotation taking the unit vector `a` onto the unit vector `b`:
+/// c I + [v]× + v vᵀ/(1 + c) with v = a × b, c = a·b (a and b less than 180° apart).
+fn alignment(a: V3, b: V3) -> M3 {
+    let v = cross(a, b);
+    let c = dot(a, b);
+    let k = 1.0 / (1.0 + c);
+    [
+        [
+            c + k * v[0] * v[0],
+            k * v[0] * v[1] - v[2],
+            k * v[0] * v[2] + v[1],
+        ],
+        [
+            k * v[1] * v[0] + v[2],
+            c + k * v[1] * v[1],
+            k * v[1] * v[2] - v[0],
+        ],
+        [
+            k * v[2] * v[0] - v[1],
+            k * v[2] * v[1] + v[0],
+            c + k * v[2] * v[2],
+        ],
+    ]
+}
+
+fn unit(v: V3) -> V3 {
+    scale(v, 1.0 / dot(v, v).sqrt())
+}
+
+/// The lowest point of the wheel disc of centre `c`, unit spin axis `e` and radius `r`: where it
+/// meets a flat road.
+pub fn lowest_point(c: V3, e: V3, r: f64) -> V3 {
+    let s = (1.0 - e[2] * e[2]).max(1e-300).sqrt();
+    let k = r / s;
+    [
+        c[0] + k * e[2] * e[0],
+        c[1] + k * e[2] * e[1],
+        c[2] + k * (e[2] * e[2] - 1.0),
+    ]
+}
+
+/// The wheel's heading against the body from its spin axis e (corner frame): the angle of the wheel
+/// plane's line on the ground to x, atan(−e_x/e_y), positive with the wheel's front turned
+/// outboard (ISO 8855's steer angle for the left wheel; the mirror image for the right). The
+/// heading stays within ±90° (e_y > 0; `Corner::new` refuses a linkage that turns a wheel further).
+pub fn heading(spin: V3) -> f64 {
+    (-spin[0] / spin[1]).atan()
+}
+
+/// A corner ready to solve: its hardpoints and the quantities the design position fixes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Corner {
+    points: CornerPoints,
+    /// Unit direction of the arm's pivot axis.
+    arm_axis: V3,
+    /// The foot of the ball joint's perpendicular on the strut axis, at design (a knuckle point).
+    strut_foot: V3,
+    /// Unit direction of the strut axis at design, towards the top mount.
+    strut_direction: V3,
+    /// The ball joint's squared distance from the strut axis, e².
+    offset2: f64,
+    /// The wheel's spin axis at design before the static toe (static camber only).
+    spin: V3,
+    /// The tie rod's squared length, from the static toe.
+    length2: f64,
+    /// The sign of sin γ at the design position (module docs, step 4).
+    branch: f64,
+}
+
+/// The corner's bodies at one arm rotation Ω and rack travel s, with their rates.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Pose {
+    /// The arm rotation Ω this pose is at, rad.
+    pub arm: f64,
+    /// The rack travel s this pose is at (the inner joint's, along y), m.
+    pub rack: f64,
+    /// Ball joint W.
+    pub ball_joint: V3,
+    /// Top mount F.
+    pub top_mount: V3,
+    /// The knuckle's rotation from the design hardpoints (rows).
+    rotation: M3,
+    /// Unit steering axis u = (F − W)/|F − W|.
+    pub axis: V3,
+    /// Unit strut direction d, towards the top mount.
+    pub strut_direction: V3,
+    /// Strut length τ: from the foot of the ball joint's perpendicular to F, along the strut.
+    pub strut_length: f64,
+    /// dτ/dΩ.
+    pub strut_length_rate: f64,
+    /// Wheel centre C.
+    pub wheel_centre: V3,
+    /// Unit spin axis e, outboard.
+    pub spin: V3,
+    /// Contact point P: the lowest point of the wheel disc.
+    pub contact: V3,
+    /// Outer tie-rod joint T.
+    pub tie_rod_outer: V3,
+    /// Inner tie-rod joint I (with the rack's travel).
+    pub tie_rod_inner: V3,
+    /// W′ = dW/dΩ.
+    ball_joint_rate: V3,
+    /// W″.
+    ball_joint_curvature: V3,
+    /// ω: the knuckle's angular velocity per unit Ω̇ (rack held).
+    pub angular_rate: V3,
+    /// α = dω/dΩ.
+    pub angular_curvature: V3,
+    /// The knuckle's angular velocity per unit ṡ of the rack (arm held): along u.
+    pub rack_angular_rate: V3,
+    /// False when the tie rod cannot reach (beyond its toggle): the knuckle is then at the toggle.
+    pub reached: bool,
+}
+
+impl Corner {
+    /// The corner of `points` built with the static toe-in `toe_in` (rad, the wheel's front turned
+    /// inboard positive) and the static camber `camber` (rad, top outboard positive) at the design
+    /// position with the rack centred; the tie rod's length is what that toe implies. Errors name
+    /// what cannot be assembled.
+    pub fn new(points: &CornerPoints, toe_in: f64, camber: f64) -> Result<Corner, String> {
+        let p = points;
+        let arm = sub(p.arm_front, p.arm_rear);
+        if dot(arm, arm).sqrt() < 0.01 {
+            return Err(format!(
+                "the arm's two pivot points are {:.1} mm apart (at least 10 mm to define its axis)",
+                dot(arm, arm).sqrt() * 1e3
+            ));
+        }
+        let arm_axis = unit(arm);
+        let radius = cross(arm_axis, sub(p.ball_joint, p.arm_rear));
+        if dot(radius, radius).sqrt() < 0.05 {
+            return Err(format!(
+                "the ball joint sits {:.1} mm from the arm's pivot axis (at least 50 mm for an arm)",
+                dot(radius, radius).sqrt() * 1e3
+            ));
+        }
+        let strut = sub(p.top_mount, p.strut_lower);
+        if dot(strut, strut).sqrt() < 0.05 {
+            return Err(format!(
+                "the strut's lower point is {:.1} mm from the top mount (at least 50 mm)",
+                dot(strut, strut).sqrt() * 1e3
+            ));
+        }
+        let strut_direction = unit(strut);
+        let along = dot(sub(p.ball_joint, p.strut_lower), strut_direction);
+        let strut_foot = add(p.strut_lower, scale(strut_direction, along));
+        let offset = sub(p.ball_joint, strut_foot);
+        let offset2 = dot(offset, offset);
+        let q = sub(p.top_mount, p.ball_joint);
+        if q[2] < 0.05 {
+            return Err(format!(
+                "the top mount sits {:.1} mm above the ball joint (at least 50 mm)",
+                q[2] * 1e3
+            ));
+        }
+        if offset2.sqrt() > 0.5 * dot(q, q).sqrt() {
+            return Err(format!(
+                "the ball joint sits {:.1} mm off the strut's axis, more than half its {:.1} mm to the top mount",
+                offset2.sqrt() * 1e3,
+                dot(q, q).sqrt() * 1e3
+            ));
+        }
+        let (sc, cc) = camber.sin_cos();
+        let mut corner = Corner {
+            points: *p,
+            arm_axis,
+            strut_foot,
+            strut_direction,
+            offset2,
+            spin: [0.0, cc, -sc],
+            length2: 0.0,
+            branch: 1.0,
+        };
+        let u = unit(q);
+        let arm_end = sub(p.tie_rod_outer, p.ball_joint);
+        let along = dot(arm_end, u);
+        let radial = (dot(arm_end, arm_end) - along * along).max(0.0).sqrt();
+        if radial < 0.02 {
+            return Err(format!(
+                "the outer tie-rod joint sits {:.1} mm from the steering axis (at least 20 mm needed for a steering arm)",
+                radial * 1e3
+            ));
+        }
+        let delta = corner.rotation_for_heading(u, -toe_in);
+        let outer = add(p.ball_joint, apply(&rotation(u, delta.sin_cos()), arm_end));
+        let rod = sub(outer, p.tie_rod_inner);
+        corner.length2 = dot(rod, rod);
+        if corner.length2.sqrt() < 0.05 {
+            return Err(format!(
+                "the tie rod is {:.1} mm long (at least 50 mm)",
+                corner.length2.sqrt() * 1e3
+            ));
+        }
+        // The branch: the sign of sin γ = sin(δ − β) at the design position, where R_a = I.
+        let d = sub(p.ball_joint, p.tie_rod_inner);
+        let (a, b, _) = corner.rod_coefficients(u, arm_end, d);
+        let gamma = (delta - b.atan2(a)).sin();
+        if gamma.abs() < 1e-3 {
+            return Err(
+                "the tie rod lies on the steering arm's path at the design position (a toggle): the steering arm cannot turn the wheel".into(),
+            );
+        }
+        corner.branch = gamma.signum();
+        Ok(corner)
+    }
+
+    /// The hardpoints the corner was built from.
+    pub fn points(&self) -> &CornerPoints {
+        &self.points
+    }
+
+    /// The turn δ about the design axis `u` that gives the design wheel the heading `target`
+    /// (Newton's method; the heading is monotonic in δ within ±80°).
+    fn rotation_for_heading(&self, u: V3, target: f64) -> f64 {
+        let at = |d: f64| heading(apply(&rotation(u, d.sin_cos()), self.spin));
+        let mut d = target;
+        for _ in 0..50 {
+            let e = 1e-7;
+            let slope = (at(d + e) - at(d - e)) / (2.0 * e);
+            let step = (at(d) - target) / slope;
+            d -= step;
+            if step.abs() < 1e-15 {
+                break;
+            }
+        }
+        d
+    }
+
+    /// A, B, C of the rod's length condition (module docs, step 4) for the axis `u`, the knuckle
+    /// vector `r0` from W to the outer joint before the turn about u, and d = W − I.
+    fn rod_coefficients(&self, u: V3, r0: V3, d: V3) -> (f64, f64, f64) {
+        let (h, ud) = (dot(u, r0), dot(u, d));
+        (
+            dot(d, r0) - h * ud,
+            dot(d, cross(u, r0)),
+            0.5 * (self.length2 - dot(d, d) - dot(r0, r0)) - h * ud,
+        )
+    }
+
+    /// The pose at arm rotation `omega` (rad, about the pivot axis from the design position) with
+    /// the inner tie-rod joint moved `rack` along y (m).
+    pub fn solve(&self, omega: f64, rack: f64) -> Pose {
+        let p = &self.points;
+        let a = self.arm_axis;
+        // 1. The ball joint on the arm.
+        let w = add(
+            p.arm_rear,
+            apply(&rotation(a, omega.sin_cos()), sub(p.ball_joint, p.arm_rear)),
+        );
+        let dw = cross(a, sub(w, p.arm_rear));
+        let ddw = cross(a, dw);
+        // 2. The strut's length.
+        let q = sub(p.top_mount, w);
+        let l2 = dot(q, q);
+        let inverse_l = 1.0 / l2.sqrt();
+        let tau = (l2 - self.offset2).max(0.0).sqrt();
+        // 3. The knuckle turned so that its strut axis passes through F.
+        let along = sub(
+            add(self.strut_foot, scale(self.strut_direction, tau)),
+            p.ball_joint,
+        );
+        let u = scale(q, inverse_l);
+        let aligned = alignment(scale(along, inverse_l), u);
+        // 4. The turn about the steering axis that keeps the rod's length.
+        let r0 = apply(&aligned, sub(p.tie_rod_outer, p.ball_joint));
+        let inner = [
+            p.tie_rod_inner[0],
+            p.tie_rod_inner[1] + rack,
+            p.tie_rod_inner[2],
+        ];
+        let (ca, cb, cc) = self.rod_coefficients(u, r0, sub(w, inner));
+        let inverse_rho = 1.0 / (ca * ca + cb * cb).sqrt();
+        let ratio = cc * inverse_rho;
+        let cg = ratio.clamp(-1.0, 1.0);
+        let sg = self.branch * (1.0 - cg * cg).sqrt();
+        let (cbeta, sbeta) = (ca * inverse_rho, cb * inverse_rho);
+        let turn = (sbeta * cg + cbeta * sg, cbeta * cg - sbeta * sg);
+        let r = multiply(&rotation(u, turn), &aligned);
+        let carried = |point: V3| add(w, apply(&r, sub(point, p.ball_joint)));
+        let centre = carried(p.wheel_centre);
+        let spin = apply(&r, self.spin);
+        let outer = carried(p.tie_rod_outer);
+        let d = apply(&r, self.strut_direction);
+        // First rates, from the differentiated constraints (module docs).
+        let dq = dot(d, q);
+        let dtau = -dot(dw, q) / dq;
+        let g = scale(add(dw, scale(d, dtau)), -1.0);
+        let normal = scale(cross(q, g), inverse_l * inverse_l);
+        let arm_end = sub(outer, w);
+        let m = sub(outer, inner);
+        let f = dot(m, cross(u, arm_end));
+        let mu = -(dot(m, dw) + dot(m, cross(normal, arm_end))) / f;
+        let omega_rate = add(normal, scale(u, mu));
+        // Second rates, the same two steps on the differentiated equations.
+        let h = add(
+            sub(ddw, cross(omega_rate, dw)),
+            scale(cross(omega_rate, d), dtau),
+        );
+        let ddtau = -dot(q, h) / dq;
+        let g2 = scale(add(h, scale(d, ddtau)), -1.0);
+        let normal2 = scale(cross(q, g2), inverse_l * inverse_l);
+        let v_outer = add(dw, cross(omega_rate, arm_end));
+        let a_outer = add(
+            add(ddw, cross(normal2, arm_end)),
+            cross(omega_rate, cross(omega_rate, arm_end)),
+        );
+        let mu2 = -(dot(v_outer, v_outer) + dot(m, a_outer)) / f;
+        Pose {
+            arm: omega,
+            rack,
+            ball_joint: w,
+            top_mount: p.top_mount,
+            rotation: r,
+            axis: u,
+            strut_direction: d,
+            strut_length: tau,
+            strut_length_rate: dtau,
+            wheel_centre: centre,
+            spin,
+            contact: lowest_point(centre, spin, p.wheel_radius),
+            tie_rod_outer: outer,
+            tie_rod_inner: inner,
+            ball_joint_rate: dw,
+            ball_joint_curvature: ddw,
+            angular_rate: omega_rate,
+            angular_curvature: add(normal2, scale(u, mu2)),
+            rack_angular_rate: scale(u, m[1] / f),
+            reached: ratio.abs() <= 1.0,
+        }
+    }
+}
+
+impl Pose {
+    /// The velocity per unit Ω̇ (rack held) of the knuckle point now at `point`: W′ + ω × (p − W).
+    pub fn velocity(&self, point: V3) -> V3 {
+        add(
+            self.ball_joint_rate,
+            cross(self.angular_rate, sub(point, self.ball_joint)),
+        )
+    }
+
+    /// d²/dΩ² of the knuckle point now at `point`: W″ + α × r + ω × (ω × r), r = p − W.
+    pub fn acceleration(&self, point: V3) -> V3 {
+        let r = sub(point, self.ball_joint);
+        let w = self.angular_rate;
+        add(
+            add(self.ball_joint_curvature, cross(self.angular_curvature, r)),
+            cross(w, cross(w, r)),
+        )
+    }
+
+    /// The velocity per unit ṡ of the rack (arm held) of the knuckle point now at `point`.
+    pub fn rack_velocity(&self, point: V3) -> V3 {
+        cross(self.rack_angular_rate, sub(point, self.ball_joint))
+    }
+
+    /// The knuckle point that sits at `design` in the design hardpoints, where it is now.
+    pub fn carry(&self, design: V3, points: &CornerPoints) -> V3 {
+        add(
+            self.ball_joint,
+            apply(&self.rotation, sub(design, points.ball_joint)),
+        )
+    }
+
+    /// The wheel's heading (`heading`) and its rates with the arm rotation Ω (rack held) and with
+    /// the rack travel s (arm held): the spin axis turns at ω × e.
+    pub fn heading_rates(&self) -> (f64, f64, f64) {
+        let e = self.spin;
+        let n = e[0] * e[0] + e[1] * e[1];
+        // d atan2(−e_x, e_y) = (e_x de_y − e_y de_x)/(e_x² + e_y²).
+        let rate = |d: V3| (e[0] * d[1] - e[1] * d[0]) / n;
+        (
+            heading(e),
+            rate(cross(self.angular_rate, e)),
+            rate(cross(self.rack_angular_rate, e)),
+        )
+    }
+
+    /// The wheel's camber against the corner frame's y–z plane, top outboard positive: −asin e_z.
+    pub fn camber(&self) -> f64 {
+        -self.spin[2].asin()
+    }
+
+    /// The steering axis' angles and its offsets at the ground (SAE J670: kingpin inclination and
+    /// caster against the body's axes; scrub radius and caster trail from the contact point to
+    /// where the axis meets the ground plane through it, along the wheel's lateral and forward
+    /// ground directions).
+    pub fn axis_angles(&self) -> AxisAngles {
+        let (w, f, p) = (self.ball_joint, self.top_mount, self.contact);
+        let height = f[2] - w[2];
+        let s = (p[2] - w[2]) / height;
+        let ground = [w[0] + s * (f[0] - w[0]), w[1] + s * (f[1] - w[1])];
+        let e = self.spin;
+        let n = 1.0 / (e[0] * e[0] + e[1] * e[1]).sqrt();
+        let (lateral, forward) = ([e[0] * n, e[1] * n], [e[1] * n, -e[0] * n]);
+        let offset = [p[0] - ground[0], p[1] - ground[1]];
+        AxisAngles {
+            // The top mount sits above the ball joint (height > 0): atan of the ratio.
+            inclination: ((w[1] - f[1]) / height).atan(),
+            caster: ((w[0] - f[0]) / height).atan(),
+            scrub_radius: offset[0] * lateral[0] + offset[1] * lateral[1],
+            caster_trail: -(offset[0] * forward[0] + offset[1] * forward[1]),
+        }
+    }
+
+    /// The tie rod's lever: the moment about the steering axis per newton of its tension,
+    /// u·((T − W) × n), and n, the unit vector from the outer joint to the inner one.
+    pub fn tie_rod(&self) -> (f64, V3) {
+        let rod = sub(self.tie_rod_inner, self.tie_rod_outer);
+        let n = scale(rod, 1.0 / dot(rod, rod).sqrt());
+        (
+            dot(
+                self.axis,
+                cross(sub(self.tie_rod_outer, self.ball_joint), n),
+            ),
+            n,
+        )
+    }
+
+    /// The moment about the steering axis (positive turns the wheel towards +δ about u) of a force
+    /// `force` at the contact point and a moment `aligning` about the vertical:
+    /// u · ((P − W) × F) + u_z M_z.
+    pub fn axis_moment(&self, force: V3, aligning: f64) -> f64 {
+        dot(self.axis, cross(sub(self.contact, self.ball_joint), force)) + self.axis[2] * aligning
+    }
+
+    /// The generalised force on Ω (rack held) of a force `force` on the knuckle at the contact
+    /// point and a moment `aligning` about the vertical: their virtual work F·v_P + M_z ω_z.
+    pub fn arm_work(&self, force: V3, aligning: f64) -> f64 {
+        dot(force, self.velocity(self.contact)) + aligning * self.angular_rate[2]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A corner with nothing special: the arm axis inclined in side and plan view, the ball joint
+    /// off the strut's axis, caster, a steering arm behind the axis, static toe and camber.
+    fn general() -> (CornerPoints, f64, f64) {
+        (
+            CornerPoints {
+                arm_front: [0.20, 0.35, 0.18],
+                arm_rear: [-0.15, 0.37, 0.20],
+                ball_joint: [0.0, 0.70, 0.13],
+                strut_lower: [0.01, 0.62, 0.35],
+                top_mount: [-0.03, 0.56, 0.80],
+                tie_rod_outer: [-0.14, 0.66, 0.20],
+                tie_rod_inner: [-0.16, 0.30, 0.22],
+                wheel_centre: [0.01, 0.74, 0.29],
+                wheel_radius: 0.29,
+            },
+            0.1f64.to_radians(),
+            -0.5f64.to_radians(),
+        )
+    }
+
+    fn solved() -> Corner {
+        let (p, toe, camber) = general();
+        Corner::new(&p, toe, camber).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    #[test]
+    fn the_pose_keeps_every_joint() {
+        let c = solved();
+        let p = c.points;
+        let length = |a: V3, b: V3| dot(sub(a, b), sub(a, b)).sqrt();
+        for (omega, rack) in [(0.0, 0.0), (0.2, 0.03), (-0.15, -0.05)] {
+            let pose = c.solve(omega, rack);
+            assert!(pose.reached);
+            // The ball joint stays on its circle about the arm axis.
+            let arm = |x: V3| length(cross(c.arm_axis, sub(x, p.arm_rear)), [0.0; 3]);
+            assert!((arm(pose.ball_joint) - arm(p.ball_joint)).abs() < 1e-12);
+            // Knuckle distances are kept (rigid) and the top mount lies on the strut axis.
+            for (a, b) in [
+                (p.ball_joint, p.wheel_centre),
+                (p.ball_joint, p.tie_rod_outer),
+                (p.wheel_centre, p.tie_rod_outer),
+            ] {
+                let now = length(pose.carry(a, &p), pose.carry(b, &p));
+                assert!((now - length(a, b)).abs() < 1e-12);
+            }
+            let lower = pose.carry(p.strut_lower, &p);
+            let off = cross(sub(p.top_mount, lower), pose.strut_direction);
+            assert!(dot(off, off).sqrt() < 1e-12, "top mount off the strut axis");
+            assert!(
+                (length(pose.tie_rod_outer, pose.tie_rod_inner) - c.length2.sqrt()).abs() < 1e-12
+            );
+        }
+    }
+
+    #[test]
+    fn the_rates_are_the_derivatives_of_the_pose() {
+        let c = solved();
+        let e = 1e-6;
+        for (omega, rack) in [(0.0, 0.0), (0.2, 0.03), (-0.15, -0.05)] {
+            let (m, a, b) = (
+                c.solve(omega, rack),
+                c.solve(omega + e, rack),
+                c.solve(omega - e, rack),
+            );
+            let fd = |x: V3, y: V3| scale(sub(x, y), 0.5 / e);
+            let close = |x: V3, y: V3, tol: f64| {
+                let d = sub(x, y);
+                assert!(dot(d, d).sqrt() < tol, "{x:?} vs {y:?}");
+            };
+            close(
+                m.velocity(m.wheel_centre),
+                fd(a.wheel_centre, b.wheel_centre),
+                1e-8,
+            );
+            close(
+                m.velocity(m.tie_rod_outer),
+                fd(a.tie_rod_outer, b.tie_rod_outer),
+                1e-8,
+            );
+            close(cross(m.angular_rate, m.spin), fd(a.spin, b.spin), 1e-8);
+            close(
+                m.acceleration(m.wheel_centre),
+                fd(a.velocity(a.wheel_centre), b.velocity(b.wheel_centre)),
+                1e-6,
+            );
+            close(
+                m.angular_curvature,
+                fd(a.angular_rate, b.angular_rate),
+                1e-6,
+            );
+            assert!(
+                (m.strut_length_rate - (a.strut_length - b.strut_length) * 0.5 / e).abs() < 1e-8
+            );
+            // The contact point's height moves as the knuckle point there (envelope theorem).
+            assert!(
+                (m.velocity(m.contact)[2] - (a.contact[2] - b.contact[2]) * 0.5 / e).abs() < 1e-8
+            );
+            let (r1, r2) = (c.solve(omega, rack + e), c.solve(omega, rack - e));
+            close(
+                m.rack_velocity(m.wheel_centre),
+                fd(r1.wheel_centre, r2.wheel_centre),
+                1e-8,
+            );
+            let (_, h_arm, h_rack) = m.heading_rates();
+            let fd_arm = (heading(a.spin) - heading(b.spin)) * 0.5 / e;
+            let fd_rack = (heading(r1.spin) - heading(r2.spin)) * 0.5 / e;
+            assert!(
+                (h_arm - fd_arm).abs() < 1e-8 && (h_rack - fd_rack).abs() < 1e-6 * fd_rack.abs()
+            );
+        }
+    }
+
+    #[test]
+    fn the_design_position_has_the_static_toe_and_camber() {
+        let (_, toe, camber) = general();
+        let pose = solved().solve(0.0, 0.0);
+        assert!((heading(pose.spin) + toe).abs() < 1e-12);
+        // The static toe turns the cambered wheel about an inclined axis: its camber moves a little.
+        assert!((pose.camber() - camber).abs() < 1e-4, "{}", pose.camber());
+    }
+
+    /// The tension that holds a moment M about the axis does the same virtual work on the rack:
+    /// t n·e_y ds = −M dδ, so lever · ∂δ/∂s = n_y.
+    #[test]
+    fn the_tie_rod_lever_and_the_rack_rate_agree_by_virtual_work() {
+        let c = solved();
+        for (omega, rack) in [(0.0, 0.0), (0.1, -0.04), (-0.1, 0.06)] {
+            let pose = c.solve(omega, rack);
+            let (lever, n) = pose.tie_rod();
+            let rate = dot(pose.rack_angular_rate, pose.axis);
+            assert!((lever * rate - n[1]).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn a_corner_that_cannot_be_assembled_is_refused_with_its_reason() {
+        let (p, toe, camber) = general();
+        let mut close_pivots = p;
+        close_pivots.arm_front = add(p.arm_rear, [0.005, 0.0, 0.0]);
+        let mut short_arm = p;
+        short_arm.tie_rod_outer = add(
+            p.ball_joint,
+            scale(unit(sub(p.top_mount, p.ball_joint)), 0.1),
+        );
+        let mut far_strut = p;
+        far_strut.strut_lower = [0.0, 0.30, 0.35];
+        for (points, says) in [
+            (close_pivots, "pivot points are 5.0 mm apart"),
+            (short_arm, "from the steering axis"),
+            (far_strut, "off the strut's axis"),
+        ] {
+            match Corner::new(&points, toe, camber) {
+                Err(e) => assert!(e.contains(says), "{e}"),
+                Ok(_) => panic!("assembled: {says}"),
+            }
+        }
+    }
+}
