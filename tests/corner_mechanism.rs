@@ -229,7 +229,7 @@ fn roll_centres(car: &Car, poses: &[Pose; 2], readings: &[CornerReading; 2]) -> 
         let (p, v) = (readings[i].contact, readings[i].contact_velocity);
         (
             [side[i] * (pivot[i][0] + p[1]), pivot[i][1] + p[2]],
-            [-side[i] * v[1], v[0]],
+            [-side[i] * v[2], v[1]],
         )
     });
     (

@@ -1,12 +1,15 @@
 //! The coupled model against independent results (docs/model.md, issue 3 acceptance): energy of the
 //! undamped Macpherson quarter car, its natural frequencies vs the linearised 2-DOF values, static
-//! equilibrium of the full vehicle, and the linear-range handling against the closed forms
+//! equilibrium of the full vehicle with static toe and camber, the body's rise when steered at
+//! walking pace against a virtual-work statics of the steered corners on the independent
+//! reference geometry, and the linear-range handling against the closed forms
 //! u/(L + K u²) and m_s h/(K_φ − m_s g h).
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 
+use kingpin::model::hardpoints::{CornerReading, Hardpoints, Reference};
 use kingpin::model::linear_handling::G;
 use kingpin::model::quarter_car::{QuarterCar, rk4};
 use kingpin::model::vehicle::{Aux, derivative};
@@ -82,27 +85,36 @@ fn small_amplitude_frequencies_match_the_linearised_two_dof_values() {
 }
 
 #[test]
-fn the_static_state_is_an_equilibrium() {
-    let p = kingpin::fmu::default_vehicle();
-    let s = p.statics().unwrap();
-    let mut aux = Aux::default();
-    let dx = derivative(
-        &p,
-        &s,
-        &SVector::zeros(),
-        &common::straight_inputs(20.0, 0.0),
-        &mut aux,
-    );
-    // Everything at rest except the path, which advances at the forward speed.
-    assert!(
-        dx.iter()
-            .enumerate()
-            .all(|(i, v)| i == 18 || v.abs() < 1e-9),
-        "{dx:?}"
-    );
-    assert_eq!(dx[18], 20.0);
-    let total: f64 = aux.fz.iter().sum();
-    assert!((total - p.mass * G).abs() < 1e-6);
+fn the_static_state_is_an_equilibrium_with_any_static_toe_and_camber() {
+    let preset = kingpin::fmu::default_vehicle();
+    let mut aligned = preset.clone();
+    // Toe-in and negative camber on both sides (each in its own corner frame): the tyres' toe and
+    // camber forces cancel across the axle but load each arm.
+    for corner in &mut aligned.front {
+        corner.static_toe = 0.1f64.to_radians();
+        corner.static_camber = -0.6f64.to_radians();
+    }
+    for p in [preset, aligned] {
+        let s = p.statics().unwrap();
+        let mut aux = Aux::default();
+        let dx = derivative(
+            &p,
+            &s,
+            &SVector::zeros(),
+            &common::straight_inputs(20.0, 0.0),
+            &mut aux,
+        );
+        // Everything at rest except the path, which advances at the forward speed.
+        assert!(
+            dx.iter()
+                .enumerate()
+                .all(|(i, v)| i == 18 || v.abs() < 1e-9),
+            "{dx:?}"
+        );
+        assert_eq!(dx[18], 20.0);
+        let total: f64 = aux.fz.iter().sum();
+        assert!((total - p.mass * G).abs() < 1e-6);
+    }
 }
 
 #[test]
@@ -136,61 +148,180 @@ fn fmu_step_steer_settles_on_the_oracle_gain() {
     assert!((ay - u * r).abs() < 1e-3 * ay.abs(), "steady a_y = u r");
 }
 
+/// The tyre's force on the knuckle (corner frame, y outboard) and its aligning moment about the
+/// vertical, from the FMU's wheel-axis forces: `fx` forward and `fy` to the left along the wheel's
+/// ground line, `fz` up, `mz` counter-clockwise seen from above; `side` +1 left, −1 right (mirrored
+/// frame), `heading` the wheel's heading in the corner frame.
+fn knuckle_load(side: f64, heading: f64, [fx, fy, fz, mz]: [f64; 4]) -> ([f64; 3], f64) {
+    let (sh, ch) = heading.sin_cos();
+    let outboard = side * fy;
+    (
+        [fx * ch - outboard * sh, fx * sh + outboard * ch, fz],
+        side * mz,
+    )
+}
+
+/// One front corner's generalised force on its arm at `omega` under the tyre load `load` (held in
+/// the wheel's axes), by virtual work on the reference's geometry: strut, unsprung weight, and the
+/// tyre's force and moment at the steered contact point.
+fn arm_force(
+    r: &Reference,
+    corner: &kingpin::model::vehicle::FrontCorner,
+    side: f64,
+    free_length: f64,
+    omega: f64,
+    rack: f64,
+    load: [f64; 4],
+) -> f64 {
+    let h = 1e-6;
+    let (here, up, down) = (
+        r.at(omega, rack),
+        r.at(omega + h, rack),
+        r.at(omega - h, rack),
+    );
+    let rate = |f: fn(&CornerReading) -> f64| (f(&up) - f(&down)) / (2.0 * h);
+    let strut_rate = rate(|c| c.strut_length);
+    let centre_rate = rate(|c| c.wheel_centre[2]);
+    // The aligning moment works through the wheel's turn about the vertical: its heading's rate.
+    let heading_rate = -rate(|c| c.toe);
+    let (force, mz) = knuckle_load(side, -here.toe, load);
+    let v = here.contact_velocity;
+    corner.strut_stiffness * (free_length - here.strut_length) * strut_rate
+        - corner.unsprung_mass * G * centre_rate
+        + force[0] * v[0]
+        + force[1] * v[1]
+        + force[2] * v[2]
+        + mz * heading_rate
+}
+
 #[test]
-fn steering_at_walking_pace_lifts_the_front_axle_and_the_kingpins_return_the_wheel() {
+fn steering_at_walking_pace_raises_the_body_as_the_virtual_work_statics_of_the_steered_wheels() {
     let fmu = common::load();
-    let heave_of = |amplitude: f64| {
-        let mut inst = common::start(
-            &fmu,
-            "lift",
-            &[
-                ("vehicle.speed", 1.0),
-                ("manoeuvre.steering_amplitude", amplitude),
-                ("manoeuvre.start_time", 0.0),
-                // Steering arms angled for about 100 % Ackermann at this steer: with less, the
-                // front tyres fight each other at this radius, and their lateral forces jack the
-                // body through the roll centre.
-                ("suspension.fl.tie_rod_outer_y", -0.0736),
-                ("suspension.fr.tie_rod_outer_y", -0.0736),
-            ],
-            4,
-        );
-        for k in 0..300 {
-            inst.do_step(k as f64 * 0.01, 0.01).expect("step");
-        }
-        let get = |inst: &mut fmi::import::Instance, n: &str| inst.get_real_by_name(n).expect(n);
-        let moment = get(&mut inst, "steering.kingpin_moment_fl")
-            + get(&mut inst, "steering.kingpin_moment_fr");
-        (
-            get(&mut inst, "body.heave"),
-            get(&mut inst, "vehicle.lift"),
-            moment,
-            get(&mut inst, "steering.wheel_torque"),
-        )
+    let p = kingpin::fmu::default_vehicle();
+    let s = p.statics().unwrap();
+    // 30° of mean road-wheel angle on centre, at walking pace, held until the car settles.
+    let theta = 30f64.to_radians() * s.ratio;
+    let mut inst = common::start(
+        &fmu,
+        "walking",
+        &[
+            ("vehicle.speed", 1.0),
+            ("manoeuvre.steering_amplitude", theta),
+            ("manoeuvre.start_time", 0.0),
+        ],
+        kingpin::fmu::variables::manoeuvre::ISO7401_STEP,
+    );
+    let names = [
+        "tyre.fl.vertical_force",
+        "tyre.fr.vertical_force",
+        "tyre.rl.vertical_force",
+        "tyre.rr.vertical_force",
+        "tyre.fl.lateral_force",
+        "tyre.fr.lateral_force",
+        "tyre.fl.deflection",
+        "tyre.fr.deflection",
+        "body.heave",
+        "body.pitch",
+        "steering.kingpin_moment_fl",
+        "steering.kingpin_moment_fr",
+        "steering.wheel_torque",
+        "steering.road_wheel_angle_fl",
+        "steering.road_wheel_angle_fr",
+    ];
+    let read = |inst: &mut fmi::import::Instance| {
+        names.map(|n| {
+            inst.get_real_by_name(n)
+                .unwrap_or_else(|e| panic!("{n}: {e}"))
+        })
     };
-    for amplitude in [8.0, -8.0] {
-        let (heave, lift, moment, torque) = heave_of(amplitude);
-        assert!(
-            lift > 2e-4,
-            "steering {amplitude} rad lifts the front axle geometry: {lift}"
-        );
-        // The body's own height is not asserted: near lock the tie rods' bump steer is large
-        // (3°/100 mm here), so the weight's moment about the steering axes also works on the arms
-        // through it (M ∂δ/∂Ω) and, with this linkage, lowers the body by about a third of the
-        // lift. It stays bounded by the lift.
-        assert!(
-            heave.abs() < lift,
-            "the body moves less than the geometric lift: heave {heave} m for lift {lift} m"
-        );
-        assert!(
-            moment * amplitude < 0.0,
-            "the kingpin moments turn the wheel back: {moment} N m"
-        );
-        assert!(
-            torque * amplitude > 0.0,
-            "the driver must hold against them: {torque} N m"
-        );
+    let rest = read(&mut inst);
+    for k in 0..800 {
+        inst.do_step(k as f64 * 0.01, 0.01).expect("step");
     }
+    let steady = read(&mut inst);
+    let mut later = steady;
+    for k in 800..900 {
+        inst.do_step(k as f64 * 0.01, 0.01).expect("step");
+        later = read(&mut inst);
+    }
+    assert!(
+        (later[8] - steady[8]).abs() < 1e-6,
+        "settled: {} {}",
+        later[8],
+        steady[8]
+    );
+    // The tyre loads in the wheels' axes: the drive force splits the rolling resistance of all
+    // four over the front wheels; the aligning moment is the pneumatic trail's.
+    let loads = |o: &[f64; 15], i: usize| {
+        let drive = p.rolling_resistance * (o[0] + o[1] + o[2] + o[3]) / 2.0;
+        let fy = o[4 + i];
+        [
+            drive - p.rolling_resistance * o[i],
+            fy,
+            o[i],
+            -p.pneumatic_trail * fy,
+        ]
+    };
+    let mut rise = [0.0; 2];
+    for (i, side) in [(0, 1.0), (1, -1.0)] {
+        let c = &p.front[i];
+        let r = Reference::new(&Hardpoints::from_geometry(
+            &c.geometry,
+            &c.tie_rod,
+            c.static_toe,
+            c.static_camber,
+        ));
+        // The free strut length that holds the zero state under its own tyre load.
+        let zero = arm_force(&r, c, side, 0.0, 0.0, 0.0, loads(&rest, i));
+        let design = r.at(0.0, 0.0);
+        let h = 1e-6;
+        let strut_rate = (r.at(h, 0.0).strut_length - r.at(-h, 0.0).strut_length) / (2.0 * h);
+        let free_length = -zero / (c.strut_stiffness * strut_rate);
+        // The arm's equilibrium with the rack at the steered travel (secant iteration).
+        let rack = side * s.rack * theta;
+        let force =
+            |omega: f64| arm_force(&r, c, side, free_length, omega, rack, loads(&steady, i));
+        let (mut a, mut b) = (0.0, 0.01);
+        let (mut fa, mut fb) = (force(a), force(b));
+        for _ in 0..40 {
+            if fb.abs() < 1e-9 {
+                break;
+            }
+            let next = b - fb * (b - a) / (fb - fa);
+            (a, fa) = (b, fb);
+            b = next;
+            fb = force(b);
+        }
+        assert!(fb.abs() < 1e-6, "corner {i}: the arm's residual {fb} N m");
+        let contact = r.at(b, rack).contact[2];
+        // The body rises as its contact point drops against it, less the tyre's extra deflection.
+        rise[i] = -(contact - design.contact[2]) - (steady[6 + i] - rest[6 + i]);
+    }
+    let statics = (rise[0] + rise[1]) / 2.0;
+    let fmu_rise = (steady[8] - rest[8]) - s.corners[0][0] * (steady[9] - rest[9]);
+    println!(
+        "30° at walking pace (road-wheel angles {:.1}° / {:.1}°): the body's front rises {:.3} mm; \
+         the virtual-work statics of the steered corners: {:.3} mm (left {:.3}, right {:.3})",
+        steady[13].to_degrees(),
+        steady[14].to_degrees(),
+        fmu_rise * 1e3,
+        statics * 1e3,
+        rise[0] * 1e3,
+        rise[1] * 1e3
+    );
+    assert!(statics > 2e-3, "steering lifts the body: {statics}");
+    assert!(
+        (fmu_rise - statics).abs() < 0.01 * statics,
+        "front rise {fmu_rise} m against the statics' {statics} m"
+    );
+    // The kingpin moments turn the wheels back, and the driver holds against them.
+    assert!(
+        steady[10] + steady[11] < 0.0,
+        "{} {}",
+        steady[10],
+        steady[11]
+    );
+    assert!(steady[12] > 0.0, "{}", steady[12]);
 }
 
 #[test]

@@ -69,9 +69,9 @@ pub struct CornerReading {
     pub scrub_radius: f64,
     /// Caster trail (the axis' ground point ahead of the contact, along the wheel's heading), m.
     pub caster_trail: f64,
-    /// The front-view velocity (y, z) of the knuckle's material point at the contact point, per
-    /// unit of arm rotation (rack held).
-    pub contact_velocity: [f64; 2],
+    /// The velocity of the knuckle's material point at the contact point, per unit of arm
+    /// rotation (rack held).
+    pub contact_velocity: V3,
     /// The strut's length: from the knuckle's strut point to the top mount, m.
     pub strut_length: f64,
 }
@@ -386,10 +386,7 @@ impl Reference {
             caster: lean([axis[0], axis[2]]),
             scrub_radius: offset[0] * lateral[0] + offset[1] * lateral[1],
             caster_trail: -(offset[0] * forward[0] + offset[1] * forward[1]),
-            contact_velocity: [
-                (ahead[1] - behind[1]) / (2.0 * step),
-                (ahead[2] - behind[2]) / (2.0 * step),
-            ],
+            contact_velocity: [0, 1, 2].map(|j| (ahead[j] - behind[j]) / (2.0 * step)),
             strut_length: norm(sub(f, strut)),
         }
     }
@@ -431,7 +428,7 @@ pub fn front_roll_centre(left: &CornerReading, right: &CornerReading, pivot: [f6
     let line = |r: &CornerReading, side: f64| {
         let p = [side * (pivot[0] + r.contact[1]), pivot[1] + r.contact[2]];
         let v = r.contact_velocity;
-        (p, [-side * v[1], v[0]])
+        (p, [-side * v[2], v[1]])
     };
     roll_centre_of_lines(line(left, 1.0), line(right, -1.0))
 }
