@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{6d2adc3d-f5b5-7ed0-60e7-e3a253fbb530}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-23T16:13:59Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{9df7338e-59cb-99a7-5eeb-60b1a4282244}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-23T16:52:38Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -850,6 +850,27 @@
     <ScalarVariable name="suspension.fr.static_camber" valueReference="237" description="Front-right static camber at the design position, top outboard positive (ISO 8855)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0" min="-0.08726646259971647" max="0.08726646259971647"/>
     </ScalarVariable>
+    <ScalarVariable name="vehicle.front_brake_fraction" valueReference="238" description="The front axle's share of the braking force, for suspension.f*.anti_dive (the model does not brake) [estimated: front discs and rear drums: 0.65-0.75 of the braking at moderate deceleration]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.7" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.recession" valueReference="239" description="Front-left wheel-centre movement forward against the design position (negative: recession)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.recession" valueReference="240" description="Front-right wheel-centre movement forward against the design position (negative: recession)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.anti_dive" valueReference="241" description="Front-left anti-dive, %: the side-view slope of the contact point's path over h/l, times vehicle.front_brake_fraction (brakes at the contact patch)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.anti_dive" valueReference="242" description="Front-right anti-dive, %" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.anti_lift" valueReference="243" description="Front-left anti-lift in traction, %: the side-view slope of the wheel centre's path over h/l (front-wheel drive through the wheel centre)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.anti_lift" valueReference="244" description="Front-right anti-lift in traction, %" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Manoeuvre" start="4"/>
     </ScalarVariable>
@@ -986,6 +1007,12 @@
       <Unknown index="234" dependencies=""/>
       <Unknown index="235" dependencies=""/>
       <Unknown index="236" dependencies=""/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies=""/>
+      <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="107"/>
@@ -1103,6 +1130,12 @@
       <Unknown index="234"/>
       <Unknown index="235"/>
       <Unknown index="236"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

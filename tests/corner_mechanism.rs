@@ -4,7 +4,7 @@
 //! arm axis inclined 5° in side view (anti-dive), an asymmetric car, and a ball joint 80 mm off the
 //! strut's axis with the arm axis inclined in plan and side view. Over ±80 mm of wheel-centre
 //! travel, ±4° of roll and the steer range: toe, camber, caster, inclination, scrub, trail, track,
-//! recession, road-wheel angle and the roll centre agree to 1e-9 (rad, m); the tie rod's force
+//! recession, the side-view slopes of anti-dive and anti-lift, road-wheel angle and the roll centre agree to 1e-9 (rad, m); the tie rod's force
 //! under a known moment about the steering axis agrees with the reference's virtual work to 1e-6.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -193,9 +193,11 @@ fn cars() -> Vec<Car> {
 }
 
 /// The model's figures and the reference's, side by side: toe, camber, caster, inclination, scrub,
-/// trail, track (contact y), recession (wheel-centre x), road-wheel heading.
-fn figures(pose: &Pose, r: &CornerReading) -> [(&'static str, f64, f64); 9] {
+/// trail, track (contact y), recession (wheel-centre x), contact height, and the side-view slopes
+/// of the contact point's and the wheel centre's paths that anti-dive and anti-lift are made of.
+fn figures(pose: &Pose, r: &CornerReading) -> [(&'static str, f64, f64); 11] {
     let a = pose.axis_angles();
+    let slope = |v: V3| v[0] / v[2];
     [
         ("toe", -heading(pose.spin), r.toe),
         ("camber", pose.camber(), r.camber),
@@ -206,6 +208,16 @@ fn figures(pose: &Pose, r: &CornerReading) -> [(&'static str, f64, f64); 9] {
         ("track", pose.contact[1], r.contact[1]),
         ("recession", pose.wheel_centre[0], r.wheel_centre[0]),
         ("contact height", pose.contact[2], r.contact[2]),
+        (
+            "anti-dive slope",
+            slope(pose.velocity(pose.contact)),
+            slope(r.contact_velocity),
+        ),
+        (
+            "anti-lift slope",
+            slope(pose.velocity(pose.wheel_centre)),
+            slope(r.wheel_centre_velocity),
+        ),
     ]
 }
 
@@ -297,7 +309,7 @@ fn the_closed_form_corner_equals_the_numerical_one_on_four_cars() {
             worst.0
         );
     }
-    assert!(compared > 4 * 29 * 2 * 9 - 1, "{compared}");
+    assert!(compared > 4 * 29 * 2 * 11 - 1, "{compared}");
 }
 
 #[test]

@@ -600,6 +600,8 @@ impl KingpinFmu {
             f.travel[i] = k.wheel_centre[2] - rest.wheel_centre[2];
             f.camber[i] = centred[i].camber() - rest.camber();
             f.track[i] = k.contact[1] - rest.contact[1];
+            f.recession[i] = k.wheel_centre[0] - rest.wheel_centre[0];
+            (f.anti_dive[i], f.anti_lift[i]) = s.anti_pitch(k);
             f.motion_ratio[i] = CornerDynamics::motion_ratio(k);
             let a = k.axis_angles();
             f.inclination[i] = a.inclination;

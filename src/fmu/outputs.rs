@@ -57,6 +57,12 @@ pub struct Front {
     pub camber: [f64; 2],
     /// Contact-point lateral movement, m.
     pub track: [f64; 2],
+    /// Wheel-centre recession: its movement forward against the design position, m.
+    pub recession: [f64; 2],
+    /// Anti-dive, %.
+    pub anti_dive: [f64; 2],
+    /// Anti-lift, %.
+    pub anti_lift: [f64; 2],
     /// Motion ratio.
     pub motion_ratio: [f64; 2],
     /// Kingpin inclination, rad.

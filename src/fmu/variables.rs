@@ -357,6 +357,14 @@ reals! {
     // The wheels' static camber (a knuckle or hub property)
     StaticCamberFl: "suspension.fl.static_camber", Parameter Fixed, V(0.0), "rad" "deg", [-5.0 * DEG, 5.0 * DEG], "Front-left static camber at the design position, top outboard positive (ISO 8855); with the static toe it sets the wheel's spin axis on the knuckle" => p.front[0].static_camber;
     StaticCamberFr: "suspension.fr.static_camber", Parameter Fixed, V(0.0), "rad" "deg", [-5.0 * DEG, 5.0 * DEG], "Front-right static camber at the design position, top outboard positive (ISO 8855)" => p.front[1].static_camber;
+    // The side-view kinematics of the 3-D corner (SAE J670): recession, anti-dive and anti-lift
+    FrontBrakeFraction: "vehicle.front_brake_fraction", Parameter Fixed, P(FRONT_BRAKE_FRACTION), "" "", [0.0, 1.0], "The front axle's share of the braking force, for suspension.f*.anti_dive (the model does not brake)" => p.front_brake_fraction;
+    RecessionFl: "suspension.fl.recession", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-left wheel-centre movement forward against the design position (negative: recession)" <= o.front.recession[0];
+    RecessionFr: "suspension.fr.recession", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Front-right wheel-centre movement forward against the design position (negative: recession)" <= o.front.recession[1];
+    AntiDiveFl: "suspension.fl.anti_dive", Output Continuous, NoStart, "" "", [-INF, INF], "Front-left anti-dive, %: the side-view slope of the contact point's path over h/l, times vehicle.front_brake_fraction (brakes at the contact patch)" <= o.front.anti_dive[0];
+    AntiDiveFr: "suspension.fr.anti_dive", Output Continuous, NoStart, "" "", [-INF, INF], "Front-right anti-dive, %" <= o.front.anti_dive[1];
+    AntiLiftFl: "suspension.fl.anti_lift", Output Continuous, NoStart, "" "", [-INF, INF], "Front-left anti-lift in traction, %: the side-view slope of the wheel centre's path over h/l (front-wheel drive through the wheel centre)" <= o.front.anti_lift[0];
+    AntiLiftFr: "suspension.fr.anti_lift", Output Continuous, NoStart, "" "", [-INF, INF], "Front-right anti-lift in traction, %" <= o.front.anti_lift[1];
 }
 
 macro_rules! integers {

@@ -72,6 +72,8 @@ pub struct CornerReading {
     /// The velocity of the knuckle's material point at the contact point, per unit of arm
     /// rotation (rack held).
     pub contact_velocity: V3,
+    /// The wheel centre's velocity per unit of arm rotation (rack held).
+    pub wheel_centre_velocity: V3,
     /// The strut's length: from the knuckle's strut point to the top mount, m.
     pub strut_length: f64,
 }
@@ -367,12 +369,13 @@ impl Reference {
         // The knuckle's material point at the contact, moved with the arm by ±δΩ.
         let material = apply(&transpose(&r), sub(p, w));
         let material = [0, 1, 2].map(|j| h.ball_joint[j] + material[j]);
-        let moved = |d: f64| {
+        let moved = |d: f64, point: V3| {
             let rd = self.converge(r, omega + d, rack);
-            self.place(&rd, self.ball_joint(omega + d), material)
+            self.place(&rd, self.ball_joint(omega + d), point)
         };
         let step = 1e-6;
-        let (ahead, behind) = (moved(step), moved(-step));
+        let (ahead, behind) = (moved(step, material), moved(-step, material));
+        let centre = (moved(step, h.wheel_centre), moved(-step, h.wheel_centre));
         let strut = self.place(&r, w, h.strut_lower);
         CornerReading {
             ball_joint: w,
@@ -387,6 +390,7 @@ impl Reference {
             scrub_radius: offset[0] * lateral[0] + offset[1] * lateral[1],
             caster_trail: -(offset[0] * forward[0] + offset[1] * forward[1]),
             contact_velocity: [0, 1, 2].map(|j| (ahead[j] - behind[j]) / (2.0 * step)),
+            wheel_centre_velocity: [0, 1, 2].map(|j| (centre.0[j] - centre.1[j]) / (2.0 * step)),
             strut_length: norm(sub(f, strut)),
         }
     }

@@ -55,6 +55,12 @@ pub struct Reading {
     pub trail: [f64; 2],
     /// Contact point's lateral movement against the design position (outboard), m.
     pub track: [f64; 2],
+    /// Wheel centre's movement forward against the design position (negative: recession), m.
+    pub recession: [f64; 2],
+    /// Anti-dive, % (brakes at the contact patch, `vehicle.front_brake_fraction` on the front).
+    pub anti_dive: [f64; 2],
+    /// Anti-lift in traction, % (front-wheel drive through the wheel centre).
+    pub anti_lift: [f64; 2],
     /// Front kinematic roll-centre height, m.
     pub roll_centre_front: f64,
     /// Rear kinematic roll-centre height (the twist beam at the same travel or roll), m.
@@ -145,6 +151,9 @@ fn reading(
         scrub: angles.map(|a| a.scrub_radius),
         trail: angles.map(|a| a.caster_trail),
         track: [0, 1].map(|i| k[i].contact[1] - rest[i].contact[1]),
+        recession: [0, 1].map(|i| k[i].wheel_centre[0] - rest[i].wheel_centre[0]),
+        anti_dive: k.map(|k| s.anti_pitch(&k).0),
+        anti_lift: k.map(|k| s.anti_pitch(&k).1),
         roll_centre_front: s.front_roll_centre(&k),
         roll_centre_rear: 0.0,
         wheel_rate: [0, 1].map(|i| s.front_dynamics(i).wheel_rate_at(omega[i])),

@@ -195,6 +195,11 @@ pub const BEAM_OFFSET: Preset = estimated(
 /// Twist-beam shear-centre height above the ground, m.
 pub const BEAM_SHEAR_CENTRE_HEIGHT: Preset =
     estimated(0.27, "open-section beam just below the pivot line");
+/// The front axle's share of the braking force, for the anti-dive percentage.
+pub const FRONT_BRAKE_FRACTION: Preset = estimated(
+    0.70,
+    "front discs and rear drums: 0.65-0.75 of the braking at moderate deceleration",
+);
 /// Rolling-resistance coefficient.
 pub const ROLLING_RESISTANCE: Preset = estimated(0.012, "passenger tyres on asphalt, 0.010-0.015");
 /// Tyre vertical stiffness, N/m.

@@ -177,6 +177,9 @@ pub struct VehicleParams {
     /// Rolling-resistance coefficient f_r: a force −f_r F_z at each wheel, the front wheels' drive
     /// force balancing the sum (constant speed, front-wheel drive, open differential).
     pub rolling_resistance: f64,
+    /// The front axle's share of the braking force (for the anti-dive percentage only: the model
+    /// does not brake).
+    pub front_brake_fraction: f64,
     /// Overturning coefficients C_T front, rear (seed eq 49), m.
     pub overturning: [f64; 2],
     /// Rear roll steer C_δφ (seed eq 46): the twist beam's steer per roll angle from its bushes'
@@ -218,6 +221,9 @@ pub struct Statics {
     /// Front track and wheelbase, m (for the Ackermann rule and the roll steer).
     track: f64,
     wheelbase: f64,
+    /// The anti-dive and anti-lift percentages per unit of side-view slope:
+    /// 100 l/h × the front brake share, and 100 l/h (front-wheel drive).
+    anti_pitch: [f64; 2],
     /// The Ackermann percentage and error at the design position at ±`ACKERMANN_REFERENCE` of mean
     /// steer (left, right turn): the values reported nearer centre.
     on_centre_ackermann: [[f64; 2]; 2],
@@ -454,6 +460,10 @@ impl VehicleParams {
             ratio: 0.0,
             track: self.track_front,
             wheelbase: self.wheelbase,
+            anti_pitch: [
+                100.0 * self.wheelbase / self.cg_height * self.front_brake_fraction,
+                100.0 * self.wheelbase / self.cg_height,
+            ],
             on_centre_ackermann: [[0.0; 2]; 2],
             front_pivot,
             roll_centres: [front_rc, rear_rc],
@@ -577,6 +587,19 @@ impl Statics {
     /// points, with the corners at `k` (fl, fr).
     pub fn front_roll_centre(&self, k: &[Pose; 2]) -> f64 {
         front_roll_centre(k, self.front_pivot)
+    }
+
+    /// Anti-dive and anti-lift of the front corner at `k`, % (SAE J670; W. F. Milliken,
+    /// D. L. Milliken, *Race Car Vehicle Dynamics*, SAE 1995, ch. 17): the side-view slope
+    /// tan θ = v_x/v_z of the path of the point where the force enters the knuckle, against h/l,
+    /// times the axle's share of the force. Braking acts at the contact patch (outboard brakes),
+    /// the drive at the wheel centre (inboard drive shafts), all of it on the front axle.
+    pub fn anti_pitch(&self, k: &Pose) -> (f64, f64) {
+        let (p, c) = (k.velocity(k.contact), k.velocity(k.wheel_centre));
+        (
+            self.anti_pitch[0] * p[0] / p[2],
+            self.anti_pitch[1] * c[0] / c[2],
+        )
     }
 
     /// Front corner `i`'s dynamic description (its mechanism, strut, masses, tyre).
