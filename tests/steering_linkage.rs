@@ -9,7 +9,8 @@
 mod common;
 
 use kingpin::model::hardpoints::{Hardpoints, Reference as Corner};
-use kingpin::model::vehicle::{Statics, VehicleParams};
+use kingpin::model::statics::Statics;
+use kingpin::model::vehicle::VehicleParams;
 
 fn logan() -> VehicleParams {
     kingpin::fmu::default_vehicle()

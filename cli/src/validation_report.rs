@@ -638,7 +638,7 @@ fn handling(dir: &Path) -> Result<Section> {
 /// share the rest of the overturning moment m_s a_y h_s + Σ m_u a_y r_w (less the toppling
 /// moment's gravity part, which the gradient's denominator carries), and one body roll satisfies
 /// φ = M_e/K_s + (M_e + G)/K_t on both axles.
-fn roll_gradient_by_axle(p: &VehicleParams, s: &vehicle::Statics) -> f64 {
+fn roll_gradient_by_axle(p: &VehicleParams, s: &kingpin::model::statics::Statics) -> f64 {
     let (l, a) = (p.wheelbase, p.cg_to_front);
     let ay = 1.0;
     let geometric = [

@@ -19,9 +19,10 @@ use crate::model::manoeuvres::{DriverView, Manoeuvre};
 use crate::model::ride_spectrum;
 use crate::model::road::{RoadProfile, class_psd};
 use crate::model::solver::{Accepted, Failure, Method, System};
+use crate::model::statics::Statics;
 use crate::model::tyre::TyreModel;
 use crate::model::vehicle::{
-    self, Aux, Inputs, STATES, Statics, SteerInput, VehicleParams, derivative, divergence,
+    self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative, divergence,
 };
 use metrics::iso3888::{LaneChange, cones_touched};
 use outputs::{Front, Handling, Metrics, Outputs, Rear, Ride, Steering, Tyres};

@@ -7,7 +7,8 @@
 
 use crate::model::ParameterError;
 use crate::model::corner::{Corner, Pose};
-use crate::model::vehicle::{Statics, VehicleParams};
+use crate::model::statics::Statics;
+use crate::model::vehicle::VehicleParams;
 
 /// The three rig tests.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -14,6 +14,7 @@ pub mod quarter_car;
 pub mod ride_spectrum;
 pub mod road;
 pub mod solver;
+pub mod statics;
 pub mod steering;
 pub mod twist_beam;
 pub mod tyre;

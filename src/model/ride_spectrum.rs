@@ -18,7 +18,8 @@ use nalgebra::{Complex, SMatrix, SVector};
 
 use crate::model::comfort;
 use crate::model::road::{self, GRID};
-use crate::model::vehicle::{self, Aux, Inputs, NQ, STATES, Statics, SteerInput, VehicleParams};
+use crate::model::statics::Statics;
+use crate::model::vehicle::{self, Aux, Inputs, NQ, STATES, SteerInput, VehicleParams};
 
 /// States of the linearisation: the 8 coordinates, their rates, then v and r (the path, the
 /// column and the ride integrals do not feed back).
