@@ -1,6 +1,6 @@
 //! `kingpin kinematics`: the front axle's kinematics-and-compliance analysis
 //! (`kingpin::model::kinematics`) of the kingpin car with `--set` parameters, against the baseline
-//! (the FMU's start values), as one CSV and one SVG of rig curves.
+//! (the `--vehicle` file's car, else the FMU's start values), as one CSV and one SVG of rig curves.
 
 use std::path::{Path, PathBuf};
 
@@ -16,6 +16,10 @@ pub struct Args {
     /// `--set suspension.fl.tie_rod_outer_z=0.062`.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// A vehicle file (TOML of the FMU's parameters by name, SI units): the baseline car, and the
+    /// design's before `--set`.
+    #[arg(long)]
+    pub vehicle: Option<PathBuf>,
     /// Output folder for kinematics.csv and kinematics.svg.
     #[arg(long, default_value = "target/kinematics")]
     pub out: PathBuf,
@@ -112,16 +116,30 @@ fn parse(set: &[String]) -> Result<Vec<(String, f64)>> {
 
 /// Run the analysis for the design and the baseline and write the files.
 pub fn run(args: &Args) -> Result<()> {
-    let values = parse(&args.set)?;
+    let car = match &args.vehicle {
+        Some(path) => crate::vehicle_file::read_numbers(path)?,
+        None => Vec::new(),
+    };
+    let baseline = match &args.vehicle {
+        Some(path) => kingpin::fmu::vehicle_with(&car)
+            .map_err(|e| anyhow!("--vehicle {}: {e}", path.display()))?,
+        None => kingpin::fmu::default_vehicle(),
+    };
+    let mut values = car;
+    values.extend(parse(&args.set)?);
     let design = kingpin::fmu::vehicle_with(&values).map_err(|e| anyhow!("--set {e}"))?;
     let design = analyse(&design).map_err(|e| anyhow!("the design: {e}"))?;
-    let baseline = analyse(&kingpin::fmu::default_vehicle())?;
+    let baseline = analyse(&baseline).map_err(|e| anyhow!("the baseline: {e}"))?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     write_csv(&args.out.join("kinematics.csv"), &design, &baseline)?;
     write_svg(&args.out.join("kinematics.svg"), &design, &baseline)?;
+    let named = args.vehicle.as_ref().map_or_else(
+        || "the FMU's start values".to_string(),
+        |p| p.display().to_string(),
+    );
     say!(
-        "wrote {} and {}",
+        "wrote {} and {} (baseline: {named})",
         args.out.join("kinematics.csv").display(),
         args.out.join("kinematics.svg").display()
     )

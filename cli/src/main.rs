@@ -27,6 +27,7 @@ mod sensitivity;
 mod simulate;
 mod validate;
 mod validation_report;
+mod vehicle_file;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

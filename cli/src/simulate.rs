@@ -24,6 +24,9 @@ pub struct Args {
     /// Start values, e.g. `--set vehicle.speed=25 --set manoeuvre=external`.
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     pub set: Vec<String>,
+    /// A vehicle file (TOML of start values by name, SI units), applied before `--set`.
+    #[arg(long)]
+    pub vehicle: Option<PathBuf>,
     /// Input table: CSV with a `time` column and one column per Real input, optionally with a unit
     /// (`steering.wheel_angle [deg]`); linearly interpolated, held beyond its ends.
     #[arg(long)]
@@ -284,6 +287,13 @@ pub fn simulate_with(args: &Args, fmu: &Fmu, inputs: Option<&InputTable>) -> Res
         .iter()
         .map(|m| format!("manoeuvre={m}"))
         .collect();
+    if let Some(path) = &args.vehicle {
+        assignments.extend(
+            crate::vehicle_file::read(path)?
+                .into_iter()
+                .map(|(name, value)| format!("{name}={}", value.assignment())),
+        );
+    }
     assignments.extend(args.set.iter().cloned());
     let starts: Vec<Start> = assignments
         .iter()

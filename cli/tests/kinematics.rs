@@ -1,8 +1,12 @@
-//! `kingpin kinematics` end to end: the files it writes, a refused `--set`, and every example study
-//! in docs/studies compiling against the FMU's own description.
+//! `kingpin kinematics` end to end: the files it writes, a refused `--set`, a vehicle file as the
+//! baseline and refused when it is not a car, and every example study in docs/studies compiling
+//! against the FMU's own description.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use std::process::Command;
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
 
 fn kingpin(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_kingpin"))
@@ -94,6 +98,167 @@ fn kinematics_refuses_what_is_not_a_real_parameter_in_range_with_exit_2() {
         assert_eq!(run.status.code(), Some(2), "{set}: {err}");
         assert!(err.contains(says), "{set}: {err}");
     }
+}
+
+/// A scratch folder for one test.
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("kingpin-vehicle-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("scratch");
+    dir
+}
+
+#[test]
+fn a_vehicle_file_is_the_baseline_and_the_design_s_start() {
+    let dir = scratch("file");
+    let car = dir.join("car.toml");
+    // One value as a dotted key, one in a table: the same car as the two --set values.
+    std::fs::write(
+        &car,
+        "steering.rack_gain = 0.0078\n[suspension.fl]\ntie_rod_outer_z = 0.0934\n",
+    )
+    .expect("write");
+    let from_file = dir.join("from-file");
+    let from_set = dir.join("from-set");
+    let a = kingpin(&[
+        "kinematics",
+        "--vehicle",
+        car.to_str().unwrap(),
+        "--out",
+        from_file.to_str().unwrap(),
+    ]);
+    assert!(a.status.success(), "{}", String::from_utf8_lossy(&a.stderr));
+    assert!(String::from_utf8_lossy(&a.stdout).contains("car.toml"));
+    let b = kingpin(&[
+        "kinematics",
+        "--set",
+        "steering.rack_gain=0.0078",
+        "--set",
+        "suspension.fl.tie_rod_outer_z=0.0934",
+        "--out",
+        from_set.to_str().unwrap(),
+    ]);
+    assert!(b.status.success(), "{}", String::from_utf8_lossy(&b.stderr));
+    let (header, file_rows) = rows(&from_file.join("kinematics.csv"));
+    let (_, set_rows) = rows(&from_set.join("kinematics.csv"));
+    let car_col = header.iter().position(|h| h == "car").unwrap();
+    let pick = |rows: &[csv::StringRecord], who: &str| -> Vec<Vec<String>> {
+        rows.iter()
+            .filter(|r| &r[car_col] == who)
+            .map(|r| r.iter().skip(1).map(str::to_string).collect())
+            .collect()
+    };
+    // The file's car is the baseline, and with no --set also the design: both equal the design
+    // given by --set, cell for cell.
+    assert_eq!(pick(&file_rows, "baseline"), pick(&set_rows, "design"));
+    assert_eq!(pick(&file_rows, "design"), pick(&set_rows, "design"));
+    assert_ne!(pick(&set_rows, "baseline"), pick(&set_rows, "design"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn simulate_takes_a_vehicle_file_as_its_start_values_before_set() {
+    let dir = scratch("simulate");
+    let car = dir.join("car.toml");
+    std::fs::write(
+        &car,
+        "manoeuvre = \"iso7401_step\"\nroad.seed = 7\n[vehicle]\nspeed = 22.0\nmass = 1150\n",
+    )
+    .expect("write");
+    let fmu = common::fmu_path();
+    let run = |extra: &[&str], out: &str| {
+        let out = dir.join(out);
+        let mut args = vec!["simulate", fmu.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        args.extend(["--stop-time", "2", "--out", out.to_str().unwrap()]);
+        let r = kingpin(&args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        std::fs::read_to_string(out).expect("csv")
+    };
+    let by_file = run(
+        &[
+            "--vehicle",
+            car.to_str().unwrap(),
+            "--set",
+            "vehicle.speed=25",
+        ],
+        "a.csv",
+    );
+    let by_set = run(
+        &[
+            "--set",
+            "manoeuvre=iso7401_step",
+            "--set",
+            "road.seed=7",
+            "--set",
+            "vehicle.mass=1150",
+            "--set",
+            "vehicle.speed=25",
+        ],
+        "b.csv",
+    );
+    assert_eq!(
+        by_file, by_set,
+        "--set after the file wins, and the file's values hold"
+    );
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "vehicle.mass = 1e9\n").expect("write");
+    let refused = kingpin(&[
+        "simulate",
+        fmu.to_str().unwrap(),
+        "--vehicle",
+        bad.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert_eq!(refused.status.code(), Some(2), "{err}");
+    assert!(err.contains("vehicle.mass"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_vehicle_file_that_is_not_a_car_is_refused_by_name_with_exit_2() {
+    let dir = scratch("bad");
+    let huge = "a = 1\n".repeat(200_000);
+    for (i, (text, says)) in [
+        (
+            "suspension.fl.tie_rod_outer_q = 1.0",
+            "suspension.fl.tie_rod_outer_q is not a variable",
+        ),
+        (
+            "steering.rack_gain = 7.0",
+            "steering.rack_gain = 7 lies outside its range",
+        ),
+        (
+            "manoeuvre = \"iso7401_step\"",
+            "a car's parameters are numbers",
+        ),
+        ("steering.rack_gain = [1, 2]", "steering.rack_gain is array"),
+        ("steering.rack_gain = \"fast", "not a TOML vehicle file"),
+        (
+            "steering.rack_gain = 0.007\nsteering.rack_gain = 0.008",
+            "not a TOML vehicle file",
+        ),
+        ("", "holds no start values"),
+        (huge.as_str(), "may have at most"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let car = dir.join(format!("car{i}.toml"));
+        std::fs::write(&car, text).expect("write");
+        let run = kingpin(&[
+            "kinematics",
+            "--vehicle",
+            car.to_str().unwrap(),
+            "--out",
+            "/nonexistent/never",
+        ]);
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(2), "{says}: {err}");
+        assert!(err.contains(says), "{says}: {err}");
+    }
+    let missing = kingpin(&["kinematics", "--vehicle", "/nonexistent/car.toml"]);
+    assert_eq!(missing.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
