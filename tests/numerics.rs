@@ -149,7 +149,7 @@ fn relative_errors(run: &[Vec<f64>], reference: &[Vec<f64>]) -> Vec<f64> {
 fn manoeuvres() -> Vec<(Run, &'static [&'static str], [f64; 3])> {
     let mut external = Run::new(1, 4.0);
     external.reals.push(("steering.wheel_angle", 0.5));
-    let usual = [5e-4, 2.5e-4, 5e-5];
+    let usual = [1e-3, 5e-4, 5e-5];
     vec![
         (external, HANDLING, usual),
         (Run::new(2, 20.0), HANDLING, usual),
@@ -207,13 +207,13 @@ fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5()
             );
         }
     }
-    // The order check runs where the coarse step's error is above rounding (1e-8): 5 of the 63
-    // outputs; the others are already within 1e-8 of the reference at the coarse step. Counted, so
-    // that a change which silences the check shows.
+    // The order check runs where the coarse step's error is above rounding (1e-8): 13 of the 63
+    // outputs at 1 ms and 0.5 ms; the others are already within 1e-8 of the reference at the coarse
+    // step. Counted, so that a change which silences the check shows.
     let total: usize = manoeuvres().iter().map(|m| m.1.len()).sum();
     println!("fourth order checked on {orders} of {total} outputs");
     assert!(
-        orders >= 5,
+        orders >= 10,
         "the order was checked on {orders} of {total} outputs"
     );
 }
