@@ -1,6 +1,7 @@
 //! The study report's kinematics-and-compliance section: for a study of the kingpin FMU, the front
 //! axle's rig curves (`kingpin kinematics`, the same charts) of each front design and of the
-//! baseline, from their design variables over the FMU's start values.
+//! baseline, from their design variables over the study's vehicle file (else the FMU's start
+//! values).
 
 use optimise::study::Study;
 use serde_json::{Value, json};
@@ -23,13 +24,38 @@ pub fn curves(study: &Study, designs: &[Vec<f64>], model_identifier: &str) -> Va
                 .collect()
         })
         .collect();
+    // The car the designs change: the vehicle file's Real parameters (a manoeuvre or a speed in
+    // it does not move the corner).
+    let info = kingpin::fmu::model_info();
+    let real_parameter = |name: &str| {
+        info.variables.iter().any(|v| {
+            v.name == name
+                && v.causality == fmi::variables::Causality::Parameter
+                && matches!(v.kind, fmi::variables::Kind::Real { .. })
+        })
+    };
+    let car: Vec<(String, f64)> = study
+        .starts()
+        .unwrap_or_default()
+        .into_iter()
+        .filter_map(|(name, value)| match value {
+            toml::Value::Float(v) if real_parameter(&name) => Some((name, v)),
+            toml::Value::Integer(i) if real_parameter(&name) => Some((name, i as f64)),
+            _ => None,
+        })
+        .collect();
     let per_design: Vec<Value> = designs
         .iter()
         .map(|x| {
-            let values: Vec<(String, f64)> = names
+            let values: Vec<(String, f64)> = car
                 .iter()
-                .zip(x)
-                .flat_map(|(group, v)| group.iter().map(move |n| (n.clone(), *v)))
+                .cloned()
+                .chain(
+                    names
+                        .iter()
+                        .zip(x)
+                        .flat_map(|(group, v)| group.iter().map(move |n| (n.clone(), *v))),
+                )
                 .collect();
             let readings = kingpin::fmu::vehicle_with(&values)
                 .and_then(|p| kingpin::model::kinematics::analyse(&p).map_err(|e| e.to_string()));

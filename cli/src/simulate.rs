@@ -291,7 +291,7 @@ pub fn simulate_with(args: &Args, fmu: &Fmu, inputs: Option<&InputTable>) -> Res
         assignments.extend(
             crate::vehicle_file::read(path)?
                 .into_iter()
-                .map(|(name, value)| format!("{name}={}", value.assignment())),
+                .map(|(name, value)| format!("{name}={}", crate::vehicle_file::assignment(&value))),
         );
     }
     assignments.extend(args.set.iter().cloned());

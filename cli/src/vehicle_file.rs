@@ -1,55 +1,33 @@
-//! A vehicle file: one car as a TOML table of an FMU's start values by name, shared by
-//! `kingpin kinematics --vehicle` and `kingpin simulate --vehicle`.
-//!
-//! Names are the FMU's variable names, written as dotted keys or as nested tables (both
-//! `suspension.fl.strut_stiffness = 49000.0` and `[suspension.fl] strut_stiffness = 49000.0`);
-//! values are in the variable's SI unit: numbers for Real and Integer variables, an item name for
-//! an Enumeration, `true`/`false` for a Boolean. The file is read with a size limit and flattened
-//! here; the command that applies the values checks each name and range against the FMU.
+//! A vehicle file for the commands that run one car: `kingpin kinematics --vehicle` and
+//! `kingpin simulate --vehicle` read the same TOML of start values by name that a study names as
+//! `vehicle = "car.toml"` (`optimise::study::starts`: dotted keys or nested tables, values in the
+//! variable's SI unit). Each command checks the names and ranges against the FMU it drives.
 
 use std::path::Path;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 
-/// The largest vehicle file read, bytes: a car is a few hundred values.
-const MAX_BYTES: u64 = 1 << 20;
-
-/// One start value of a vehicle file.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Value {
-    /// A number (Real or Integer variable).
-    Number(f64),
-    /// An Enumeration item or String value.
-    Text(String),
-    /// A Boolean.
-    Flag(bool),
+/// The start values of the vehicle file at `path`, by dotted name.
+pub fn read(path: &Path) -> Result<Vec<(String, toml::Value)>> {
+    let text = fmi::files::read_text(
+        path,
+        "a vehicle file",
+        optimise::study::limits::VEHICLE_BYTES,
+    )?;
+    Ok(optimise::study::starts::parse(
+        &text,
+        &path.display().to_string(),
+    )?)
 }
 
-impl Value {
-    /// The value as `kingpin simulate --set` writes it (a number's shortest exact decimal: an
-    /// integral one without a fraction, as an Integer variable reads it).
-    pub fn assignment(&self) -> String {
-        match self {
-            Value::Number(v) => format!("{v}"),
-            Value::Text(t) => t.clone(),
-            Value::Flag(b) => b.to_string(),
-        }
+/// A start value as `kingpin simulate --set` reads it (a number's shortest exact decimal, so an
+/// integral one reads as an Integer too).
+pub fn assignment(value: &toml::Value) -> String {
+    match value {
+        toml::Value::Float(v) => format!("{v}"),
+        toml::Value::String(s) => s.clone(),
+        other => other.to_string(),
     }
-}
-
-/// The start values of the vehicle file at `path`, by dotted name, in the file's order of keys
-/// (sorted within each table). Errors name the file, the key and what is allowed.
-pub fn read(path: &Path) -> Result<Vec<(String, Value)>> {
-    let text = fmi::files::read_text(path, "a vehicle file", MAX_BYTES)?;
-    let table: toml::Table = text
-        .parse()
-        .with_context(|| format!("{}: not a TOML vehicle file", path.display()))?;
-    let mut out = Vec::new();
-    flatten(path, "", &table, &mut out)?;
-    if out.is_empty() {
-        bail!("{}: holds no start values", path.display());
-    }
-    Ok(out)
 }
 
 /// The numeric values of the vehicle file at `path` (a kingpin car's Real parameters), refusing
@@ -58,54 +36,15 @@ pub fn read_numbers(path: &Path) -> Result<Vec<(String, f64)>> {
     read(path)?
         .into_iter()
         .map(|(name, value)| match value {
-            Value::Number(v) => Ok((name, v)),
+            toml::Value::Float(v) => Ok((name, v)),
+            toml::Value::Integer(i) => Ok((name, i as f64)),
             other => bail!(
                 "{}: {name} = {}: a car's parameters are numbers in SI units",
                 path.display(),
-                other.assignment()
+                assignment(&other)
             ),
         })
         .collect()
-}
-
-fn flatten(
-    path: &Path,
-    prefix: &str,
-    table: &toml::Table,
-    out: &mut Vec<(String, Value)>,
-) -> Result<()> {
-    for (key, value) in table {
-        let name = if prefix.is_empty() {
-            key.clone()
-        } else {
-            format!("{prefix}.{key}")
-        };
-        let leaf = match value {
-            toml::Value::Table(t) => {
-                flatten(path, &name, t, out)?;
-                continue;
-            }
-            toml::Value::Float(v) if v.is_finite() => Value::Number(*v),
-            toml::Value::Float(v) => {
-                bail!("{}: {name} = {v} is not a finite number", path.display())
-            }
-            // Integers as large as an f64 holds exactly: beyond that the value is not what it says.
-            toml::Value::Integer(i) if i.unsigned_abs() <= 1 << 53 => Value::Number(*i as f64),
-            toml::Value::Integer(i) => bail!(
-                "{}: {name} = {i} is beyond ±2^53, where a number is no longer exact",
-                path.display()
-            ),
-            toml::Value::Boolean(b) => Value::Flag(*b),
-            toml::Value::String(s) => Value::Text(s.clone()),
-            toml::Value::Array(_) | toml::Value::Datetime(_) => bail!(
-                "{}: {name} is {}; a start value is a number, a string or a boolean",
-                path.display(),
-                value.type_str()
-            ),
-        };
-        out.push((name, leaf));
-    }
-    Ok(())
 }
 
 #[cfg(test)]
@@ -128,15 +67,9 @@ mod tests {
             "b.toml",
             "[suspension.fl]\nstrut_stiffness = 4.9e4\n[vehicle]\nmass = 1100.0\n",
         );
-        let (a, b) = (read(&a).unwrap(), read(&b).unwrap());
+        let (a, b) = (read_numbers(&a).unwrap(), read_numbers(&b).unwrap());
         assert_eq!(a, b);
-        assert_eq!(
-            a[0],
-            (
-                "suspension.fl.strut_stiffness".into(),
-                Value::Number(49000.0)
-            )
-        );
+        assert_eq!(a[0], ("suspension.fl.strut_stiffness".into(), 49000.0));
     }
 
     #[test]
@@ -144,14 +77,13 @@ mod tests {
         for (text, says) in [
             ("a = [1, 2]", "a is array"),
             ("a.b = 1979-05-27", "a.b is datetime"),
-            ("a = nan", "a = NaN is not a finite number"),
+            ("a = nan", "a = NaN is not finite"),
             ("a = 9007199254740993", "beyond"),
-            ("a = ", "not a TOML vehicle file"),
+            ("a = ", "not a TOML file of start values"),
             ("", "holds no start values"),
         ] {
-            let e = read(&file("bad.toml", text)).expect_err(text).to_string();
-            let chain = format!("{e} {:?}", read(&file("bad.toml", text)).err());
-            assert!(chain.contains(says), "{text}: {chain}");
+            let e = format!("{:#}", read(&file("bad.toml", text)).expect_err(text));
+            assert!(e.contains(says), "{text}: {e}");
         }
         let e = read_numbers(&file("text.toml", "manoeuvre = \"iso7401_step\""))
             .expect_err("text")

@@ -232,10 +232,13 @@ fn a_vehicle_file_that_is_not_a_car_is_refused_by_name_with_exit_2() {
             "a car's parameters are numbers",
         ),
         ("steering.rack_gain = [1, 2]", "steering.rack_gain is array"),
-        ("steering.rack_gain = \"fast", "not a TOML vehicle file"),
+        (
+            "steering.rack_gain = \"fast",
+            "not a TOML file of start values",
+        ),
         (
             "steering.rack_gain = 0.007\nsteering.rack_gain = 0.008",
-            "not a TOML vehicle file",
+            "not a TOML file of start values",
         ),
         ("", "holds no start values"),
         (huge.as_str(), "may have at most"),

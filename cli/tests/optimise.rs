@@ -1036,3 +1036,78 @@ statistic = "mean"
         );
     }
 }
+
+/// A study's vehicle file is the car every run starts from: the same study with its values set in
+/// the load case gives the same evaluations; an uncertain law without a mean is centred on the
+/// file's value; a file that is not a car is refused by name with exit 2.
+#[test]
+fn a_study_s_vehicle_file_is_the_car_every_run_starts_from() {
+    let dir = std::env::temp_dir().join(format!("kingpin-opt-{}-vehicle", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let car = dir.join("car.toml");
+    std::fs::write(&car, "[vehicle]\ncg_height = 0.6\n[tyre]\nfriction = 1.1\n").expect("car");
+    let with_file = study(&format!("vehicle = \"{}\"\n{SMALL}", car.display()));
+    let with_set = study(&SMALL.replace(
+        "manoeuvre = \"iso7401_step\"\nstop_time = 2.5",
+        "manoeuvre = \"iso7401_step\"\nstop_time = 2.5\nset = { \"vehicle.cg_height\" = 0.6, \"tyre.friction\" = 1.1 }",
+    ));
+    let plain = study(SMALL);
+    let (a, said_a, out_a) = run("vehicle-file", &with_file, &[]);
+    assert_eq!(a, Some(0), "{said_a}");
+    let (b, said_b, out_b) = run("vehicle-set", &with_set, &[]);
+    assert_eq!(b, Some(0), "{said_b}");
+    let (c, said_c, out_c) = run("vehicle-none", &plain, &[]);
+    assert_eq!(c, Some(0), "{said_c}");
+    let read =
+        |out: &std::path::Path| std::fs::read_to_string(out.join("evaluations.csv")).expect("csv");
+    assert_eq!(read(&out_a), read(&out_b));
+    assert_ne!(read(&out_a), read(&out_c));
+
+    // An uncertain law without a mean is centred on the car's value, not the FMU's.
+    let centred = |text: &str| {
+        let mut s = optimise::study::Study::parse(text, "study").expect("parse");
+        s.read_inputs().expect("inputs");
+        let md =
+            fmi::model_description::from_info(&kingpin::fmu::model_info(), "2026-01-01T00:00:00Z");
+        s.with_starts(&md)
+            .expect("starts")
+            .variable("vehicle.cg_height")
+            .and_then(|v| v.real.as_ref()?.start)
+            .expect("start")
+    };
+    assert_eq!(centred(&with_file), 0.6);
+    assert!((centred(&plain) - 0.6).abs() > 1e-3);
+
+    for (i, (text, says)) in [
+        ("vehicle.cg_heigth = 0.6", "vehicle ("),
+        ("vehicle.cg_height = 9.0", "vehicle.cg_height"),
+        ("vehicle.cg_height = [1]", "vehicle.cg_height is array"),
+        ("handling.yaw_rate = 1.0", "handling.yaw_rate"),
+        ("", "holds no start values"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let bad = dir.join(format!("bad{i}.toml"));
+        std::fs::write(&bad, text).expect("bad");
+        let (code, said, _) = run(
+            &format!("vehicle-bad{i}"),
+            &study(&format!("vehicle = \"{}\"\n{SMALL}", bad.display())),
+            &[],
+        );
+        assert_eq!(code, Some(2), "{text}: {said}");
+        assert!(said.contains(says), "{text}: {said}");
+    }
+    let (code, said, _) = run(
+        "vehicle-missing",
+        &study(&format!(
+            "vehicle = \"{}\"\n{SMALL}",
+            dir.join("none.toml").display()
+        )),
+        &[],
+    );
+    assert_eq!(code, Some(2), "{said}");
+    assert!(said.contains("vehicle"), "{said}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -389,7 +389,7 @@ fn dist(d: &Distribution, law: Law, field: &str) -> Result<Dist, StudyError> {
     })
 }
 
-fn set_value(
+pub(super) fn set_value(
     md: &ModelDescription,
     name: &str,
     value: &toml::Value,
@@ -426,6 +426,10 @@ impl CompiledStudy {
     /// Check `study` against `md` and compile it.
     pub fn new(study: &Study, md: &ModelDescription) -> Result<CompiledStudy, StudyError> {
         study.check(md)?;
+        // The vehicle file's values are the start values everything below reads, and every load
+        // case sets them first.
+        let md = &study.with_starts(md)?;
+        let starts = study.starts()?;
         let mut bounds = Vec::new();
         let mut design_vrs = Vec::new();
         let mut linked_vrs = Vec::new();
@@ -539,12 +543,15 @@ impl CompiledStudy {
             if let Some(m) = &c.manoeuvre {
                 entries.insert(0, ("manoeuvre".into(), toml::Value::String(m.clone())));
             }
-            let sets = entries
-                .iter()
-                .map(|(name, value)| {
+            let vehicle = starts.iter().map(|(name, value)| {
+                let field = format!("vehicle.{name}");
+                set_value(md, name, value, &field)
+            });
+            let sets = vehicle
+                .chain(entries.iter().map(|(name, value)| {
                     let field = format!("load_case[{i}] ({}).set.{name}", c.name);
                     set_value(md, name, value, &field)
-                })
+                }))
                 .collect::<Result<_, _>>()?;
             let input = c
                 .input

@@ -7,6 +7,7 @@
 //! ```toml
 //! fmu = "target/fmu/kingpin.fmu"
 //! seed = 42
+//! # vehicle = "car.toml"               # start values every run begins from (the product's baseline)
 //! [nsga2]
 //! population = 48
 //! generations = 40
@@ -70,6 +71,11 @@ use crate::sampling::Method;
 pub struct Study {
     /// The FMU (relative to the working directory); a front end may supply a default.
     pub fmu: Option<String>,
+    /// A file of start values (relative to the working directory, [`super::starts`]): the product
+    /// every run starts from. Its values replace the FMU's start values, so the design and the
+    /// uncertainty act on them (an uncertain law without a mean is centred there), and every load
+    /// case sets them before its own `set`. Read by [`Study::read_inputs`] into [`Study::inputs`].
+    pub vehicle: Option<String>,
     /// Seed of every random choice.
     #[serde(default)]
     pub seed: u64,
@@ -81,8 +87,9 @@ pub struct Study {
     pub sampling: SamplingSection,
     /// Design variables.
     pub design: Vec<Design>,
-    /// The load cases' input tables by path, as CSV text: read by [`Study::read_inputs`] (or sent
-    /// by MPI rank 0), not written in the study file.
+    /// The files the study names, by path, as text: the load cases' input tables (CSV) and the
+    /// vehicle file (TOML); read by [`Study::read_inputs`] (or sent by MPI rank 0), not written in
+    /// the study file.
     #[serde(skip)]
     pub inputs: BTreeMap<String, String>,
     /// Uncertain parameters: the product's variation (tolerances, batches).
@@ -454,6 +461,8 @@ pub mod limits {
     pub const NAME: usize = 80;
     /// Bytes of one load case's input table (a million rows of a dozen columns).
     pub const INPUT_BYTES: u64 = 64 << 20;
+    /// Bytes of a vehicle file of start values (a car is a few hundred lines).
+    pub const VEHICLE_BYTES: u64 = 1 << 20;
     /// Bytes of a study file (a long one is a few KiB).
     pub const STUDY_BYTES: u64 = 4 << 20;
     /// Bytes of a checkpoint: [`EVALUATIONS`] of about 400 bytes each, and the population.
@@ -483,7 +492,7 @@ fn shown(name: &str) -> String {
     }
 }
 
-fn known<'m>(
+pub(super) fn known<'m>(
     md: &'m ModelDescription,
     field: &str,
     name: &str,
@@ -750,9 +759,18 @@ impl Study {
         })
     }
 
-    /// Read the input tables the load cases name (at most [`limits::INPUT_BYTES`] each) into
-    /// [`Study::inputs`].
+    /// Read the input tables the load cases name (at most [`limits::INPUT_BYTES`] each) and the
+    /// vehicle file (at most [`limits::VEHICLE_BYTES`]) into [`Study::inputs`].
     pub fn read_inputs(&mut self) -> Result<(), StudyError> {
+        if let Some(path) = &self.vehicle {
+            let text = fmi::files::read_text(
+                std::path::Path::new(path),
+                "a vehicle file",
+                limits::VEHICLE_BYTES,
+            )
+            .map_err(|e| StudyError::new(format!("vehicle: {e}")))?;
+            self.inputs.insert(path.clone(), text);
+        }
         for (i, c) in self.load_case.iter().enumerate() {
             let Some(path) = &c.input else { continue };
             let field = format!("load_case[{i}] ({}).input", shown(&c.name));
@@ -767,9 +785,32 @@ impl Study {
         Ok(())
     }
 
+    /// The vehicle file's start values (none without one), from [`Study::inputs`].
+    pub fn starts(&self) -> Result<Vec<(String, toml::Value)>, StudyError> {
+        let Some(path) = &self.vehicle else {
+            return Ok(Vec::new());
+        };
+        let text = self
+            .inputs
+            .get(path)
+            .ok_or_else(|| StudyError::new(format!("vehicle: the file {path} was not read")))?;
+        super::starts::parse(text, &format!("vehicle ({path})"))
+    }
+
+    /// `md` with the vehicle file's start values in place of its own (`md` itself without one).
+    pub fn with_starts(&self, md: &ModelDescription) -> Result<ModelDescription, StudyError> {
+        let starts = self.starts()?;
+        if starts.is_empty() {
+            return Ok(md.clone());
+        }
+        let field = format!("vehicle ({})", self.vehicle.as_deref().unwrap_or(""));
+        super::starts::apply(md, &starts, &field)
+    }
+
     /// Check names against the FMU and every number and size against what is allowed; nothing has
     /// been simulated yet. The message names the field, its value and what is allowed.
     pub fn check(&self, md: &ModelDescription) -> Result<(), StudyError> {
+        let md = &self.with_starts(md)?;
         let fail = |m: String| Err(StudyError::new(m));
         self.check_algorithm()?;
         if self.design.is_empty() {
@@ -1192,7 +1233,7 @@ impl Study {
 
 /// A load case's start value: the variable may be given one before initialization, and the value
 /// fits its type and range.
-fn settable_start(
+pub(super) fn settable_start(
     md: &ModelDescription,
     field: &str,
     v: &ScalarVariable,
