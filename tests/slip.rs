@@ -68,8 +68,12 @@ fn each_tyre_slips_as_its_contact_patch_moves_scrub_included() {
             "tyre {i}: largest difference {:.2e} rad of a peak slip {:.2e} rad; the scrub alone reaches {:.2e} rad",
             worst[i], peak[i], scrub_share[i]
         );
+        // The rear contact points move as their track change says; a steered front wheel's
+        // lowest point also slides round the rim as it cambers, which its slip (of the material
+        // point) rightly leaves out.
+        let limit = if i < 2 { 0.005 * peak[i] } else { 1e-7 };
         assert!(
-            worst[i] < 0.01 * peak[i],
+            worst[i] < limit,
             "tyre {i}: {} of {}",
             worst[i],
             peak[i]
