@@ -72,12 +72,7 @@ fn each_tyre_slips_as_its_contact_patch_moves_scrub_included() {
         // lowest point also slides round the rim as it cambers, which its slip (of the material
         // point) rightly leaves out.
         let limit = if i < 2 { 0.005 * peak[i] } else { 1e-7 };
-        assert!(
-            worst[i] < limit,
-            "tyre {i}: {} of {}",
-            worst[i],
-            peak[i]
-        );
+        assert!(worst[i] < limit, "tyre {i}: {} of {}", worst[i], peak[i]);
     }
     // The scrub matters: at the rear it is more than 1 % of the slip's peak.
     assert!(
