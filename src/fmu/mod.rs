@@ -1,35 +1,36 @@
 //! The FMU adapter: the variable table ([`variables`]) and [`KingpinFmu`], which reads FMU variables
 //! into the plain-Rust coupled model (`crate::model::vehicle`), advances it with the chosen solver
 //! (`crate::model::solver`) over intervals split at the manoeuvre's events, and writes the outputs
-//! back. No physics lives here.
+//! back. No physics lives here. What the variables say is read in `reading`, the model as the
+//! solver sees it within one step (and the online metrics) is `plant`.
 
 pub mod outputs;
+mod plant;
+mod reading;
 pub mod variables;
 
 use fmi::documentation::escape;
 use fmi::export::{Model, StepFailure, Store};
-use fmi::variables::{DefaultExperiment, ModelInfo, Unit};
+use fmi::variables::ModelInfo;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use crate::model::ParameterError;
-use crate::model::linear_handling::G;
 use crate::model::macpherson::CornerDynamics;
-use crate::model::manoeuvres::{DriverView, Manoeuvre};
+use crate::model::manoeuvres::Manoeuvre;
 use crate::model::ride_spectrum;
 use crate::model::road::{RoadProfile, class_psd};
-use crate::model::solver::{Accepted, Failure, Method, System};
+use crate::model::solver::{Failure, Method, System};
 use crate::model::statics::Statics;
-use crate::model::tyre::TyreModel;
 use crate::model::vehicle::{
     self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative, divergence,
 };
-use metrics::iso3888::{LaneChange, cones_touched};
+use metrics::iso3888::LaneChange;
 use outputs::{Front, Handling, Metrics, Outputs, Rear, Ride, Steering, Tyres};
-use variables::{
-    I, R, apply_parameters, enumeration_types, integer_variables, manoeuvre, real_variables,
-    road_class, road_profile, solver_method, steering_control, tyre_model,
-};
+use plant::{Plant, update_online};
+use reading::{RoadMode, Settings, read_params, read_settings};
+pub use reading::{default_vehicle, model_info, vehicle_with};
+use variables::{I, R, apply_parameters, enumeration_types, real_variables, road_class};
 
 /// The tolerance when fmi2SetupExperiment defines none (the DefaultExperiment's).
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;
@@ -41,95 +42,6 @@ const CLOCK_TOLERANCE: f64 = 1e-9;
 
 /// The model identifier: the FMU's binary is `binaries/linux64/kingpin.so`.
 pub const MODEL_IDENTIFIER: &str = "kingpin";
-
-/// The FMU's units: name and SI exponents [kg, m, s, A, K, mol, cd, rad], with display units.
-fn units() -> Vec<Unit> {
-    let deg = 180.0 / std::f64::consts::PI;
-    let u = |name: &str, base: [i32; 8], display: &[(&str, f64)]| Unit {
-        name: name.into(),
-        base,
-        display: display
-            .iter()
-            .map(|(n, f)| ((*n).to_string(), *f, 0.0))
-            .collect(),
-    };
-    vec![
-        u("s", [0, 0, 1, 0, 0, 0, 0, 0], &[]),
-        u("Hz", [0, 0, -1, 0, 0, 0, 0, 0], &[]),
-        u("m", [0, 1, 0, 0, 0, 0, 0, 0], &[("mm", 1000.0)]),
-        u("kg", [1, 0, 0, 0, 0, 0, 0, 0], &[]),
-        u("kg.m2", [1, 2, 0, 0, 0, 0, 0, 0], &[]),
-        u("N", [1, 1, -2, 0, 0, 0, 0, 0], &[]),
-        u("N.m", [1, 2, -2, 0, 0, 0, 0, 0], &[]),
-        u("rad", [0, 0, 0, 0, 0, 0, 0, 1], &[("deg", deg)]),
-        u("rad/s", [0, 0, -1, 0, 0, 0, 0, 1], &[("deg/s", deg)]),
-        u("rad/s2", [0, 0, -2, 0, 0, 0, 0, 1], &[("deg/s2", deg)]),
-        u("m/s", [0, 1, -1, 0, 0, 0, 0, 0], &[("km/h", 3.6)]),
-        u("m/s2", [0, 1, -2, 0, 0, 0, 0, 0], &[("g", 1.0 / G)]),
-        u("N/m", [1, 0, -2, 0, 0, 0, 0, 0], &[]),
-        u("N.s/m", [1, 0, -1, 0, 0, 0, 0, 0], &[]),
-        u("N/rad", [1, 1, -2, 0, 0, 0, 0, -1], &[("N/deg", 1.0 / deg)]),
-        u(
-            "N.m/rad",
-            [1, 2, -2, 0, 0, 0, 0, -1],
-            &[("N.m/deg", 1.0 / deg)],
-        ),
-        u("N.m.s/rad", [1, 2, -1, 0, 0, 0, 0, -1], &[]),
-        u("rad.s2/m", [0, -1, 2, 0, 0, 0, 0, 1], &[("deg/g", deg * G)]),
-        u(
-            "m/rad",
-            [0, 1, 0, 0, 0, 0, 0, -1],
-            &[("mm/rev", 2000.0 * std::f64::consts::PI)],
-        ),
-        u(
-            "rad/m",
-            [0, -1, 0, 0, 0, 0, 0, 1],
-            &[("deg/mm", deg / 1000.0)],
-        ),
-    ]
-}
-
-/// The full description of the kingpin FMU.
-pub fn model_info() -> ModelInfo {
-    let mut variables = real_variables();
-    variables.extend(integer_variables());
-    ModelInfo {
-        model_name: "kingpin".into(),
-        model_identifier: MODEL_IDENTIFIER.into(),
-        description: "Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)".into(),
-        author: "kingpin developers".into(),
-        version: env!("CARGO_PKG_VERSION").into(),
-        generation_tool: format!("kingpin {}", env!("CARGO_PKG_VERSION")),
-        units: units(),
-        enumerations: enumeration_types(),
-        log_categories: Vec::new(),
-        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 5.0, step_size: 0.01, tolerance: DEFAULT_TOLERANCE },
-        variables,
-    }
-}
-
-/// How the steering and the road are driven (read from the store with the parameters).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-struct Settings {
-    manoeuvre: Manoeuvre,
-    torque_control: bool,
-    road: RoadMode,
-    /// The solver as configured (its carried step is in [`KingpinFmu::method`]).
-    method: Method,
-    max_steps: u64,
-    footprint: [f64; 2],
-    /// When the ride RMS integrals start, s.
-    measurement_start: f64,
-    /// The tyres' understeer gradient K (rad s²/m), which the preview driver allows for.
-    understeer: f64,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-enum RoadMode {
-    Smooth,
-    Iso8608,
-    External,
-}
 
 /// Online metrics, updated after every internal step (they need the history, not just the state).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -221,149 +133,6 @@ fn input_refs() -> &'static [usize] {
             .map(|v| v.vr as usize)
             .collect()
     })
-}
-
-/// The vehicle as the store's parameters describe it: every parameter row's fields
-/// (`variables::apply_parameters`), the tyre law from its enumeration, the nominal tyre loads.
-fn read_params(s: &Store) -> VehicleParams {
-    let mut p = VehicleParams::default();
-    apply_parameters(&mut p, &s.real, false);
-    p.tyre_model = if s.integer[I::TyreModelSel as usize] == tyre_model::MAGIC_FORMULA {
-        TyreModel::MagicFormula
-    } else {
-        TyreModel::Linear
-    };
-    p.steering.friction_speed = crate::model::steering::FRICTION_SPEED;
-    p.set_nominal_tyre_loads();
-    p
-}
-
-/// The default vehicle: the table's start values read as the FMU reads them.
-pub fn default_vehicle() -> VehicleParams {
-    read_params(&Store::from_start_values(&model_info()))
-}
-
-/// The vehicle with the Real parameters `values` (name, value) set over the start values, as the
-/// FMU reads them. Errors name a value that is not a Real parameter of the FMU or lies outside its
-/// range.
-pub fn vehicle_with(values: &[(String, f64)]) -> Result<VehicleParams, String> {
-    let info = model_info();
-    let mut store = Store::from_start_values(&info);
-    for (name, value) in values {
-        let variable = info
-            .variables
-            .iter()
-            .find(|v| &v.name == name)
-            .ok_or_else(|| format!("{name} is not a variable of the kingpin FMU"))?;
-        let fmi::variables::Kind::Real { min, max, .. } = variable.kind else {
-            return Err(format!("{name} is not a Real variable"));
-        };
-        if variable.causality != fmi::variables::Causality::Parameter {
-            return Err(format!(
-                "{name} is not a parameter (it is {:?})",
-                variable.causality
-            ));
-        }
-        let (lo, hi) = (
-            min.unwrap_or(f64::NEG_INFINITY),
-            max.unwrap_or(f64::INFINITY),
-        );
-        if !(lo..=hi).contains(value) {
-            return Err(format!(
-                "{name} = {value} lies outside its range [{lo}, {hi}]"
-            ));
-        }
-        store.real[variable.vr as usize] = *value;
-    }
-    Ok(read_params(&store))
-}
-
-fn read_settings(s: &Store) -> Settings {
-    let r = |v: R| s.real[v as usize];
-    let ratio = r(R::SteeringRatio);
-    let l = r(R::Wheelbase);
-    let k = read_params(s).understeer_gradient();
-    // ISO 7401's amplitude for the reference steady-state a_y at the test speed, from the tyre
-    // understeer gradient, unless given directly.
-    let given = r(R::SteeringAmplitude);
-    let u = r(R::Speed);
-    let for_target = ratio * r(R::TargetLateralAcceleration) * (l + k * u * u) / (u * u);
-    let amplitude = if given != 0.0 { given } else { for_target };
-    let manoeuvre = match s.integer[I::Manoeuvre as usize] {
-        manoeuvre::ISO4138_CONSTANT_RADIUS => Manoeuvre::ConstantRadius {
-            radius: r(R::Radius),
-            speed: r(R::InitialSpeed),
-            accel: r(R::SpeedRamp),
-        },
-        manoeuvre::ISO4138_CONSTANT_STEER => Manoeuvre::ConstantSteer {
-            angle: if given != 0.0 {
-                given
-            } else {
-                ratio * l / r(R::Radius)
-            },
-            speed: r(R::InitialSpeed),
-            accel: r(R::SpeedRamp),
-        },
-        manoeuvre::ISO7401_STEP => Manoeuvre::Step {
-            amplitude,
-            start: r(R::StartTime),
-            rate: r(R::SteeringRate),
-        },
-        manoeuvre::ISO7401_SINE => Manoeuvre::Sine {
-            amplitude,
-            start: r(R::StartTime),
-            frequency: r(R::SineFrequency),
-        },
-        manoeuvre::ISO3888_1_DOUBLE_LANE_CHANGE => Manoeuvre::LaneChange {
-            course: LaneChange {
-                width: r(R::VehicleWidth),
-                offset: r(R::DlcOffset),
-                approach: r(R::DlcApproach),
-            },
-            preview: r(R::DriverPreview),
-            gain: r(R::DriverGain),
-        },
-        manoeuvre::STEERING_RELEASE => Manoeuvre::SteeringRelease {
-            angle: r(R::ReleaseAngle),
-            release: r(R::ReleaseTime),
-            speed: r(R::ReleaseSpeed),
-        },
-        manoeuvre::STRAIGHT_ROUGH_ROAD => Manoeuvre::StraightRoughRoad,
-        manoeuvre::STRAIGHT_PULL => Manoeuvre::StraightPull {
-            release: r(R::ReleaseTime),
-            speed: u,
-        },
-        // manoeuvre::EXTERNAL; the setter admits only the declared items.
-        _ => Manoeuvre::External,
-    };
-    let road = match s.integer[I::RoadProfileMode as usize] {
-        _ if manoeuvre.forces_rough_road() => RoadMode::Iso8608,
-        road_profile::ISO8608 => RoadMode::Iso8608,
-        road_profile::EXTERNAL => RoadMode::External,
-        _ => RoadMode::Smooth,
-    };
-    let method = if s.integer[I::SolverMethod as usize] == solver_method::RK4 {
-        Method::Rk4 {
-            step: r(R::SolverStep),
-        }
-    } else {
-        Method::Dopri5 {
-            tolerance: s.tolerance.unwrap_or(DEFAULT_TOLERANCE),
-            max_step: r(R::SolverMaxStep),
-            next: None,
-        }
-    };
-    Settings {
-        manoeuvre,
-        torque_control: s.integer[I::SteeringControl as usize] == steering_control::TORQUE,
-        road,
-        method,
-        // The setter admits only values >= 1.
-        max_steps: s.integer[I::SolverMaxSteps as usize].max(1) as u64,
-        footprint: [r(R::VehicleLength), r(R::VehicleWidth)],
-        measurement_start: r(R::MeasurementStart),
-        understeer: k,
-    }
 }
 
 impl KingpinFmu {
@@ -873,184 +642,6 @@ impl Model for KingpinFmu {
     }
 }
 
-/// The coupled model as the solver sees it within one communication step: the derivative at
-/// `(t, x)` with the inputs of that instant (speed, road under each wheel, steering).
-struct Plant<'a> {
-    p: &'a VehicleParams,
-    s: &'a Statics,
-    settings: &'a Settings,
-    store: &'a Store,
-    road: Option<&'a mut RoadProfile>,
-    /// Time and distance travelled at the communication point the step started from.
-    origin: (f64, f64),
-    released: bool,
-    /// Past `ride.measurement_start`: the ride RMS integrals accumulate.
-    measuring: bool,
-    /// The quantities of the last derivative call.
-    aux: &'a mut Aux,
-    /// A time inside the interval being integrated: it picks the piece of a piecewise input
-    /// ([`Manoeuvre::steer`]).
-    inside: f64,
-}
-
-impl Plant<'_> {
-    /// The inputs at `t` with the vehicle at `x`: the road at the distance travelled by then, the
-    /// driver's command for the pose in `x`.
-    fn inputs(&mut self, t: f64, x: &SVector<f64, STATES>) -> Inputs {
-        let input_speed = self.store.real[R::Speed as usize];
-        let manoeuvre = self.settings.manoeuvre;
-        let u = manoeuvre.speed(t, input_speed);
-        let (road, road_rate) = match (self.settings.road, self.road.as_deref_mut()) {
-            (RoadMode::Iso8608, Some(road)) => {
-                let travelled = self.origin.1 + manoeuvre.distance(self.origin.0, t, input_speed);
-                let (z, slope) = road.at(travelled);
-                (z, slope.map(|g| g * u))
-            }
-            (RoadMode::External, _) => (
-                [R::RoadZfl, R::RoadZfr, R::RoadZrl, R::RoadZrr]
-                    .map(|v| self.store.real[v as usize]),
-                [0.0; 4],
-            ),
-            _ => ([0.0; 4], [0.0; 4]),
-        };
-        let view = driver_view(x, u, self.p, self.s, self.settings.understeer);
-        Inputs {
-            speed: u,
-            road,
-            road_rate,
-            steer: steer_input(
-                self.settings,
-                self.store,
-                t,
-                self.inside,
-                &view,
-                self.released,
-            ),
-            measuring: self.measuring,
-        }
-    }
-}
-
-impl System<STATES> for Plant<'_> {
-    fn derivative(&mut self, t: f64, x: &SVector<f64, STATES>) -> SVector<f64, STATES> {
-        let inputs = self.inputs(t, x);
-        derivative(self.p, self.s, x, &inputs, self.aux)
-    }
-
-    fn nominal(&self) -> SVector<f64, STATES> {
-        SVector::from_column_slice(&vehicle::NOMINAL)
-    }
-}
-
-/// What the preview driver sees.
-fn driver_view(
-    x: &SVector<f64, STATES>,
-    u: f64,
-    p: &VehicleParams,
-    s: &Statics,
-    understeer: f64,
-) -> DriverView {
-    DriverView {
-        pose: [x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]],
-        speed: u,
-        wheelbase: p.wheelbase,
-        ratio: s.ratio,
-        understeer,
-    }
-}
-
-/// The steering input at `t`: the manoeuvre's angle, or the free column in torque control or after a
-/// release (driven by the `steering.torque` input, 0 by default).
-fn steer_input(
-    settings: &Settings,
-    store: &Store,
-    t: f64,
-    inside: f64,
-    view: &DriverView,
-    released: bool,
-) -> SteerInput {
-    let torque = SteerInput::Torque(store.real[R::SteeringTorque as usize]);
-    if settings.torque_control || released {
-        return torque;
-    }
-    let (a, rate) =
-        settings
-            .manoeuvre
-            .steer(t, inside, store.real[R::SteeringWheelAngle as usize], view);
-    SteerInput::Angle(a, rate)
-}
-
-/// Peaks, cones touched, and the returnability clock (ISO 3888-1 and release metrics online), after
-/// each internal step.
-fn update_online(
-    online: &mut Online,
-    settings: &Settings,
-    cones: &[[f64; 2]],
-    step: &Accepted<'_, STATES>,
-    aux: &Aux,
-) {
-    let x = step.x1;
-    online.peak_lateral_acceleration = online
-        .peak_lateral_acceleration
-        .max(aux.lateral_acceleration.abs());
-    let total: f64 = aux.fz.iter().sum();
-    if total > 0.0 {
-        let ltr = (2.0 * (aux.fz[1] + aux.fz[3]) - total) / total;
-        online.peak_load_transfer = online.peak_load_transfer.max(ltr.abs());
-    }
-    if !cones.is_empty() {
-        online.cones_touched.resize(cones.len(), false);
-        let [length, width] = settings.footprint;
-        let (px, py, yaw) = (x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]);
-        for i in cones_touched(cones, px, py, yaw, length, width) {
-            online.cones_touched[i] = true;
-        }
-    }
-    if let (Manoeuvre::StraightPull { .. }, None) = (settings.manoeuvre, online.pull.drift) {
-        let mark = settings.manoeuvre.events()[1];
-        if step.t1 >= mark - CLOCK_TOLERANCE * mark.abs().max(1.0) {
-            online.pull.drift = Some(online.pull.since_release(x));
-        }
-    }
-    if let (Some((at, angle)), None) = (online.released, online.return_time) {
-        let threshold = 0.1 * angle.abs();
-        if x[vehicle::SW].abs() <= threshold {
-            online.return_time = Some(return_crossing(step, threshold) - at);
-        }
-    }
-}
-
-/// When |θ_sw| first falls to `threshold` within the step: the cubic Hermite interpolant of θ_sw
-/// from its values and rates (the column's own states) at both ends, fourth-order accurate like the
-/// integration, bisected.
-fn return_crossing(step: &Accepted<'_, STATES>, threshold: f64) -> f64 {
-    let (t0, t1) = (step.t0, step.t1);
-    let h = t1 - t0;
-    let (a0, w0) = (step.x0[vehicle::SW], step.x0[vehicle::SW + 1]);
-    let (a1, w1) = (step.x1[vehicle::SW], step.x1[vehicle::SW + 1]);
-    let theta = |tau: f64| {
-        let r = (tau - t0) / h;
-        let (r2, r3) = (r * r, r * r * r);
-        (2.0 * r3 - 3.0 * r2 + 1.0) * a0
-            + (r3 - 2.0 * r2 + r) * h * w0
-            + (-2.0 * r3 + 3.0 * r2) * a1
-            + (r3 - r2) * h * w1
-    };
-    if theta(t0).abs() <= threshold {
-        return t0;
-    }
-    let (mut lo, mut hi) = (t0, t1);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if theta(mid).abs() <= threshold {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    hi
-}
-
 /// Extra HTML for the FMU's documentation page; the manoeuvre list comes from the enumeration.
 pub fn documentation() -> String {
     let manoeuvres: Vec<String> = enumeration_types()
@@ -1095,6 +686,7 @@ return fmi2Discard with a message naming the quantity and the time.</p>"#,
 mod tests {
     use fmi::variables::{Causality, Kind};
 
+    use super::variables::{manoeuvre, solver_method};
     use super::*;
     use crate::model::logan;
 

@@ -1,0 +1,195 @@
+//! The coupled model as the solver sees it within one communication step ([`Plant`]: the inputs
+//! of any instant, the road under each wheel, the driver's or the manoeuvre's steering on the
+//! piece of the interval being integrated), and the online metrics updated after each accepted
+//! internal step (peaks, cones touched, the returnability clock).
+
+use fmi::export::Store;
+use nalgebra::SVector;
+
+use super::reading::{RoadMode, Settings};
+use super::variables::R;
+use super::{CLOCK_TOLERANCE, Online};
+use crate::model::manoeuvres::{DriverView, Manoeuvre};
+use crate::model::road::RoadProfile;
+use crate::model::solver::{Accepted, System};
+use crate::model::statics::Statics;
+use crate::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative};
+use metrics::iso3888::cones_touched;
+
+/// The coupled model as the solver sees it within one communication step: the derivative at
+/// `(t, x)` with the inputs of that instant (speed, road under each wheel, steering).
+pub(super) struct Plant<'a> {
+    pub(super) p: &'a VehicleParams,
+    pub(super) s: &'a Statics,
+    pub(super) settings: &'a Settings,
+    pub(super) store: &'a Store,
+    pub(super) road: Option<&'a mut RoadProfile>,
+    /// Time and distance travelled at the communication point the step started from.
+    pub(super) origin: (f64, f64),
+    pub(super) released: bool,
+    /// Past `ride.measurement_start`: the ride RMS integrals accumulate.
+    pub(super) measuring: bool,
+    /// The quantities of the last derivative call.
+    pub(super) aux: &'a mut Aux,
+    /// A time inside the interval being integrated: it picks the piece of a piecewise input
+    /// ([`Manoeuvre::steer`]).
+    pub(super) inside: f64,
+}
+
+impl Plant<'_> {
+    /// The inputs at `t` with the vehicle at `x`: the road at the distance travelled by then, the
+    /// driver's command for the pose in `x`.
+    pub(super) fn inputs(&mut self, t: f64, x: &SVector<f64, STATES>) -> Inputs {
+        let input_speed = self.store.real[R::Speed as usize];
+        let manoeuvre = self.settings.manoeuvre;
+        let u = manoeuvre.speed(t, input_speed);
+        let (road, road_rate) = match (self.settings.road, self.road.as_deref_mut()) {
+            (RoadMode::Iso8608, Some(road)) => {
+                let travelled = self.origin.1 + manoeuvre.distance(self.origin.0, t, input_speed);
+                let (z, slope) = road.at(travelled);
+                (z, slope.map(|g| g * u))
+            }
+            (RoadMode::External, _) => (
+                [R::RoadZfl, R::RoadZfr, R::RoadZrl, R::RoadZrr]
+                    .map(|v| self.store.real[v as usize]),
+                [0.0; 4],
+            ),
+            _ => ([0.0; 4], [0.0; 4]),
+        };
+        let view = driver_view(x, u, self.p, self.s, self.settings.understeer);
+        Inputs {
+            speed: u,
+            road,
+            road_rate,
+            steer: steer_input(
+                self.settings,
+                self.store,
+                t,
+                self.inside,
+                &view,
+                self.released,
+            ),
+            measuring: self.measuring,
+        }
+    }
+}
+
+impl System<STATES> for Plant<'_> {
+    fn derivative(&mut self, t: f64, x: &SVector<f64, STATES>) -> SVector<f64, STATES> {
+        let inputs = self.inputs(t, x);
+        derivative(self.p, self.s, x, &inputs, self.aux)
+    }
+
+    fn nominal(&self) -> SVector<f64, STATES> {
+        SVector::from_column_slice(&vehicle::NOMINAL)
+    }
+}
+
+/// What the preview driver sees.
+fn driver_view(
+    x: &SVector<f64, STATES>,
+    u: f64,
+    p: &VehicleParams,
+    s: &Statics,
+    understeer: f64,
+) -> DriverView {
+    DriverView {
+        pose: [x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]],
+        speed: u,
+        wheelbase: p.wheelbase,
+        ratio: s.ratio,
+        understeer,
+    }
+}
+
+/// The steering input at `t`: the manoeuvre's angle, or the free column in torque control or after a
+/// release (driven by the `steering.torque` input, 0 by default).
+fn steer_input(
+    settings: &Settings,
+    store: &Store,
+    t: f64,
+    inside: f64,
+    view: &DriverView,
+    released: bool,
+) -> SteerInput {
+    let torque = SteerInput::Torque(store.real[R::SteeringTorque as usize]);
+    if settings.torque_control || released {
+        return torque;
+    }
+    let (a, rate) =
+        settings
+            .manoeuvre
+            .steer(t, inside, store.real[R::SteeringWheelAngle as usize], view);
+    SteerInput::Angle(a, rate)
+}
+
+/// Peaks, cones touched, and the returnability clock (ISO 3888-1 and release metrics online), after
+/// each internal step.
+pub(super) fn update_online(
+    online: &mut Online,
+    settings: &Settings,
+    cones: &[[f64; 2]],
+    step: &Accepted<'_, STATES>,
+    aux: &Aux,
+) {
+    let x = step.x1;
+    online.peak_lateral_acceleration = online
+        .peak_lateral_acceleration
+        .max(aux.lateral_acceleration.abs());
+    let total: f64 = aux.fz.iter().sum();
+    if total > 0.0 {
+        let ltr = (2.0 * (aux.fz[1] + aux.fz[3]) - total) / total;
+        online.peak_load_transfer = online.peak_load_transfer.max(ltr.abs());
+    }
+    if !cones.is_empty() {
+        online.cones_touched.resize(cones.len(), false);
+        let [length, width] = settings.footprint;
+        let (px, py, yaw) = (x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]);
+        for i in cones_touched(cones, px, py, yaw, length, width) {
+            online.cones_touched[i] = true;
+        }
+    }
+    if let (Manoeuvre::StraightPull { .. }, None) = (settings.manoeuvre, online.pull.drift) {
+        let mark = settings.manoeuvre.events()[1];
+        if step.t1 >= mark - CLOCK_TOLERANCE * mark.abs().max(1.0) {
+            online.pull.drift = Some(online.pull.since_release(x));
+        }
+    }
+    if let (Some((at, angle)), None) = (online.released, online.return_time) {
+        let threshold = 0.1 * angle.abs();
+        if x[vehicle::SW].abs() <= threshold {
+            online.return_time = Some(return_crossing(step, threshold) - at);
+        }
+    }
+}
+
+/// When |θ_sw| first falls to `threshold` within the step: the cubic Hermite interpolant of θ_sw
+/// from its values and rates (the column's own states) at both ends, fourth-order accurate like the
+/// integration, bisected.
+fn return_crossing(step: &Accepted<'_, STATES>, threshold: f64) -> f64 {
+    let (t0, t1) = (step.t0, step.t1);
+    let h = t1 - t0;
+    let (a0, w0) = (step.x0[vehicle::SW], step.x0[vehicle::SW + 1]);
+    let (a1, w1) = (step.x1[vehicle::SW], step.x1[vehicle::SW + 1]);
+    let theta = |tau: f64| {
+        let r = (tau - t0) / h;
+        let (r2, r3) = (r * r, r * r * r);
+        (2.0 * r3 - 3.0 * r2 + 1.0) * a0
+            + (r3 - 2.0 * r2 + r) * h * w0
+            + (-2.0 * r3 + 3.0 * r2) * a1
+            + (r3 - r2) * h * w1
+    };
+    if theta(t0).abs() <= threshold {
+        return t0;
+    }
+    let (mut lo, mut hi) = (t0, t1);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if theta(mid).abs() <= threshold {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
