@@ -98,12 +98,7 @@ fn logan() -> Car {
         let points = c.geometry.points(&c.tie_rod);
         Side {
             model: Corner::new(&points, c.static_toe, c.static_camber).unwrap(),
-            reference: Reference::new(&Hardpoints::from_geometry(
-                &c.geometry,
-                &c.tie_rod,
-                c.static_toe,
-                c.static_camber,
-            )),
+            reference: Reference::new(&Hardpoints::of_front_corner(c)),
         }
     });
     Car {

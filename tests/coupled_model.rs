@@ -265,12 +265,7 @@ fn steering_at_walking_pace_raises_the_body_as_the_virtual_work_statics_of_the_s
     let mut rise = [0.0; 2];
     for (i, side) in [(0, 1.0), (1, -1.0)] {
         let c = &p.front[i];
-        let r = Reference::new(&Hardpoints::from_geometry(
-            &c.geometry,
-            &c.tie_rod,
-            c.static_toe,
-            c.static_camber,
-        ));
+        let r = Reference::new(&Hardpoints::of_front_corner(c));
         // The free strut length that holds the zero state under its own tyre load.
         let zero = arm_force(&r, c, side, 0.0, 0.0, 0.0, loads(&rest, i));
         let design = r.at(0.0, 0.0);

@@ -29,12 +29,7 @@ fn model_at(
 /// The independent reference for corner `i` of `p`.
 fn reference(p: &VehicleParams, i: usize) -> Reference {
     let c = &p.front[i];
-    Reference::new(&Hardpoints::from_geometry(
-        &c.geometry,
-        &c.tie_rod,
-        c.static_toe,
-        c.static_camber,
-    ))
+    Reference::new(&Hardpoints::of_front_corner(c))
 }
 
 #[test]
@@ -285,7 +280,7 @@ fn a_caster_difference_pulls_towards_the_side_with_less_caster() {
     // the right mirrors it). The left–right difference through the steering ratio is the torque
     // the driver holds: T = F_z d (tan ν_l − tan ν_r)/i_s (both wheels' dδ/dθ = 1/i_s at centre).
     let c = &p.front[0];
-    let h = Hardpoints::from_geometry(&c.geometry, &c.tie_rod, c.static_toe, c.static_camber);
+    let h = Hardpoints::of_front_corner(c);
     let height = h.top_mount[2] - h.ball_joint[2];
     let d = Reference::new(&h).at(0.0, 0.0).contact[1] - h.ball_joint[1];
     let fz = p.front_static_load();

@@ -42,12 +42,7 @@ struct Reference {
 
 fn corner(p: &VehicleParams, i: usize) -> Corner {
     let c = &p.front[i];
-    Corner::new(&Hardpoints::from_geometry(
-        &c.geometry,
-        &c.tie_rod,
-        c.static_toe,
-        c.static_camber,
-    ))
+    Corner::new(&Hardpoints::of_front_corner(c))
 }
 
 fn references(p: &VehicleParams) -> [Reference; 2] {

@@ -323,12 +323,7 @@ fn kinematics(dir: &Path) -> Result<Section> {
     let s = p.statics()?;
     let reference = [0, 1].map(|i| {
         let c = &p.front[i];
-        Reference::new(&Hardpoints::from_geometry(
-            &c.geometry,
-            &c.tie_rod,
-            c.static_toe,
-            c.static_camber,
-        ))
+        Reference::new(&Hardpoints::of_front_corner(c))
     });
     let h = &reference[0];
     let (model_rest, vector_rest) = (s.rest()[0], h.at(0.0, 0.0));

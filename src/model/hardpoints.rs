@@ -14,6 +14,7 @@
 //! Corner frame: x forward, y outboard, z up (the right corner is the mirror image of the left).
 
 use crate::model::macpherson::{MacphersonGeometry, TieRodPoints};
+use crate::model::vehicle::FrontCorner;
 
 type V3 = [f64; 3];
 type M3 = [[f64; 3]; 3];
@@ -168,6 +169,12 @@ pub fn roll_centre_of_lines(left: ([f64; 2], [f64; 2]), right: ([f64; 2], [f64; 
 }
 
 impl Hardpoints {
+    /// The hardpoints of one front corner of a parameter set, with its static toe and camber
+    /// ([`Hardpoints::from_geometry`]).
+    pub fn of_front_corner(c: &FrontCorner) -> Hardpoints {
+        Hardpoints::from_geometry(&c.geometry, &c.tie_rod, c.static_toe, c.static_camber)
+    }
+
     /// The hardpoints the seed's symbols, the side-view offsets and the tie-rod joints describe, by
     /// this module's own construction: W at λ_A and Ω0 from O, F at λ_B and Φ and
     /// `top_mount_offset` behind W, C at λ_C from W at κ below the strut line and `hub_offset`
