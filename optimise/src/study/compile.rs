@@ -183,8 +183,9 @@ pub struct UncertainParam {
     pub vr: u32,
     /// Its law.
     pub dist: Dist,
-    /// The design variable it perturbs (its mean is the design value), if any.
-    pub design: Option<usize>,
+    /// The design variable it perturbs and the sign it takes here (its mean is the design value,
+    /// negated where the variable is the design's mirror image), if any.
+    pub design: Option<(usize, f64)>,
     /// The FMU's start value.
     pub default: f64,
     /// Whether it is set as an Integer (an Integer or Enumeration variable).
@@ -254,8 +255,9 @@ pub struct CompiledStudy {
     pub bounds: Vec<(f64, f64)>,
     /// Their value references.
     pub design_vrs: Vec<u32>,
-    /// Further parameters set to a design variable's value: (value reference, design index).
-    pub linked_vrs: Vec<(u32, usize)>,
+    /// Further parameters set to a design variable's value: (value reference, design index, the
+    /// sign the value takes: −1 for a mirror image).
+    pub linked_vrs: Vec<(u32, usize, f64)>,
     /// Lower Cholesky factor of the uncertain parameters' correlation (a Gaussian copula), if any.
     pub copula: Option<nalgebra::DMatrix<f64>>,
     /// The uncertain parameters, then the noise factors (the last `noise` of them).
@@ -437,9 +439,9 @@ impl CompiledStudy {
             let (vr, _) = real_vr(md, &d.name, &format!("design[{i}]"))?;
             bounds.push((d.min.si("min")?, d.max.si("max")?));
             design_vrs.push(vr);
-            for (j, name) in d.also.iter().enumerate() {
-                let (vr, _) = real_vr(md, name, &format!("design[{i}].also[{j}]"))?;
-                linked_vrs.push((vr, i));
+            for (list, name, sign) in d.linked() {
+                let (vr, _) = real_vr(md, name, &format!("design[{i}].{list} ({name})"))?;
+                linked_vrs.push((vr, i, sign));
             }
         }
         // The noise factors follow the uncertain parameters: a unit point's last `noise`
@@ -477,10 +479,12 @@ impl CompiledStudy {
                 vr,
                 integer: false,
                 dist: dist(d, law, &field)?,
-                design: study
-                    .design
-                    .iter()
-                    .position(|x| x.name == u.name || x.also.contains(&u.name)),
+                design: study.design.iter().enumerate().find_map(|(j, x)| {
+                    x.linked()
+                        .find(|(_, n, _)| **n == u.name)
+                        .map(|(_, _, sign)| (j, sign))
+                        .or((x.name == u.name).then_some((j, 1.0)))
+                }),
                 default,
                 within: None,
             };
@@ -496,7 +500,7 @@ impl CompiledStudy {
                 },
             );
             let centres = match param.design {
-                Some(j) => vec![bounds[j].0, bounds[j].1],
+                Some((j, sign)) => vec![sign * bounds[j].0, sign * bounds[j].1],
                 None => vec![default],
             };
             let around = |c: f64| {
@@ -721,8 +725,11 @@ impl CompiledStudy {
             .iter()
             .zip(&correlated)
             .map(|(p, &u)| {
-                let centre =
-                    |given: Option<f64>| given.or(p.design.map(|d| design[d])).unwrap_or(p.default);
+                let centre = |given: Option<f64>| {
+                    given
+                        .or(p.design.map(|(d, sign)| sign * design[d]))
+                        .unwrap_or(p.default)
+                };
                 (p.vr, p.dist.at_within(u, centre, p.within))
             })
             .collect()

@@ -139,7 +139,7 @@ impl FmuStudy {
         self.dispatch.report()
     }
 
-    /// "design 3 (suspension.fl.top_mount_offset = 0.02, …)", for messages.
+    /// "design 3 (suspension.fl.top_mount.x = -0.02, …)", for messages.
     fn design_label(&self, index: usize, design: &[f64]) -> String {
         let values: Vec<String> = self
             .study
@@ -199,7 +199,11 @@ impl FmuStudy {
 
     /// Number of uncertain parameters, and for each the design variable it is a tolerance on.
     pub fn uncertain_designs(&self) -> Vec<Option<usize>> {
-        self.study.uncertain.iter().map(|u| u.design).collect()
+        self.study
+            .uncertain
+            .iter()
+            .map(|u| u.design.map(|(d, _)| d))
+            .collect()
     }
 
     /// Number of load cases.
@@ -601,8 +605,8 @@ pub fn record_case(
     }
     inst.set_real(&s.design_vrs, design)
         .map_err(|e| e.to_string())?;
-    for &(vr, i) in &s.linked_vrs {
-        inst.set_real(&[vr], &[design[i]])
+    for &(vr, i, sign) in &s.linked_vrs {
+        inst.set_real(&[vr], &[sign * design[i]])
             .map_err(|e| e.to_string())?;
     }
     let sample = u.map(|u| s.uncertain_values(design, u)).unwrap_or_default();

@@ -17,13 +17,18 @@
 //! common_random_numbers = "generation" # generation | run | none
 //! validation_samples = 64
 //! [[design]]
-//! name = "suspension.fl.top_mount_offset"
-//! also = ["suspension.fr.top_mount_offset"]  # the same value on the right: a symmetric design
-//! # also_any_unit = false                  # linking variables of different unit dimensions needs true
-//! min = "0 mm"
-//! max = "60 mm"
+//! name = "suspension.fl.top_mount.x"
+//! also = ["suspension.fr.top_mount.x"]   # the same value on the right: a symmetric design
+//! # also_any_unit = false                # linking variables of different unit dimensions needs true
+//! min = "-40 mm"
+//! max = "10 mm"
+//! [[design]]
+//! name = "suspension.fl.lca_outer.y"
+//! also_mirror = ["suspension.fr.lca_outer.y"]  # the value negated: a lateral coordinate's mirror image
+//! min = "670 mm"
+//! max = "690 mm"
 //! [[uncertain]]                       # a tolerance on a design value: no mean
-//! name = "suspension.fl.top_mount_offset"
+//! name = "suspension.fl.top_mount.x"
 //! normal = { sd = "1 mm" }
 //! # truncate = false                  # true: draw the law within the variable's declared range
 //! [[load_case]]
@@ -196,6 +201,11 @@ pub struct Design {
     /// variable is one number, set on each).
     #[serde(default)]
     pub also: Vec<String>,
+    /// Further parameters that take the value negated: the mirror image of a lateral coordinate
+    /// (a name ending in `.y`) in the plane y = 0, as a left/right symmetric design's right corner
+    /// takes it. Refused on anything else.
+    #[serde(default)]
+    pub also_mirror: Vec<String>,
     /// Link `also` variables of another unit dimension (e.g. a stiffness and a mass): refused
     /// unless set, since it is almost surely a mistake.
     #[serde(default)]
@@ -204,6 +214,20 @@ pub struct Design {
     pub min: Quantity,
     /// Upper bound.
     pub max: Quantity,
+}
+
+impl Design {
+    /// The variables this design sets besides its own: (`also` or `also_mirror`, name, the sign
+    /// its value takes there).
+    pub fn linked(&self) -> impl Iterator<Item = (&'static str, &String, f64)> {
+        let same = self.also.iter().map(|n| ("also", n, 1.0));
+        same.chain(self.also_mirror.iter().map(|n| ("also_mirror", n, -1.0)))
+    }
+
+    /// Whether `name` is one of the variables this design sets besides its own.
+    pub fn sets(&self, name: &String) -> bool {
+        self.also.contains(name) || self.also_mirror.contains(name)
+    }
 }
 
 /// A distribution's parameters as written.
@@ -825,18 +849,26 @@ impl Study {
             let earlier = |name: &String| {
                 self.design[..i]
                     .iter()
-                    .any(|e| &e.name == name || e.also.contains(name))
+                    .any(|e| &e.name == name || e.sets(name))
             };
-            if earlier(&d.name) || d.also.contains(&d.name) {
+            if earlier(&d.name) || d.sets(&d.name) {
                 return fail(format!("{field}: listed twice"));
             }
             let unit = expected(md, real);
             let mut linked = Vec::new();
-            for (j, name) in d.also.iter().enumerate() {
-                let at = format!("design[{i}].also[{j}] ({})", shown(name));
-                let other = real_parameter(md, &format!("design[{i}].also[{j}]"), name)?.1;
-                if earlier(name) || d.also[..j].contains(name) {
+            for (j, (list, name, sign)) in d.linked().enumerate() {
+                let k = j - if sign < 0.0 { d.also.len() } else { 0 };
+                let at = format!("design[{i}].{list}[{k}] ({})", shown(name));
+                let other = real_parameter(md, &format!("design[{i}].{list}[{k}]"), name)?.1;
+                if earlier(name) || d.linked().take(j).any(|(_, n, _)| n == name) {
                     return fail(format!("{at}: listed twice"));
+                }
+                if sign < 0.0 && !(name.ends_with(".y") && d.name.ends_with(".y")) {
+                    return fail(format!(
+                        "{at}: also_mirror negates a lateral coordinate (a name ending in .y) for its mirror image; {} and {} are not both one: link them with also",
+                        shown(&d.name),
+                        shown(name)
+                    ));
                 }
                 let theirs = expected(md, other);
                 let dimension =
@@ -850,7 +882,7 @@ impl Study {
                         name_of(real)
                     ));
                 }
-                linked.push((at, other));
+                linked.push((at, other, sign));
             }
             let (lo, hi) = (
                 d.min.si_as(&format!("{field}.min"), unit.as_ref())?,
@@ -861,9 +893,9 @@ impl Study {
             }
             in_range(&format!("{field}.min"), lo, real)?;
             in_range(&format!("{field}.max"), hi, real)?;
-            for (at, r) in linked {
-                in_range(&format!("{field}.min, for {at}"), lo, r)?;
-                in_range(&format!("{field}.max, for {at}"), hi, r)?;
+            for (at, r, sign) in linked {
+                in_range(&format!("{field}.min, for {at}"), sign * lo, r)?;
+                in_range(&format!("{field}.max, for {at}"), sign * hi, r)?;
             }
         }
         self.check_noise()?;
@@ -1191,7 +1223,7 @@ impl Study {
             if let Some(d) = self
                 .design
                 .iter()
-                .position(|d| d.name == n.name || d.also.contains(&n.name))
+                .position(|d| d.name == n.name || d.sets(&n.name))
             {
                 return fail(format!(
                     "{field}: set by design[{d}]; a design variable cannot be the test's noise"
