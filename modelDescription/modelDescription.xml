@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{9df7338e-59cb-99a7-5eeb-60b1a4282244}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-23T16:52:38Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{80f3f3d8-f394-04a5-bd06-bcbe8f7bc484}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-23T19:05:28Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -184,59 +184,59 @@
     <ScalarVariable name="vehicle.roll_yaw_product" valueReference="15" description="Roll-yaw product of inertia I_xz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0" min="-1000" max="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.track_front" valueReference="16" description="Front track [published: 14-inch wheels, the commonly quoted figure (Za Rulem 2011/04 gives 1481/1470 mm on 15-inch)]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.466" min="0.8" max="2.5"/>
+    <ScalarVariable name="vehicle.track_front" valueReference="16" description="Front track between the contact points with the wheels straight ahead (ISO 8855), from the hardpoints: each wheel_center.y less its height times tan(static camber)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.track_rear" valueReference="17" description="Rear track [published: 14-inch wheels, the commonly quoted figure (Za Rulem 2011/04 gives 1481/1470 mm on 15-inch)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.456" min="0.8" max="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.lambda_a" valueReference="18" description="Front-left control-arm length lambda_A = |OW| (seed eq 24) [estimated: 360 mm control arm, usual for the class]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.36" min="0.1" max="0.6"/>
+    <ScalarVariable name="suspension.fl.lambda_a" valueReference="18" description="Front-left control-arm length lambda_A = |OW| (seed eq 24), O where the arm's pivot axis crosses the ball joint's transverse plane, from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.lambda_a" valueReference="19" description="Front-right control-arm length lambda_A = |OW| (seed eq 24) [estimated: 360 mm control arm, usual for the class]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.36" min="0.1" max="0.6"/>
+    <ScalarVariable name="suspension.fr.lambda_a" valueReference="19" description="Front-right control-arm length lambda_A = |OW| (seed eq 24), O where the arm's pivot axis crosses the ball joint's transverse plane, from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.lambda_b" valueReference="20" description="Front-left arm pivot to strut top mount lambda_B = |OF| (seed eq 24) [estimated: top mount 600 mm above the arm pivot, placed for 12.5 deg kingpin inclination]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.638601" min="0.2" max="1.2"/>
+    <ScalarVariable name="suspension.fl.lambda_b" valueReference="20" description="Front-left arm pivot O to strut top mount lambda_B = |OF| in front view (seed eq 24), from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.lambda_b" valueReference="21" description="Front-right arm pivot to strut top mount lambda_B = |OF| (seed eq 24) [estimated: top mount 600 mm above the arm pivot, placed for 12.5 deg kingpin inclination]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.638601" min="0.2" max="1.2"/>
+    <ScalarVariable name="suspension.fr.lambda_b" valueReference="21" description="Front-right arm pivot O to strut top mount lambda_B = |OF| in front view (seed eq 24), from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.phi" valueReference="22" description="Front-left angle Phi of line OF to the y axis (seed eq 25) [estimated: 69.98 deg: top mount placed for 12.5 deg kingpin inclination]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.221325" min="0.6981317007977318" max="2.0943951023931953"/>
+    <ScalarVariable name="suspension.fl.phi" valueReference="22" description="Front-left angle Phi of the line OF to the y axis in front view (seed eq 25), from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.phi" valueReference="23" description="Front-right angle Phi of line OF to the y axis (seed eq 25) [estimated: 69.98 deg: top mount placed for 12.5 deg kingpin inclination]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.221325" min="0.6981317007977318" max="2.0943951023931953"/>
+    <ScalarVariable name="suspension.fr.phi" valueReference="23" description="Front-right angle Phi of the line OF to the y axis in front view (seed eq 25), from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.omega0" valueReference="24" description="Front-left static control-arm angle Omega0 (seed eq 25) [estimated: arm 5 deg below horizontal at the design load]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.087266" min="-0.6981317007977318" max="0.5235987755982988"/>
+    <ScalarVariable name="suspension.fl.omega0" valueReference="24" description="Front-left static control-arm angle Omega0 of OW to the y axis in front view (seed eq 25), from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.omega0" valueReference="25" description="Front-right static control-arm angle Omega0 (seed eq 25) [estimated: arm 5 deg below horizontal at the design load]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.087266" min="-0.6981317007977318" max="0.5235987755982988"/>
+    <ScalarVariable name="suspension.fr.omega0" valueReference="25" description="Front-right static control-arm angle Omega0 of OW to the y axis in front view (seed eq 25), from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.lambda_c" valueReference="26" description="Front-left knuckle lever lambda_C = |WC| from the ball joint to the wheel centre [estimated: wheel centre 90 mm above the ball joint, placed for an 8 mm scrub radius]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.104674" min="0.02" max="0.5"/>
+    <ScalarVariable name="suspension.fl.lambda_c" valueReference="26" description="Front-left knuckle lever lambda_C = |WC| in front view, from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.lambda_c" valueReference="27" description="Front-right knuckle lever lambda_C = |WC| from the ball joint to the wheel centre [estimated: wheel centre 90 mm above the ball joint, placed for an 8 mm scrub radius]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.104674" min="0.02" max="0.5"/>
+    <ScalarVariable name="suspension.fr.lambda_c" valueReference="27" description="Front-right knuckle lever lambda_C = |WC| in front view, from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.knuckle_angle" valueReference="28" description="Front-left angle kappa between the strut line WF and WC, fixed on the knuckle [estimated: 43.20 deg: wheel centre placed for an 8 mm scrub radius]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.754059" min="0" max="2.6179938779914944"/>
+    <ScalarVariable name="suspension.fl.knuckle_angle" valueReference="28" description="Front-left angle kappa from the line WF to WC in front view (seed Appendix 1), from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.knuckle_angle" valueReference="29" description="Front-right angle kappa between the strut line WF and WC, fixed on the knuckle [estimated: 43.20 deg: wheel centre placed for an 8 mm scrub radius]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.754059" min="0" max="2.6179938779914944"/>
+    <ScalarVariable name="suspension.fr.knuckle_angle" valueReference="29" description="Front-right angle kappa from the line WF to WC in front view (seed Appendix 1), from the hardpoints" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.top_mount_offset" valueReference="30" description="Front-left strut top mount F behind the lower ball joint W (side view): sets the caster [estimated: 2 deg caster at the design position, within 1.5-2.5 deg for the class]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.02205" min="-0.1" max="0.2"/>
+    <ScalarVariable name="suspension.fl.top_mount_offset" valueReference="30" description="Front-left strut top mount F behind the lower ball joint W in side view (lca_outer.x - top_mount.x): with the height, the caster" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.top_mount_offset" valueReference="31" description="Front-right strut top mount F behind the lower ball joint W (side view): sets the caster [estimated: 2 deg caster at the design position, within 1.5-2.5 deg for the class]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.02205" min="-0.1" max="0.2"/>
+    <ScalarVariable name="suspension.fr.top_mount_offset" valueReference="31" description="Front-right strut top mount F behind the lower ball joint W in side view (lca_outer.x - top_mount.x): with the height, the caster" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.hub_offset" valueReference="32" description="Front-left wheel centre ahead of the lower ball joint W (side view): with the caster, sets the caster trail [estimated: wheel centre 11 mm behind the ball joint: 18 mm caster trail, within 15-25 mm]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.011" min="-0.1" max="0.1"/>
+    <ScalarVariable name="suspension.fl.hub_offset" valueReference="32" description="Front-left wheel centre ahead of the lower ball joint W in side view (wheel_center.x - lca_outer.x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.hub_offset" valueReference="33" description="Front-right wheel centre ahead of the lower ball joint W (side view): with the caster, sets the caster trail [estimated: wheel centre 11 mm behind the ball joint: 18 mm caster trail, within 15-25 mm]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.011" min="-0.1" max="0.1"/>
+    <ScalarVariable name="suspension.fr.hub_offset" valueReference="33" description="Front-right wheel centre ahead of the lower ball joint W in side view (wheel_center.x - lca_outer.x)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.fl.strut_stiffness" valueReference="34" description="Front-left strut spring stiffness along the strut k_s [estimated: 25.6 kN/m wheel rate over motion ratio 0.934 squared]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="29340" min="2000" max="300000"/>
@@ -337,7 +337,7 @@
     <ScalarVariable name="tyre.vertical_damping" valueReference="66" description="Tyre vertical damping c_t (every tyre) [estimated: small tyre damping, typical for passenger tyres]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="150" min="0" max="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.wheel_radius" valueReference="67" description="Loaded wheel radius R_w (every wheel) [estimated: 185/65 R15 loaded (0.311 m unloaded)]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rear_wheel_radius" valueReference="67" description="Rear loaded wheel radius R_w (the front wheels' follows from suspension.f*.wheel_center.z) [estimated: 185/65 R15 loaded (0.311 m unloaded)]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.295" min="0.15" max="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="tyre.front.camber_stiffness" valueReference="68" description="Front camber stiffness per tyre [estimated: about a fifteenth of the cornering stiffness]" causality="parameter" variability="fixed" initial="exact">
@@ -766,41 +766,41 @@
     <ScalarVariable name="suspension.fr.static_toe" valueReference="209" description="Front-right static toe-in with the rack centred (ISO 8855: the wheel's front turned inboard positive); sets the tie-rod length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0" min="-0.08726646259971647" max="0.08726646259971647"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.tie_rod_outer_x" valueReference="210" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the lower ball joint W [estimated: steering arm 140 mm behind the ball joint: a rack behind the axle, as on the B0 platform]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
+    <ScalarVariable name="suspension.fl.tierod_outer.x" valueReference="210" description="Front-left outer tie-rod joint T on the steering arm, the wheel straight ahead: x (vehicle axes, ISO 8855) [estimated: steering arm 140 mm behind the ball joint, 59 mm inboard of it (57 % Ackermann on centre), at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.129" min="-2" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.tie_rod_outer_y" valueReference="211" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the lower ball joint W [estimated: arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0586" min="-0.4" max="0.4"/>
+    <ScalarVariable name="suspension.fl.tierod_outer.y" valueReference="211" description="Front-left outer tie-rod joint T on the steering arm, the wheel straight ahead: y (vehicle axes, ISO 8855) [estimated: steering arm 140 mm behind the ball joint, 59 mm inboard of it (57 % Ackermann on centre), at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.621" min="-0.5" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.tie_rod_outer_z" valueReference="212" description="Front-left outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the lower ball joint W (the joint moves with the knuckle) [estimated: arm end 91 mm above the ball joint, at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0914" min="-0.4" max="0.6"/>
+    <ScalarVariable name="suspension.fl.tierod_outer.z" valueReference="212" description="Front-left outer tie-rod joint T on the steering arm, the wheel straight ahead: z (vehicle axes, ISO 8855) [estimated: steering arm 140 mm behind the ball joint, 59 mm inboard of it (57 % Ackermann on centre), at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.2964" min="-0.5" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.tie_rod_inner_x" valueReference="213" description="Front-left inner tie-rod joint on the rack, centred: x, forward of the ball joint's transverse plane (corner frame) [estimated: rack square to the car, level with the arm end]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
+    <ScalarVariable name="suspension.fl.tierod_inner.x" valueReference="213" description="Front-left inner tie-rod joint I on the rack, centred: x (vehicle axes, ISO 8855) [estimated: rack square to the car behind the axle, joints 0.54 m apart; height placed for 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.129" min="-2" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.tie_rod_inner_y" valueReference="214" description="Front-left inner tie-rod joint on the rack, centred: y, outboard of the arm pivot (corner frame) [estimated: rack joints 0.54 m apart, a 352 mm tie rod]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.05" min="-0.5" max="0.8"/>
+    <ScalarVariable name="suspension.fl.tierod_inner.y" valueReference="214" description="Front-left inner tie-rod joint I on the rack, centred: y (vehicle axes, ISO 8855) [estimated: rack square to the car behind the axle, joints 0.54 m apart; height placed for 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.2709" min="-0.5" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.tie_rod_inner_z" valueReference="215" description="Front-left inner tie-rod joint on the rack, centred: z, above the arm pivot (corner frame) [estimated: placed for a small bump steer: 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0765" min="-0.4" max="0.6"/>
+    <ScalarVariable name="suspension.fl.tierod_inner.z" valueReference="215" description="Front-left inner tie-rod joint I on the rack, centred: z (vehicle axes, ISO 8855) [estimated: rack square to the car behind the axle, joints 0.54 m apart; height placed for 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.3129" min="-0.5" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.tie_rod_outer_x" valueReference="216" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: x, forward of the lower ball joint W [estimated: steering arm 140 mm behind the ball joint: a rack behind the axle, as on the B0 platform]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
+    <ScalarVariable name="suspension.fr.tierod_outer.x" valueReference="216" description="Front-right outer tie-rod joint T on the steering arm, the wheel straight ahead: x (vehicle axes, ISO 8855) [estimated: steering arm 140 mm behind the ball joint, 59 mm inboard of it (57 % Ackermann on centre), at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.129" min="-2" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.tie_rod_outer_y" valueReference="217" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: y, outboard of the lower ball joint W [estimated: arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.0586" min="-0.4" max="0.4"/>
+    <ScalarVariable name="suspension.fr.tierod_outer.y" valueReference="217" description="Front-right outer tie-rod joint T on the steering arm, the wheel straight ahead: y (vehicle axes, ISO 8855) [estimated: steering arm 140 mm behind the ball joint, 59 mm inboard of it (57 % Ackermann on centre), at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.621" min="-2" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.tie_rod_outer_z" valueReference="218" description="Front-right outer tie-rod joint on the steering arm, with the wheel straight ahead: z, above the lower ball joint W (the joint moves with the knuckle) [estimated: arm end 91 mm above the ball joint, at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0914" min="-0.4" max="0.6"/>
+    <ScalarVariable name="suspension.fr.tierod_outer.z" valueReference="218" description="Front-right outer tie-rod joint T on the steering arm, the wheel straight ahead: z (vehicle axes, ISO 8855) [estimated: steering arm 140 mm behind the ball joint, 59 mm inboard of it (57 % Ackermann on centre), at the wheel centre's height]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.2964" min="-0.5" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.tie_rod_inner_x" valueReference="219" description="Front-right inner tie-rod joint on the rack, centred: x, forward of the ball joint's transverse plane (corner frame) [estimated: rack square to the car, level with the arm end]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.14" min="-0.5" max="0.5"/>
+    <ScalarVariable name="suspension.fr.tierod_inner.x" valueReference="219" description="Front-right inner tie-rod joint I on the rack, centred: x (vehicle axes, ISO 8855) [estimated: rack square to the car behind the axle, joints 0.54 m apart; height placed for 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.129" min="-2" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.tie_rod_inner_y" valueReference="220" description="Front-right inner tie-rod joint on the rack, centred: y, outboard of the arm pivot (corner frame) [estimated: rack joints 0.54 m apart, a 352 mm tie rod]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.05" min="-0.5" max="0.8"/>
+    <ScalarVariable name="suspension.fr.tierod_inner.y" valueReference="220" description="Front-right inner tie-rod joint I on the rack, centred: y (vehicle axes, ISO 8855) [estimated: rack square to the car behind the axle, joints 0.54 m apart; height placed for 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.2709" min="-2" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.tie_rod_inner_z" valueReference="221" description="Front-right inner tie-rod joint on the rack, centred: z, above the arm pivot (corner frame) [estimated: placed for a small bump steer: 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0765" min="-0.4" max="0.6"/>
+    <ScalarVariable name="suspension.fr.tierod_inner.z" valueReference="221" description="Front-right inner tie-rod joint I on the rack, centred: z (vehicle axes, ISO 8855) [estimated: rack square to the car behind the axle, joints 0.54 m apart; height placed for 0.1 deg toe-out at 55 mm of bump and of rebound]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.3129" min="-0.5" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="steering.ratio" valueReference="222" description="Overall steering ratio on centre at the design position, from the rack gain and the tie rods: steering-wheel angle over the mean road-wheel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
@@ -870,6 +870,120 @@
     </ScalarVariable>
     <ScalarVariable name="suspension.fr.anti_lift" valueReference="244" description="Front-right anti-lift in traction, %" causality="output" variability="continuous" initial="calculated">
       <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front.x" valueReference="245" description="Front-left lower arm's front bushing, a point of its pivot axis: x [estimated: arm pivot axis fore and aft, 150 mm ahead of the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.161" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front.y" valueReference="246" description="Front-left lower arm's front bushing, a point of its pivot axis: y [estimated: arm pivot axis fore and aft, 150 mm ahead of the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.3209" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front.z" valueReference="247" description="Front-left lower arm's front bushing, a point of its pivot axis: z [estimated: arm pivot axis fore and aft, 150 mm ahead of the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.2364" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear.x" valueReference="248" description="Front-left lower arm's rear bushing, a second point of its pivot axis: x [estimated: arm pivot axis fore and aft, 150 mm behind the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.139" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear.y" valueReference="249" description="Front-left lower arm's rear bushing, a second point of its pivot axis: y [estimated: arm pivot axis fore and aft, 150 mm behind the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.3209" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear.z" valueReference="250" description="Front-left lower arm's rear bushing, a second point of its pivot axis: z [estimated: arm pivot axis fore and aft, 150 mm behind the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.2364" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_outer.x" valueReference="251" description="Front-left lower ball joint W: x [estimated: 360 mm control arm 5 deg below horizontal at the design load, usual for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.011" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_outer.y" valueReference="252" description="Front-left lower ball joint W: y [estimated: 360 mm control arm 5 deg below horizontal at the design load, usual for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.6796" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_outer.z" valueReference="253" description="Front-left lower ball joint W: z [estimated: 360 mm control arm 5 deg below horizontal at the design load, usual for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.205" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.strut_lower.x" valueReference="254" description="Front-left strut axis' point on the knuckle (the axis runs from it through the top mount): x [estimated: at the ball joint: the strut on the kingpin axis]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.011" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.strut_lower.y" valueReference="255" description="Front-left strut axis' point on the knuckle (the axis runs from it through the top mount): y [estimated: at the ball joint: the strut on the kingpin axis]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.6796" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.strut_lower.z" valueReference="256" description="Front-left strut axis' point on the knuckle (the axis runs from it through the top mount): z [estimated: at the ball joint: the strut on the kingpin axis]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.205" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount.x" valueReference="257" description="Front-left strut top mount F: x [estimated: 12.5 deg kingpin inclination and 2 deg caster at the design position, within the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0111" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount.y" valueReference="258" description="Front-left strut top mount F: y [estimated: 12.5 deg kingpin inclination and 2 deg caster at the design position, within the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.5396" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount.z" valueReference="259" description="Front-left strut top mount F: z [estimated: 12.5 deg kingpin inclination and 2 deg caster at the design position, within the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.8364" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.wheel_center.x" valueReference="260" description="Front-left wheel centre C, the wheel straight ahead; its height is the loaded radius times cos(static camber): x [published: half the 1466 mm front track; 295 mm loaded radius of a 185/65 R15 (estimated)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.wheel_center.y" valueReference="261" description="Front-left wheel centre C, the wheel straight ahead; its height is the loaded radius times cos(static camber): y [published: half the 1466 mm front track; 295 mm loaded radius of a 185/65 R15 (estimated)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.733" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.wheel_center.z" valueReference="262" description="Front-left wheel centre C, the wheel straight ahead; its height is the loaded radius times cos(static camber): z [published: half the 1466 mm front track; 295 mm loaded radius of a 185/65 R15 (estimated)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.295" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front.x" valueReference="263" description="Front-right lower arm's front bushing, a point of its pivot axis: x [estimated: arm pivot axis fore and aft, 150 mm ahead of the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.161" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front.y" valueReference="264" description="Front-right lower arm's front bushing, a point of its pivot axis: y [estimated: arm pivot axis fore and aft, 150 mm ahead of the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.3209" min="-2" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front.z" valueReference="265" description="Front-right lower arm's front bushing, a point of its pivot axis: z [estimated: arm pivot axis fore and aft, 150 mm ahead of the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.2364" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear.x" valueReference="266" description="Front-right lower arm's rear bushing, a second point of its pivot axis: x [estimated: arm pivot axis fore and aft, 150 mm behind the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.139" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear.y" valueReference="267" description="Front-right lower arm's rear bushing, a second point of its pivot axis: y [estimated: arm pivot axis fore and aft, 150 mm behind the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.3209" min="-2" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear.z" valueReference="268" description="Front-right lower arm's rear bushing, a second point of its pivot axis: z [estimated: arm pivot axis fore and aft, 150 mm behind the ball joint's plane]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.2364" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_outer.x" valueReference="269" description="Front-right lower ball joint W: x [estimated: 360 mm control arm 5 deg below horizontal at the design load, usual for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.011" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_outer.y" valueReference="270" description="Front-right lower ball joint W: y [estimated: 360 mm control arm 5 deg below horizontal at the design load, usual for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.6796" min="-2" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_outer.z" valueReference="271" description="Front-right lower ball joint W: z [estimated: 360 mm control arm 5 deg below horizontal at the design load, usual for the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.205" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.strut_lower.x" valueReference="272" description="Front-right strut axis' point on the knuckle (the axis runs from it through the top mount): x [estimated: at the ball joint: the strut on the kingpin axis]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.011" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.strut_lower.y" valueReference="273" description="Front-right strut axis' point on the knuckle (the axis runs from it through the top mount): y [estimated: at the ball joint: the strut on the kingpin axis]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.6796" min="-2" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.strut_lower.z" valueReference="274" description="Front-right strut axis' point on the knuckle (the axis runs from it through the top mount): z [estimated: at the ball joint: the strut on the kingpin axis]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.205" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount.x" valueReference="275" description="Front-right strut top mount F: x [estimated: 12.5 deg kingpin inclination and 2 deg caster at the design position, within the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.0111" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount.y" valueReference="276" description="Front-right strut top mount F: y [estimated: 12.5 deg kingpin inclination and 2 deg caster at the design position, within the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.5396" min="-2" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount.z" valueReference="277" description="Front-right strut top mount F: z [estimated: 12.5 deg kingpin inclination and 2 deg caster at the design position, within the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.8364" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.wheel_center.x" valueReference="278" description="Front-right wheel centre C, the wheel straight ahead; its height is the loaded radius times cos(static camber): x [published: half the 1466 mm front track; 295 mm loaded radius of a 185/65 R15 (estimated)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0" min="-2" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.wheel_center.y" valueReference="279" description="Front-right wheel centre C, the wheel straight ahead; its height is the loaded radius times cos(static camber): y [published: half the 1466 mm front track; 295 mm loaded radius of a 185/65 R15 (estimated)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.733" min="-2" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.wheel_center.z" valueReference="280" description="Front-right wheel centre C, the wheel straight ahead; its height is the loaded radius times cos(static camber): z [published: half the 1466 mm front track; 295 mm loaded radius of a 185/65 R15 (estimated)]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.295" min="-0.5" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.wheel_radius" valueReference="281" description="Front-left loaded wheel radius: wheel_center.z over cos(static camber), the wheel's lowest point on the ground at the design position" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.wheel_radius" valueReference="282" description="Front-right loaded wheel radius: wheel_center.z over cos(static camber), the wheel's lowest point on the ground at the design position" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Manoeuvre" start="4"/>
@@ -1015,6 +1129,23 @@
       <Unknown index="245" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="17"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
@@ -1136,6 +1267,8 @@
       <Unknown index="243"/>
       <Unknown index="244"/>
       <Unknown index="245"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

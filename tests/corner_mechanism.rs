@@ -90,21 +90,20 @@ impl Table {
 }
 
 /// The Logan preset's corners: the model from the FMU's parameters through
-/// `MacphersonGeometry::points`, the reference from its own construction of the same symbols.
+/// `FrontCorner::corner_points`, the reference from its own reading of the same hardpoints.
 fn logan() -> Car {
     let p = kingpin::fmu::default_vehicle();
-    let sides = [0, 1].map(|i| {
+    let sides = [(0, 1.0), (1, -1.0)].map(|(i, side)| {
         let c = &p.front[i];
-        let points = c.geometry.points(&c.tie_rod);
         Side {
-            model: Corner::new(&points, c.static_toe, c.static_camber).unwrap(),
-            reference: Reference::new(&Hardpoints::of_front_corner(c)),
+            model: Corner::new(&c.corner_points(side), c.static_toe, c.static_camber).unwrap(),
+            reference: Reference::new(&Hardpoints::of_front_corner(c, side)),
         }
     });
     Car {
         name: "Logan preset",
         sides,
-        half_track: p.track_front / 2.0,
+        half_track: p.track_front() / 2.0,
         rack_travel: p.steering.rack_travel,
     }
 }
@@ -112,8 +111,7 @@ fn logan() -> Car {
 /// The Logan's left corner as a table (its own points), for the variants.
 fn logan_table() -> Table {
     let p = kingpin::fmu::default_vehicle();
-    let c = &p.front[0];
-    let q = c.geometry.points(&c.tie_rod);
+    let q = p.front[0].corner_points(1.0);
     Table {
         arm: [q.arm_front, q.arm_rear],
         ball_joint: q.ball_joint,

@@ -166,7 +166,7 @@ fn knuckle_load(side: f64, heading: f64, [fx, fy, fz, mz]: [f64; 4]) -> ([f64; 3
 /// tyre's force and moment at the steered contact point.
 fn arm_force(
     r: &Reference,
-    corner: &kingpin::model::vehicle::FrontCorner,
+    corner: &kingpin::model::macpherson::FrontCorner,
     side: f64,
     free_length: f64,
     omega: f64,
@@ -265,7 +265,7 @@ fn steering_at_walking_pace_raises_the_body_as_the_virtual_work_statics_of_the_s
     let mut rise = [0.0; 2];
     for (i, side) in [(0, 1.0), (1, -1.0)] {
         let c = &p.front[i];
-        let r = Reference::new(&Hardpoints::of_front_corner(c));
+        let r = Reference::new(&Hardpoints::of_front_corner(c, side));
         // The free strut length that holds the zero state under its own tyre load.
         let zero = arm_force(&r, c, side, 0.0, 0.0, 0.0, loads(&rest, i));
         let design = r.at(0.0, 0.0);
@@ -279,7 +279,9 @@ fn steering_at_walking_pace_raises_the_body_as_the_virtual_work_statics_of_the_s
         let (mut a, mut b) = (0.0, 0.01);
         let (mut fa, mut fb) = (force(a), force(b));
         for _ in 0..40 {
-            if fb.abs() < 1e-9 {
+            // The reference's force is a finite difference of an iterated solution: its noise,
+            // a few 1e-7 N m, ends the iteration once the steps reach rounding.
+            if fb.abs() < 1e-9 || (b - a).abs() < 1e-13 {
                 break;
             }
             let next = b - fb * (b - a) / (fb - fa);
@@ -346,11 +348,13 @@ fn released_steering_wheel_returns_more_with_more_caster_and_not_on_a_vertical_a
     let vertical = common::vertical_steering_axis();
     let extra: Vec<(&str, f64)> = vertical.iter().map(|(n, v)| (n.as_str(), *v)).collect();
     let without = residual(&extra);
-    // More top-mount offset: more caster and more trail, and a better return.
+    // More top-mount offset (the top mount further behind the ball joint): more caster and more
+    // trail, and a better return.
+    let w = kingpin::model::logan::LCA_OUTER.at[0];
     let caster = |offset: f64| {
         residual(&[
-            ("suspension.fl.top_mount_offset", offset),
-            ("suspension.fr.top_mount_offset", offset),
+            ("suspension.fl.top_mount.x", w - offset),
+            ("suspension.fr.top_mount.x", w - offset),
         ])
     };
     let (less, more) = (caster(0.01), caster(0.04));

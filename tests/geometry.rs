@@ -28,27 +28,27 @@ fn model_at(
 
 /// The independent reference for corner `i` of `p`.
 fn reference(p: &VehicleParams, i: usize) -> Reference {
-    let c = &p.front[i];
-    Reference::new(&Hardpoints::of_front_corner(c))
+    let side = if i == 0 { 1.0 } else { -1.0 };
+    Reference::new(&Hardpoints::of_front_corner(&p.front[i], side))
 }
 
 #[test]
 fn axis_angles_and_roll_centre_equal_the_numerical_corner_over_travel_and_roll() {
-    // The default corner and one with the arm, strut and offsets moved, so nothing special holds.
+    // The default corner and one with the ball joint, the top mount, the wheel centre and the arm
+    // axis moved (the strut's axis now 60 mm from the ball joint), so nothing special holds.
     let mut other = logan();
-    for c in &mut other.front {
-        c.geometry.lambda_a = 0.30;
-        c.geometry.omega0 = -0.05;
-        c.geometry.phi = 1.45;
-        c.geometry.top_mount_offset = 0.05;
-        c.geometry.hub_offset = 0.02;
+    for (c, side) in other.front.iter_mut().zip([1.0, -1.0]) {
+        let h = &mut c.hardpoints;
+        h.lca_outer = [0.011, side * 0.62, 0.222];
+        h.top_mount = [-0.04, side * 0.55, 0.83];
+        h.wheel_center[0] = 0.03;
+        h.lca_front[2] += 0.01;
         c.static_toe = 0.1f64.to_radians();
         c.static_camber = -0.5f64.to_radians();
     }
     for p in [logan(), other] {
-        let s = p.statics().unwrap();
         let h = [reference(&p, 0), reference(&p, 1)];
-        let half_track = p.track_front / 2.0;
+        let half_track = p.track_front() / 2.0;
         let mut cases = Vec::new();
         for mm in (-80..=80).step_by(20) {
             let omega = h[0].arm_for_travel(f64::from(mm) * 1e-3);
@@ -81,7 +81,7 @@ fn axis_angles_and_roll_centre_equal_the_numerical_corner_over_travel_and_roll()
                     checked += 1;
                 }
             }
-            let reference = front_roll_centre(&r[0], &r[1], s.front_pivot);
+            let reference = front_roll_centre(&r[0], &r[1]);
             assert!(
                 (rc - reference).abs() < 1e-9,
                 "roll centre at ({left}, {right}): {rc} vs {reference}"
@@ -100,7 +100,7 @@ fn more_top_mount_offset_means_more_caster_and_more_trail() {
     let mut last = (f64::NEG_INFINITY, f64::NEG_INFINITY);
     for offset in [0.0, 0.01, 0.02, 0.04, 0.08] {
         let mut p = logan();
-        p.front[0].geometry.top_mount_offset = offset;
+        p.front[0].hardpoints.top_mount[0] = p.front[0].hardpoints.lca_outer[0] - offset;
         let (a, _) = model_at(&p, 0.0, 0.0);
         assert!(
             a[0].caster > last.0 && a[0].caster_trail > last.1,
@@ -161,8 +161,8 @@ fn the_wheel_loads_carry_the_sprung_and_unsprung_overturning_moments() {
         p.rear[1].unsprung_mass,
     ];
     let radius = [
-        p.front[0].geometry.wheel_radius,
-        p.front[1].geometry.wheel_radius,
+        p.front[0].wheel_radius(),
+        p.front[1].wheel_radius(),
         p.rear_wheel_radius,
         p.rear_wheel_radius,
     ];
@@ -195,11 +195,11 @@ fn the_wheel_loads_carry_the_sprung_and_unsprung_overturning_moments() {
         let load = p.front_static_load();
         let front_rate = p.front_corner(0, load).unwrap().wheel_rate();
         let suspension = [
-            0.5 * p.track_front.powi(2) * front_rate + p.arb_front,
+            0.5 * p.track_front().powi(2) * front_rate + p.arb_front,
             0.5 * p.track_rear.powi(2) * p.rear[0].wheel_rate + p.arb_rear,
         ];
         let tyres = [
-            0.5 * p.track_front.powi(2) * p.tyre_stiffness[0],
+            0.5 * p.track_front().powi(2) * p.tyre_stiffness[0],
             0.5 * p.track_rear.powi(2) * p.tyre_stiffness[2],
         ];
         let a = [0, 1].map(|i| 1.0 / suspension[i] + 1.0 / tyres[i]);
@@ -222,7 +222,7 @@ fn the_wheel_loads_carry_the_sprung_and_unsprung_overturning_moments() {
 fn the_static_car_is_in_equilibrium_with_asymmetric_corners() {
     let mut p = logan();
     p.front[0].strut_stiffness *= 1.2;
-    p.front[1].geometry.top_mount_offset += 0.004;
+    p.front[1].hardpoints.top_mount[0] -= 0.004;
     p.rear[1].unsprung_mass += 5.0;
     p.tyre_stiffness[2] *= 0.9;
     let s = p.statics().unwrap();
@@ -269,18 +269,18 @@ fn the_symmetric_car_does_not_pull() {
 #[test]
 fn a_caster_difference_pulls_towards_the_side_with_less_caster() {
     let p = logan();
-    let base = p.front[0].geometry.top_mount_offset;
-    // 2 mm more top-mount offset on the left: more caster there.
+    let h = p.front[0].hardpoints;
+    let (x, base) = (h.top_mount[0], h.lca_outer[0] - h.top_mount[0]);
+    // The left top mount 2 mm further back than the right: more caster there.
     let (torque, drift, yaw) = pull(&[
-        ("suspension.fl.top_mount_offset", base + 0.001),
-        ("suspension.fr.top_mount_offset", base - 0.001),
+        ("suspension.fl.top_mount.x", x - 0.001),
+        ("suspension.fr.top_mount.x", x + 0.001),
     ]);
     // Hand calculation: at zero steer each wheel's load acts on its contact point's lateral offset
     // from the ball joint, d, with the axis tilted back by the caster ν: M ≈ −F_z d tan ν (left;
     // the right mirrors it). The left–right difference through the steering ratio is the torque
     // the driver holds: T = F_z d (tan ν_l − tan ν_r)/i_s (both wheels' dδ/dθ = 1/i_s at centre).
-    let c = &p.front[0];
-    let h = Hardpoints::of_front_corner(c);
+    let h = Hardpoints::of_front_corner(&p.front[0], 1.0);
     let height = h.top_mount[2] - h.ball_joint[2];
     let d = Reference::new(&h).at(0.0, 0.0).contact[1] - h.ball_joint[1];
     let fz = p.front_static_load();

@@ -18,16 +18,16 @@ const START: f64 = 2.0;
 /// Communication step: the tyre loads are sampled at it, to see a lift-off.
 const STEP: f64 = 0.01;
 
-/// The nominal car and the two opposite corners of the default study's design bounds (top-mount
-/// offset, Ω0, strut stiffness and damping, both sides).
+/// The nominal car and the two opposite corners of the default study's design bounds (the top
+/// mount's x, the ball joint's height, strut stiffness and damping, both sides).
 fn cars() -> Vec<(&'static str, Vec<(String, f64)>)> {
-    let corner = |offset: f64, omega0_deg: f64, k: f64, c: f64| {
+    let corner = |top_mount_x: f64, ball_joint_z: f64, k: f64, c: f64| {
         ["fl", "fr"]
             .iter()
             .flat_map(|side| {
                 [
-                    ("top_mount_offset", offset),
-                    ("omega0", omega0_deg.to_radians()),
+                    ("top_mount.x", top_mount_x),
+                    ("lca_outer.z", ball_joint_z),
                     ("strut_stiffness", k),
                     ("strut_damping", c),
                 ]
@@ -37,8 +37,8 @@ fn cars() -> Vec<(&'static str, Vec<(String, f64)>)> {
     };
     vec![
         ("nominal", Vec::new()),
-        ("soft corner", corner(0.0, -20.0, 20_000.0, 1_200.0)),
-        ("stiff corner", corner(0.05, -5.0, 50_000.0, 6_000.0)),
+        ("soft corner", corner(0.011, 0.165, 20_000.0, 1_200.0)),
+        ("stiff corner", corner(-0.039, 0.225, 50_000.0, 6_000.0)),
     ]
 }
 
@@ -90,7 +90,9 @@ fn run_case(fmu: &fmi::import::Fmu, car: &[(String, f64)], class: i32, kmh: f64)
         let mut v = vec![0.0; vrs.len()];
         let steps = (DURATION / STEP).round() as usize;
         for k in 0..steps {
-            inst.do_step(k as f64 * STEP, STEP).unwrap();
+            inst.do_step(k as f64 * STEP, STEP).unwrap_or_else(|e| {
+                panic!("{car:?} on class {class} at {kmh} km/h, road seed {seed}: {e}")
+            });
             inst.get_real(&vrs, &mut v).unwrap();
             least_load = v[5..].iter().copied().fold(least_load, f64::min);
         }

@@ -41,8 +41,8 @@ fn each_tyre_slips_as_its_contact_patch_moves_scrub_included() {
     // Corner positions from the CG (x ahead, y left) and which way is outboard.
     let (a, b) = (p.cg_to_front, p.wheelbase - p.cg_to_front);
     let corner = [
-        (a, p.track_front / 2.0, 1.0),
-        (a, -p.track_front / 2.0, -1.0),
+        (a, p.track_front() / 2.0, 1.0),
+        (a, -p.track_front() / 2.0, -1.0),
         (-b, p.track_rear / 2.0, 1.0),
         (-b, -p.track_rear / 2.0, -1.0),
     ];

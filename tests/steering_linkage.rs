@@ -19,15 +19,16 @@ fn logan() -> VehicleParams {
 /// A linkage with nothing special: the outer joints moved, a rack ahead of the axle on one car.
 fn variants() -> Vec<VehicleParams> {
     let mut front_rack = logan();
-    for c in &mut front_rack.front {
+    for (c, side) in front_rack.front.iter_mut().zip([1.0, -1.0]) {
         // Ahead of the axle the arms splay outboard for Ackermann.
-        c.tie_rod.outer = [0.13, 0.05, 0.08];
-        c.tie_rod.inner = [0.12, -0.04, 0.09];
+        c.hardpoints.tierod_outer = [0.141, side * 0.7296, 0.285];
+        c.hardpoints.tierod_inner = [0.131, side * 0.2809, 0.3264];
         c.static_toe = 0.1f64.to_radians();
     }
     let mut uneven = logan();
-    uneven.front[0].tie_rod.outer[2] += 0.004;
-    uneven.front[1].tie_rod.inner[1] -= 0.01;
+    uneven.front[0].hardpoints.tierod_outer[2] += 0.004;
+    // The right rack joint 10 mm inboard (its y is negative).
+    uneven.front[1].hardpoints.tierod_inner[1] += 0.01;
     uneven.front[1].static_toe = -0.15f64.to_radians();
     vec![logan(), front_rack, uneven]
 }
@@ -41,8 +42,8 @@ struct Reference {
 }
 
 fn corner(p: &VehicleParams, i: usize) -> Corner {
-    let c = &p.front[i];
-    Corner::new(&Hardpoints::of_front_corner(c))
+    let side = if i == 0 { 1.0 } else { -1.0 };
+    Corner::new(&Hardpoints::of_front_corner(&p.front[i], side))
 }
 
 fn references(p: &VehicleParams) -> [Reference; 2] {
@@ -89,7 +90,7 @@ fn road_wheel_angles_and_toe_equal_the_vector_computation_over_travel_roll_and_s
         }
         for deg in -4..=4 {
             // Roll: the left wheel drops against the body, the right rises.
-            let z = p.track_front / 2.0 * f64::from(deg).to_radians().sin();
+            let z = p.track_front() / 2.0 * f64::from(deg).to_radians().sin();
             cases.push([-z, z]);
         }
         let mut worst: f64 = 0.0;
@@ -159,7 +160,7 @@ fn bump_steer_roll_steer_and_ratio_equal_the_vector_computation() {
         let kc = s.steering_kinematics([0.0; 2], 0.0);
         let e = 1e-5;
         for (i, reference) in r.iter().enumerate() {
-            let rise = p.track_front / 2.0 * e * if i == 0 { -1.0 } else { 1.0 };
+            let rise = p.track_front() / 2.0 * e * if i == 0 { -1.0 } else { 1.0 };
             let up = reference.angle(reference.h.arm_for_contact_travel(rise), 0.0);
             let down = reference.angle(reference.h.arm_for_contact_travel(-rise), 0.0);
             let roll_steer = (up - down) / (2.0 * e);
@@ -204,7 +205,7 @@ fn ackermann_matches_the_cotangent_rule_from_the_vector_computation() {
             r[1].angle(0.0, theta) - straight[1],
         );
         let expected =
-            100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * p.wheelbase / p.track_front;
+            100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * p.wheelbase / p.track_front();
         let kc = s.steering_kinematics([0.0; 2], theta);
         assert!(
             (kc.ackermann - expected).abs() < 1e-9 * expected.abs().max(1.0),
@@ -266,16 +267,16 @@ fn mirror_image_tie_rod_offsets_give_mirror_image_pull() {
     let fmu = common::load();
     // A shorter steering arm on one side (outer joint 3 mm further inboard): that wheel's moment
     // reaches the rack with more leverage, so the two wheels' moments no longer cancel at the wheel.
-    let y = logan().front[0].tie_rod.outer[1] - 0.003;
+    let y = logan().front[0].hardpoints.tierod_outer[1] - 0.003;
     // The driver's seat on the centreline: the car's only other asymmetry.
     let (tl, dl) = pull(
         &fmu,
-        &[("suspension.fl.tie_rod_outer_y", y), ("seat.y", 0.0)],
+        &[("suspension.fl.tierod_outer.y", y), ("seat.y", 0.0)],
         None,
     );
     let (tr, dr) = pull(
         &fmu,
-        &[("suspension.fr.tie_rod_outer_y", y), ("seat.y", 0.0)],
+        &[("suspension.fr.tierod_outer.y", -y), ("seat.y", 0.0)],
         None,
     );
     // Small (the moments at zero steer are), but a pull, and mirrored to 1e-12 (N m, m).
@@ -313,8 +314,8 @@ fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_
     let p = logan();
     let raise = |dz: f64| {
         let mut q = p.clone();
-        q.front[0].tie_rod.outer[2] += dz;
-        q.front[1].tie_rod.outer[2] -= dz;
+        q.front[0].hardpoints.tierod_outer[2] += dz;
+        q.front[1].hardpoints.tierod_outer[2] -= dz;
         q
     };
     let centred = |q: &VehicleParams| statics(q).steering_kinematics([0.0; 2], 0.0);
@@ -322,14 +323,12 @@ fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_
     let difference =
         (raised.bump_steer[0] - raised.bump_steer[1]) - (base.bump_steer[0] - base.bump_steer[1]);
     // The hand estimate: 2 mm over the rod length and the steering arm's lever about the axis.
-    let rod = p.front[0].tie_rod;
-    let c = &p.front[0];
-    let w = Hardpoints::from_geometry(&c.geometry, &c.tie_rod, 0.0, 0.0).ball_joint;
+    let h = p.front[0].hardpoints;
     let length = (0..3)
-        .map(|j| (w[j] + rod.outer[j] - rod.inner[j]).powi(2))
+        .map(|j| (h.tierod_outer[j] - h.tierod_inner[j]).powi(2))
         .sum::<f64>()
         .sqrt();
-    let arm = -rod.outer[0];
+    let arm = h.lca_outer[0] - h.tierod_outer[0];
     let hand = -0.002 / (length * arm);
     assert!(
         difference < 0.0,
@@ -367,14 +366,14 @@ fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_
     );
     // 3. The lowered side's toe-in moment wins: held straight on a smooth road, the driver holds the
     //    axle against a pull to the left (a negative, clockwise torque) of 2 Δz × that × M / i.
-    let z = rod.outer[2];
+    let z = h.tierod_outer[2];
     let left_up = [
-        ("suspension.fl.tie_rod_outer_z", z + 0.001),
-        ("suspension.fr.tie_rod_outer_z", z - 0.001),
+        ("suspension.fl.tierod_outer.z", z + 0.001),
+        ("suspension.fr.tierod_outer.z", z - 0.001),
     ];
     let right_up = [
-        ("suspension.fl.tie_rod_outer_z", z - 0.001),
-        ("suspension.fr.tie_rod_outer_z", z + 0.001),
+        ("suspension.fl.tierod_outer.z", z - 0.001),
+        ("suspension.fr.tierod_outer.z", z + 0.001),
     ];
     let (held, smooth) = pull(&fmu, &left_up, None);
     let holding_hand = -0.002 * per_metre * moment.abs() / base.ratio[0];

@@ -13,7 +13,7 @@ use crate::plot::{Axes, Series, Style, panels};
 #[derive(clap::Args)]
 pub struct Args {
     /// A Real parameter of the kingpin FMU in SI units, NAME=VALUE (repeatable), e.g.
-    /// `--set suspension.fl.tie_rod_outer_z=0.062`.
+    /// `--set suspension.fl.tierod_outer.z=0.267`.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
     /// A vehicle file (TOML of the FMU's parameters by name, SI units): the baseline car, and the

@@ -321,10 +321,8 @@ type Reading = ([f64; 3], [f64; 4]);
 fn kinematics(dir: &Path) -> Result<Section> {
     let p = kingpin::fmu::default_vehicle();
     let s = p.statics()?;
-    let reference = [0, 1].map(|i| {
-        let c = &p.front[i];
-        Reference::new(&Hardpoints::of_front_corner(c))
-    });
+    let reference = [(0, 1.0), (1, -1.0)]
+        .map(|(i, side)| Reference::new(&Hardpoints::of_front_corner(&p.front[i], side)));
     let h = &reference[0];
     let (model_rest, vector_rest) = (s.rest()[0], h.at(0.0, 0.0));
     let reading = |left: f64, right: f64| -> (Reading, Reading) {
@@ -347,7 +345,7 @@ fn kinematics(dir: &Path) -> Result<Section> {
                 r.scrub_radius,
                 r.caster_trail,
                 r.contact[1] - vector_rest.contact[1],
-                front_roll_centre(&r, &rr, s.front_pivot),
+                front_roll_centre(&r, &rr),
             ]
             .map(|v| v * 1000.0),
         );
@@ -361,7 +359,7 @@ fn kinematics(dir: &Path) -> Result<Section> {
         let (m, v) = reading(omega, omega);
         curves.push((f64::from(mm), m, v));
     }
-    let half = p.track_front / 2.0;
+    let half = p.track_front() / 2.0;
     for tenth in -40..=40 {
         let deg = f64::from(tenth) / 10.0;
         let rise = half * deg.to_radians().tan();
@@ -641,8 +639,8 @@ fn roll_gradient_by_axle(p: &VehicleParams, s: &kingpin::model::statics::Statics
         p.mass * ay * a / l * s.roll_centres[1],
     ];
     let radius = [
-        p.front[0].geometry.wheel_radius,
-        p.front[1].geometry.wheel_radius,
+        p.front[0].wheel_radius(),
+        p.front[1].wheel_radius(),
         p.rear_wheel_radius,
         p.rear_wheel_radius,
     ];
@@ -655,11 +653,11 @@ fn roll_gradient_by_axle(p: &VehicleParams, s: &kingpin::model::statics::Statics
     let wheels: f64 = (0..4).map(|i| unsprung[i] * ay * radius[i]).sum();
     let total = s.sprung_mass * ay * (s.roll_axis_height + s.roll_arm) + wheels;
     let suspension = [
-        0.5 * p.track_front.powi(2) * s.front_dynamics(0).wheel_rate() + p.arb_front,
+        0.5 * p.track_front().powi(2) * s.front_dynamics(0).wheel_rate() + p.arb_front,
         0.5 * p.track_rear.powi(2) * p.rear[0].wheel_rate + p.arb_rear,
     ];
     let tyres = [
-        0.5 * p.track_front.powi(2) * p.tyre_stiffness[0],
+        0.5 * p.track_front().powi(2) * p.tyre_stiffness[0],
         0.5 * p.track_rear.powi(2) * p.tyre_stiffness[2],
     ];
     let lever = s.sprung_mass * s.roll_arm

@@ -28,9 +28,9 @@ samples = 2
 common_random_numbers = "generation"
 validation_samples = 2
 [[design]]
-name = "suspension.fl.omega0"
+name = "suspension.fl.static_camber"
 min = "0 deg"
-max = "6 deg"
+max = "3 deg"
 [[uncertain]]
 name = "vehicle.mass"
 normal = {{ mean = 1250, sd = 40 }}
@@ -174,7 +174,7 @@ fn cases() -> Vec<Case> {
         "FMU runs",
     ));
     // [[design]]
-    let design = "name = \"suspension.fl.omega0\"\nmin = \"0 deg\"\nmax = \"6 deg\"";
+    let design = "name = \"suspension.fl.static_camber\"\nmin = \"0 deg\"\nmax = \"3 deg\"";
     for (what, to, needle) in [
         (
             "unknown",
@@ -218,78 +218,93 @@ fn cases() -> Vec<Case> {
         ),
         (
             "min above max",
-            "name = \"suspension.fl.omega0\"\nmin = \"6 deg\"\nmax = \"0 deg\"",
-            "design[0] (suspension.fl.omega0)",
+            "name = \"suspension.fl.static_camber\"\nmin = \"3 deg\"\nmax = \"0 deg\"",
+            "design[0] (suspension.fl.static_camber)",
         ),
         (
             "min equals max",
-            "name = \"suspension.fl.omega0\"\nmin = \"2 deg\"\nmax = \"2 deg\"",
-            "design[0] (suspension.fl.omega0)",
+            "name = \"suspension.fl.static_camber\"\nmin = \"2 deg\"\nmax = \"2 deg\"",
+            "design[0] (suspension.fl.static_camber)",
         ),
         (
             "nan",
-            "name = \"suspension.fl.omega0\"\nmin = nan\nmax = 0.1",
-            "design[0] (suspension.fl.omega0).min",
+            "name = \"suspension.fl.static_camber\"\nmin = nan\nmax = 0.1",
+            "design[0] (suspension.fl.static_camber).min",
         ),
         (
             "inf",
-            "name = \"suspension.fl.omega0\"\nmin = 0\nmax = inf",
-            "design[0] (suspension.fl.omega0).max",
+            "name = \"suspension.fl.static_camber\"\nmin = 0\nmax = inf",
+            "design[0] (suspension.fl.static_camber).max",
         ),
         (
             "outside the range",
-            "name = \"suspension.fl.omega0\"\nmin = \"0 deg\"\nmax = \"60 deg\"",
+            "name = \"suspension.fl.static_camber\"\nmin = \"0 deg\"\nmax = \"60 deg\"",
             "outside the variable's range",
         ),
         (
             "below the range",
-            "name = \"suspension.fl.omega0\"\nmin = \"-50 deg\"\nmax = \"0 deg\"",
+            "name = \"suspension.fl.static_camber\"\nmin = \"-50 deg\"\nmax = \"0 deg\"",
             "outside the variable's range",
         ),
         (
             "unknown unit",
-            "name = \"suspension.fl.omega0\"\nmin = \"0 furlong\"\nmax = \"1 deg\"",
+            "name = \"suspension.fl.static_camber\"\nmin = \"0 furlong\"\nmax = \"1 deg\"",
             "furlong",
         ),
         (
             "unit alone",
-            "name = \"suspension.fl.omega0\"\nmin = \"deg\"\nmax = \"1 deg\"",
-            "design[0] (suspension.fl.omega0).min",
+            "name = \"suspension.fl.static_camber\"\nmin = \"deg\"\nmax = \"1 deg\"",
+            "design[0] (suspension.fl.static_camber).min",
         ),
         (
             "not a number",
-            "name = \"suspension.fl.omega0\"\nmin = \"zero\"\nmax = \"1 deg\"",
-            "design[0] (suspension.fl.omega0).min",
+            "name = \"suspension.fl.static_camber\"\nmin = \"zero\"\nmax = \"1 deg\"",
+            "design[0] (suspension.fl.static_camber).min",
         ),
         (
             "a speed for an angle",
-            "name = \"suspension.fl.omega0\"\nmin = \"0 deg\"\nmax = \"80 km/h\"",
-            "design[0] (suspension.fl.omega0).max: \"km/h\" is not a unit of the variable's dimension: it needs a quantity in rad (deg, rad)",
+            "name = \"suspension.fl.static_camber\"\nmin = \"0 deg\"\nmax = \"80 km/h\"",
+            "design[0] (suspension.fl.static_camber).max: \"km/h\" is not a unit of the variable's dimension: it needs a quantity in rad (deg, rad)",
         ),
         (
             "missing max",
-            "name = \"suspension.fl.omega0\"\nmin = 0",
+            "name = \"suspension.fl.static_camber\"\nmin = 0",
             "max",
         ),
         (
             "unknown linked parameter",
-            "name = \"suspension.fl.omega0\"\nalso = [\"suspension.fr.omega\"]\nmin = \"0 deg\"\nmax = \"6 deg\"",
+            "name = \"suspension.fl.static_camber\"\nalso = [\"suspension.fr.omega\"]\nmin = \"0 deg\"\nmax = \"3 deg\"",
             "design[0].also[0]",
         ),
         (
             "linked to itself",
-            "name = \"suspension.fl.omega0\"\nalso = [\"suspension.fl.omega0\"]\nmin = \"0 deg\"\nmax = \"6 deg\"",
+            "name = \"suspension.fl.static_camber\"\nalso = [\"suspension.fl.static_camber\"]\nmin = \"0 deg\"\nmax = \"3 deg\"",
             "listed twice",
         ),
         (
             "linked twice",
-            "name = \"suspension.fl.omega0\"\nalso = [\"suspension.fr.omega0\", \"suspension.fr.omega0\"]\nmin = \"0 deg\"\nmax = \"6 deg\"",
-            "design[0].also[1] (suspension.fr.omega0): listed twice",
+            "name = \"suspension.fl.static_camber\"\nalso = [\"suspension.fr.static_camber\", \"suspension.fr.static_camber\"]\nmin = \"0 deg\"\nmax = \"3 deg\"",
+            "design[0].also[1] (suspension.fr.static_camber): listed twice",
         ),
         (
-            "linked parameter's range",
-            "name = \"suspension.fl.omega0\"\nalso = [\"suspension.fr.phi\"]\nmin = \"0 deg\"\nmax = \"6 deg\"",
-            "design[0] (suspension.fl.omega0).min, for design[0].also[0] (suspension.fr.phi): 0 rad is outside the variable's range",
+            "linked parameter's range: a lateral coordinate linked without its mirror",
+            "name = \"suspension.fl.lca_outer.y\"\nalso = [\"suspension.fr.lca_outer.y\"]\nmin = \"670 mm\"\nmax = \"690 mm\"",
+            "design[0] (suspension.fl.lca_outer.y).min, for design[0].also[0] (suspension.fr.lca_outer.y): 0.67 m is outside the variable's range",
+        ),
+        (
+            "a mirror on a coordinate that is not lateral",
+            "name = \"suspension.fl.top_mount.x\"\nalso_mirror = [\"suspension.fr.top_mount.x\"]\nmin = \"-20 mm\"\nmax = \"0 mm\"",
+            "design[0].also_mirror[0] (suspension.fr.top_mount.x): also_mirror negates a lateral coordinate (a name ending in .y)",
+        ),
+        (
+            "a mirror from a coordinate that is not lateral",
+            "name = \"suspension.fl.static_camber\"\nalso_mirror = [\"suspension.fr.lca_outer.y\"]\nmin = \"0 deg\"\nmax = \"3 deg\"",
+            "design[0].also_mirror[0] (suspension.fr.lca_outer.y): also_mirror negates a lateral coordinate",
+        ),
+        (
+            "mirrored and linked",
+            "name = \"suspension.fl.lca_outer.y\"\nalso = [\"suspension.fr.lca_outer.y\"]\nalso_mirror = [\"suspension.fr.lca_outer.y\"]\nmin = \"670 mm\"\nmax = \"690 mm\"",
+            "design[0].also_mirror[0] (suspension.fr.lca_outer.y): listed twice",
         ),
         (
             "linked across dimensions",
@@ -303,7 +318,7 @@ fn cases() -> Vec<Case> {
         ),
         (
             "unknown field",
-            "name = \"suspension.fl.omega0\"\nmin = 0\nmax = 0.1\nstep = 0.01",
+            "name = \"suspension.fl.static_camber\"\nmin = 0\nmax = 0.1\nstep = 0.01",
             "step",
         ),
     ] {
@@ -312,7 +327,7 @@ fn cases() -> Vec<Case> {
     c.push(case(
         "design listed twice",
         "[[uncertain]]",
-        "[[design]]\nname = \"suspension.fl.omega0\"\nmin = 0\nmax = 0.1\n[[uncertain]]",
+        "[[design]]\nname = \"suspension.fl.static_camber\"\nmin = 0\nmax = 0.1\n[[uncertain]]",
         "listed twice",
     ));
     c.push(case("no design", design, "", "design"));
@@ -847,9 +862,9 @@ fn cases() -> Vec<Case> {
         (
             "noise on a design variable",
             "",
-            "[[noise]]\nname = \"suspension.fl.omega0\"\nnormal = { sd = \"0.1 deg\" }\n"
+            "[[noise]]\nname = \"suspension.fl.static_camber\"\nnormal = { sd = \"0.1 deg\" }\n"
                 .to_string(),
-            "noise[0] (suspension.fl.omega0): set by design[0]",
+            "noise[0] (suspension.fl.static_camber): set by design[0]",
         ),
         (
             "noise on an output",
@@ -1274,7 +1289,7 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
     std::fs::write(
         &file,
         base().replace(
-            "name = \"suspension.fl.omega0\"",
+            "name = \"suspension.fl.static_camber\"",
             &format!("name = \"{name}\""),
         ),
     )

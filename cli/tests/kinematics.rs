@@ -31,7 +31,7 @@ fn kinematics_writes_the_rig_curves_of_a_design_against_the_baseline() {
     let run = kingpin(&[
         "kinematics",
         "--set",
-        "suspension.fl.tie_rod_outer_z=0.0934",
+        "suspension.fl.tierod_outer.z=0.2984",
         "--out",
         out,
     ]);
@@ -78,8 +78,8 @@ fn kinematics_writes_the_rig_curves_of_a_design_against_the_baseline() {
 fn kinematics_refuses_what_is_not_a_real_parameter_in_range_with_exit_2() {
     for (set, says) in [
         (
-            "suspension.fl.tie_rod_outer_q=1",
-            "suspension.fl.tie_rod_outer_q is not a variable",
+            "suspension.fl.tierod_outer.q=1",
+            "suspension.fl.tierod_outer.q is not a variable",
         ),
         (
             "steering.rack_gain=7",
@@ -114,7 +114,7 @@ fn a_vehicle_file_is_the_baseline_and_the_design_s_start() {
     // One value as a dotted key, one in a table: the same car as the two --set values.
     std::fs::write(
         &car,
-        "steering.rack_gain = 0.0078\n[suspension.fl]\ntie_rod_outer_z = 0.0934\n",
+        "steering.rack_gain = 0.0078\n[suspension.fl.tierod_outer]\nz = 0.2984\n",
     )
     .expect("write");
     let from_file = dir.join("from-file");
@@ -133,7 +133,7 @@ fn a_vehicle_file_is_the_baseline_and_the_design_s_start() {
         "--set",
         "steering.rack_gain=0.0078",
         "--set",
-        "suspension.fl.tie_rod_outer_z=0.0934",
+        "suspension.fl.tierod_outer.z=0.2984",
         "--out",
         from_set.to_str().unwrap(),
     ]);
@@ -220,8 +220,8 @@ fn a_vehicle_file_that_is_not_a_car_is_refused_by_name_with_exit_2() {
     let huge = "a = 1\n".repeat(200_000);
     for (i, (text, says)) in [
         (
-            "suspension.fl.tie_rod_outer_q = 1.0",
-            "suspension.fl.tie_rod_outer_q is not a variable",
+            "suspension.fl.tierod_outer.q = 1.0",
+            "suspension.fl.tierod_outer.q is not a variable",
         ),
         (
             "steering.rack_gain = 7.0",

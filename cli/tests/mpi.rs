@@ -321,7 +321,7 @@ fn a_killed_worker_is_named_and_resume_crosses_between_threads_and_mpi() {
     assert!(
         text.contains(&format!("rank 2 (pid {pid} on "))
             && text.contains("died while running design ")
-            && text.contains("suspension.fl.top_mount_offset = "),
+            && text.contains("suspension.fl.top_mount.x = "),
         "rank 0 names the dead rank and its design:\n{text}"
     );
     assert!(text.contains("is intact: continue with --resume"), "{text}");

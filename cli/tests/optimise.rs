@@ -94,7 +94,7 @@ fn bad_studies_fail_before_any_simulation_naming_the_field() {
         ),
         (
             "unit",
-            study(&SMALL.replace("\"50 mm\"", "\"50 furlong\"")),
+            study(&SMALL.replace("\"11 mm\"", "\"11 furlong\"")),
             "unknown unit \"furlong\"",
         ),
         (
@@ -392,14 +392,14 @@ common_random_numbers = "generation"
 validation_samples = 256
 
 [[design]]
-name = "suspension.fl.omega0"
-also = ["suspension.fr.omega0"]
-min = "-12 deg"
-max = "0 deg"
+name = "suspension.fl.lca_outer.z"
+also = ["suspension.fr.lca_outer.z"]
+min = "165 mm"
+max = "225 mm"
 
 [[uncertain]]            # a manufacturing tolerance on a design value
-name = "suspension.fl.omega0"
-normal = { sd = "0.25 deg" }
+name = "suspension.fl.lca_outer.z"
+normal = { sd = "1 mm" }
 
 [[uncertain]]
 name = "vehicle.mass"
@@ -431,6 +431,78 @@ statistic = { probability_above = 0 }
 max = 0.05
 "#;
 
+/// A left/right symmetric design on a lateral hardpoint coordinate, with tolerances on hardpoint
+/// coordinates of each corner that leave the axis alone.
+const MIRRORED: &str = r#"
+[nsga2]
+population = 4
+generations = 2
+[sampling]
+method = "lhs"
+samples = 2
+validation_samples = 2
+[[design]]
+name = "suspension.fl.lca_outer.y"
+also_mirror = ["suspension.fr.lca_outer.y"]
+min = "660 mm"
+max = "700 mm"
+[[uncertain]]
+name = "suspension.fl.tierod_outer.z"
+normal = { sd = "1 mm" }
+[[uncertain]]
+name = "suspension.fr.tierod_outer.z"
+normal = { sd = "1 mm" }
+[[load_case]]
+name = "still"
+manoeuvre = "straight_pull"
+stop_time = 0.02
+[[objective]]
+load_case = "still"
+output = "steering.fl.kingpin_inclination"
+reduce = "final"
+statistic = "mean"
+sense = "min"
+[[objective]]
+load_case = "still"
+output = "steering.fr.kingpin_inclination"
+reduce = "final"
+statistic = "mean"
+sense = "max"
+"#;
+
+#[test]
+fn a_mirrored_lateral_design_sets_the_right_corner_to_its_mirror_image() {
+    let (code, log, out) = run("mirrored", &study(MIRRORED), &[]);
+    assert_eq!(code, Some(0), "{log}");
+    let rows = evaluation_columns(
+        &out,
+        &[
+            "suspension.fl.lca_outer.y",
+            "min still: steering.fl.kingpin_inclination final mean (rad)",
+            "max still: steering.fr.kingpin_inclination final mean (rad)",
+        ],
+    );
+    assert!(rows.len() >= 4, "{} evaluations", rows.len());
+    let mut spread = (f64::INFINITY, f64::NEG_INFINITY);
+    for r in &rows {
+        // The right ball joint at -y: both axes lean alike, for every design.
+        assert!((r[1] - r[2]).abs() < 1e-12, "{r:?}");
+        spread = (spread.0.min(r[1]), spread.1.max(r[1]));
+    }
+    assert!(
+        spread.1 - spread.0 > 1e-3,
+        "the design moves the axis: {spread:?}"
+    );
+    // The same study with the mirror written as a plain link is refused, naming it.
+    let linked = study(MIRRORED).replace("also_mirror", "also");
+    let (code, log, _) = run("linked", &linked, &[]);
+    assert_eq!(code, Some(2), "{log}");
+    assert!(
+        log.contains("design[0] (suspension.fl.lca_outer.y).min, for design[0].also[0] (suspension.fr.lca_outer.y)"),
+        "{log}"
+    );
+}
+
 #[test]
 fn the_issue_example_study_runs_with_sobol_sampling() {
     let text = study(
@@ -443,7 +515,7 @@ fn the_issue_example_study_runs_with_sobol_sampling() {
     let pareto = std::fs::read_to_string(out.join("pareto.csv")).expect("pareto");
     assert!(
         pareto.lines().next().is_some_and(|h| h.starts_with(
-            "suspension.fl.omega0,suspension.fl.omega0 [deg],min ride: ride.sprung_accel_rms final mean+3std (m/s2)"
+            "suspension.fl.lca_outer.z,suspension.fl.lca_outer.z [mm],min ride: ride.sprung_accel_rms final mean+3std (m/s2)"
         )),
         "{pareto}"
     );
@@ -904,8 +976,8 @@ fn every_column_is_unique_and_each_robust_term_has_its_sample_mean_and_sd() {
     };
     // The design bounded in mm also appears in mm.
     let (si, mm) = (
-        at("suspension.fl.top_mount_offset"),
-        at("suspension.fl.top_mount_offset [mm]"),
+        at("suspension.fl.top_mount.x"),
+        at("suspension.fl.top_mount.x [mm]"),
     );
     let front: Vec<csv::StringRecord> = csv::Reader::from_path(out.join("pareto.csv"))
         .expect("pareto")
@@ -967,7 +1039,7 @@ fn every_column_is_unique_and_each_robust_term_has_its_sample_mean_and_sd() {
         col(&format!("{torque}: sample mean")),
         col(&format!("{torque}: sample sd")),
     );
-    let design = col("suspension.fl.top_mount_offset");
+    let design = col("suspension.fl.top_mount.x");
     let rows: Vec<csv::StringRecord> = log.records().map(|r| r.expect("row")).collect();
     let mut checked = 0;
     for row in &rows {

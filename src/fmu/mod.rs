@@ -28,7 +28,7 @@ use crate::model::vehicle::{
 use metrics::iso3888::LaneChange;
 use outputs::{Front, Handling, Metrics, Outputs, Rear, Ride, Steering, Tyres};
 use plant::{Plant, update_online};
-use reading::{RoadMode, Settings, read_params, read_settings};
+use reading::{RoadMode, Settings, calculated_parameters, read_params, read_settings};
 pub use reading::{default_vehicle, model_info, vehicle_with};
 use variables::{I, R, apply_parameters, enumeration_types, real_variables, road_class};
 
@@ -149,14 +149,9 @@ impl KingpinFmu {
                 None => read_params(store),
             };
             let statics = params.statics()?;
-            store.real[R::SprungMass as usize] = statics.sprung_mass;
-            store.real[R::FrontWheelRate as usize] = (statics.front_dynamics(0).wheel_rate()
-                + statics.front_dynamics(1).wheel_rate())
-                / 2.0;
-            store.real[R::RollArmOut as usize] = statics.roll_arm;
-            store.real[R::SteeringRatio as usize] = statics.ratio;
-            store.real[R::RollStiffness as usize] = params.roll_stiffness_with_tyres();
-            store.real[R::UndersteerGradient as usize] = params.understeer_gradient();
+            for (r, value) in calculated_parameters(&params, &statics) {
+                store.real[r as usize] = value;
+            }
             self.params = Some(params);
             self.statics = Some(statics);
             // The steering cache is keyed on the wheel angle only: new parameters invalidate it,
@@ -795,11 +790,14 @@ mod tests {
     fn the_default_vehicle_is_the_table_s_start_values() {
         let p = default_vehicle();
         assert_eq!(p.mass, logan::MASS.value);
-        assert_eq!(p.front[0].geometry.lambda_a, logan::LAMBDA_A.value);
-        assert_eq!(p.front[1].geometry.lambda_a, logan::LAMBDA_A.value);
-        assert_eq!(p.front[1].geometry.wheel_radius, logan::WHEEL_RADIUS.value);
+        assert_eq!(p.front[0].hardpoints.lca_outer, logan::LCA_OUTER.at);
+        let mirror = logan::TIEROD_INNER.at;
+        assert_eq!(
+            p.front[1].hardpoints.tierod_inner,
+            [mirror[0], -mirror[1], mirror[2]]
+        );
         assert_eq!(p.rear_wheel_radius, logan::WHEEL_RADIUS.value);
-        assert_eq!(p.front[1].tie_rod.inner[2], logan::TIE_ROD_INNER_Z.value);
+        assert!((p.track_front() - logan::TRACK_FRONT.value).abs() < 1e-12);
         assert!(p.tyres[1].nominal_load > 2000.0 && p.tyres[3].nominal_load > 1000.0);
     }
 }

@@ -1,6 +1,7 @@
 //! What the FMU's variables say, read from the store: the model's description ([`model_info`]:
 //! units, variables, enumerations), the vehicle's parameters and the run's settings (manoeuvre,
-//! road, solver). One table ([`super::variables`]) is the source of both.
+//! road, solver), and the calculated parameters that follow from the parameters. One table
+//! ([`super::variables`]) is the source of both.
 
 use fmi::export::Store;
 use fmi::variables::{DefaultExperiment, ModelInfo, Unit};
@@ -12,8 +13,10 @@ use super::variables::{
 };
 use super::{DEFAULT_TOLERANCE, MODEL_IDENTIFIER};
 use crate::model::linear_handling::G;
+use crate::model::macpherson::MacphersonGeometry;
 use crate::model::manoeuvres::Manoeuvre;
 use crate::model::solver::Method;
+use crate::model::statics::Statics;
 use crate::model::tyre::TyreModel;
 use crate::model::vehicle::VehicleParams;
 use metrics::iso3888::LaneChange;
@@ -120,6 +123,54 @@ pub(super) fn read_params(s: &Store) -> VehicleParams {
     p.steering.friction_speed = crate::model::steering::FRICTION_SPEED;
     p.set_nominal_tyre_loads();
     p
+}
+
+/// The calculated parameters' values for the parameters `p` and their statics `s`: the static
+/// figures, the front track and wheel radii, and the seed's planar symbols of each front corner's
+/// hardpoints ([`MacphersonGeometry::of_points`]).
+pub(super) fn calculated_parameters(p: &VehicleParams, s: &Statics) -> Vec<(R, f64)> {
+    let mut out = vec![
+        (R::SprungMass, s.sprung_mass),
+        (
+            R::FrontWheelRate,
+            (s.front_dynamics(0).wheel_rate() + s.front_dynamics(1).wheel_rate()) / 2.0,
+        ),
+        (R::RollArmOut, s.roll_arm),
+        (R::SteeringRatio, s.ratio),
+        (R::RollStiffness, p.roll_stiffness_with_tyres()),
+        (R::UndersteerGradient, p.understeer_gradient()),
+        (R::TrackFront, p.track_front()),
+    ];
+    let rows = [
+        [
+            R::LambdaAFl,
+            R::LambdaBFl,
+            R::PhiFl,
+            R::Omega0Fl,
+            R::LambdaCFl,
+            R::KnuckleAngleFl,
+        ],
+        [
+            R::LambdaAFr,
+            R::LambdaBFr,
+            R::PhiFr,
+            R::Omega0Fr,
+            R::LambdaCFr,
+            R::KnuckleAngleFr,
+        ],
+    ];
+    let offsets = [
+        [R::TopMountFl, R::HubOffsetFl, R::WheelRadiusFl],
+        [R::TopMountFr, R::HubOffsetFr, R::WheelRadiusFr],
+    ];
+    for i in 0..2 {
+        let g = MacphersonGeometry::of_points(s.front_dynamics(i).corner.points());
+        let values = [g.lambda_a, g.lambda_b, g.phi, g.omega0, g.lambda_c, g.kappa];
+        out.extend(rows[i].into_iter().zip(values));
+        let wheel = [g.top_mount_offset, g.hub_offset, g.wheel_radius];
+        out.extend(offsets[i].into_iter().zip(wheel));
+    }
+    out
 }
 
 /// The default vehicle: the table's start values read as the FMU reads them.

@@ -13,8 +13,7 @@
 //!
 //! Corner frame: x forward, y outboard, z up (the right corner is the mirror image of the left).
 
-use crate::model::macpherson::{MacphersonGeometry, TieRodPoints};
-use crate::model::vehicle::FrontCorner;
+use crate::model::macpherson::FrontCorner;
 
 type V3 = [f64; 3];
 type M3 = [[f64; 3]; 3];
@@ -169,52 +168,24 @@ pub fn roll_centre_of_lines(left: ([f64; 2], [f64; 2]), right: ([f64; 2], [f64; 
 }
 
 impl Hardpoints {
-    /// The hardpoints of one front corner of a parameter set, with its static toe and camber
-    /// ([`Hardpoints::from_geometry`]).
-    pub fn of_front_corner(c: &FrontCorner) -> Hardpoints {
-        Hardpoints::from_geometry(&c.geometry, &c.tie_rod, c.static_toe, c.static_camber)
-    }
-
-    /// The hardpoints the seed's symbols, the side-view offsets and the tie-rod joints describe, by
-    /// this module's own construction: W at λ_A and Ω0 from O, F at λ_B and Φ and
-    /// `top_mount_offset` behind W, C at λ_C from W at κ below the strut line and `hub_offset`
-    /// ahead of W; the arm turning about x through O, the strut's axis through W.
-    pub fn from_geometry(
-        g: &MacphersonGeometry,
-        rod: &TieRodPoints,
-        static_toe: f64,
-        static_camber: f64,
-    ) -> Hardpoints {
-        let w = [
-            0.0,
-            g.lambda_a * g.omega0.cos(),
-            g.lambda_a * g.omega0.sin(),
-        ];
-        let f = [
-            -g.top_mount_offset,
-            g.lambda_b * g.phi.cos(),
-            g.lambda_b * g.phi.sin(),
-        ];
-        let strut = (f[2] - w[2]).atan2(f[1] - w[1]);
+    /// The hardpoints of front corner `c` of a parameter set in its corner frame, with its static
+    /// toe and camber: the right corner (`side` −1) mirrored, the wheel radius where the wheel's
+    /// lowest point touches z = 0 (the hardpoints' ground).
+    pub fn of_front_corner(c: &FrontCorner, side: f64) -> Hardpoints {
+        let h = &c.hardpoints;
+        let m = |p: V3| [p[0], side * p[1], p[2]];
         Hardpoints {
-            arm: [[-1.0, 0.0, 0.0], [1.0, 0.0, 0.0]],
-            ball_joint: w,
-            strut_lower: w,
-            top_mount: f,
-            tie_rod_outer: [
-                w[0] + rod.outer[0],
-                w[1] + rod.outer[1],
-                w[2] + rod.outer[2],
-            ],
-            tie_rod_inner: rod.inner,
-            wheel_centre: [
-                g.hub_offset,
-                w[1] + g.lambda_c * (strut - g.kappa).cos(),
-                w[2] + g.lambda_c * (strut - g.kappa).sin(),
-            ],
-            wheel_radius: g.wheel_radius,
-            static_toe,
-            static_camber,
+            arm: [m(h.lca_rear), m(h.lca_front)],
+            ball_joint: m(h.lca_outer),
+            strut_lower: m(h.strut_lower),
+            top_mount: m(h.top_mount),
+            tie_rod_outer: m(h.tierod_outer),
+            tie_rod_inner: m(h.tierod_inner),
+            wheel_centre: m(h.wheel_center),
+            // The disc's lowest point is R cos γ below its centre.
+            wheel_radius: h.wheel_center[2] / c.static_camber.cos(),
+            static_toe: c.static_toe,
+            static_camber: c.static_camber,
         }
     }
 }
@@ -433,11 +404,10 @@ impl Reference {
 /// right's `right` (each in its own corner frame; the right mirrored): in the body's front view
 /// each contact point moves square to the line from it through its instant centre, and the two
 /// lines meet at the roll centre; its height is measured square to the ground line through the two
-/// contact points. `pivot` is the corner frame's origin in vehicle axes (lateral from the
-/// centreline, height above the design ground) for the left side.
-pub fn front_roll_centre(left: &CornerReading, right: &CornerReading, pivot: [f64; 2]) -> f64 {
+/// contact points. Both corner frames have their origin at the vehicle's, on the design ground.
+pub fn front_roll_centre(left: &CornerReading, right: &CornerReading) -> f64 {
     let line = |r: &CornerReading, side: f64| {
-        let p = [side * (pivot[0] + r.contact[1]), pivot[1] + r.contact[2]];
+        let p = [side * r.contact[1], r.contact[2]];
         let v = r.contact_velocity;
         (p, [-side * v[2], v[1]])
     };

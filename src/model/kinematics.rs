@@ -113,11 +113,12 @@ pub fn analyse(p: &VehicleParams) -> Result<Vec<Reading>, ParameterError> {
     }
     for j in -16..=16 {
         let phi = (f64::from(j) * 0.25).to_radians();
-        let rise = p.track_front / 2.0 * phi.sin();
+        // Roll φ about the centre plane lifts each contact point by its distance from it.
+        let rise = [0, 1].map(|i| s.corners[i][1] * phi.sin());
         let contact = |k: &Pose| (k.contact[2], k.velocity(k.contact)[2]);
         let omega = [
-            arm_for(&corner[0], -rise, contact),
-            arm_for(&corner[1], rise, contact),
+            arm_for(&corner[0], -rise[0], contact),
+            arm_for(&corner[1], -rise[1], contact),
         ];
         out.push(reading(p, &s, Test::Roll, phi, omega, 0.0));
     }

@@ -129,45 +129,90 @@ pub const PITCH_INERTIA: Preset = estimated(1700.0, "pitch radius of gyration ab
 /// Knuckle + wheel inertia about the longitudinal axis, kg m².
 pub const WHEEL_ROLL_INERTIA: Preset =
     estimated(0.4, "15 kg wheel and tyre about a diameter, plus knuckle");
-/// Loaded wheel radius, m.
+/// Loaded wheel radius (rear; the front's follows from the wheel centre's height), m.
 pub const WHEEL_RADIUS: Preset = estimated(0.295, "185/65 R15 loaded (0.311 m unloaded)");
 
-/// Macpherson λ_A = |OW|, m. The front hardpoints are a B-segment Macpherson layout: a 360 mm arm
-/// 5° below the horizontal, the top mount 600 mm above the pivot for 12.5° of kingpin inclination,
-/// the wheel centre 90 mm above the ball joint and placed for an 8 mm scrub radius (docs/logan.md).
-pub const LAMBDA_A: Preset = estimated(0.36, "360 mm control arm, usual for the class");
-/// Macpherson λ_B = |OF|, m.
-pub const LAMBDA_B: Preset = estimated(
-    0.638_601,
-    "top mount 600 mm above the arm pivot, placed for 12.5 deg kingpin inclination",
+/// A front-left hardpoint with its provenance: vehicle axes (ISO 8855, origin on the ground under
+/// the front axle's centre), m. The right corner's is its mirror image.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    /// x, y, z of the left corner's point, m.
+    pub at: [f64; 3],
+    /// Provenance.
+    pub source: Source,
+}
+
+impl Point {
+    /// The left corner's coordinate `i` (0 x, 1 y, 2 z) as a preset value.
+    pub const fn left(&self, i: usize) -> Preset {
+        Preset {
+            value: self.at[i],
+            source: self.source,
+        }
+    }
+
+    /// The right corner's coordinate `i`: the left's mirrored in the centre plane (y negated).
+    pub const fn right(&self, i: usize) -> Preset {
+        Preset {
+            value: if i == 1 { -self.at[i] } else { self.at[i] },
+            source: self.source,
+        }
+    }
+}
+
+const fn estimated_point(at: [f64; 3], s: &'static str) -> Point {
+    Point {
+        at,
+        source: Source::Estimated(s),
+    }
+}
+
+// The front hardpoints (docs/logan.md): a B-segment Macpherson layout, a 360 mm arm 5° below the
+// horizontal with its pivot axis fore and aft, the top mount placed for 12.5° of kingpin
+// inclination and 2° of caster, the strut on the kingpin axis, the wheel centre 90 mm above the
+// ball joint and placed for an 8 mm scrub radius and an 18 mm caster trail, a rack behind the axle.
+/// The lower arm's front bushing (`lca_front`).
+pub const LCA_FRONT: Point = estimated_point(
+    [0.161, 0.3209, 0.2364],
+    "arm pivot axis fore and aft, 150 mm ahead of the ball joint's plane",
 );
-/// Macpherson Φ, angle of OF to the y axis, rad.
-pub const PHI: Preset = estimated(
-    1.221_325,
-    "69.98 deg: top mount placed for 12.5 deg kingpin inclination",
+/// The lower arm's rear bushing (`lca_rear`).
+pub const LCA_REAR: Point = estimated_point(
+    [-0.139, 0.3209, 0.2364],
+    "arm pivot axis fore and aft, 150 mm behind the ball joint's plane",
 );
-/// Macpherson Ω0, static arm angle, rad.
-pub const OMEGA0: Preset = estimated(-0.087_266, "arm 5 deg below horizontal at the design load");
-/// Knuckle lever λ_C = |WC|, m.
-pub const LAMBDA_C: Preset = estimated(
-    0.104_674,
-    "wheel centre 90 mm above the ball joint, placed for an 8 mm scrub radius",
+/// The lower ball joint W (`lca_outer`).
+pub const LCA_OUTER: Point = estimated_point(
+    [0.011, 0.6796, 0.205],
+    "360 mm control arm 5 deg below horizontal at the design load, usual for the class",
 );
-/// Knuckle angle κ between WF and WC, rad.
-pub const KNUCKLE_ANGLE: Preset = estimated(
-    0.754_059,
-    "43.20 deg: wheel centre placed for an 8 mm scrub radius",
+/// The strut axis' point on the knuckle (`strut_lower`).
+pub const STRUT_LOWER: Point = estimated_point(
+    [0.011, 0.6796, 0.205],
+    "at the ball joint: the strut on the kingpin axis",
 );
-/// Strut top mount behind the lower ball joint, m.
-pub const TOP_MOUNT_OFFSET: Preset = estimated(
-    0.022_05,
-    "2 deg caster at the design position, within 1.5-2.5 deg for the class",
+/// The strut's top mount F (`top_mount`).
+pub const TOP_MOUNT: Point = estimated_point(
+    [-0.0111, 0.5396, 0.8364],
+    "12.5 deg kingpin inclination and 2 deg caster at the design position, within the class",
 );
-/// Wheel centre ahead of the lower ball joint, m.
-pub const HUB_OFFSET: Preset = estimated(
-    -0.011,
-    "wheel centre 11 mm behind the ball joint: 18 mm caster trail, within 15-25 mm",
+/// The outer tie-rod joint T (`tierod_outer`).
+pub const TIEROD_OUTER: Point = estimated_point(
+    [-0.129, 0.621, 0.2964],
+    "steering arm 140 mm behind the ball joint, 59 mm inboard of it (57 % Ackermann on centre), at the wheel centre's height",
 );
+/// The inner tie-rod joint I (`tierod_inner`).
+pub const TIEROD_INNER: Point = estimated_point(
+    [-0.129, 0.2709, 0.3129],
+    "rack square to the car behind the axle, joints 0.54 m apart; height placed for 0.1 deg toe-out at 55 mm of bump and of rebound",
+);
+/// The wheel centre C (`wheel_center`).
+pub const WHEEL_CENTER: Point = Point {
+    at: [0.0, 0.733, 0.295],
+    source: Source::Published(
+        "half the 1466 mm front track; 295 mm loaded radius of a 185/65 R15 (estimated)",
+    ),
+};
 /// Strut spring stiffness along the strut, N/m.
 pub const STRUT_STIFFNESS: Preset = estimated(
     29_340.0,
@@ -239,31 +284,6 @@ pub const RACK_GAIN: Preset = estimated(
 pub const RACK_TRAVEL: Preset = estimated(
     0.071,
     "29 deg outer and 38 deg inner wheel at lock: a 10.5 m kerb-to-kerb turning circle, 3.0 turns lock to lock",
-);
-/// Outer tie-rod joint less the lower ball joint, x, m.
-pub const TIE_ROD_OUTER_X: Preset = estimated(
-    -0.14,
-    "steering arm 140 mm behind the ball joint: a rack behind the axle, as on the B0 platform",
-);
-/// Outer tie-rod joint less the lower ball joint, y, m.
-pub const TIE_ROD_OUTER_Y: Preset = estimated(
-    -0.0586,
-    "arm end 59 mm inboard of the ball joint: 57 % Ackermann on centre",
-);
-/// Outer tie-rod joint less the lower ball joint, z, m.
-pub const TIE_ROD_OUTER_Z: Preset = estimated(
-    0.0914,
-    "arm end 91 mm above the ball joint, at the wheel centre's height",
-);
-/// Inner tie-rod joint, corner frame x, m.
-pub const TIE_ROD_INNER_X: Preset =
-    estimated(-0.14, "rack square to the car, level with the arm end");
-/// Inner tie-rod joint, corner frame y, m.
-pub const TIE_ROD_INNER_Y: Preset = estimated(-0.05, "rack joints 0.54 m apart, a 352 mm tie rod");
-/// Inner tie-rod joint, corner frame z, m.
-pub const TIE_ROD_INNER_Z: Preset = estimated(
-    0.0765,
-    "placed for a small bump steer: 0.1 deg toe-out at 55 mm of bump and of rebound",
 );
 /// Steering inertia at the wheel, kg m².
 pub const STEERING_INERTIA: Preset = estimated(

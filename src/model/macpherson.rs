@@ -12,7 +12,7 @@
 //! λ² = λ_A² + λ_B² − 2 λ_A λ_B cos(Φ − Ω0 − Ω)) is the mechanism's.
 
 use crate::model::corner::{Corner, CornerPoints, Pose};
-use crate::model::kingpin::V3;
+use crate::model::kingpin::{V3, sub};
 use crate::model::tyre::{static_deflection, vertical_load};
 use serde::{Deserialize, Serialize};
 
@@ -104,6 +104,111 @@ impl MacphersonGeometry {
             wheel_centre: c,
             wheel_radius: self.wheel_radius,
         }
+    }
+}
+
+/// One front corner's hardpoints at the design position in vehicle axes (ISO 8855: x forward, y
+/// left, z up; origin on the ground under the centre of the front axle), m, named as Adams Car names
+/// them. The right corner's points have negative y; the mechanism solves each corner in its own
+/// frame, y outboard ([`FrontCorner::corner_points`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct FrontHardpoints {
+    /// The lower arm's front bushing: a point of its pivot axis.
+    pub lca_front: V3,
+    /// The lower arm's rear bushing: a second point of its pivot axis.
+    pub lca_rear: V3,
+    /// The lower ball joint W (the arm's outer point).
+    pub lca_outer: V3,
+    /// A knuckle point on the strut's axis.
+    pub strut_lower: V3,
+    /// The strut's top mount F.
+    pub top_mount: V3,
+    /// The outer tie-rod joint T, the wheel straight ahead.
+    pub tierod_outer: V3,
+    /// The inner tie-rod joint I, the rack centred.
+    pub tierod_inner: V3,
+    /// The wheel centre C, the wheel straight ahead.
+    pub wheel_center: V3,
+}
+
+/// One front (Macpherson) corner's own parameters.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct FrontCorner {
+    /// Hardpoints (vehicle axes).
+    pub hardpoints: FrontHardpoints,
+    /// Strut spring stiffness along the strut, N/m.
+    pub strut_stiffness: f64,
+    /// Strut damping along the strut, N s/m.
+    pub strut_damping: f64,
+    /// Unsprung mass (knuckle, wheel, half the arm), kg.
+    pub unsprung_mass: f64,
+    /// Static toe-in with the rack centred, rad: sets the tie-rod length.
+    pub static_toe: f64,
+    /// Static camber at the design position (before the static toe turns the wheel), top outboard
+    /// positive, rad.
+    pub static_camber: f64,
+}
+
+impl FrontCorner {
+    /// The loaded wheel radius the hardpoints imply: the wheel's lowest point is on the ground
+    /// (z = 0) at the design position, R_w = z_C / cos γ with γ the static camber.
+    pub fn wheel_radius(&self) -> f64 {
+        self.hardpoints.wheel_center[2] / self.static_camber.cos()
+    }
+
+    /// The contact point's distance outboard of the car's centre plane at the design position with
+    /// the wheel straight ahead (half this axle's track, ISO 8855): y_C − z_C tan γ, `side` +1 for
+    /// the left corner, −1 for the right.
+    pub fn half_track(&self, side: f64) -> f64 {
+        let c = self.hardpoints.wheel_center;
+        side * c[1] - c[2] * self.static_camber.tan()
+    }
+
+    /// The mechanism's hardpoints in the corner's own frame (x forward, y outboard, z up, origin on
+    /// the ground under the axle's centre): the left corner's as they are, the right corner's
+    /// mirrored in the centre plane (`side` −1).
+    pub fn corner_points(&self, side: f64) -> CornerPoints {
+        let h = &self.hardpoints;
+        let m = |p: V3| [p[0], side * p[1], p[2]];
+        CornerPoints {
+            arm_front: m(h.lca_front),
+            arm_rear: m(h.lca_rear),
+            ball_joint: m(h.lca_outer),
+            strut_lower: m(h.strut_lower),
+            top_mount: m(h.top_mount),
+            tie_rod_outer: m(h.tierod_outer),
+            tie_rod_inner: m(h.tierod_inner),
+            wheel_centre: m(h.wheel_center),
+            wheel_radius: self.wheel_radius(),
+        }
+    }
+}
+
+impl MacphersonGeometry {
+    /// The seed's symbols read off a corner's hardpoints (corner frame) in its front view: O is
+    /// where the arm's pivot axis crosses the ball joint's transverse plane, W, F and C are
+    /// projected onto that plane, the strut line is W→F (the steering axis), and the side-view
+    /// offsets are the top mount's and the wheel centre's x from W. For a corner built by
+    /// [`MacphersonGeometry::points`] it returns the symbols it was built from.
+    pub fn of_points(p: &CornerPoints) -> MacphersonGeometry {
+        let axis = sub(p.arm_front, p.arm_rear);
+        let t = if axis[0].abs() > 1e-12 {
+            (p.ball_joint[0] - p.arm_rear[0]) / axis[0]
+        } else {
+            0.0
+        };
+        let o = [p.arm_rear[1] + t * axis[1], p.arm_rear[2] + t * axis[2]];
+        let front = |q: V3| [q[1], q[2]];
+        let mut g = MacphersonGeometry::from_hardpoints(
+            o,
+            front(p.ball_joint),
+            front(p.top_mount),
+            front(p.wheel_centre),
+            p.wheel_radius,
+        );
+        g.top_mount_offset = p.ball_joint[0] - p.top_mount[0];
+        g.hub_offset = p.wheel_centre[0] - p.ball_joint[0];
+        g
     }
 }
 

@@ -42,8 +42,6 @@ pub struct Statics {
     /// The Ackermann percentage and error at the design position at ±`ACKERMANN_REFERENCE` of mean
     /// steer (left, right turn): the values reported nearer centre.
     pub(crate) on_centre_ackermann: [[f64; 2]; 2],
-    /// Arm pivot O of the front-left corner: lateral from the centreline, height above the ground.
-    pub front_pivot: [f64; 2],
     /// Static kinematic roll-centre heights front, rear, m.
     pub roll_centres: [f64; 2],
     /// Height of the roll axis (through the two roll centres) under the sprung CG: the axis the
@@ -116,10 +114,34 @@ impl VehicleParams {
         let b = l - self.cg_to_front;
         let wf = self.mass * G * b / (2.0 * l);
         let wr = self.mass * G * self.cg_to_front / (2.0 * l);
-        let (tf, tr) = (self.track_front / 2.0, self.track_rear / 2.0);
+        for (i, side) in [(0, 1.0), (1, -1.0)] {
+            let radius = self.front[i].wheel_radius();
+            if !(0.1..=1.0).contains(&radius) {
+                return Err(format!(
+                    "suspension.{}.wheel_center.z ({:.1} mm) gives a loaded wheel radius of {:.1} mm (100 to 1000 mm): the hardpoints' origin is on the ground",
+                    CORNER_NAMES[i],
+                    self.front[i].hardpoints.wheel_center[2] * 1e3,
+                    radius * 1e3
+                ));
+            }
+            let y = self.front[i].hardpoints.wheel_center[1];
+            if self.front[i].half_track(side) < 0.2 {
+                return Err(format!(
+                    "suspension.{}.wheel_center.y ({:.1} mm) puts the wheel's contact point {:.1} mm outboard of the centre plane (at least 200 mm; the right corner's y are negative, ISO 8855)",
+                    CORNER_NAMES[i],
+                    y * 1e3,
+                    self.front[i].half_track(side) * 1e3
+                ));
+            }
+        }
+        let tf = [
+            self.front[0].half_track(1.0),
+            self.front[1].half_track(-1.0),
+        ];
+        let tr = self.track_rear / 2.0;
         let rear_unsprung = unsprung[2] + unsprung[3];
         let a_s = (self.mass * self.cg_to_front - rear_unsprung * l) / sprung;
-        let corners = [[a_s, tf], [a_s, -tf], [a_s - l, tr], [a_s - l, -tr]];
+        let corners = [[a_s, tf[0]], [a_s, -tf[1]], [a_s - l, tr], [a_s - l, -tr]];
         // The body's CG sits where the whole car's CG stays on the centreline.
         let lateral: f64 = (0..4).map(|i| unsprung[i] * corners[i][1]).sum();
         let body_cg = [
@@ -128,14 +150,6 @@ impl VehicleParams {
         ];
         let mut front = Vec::with_capacity(2);
         for (i, name) in CORNER_NAMES.iter().take(2).enumerate() {
-            let m = &self.front[i].geometry;
-            let gap = m.phi - m.omega0;
-            if !(0.05..3.09).contains(&gap.abs()) || m.lambda_a <= 0.0 || m.lambda_b <= 0.0 {
-                return Err(format!(
-                    "suspension.{name}: the Macpherson triangle (lambda_a {}, lambda_b {}, phi {}, omega0 {}) is degenerate",
-                    m.lambda_a, m.lambda_b, m.phi, m.omega0
-                ));
-            }
             let dynamics = self.front_corner(i, wf).map_err(|e| e.0)?;
             let rest = dynamics.corner.solve(0.0, 0.0);
             if rest.strut_length_rate.abs() < 1e-6 || rest.velocity(rest.wheel_centre)[2] <= 0.0 {
@@ -166,17 +180,15 @@ impl VehicleParams {
                 }
             }
         }
-        // The arm pivot O in vehicle axes: the contact point at the half track, on the ground.
-        let front_pivot = [tf - rest[0].contact[1], -rest[0].contact[2]];
-        let front_rc = front_roll_centre(&rest, front_pivot);
+        let front_rc = front_roll_centre(&rest);
         let rear_rc = self.twist_beam.roll_centre_height(tr);
         if !front_rc.is_finite() || !rear_rc.is_finite() {
             return Err("suspension: the roll centre is not defined (the arm line is parallel to the strut's normal, or the twist beam's instant centre lies on its contact point)".into());
         }
         let roll_axis_height = front_rc + (rear_rc - front_rc) * a_s / l;
         let wheel_heights = [
-            self.front[0].geometry.wheel_radius,
-            self.front[1].geometry.wheel_radius,
+            self.front[0].wheel_radius(),
+            self.front[1].wheel_radius(),
             self.rear_wheel_radius,
             self.rear_wheel_radius,
         ];
@@ -208,14 +220,13 @@ impl VehicleParams {
             front,
             rack,
             ratio: 0.0,
-            track: self.track_front,
+            track: tf[0] + tf[1],
             wheelbase: self.wheelbase,
             anti_pitch: [
                 100.0 * self.wheelbase / self.cg_height * self.front_brake_fraction,
                 100.0 * self.wheelbase / self.cg_height,
             ],
             on_centre_ackermann: [[0.0; 2]; 2],
-            front_pivot,
             roll_centres: [front_rc, rear_rc],
             roll_axis_height,
             roll_arm,
@@ -243,12 +254,9 @@ impl VehicleParams {
     /// assembled.
     pub fn front_corner(&self, i: usize, load: f64) -> Result<CornerDynamics, ParameterError> {
         let c = &self.front[i];
-        let corner = Corner::new(
-            &c.geometry.points(&c.tie_rod),
-            c.static_toe,
-            c.static_camber,
-        )
-        .map_err(|e| ParameterError(format!("suspension.{}: {e}", CORNER_NAMES[i])))?;
+        let side = if i == 0 { 1.0 } else { -1.0 };
+        let corner = Corner::new(&c.corner_points(side), c.static_toe, c.static_camber)
+            .map_err(|e| ParameterError(format!("suspension.{}: {e}", CORNER_NAMES[i])))?;
         let (static_force, static_aligning) =
             self.static_tyre_force(i, &corner.solve(0.0, 0.0), load);
         Ok(CornerDynamics {
@@ -307,6 +315,12 @@ impl VehicleParams {
         self.mass * ((l - a + t) / cf - (a - t) / cr) / l
     }
 
+    /// The front track at the design position with the wheels straight ahead, m: between the
+    /// contact points' centres (ISO 8855), from the hardpoints.
+    pub fn track_front(&self) -> f64 {
+        self.front[0].half_track(1.0) + self.front[1].half_track(-1.0)
+    }
+
     /// Static load of each front tyre, N.
     pub fn front_static_load(&self) -> f64 {
         self.mass * G * (self.wheelbase - self.cg_to_front) / (2.0 * self.wheelbase)
@@ -323,10 +337,10 @@ impl VehicleParams {
         };
         let front_rate = (rate(0) + rate(1)) / 2.0;
         let rear_rate = (self.rear[0].wheel_rate + self.rear[1].wheel_rate) / 2.0;
-        let kf = 0.5 * self.track_front.powi(2) * front_rate + self.arb_front;
+        let kf = 0.5 * self.track_front().powi(2) * front_rate + self.arb_front;
         let kr = 0.5 * self.track_rear.powi(2) * rear_rate + self.arb_rear;
         let kt = |i: usize| (self.tyre_stiffness[i] + self.tyre_stiffness[i + 1]) / 2.0;
-        let tf = 0.5 * self.track_front.powi(2) * kt(0);
+        let tf = 0.5 * self.track_front().powi(2) * kt(0);
         let tr = 0.5 * self.track_rear.powi(2) * kt(2);
         kf * tf / (kf + tf) + kr * tr / (kr + tr)
     }
@@ -336,7 +350,7 @@ impl Statics {
     /// The front kinematic roll-centre height above the ground line through the front contact
     /// points, with the corners at `k` (fl, fr).
     pub fn front_roll_centre(&self, k: &[Pose; 2]) -> f64 {
-        front_roll_centre(k, self.front_pivot)
+        front_roll_centre(k)
     }
 
     /// Anti-dive and anti-lift of the front corner at `k`, % (SAE J670; W. F. Milliken,
@@ -393,9 +407,9 @@ impl Statics {
             // In both corner frames a positive heading is toe-out.
             out.toe[i] = -heading;
             out.bump_steer[i] = -arm / travel;
-            // Body roll φ moves the left contact point −t/2 φ and the right one +t/2 φ against the
-            // body: dδ/dφ = side · arm · (∓ t/2)/(∂P_z/∂Ω).
-            out.roll_steer[i] = -arm * (self.track / 2.0) / k[i].velocity(k[i].contact)[2];
+            // Body roll φ moves the left contact point −y_l φ and the right one +|y_r| φ against
+            // the body: dδ/dφ = side · arm · (∓ |y|)/(∂P_z/∂Ω).
+            out.roll_steer[i] = -arm * self.corners[i][1].abs() / k[i].velocity(k[i].contact)[2];
             out.ratio[i] = 1.0 / (rack * self.rack);
             d[i] = side * heading;
         }
@@ -460,16 +474,12 @@ pub(crate) fn knuckle_force((sd, cd): (f64, f64), fx: f64, fy: f64, fz: f64) -> 
 /// instant centre, so the lines square to the contact points' front-view velocities meet at the
 /// roll centre (the point a lateral force at the contact points acts through on the body without
 /// working on the arms, SAE J670); its height is measured square to the ground line through the
-/// two contact points. `pivot` places the left corner frame's origin (lateral, height); the right
-/// is its mirror.
-fn front_roll_centre(k: &[Pose; 2], pivot: [f64; 2]) -> f64 {
+/// two contact points. The corner frames share the vehicle's origin; the right is the mirror.
+fn front_roll_centre(k: &[Pose; 2]) -> f64 {
     let line = |i: usize, side: f64| {
         let p = k[i].contact;
         let v = k[i].velocity(p);
-        (
-            [side * (pivot[0] + p[1]), pivot[1] + p[2]],
-            [-side * v[2], v[1]],
-        )
+        ([side * p[1], p[2]], [-side * v[2], v[1]])
     };
     crate::model::roll_centre_height(line(0, 1.0), line(1, -1.0))
 }

@@ -36,7 +36,7 @@ use serde::{Deserialize, Serialize};
 use crate::model::comfort;
 use crate::model::corner::Pose;
 use crate::model::linear_handling::G;
-use crate::model::macpherson::{MacphersonGeometry, TieRodPoints};
+use crate::model::macpherson::FrontCorner;
 use crate::model::statics::{Statics, knuckle_force, wheel_heading};
 use crate::model::steering::Steering;
 use crate::model::twist_beam::TwistBeam;
@@ -91,26 +91,6 @@ pub const NOMINAL: [f64; STATES] = [
     1e9, 1e9, // weighted ride integrals
 ];
 
-/// One front (Macpherson) corner's own parameters.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-pub struct FrontCorner {
-    /// Hardpoints: the seed's λ_A, λ_B, Φ, Ω0, the knuckle, the side-view offsets, R_w.
-    pub geometry: MacphersonGeometry,
-    /// Strut spring stiffness along the strut, N/m.
-    pub strut_stiffness: f64,
-    /// Strut damping along the strut, N s/m.
-    pub strut_damping: f64,
-    /// Unsprung mass (knuckle, wheel, half the arm), kg.
-    pub unsprung_mass: f64,
-    /// Tie-rod joints (corner frame).
-    pub tie_rod: TieRodPoints,
-    /// Static toe-in with the rack centred, rad: sets the tie-rod length.
-    pub static_toe: f64,
-    /// Static camber at the design position (before the static toe turns the wheel), top outboard
-    /// positive, rad.
-    pub static_camber: f64,
-}
-
 /// One rear (twist-beam) corner's own parameters.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct RearCorner {
@@ -144,8 +124,6 @@ pub struct VehicleParams {
     pub yaw_inertia: f64,
     /// Roll–yaw product I_xz, kg m².
     pub roll_yaw_product: f64,
-    /// Front track, m.
-    pub track_front: f64,
     /// Rear track, m.
     pub track_rear: f64,
     /// Front knuckle + wheel inertia about the longitudinal axis (camber rotation), kg m².
@@ -358,7 +336,7 @@ pub fn derivative(
     // as (sin, cos): the angles themselves are only read at the outputs.
     aux.heading = [heading[0], (-heading[1].0, heading[1].1)];
     // Front anti-roll bar: V = ½ K ((s_l − s_r)/t)².
-    let bar = p.arb_front * (travel[0] - travel[1]) / p.track_front.powi(2);
+    let bar = p.arb_front * (travel[0] - travel[1]) / s.track.powi(2);
     q[3] -= bar * jz[0];
     q[4] += bar * jz[1];
 
@@ -655,7 +633,7 @@ pub fn equilibrium(p: &VehicleParams, s: &Statics, road: [f64; 4]) -> Option<SVe
     // Start from the plane through the heights: heave at the CG, pitch nose down, roll left up.
     let (front, rear) = ((road[0] + road[1]) / 2.0, (road[2] + road[3]) / 2.0);
     let pitch = (rear - front) / p.wheelbase;
-    let roll = ((road[0] - road[1]) / p.track_front + (road[2] - road[3]) / p.track_rear) / 2.0;
+    let roll = ((road[0] - road[1]) / s.track + (road[2] - road[3]) / p.track_rear) / 2.0;
     x[HEAVE] = front + (rear - front) * p.cg_to_front / p.wheelbase;
     x[PITCH] = pitch;
     x[ROLL] = roll;

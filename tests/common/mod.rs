@@ -39,25 +39,19 @@ pub fn library() -> PathBuf {
 }
 
 /// FMU start values that put each front steering axis vertical through its contact point: the top
-/// mount F straight above the ball joint W of the default hardpoints (`lambda_b`, `phi`), the wheel
-/// centre on the strut line 90 mm above W (knuckle angle 0), no side-view offsets, and no pneumatic
-/// trail. Nothing then returns a released wheel.
+/// mount F straight above the ball joint W of the default hardpoints, the wheel centre on that
+/// line 90 mm above W (at the preset's loaded radius), and no pneumatic trail. Nothing then
+/// returns a released wheel.
 pub fn vertical_steering_axis() -> Vec<(String, f64)> {
-    use kingpin::model::logan::{LAMBDA_A, LAMBDA_B, OMEGA0, PHI};
-    let (w_y, f_z) = (
-        LAMBDA_A.value * OMEGA0.value.cos(),
-        LAMBDA_B.value * PHI.value.sin(),
-    );
-    let mut starts: Vec<(String, f64)> = ["fl", "fr"]
+    let w = kingpin::model::logan::LCA_OUTER.at;
+    let mut starts: Vec<(String, f64)> = [("fl", 1.0), ("fr", -1.0)]
         .iter()
-        .flat_map(|c| {
+        .flat_map(|(c, side)| {
             [
-                ("lambda_b", w_y.hypot(f_z)),
-                ("phi", f_z.atan2(w_y)),
-                ("knuckle_angle", 0.0),
-                ("lambda_c", 0.09),
-                ("top_mount_offset", 0.0),
-                ("hub_offset", 0.0),
+                ("top_mount.x", w[0]),
+                ("top_mount.y", side * w[1]),
+                ("wheel_center.x", w[0]),
+                ("wheel_center.y", side * w[1]),
             ]
             .map(|(n, v)| (format!("suspension.{c}.{n}"), v))
         })
@@ -179,12 +173,12 @@ pub fn study(body: &str) -> String {
 }
 
 /// [`SMALL_STUDY`] with a design range in which part of the runs fail: a tall car on grippy tyres,
-/// stepped to a lateral acceleration of up to 12 m/s², rolls over for the higher targets.
+/// stepped to a lateral acceleration of 5 to 12 m/s², rolls over above about 8.
 pub fn rolling_over_study() -> String {
     SMALL_STUDY
         .replace(
             "name = \"suspension.fl.strut_damping\"\nalso = [\"suspension.fr.strut_damping\"]\nmin = 1500\nmax = 5000",
-            "name = \"manoeuvre.target_lateral_acceleration\"\nmin = 2\nmax = 12",
+            "name = \"manoeuvre.target_lateral_acceleration\"\nmin = 5\nmax = 12",
         )
         .replace(
             "manoeuvre = \"iso7401_step\"\nstop_time = 2.5",
@@ -202,17 +196,17 @@ method = "lhs"
 samples = 3
 validation_samples = 4
 [[design]]
-name = "suspension.fl.top_mount_offset"
-also = ["suspension.fr.top_mount_offset"]
-min = "0 mm"
-max = "50 mm"
+name = "suspension.fl.top_mount.x"
+also = ["suspension.fr.top_mount.x"]
+min = "-39 mm"
+max = "11 mm"
 [[design]]
 name = "suspension.fl.strut_damping"
 also = ["suspension.fr.strut_damping"]
 min = 1500
 max = 5000
 [[uncertain]]
-name = "suspension.fl.top_mount_offset"
+name = "suspension.fl.top_mount.x"
 normal = { sd = "1 mm" }
 [[uncertain]]
 name = "vehicle.mass"

@@ -132,8 +132,8 @@ def test_more_caster_gives_a_larger_returning_moment(fmu):
         return r[-1]["steering.wheel_torque"]
 
     base = hold_torque()
-    # 60 mm of top-mount offset instead of 22 mm: about 5.4 deg of caster and 25 mm more trail.
-    more = hold_torque(**{"suspension.fl.top_mount_offset": 0.06, "suspension.fr.top_mount_offset": 0.06})
+    # The top mount 60 mm behind the ball joint instead of 22 mm: about 5.4 deg of caster, 25 mm more trail.
+    more = hold_torque(**{"suspension.fl.top_mount.x": -0.049, "suspension.fr.top_mount.x": -0.049})
     assert base > 0, "a left turn needs a positive holding torque"
     # The trail's share grows by half; the inclination's weight moment, the larger part, stays.
     assert more > 1.1 * base, (base, more)
