@@ -15,6 +15,8 @@ macro_rules! say {
 
 mod build_fmu;
 mod compare;
+mod hardpoint_table;
+mod hardpoints;
 mod kinematics;
 mod manoeuvre_report;
 mod optimise;
@@ -87,6 +89,9 @@ enum Command {
     /// Kinematics and compliance of the kingpin car's front axle (parallel travel, roll, steer) as
     /// a suspension rig gives them, with --set parameters against the baseline: CSV and SVG.
     Kinematics(kinematics::Args),
+    /// Read a front axle's hardpoint table (Adams Car [HARDPOINT] block, CSV or vehicle file),
+    /// write it as a vehicle file and print its static alignment.
+    Hardpoints(hardpoints::Args),
     /// Standardized regression coefficients (SRC, SRRC) with R² of a study's outputs.
     Sensitivity(sensitivity::Args),
     /// Re-evaluate designs (e.g. a pareto.csv) under a study's uncertainty on one common sample.
@@ -158,6 +163,7 @@ fn main() -> ExitCode {
         Command::ValidationReport { out } => validation_report::run(&out),
         Command::Optimise(args) => optimise::run(&args),
         Command::Kinematics(args) => kinematics::run(&args),
+        Command::Hardpoints(args) => hardpoints::run(&args),
         Command::Sensitivity(args) => sensitivity::run(&args),
         Command::Validate(args) => validate::run(&args),
         Command::Report { dir, fmu } => report::write(&dir, fmu.as_deref())
