@@ -31,8 +31,33 @@ pub fn version(fmi: u8) -> FmiVersion {
     }
 }
 
-/// Package the FMU.
-pub fn run(out: &Path, library: Option<PathBuf>, version: FmiVersion) -> Result<()> {
+/// The start values of the vehicle file at `path` as the FMU ships them: numbers, booleans and
+/// Enumeration item names by variable name.
+fn start_values(path: &Path) -> Result<serde_json::Map<String, serde_json::Value>> {
+    let mut map = serde_json::Map::new();
+    for (name, value) in crate::vehicle_file::read(path)? {
+        let json = match value {
+            toml::Value::Float(v) => serde_json::Value::from(v),
+            toml::Value::Integer(i) => serde_json::Value::from(i),
+            toml::Value::Boolean(b) => serde_json::Value::from(b),
+            toml::Value::String(s) => serde_json::Value::from(s),
+            other => bail!(
+                "{}: {name} = {other}: a start value is a number, a boolean or an Enumeration item",
+                path.display()
+            ),
+        };
+        map.insert(name, json);
+    }
+    Ok(map)
+}
+
+/// Package the FMU, with the start values of the vehicle file `vehicle` if given.
+pub fn run(
+    out: &Path,
+    library: Option<PathBuf>,
+    version: FmiVersion,
+    vehicle: Option<&Path>,
+) -> Result<()> {
     let library = match library {
         Some(l) => l,
         None => default_library()?,
@@ -43,8 +68,40 @@ pub fn run(out: &Path, library: Option<PathBuf>, version: FmiVersion) -> Result<
             library.display()
         );
     }
-    fmi::package::package(&model_info(), &library, &documentation(), out, version)?;
-    say!("wrote {} (from {})", out.display(), library.display())?;
+    let values = vehicle.map(start_values).transpose()?;
+    if let (Some(v), Some(map)) = (vehicle, &values) {
+        // The car must assemble before an FMU ships it.
+        let reals: Vec<(String, f64)> = map
+            .iter()
+            .filter(|(_, x)| x.is_number())
+            .filter_map(|(n, x)| x.as_f64().map(|x| (n.clone(), x)))
+            .collect();
+        kingpin::fmu::vehicle_with(&reals)
+            .map_err(anyhow::Error::msg)
+            .and_then(|car| car.statics().map_err(|e| anyhow::anyhow!("{e}")))
+            .with_context(|| format!("--vehicle {}", v.display()))?;
+    }
+    fmi::package::package(
+        &model_info(),
+        &library,
+        &documentation(),
+        out,
+        version,
+        values.as_ref(),
+    )
+    .map_err(|e| match vehicle {
+        Some(v) => anyhow::anyhow!("--vehicle {}: {e}", v.display()),
+        None => e.into(),
+    })?;
+    match vehicle {
+        Some(v) => say!(
+            "wrote {} (from {}), its start values the car of {}",
+            out.display(),
+            library.display(),
+            v.display()
+        )?,
+        None => say!("wrote {} (from {})", out.display(), library.display())?,
+    }
     Ok(())
 }
 

@@ -63,6 +63,10 @@ enum Command {
         /// and the binary's folder differ.
         #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
         fmi: u8,
+        /// A vehicle file (TOML of the FMU's parameters by name, SI units): the FMU's start values
+        /// are that car, for users of other FMI tools (shipped in resources/start-values.json).
+        #[arg(long)]
+        vehicle: Option<PathBuf>,
     },
     /// Print the modelDescription.xml of the kingpin FMU.
     Describe {
@@ -152,10 +156,15 @@ fn main() -> ExitCode {
     unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::BuildFmu { out, library, fmi } => {
+        Command::BuildFmu {
+            out,
+            library,
+            fmi,
+            vehicle,
+        } => {
             let version = build_fmu::version(fmi);
             let out = out.unwrap_or_else(|| build_fmu::default_out(version));
-            build_fmu::run(&out, library, version)
+            build_fmu::run(&out, library, version, vehicle.as_deref())
         }
         Command::Describe { fmi } => build_fmu::describe(build_fmu::version(fmi)),
         Command::Simulate(args) => simulate::run(&args),

@@ -9,6 +9,7 @@
 //! - [`model_description`]: modelDescription.xml types with a writer and a reader;
 //! - [`documentation`]: the generated `documentation/index.html`;
 //! - [`package`]: the `.fmu` packager;
+//! - [`start_values`]: one product's start values shipped in an FMU's resources;
 //! - [`import`]: load any FMI 2.0 or 3.0 CS `.fmu` and drive it through one safe API;
 //! - [`files`]: bounded, non-blocking reads of the files a user hands in.
 
@@ -19,6 +20,7 @@ pub mod guid;
 pub mod import;
 pub mod model_description;
 pub mod package;
+pub mod start_values;
 pub mod types;
 pub mod types3;
 pub mod variables;

@@ -33,20 +33,34 @@ pub enum PackageError {
     /// Zip or XML writing failed.
     #[error("{0}")]
     Write(String),
+    /// A start value the model's table does not accept.
+    #[error("start values: {0}")]
+    StartValues(String),
     /// The shared library could not be read.
     #[error(transparent)]
     Read(#[from] crate::files::FileError),
 }
 
 /// Write `out` (a `.fmu` of `version`) from the model's table, its compiled shared library and extra
-/// HTML for the documentation page. Returns the modelDescription XML that went into it.
+/// HTML for the documentation page; `start_values`, if given, go into
+/// `resources/start-values.json` ([`crate::start_values`]) and into the modelDescription, whose GUID
+/// then identifies them. Returns the modelDescription XML that went into it.
 pub fn package(
     info: &ModelInfo,
     shared_library: &Path,
     docs_html: &str,
     out: &Path,
     version: FmiVersion,
+    start_values: Option<&serde_json::Map<String, serde_json::Value>>,
 ) -> Result<String, PackageError> {
+    let shipped = match start_values {
+        Some(values) => Some((
+            crate::start_values::apply(info, values).map_err(PackageError::StartValues)?,
+            serde_json::to_string_pretty(values).map_err(|e| PackageError::Write(e.to_string()))?,
+        )),
+        None => None,
+    };
+    let info = shipped.as_ref().map_or(info, |(i, _)| i);
     let problems = info.validate();
     if !problems.is_empty() {
         return Err(PackageError::InvalidTable(problems));
@@ -77,7 +91,7 @@ pub fn package(
         .large_file(false)
         .unix_permissions(0o644);
     let html = index_html(info, &guid(info), docs_html);
-    let entries: [(String, &[u8]); 3] = [
+    let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), xml.as_bytes()),
         (
             format!(
@@ -89,6 +103,12 @@ pub fn package(
         ),
         ("documentation/index.html".into(), html.as_bytes()),
     ];
+    if let Some((_, json)) = &shipped {
+        entries.push((
+            format!("resources/{}", crate::start_values::FILE),
+            json.as_bytes(),
+        ));
+    }
     for (name, bytes) in entries.iter() {
         let opts = if name.ends_with(".so") {
             options.unix_permissions(0o755)

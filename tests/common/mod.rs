@@ -85,6 +85,7 @@ pub fn fmu_path() -> PathBuf {
             &kingpin::fmu::documentation(),
             &out,
             fmi::FmiVersion::V2,
+            None,
         )
         .expect("package the FMU");
         out

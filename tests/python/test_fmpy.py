@@ -172,3 +172,27 @@ def test_every_manoeuvre_in_fmpy_equals_kingpin_simulate(fmu, kingpin_bin, tmp_p
     for key in KEY_OUTPUTS:
         fmpy_values = np.array([float(r[key]) for r in theirs])
         np.testing.assert_allclose(body[:, header.index(key)], fmpy_values, rtol=1e-9, atol=1e-9, err_msg=f"{name}: {key}")
+
+
+def test_a_vehicle_fmu_is_the_default_fmu_with_that_car_as_start_values(fmu, kingpin_bin, tmp_path):
+    """`kingpin build-fmu --vehicle car.toml`: FMPy reads the car's start values from the
+    modelDescription, the binary the same ones from its resources, and the run is the default FMU's
+    with those values set, bit for bit."""
+    car = tmp_path / "car.toml"
+    car.write_text("[suspension.fl.lca_outer]\nz = 0.2\n[suspension.fr.lca_outer]\nz = 0.21\n[vehicle]\nmass = 1300.0\n")
+    built = tmp_path / "car.fmu"
+    out = subprocess.run([kingpin_bin, "build-fmu", "--vehicle", str(car), "--out", str(built)],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert validate_fmu(str(built)) == []
+    starts = {v.name: v.start for v in read_model_description(str(built)).modelVariables}
+    assert float(starts["suspension.fr.lca_outer.z"]) == 0.21 and float(starts["vehicle.mass"]) == 1300.0
+    outputs = ["body.heave", "steering.fl.toe", "suspension.fr.wheel_travel"]
+    own = simulate_fmu(str(built), stop_time=1.0, output_interval=0.01, output=outputs)
+    given = simulate_fmu(fmu, stop_time=1.0, output_interval=0.01, output=outputs,
+                         start_values={"suspension.fl.lca_outer.z": 0.2, "suspension.fr.lca_outer.z": 0.21,
+                                       "vehicle.mass": 1300.0})
+    plain = simulate_fmu(fmu, stop_time=1.0, output_interval=0.01, output=outputs)
+    for name in outputs:
+        assert (own[name] == given[name]).all(), name
+    assert not (own["suspension.fr.wheel_travel"] == plain["suspension.fr.wheel_travel"]).all()

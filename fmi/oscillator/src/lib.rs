@@ -398,6 +398,7 @@ fn build_and_package() -> Result<PathBuf, String> {
         "",
         &out,
         fmi::FmiVersion::V2,
+        None,
     )
     .map_err(|e| e.to_string())?;
     let three = out.with_file_name("oscillator-fmi3.fmu");
@@ -407,6 +408,7 @@ fn build_and_package() -> Result<PathBuf, String> {
         "",
         &three,
         fmi::FmiVersion::V3,
+        None,
     )
     .map_err(|e| e.to_string())?;
     Ok(out)

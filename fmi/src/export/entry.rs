@@ -19,6 +19,7 @@ use crate::export::model::Model;
 use crate::export::resource_uri::resource_path;
 use crate::export::state_machine::{Function, State};
 use crate::guid::guid;
+use crate::start_values;
 use crate::types::*;
 use crate::variables::BaseType;
 
@@ -205,6 +206,13 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 "fmuType {fmuType} is not fmi2CoSimulation ({fmi2CoSimulation}): this FMU only supports Co-Simulation"
             ));
         }
+        // SAFETY: as above.
+        let resources = unsafe { c_str(fmuResourceLocation) }.and_then(resource_path);
+        // The start values the FMU ships in its resources are part of what the GUID identifies.
+        let info = match start_values::from_resources(info, resources.as_deref()) {
+            Ok(info) => info,
+            Err(e) => return fail(e),
+        };
         let expected = guid(&info);
         // SAFETY: as above.
         match unsafe { c_str(fmuGUID) } {
@@ -212,8 +220,6 @@ pub unsafe fn fmi2Instantiate<M: Model>(
             Some(g) => return fail(format!("wrong GUID {g}; this FMU's GUID is {expected}")),
             None => return fail("fmuGUID is NULL".into()),
         }
-        // SAFETY: as above.
-        let resources = unsafe { c_str(fmuResourceLocation) }.and_then(resource_path);
         let inst: Instance<M> = Instance::new(info, expected, logger, resources);
         inst.trace(|| format!("fmi2Instantiate: instance {name} created"));
         Box::into_raw(Box::new(inst)).cast::<c_void>()

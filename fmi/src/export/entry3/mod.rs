@@ -142,6 +142,16 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
                 ),
             );
         }
+        // FMI 3.0 §2.3.1: resourcePath is a native path (not a URI) ending in a separator.
+        // SAFETY: as above.
+        let resources = unsafe { c_str(resourcePath) }
+            .filter(|p| !p.is_empty())
+            .map(PathBuf::from);
+        // The start values the FMU ships in its resources are part of what the token identifies.
+        let info = match crate::start_values::from_resources(info, resources.as_deref()) {
+            Ok(info) => info,
+            Err(e) => return refuse(&logger, F, &e),
+        };
         let expected = guid(&info);
         // SAFETY: as above.
         match unsafe { c_str(instantiationToken) } {
@@ -157,11 +167,6 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
             }
             None => return refuse(&logger, F, "instantiationToken is NULL"),
         }
-        // FMI 3.0 §2.3.1: resourcePath is a native path (not a URI) ending in a separator.
-        // SAFETY: as above.
-        let resources = unsafe { c_str(resourcePath) }
-            .filter(|p| !p.is_empty())
-            .map(PathBuf::from);
         let inst: Instance<M> = Instance::new(info, expected, logger, resources);
         inst.trace(|| format!("{F}: instance {name} created"));
         Box::into_raw(Box::new(inst)).cast::<c_void>()
