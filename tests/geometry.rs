@@ -39,9 +39,8 @@ fn axis_angles_and_roll_centre_equal_the_numerical_corner_over_travel_and_roll()
     let mut other = logan();
     for (c, side) in other.front.iter_mut().zip([1.0, -1.0]) {
         let h = &mut c.hardpoints;
-        h.lca_outer = [0.011, side * 0.62, 0.222];
+        h.lca_outer = [-0.02, side * 0.62, 0.222];
         h.top_mount = [-0.04, side * 0.55, 0.83];
-        h.wheel_center[0] = 0.03;
         h.lca_front[2] += 0.01;
         c.static_toe = 0.1f64.to_radians();
         c.static_camber = -0.5f64.to_radians();

@@ -115,6 +115,10 @@ fn a_car_that_does_not_assemble_or_a_value_out_of_range_is_refused_by_name() {
             "suspension.fl: the arm's two pivot points are 0.0 mm apart",
         ),
         (
+            "[suspension.fl.wheel_center]\nx = 0.005\n",
+            "suspension.fl.wheel_center.x (5.0 mm): the front wheel centres are the front axle",
+        ),
+        (
             "manoeuvre = \"loop\"\n",
             "manoeuvre = \"loop\" is not an item",
         ),

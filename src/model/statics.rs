@@ -124,6 +124,16 @@ impl VehicleParams {
                     radius * 1e3
                 ));
             }
+            // The front wheel centres are the front axle: x = 0, where the wheelbase starts.
+            let x = self.front[i].hardpoints.wheel_center[0];
+            if x.abs() > 1e-3 {
+                return Err(format!(
+                    "suspension.{}.wheel_center.x ({:.1} mm): the front wheel centres are the front axle, x = 0 within 1 mm (move the other hardpoints by {:.1} mm instead)",
+                    CORNER_NAMES[i],
+                    x * 1e3,
+                    -x * 1e3
+                ));
+            }
             let y = self.front[i].hardpoints.wheel_center[1];
             if self.front[i].half_track(side) < 0.2 {
                 return Err(format!(

@@ -38,19 +38,24 @@ pub fn library() -> PathBuf {
     .clone()
 }
 
-/// FMU start values that put each front steering axis vertical through its contact point: the top
-/// mount F straight above the ball joint W of the default hardpoints, the wheel centre on that
-/// line 90 mm above W (at the preset's loaded radius), and no pneumatic trail. Nothing then
-/// returns a released wheel.
+/// FMU start values that put each front steering axis vertical through its contact point: the ball
+/// joint W of the default hardpoints moved onto the axle line (x = 0) with the strut's lower point
+/// and the steering linkage (so the steering arm keeps its length), the top mount F straight above
+/// W, the wheel centre on that line 90 mm above W (at the preset's loaded radius), and no pneumatic
+/// trail. Nothing then returns a released wheel.
 pub fn vertical_steering_axis() -> Vec<(String, f64)> {
-    let w = kingpin::model::logan::LCA_OUTER.at;
+    use kingpin::model::logan::{LCA_OUTER, TIEROD_INNER, TIEROD_OUTER};
+    let w = LCA_OUTER.at;
     let mut starts: Vec<(String, f64)> = [("fl", 1.0), ("fr", -1.0)]
         .iter()
         .flat_map(|(c, side)| {
             [
-                ("top_mount.x", w[0]),
+                ("lca_outer.x", 0.0),
+                ("strut_lower.x", 0.0),
+                ("tierod_outer.x", TIEROD_OUTER.at[0] - w[0]),
+                ("tierod_inner.x", TIEROD_INNER.at[0] - w[0]),
+                ("top_mount.x", 0.0),
                 ("top_mount.y", side * w[1]),
-                ("wheel_center.x", w[0]),
                 ("wheel_center.y", side * w[1]),
             ]
             .map(|(n, v)| (format!("suspension.{c}.{n}"), v))
