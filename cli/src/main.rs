@@ -90,7 +90,7 @@ enum Command {
         #[arg(long)]
         fmu: Option<PathBuf>,
     },
-    /// Kinematics and compliance of the kingpin car's front axle (parallel travel, roll, steer) as
+    /// The kinematic half of a K&C rig on the kingpin car's front axle (parallel travel, roll, steer) as
     /// a suspension rig gives them, with --set parameters against the baseline: CSV and SVG.
     Kinematics(kinematics::Args),
     /// Read a front axle's hardpoint table (Adams Car [HARDPOINT] block, CSV or vehicle file),

@@ -281,7 +281,7 @@ function details() {
 function kinematics() {
   const K = D.kinematics;
   if (!K) return;
-  const s = section("kinematics", "Kinematics and compliance (front axle)",
+  const s = section("kinematics", "Kinematics (front axle; the rig's compliance half is not modelled yet)",
     "The front axle on a suspension rig, body held (kingpin kinematics): parallel wheel travel, body roll and a steering sweep, from the design variables over the FMU's start values. The selected design (red: the first quantity solid, the second dotted) against the baseline (dashed).");
   const base = K.designs.length - 1;
   const pts = (d, ci, j) => (Array.isArray(K.designs[d]) ? K.designs[d][ci] : []).map((p) => [p[0], p[j]]);
