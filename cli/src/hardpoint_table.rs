@@ -315,8 +315,10 @@ pub fn read_vehicle(values: &[(String, f64)]) -> Table {
     table
 }
 
-/// The format of the table at `path`, from its extension: `.csv`, `.toml`, else an Adams file.
+/// The format of the table at `path`, from its extension: `.csv`, `.toml`, else an Adams file (a
+/// byte-order mark, as spreadsheet exports write one, is skipped).
 pub fn read(path: &Path, text: &str) -> Result<(Table, &'static str)> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     match path
         .extension()
         .and_then(|e| e.to_str())
@@ -360,6 +362,16 @@ mod tests {
         .unwrap_or_else(|e| panic!("{e}"));
         assert!(t.contains_key(&("top_mount".to_string(), Side::Both)));
         assert_eq!(t[&("top_mount".to_string(), Side::Right)][1], -0.539);
+    }
+
+    #[test]
+    fn a_byte_order_mark_and_windows_line_ends_are_read() {
+        let text = "\u{feff}# axes = iso8855\r\nname,x,y,z,side\r\nlca_front,161,320.9,236.4,left/right\r\n";
+        let (t, _) = read(Path::new("t.csv"), text).unwrap_or_else(|e| panic!("{e}"));
+        assert!(t.contains_key(&("lca_front".to_string(), Side::Both)));
+        let text = "\u{feff}[HARDPOINT]\r\n'hpl_lca_front' -161 -320.9 236.4\r\n";
+        let (t, _) = read(Path::new("t.sub"), text).unwrap_or_else(|e| panic!("{e}"));
+        assert!(t.contains_key(&("lca_front".to_string(), Side::Both)));
     }
 
     #[test]
