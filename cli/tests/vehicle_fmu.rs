@@ -21,11 +21,16 @@ fn scratch(name: &str) -> PathBuf {
 const CAR: &str = "manoeuvre = \"iso7401_step\"\n[vehicle]\nmass = 1300.0\n[suspension.fl.lca_outer]\nz = 0.2\n[suspension.fr.lca_outer]\nz = 0.21\n";
 
 fn build(dir: &Path, car: &str) -> (std::process::Output, PathBuf) {
+    build_as(dir, car, "2")
+}
+
+/// `kingpin build-fmu --fmi VERSION --vehicle` of the car `car` into `dir`.
+fn build_as(dir: &Path, car: &str, version: &str) -> (std::process::Output, PathBuf) {
     let file = dir.join("car.toml");
     std::fs::write(&file, car).expect("car");
-    let out = dir.join("car.fmu");
+    let out = dir.join(format!("car-{version}.fmu"));
     let run = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .args(["build-fmu", "--library"])
+        .args(["build-fmu", "--fmi", version, "--library"])
         .arg(common::library())
         .arg("--vehicle")
         .arg(&file)
@@ -95,6 +100,15 @@ fn a_vehicle_fmu_starts_as_the_car_and_runs_as_the_default_fmu_with_it_set() {
             .zip(&set)
             .all(|(a, b)| a.to_bits() == b.to_bits())
     );
+    // The FMI 3.0 FMU of the same car reads the same file (its resource path is a native path).
+    let (built3, path3) = build_as(&dir, CAR, "3");
+    assert!(
+        built3.status.success(),
+        "{}",
+        String::from_utf8_lossy(&built3.stderr)
+    );
+    let three = fmi::import::Fmu::load(&path3).expect("load FMI 3.0");
+    assert_eq!(run(&three, &[], None), own);
     assert_ne!(
         own,
         run(
