@@ -315,28 +315,47 @@ pub fn read_vehicle(values: &[(String, f64)]) -> Table {
     table
 }
 
-/// The format of the table at `path`, from its extension: `.csv`, `.toml`, else an Adams file (a
+/// Where a table came from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Source {
+    /// An Adams Car `[HARDPOINT]` block.
+    Adams,
+    /// A CSV.
+    Csv,
+    /// A kingpin vehicle file, with all its values (SI) by name.
+    Vehicle(Vec<(String, f64)>),
+}
+
+impl Source {
+    /// The format's name, for messages and the written file's header.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Source::Adams => "Adams Car hardpoint block",
+            Source::Csv => "CSV",
+            Source::Vehicle(_) => "kingpin vehicle file",
+        }
+    }
+}
+
+/// The table at `path`, its format from the extension: `.csv`, `.toml`, else an Adams file (a
 /// byte-order mark, as spreadsheet exports write one, is skipped).
-pub fn read(path: &Path, text: &str) -> Result<(Table, &'static str)> {
+pub fn read(path: &Path, text: &str) -> Result<(Table, Source)> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     match path
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase)
     {
-        Some(e) if e == "csv" => Ok((read_csv(text)?, "CSV")),
+        Some(e) if e == "csv" => Ok((read_csv(text)?, Source::Csv)),
         Some(e) if e == "toml" => {
-            let values = optimise::study::starts::parse(text, &path.display().to_string())?
-                .into_iter()
-                .filter_map(|(n, v)| match v {
-                    toml::Value::Float(x) => Some((n, x)),
-                    toml::Value::Integer(i) => Some((n, i as f64)),
-                    _ => None,
-                })
-                .collect::<Vec<_>>();
-            Ok((read_vehicle(&values), "kingpin vehicle file"))
+            let shown = path.display().to_string();
+            let values = crate::vehicle_file::numbers(
+                optimise::study::starts::parse(text, &shown)?,
+                &shown,
+            )?;
+            Ok((read_vehicle(&values), Source::Vehicle(values)))
         }
-        _ => Ok((read_adams(text)?, "Adams Car hardpoint block")),
+        _ => Ok((read_adams(text)?, Source::Adams)),
     }
 }
 

@@ -115,8 +115,9 @@ pub fn run(args: &Args) -> Result<()> {
         optimise::study::limits::VEHICLE_BYTES,
     )?;
     let shown = args.table.display().to_string();
-    let (table, format) =
+    let (table, source) =
         hardpoint_table::read(&args.table, &text).with_context(|| shown.clone())?;
+    let format = source.label();
     let mut points = Vec::new();
     for (point, names) in POINTS {
         points.push((
@@ -148,10 +149,9 @@ pub fn run(args: &Args) -> Result<()> {
         .map(|(n, _)| n.clone())
         .collect();
     // A vehicle file's other values stay with it.
-    if format == "kingpin vehicle file" {
+    if let hardpoint_table::Source::Vehicle(all) = source {
         let hardpoint = |n: &str| POINTS.iter().any(|(p, _)| n.contains(&format!(".{p}.")));
-        let others = crate::vehicle_file::read_numbers(&args.table)?;
-        values.extend(others.into_iter().filter(|(n, _)| !hardpoint(n)));
+        values.extend(all.into_iter().filter(|(n, _)| !hardpoint(n)));
     }
     for (name, value) in [("static_toe", args.toe), ("static_camber", args.camber)] {
         if let Some(v) = value {

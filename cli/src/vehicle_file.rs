@@ -33,14 +33,19 @@ pub fn assignment(value: &toml::Value) -> String {
 /// The numeric values of the vehicle file at `path` (a kingpin car's Real parameters), refusing
 /// any other kind of value by name.
 pub fn read_numbers(path: &Path) -> Result<Vec<(String, f64)>> {
-    read(path)?
+    numbers(read(path)?, &path.display().to_string())
+}
+
+/// The start values `values` of the vehicle file `shown` as numbers, refusing any other kind of
+/// value by name.
+pub fn numbers(values: Vec<(String, toml::Value)>, shown: &str) -> Result<Vec<(String, f64)>> {
+    values
         .into_iter()
         .map(|(name, value)| match value {
             toml::Value::Float(v) => Ok((name, v)),
             toml::Value::Integer(i) => Ok((name, i as f64)),
             other => bail!(
-                "{}: {name} = {}: a car's parameters are numbers in SI units",
-                path.display(),
+                "{shown}: {name} = {}: a car's parameters are numbers in SI units",
                 assignment(&other)
             ),
         })
