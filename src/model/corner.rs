@@ -367,37 +367,22 @@ impl Corner {
         );
         let dw = cross(a, sub(w, p.arm_rear));
         let ddw = cross(a, dw);
-        // 2. The strut's length.
-        let q = sub(p.top_mount, w);
-        let l2 = dot(q, q);
-        let inverse_l = 1.0 / l2.sqrt();
-        let tau = (l2 - self.offset2).max(0.0).sqrt();
-        // 3. The knuckle turned so that its strut axis passes through F.
-        let along = sub(
-            add(self.strut_foot, scale(self.strut_direction, tau)),
-            p.ball_joint,
-        );
-        let u = scale(q, inverse_l);
-        let aligned = alignment(scale(along, inverse_l), u);
-        // 4. The turn about the steering axis that keeps the rod's length.
-        let r0 = apply(&aligned, sub(p.tie_rod_outer, p.ball_joint));
         let inner = [
             p.tie_rod_inner[0],
             p.tie_rod_inner[1] + rack,
             p.tie_rod_inner[2],
         ];
-        let (ca, cb, cc) = self.rod_coefficients(u, r0, sub(w, inner));
-        let inverse_rho = 1.0 / (ca * ca + cb * cb).sqrt();
-        let ratio = cc * inverse_rho;
-        let cg = ratio.clamp(-1.0, 1.0);
-        let sg = self.branch * (1.0 - cg * cg).sqrt();
-        let (cbeta, sbeta) = (ca * inverse_rho, cb * inverse_rho);
-        let turn = (sbeta * cg + cbeta * sg, cbeta * cg - sbeta * sg);
-        let r = multiply(&rotation(u, turn), &aligned);
-        let carried = |point: V3| add(w, apply(&r, sub(point, p.ball_joint)));
-        let centre = carried(p.wheel_centre);
+        let knuckle = self.place(w, p.top_mount, inner);
+        let (q, inverse_l, u, tau, r) = (
+            knuckle.strut,
+            knuckle.inverse_length,
+            knuckle.axis,
+            knuckle.strut_length,
+            knuckle.rotation,
+        );
+        let centre = knuckle.carry(p.wheel_centre, p);
         let spin = apply(&r, self.spin);
-        let outer = carried(p.tie_rod_outer);
+        let outer = knuckle.carry(p.tie_rod_outer, p);
         let d = apply(&r, self.strut_direction);
         // First rates, from the differentiated constraints (module docs).
         let dq = dot(d, q);
@@ -443,8 +428,112 @@ impl Corner {
             angular_rate: omega_rate,
             angular_curvature: add(normal2, scale(u, mu2)),
             rack_angular_rate: scale(u, m[1] / f),
+            reached: knuckle.reached,
+        }
+    }
+
+    /// The knuckle placed on its joints (steps 2–4 of the module docs) with the ball joint at `w`,
+    /// the top mount at `top` and the inner tie-rod joint at `inner`: the closure [`Corner::solve`]
+    /// uses with the body's joints where the hardpoints put them, and the compliant corner
+    /// (`crate::model::compliance`) with them deflected.
+    pub fn place(&self, w: V3, top: V3, inner: V3) -> Knuckle {
+        let p = &self.points;
+        // 2. The strut's length.
+        let q = sub(top, w);
+        let l2 = dot(q, q);
+        let inverse_l = 1.0 / l2.sqrt();
+        let tau = (l2 - self.offset2).max(0.0).sqrt();
+        // 3. The knuckle turned so that its strut axis passes through F.
+        let along = sub(
+            add(self.strut_foot, scale(self.strut_direction, tau)),
+            p.ball_joint,
+        );
+        let u = scale(q, inverse_l);
+        let aligned = alignment(scale(along, inverse_l), u);
+        // 4. The turn about the steering axis that keeps the rod's length.
+        let r0 = apply(&aligned, sub(p.tie_rod_outer, p.ball_joint));
+        let (ca, cb, cc) = self.rod_coefficients(u, r0, sub(w, inner));
+        let inverse_rho = 1.0 / (ca * ca + cb * cb).sqrt();
+        let ratio = cc * inverse_rho;
+        let cg = ratio.clamp(-1.0, 1.0);
+        let sg = self.branch * (1.0 - cg * cg).sqrt();
+        let (cbeta, sbeta) = (ca * inverse_rho, cb * inverse_rho);
+        let turn = (sbeta * cg + cbeta * sg, cbeta * cg - sbeta * sg);
+        Knuckle {
+            ball_joint: w,
+            strut: q,
+            inverse_length: inverse_l,
+            axis: u,
+            strut_length: tau,
+            rotation: multiply(&rotation(u, turn), &aligned),
             reached: ratio.abs() <= 1.0,
         }
+    }
+
+    /// The wheel's spin axis (unit, outboard) of a placed knuckle.
+    pub fn spin(&self, knuckle: &Knuckle) -> V3 {
+        apply(&knuckle.rotation, self.spin)
+    }
+}
+
+/// The knuckle placed on its joints ([`Corner::place`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Knuckle {
+    /// Ball joint W.
+    pub ball_joint: V3,
+    /// F − W.
+    strut: V3,
+    /// 1/|F − W|.
+    inverse_length: f64,
+    /// Unit steering axis (F − W)/|F − W|.
+    pub axis: V3,
+    /// Strut length τ (module docs, step 2).
+    pub strut_length: f64,
+    /// The knuckle's rotation from the design hardpoints.
+    rotation: M3,
+    /// False when the tie rod cannot reach (the knuckle is then at the toggle).
+    pub reached: bool,
+}
+
+impl Knuckle {
+    /// Where the knuckle point that sits at `design` in the design hardpoints `points` is now.
+    pub fn carry(&self, design: V3, points: &CornerPoints) -> V3 {
+        add(
+            self.ball_joint,
+            apply(&self.rotation, sub(design, points.ball_joint)),
+        )
+    }
+
+    /// The rotation taking the knuckle from `from` to here, R Rₒᵀ.
+    fn turn(&self, from: &Knuckle) -> M3 {
+        let mut m = [[0.0; 3]; 3];
+        for (i, row) in m.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = (0..3)
+                    .map(|k| self.rotation[i][k] * from.rotation[j][k])
+                    .sum();
+            }
+        }
+        m
+    }
+
+    /// Where the knuckle point that was at `point` with the knuckle at `from` is now.
+    pub fn carry_from(&self, from: &Knuckle, point: V3) -> V3 {
+        add(
+            self.ball_joint,
+            apply(&self.turn(from), sub(point, from.ball_joint)),
+        )
+    }
+
+    /// The knuckle's rotation from `from` as a vector: sin θ n of the turn R Rₒᵀ by θ about n (its
+    /// skew part), the small rotation a moment does work on.
+    pub fn rotation_from(&self, from: &Knuckle) -> V3 {
+        let m = self.turn(from);
+        [
+            0.5 * (m[2][1] - m[1][2]),
+            0.5 * (m[0][2] - m[2][0]),
+            0.5 * (m[1][0] - m[0][1]),
+        ]
     }
 }
 
