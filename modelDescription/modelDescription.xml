@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{80f3f3d8-f394-04a5-bd06-bcbe8f7bc484}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-23T19:05:28Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{bbe1555b-bd87-27fc-f8bd-6151b66796d0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-23T21:56:52Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +46,7 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="N/mm" factor="0.001"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -984,6 +985,45 @@
     </ScalarVariable>
     <ScalarVariable name="suspension.fr.wheel_radius" valueReference="282" description="Front-right loaded wheel radius: wheel_center.z over cos(static camber), the wheel's lowest point on the ground at the design position" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front_bushing.radial_rate" valueReference="283" description="Front-left lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 8 kN/mm: the front bushing carries the arm's lateral load and is made stiff across its axis, 5-10 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="8000000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front_bushing.axial_rate" valueReference="284" description="Front-left lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 1 kN/mm: a rubber sleeve is 5-10 times softer along its axis than across it]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="1000000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.radial_rate" valueReference="285" description="Front-left lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 2.5 kN/mm: the rear bushing is the soft one, for the wheel's longitudinal compliance over bumps]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="2500000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.axial_rate" valueReference="286" description="Front-left lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 0.5 kN/mm: longitudinal wheel-centre compliance of 1-2 mm/kN, usual for B-segment front axles]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="500000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount_bushing.radial_rate" valueReference="287" description="Front-left strut top mount (at top_mount; axis along the strut's design axis): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 2 kN/mm: rubber top mounts of small cars, 1-3 kN/mm across the strut]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="2000000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount_bushing.axial_rate" valueReference="288" description="Front-left strut top mount (at top_mount; axis along the strut's design axis): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 1 kN/mm: along the strut the mount is in series with the spring and is several times softer than across it]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="1000000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front_bushing.radial_rate" valueReference="289" description="Front-right lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 8 kN/mm: the front bushing carries the arm's lateral load and is made stiff across its axis, 5-10 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="8000000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front_bushing.axial_rate" valueReference="290" description="Front-right lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 1 kN/mm: a rubber sleeve is 5-10 times softer along its axis than across it]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="1000000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.radial_rate" valueReference="291" description="Front-right lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 2.5 kN/mm: the rear bushing is the soft one, for the wheel's longitudinal compliance over bumps]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="2500000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.axial_rate" valueReference="292" description="Front-right lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 0.5 kN/mm: longitudinal wheel-centre compliance of 1-2 mm/kN, usual for B-segment front axles]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="500000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount_bushing.radial_rate" valueReference="293" description="Front-right strut top mount (at top_mount; axis along the strut's design axis): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 2 kN/mm: rubber top mounts of small cars, 1-3 kN/mm across the strut]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="2000000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount_bushing.axial_rate" valueReference="294" description="Front-right strut top mount (at top_mount; axis along the strut's design axis): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 1 kN/mm: along the strut the mount is in series with the spring and is several times softer than across it]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="1000000" min="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.rack_mount_rate" valueReference="295" description="Lateral rate of the rack housing's mounting on the subframe; inf for a rigid mount (the compliance rig of kingpin kinematics; the simulated steering is rigid) [estimated: 10 kN/mm: two rubber-bushed clamps of the rack housing, 5-20 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="10000000" min="1000"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Manoeuvre" start="4"/>

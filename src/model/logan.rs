@@ -296,6 +296,42 @@ pub const STEERING_DAMPING: Preset = estimated(0.2, "column damping");
 pub const STEERING_FRICTION: Preset =
     estimated(1.2, "rack friction ~150 N at a 7 mm pinion radius");
 
+/// Lower arm front bushing, radial rate, N/m.
+pub const LCA_FRONT_RADIAL: Preset = estimated(
+    8.0e6,
+    "8 kN/mm: the front bushing carries the arm's lateral load and is made stiff across its axis, 5-10 kN/mm in the class",
+);
+/// Lower arm front bushing, axial rate, N/m.
+pub const LCA_FRONT_AXIAL: Preset = estimated(
+    1.0e6,
+    "1 kN/mm: a rubber sleeve is 5-10 times softer along its axis than across it",
+);
+/// Lower arm rear bushing, radial rate, N/m.
+pub const LCA_REAR_RADIAL: Preset = estimated(
+    2.5e6,
+    "2.5 kN/mm: the rear bushing is the soft one, for the wheel's longitudinal compliance over bumps",
+);
+/// Lower arm rear bushing, axial rate, N/m.
+pub const LCA_REAR_AXIAL: Preset = estimated(
+    0.5e6,
+    "0.5 kN/mm: longitudinal wheel-centre compliance of 1-2 mm/kN, usual for B-segment front axles",
+);
+/// Strut top mount, radial rate, N/m.
+pub const TOP_MOUNT_RADIAL: Preset = estimated(
+    2.0e6,
+    "2 kN/mm: rubber top mounts of small cars, 1-3 kN/mm across the strut",
+);
+/// Strut top mount, axial rate, N/m.
+pub const TOP_MOUNT_AXIAL: Preset = estimated(
+    1.0e6,
+    "1 kN/mm: along the strut the mount is in series with the spring and is several times softer than across it",
+);
+/// The rack housing's mounting on the subframe, lateral rate, N/m.
+pub const RACK_MOUNT_RATE: Preset = estimated(
+    10.0e6,
+    "10 kN/mm: two rubber-bushed clamps of the rack housing, 5-20 kN/mm in the class",
+);
+
 /// The linear 3-DOF oracle's parameters for the Logan preset (axle cornering stiffnesses, no roll
 /// steer, camber thrust or overturning terms).
 pub fn linear_handling() -> crate::model::linear_handling::LinearParams {

@@ -11,6 +11,7 @@
 //! axis through O and the strut's axis through the ball joint, so the seed's strut length (eq 24,
 //! λ² = λ_A² + λ_B² − 2 λ_A λ_B cos(Φ − Ω0 − Ω)) is the mechanism's.
 
+use crate::model::compliance::Joints;
 use crate::model::corner::{Corner, CornerPoints, Pose};
 use crate::model::kingpin::{V3, sub};
 use crate::model::tyre::{static_deflection, vertical_load};
@@ -147,6 +148,8 @@ pub struct FrontCorner {
     /// Static camber at the design position (before the static toe turns the wheel), top outboard
     /// positive, rad.
     pub static_camber: f64,
+    /// The body-side joints' rates (the compliance rig, `crate::model::compliance`).
+    pub joints: Joints,
 }
 
 impl FrontCorner {

@@ -2,6 +2,7 @@
 //! FMI types live here; `crate::fmu` maps FMU variables onto these.
 
 pub mod comfort;
+pub mod compliance;
 pub mod corner;
 pub mod hardpoints;
 pub mod kinematics;

@@ -143,6 +143,15 @@ impl VehicleParams {
                     self.front[i].half_track(side) * 1e3
                 ));
             }
+            self.front[i]
+                .joints
+                .check(&format!("suspension.{}", CORNER_NAMES[i]))?;
+        }
+        let rack_mount = self.steering.rack_mount_rate;
+        if rack_mount.is_nan() || rack_mount <= 0.0 {
+            return Err(format!(
+                "steering.rack_mount_rate = {rack_mount} N/m: a rate is positive (inf for a rigid mount)"
+            ));
         }
         let tf = [
             self.front[0].half_track(1.0),

@@ -24,6 +24,9 @@ pub struct Steering {
     pub friction: f64,
     /// Speed scale of the friction smoothing, rad/s.
     pub friction_speed: f64,
+    /// Lateral rate of the rack housing's mounting on the subframe, N/m (infinite: rigid; the
+    /// compliance rig, `crate::model::compliance`).
+    pub rack_mount_rate: f64,
 }
 
 impl Steering {
