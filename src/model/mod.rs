@@ -3,6 +3,7 @@
 
 pub mod comfort;
 pub mod compliance;
+pub mod compliance_rig;
 pub mod corner;
 pub mod hardpoints;
 pub mod kinematics;
