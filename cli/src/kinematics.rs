@@ -1,11 +1,15 @@
-//! `kingpin kinematics`: the front axle's kinematics-and-compliance analysis
-//! (`kingpin::model::kinematics`) of the kingpin car with `--set` parameters, against the baseline
-//! (the `--vehicle` file's car, else the FMU's start values), as one CSV and one SVG of rig curves.
+//! `kingpin kinematics`: the front axle's kinematics-and-compliance analysis of the kingpin car with
+//! `--set` parameters, against the baseline (the `--vehicle` file's car, else the FMU's start
+//! values): the kinematic half (`kingpin::model::kinematics`) as one CSV and one SVG of rig curves,
+//! the compliance half (`kingpin::model::compliance_rig`) through `kinematics_compliance`.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow};
+use kingpin::model::compliance_rig;
 use kingpin::model::kinematics::{Reading, Test, analyse};
+
+use crate::kinematics_compliance;
 
 use crate::plot::{Axes, Series, Style, panels};
 
@@ -106,8 +110,9 @@ fn parse(set: &[String]) -> Result<Vec<(String, f64)>> {
                 .trim()
                 .parse()
                 .map_err(|_| anyhow!("--set {name}: \"{value}\" is not a number (SI units)"))?;
-            if !v.is_finite() {
-                return Err(anyhow!("--set {name}: {v} is not a finite number"));
+            // inf is a rigid joint's rate; the parameter's range decides where it is allowed.
+            if v.is_nan() {
+                return Err(anyhow!("--set {name}: NaN is not a number"));
             }
             Ok((name.trim().to_string(), v))
         })
@@ -127,21 +132,30 @@ pub fn run(args: &Args) -> Result<()> {
     };
     let mut values = car;
     values.extend(parse(&args.set)?);
-    let design = kingpin::fmu::vehicle_with(&values).map_err(|e| anyhow!("--set {e}"))?;
-    let design = analyse(&design).map_err(|e| anyhow!("the design: {e}"))?;
-    let baseline = analyse(&baseline).map_err(|e| anyhow!("the baseline: {e}"))?;
+    let design_car = kingpin::fmu::vehicle_with(&values).map_err(|e| anyhow!("--set {e}"))?;
+    let design = analyse(&design_car).map_err(|e| anyhow!("the design: {e}"))?;
+    let base = analyse(&baseline).map_err(|e| anyhow!("the baseline: {e}"))?;
+    let compliance = |car, name: &str| {
+        compliance_rig::analyse(car, kinematics_compliance::POINTS)
+            .map_err(|e| anyhow!("the {name}'s compliance: {e}"))
+    };
+    let (design_c, base_c) = (
+        compliance(&design_car, "design")?,
+        compliance(&baseline, "baseline")?,
+    );
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
-    write_csv(&args.out.join("kinematics.csv"), &design, &baseline)?;
-    write_svg(&args.out.join("kinematics.svg"), &design, &baseline)?;
+    write_csv(&args.out.join("kinematics.csv"), &design, &base)?;
+    write_svg(&args.out.join("kinematics.svg"), &design, &base)?;
+    let table = kinematics_compliance::write(&args.out, &design_c, &base_c)?;
     let named = args.vehicle.as_ref().map_or_else(
         || "the FMU's start values".to_string(),
         |p| p.display().to_string(),
     );
     say!(
-        "wrote {} and {} (baseline: {named})",
-        args.out.join("kinematics.csv").display(),
-        args.out.join("kinematics.svg").display()
+        "{table}wrote kinematics.csv, kinematics.svg, compliance.csv, compliance_gradients.csv and \
+         compliance.svg in {} (baseline: {named})",
+        args.out.display()
     )
 }
 

@@ -18,6 +18,7 @@ mod compare;
 mod hardpoint_table;
 mod hardpoints;
 mod kinematics;
+mod kinematics_compliance;
 mod manoeuvre_report;
 mod optimise;
 #[cfg(feature = "mpi")]
@@ -90,8 +91,10 @@ enum Command {
         #[arg(long)]
         fmu: Option<PathBuf>,
     },
-    /// The kinematic half of a K&C rig on the kingpin car's front axle (parallel travel, roll, steer) as
-    /// a suspension rig gives them, with --set parameters against the baseline: CSV and SVG.
+    /// A K&C rig on the kingpin car's front axle, with --set parameters against the baseline: the
+    /// kinematic half (parallel travel, roll, steer) and the compliance half (lateral force in phase
+    /// and opposed, braking, traction, aligning moment; the joints' rates), as CSV and SVG, and the
+    /// compliance gradients printed.
     Kinematics(kinematics::Args),
     /// Read a front axle's hardpoint table (Adams Car [HARDPOINT] block, CSV or vehicle file),
     /// write it as a vehicle file and print its static alignment.

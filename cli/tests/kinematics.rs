@@ -92,12 +92,80 @@ fn kinematics_refuses_what_is_not_a_real_parameter_in_range_with_exit_2() {
         ("steering.rack_gain", "expected NAME=VALUE"),
         ("steering.rack_gain=fast", "is not a number"),
         ("steering.rack_travel=0.2", "past its toggle"),
+        (
+            "suspension.fl.lca_rear_bushing.radial_rate=0",
+            "suspension.fl.lca_rear_bushing.radial_rate = 0 lies outside its range",
+        ),
+        (
+            "suspension.fr.top_mount_bushing.axial_rate=-5e5",
+            "suspension.fr.top_mount_bushing.axial_rate = -500000 lies outside its range",
+        ),
+        ("steering.rack_mount_rate=nan", "NaN is not a number"),
+        (
+            "suspension.fl.lca_rear_bushing.radial_rate=inf",
+            "rigid in both axes",
+        ),
     ] {
         let run = kingpin(&["kinematics", "--set", set, "--out", "/nonexistent/never"]);
         let err = String::from_utf8_lossy(&run.stderr);
         assert_eq!(run.status.code(), Some(2), "{set}: {err}");
         assert!(err.contains(says), "{set}: {err}");
     }
+}
+
+#[test]
+fn kinematics_writes_the_compliance_rig_and_a_softer_bushing_moves_its_own_wheel() {
+    let dir = std::env::temp_dir().join(format!("kingpin-compliance-{}", std::process::id()));
+    let run = kingpin(&[
+        "kinematics",
+        "--set",
+        "suspension.fl.lca_rear_bushing.axial_rate=250000",
+        "--set",
+        "suspension.fr.lca_front_bushing.radial_rate=inf",
+        "--set",
+        "suspension.fr.lca_front_bushing.axial_rate=inf",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let printed = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(
+        printed.contains("lateral force compliance steer"),
+        "{printed}"
+    );
+    assert!(dir.join("compliance.svg").exists());
+    let (header, records) = rows(&dir.join("compliance.csv"));
+    // 13 points of each of five tests, for the design and the baseline.
+    assert_eq!(records.len(), 2 * 5 * 13);
+    assert!(header.iter().any(|h| h == "top_mount_deflection_fl [mm]"));
+    let (header, gradients) = rows(&dir.join("compliance_gradients.csv"));
+    let col = |name: &str| header.iter().position(|h| h == name).expect(name);
+    let value = |car: &str, gradient: &str, wheel: &str| -> f64 {
+        gradients
+            .iter()
+            .find(|r| &r[col("car")] == car && &r[col("gradient")] == gradient)
+            .map(|r| r[col(wheel)].parse().unwrap())
+            .expect(gradient)
+    };
+    let braking = "longitudinal wheel-centre compliance (braking)";
+    // Halving the left rear bushing's axial rate lets the left wheel centre go further back under
+    // braking; the rigid right front bushing holds the right one closer.
+    let (d_fl, b_fl) = (
+        value("design", braking, "fl"),
+        value("baseline", braking, "fl"),
+    );
+    let (d_fr, b_fr) = (
+        value("design", braking, "fr"),
+        value("baseline", braking, "fr"),
+    );
+    assert!(b_fl < 0.0 && (b_fl - b_fr).abs() < 1e-9, "{b_fl} {b_fr}");
+    assert!(d_fl < 1.05 * b_fl, "{d_fl} against {b_fl}");
+    assert!(d_fr > 0.8 * b_fr, "{d_fr} against {b_fr}");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A scratch folder for one test.

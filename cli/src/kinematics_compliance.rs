@@ -1,0 +1,334 @@
+//! The compliance half of `kingpin kinematics` (`kingpin::model::compliance_rig`): compliance.csv
+//! (every sweep point), compliance_gradients.csv and the printed table (the rig report's gradients)
+//! and compliance.svg (the sweeps), for the design against the baseline.
+
+use std::path::Path;
+
+use anyhow::{Context, Result, anyhow};
+use kingpin::model::compliance_rig::{Reading, Test};
+
+use crate::plot::{Axes, Series, Style, panels};
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// Sweep points per test, −range to +range.
+pub const POINTS: usize = 13;
+
+/// One column: header (with unit) and how to read it off a reading, in display units. The same
+/// list gives the gradients, per kN (per 100 N m for the aligning moment).
+type Column = (&'static str, fn(&Reading) -> f64);
+
+const COLUMNS: &[Column] = &[
+    ("steer_fl [deg]", |r| r.steer[0] * DEG),
+    ("steer_fr [deg]", |r| r.steer[1] * DEG),
+    ("toe_fl [deg]", |r| r.toe[0] * DEG),
+    ("toe_fr [deg]", |r| r.toe[1] * DEG),
+    ("camber_fl [deg]", |r| r.camber[0] * DEG),
+    ("camber_fr [deg]", |r| r.camber[1] * DEG),
+    ("centre_x_fl [mm]", |r| r.centre[0][0] * 1e3),
+    ("centre_x_fr [mm]", |r| r.centre[1][0] * 1e3),
+    ("centre_y_fl [mm]", |r| r.centre[0][1] * 1e3),
+    ("centre_y_fr [mm]", |r| r.centre[1][1] * 1e3),
+    ("centre_z_fl [mm]", |r| r.centre[0][2] * 1e3),
+    ("centre_z_fr [mm]", |r| r.centre[1][2] * 1e3),
+    ("lca_front_deflection_fl [mm]", |r| r.deflection[0][0] * 1e3),
+    ("lca_front_deflection_fr [mm]", |r| r.deflection[1][0] * 1e3),
+    ("lca_rear_deflection_fl [mm]", |r| r.deflection[0][1] * 1e3),
+    ("lca_rear_deflection_fr [mm]", |r| r.deflection[1][1] * 1e3),
+    ("top_mount_deflection_fl [mm]", |r| r.deflection[0][2] * 1e3),
+    ("top_mount_deflection_fr [mm]", |r| r.deflection[1][2] * 1e3),
+    ("lca_front_force_fl [N]", |r| r.force[0][0]),
+    ("lca_front_force_fr [N]", |r| r.force[1][0]),
+    ("lca_rear_force_fl [N]", |r| r.force[0][1]),
+    ("lca_rear_force_fr [N]", |r| r.force[1][1]),
+    ("top_mount_force_fl [N]", |r| r.force[0][2]),
+    ("top_mount_force_fr [N]", |r| r.force[1][2]),
+    ("rack [mm]", |r| r.rack * 1e3),
+];
+
+/// The test's load in display units (kN, or N m), with its label.
+fn input(r: &Reading) -> (f64, &'static str) {
+    match r.test {
+        Test::Aligning => (r.input, "aligning moment [N m]"),
+        Test::LateralInPhase => (r.input * 1e-3, "lateral force, both left [kN]"),
+        Test::LateralOpposed => (r.input * 1e-3, "lateral force, both outboard [kN]"),
+        Test::Braking => (
+            r.input * 1e-3,
+            "braking force at the contact, rearward [kN]",
+        ),
+        Test::Traction => (
+            r.input * 1e-3,
+            "traction force at the wheel centre, forward [kN]",
+        ),
+    }
+}
+
+/// A gradient's unit: per kN, or per 100 N m.
+fn per(test: Test) -> (&'static str, f64) {
+    match test {
+        Test::Aligning => ("100 N m", 100.0),
+        _ => ("kN", 1e3),
+    }
+}
+
+/// The gradients a rig report gives, per test: (label, fl column, fr column).
+const REPORTED: &[(Test, &str, &str, &str)] = &[
+    (
+        Test::LateralInPhase,
+        "lateral force compliance steer",
+        "steer_fl [deg]",
+        "steer_fr [deg]",
+    ),
+    (
+        Test::LateralInPhase,
+        "lateral force camber compliance",
+        "camber_fl [deg]",
+        "camber_fr [deg]",
+    ),
+    (
+        Test::LateralInPhase,
+        "lateral wheel-centre compliance",
+        "centre_y_fl [mm]",
+        "centre_y_fr [mm]",
+    ),
+    (
+        Test::LateralOpposed,
+        "opposed lateral force toe compliance",
+        "toe_fl [deg]",
+        "toe_fr [deg]",
+    ),
+    (
+        Test::LateralOpposed,
+        "opposed lateral force camber compliance",
+        "camber_fl [deg]",
+        "camber_fr [deg]",
+    ),
+    (
+        Test::Braking,
+        "braking force toe compliance",
+        "toe_fl [deg]",
+        "toe_fr [deg]",
+    ),
+    (
+        Test::Braking,
+        "longitudinal wheel-centre compliance (braking)",
+        "centre_x_fl [mm]",
+        "centre_x_fr [mm]",
+    ),
+    (
+        Test::Traction,
+        "traction force toe compliance",
+        "toe_fl [deg]",
+        "toe_fr [deg]",
+    ),
+    (
+        Test::Traction,
+        "longitudinal wheel-centre compliance (traction)",
+        "centre_x_fl [mm]",
+        "centre_x_fr [mm]",
+    ),
+    (
+        Test::Aligning,
+        "aligning moment compliance steer",
+        "steer_fl [deg]",
+        "steer_fr [deg]",
+    ),
+];
+
+fn column(name: &str) -> Result<fn(&Reading) -> f64> {
+    COLUMNS
+        .iter()
+        .find(|c| c.0 == name)
+        .map(|c| c.1)
+        .ok_or_else(|| anyhow!("no compliance column {name}"))
+}
+
+/// Write compliance.csv, compliance_gradients.csv and compliance.svg into `out`; returns the
+/// gradient table to print.
+pub fn write(out: &Path, design: &[Reading], baseline: &[Reading]) -> Result<String> {
+    write_csv(&out.join("compliance.csv"), design, baseline)?;
+    let table = write_gradients(
+        &out.join("compliance_gradients.csv"),
+        &kingpin::model::compliance_rig::gradients(design),
+        &kingpin::model::compliance_rig::gradients(baseline),
+    )?;
+    write_svg(&out.join("compliance.svg"), design, baseline)?;
+    Ok(table)
+}
+
+fn write_csv(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {
+    let mut csv =
+        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
+    let mut header = vec!["car", "test", "input", "input_unit"];
+    header.extend(COLUMNS.iter().map(|c| c.0));
+    csv.write_record(&header)?;
+    for (car, readings) in [("design", design), ("baseline", baseline)] {
+        for r in readings {
+            let (x, label) = input(r);
+            let mut row = vec![
+                car.to_string(),
+                r.test.name().into(),
+                format!("{x}"),
+                label.into(),
+            ];
+            row.extend(COLUMNS.iter().map(|c| format!("{}", (c.1)(r))));
+            csv.write_record(&row)?;
+        }
+    }
+    csv.flush()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// One reported gradient of one car: its label, unit and the fl and fr values.
+pub struct Reported {
+    /// What a rig report calls it.
+    pub label: &'static str,
+    /// Display unit, e.g. `deg/kN`.
+    pub unit: String,
+    /// Front-left and front-right.
+    pub value: [f64; 2],
+}
+
+/// The gradients a rig report gives, in display units, from the rig's `gradients`.
+pub fn reported(gradients: &[Reading]) -> Result<Vec<Reported>> {
+    let mut out = Vec::new();
+    for &(test, label, a, b) in REPORTED {
+        let (unit_per, scale) = per(test);
+        let (fa, fb) = (column(a)?, column(b)?);
+        let unit = format!(
+            "{}/{unit_per}",
+            a.split('[').nth(1).unwrap_or("]").trim_end_matches(']')
+        );
+        if let Some(g) = gradients.iter().find(|g| g.test == test) {
+            out.push(Reported {
+                label,
+                unit,
+                value: [fa(g) * scale, fb(g) * scale],
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The reported gradients of both cars as a CSV and as a text table.
+fn write_gradients(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<String> {
+    let mut csv =
+        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
+    csv.write_record(["car", "gradient", "unit", "fl", "fr"])?;
+    let mut table = format!(
+        "{:<48} {:>14} {:>9} {:>9} {:>9} {:>9}\n",
+        "compliance gradient", "unit", "fl", "fr", "base fl", "base fr"
+    );
+    let (d, b) = (reported(design)?, reported(baseline)?);
+    for (car, rows) in [("design", &d), ("baseline", &b)] {
+        for r in rows {
+            let [l, r_] = r.value;
+            csv.write_record([car, r.label, &r.unit, &format!("{l}"), &format!("{r_}")])?;
+        }
+    }
+    for (x, y) in d.iter().zip(&b) {
+        let ([l, r], [bl, br]) = (x.value, y.value);
+        table.push_str(&format!(
+            "{:<48} {:>14} {l:>9.4} {r:>9.4} {bl:>9.4} {br:>9.4}\n",
+            x.label, x.unit
+        ));
+    }
+    csv.flush()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(table)
+}
+
+/// The sweeps: each chart one quantity against one test's load.
+const CHARTS: &[(Test, &str, &str, &str)] = &[
+    (
+        Test::LateralInPhase,
+        "Steer under lateral force (compliance steer)",
+        "steer_fl [deg]",
+        "steer_fr [deg]",
+    ),
+    (
+        Test::LateralInPhase,
+        "Camber under lateral force",
+        "camber_fl [deg]",
+        "camber_fr [deg]",
+    ),
+    (
+        Test::LateralInPhase,
+        "Wheel centre under lateral force (left positive)",
+        "centre_y_fl [mm]",
+        "centre_y_fr [mm]",
+    ),
+    (
+        Test::LateralOpposed,
+        "Toe under opposed lateral force",
+        "toe_fl [deg]",
+        "toe_fr [deg]",
+    ),
+    (
+        Test::Braking,
+        "Toe under braking force",
+        "toe_fl [deg]",
+        "toe_fr [deg]",
+    ),
+    (
+        Test::Braking,
+        "Wheel centre under braking force (forward positive)",
+        "centre_x_fl [mm]",
+        "centre_x_fr [mm]",
+    ),
+    (
+        Test::Traction,
+        "Wheel centre under traction force (forward positive)",
+        "centre_x_fl [mm]",
+        "centre_x_fr [mm]",
+    ),
+    (
+        Test::Aligning,
+        "Steer under aligning moment",
+        "steer_fl [deg]",
+        "steer_fr [deg]",
+    ),
+];
+
+fn write_svg(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {
+    let mut charts = Vec::new();
+    for &(test, title, a, b) in CHARTS {
+        let mut series = Vec::new();
+        let mut x_label = "";
+        for (car, readings, style) in [
+            ("design", design, Style::Line),
+            ("baseline", baseline, Style::Points),
+        ] {
+            for name in [a, b] {
+                let f = column(name)?;
+                let points: Vec<(f64, f64)> = readings
+                    .iter()
+                    .filter(|r| r.test == test)
+                    .map(|r| {
+                        let (x, label) = input(r);
+                        x_label = label;
+                        (x, f(r))
+                    })
+                    .collect();
+                series.push(Series {
+                    name: format!("{car}: {name}"),
+                    points,
+                    style,
+                });
+            }
+        }
+        charts.push((
+            Axes {
+                title,
+                x: x_label,
+                y: a,
+                log_x: false,
+                log_y: false,
+            },
+            series,
+        ));
+    }
+    let refs: Vec<(&Axes<'_>, &[Series])> = charts.iter().map(|(a, s)| (a, s.as_slice())).collect();
+    panels(path, &refs, (760, 320))
+}
