@@ -1,12 +1,13 @@
 //! The study report's kinematics-and-compliance section: for a study of the kingpin FMU, the front
-//! axle's rig curves (`kingpin kinematics`, the same charts) of each front design and of the
-//! baseline, from their design variables over the study's vehicle file (else the FMU's start
-//! values).
+//! axle's rig curves (`kingpin kinematics`, the same charts) and its compliance gradients (the
+//! same rows as `kingpin kinematics` prints) of each front design and of the baseline, from their
+//! design variables over the study's vehicle file (else the FMU's start values).
 
 use optimise::study::Study;
 use serde_json::{Value, json};
 
 use crate::kinematics::{CHARTS, column, input_label, input_value};
+use crate::kinematics_compliance::reported;
 
 /// The section's data, or `Null` when the study's FMU is not kingpin (or a design variable is not
 /// one of its Real parameters, e.g. an older FMU): one entry per design in `designs` (the front's,
@@ -44,7 +45,7 @@ pub fn curves(study: &Study, designs: &[Vec<f64>], model_identifier: &str) -> Va
             _ => None,
         })
         .collect();
-    let per_design: Vec<Value> = designs
+    let per_design: Vec<(Value, Value)> = designs
         .iter()
         .map(|x| {
             let values: Vec<(String, f64)> = car
@@ -57,9 +58,21 @@ pub fn curves(study: &Study, designs: &[Vec<f64>], model_identifier: &str) -> Va
                         .flat_map(|(group, v)| group.iter().map(move |n| (n.clone(), *v))),
                 )
                 .collect();
-            let readings = kingpin::fmu::vehicle_with(&values)
+            let car = kingpin::fmu::vehicle_with(&values);
+            let readings = car
+                .clone()
                 .and_then(|p| kingpin::model::kinematics::analyse(&p).map_err(|e| e.to_string()));
-            match readings {
+            let compliance = car.and_then(|p| {
+                let rig =
+                    kingpin::model::compliance_rig::analyse(&p, 3).map_err(|e| e.to_string())?;
+                reported(&kingpin::model::compliance_rig::gradients(&rig))
+                    .map_err(|e| e.to_string())
+            });
+            let compliance = match compliance {
+                Ok(rows) => json!(rows.iter().map(|r| r.value).collect::<Vec<_>>()),
+                Err(e) => json!({ "error": e }),
+            };
+            let curves = match readings {
                 Ok(readings) => Value::Array(
                     CHARTS
                         .iter()
@@ -81,10 +94,22 @@ pub fn curves(study: &Study, designs: &[Vec<f64>], model_identifier: &str) -> Va
                         .collect(),
                 ),
                 Err(e) => json!({ "error": e }),
-            }
+            };
+            (curves, compliance)
         })
         .collect();
+    let (per_design, compliance): (Vec<Value>, Vec<Value>) = per_design.into_iter().unzip();
+    // The rows' labels and units do not depend on the car: any car's reported gradients give them.
+    let rows: Vec<Value> =
+        kingpin::model::compliance_rig::analyse(&kingpin::fmu::default_vehicle(), 3)
+            .ok()
+            .and_then(|rig| reported(&kingpin::model::compliance_rig::gradients(&rig)).ok())
+            .unwrap_or_default()
+            .iter()
+            .map(|r| json!({"gradient": r.label, "unit": r.unit}))
+            .collect();
     json!({
+        "compliance": { "rows": rows, "designs": compliance },
         "charts": CHARTS
             .iter()
             .map(|&(test, title, a, b)| json!({"title": title, "x": input_label(test), "a": a, "b": b}))

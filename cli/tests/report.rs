@@ -152,11 +152,16 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
         "histories",
         "kinematics",
         "kinematics-panels",
+        "compliance-table",
         "sensitivity",
         "footer",
     ] {
         assert!(html.contains(&format!("id=\"{id}\"")), "no panel {id}");
     }
+    assert!(
+        html.contains("lateral force compliance steer") && html.contains("deg/100 N m"),
+        "the compliance gradients are in the kinematics section"
+    );
     // The ISO 7401 step metrics of the selected design and the baseline, side by side.
     assert!(
         html.contains("step: test metrics (nominal run)") && html.contains("yaw_rate.peak_time")
