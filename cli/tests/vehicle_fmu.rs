@@ -133,6 +133,14 @@ fn a_car_that_does_not_assemble_or_a_value_out_of_range_is_refused_by_name() {
             "suspension.fl.wheel_center.x (5.0 mm): the front wheel centres are the front axle",
         ),
         (
+            "[suspension.fr.top_mount_bushing]\nradial_rate = 0.0\n",
+            "suspension.fr.top_mount_bushing.radial_rate",
+        ),
+        (
+            "[steering]\nrack_mount_rate = -1e6\n",
+            "steering.rack_mount_rate",
+        ),
+        (
             "manoeuvre = \"loop\"\n",
             "manoeuvre = \"loop\" is not an item",
         ),
