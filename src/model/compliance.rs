@@ -383,36 +383,38 @@ impl Axle {
         self.at(z, loads).2
     }
 
+    /// The coordinates of the equilibrium under `loads`.
+    fn equilibrium(&self, loads: &[Loads; 2]) -> Result<Vec<f64>, String> {
+        let n = self.len();
+        let mut z = vec![0.0; n];
+        if n == 0 {
+            return Ok(z);
+        }
+        let hessian = self.hessian(&z, loads);
+        let Some(factor) = hessian.cholesky() else {
+            return Err("the compliant axle has no stable equilibrium (its stiffness is not positive definite)".into());
+        };
+        for _ in 0..MAX_ITERATIONS {
+            let step = factor.solve(&self.gradient(&z, loads));
+            for (v, d) in z.iter_mut().zip(step.iter()) {
+                *v -= d;
+            }
+            if !step.iter().all(|d| d.is_finite()) {
+                break;
+            }
+            if step.amax() < CONVERGED {
+                return Ok(z);
+            }
+        }
+        Err(format!(
+            "the compliant axle found no equilibrium in {MAX_ITERATIONS} steps under the loads {loads:?}"
+        ))
+    }
+
     /// The axle in equilibrium under `loads` (left, right, each in its corner frame): both corners
     /// and the rack's displacement along y (m, left positive).
     pub fn solve(&self, loads: [Loads; 2]) -> Result<([Deflected; 2], f64), String> {
-        let n = self.len();
-        let mut z = vec![0.0; n];
-        if n > 0 {
-            let hessian = self.hessian(&z, &loads);
-            let Some(factor) = hessian.cholesky() else {
-                return Err("the compliant axle has no stable equilibrium (its stiffness is not positive definite)".into());
-            };
-            let mut converged = false;
-            for _ in 0..MAX_ITERATIONS {
-                let step = factor.solve(&self.gradient(&z, &loads));
-                for (v, d) in z.iter_mut().zip(step.iter()) {
-                    *v -= d;
-                }
-                if !step.iter().all(|d| d.is_finite()) {
-                    break;
-                }
-                if step.amax() < CONVERGED {
-                    converged = true;
-                    break;
-                }
-            }
-            if !converged {
-                return Err(format!(
-                    "the compliant axle found no equilibrium in {MAX_ITERATIONS} steps under the loads {loads:?}"
-                ));
-            }
-        }
+        let z = self.equilibrium(&loads)?;
         let (corners, rack, _) = self.at(&z, &loads);
         if corners.iter().any(|c| !c.knuckle.reached) {
             return Err(format!(
@@ -420,6 +422,61 @@ impl Axle {
             ));
         }
         Ok((corners, rack))
+    }
+
+    /// The axle's response to small changes of the loads about its equilibrium under `loads`: the
+    /// compliance matrix ∂(readings)/∂(loads) = J_r H⁻¹ J_wᵀ, with H the energy's Hessian there
+    /// (the joints' stiffness and the loads' own geometric stiffness) and J_w, J_r the rates of the
+    /// points the loads work on and of the readings with the joints' deflections.
+    pub fn linearised(&self, loads: [Loads; 2]) -> Result<Linearised, String> {
+        let z = self.equilibrium(&loads)?;
+        let n = z.len();
+        let mut matrix = DMatrix::zeros(READINGS, LOADS);
+        if n > 0 {
+            let Some(factor) = self.hessian(&z, &loads).cholesky() else {
+                return Err("the compliant axle has no stable equilibrium (its stiffness is not positive definite)".into());
+            };
+            let (mut work, mut read) = (DMatrix::zeros(LOADS, n), DMatrix::zeros(READINGS, n));
+            let mut x = z.clone();
+            for k in 0..n {
+                x[k] = z[k] + GRADIENT_STEP;
+                let (wu, ru) = self.coordinates(&x, &loads);
+                x[k] = z[k] - GRADIENT_STEP;
+                let (wd, rd) = self.coordinates(&x, &loads);
+                x[k] = z[k];
+                for i in 0..LOADS {
+                    work[(i, k)] = (wu[i] - wd[i]) / (2.0 * GRADIENT_STEP);
+                }
+                for i in 0..READINGS {
+                    read[(i, k)] = (ru[i] - rd[i]) / (2.0 * GRADIENT_STEP);
+                }
+            }
+            matrix = read * factor.solve(&work.transpose());
+        }
+        Ok(Linearised { matrix })
+    }
+
+    /// At the coordinates `z`: what the loads work on (per corner the contact point, the knuckle's
+    /// turn and the wheel centre, in that order) and the readings (per corner the wheel's heading,
+    /// its camber and the wheel centre).
+    fn coordinates(&self, z: &[f64], loads: &[Loads; 2]) -> ([f64; LOADS], [f64; READINGS]) {
+        let (corners, _, _) = self.at(z, loads);
+        let (mut work, mut read) = ([0.0; LOADS], [0.0; READINGS]);
+        for (i, c) in corners.iter().enumerate() {
+            let rest = &self.rest[i];
+            let w = [
+                c.knuckle.carry_from(&rest.knuckle, rest.contact),
+                c.knuckle.rotation_from(&rest.knuckle),
+                c.wheel_centre,
+            ];
+            for (j, v) in w.iter().enumerate() {
+                work[i * 9 + 3 * j..i * 9 + 3 * j + 3].copy_from_slice(v);
+            }
+            read[i * 5] = crate::model::corner::heading(c.spin);
+            read[i * 5 + 1] = -c.spin[2].asin();
+            read[i * 5 + 2..i * 5 + 5].copy_from_slice(&c.wheel_centre);
+        }
+        (work, read)
     }
 
     /// ∂E/∂z by central differences.
@@ -450,6 +507,21 @@ impl Axle {
         }
         (&h + h.transpose()) * 0.5
     }
+}
+
+/// Loads of the linearised axle: per corner (left, then right; corner frames) the force at the
+/// contact point (x, y, z), the moment on the knuckle (x, y, z) and the force at the wheel centre
+/// (x, y, z).
+pub const LOADS: usize = 18;
+/// Readings of the linearised axle: per corner the wheel's heading (`corner::heading`), its camber
+/// (top outboard positive) and the wheel centre (x, y, z), corner frames.
+pub const READINGS: usize = 10;
+
+/// The axle's compliance matrix about an equilibrium ([`Axle::linearised`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Linearised {
+    /// ∂(reading)/∂(load), [`READINGS`] × [`LOADS`] (rad/N, rad/(N m), m/N, m/(N m)).
+    pub matrix: DMatrix<f64>,
 }
 
 /// The Newton step (m, rad) at which the equilibrium is found: a thousandth of a micrometre, far
@@ -588,5 +660,64 @@ mod tests {
             .solve([outboard, inboard])
             .unwrap_or_else(|e| panic!("{e}"));
         assert!(rack.abs() > 1e-6, "in-phase loads pull the rack: {rack}");
+    }
+
+    #[test]
+    fn the_linearised_axle_is_the_equilibriums_response_to_small_loads() {
+        let p = default_vehicle();
+        let joints = p.front[0].joints;
+        let a = axle(joints, p.steering.rack_mount_rate);
+        let s = p.statics().unwrap_or_else(|e| panic!("{e:?}"));
+        let statics = [0, 1].map(|i| Loads {
+            contact: s.front_dynamics(i).static_force,
+            ..Loads::default()
+        });
+        let linear = a.linearised(statics).unwrap_or_else(|e| panic!("{e}"));
+        let readings = |loads: [Loads; 2]| -> Vec<f64> {
+            let (c, _) = a.solve(loads).unwrap_or_else(|e| panic!("{e}"));
+            c.iter()
+                .flat_map(|c| {
+                    [
+                        crate::model::corner::heading(c.spin),
+                        -c.spin[2].asin(),
+                        c.wheel_centre[0],
+                        c.wheel_centre[1],
+                        c.wheel_centre[2],
+                    ]
+                })
+                .collect()
+        };
+        // Each load of each corner in turn, ±200 N (±20 N m): the secant of the equilibrium against
+        // the matrix's column, every reading within 1e-3 of the column's largest.
+        for column in 0..LOADS {
+            let (corner, within) = (column / 9, column % 9);
+            let size = if (3..6).contains(&within) {
+                20.0
+            } else {
+                200.0
+            };
+            let moved = |f: f64| {
+                let mut l = statics;
+                let target = match within / 3 {
+                    0 => &mut l[corner].contact,
+                    1 => &mut l[corner].moment,
+                    _ => &mut l[corner].wheel_centre,
+                };
+                target[within % 3] += f;
+                readings(l)
+            };
+            let (up, down) = (moved(size), moved(-size));
+            let scale = (0..READINGS)
+                .map(|r| linear.matrix[(r, column)].abs())
+                .fold(0.0, f64::max);
+            for r in 0..READINGS {
+                let secant = (up[r] - down[r]) / (2.0 * size);
+                let m = linear.matrix[(r, column)];
+                assert!(
+                    (secant - m).abs() <= 1e-3 * scale,
+                    "load {column}, reading {r}: equilibrium {secant:e}, matrix {m:e}"
+                );
+            }
+        }
     }
 }
