@@ -6,7 +6,6 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow};
-use kingpin::model::compliance_rig;
 use kingpin::model::kinematics::{Reading, Test, analyse};
 
 use crate::kinematics_compliance;
@@ -135,14 +134,10 @@ pub fn run(args: &Args) -> Result<()> {
     let design_car = kingpin::fmu::vehicle_with(&values).map_err(|e| anyhow!("--set {e}"))?;
     let design = analyse(&design_car).map_err(|e| anyhow!("the design: {e}"))?;
     let base = analyse(&baseline).map_err(|e| anyhow!("the baseline: {e}"))?;
-    let compliance = |car, name: &str| {
-        compliance_rig::analyse(car, kinematics_compliance::POINTS)
-            .map_err(|e| anyhow!("the {name}'s compliance: {e}"))
-    };
-    let (design_c, base_c) = (
-        compliance(&design_car, "design")?,
-        compliance(&baseline, "baseline")?,
-    );
+    let design_c = kinematics_compliance::Car::of(&design_car)
+        .map_err(|e| anyhow!("the design's compliance: {e}"))?;
+    let base_c = kinematics_compliance::Car::of(&baseline)
+        .map_err(|e| anyhow!("the baseline's compliance: {e}"))?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     write_csv(&args.out.join("kinematics.csv"), &design, &base)?;
@@ -153,8 +148,8 @@ pub fn run(args: &Args) -> Result<()> {
         |p| p.display().to_string(),
     );
     say!(
-        "{table}wrote kinematics.csv, kinematics.svg, compliance.csv, compliance_gradients.csv and \
-         compliance.svg in {} (baseline: {named})",
+        "{table}wrote kinematics.csv, kinematics.svg, compliance.csv, compliance_gradients.csv, \
+         compliance_matrix.csv and compliance.svg in {} (baseline: {named})",
         args.out.display()
     )
 }

@@ -1,11 +1,13 @@
 //! The compliance half of `kingpin kinematics` (`kingpin::model::compliance_rig`): compliance.csv
-//! (every sweep point), compliance_gradients.csv and the printed table (the rig report's gradients)
-//! and compliance.svg (the sweeps), for the design against the baseline.
+//! (every sweep point), compliance_gradients.csv and the printed table (the rig report's gradients),
+//! compliance_matrix.csv (the axle's compliance matrix about its static loads) and compliance.svg
+//! (the sweeps), for the design against the baseline.
 
 use std::path::Path;
 
 use anyhow::{Context, Result, anyhow};
-use kingpin::model::compliance_rig::{Reading, Test};
+use kingpin::model::compliance_rig::{self, Reading, Test};
+use nalgebra::DMatrix;
 
 use crate::plot::{Axes, Series, Style, panels};
 
@@ -143,17 +145,88 @@ fn column(name: &str) -> Result<fn(&Reading) -> f64> {
         .ok_or_else(|| anyhow!("no compliance column {name}"))
 }
 
-/// Write compliance.csv, compliance_gradients.csv and compliance.svg into `out`; returns the
-/// gradient table to print.
-pub fn write(out: &Path, design: &[Reading], baseline: &[Reading]) -> Result<String> {
+/// One car's compliance: the rig's sweeps and its compliance matrix about the static loads.
+pub struct Car {
+    /// Every sweep point.
+    pub readings: Vec<Reading>,
+    /// `compliance_rig::matrix`.
+    pub matrix: DMatrix<f64>,
+}
+
+impl Car {
+    /// The rig's sweeps and matrix of `p`; errors name a parameter that is not allowed.
+    pub fn of(p: &kingpin::model::vehicle::VehicleParams) -> Result<Car> {
+        let to = |e: kingpin::model::ParameterError| anyhow!("{e}");
+        Ok(Car {
+            readings: compliance_rig::analyse(p, POINTS).map_err(to)?,
+            matrix: compliance_rig::matrix(p).map_err(to)?,
+        })
+    }
+}
+
+/// Write compliance.csv, compliance_gradients.csv, compliance_matrix.csv and compliance.svg into
+/// `out`; returns the gradient table to print.
+pub fn write(out: &Path, design: &Car, baseline: &Car) -> Result<String> {
+    write_matrix(&out.join("compliance_matrix.csv"), design, baseline)?;
+    let (design, baseline) = (&design.readings[..], &baseline.readings[..]);
     write_csv(&out.join("compliance.csv"), design, baseline)?;
     let table = write_gradients(
         &out.join("compliance_gradients.csv"),
-        &kingpin::model::compliance_rig::gradients(design),
-        &kingpin::model::compliance_rig::gradients(baseline),
+        &compliance_rig::gradients(design),
+        &compliance_rig::gradients(baseline),
     )?;
     write_svg(&out.join("compliance.svg"), design, baseline)?;
     Ok(table)
+}
+
+/// The compliance matrices of both cars in display units: each row a reading, each column a load
+/// (vehicle axes, ISO 8855).
+fn write_matrix(path: &Path, design: &Car, baseline: &Car) -> Result<()> {
+    const READINGS: [(&str, &str, f64); 5] = [
+        ("steer", "deg", DEG),
+        ("camber", "deg", DEG),
+        ("centre_x", "mm", 1e3),
+        ("centre_y", "mm", 1e3),
+        ("centre_z", "mm", 1e3),
+    ];
+    // Forces per kN, moments per 100 N m.
+    const LOADS: [(&str, &str, f64); 9] = [
+        ("contact_fx", "kN", 1e3),
+        ("contact_fy", "kN", 1e3),
+        ("contact_fz", "kN", 1e3),
+        ("moment_mx", "100 N m", 100.0),
+        ("moment_my", "100 N m", 100.0),
+        ("moment_mz", "100 N m", 100.0),
+        ("centre_fx", "kN", 1e3),
+        ("centre_fy", "kN", 1e3),
+        ("centre_fz", "kN", 1e3),
+    ];
+    let mut csv =
+        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
+    let mut header = vec!["car".to_string(), "reading".to_string()];
+    for wheel in ["fl", "fr"] {
+        header.extend(
+            LOADS
+                .iter()
+                .map(|(n, u, _)| format!("per {n}_{wheel} [{u}]")),
+        );
+    }
+    csv.write_record(&header)?;
+    for (car, c) in [("design", design), ("baseline", baseline)] {
+        for i in 0..c.matrix.nrows() {
+            let (name, unit, scale) = READINGS[i % 5];
+            let wheel = if i < 5 { "fl" } else { "fr" };
+            let mut row = vec![car.to_string(), format!("{name}_{wheel} [{unit}]")];
+            row.extend((0..c.matrix.ncols()).map(|j| {
+                let (_, _, per) = LOADS[j % 9];
+                format!("{}", c.matrix[(i, j)] * scale * per)
+            }));
+            csv.write_record(&row)?;
+        }
+    }
+    csv.flush()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
 }
 
 fn write_csv(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {

@@ -142,6 +142,10 @@ fn kinematics_writes_the_compliance_rig_and_a_softer_bushing_moves_its_own_wheel
     // 13 points of each of five tests, for the design and the baseline.
     assert_eq!(records.len(), 2 * 5 * 13);
     assert!(header.iter().any(|h| h == "top_mount_deflection_fl [mm]"));
+    // The compliance matrix: ten readings per car, eighteen loads.
+    let (header, matrix) = rows(&dir.join("compliance_matrix.csv"));
+    assert_eq!((header.len(), matrix.len()), (2 + 18, 2 * 10));
+    assert_eq!(&header[3], "per contact_fy_fl [kN]");
     let (header, gradients) = rows(&dir.join("compliance_gradients.csv"));
     let col = |name: &str| header.iter().position(|h| h == name).expect(name);
     let value = |car: &str, gradient: &str, wheel: &str| -> f64 {

@@ -6,6 +6,8 @@
 //! from the static loads alone (`crate::model::compliance::Axle::solve`); the gradients are the
 //! slopes between the sweep's ends, as rig reports give them (SAE J670 and ISO 8855 axes and signs).
 
+use nalgebra::DMatrix;
+
 use crate::model::ParameterError;
 use crate::model::compliance::{Axle, Deflected, Loads, RigCorner};
 use crate::model::corner::heading;
@@ -136,6 +138,31 @@ pub fn analyse(p: &VehicleParams, points: usize) -> Result<Vec<Reading>, Paramet
     Ok(out)
 }
 
+/// The axle's compliance matrix about its static equilibrium (`Axle::linearised`), in vehicle axes
+/// (ISO 8855: x forward, y left, z up): rows the readings per corner fl then fr (steer about z, left
+/// positive, rad; camber, top outboard positive, rad; wheel centre x, y, z, m), columns the loads per
+/// corner (force at the contact point x, y, z, N; moment on the knuckle x, y, z, N m; force at the
+/// wheel centre x, y, z, N).
+pub fn matrix(p: &VehicleParams) -> Result<DMatrix<f64>, ParameterError> {
+    let (axle, statics) = axle(p)?;
+    let corner = axle.linearised(statics).map_err(ParameterError)?.matrix;
+    // The right corner's frame is the mirror image of vehicle axes: a force's y, a moment's x and
+    // z, a heading and a displacement's y change sign there.
+    let load_sign = |j: usize| {
+        let right = j >= 9;
+        let flips = matches!(j % 9, 1 | 3 | 5 | 7);
+        if right && flips { -1.0 } else { 1.0 }
+    };
+    let reading_sign = |i: usize| {
+        let right = i >= 5;
+        let flips = matches!(i % 5, 0 | 3);
+        if right && flips { -1.0 } else { 1.0 }
+    };
+    Ok(DMatrix::from_fn(corner.nrows(), corner.ncols(), |i, j| {
+        reading_sign(i) * corner[(i, j)] * load_sign(j)
+    }))
+}
+
 /// The gradients of each test: the readings' change per unit of load between the sweep's ends
 /// (rad/N, m/N; per N m for the aligning moment), in a [`Reading`] whose `input` is the range.
 pub fn gradients(readings: &[Reading]) -> Vec<Reading> {
@@ -202,5 +229,54 @@ fn reading(
         deflection: corners.map(|c| c.deflection.map(size)),
         force: corners.map(|c| c.force.map(size)),
         rack,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmu::default_vehicle;
+
+    #[test]
+    fn the_compliance_matrix_gives_each_tests_gradients() {
+        let p = default_vehicle();
+        let m = matrix(&p).unwrap_or_else(|e| panic!("{e:?}"));
+        let g = gradients(&analyse(&p, 3).unwrap_or_else(|e| panic!("{e:?}")));
+        // Each test's load as a combination of the matrix's columns (vehicle axes).
+        let combination: [(Test, [(usize, f64); 2]); 5] = [
+            (Test::LateralInPhase, [(1, 1.0), (10, 1.0)]),
+            (Test::LateralOpposed, [(1, 1.0), (10, -1.0)]),
+            (Test::Braking, [(0, -1.0), (9, -1.0)]),
+            (Test::Traction, [(6, 1.0), (15, 1.0)]),
+            (Test::Aligning, [(5, 1.0), (14, 1.0)]),
+        ];
+        for (test, columns) in combination {
+            let r = g
+                .iter()
+                .find(|r| r.test == test)
+                .unwrap_or_else(|| panic!("{test:?}"));
+            let of = |row: usize| columns.iter().map(|&(c, k)| k * m[(row, c)]).sum::<f64>();
+            let pairs = [
+                (r.steer[0], of(0)),
+                (r.steer[1], of(5)),
+                (r.camber[0], of(1)),
+                (r.camber[1], of(6)),
+            ];
+            let lengths = [
+                (r.centre[0][0], of(2)),
+                (r.centre[1][0], of(7)),
+                (r.centre[0][1], of(3)),
+                (r.centre[1][1], of(8)),
+            ];
+            for set in [pairs, lengths] {
+                let scale = set.iter().map(|p| p.0.abs()).fold(0.0, f64::max);
+                for (k, (secant, tangent)) in set.iter().enumerate() {
+                    assert!(
+                        (secant - tangent).abs() <= 5e-3 * scale,
+                        "{test:?} reading {k}: the ±3 kN sweep's {secant:e}, the matrix's {tangent:e}"
+                    );
+                }
+            }
+        }
     }
 }
