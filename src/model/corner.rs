@@ -436,6 +436,9 @@ impl Corner {
     /// the top mount at `top` and the inner tie-rod joint at `inner`: the closure [`Corner::solve`]
     /// uses with the body's joints where the hardpoints put them, and the compliant corner
     /// (`crate::model::compliance`) with them deflected.
+    // Inlined into `solve` on the hot path: as a call it cost 2.6 % more instructions on the lane
+    // change (callgrind, benches/fmi_overhead).
+    #[inline(always)]
     pub fn place(&self, w: V3, top: V3, inner: V3) -> Knuckle {
         let p = &self.points;
         // 2. The strut's length.
