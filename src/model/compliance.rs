@@ -106,6 +106,11 @@ impl Joints {
         top_mount: Bushing::RIGID,
     };
 
+    /// Every joint rigid.
+    pub fn is_rigid(&self) -> bool {
+        self.lca_front.is_rigid() && self.lca_rear.is_rigid() && self.top_mount.is_rigid()
+    }
+
     /// Each joint's rates (`Bushing::check`); `corner` is the parameter prefix, e.g.
     /// `suspension.fl`.
     pub fn check(&self, corner: &str) -> Result<(), String> {
@@ -522,6 +527,82 @@ pub const READINGS: usize = 10;
 pub struct Linearised {
     /// ∂(reading)/∂(load), [`READINGS`] × [`LOADS`] (rad/N, rad/(N m), m/N, m/(N m)).
     pub matrix: DMatrix<f64>,
+}
+
+/// The front wheels' compliance steer and camber per unit of their tyres' loads about the static
+/// equilibrium, as the equations of motion use it (docs/model.md §3.4): rows the heading and the
+/// camber of the left, then the right wheel, columns the tyre's force at the contact point (x, y,
+/// z) and its moment about z on the left, then the right knuckle, all in the corner frames; from
+/// [`Axle::linearised`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelCompliance {
+    /// ∂(heading, camber)/∂(F_x, F_y, F_z, M_z), rad/N and rad/(N m).
+    pub matrix: [[f64; 8]; 4],
+    /// The loads the matrix is taken about: the static tyre force and aligning moment per corner.
+    pub reference: [[f64; 4]; 2],
+}
+
+impl WheelCompliance {
+    /// The wheels' part of `linear`, about the static loads `statics`.
+    pub fn of(linear: &Linearised, statics: &[Loads; 2]) -> WheelCompliance {
+        const ROWS: [usize; 4] = [0, 1, 5, 6];
+        const COLUMNS: [usize; 8] = [0, 1, 2, 5, 9, 10, 11, 14];
+        WheelCompliance {
+            matrix: ROWS.map(|r| COLUMNS.map(|c| linear.matrix[(r, c)])),
+            reference: statics.map(|l| [l.contact[0], l.contact[1], l.contact[2], l.moment[2]]),
+        }
+    }
+
+    /// The left wheel's compliance steer (vehicle z) and camber per newton of a lateral tyre force
+    /// on both front wheels the same way, with its aligning moment −`trail` F_y (the right wheel's
+    /// are the mirror image), rad/N: the loop gains the effective cornering stiffness follows from,
+    /// C_eff = C_t / (1 − C_t K − C_γ K_γ).
+    pub fn in_phase_gains(&self, trail: f64) -> (f64, f64) {
+        let at = |f: f64| {
+            let loads = [0, 1].map(|i| {
+                let side = [1.0, -1.0][i];
+                let r = self.reference[i];
+                [r[0], r[1] + side * f, r[2], r[3] - trail * side * f]
+            });
+            self.response(&loads)[0]
+        };
+        // The response is linear: one newton's difference is its rate.
+        let (up, zero) = (at(1.0), at(0.0));
+        (up.0 - zero.0, up.1 - zero.1)
+    }
+
+    /// The change of each wheel's (heading, camber) under the tyre loads `loads` (per corner the
+    /// contact force x, y, z and the moment about z, corner frames).
+    pub fn response(&self, loads: &[[f64; 4]; 2]) -> [(f64, f64); 2] {
+        let mut d = [0.0; 8];
+        for i in 0..2 {
+            for k in 0..4 {
+                d[4 * i + k] = loads[i][k] - self.reference[i][k];
+            }
+        }
+        let row = |r: usize| (0..8).map(|k| self.matrix[r][k] * d[k]).sum::<f64>();
+        [(row(0), row(1)), (row(2), row(3))]
+    }
+}
+
+/// The front axle of two corners' dynamics with their joints and the rack mount's rate, and the
+/// static loads: the tyre's static force and aligning moment at each contact point.
+pub fn front_axle(
+    front: &[crate::model::macpherson::CornerDynamics; 2],
+    joints: [Joints; 2],
+    rack_rate: f64,
+) -> Result<(Axle, [Loads; 2]), String> {
+    let corners = [0, 1].map(|i| RigCorner {
+        corner: front[i].corner,
+        joints: joints[i],
+        spring: (front[i].strut_stiffness, front[i].free_length()),
+    });
+    let statics = [0, 1].map(|i| Loads {
+        contact: front[i].static_force,
+        wheel_centre: [0.0; 3],
+        moment: [0.0, 0.0, front[i].static_aligning],
+    });
+    Ok((Axle::new(corners, rack_rate)?, statics))
 }
 
 /// The Newton step (m, rad) at which the equilibrium is found: a thousandth of a micrometre, far

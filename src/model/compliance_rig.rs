@@ -9,7 +9,7 @@
 use nalgebra::DMatrix;
 
 use crate::model::ParameterError;
-use crate::model::compliance::{Axle, Deflected, Loads, RigCorner};
+use crate::model::compliance::{Axle, Deflected, Loads, front_axle};
 use crate::model::corner::heading;
 use crate::model::vehicle::VehicleParams;
 
@@ -97,28 +97,15 @@ pub struct Reading {
     pub rack: f64,
 }
 
-/// The axle of `p` on the rig.
+/// The axle of `p` on the rig, with its static loads.
 fn axle(p: &VehicleParams) -> Result<(Axle, [Loads; 2]), ParameterError> {
     let s = p.statics()?;
-    let corner = |i: usize| {
-        let d = s.front_dynamics(i);
-        RigCorner {
-            corner: d.corner,
-            joints: p.front[i].joints,
-            spring: (d.strut_stiffness, d.free_length()),
-        }
-    };
-    let statics = [0, 1].map(|i| {
-        let d = s.front_dynamics(i);
-        Loads {
-            contact: d.static_force,
-            wheel_centre: [0.0; 3],
-            moment: [0.0, 0.0, d.static_aligning],
-        }
-    });
-    let axle =
-        Axle::new([corner(0), corner(1)], p.steering.rack_mount_rate).map_err(ParameterError)?;
-    Ok((axle, statics))
+    front_axle(
+        &[*s.front_dynamics(0), *s.front_dynamics(1)],
+        [p.front[0].joints, p.front[1].joints],
+        p.steering.rack_mount_rate,
+    )
+    .map_err(ParameterError)
 }
 
 /// The rig's tests on `p`: each swept through `points` loads from −range to +range. Errors name a
