@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{bbe1555b-bd87-27fc-f8bd-6151b66796d0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-23T21:56:52Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{aaa6308b-2dbd-ba42-1377-64211652d7f0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-23T22:54:18Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -118,6 +118,12 @@
       <Enumeration>
         <Item name="dopri5" value="1" description="Dormand-Prince 5(4) with error control at the experiment's tolerance, steps up to solver.max_step"/>
         <Item name="rk4" value="2" description="Classical Runge-Kutta at the fixed step solver.step"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Joints">
+      <Enumeration>
+        <Item name="compliant" value="1" description="The arm bushings, top mounts and rack mount at their rates: compliance steer and camber under the tyres' loads"/>
+        <Item name="rigid" value="2" description="Every front joint rigid, whatever its rates: the kinematic corner"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="TyreModel">
@@ -323,11 +329,11 @@
     <ScalarVariable name="tyre.rr.vertical_stiffness" valueReference="61" description="Rear-right tyre vertical stiffness k_t [estimated: 180-220 kN/m for 185/65 R15]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="200000" min="20000" max="2000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fl.cornering_stiffness" valueReference="62" description="Front-left cornering stiffness at the static load [estimated: half the 90 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/rad" displayUnit="N/deg" start="45000" min="1000" max="1000000"/>
+    <ScalarVariable name="tyre.fl.cornering_stiffness" valueReference="62" description="Front-left cornering stiffness at the static load [estimated: the tyre's own: with the front axle's compliance steer and camber it gives half the 90 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" displayUnit="N/deg" start="44800" min="1000" max="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.fr.cornering_stiffness" valueReference="63" description="Front-right cornering stiffness at the static load [estimated: half the 90 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/rad" displayUnit="N/deg" start="45000" min="1000" max="1000000"/>
+    <ScalarVariable name="tyre.fr.cornering_stiffness" valueReference="63" description="Front-right cornering stiffness at the static load [estimated: the tyre's own: with the front axle's compliance steer and camber it gives half the 90 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/rad" displayUnit="N/deg" start="44800" min="1000" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="tyre.rl.cornering_stiffness" valueReference="64" description="Rear-left cornering stiffness at the static load [estimated: half the 95 kN/rad effective axle value]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" displayUnit="N/deg" start="47500" min="1000" max="1000000"/>
@@ -575,7 +581,7 @@
     <ScalarVariable name="suspension.rr.travel" valueReference="145" description="Rear-right wheel travel relative to the body (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.road_wheel_angle_fl" valueReference="146" description="Front-left road-wheel angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.road_wheel_angle_fl" valueReference="146" description="Front-left road-wheel angle: the linkage's (steering.fl.toe's) and the compliance steer" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="steering.road_wheel_angle_fr" valueReference="147" description="Front-right road-wheel angle" causality="output" variability="continuous" initial="calculated">
@@ -986,43 +992,55 @@
     <ScalarVariable name="suspension.fr.wheel_radius" valueReference="282" description="Front-right loaded wheel radius: wheel_center.z over cos(static camber), the wheel's lowest point on the ground at the design position" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.lca_front_bushing.radial_rate" valueReference="283" description="Front-left lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 8 kN/mm: the front bushing carries the arm's lateral load and is made stiff across its axis, 5-10 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fl.lca_front_bushing.radial_rate" valueReference="283" description="Front-left lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate across its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 8 kN/mm: the front bushing carries the arm's lateral load and is made stiff across its axis, 5-10 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="8000000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.lca_front_bushing.axial_rate" valueReference="284" description="Front-left lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 1 kN/mm: a rubber sleeve is 5-10 times softer along its axis than across it]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fl.lca_front_bushing.axial_rate" valueReference="284" description="Front-left lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate along its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 1 kN/mm: a rubber sleeve is 5-10 times softer along its axis than across it]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="1000000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.lca_rear_bushing.radial_rate" valueReference="285" description="Front-left lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 2.5 kN/mm: the rear bushing is the soft one, for the wheel's longitudinal compliance over bumps]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.radial_rate" valueReference="285" description="Front-left lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate across its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 2.5 kN/mm: the rear bushing is the soft one, for the wheel's longitudinal compliance over bumps]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="2500000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.lca_rear_bushing.axial_rate" valueReference="286" description="Front-left lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 0.5 kN/mm: longitudinal wheel-centre compliance of 1-2 mm/kN, usual for B-segment front axles]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.axial_rate" valueReference="286" description="Front-left lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate along its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 0.5 kN/mm: longitudinal wheel-centre compliance of 1-2 mm/kN, usual for B-segment front axles]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="500000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.top_mount_bushing.radial_rate" valueReference="287" description="Front-left strut top mount (at top_mount; axis along the strut's design axis): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 2 kN/mm: rubber top mounts of small cars, 1-3 kN/mm across the strut]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fl.top_mount_bushing.radial_rate" valueReference="287" description="Front-left strut top mount (at top_mount; axis along the strut's design axis): rate across its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 2 kN/mm: rubber top mounts of small cars, 1-3 kN/mm across the strut]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="2000000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fl.top_mount_bushing.axial_rate" valueReference="288" description="Front-left strut top mount (at top_mount; axis along the strut's design axis): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 1 kN/mm: along the strut the mount is in series with the spring and is several times softer than across it]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fl.top_mount_bushing.axial_rate" valueReference="288" description="Front-left strut top mount (at top_mount; axis along the strut's design axis): rate along its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 1 kN/mm: along the strut the mount is in series with the spring and is several times softer than across it]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="1000000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.lca_front_bushing.radial_rate" valueReference="289" description="Front-right lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 8 kN/mm: the front bushing carries the arm's lateral load and is made stiff across its axis, 5-10 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fr.lca_front_bushing.radial_rate" valueReference="289" description="Front-right lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate across its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 8 kN/mm: the front bushing carries the arm's lateral load and is made stiff across its axis, 5-10 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="8000000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.lca_front_bushing.axial_rate" valueReference="290" description="Front-right lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 1 kN/mm: a rubber sleeve is 5-10 times softer along its axis than across it]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fr.lca_front_bushing.axial_rate" valueReference="290" description="Front-right lower arm's front bushing (at lca_front; axis along the arm's pivot line): rate along its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 1 kN/mm: a rubber sleeve is 5-10 times softer along its axis than across it]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="1000000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.lca_rear_bushing.radial_rate" valueReference="291" description="Front-right lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 2.5 kN/mm: the rear bushing is the soft one, for the wheel's longitudinal compliance over bumps]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.radial_rate" valueReference="291" description="Front-right lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate across its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 2.5 kN/mm: the rear bushing is the soft one, for the wheel's longitudinal compliance over bumps]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="2500000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.lca_rear_bushing.axial_rate" valueReference="292" description="Front-right lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 0.5 kN/mm: longitudinal wheel-centre compliance of 1-2 mm/kN, usual for B-segment front axles]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.axial_rate" valueReference="292" description="Front-right lower arm's rear bushing (at lca_rear; axis along the arm's pivot line): rate along its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 0.5 kN/mm: longitudinal wheel-centre compliance of 1-2 mm/kN, usual for B-segment front axles]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="500000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.top_mount_bushing.radial_rate" valueReference="293" description="Front-right strut top mount (at top_mount; axis along the strut's design axis): rate across its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 2 kN/mm: rubber top mounts of small cars, 1-3 kN/mm across the strut]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fr.top_mount_bushing.radial_rate" valueReference="293" description="Front-right strut top mount (at top_mount; axis along the strut's design axis): rate across its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 2 kN/mm: rubber top mounts of small cars, 1-3 kN/mm across the strut]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="2000000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.fr.top_mount_bushing.axial_rate" valueReference="294" description="Front-right strut top mount (at top_mount; axis along the strut's design axis): rate along its axis; inf with the other rate inf for a rigid joint (the compliance rig of kingpin kinematics; the simulated corner is rigid) [estimated: 1 kN/mm: along the strut the mount is in series with the spring and is several times softer than across it]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fr.top_mount_bushing.axial_rate" valueReference="294" description="Front-right strut top mount (at top_mount; axis along the strut's design axis): rate along its axis; suspension.joints = rigid makes every joint rigid (in kingpin kinematics, inf with the other rate inf makes this one rigid) [estimated: 1 kN/mm: along the strut the mount is in series with the spring and is several times softer than across it]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="1000000" min="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.rack_mount_rate" valueReference="295" description="Lateral rate of the rack housing's mounting on the subframe; inf for a rigid mount (the compliance rig of kingpin kinematics; the simulated steering is rigid) [estimated: 10 kN/mm: two rubber-bushed clamps of the rack housing, 5-20 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fl.compliance_steer" valueReference="295" description="Front-left compliance steer: the road-wheel angle the joints' deflection under the tyre's loads adds to the linkage's (vehicle z, left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.compliance_steer" valueReference="296" description="Front-right compliance steer (vehicle z, left positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.compliance_camber" valueReference="297" description="Front-left compliance camber: the camber the joints' deflection under the tyre's loads adds (top outboard positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.compliance_camber" valueReference="298" description="Front-right compliance camber (top outboard positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.rack_mount_rate" valueReference="299" description="Lateral rate of the rack housing's mounting on the subframe; suspension.joints = rigid makes it rigid (in kingpin kinematics, inf) [estimated: 10 kN/mm: two rubber-bushed clamps of the rack housing, 5-20 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="10000000" min="1000"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
@@ -1046,7 +1064,10 @@
     <ScalarVariable name="solver.method" valueReference="6" description="Internal integration method" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_steps" valueReference="7" description="Most internal steps (tried, rejected ones included) one fmi2DoStep may take; a step that needs more returns fmi2Error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.joints" valueReference="7" description="The front axle's body-side joints: compliant at their rates, or all rigid (the kinematic corner)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Joints" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_steps" valueReference="8" description="Most internal steps (tried, rejected ones included) one fmi2DoStep may take; a step that needs more returns fmi2Error" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1000000" min="1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1167,6 +1188,10 @@
       <Unknown index="243" dependencies=""/>
       <Unknown index="244" dependencies=""/>
       <Unknown index="245" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+      <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies=""/>
+      <Unknown index="299" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="17"/>
@@ -1309,6 +1334,10 @@
       <Unknown index="245"/>
       <Unknown index="282"/>
       <Unknown index="283"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -115,7 +115,7 @@ fn settle(p: &VehicleParams, u: f64, steer: f64) -> (SVector<f64, STATES>, Aux) 
 }
 
 #[test]
-fn the_yaw_gain_includes_the_pneumatic_trail() {
+fn the_yaw_gain_includes_the_pneumatic_trail_and_the_compliance_steer() {
     for trail in [0.0, 0.03] {
         let mut p = logan();
         // The closed form has no camber thrust.
@@ -125,7 +125,18 @@ fn the_yaw_gain_includes_the_pneumatic_trail() {
         p.pneumatic_trail = trail;
         p.tyre_model = kingpin::model::tyre::TyreModel::Linear;
         let (l, a) = (p.wheelbase, p.cg_to_front);
-        let cf = p.tyres[0].cornering_stiffness + p.tyres[1].cornering_stiffness;
+        // The front axle's compliance steer in the loop (docs/model.md §3.4): each tyre's force
+        // F = C_t (α + K F), so the axle acts with C_t / (1 − C_t K).
+        let statics = p.statics().unwrap();
+        let (k_steer, _) = statics
+            .compliance()
+            .expect("compliant")
+            .in_phase_gains(trail);
+        let cf = [0, 1]
+            .map(|i| p.tyres[i].cornering_stiffness)
+            .iter()
+            .map(|c| c / (1.0 - c * k_steer))
+            .sum::<f64>();
         let cr = p.tyres[2].cornering_stiffness + p.tyres[3].cornering_stiffness;
         let k = p.mass * ((l - a + trail) / cf - (a - trail) / cr) / l;
         for u in [20.0, 25.0, 30.0] {

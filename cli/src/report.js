@@ -282,7 +282,7 @@ function kinematics() {
   const K = D.kinematics;
   if (!K) return;
   const s = section("kinematics", "Kinematics and compliance (front axle)",
-    "The front axle on a suspension rig, body held (kingpin kinematics): parallel wheel travel, body roll and a steering sweep, from the design variables over the FMU's start values. The selected design (red: the first quantity solid, the second dotted) against the baseline (dashed). Below, the compliance gradients under the static wheel loads, the travel and the steering wheel held (the joints' rates feed the rig only; the simulated corner is rigid).");
+    "The front axle on a suspension rig, body held (kingpin kinematics): parallel wheel travel, body roll and a steering sweep, from the design variables over the FMU's start values. The selected design (red: the first quantity solid, the second dotted) against the baseline (dashed). Below, the compliance gradients under the static wheel loads, the travel and the steering wheel held.");
   const base = K.designs.length - 1;
   const pts = (d, ci, j) => (Array.isArray(K.designs[d]) ? K.designs[d][ci] : []).map((p) => [p[0], p[j]]);
   const panels = html("div", { class: "panels", id: "kinematics-panels" }, s);

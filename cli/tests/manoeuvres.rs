@@ -53,9 +53,19 @@ fn num(v: &Value, path: &[&str]) -> f64 {
 fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
     let mut set = common::LIKE_THE_CLOSED_FORMS.to_vec();
     set.push(("manoeuvre.target_lateral_acceleration", 1.0));
-    // The seed's linear model has no aligning moment in the yaw balance.
+    // The seed's linear model has no aligning moment in the yaw balance, and a rigid axle whose
+    // tyres have the effective axle stiffness (the compliance steer folded in).
     set.push(("tyre.pneumatic_trail", 0.0));
-    let m = metrics("iso7401_step", &set, &["tyre.model=linear"]);
+    let axle = logan::CORNERING_FRONT.value / 2.0;
+    set.extend([
+        ("tyre.fl.cornering_stiffness", axle),
+        ("tyre.fr.cornering_stiffness", axle),
+    ]);
+    let m = metrics(
+        "iso7401_step",
+        &set,
+        &["tyre.model=linear", "suspension.joints=rigid"],
+    );
     let u = 80.0 / 3.6;
     let p = logan::linear_handling();
     let oracle = system(&p, u)

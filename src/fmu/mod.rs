@@ -288,7 +288,10 @@ impl KingpinFmu {
                     .unwrap_or(s.roll_centres[1]),
             },
             steering: Steering {
-                road_wheel_angle: aux.heading.map(|(s, c)| s.atan2(c)),
+                road_wheel_angle: [0, 1].map(|i| {
+                    let (s, c) = aux.heading[i];
+                    s.atan2(c) + aux.compliance_steer[i]
+                }),
                 wheel_angle: sw,
                 wheel_rate: sw_rate,
                 kingpin_moment: aux.kingpin_moment,
@@ -377,6 +380,8 @@ impl KingpinFmu {
         if let [Some(fl), Some(fr)] = aux.front {
             f.roll_centre = s.front_roll_centre(&[fl, fr]);
         }
+        f.compliance_steer = aux.compliance_steer;
+        f.compliance_camber = aux.compliance_camber;
         Some(o)
     }
 }

@@ -75,6 +75,10 @@ pub struct Front {
     pub caster_trail: [f64; 2],
     /// Front roll-centre height, m.
     pub roll_centre: f64,
+    /// Compliance steer (vehicle z, left positive), rad.
+    pub compliance_steer: [f64; 2],
+    /// Compliance camber (top outboard positive), rad.
+    pub compliance_camber: [f64; 2],
 }
 
 /// Rear (twist-beam) corners rl, rr.

@@ -8,8 +8,8 @@ use fmi::variables::{DefaultExperiment, ModelInfo, Unit};
 use serde::{Deserialize, Serialize};
 
 use super::variables::{
-    I, R, apply_parameters, enumeration_types, integer_variables, manoeuvre, real_variables,
-    road_profile, solver_method, steering_control, tyre_model,
+    I, R, apply_parameters, enumeration_types, integer_variables, joints, manoeuvre,
+    real_variables, road_profile, solver_method, steering_control, tyre_model,
 };
 use super::{DEFAULT_TOLERANCE, MODEL_IDENTIFIER};
 use crate::model::linear_handling::G;
@@ -121,6 +121,12 @@ pub(super) fn read_params(s: &Store) -> VehicleParams {
         TyreModel::Linear
     };
     p.steering.friction_speed = crate::model::steering::FRICTION_SPEED;
+    if s.integer[I::SuspensionJoints as usize] == joints::RIGID {
+        for f in &mut p.front {
+            f.joints = crate::model::compliance::Joints::RIGID;
+        }
+        p.steering.rack_mount_rate = f64::INFINITY;
+    }
     p.set_nominal_tyre_loads();
     p
 }

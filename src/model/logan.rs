@@ -253,8 +253,10 @@ pub const TYRE_STIFFNESS: Preset = estimated(200_000.0, "180-220 kN/m for 185/65
 pub const TYRE_DAMPING: Preset =
     estimated(150.0, "small tyre damping, typical for passenger tyres");
 /// Front cornering stiffness per tyre, N/rad.
-pub const CORNERING_FRONT_TYRE: Preset =
-    estimated(45_000.0, "half the 90 kN/rad effective axle value");
+pub const CORNERING_FRONT_TYRE: Preset = estimated(
+    44_800.0,
+    "the tyre's own: with the front axle's compliance steer and camber it gives half the 90 kN/rad effective axle value",
+);
 /// Rear cornering stiffness per tyre, N/rad.
 pub const CORNERING_REAR_TYRE: Preset =
     estimated(47_500.0, "half the 95 kN/rad effective axle value");

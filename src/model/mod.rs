@@ -4,6 +4,7 @@
 pub mod comfort;
 pub mod compliance;
 pub mod compliance_rig;
+pub mod compliance_steer;
 pub mod corner;
 pub mod hardpoints;
 pub mod kinematics;

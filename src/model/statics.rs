@@ -5,6 +5,7 @@
 //! Every refusal names the parameter that makes the car impossible.
 
 use crate::model::ParameterError;
+use crate::model::compliance::{Joints, WheelCompliance, front_axle};
 use crate::model::corner::{self, Corner, Pose};
 use crate::model::kingpin::V3;
 use crate::model::linear_handling::G;
@@ -27,6 +28,8 @@ pub struct Statics {
     pub(crate) lambda_free: [f64; 2],
     pub(crate) rest: [Pose; 2],
     pub(crate) front: [CornerDynamics; 2],
+    /// The front wheels' compliance about the static loads (none when every joint is rigid).
+    pub(crate) compliance: Option<WheelCompliance>,
     /// Rack travel towards the left per radian of steering-wheel angle, m/rad: the rack gain with
     /// the sign that makes a positive steering-wheel angle turn left, whichever side of the axle the
     /// rack is on.
@@ -179,6 +182,15 @@ impl VehicleParams {
             front.push(dynamics);
         }
         let front = [front[0], front[1]];
+        // The wheels' compliance about the static loads, when a joint is compliant (§3.4).
+        let joints = [self.front[0].joints, self.front[1].joints];
+        let compliance =
+            if joints.iter().all(Joints::is_rigid) && self.steering.rack_mount_rate.is_infinite() {
+                None
+            } else {
+                let (axle, loads) = front_axle(&front, joints, self.steering.rack_mount_rate)?;
+                Some(WheelCompliance::of(&axle.linearised(loads)?, &loads))
+            };
         let rest = [0, 1].map(|i| front[i].corner.solve(0.0, 0.0));
         let lambda_free = [0, 1].map(|i| front[i].free_length());
         // The pinion meshes on whichever side of the rack turns the car left for a positive angle.
@@ -237,6 +249,7 @@ impl VehicleParams {
             lambda_free,
             rest,
             front,
+            compliance,
             rack,
             ratio: 0.0,
             track: tf[0] + tf[1],
@@ -459,6 +472,11 @@ impl Statics {
             100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * l / w,
             outer - (1.0 / (1.0 / inner.tan() + w / l)).atan(),
         ]
+    }
+
+    /// The front wheels' compliance about the static loads (none when every joint is rigid).
+    pub fn compliance(&self) -> Option<&WheelCompliance> {
+        self.compliance.as_ref()
     }
 
     /// The front corners' poses at the design position, fl and fr.

@@ -34,6 +34,7 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use crate::model::comfort;
+use crate::model::compliance_steer;
 use crate::model::corner::Pose;
 use crate::model::linear_handling::G;
 use crate::model::macpherson::FrontCorner;
@@ -237,6 +238,10 @@ pub struct Aux {
     pub tie_rod_force: [f64; 2],
     /// Force the pinion applies to the rack to hold it, towards the left, N.
     pub rack_force: f64,
+    /// The front wheels' compliance steer (vehicle z, left positive) fl, fr, rad.
+    pub compliance_steer: [f64; 2],
+    /// The front wheels' compliance camber (top outboard positive) fl, fr, rad.
+    pub compliance_camber: [f64; 2],
 }
 
 /// ẋ at state `x` with inputs `inp`; `aux` receives the quantities the outputs need.
@@ -440,9 +445,9 @@ pub fn derivative(
     let mut lateral = 0.0;
     let mut force_y = [0.0; 4];
     aux.overturning = [0.0; 2];
-    for i in 0..4 {
+    let fx_of = |i: usize, fz: f64| if i < 2 { drive } else { 0.0 } - p.rolling_resistance * fz;
+    let slip_and_inclination = |i: usize| {
         let axle = i / 2;
-        let tyre = &p.tyres[i];
         let direction = (ground_v + arm[i] * x[R] + scrub_rate[i]) / (u - s.corners[i][1] * x[R]);
         let t = steer_tangent[i];
         let alpha = ((t - direction) / (1.0 + t * direction)).atan()
@@ -453,26 +458,57 @@ pub fn derivative(
             }
             + p.roll_rate_slip[axle] * roll_rate / u;
         // Inclination to the road: body roll (left up) leans both wheel tops to the right.
-        let left = i % 2 == 0;
-        let gamma = if left {
+        let gamma = if i % 2 == 0 {
             camber_susp[i] - phi
         } else {
             camber_susp[i] + phi
         };
-        let camber_force = if left {
-            tyre.camber_stiffness * gamma
-        } else {
-            -tyre.camber_stiffness * gamma
-        };
-        let fy = tyre.force(p.tyre_model, alpha, aux.fz[i])
-            + camber_force * tyre::in_contact(p.tyre_stiffness[i], aux.fz[i]);
-        let fx = if axle == 0 { drive } else { 0.0 } - p.rolling_resistance * aux.fz[i];
+        (alpha, gamma)
+    };
+    // The front wheels' compliance steer and camber under their tyres' loads (§3.4).
+    let (compliance_steer, compliance_camber) = match &s.compliance {
+        Some(c) => {
+            let wheels = [0, 1].map(|i| {
+                let (alpha, gamma) = slip_and_inclination(i);
+                compliance_steer::Wheel {
+                    alpha,
+                    gamma,
+                    fx: fx_of(i, aux.fz[i]),
+                    fz: aux.fz[i],
+                    heading: heading[i],
+                }
+            });
+            let camber = [0, 1].map(|i| {
+                p.tyres[i].camber_stiffness * tyre::in_contact(p.tyre_stiffness[i], aux.fz[i])
+            });
+            compliance_steer::solve(c, &wheels, p.pneumatic_trail, camber, |i, a, g, fz| {
+                tyre_lateral(p, i, a, g, fz)
+            })
+        }
+        None => ([0.0; 2], [0.0; 2]),
+    };
+    aux.compliance_steer = compliance_steer;
+    aux.compliance_camber = compliance_camber;
+    for i in 0..4 {
+        let axle = i / 2;
+        let (mut alpha, mut gamma) = slip_and_inclination(i);
+        let mut turn = None;
+        if axle == 0 && s.compliance.is_some() {
+            alpha += compliance_steer[i];
+            gamma += compliance_camber[i];
+            turn = Some(compliance_steer[i].sin_cos());
+        }
+        let fy = tyre_lateral(p, i, alpha, gamma, aux.fz[i]);
+        let fx = fx_of(i, aux.fz[i]);
         // The road-wheel angles' sines and cosines are the steering cache's (the right corner's
-        // is of −δ_fr); the rear wheels are straight.
-        let (sd, cd) = if axle == 0 {
-            aux.heading[i]
-        } else {
-            (0.0, 1.0)
+        // is of −δ_fr), turned by the compliance steer; the rear wheels are straight.
+        let (sd, cd) = match (axle, turn) {
+            (0, None) => aux.heading[i],
+            (0, Some((s_c, c_c))) => {
+                let (sd, cd) = aux.heading[i];
+                (sd * c_c + cd * s_c, cd * c_c - sd * s_c)
+            }
+            _ => (0.0, 1.0),
         };
         // The wheel's forces in vehicle axes; the aligning moment −t_p F_y acts in yaw.
         let (fx_v, fy_v) = (fx * cd - fy * sd, fx * sd + fy * cd);
@@ -559,6 +595,19 @@ pub fn derivative(
     aux.accel.copy_from_slice(a.as_slice());
     aux.lateral_acceleration = a[8] + u * x[R];
     dx
+}
+
+/// Tyre `i`'s lateral force (ISO y of its wheel) at the slip `alpha` and the inclination to the
+/// road `gamma` (top outboard positive on the left wheel's side convention of the corner) under the
+/// load `fz`: the tyre law's force plus the camber thrust, both gone when the wheel leaves the road.
+fn tyre_lateral(p: &VehicleParams, i: usize, alpha: f64, gamma: f64, fz: f64) -> f64 {
+    let tyre = &p.tyres[i];
+    let camber_force = if i % 2 == 0 {
+        tyre.camber_stiffness * gamma
+    } else {
+        -tyre.camber_stiffness * gamma
+    };
+    tyre.force(p.tyre_model, alpha, fz) + camber_force * tyre::in_contact(p.tyre_stiffness[i], fz)
 }
 
 /// Solve M a = Q for this model's mass matrix, which has an arrow shape: the arm rows (3, 4) and the
