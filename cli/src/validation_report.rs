@@ -563,10 +563,16 @@ fn handling(dir: &Path) -> Result<Section> {
     }
     p.tyre_model = TyreModel::Linear;
     let (l, a, t) = (p.wheelbase, p.cg_to_front, p.pneumatic_trail);
-    let cf = p.tyres[0].cornering_stiffness + p.tyres[1].cornering_stiffness;
+    let s = p.statics()?;
+    // The front axle's compliance steer in the loop (docs/model.md §3.4): C_t / (1 − C_t K).
+    let k_steer = s.compliance().map_or(0.0, |c| c.in_phase_gains(t).0);
+    let cf: f64 = [0, 1]
+        .map(|i| p.tyres[i].cornering_stiffness)
+        .iter()
+        .map(|c| c / (1.0 - c * k_steer))
+        .sum();
     let cr = p.tyres[2].cornering_stiffness + p.tyres[3].cornering_stiffness;
     let k = p.mass * ((l - a + t) / cf - (a - t) / cr) / l;
-    let s = p.statics()?;
     let roll_oracle = roll_gradient_by_axle(&p, &s);
     let (mut model, mut worst_gain, mut worst_roll) = (Vec::new(), 0.0f64, 0.0f64);
     for u in [10.0, 15.0, 20.0, 25.0, 30.0, 35.0] {
@@ -596,7 +602,7 @@ fn handling(dir: &Path) -> Result<Section> {
             "yaw rate / road-wheel angle [1/s]",
         ),
         &[
-            line("u/(L + K u²), K from the tyre stiffnesses", oracle),
+            line("u/(L + K u²), K from the tyre stiffnesses and the front compliance steer", oracle),
             dots("coupled model (a_y ≈ 1.5 m/s²)", model),
         ],
     )?;
