@@ -602,7 +602,10 @@ fn handling(dir: &Path) -> Result<Section> {
             "yaw rate / road-wheel angle [1/s]",
         ),
         &[
-            line("u/(L + K u²), K from the tyre stiffnesses and the front compliance steer", oracle),
+            line(
+                "u/(L + K u²), K from the tyre stiffnesses and the front compliance steer",
+                oracle,
+            ),
             dots("coupled model (a_y ≈ 1.5 m/s²)", model),
         ],
     )?;
