@@ -384,10 +384,6 @@ impl Axle {
         ([left, right], rack, e0 + e1 + stored)
     }
 
-    fn energy(&self, z: &[f64], loads: &[Loads; 2]) -> f64 {
-        self.at(z, loads).2
-    }
-
     /// The coordinates of the equilibrium under `loads`.
     fn equilibrium(&self, loads: &[Loads; 2]) -> Result<Vec<f64>, String> {
         let n = self.len();
@@ -484,31 +480,81 @@ impl Axle {
         (work, read)
     }
 
-    /// ∂E/∂z by central differences.
-    fn gradient(&self, z: &[f64], loads: &[Loads; 2]) -> DVector<f64> {
-        let mut x = z.to_vec();
-        DVector::from_fn(z.len(), |i, _| {
-            x[i] = z[i] + GRADIENT_STEP;
-            let up = self.energy(&x, loads);
-            x[i] = z[i] - GRADIENT_STEP;
-            let down = self.energy(&x, loads);
-            x[i] = z[i];
-            (up - down) / (2.0 * GRADIENT_STEP)
-        })
+    /// Corner `i`'s share of the energy at its local coordinates `y` (its own, then the rack's when
+    /// the rack is free): the axle's energy is the two shares and the rack mount's.
+    fn share(&self, i: usize, y: &[f64], loads: &[Loads; 2]) -> f64 {
+        let n = self.layouts[i].len();
+        let rack = if self.rack_free() { y[n] } else { 0.0 };
+        self.corner_at(i, &y[..n], rack, &loads[i]).1
     }
 
-    /// ∂²E/∂z² by central differences of the gradient.
+    /// The global indices of corner `i`'s local coordinates.
+    fn indices(&self, i: usize) -> Vec<usize> {
+        let (n0, n1) = (self.layouts[0].len(), self.layouts[1].len());
+        let own = if i == 0 { 0..n0 } else { n0..n0 + n1 };
+        own.chain(self.rack_free().then_some(n0 + n1)).collect()
+    }
+
+    /// ∂E/∂z by central differences, corner by corner (each share depends on its own coordinates
+    /// and the rack's only).
+    fn gradient(&self, z: &[f64], loads: &[Loads; 2]) -> DVector<f64> {
+        let mut g = DVector::zeros(z.len());
+        for i in 0..2 {
+            let index = self.indices(i);
+            let mut y: Vec<f64> = index.iter().map(|&k| z[k]).collect();
+            for (a, &k) in index.iter().enumerate() {
+                let v = y[a];
+                y[a] = v + GRADIENT_STEP;
+                let up = self.share(i, &y, loads);
+                y[a] = v - GRADIENT_STEP;
+                let down = self.share(i, &y, loads);
+                y[a] = v;
+                g[k] += (up - down) / (2.0 * GRADIENT_STEP);
+            }
+        }
+        if self.rack_free() {
+            let r = z.len() - 1;
+            g[r] += self.rack_rate * z[r];
+        }
+        g
+    }
+
+    /// ∂²E/∂z² by central differences of each share's gradient, assembled.
     fn hessian(&self, z: &[f64], loads: &[Loads; 2]) -> DMatrix<f64> {
         let n = z.len();
         let mut h = DMatrix::zeros(n, n);
-        let mut x = z.to_vec();
-        for j in 0..n {
-            x[j] = z[j] + HESSIAN_STEP;
-            let up = self.gradient(&x, loads);
-            x[j] = z[j] - HESSIAN_STEP;
-            let down = self.gradient(&x, loads);
-            x[j] = z[j];
-            h.set_column(j, &((up - down) / (2.0 * HESSIAN_STEP)));
+        for i in 0..2 {
+            let index = self.indices(i);
+            let m = index.len();
+            let y0: Vec<f64> = index.iter().map(|&k| z[k]).collect();
+            let local_gradient = |y: &[f64]| -> Vec<f64> {
+                let mut x = y.to_vec();
+                (0..m)
+                    .map(|a| {
+                        let v = x[a];
+                        x[a] = v + GRADIENT_STEP;
+                        let up = self.share(i, &x, loads);
+                        x[a] = v - GRADIENT_STEP;
+                        let down = self.share(i, &x, loads);
+                        x[a] = v;
+                        (up - down) / (2.0 * GRADIENT_STEP)
+                    })
+                    .collect()
+            };
+            let mut y = y0.clone();
+            for b in 0..m {
+                y[b] = y0[b] + HESSIAN_STEP;
+                let up = local_gradient(&y);
+                y[b] = y0[b] - HESSIAN_STEP;
+                let down = local_gradient(&y);
+                y[b] = y0[b];
+                for a in 0..m {
+                    h[(index[a], index[b])] += (up[a] - down[a]) / (2.0 * HESSIAN_STEP);
+                }
+            }
+        }
+        if self.rack_free() {
+            h[(n - 1, n - 1)] += self.rack_rate;
         }
         (&h + h.transpose()) * 0.5
     }
