@@ -369,19 +369,14 @@ impl Axle {
         (deflected, stored - work)
     }
 
-    /// Both corners and the rack's displacement at the coordinates `z`, with the axle's energy.
-    fn at(&self, z: &[f64], loads: &[Loads; 2]) -> ([Deflected; 2], f64, f64) {
+    /// Both corners and the rack's displacement at the coordinates `z`.
+    fn at(&self, z: &[f64], loads: &[Loads; 2]) -> ([Deflected; 2], f64) {
         let n0 = self.layouts[0].len();
         let n1 = self.layouts[1].len();
         let rack = if self.rack_free() { z[n0 + n1] } else { 0.0 };
-        let (left, e0) = self.corner_at(0, &z[..n0], rack, &loads[0]);
-        let (right, e1) = self.corner_at(1, &z[n0..n0 + n1], rack, &loads[1]);
-        let stored = if self.rack_free() {
-            0.5 * self.rack_rate * rack * rack
-        } else {
-            0.0
-        };
-        ([left, right], rack, e0 + e1 + stored)
+        let (left, _) = self.corner_at(0, &z[..n0], rack, &loads[0]);
+        let (right, _) = self.corner_at(1, &z[n0..n0 + n1], rack, &loads[1]);
+        ([left, right], rack)
     }
 
     /// The coordinates of the equilibrium under `loads`.
@@ -416,7 +411,7 @@ impl Axle {
     /// and the rack's displacement along y (m, left positive).
     pub fn solve(&self, loads: [Loads; 2]) -> Result<([Deflected; 2], f64), String> {
         let z = self.equilibrium(&loads)?;
-        let (corners, rack, _) = self.at(&z, &loads);
+        let (corners, rack) = self.at(&z, &loads);
         if corners.iter().any(|c| !c.knuckle.reached) {
             return Err(format!(
                 "under the loads {loads:?} the joints deflect so far that a tie rod cannot reach its knuckle"
@@ -461,7 +456,7 @@ impl Axle {
     /// turn and the wheel centre, in that order) and the readings (per corner the wheel's heading,
     /// its camber and the wheel centre).
     fn coordinates(&self, z: &[f64], loads: &[Loads; 2]) -> ([f64; LOADS], [f64; READINGS]) {
-        let (corners, _, _) = self.at(z, loads);
+        let (corners, _) = self.at(z, loads);
         let (mut work, mut read) = ([0.0; LOADS], [0.0; READINGS]);
         for (i, c) in corners.iter().enumerate() {
             let rest = &self.rest[i];

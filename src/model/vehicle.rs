@@ -465,11 +465,12 @@ pub fn derivative(
         };
         (alpha, gamma)
     };
+    let slips = [0, 1, 2, 3].map(slip_and_inclination);
     // The front wheels' compliance steer and camber under their tyres' loads (§3.4).
     let (compliance_steer, compliance_camber) = match &s.compliance {
         Some(c) => {
             let wheels = [0, 1].map(|i| {
-                let (alpha, gamma) = slip_and_inclination(i);
+                let (alpha, gamma) = slips[i];
                 compliance_steer::Wheel {
                     alpha,
                     gamma,
@@ -491,7 +492,7 @@ pub fn derivative(
     aux.compliance_camber = compliance_camber;
     for i in 0..4 {
         let axle = i / 2;
-        let (mut alpha, mut gamma) = slip_and_inclination(i);
+        let (mut alpha, mut gamma) = slips[i];
         let mut turn = None;
         if axle == 0 && s.compliance.is_some() {
             alpha += compliance_steer[i];
