@@ -3,14 +3,12 @@
 //! values): the kinematic half (`kingpin::model::kinematics`) as one CSV and one SVG of rig curves,
 //! the compliance half (`kingpin::model::compliance_rig`) through `kinematics_compliance`.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Context, Result, anyhow};
 use kingpin::model::kinematics::{Reading, Test, analyse};
 
-use crate::kinematics_compliance;
-
-use crate::plot::{Axes, Series, Style, panels};
+use crate::{kinematics_compliance, rig_files};
 
 /// `kingpin kinematics` arguments.
 #[derive(clap::Args)]
@@ -31,7 +29,7 @@ pub struct Args {
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// One column of the table: its header (with the unit) and how to read it off a reading.
-type Column = (&'static str, fn(&Reading) -> f64);
+type Column = rig_files::Column<Reading>;
 
 /// Every quantity, in display units; one list for the CSV and the plots.
 const COLUMNS: &[Column] = &[
@@ -140,8 +138,14 @@ pub fn run(args: &Args) -> Result<()> {
         .map_err(|e| anyhow!("the baseline's compliance: {e}"))?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
-    write_csv(&args.out.join("kinematics.csv"), &design, &base)?;
-    write_svg(&args.out.join("kinematics.svg"), &design, &base)?;
+    rig_files::write_csv(&args.out.join("kinematics.csv"), COLUMNS, &design, &base)?;
+    rig_files::write_svg(
+        &args.out.join("kinematics.svg"),
+        CHARTS,
+        COLUMNS,
+        &design,
+        &base,
+    )?;
     let table = kinematics_compliance::write(&args.out, &design_c, &base_c)?;
     let named = args.vehicle.as_ref().map_or_else(
         || "the FMU's start values".to_string(),
@@ -152,30 +156,6 @@ pub fn run(args: &Args) -> Result<()> {
          compliance_matrix.csv and compliance.svg in {} (baseline: {named})",
         args.out.display()
     )
-}
-
-fn write_csv(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {
-    let mut csv =
-        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
-    let mut header = vec!["car", "test", "input", "input_unit"];
-    header.extend(COLUMNS.iter().map(|c| c.0));
-    csv.write_record(&header)?;
-    for (car, readings) in [("design", design), ("baseline", baseline)] {
-        for r in readings {
-            let (x, label) = input(r);
-            let mut row = vec![
-                car.to_string(),
-                r.test.name().into(),
-                format!("{x}"),
-                label.into(),
-            ];
-            row.extend(COLUMNS.iter().map(|c| format!("{}", (c.1)(r))));
-            csv.write_record(&row)?;
-        }
-    }
-    csv.flush()
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
 }
 
 /// The rig curves: each chart one quantity against one test's input, the design's front-left and
@@ -285,40 +265,15 @@ pub const CHARTS: &[(Test, &str, &str, &str)] = &[
     ),
 ];
 
-fn write_svg(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {
-    let column = |name: &str| column(name).ok_or_else(|| anyhow!("no column {name}"));
-    let mut charts = Vec::new();
-    for &(test, title, a, b) in CHARTS {
-        let x_label = input_label(test);
-        let mut series = Vec::new();
-        for (car, readings, style) in [
-            ("design", design, Style::Line),
-            ("baseline", baseline, Style::Points),
-        ] {
-            for name in [a, b] {
-                let f = column(name)?;
-                series.push(Series {
-                    name: format!("{car}: {name}"),
-                    points: readings
-                        .iter()
-                        .filter(|r| r.test == test)
-                        .map(|r| (input(r).0, f(r)))
-                        .collect(),
-                    style,
-                });
-            }
-        }
-        charts.push((
-            Axes {
-                title,
-                x: x_label,
-                y: a,
-                log_x: false,
-                log_y: false,
-            },
-            series,
-        ));
+impl rig_files::RigReading for Reading {
+    type Test = Test;
+    fn test(&self) -> Test {
+        self.test
     }
-    let refs: Vec<(&Axes<'_>, &[Series])> = charts.iter().map(|(a, s)| (a, s.as_slice())).collect();
-    panels(path, &refs, (760, 320))
+    fn test_name(&self) -> &'static str {
+        self.test.name()
+    }
+    fn input(&self) -> (f64, &'static str) {
+        input(self)
+    }
 }

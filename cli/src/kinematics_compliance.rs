@@ -9,7 +9,7 @@ use anyhow::{Context, Result, anyhow};
 use kingpin::model::compliance_rig::{self, Reading, Test};
 use nalgebra::DMatrix;
 
-use crate::plot::{Axes, Series, Style, panels};
+use crate::rig_files;
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
@@ -18,7 +18,7 @@ pub const POINTS: usize = 13;
 
 /// One column: header (with unit) and how to read it off a reading, in display units. The same
 /// list gives the gradients, per kN (per 100 N m for the aligning moment).
-type Column = (&'static str, fn(&Reading) -> f64);
+type Column = rig_files::Column<Reading>;
 
 const COLUMNS: &[Column] = &[
     ("steer_fl [deg]", |r| r.steer[0] * DEG),
@@ -138,11 +138,7 @@ const REPORTED: &[(Test, &str, &str, &str)] = &[
 ];
 
 fn column(name: &str) -> Result<fn(&Reading) -> f64> {
-    COLUMNS
-        .iter()
-        .find(|c| c.0 == name)
-        .map(|c| c.1)
-        .ok_or_else(|| anyhow!("no compliance column {name}"))
+    rig_files::column(COLUMNS, name)
 }
 
 /// One car's compliance: the rig's sweeps and its compliance matrix about the static loads.
@@ -169,13 +165,19 @@ impl Car {
 pub fn write(out: &Path, design: &Car, baseline: &Car) -> Result<String> {
     write_matrix(&out.join("compliance_matrix.csv"), design, baseline)?;
     let (design, baseline) = (&design.readings[..], &baseline.readings[..]);
-    write_csv(&out.join("compliance.csv"), design, baseline)?;
+    rig_files::write_csv(&out.join("compliance.csv"), COLUMNS, design, baseline)?;
     let table = write_gradients(
         &out.join("compliance_gradients.csv"),
         &compliance_rig::gradients(design),
         &compliance_rig::gradients(baseline),
     )?;
-    write_svg(&out.join("compliance.svg"), design, baseline)?;
+    rig_files::write_svg(
+        &out.join("compliance.svg"),
+        CHARTS,
+        COLUMNS,
+        design,
+        baseline,
+    )?;
     Ok(table)
 }
 
@@ -221,30 +223,6 @@ fn write_matrix(path: &Path, design: &Car, baseline: &Car) -> Result<()> {
                 let (_, _, per) = LOADS[j % 9];
                 format!("{}", c.matrix[(i, j)] * scale * per)
             }));
-            csv.write_record(&row)?;
-        }
-    }
-    csv.flush()
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
-}
-
-fn write_csv(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {
-    let mut csv =
-        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
-    let mut header = vec!["car", "test", "input", "input_unit"];
-    header.extend(COLUMNS.iter().map(|c| c.0));
-    csv.write_record(&header)?;
-    for (car, readings) in [("design", design), ("baseline", baseline)] {
-        for r in readings {
-            let (x, label) = input(r);
-            let mut row = vec![
-                car.to_string(),
-                r.test.name().into(),
-                format!("{x}"),
-                label.into(),
-            ];
-            row.extend(COLUMNS.iter().map(|c| format!("{}", (c.1)(r))));
             csv.write_record(&row)?;
         }
     }
@@ -364,44 +342,15 @@ const CHARTS: &[(Test, &str, &str, &str)] = &[
     ),
 ];
 
-fn write_svg(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<()> {
-    let mut charts = Vec::new();
-    for &(test, title, a, b) in CHARTS {
-        let mut series = Vec::new();
-        let mut x_label = "";
-        for (car, readings, style) in [
-            ("design", design, Style::Line),
-            ("baseline", baseline, Style::Points),
-        ] {
-            for name in [a, b] {
-                let f = column(name)?;
-                let points: Vec<(f64, f64)> = readings
-                    .iter()
-                    .filter(|r| r.test == test)
-                    .map(|r| {
-                        let (x, label) = input(r);
-                        x_label = label;
-                        (x, f(r))
-                    })
-                    .collect();
-                series.push(Series {
-                    name: format!("{car}: {name}"),
-                    points,
-                    style,
-                });
-            }
-        }
-        charts.push((
-            Axes {
-                title,
-                x: x_label,
-                y: a,
-                log_x: false,
-                log_y: false,
-            },
-            series,
-        ));
+impl rig_files::RigReading for Reading {
+    type Test = Test;
+    fn test(&self) -> Test {
+        self.test
     }
-    let refs: Vec<(&Axes<'_>, &[Series])> = charts.iter().map(|(a, s)| (a, s.as_slice())).collect();
-    panels(path, &refs, (760, 320))
+    fn test_name(&self) -> &'static str {
+        self.test.name()
+    }
+    fn input(&self) -> (f64, &'static str) {
+        input(self)
+    }
 }

@@ -26,6 +26,7 @@ mod optimise_mpi;
 mod plot;
 mod report;
 mod report_kinematics;
+mod rig_files;
 mod sensitivity;
 mod simulate;
 mod validate;
