@@ -1,7 +1,8 @@
 //! Cost of the FMI layer: one 10 s run at the communication step given (default 1 ms), (1) calling
 //! the model through the `Model` trait in process and (2) through `fmi::import` and the C API of the
 //! packaged FMU, reading every output after every step in both. Arguments: FMU path, communication
-//! step, `manoeuvre` item (default 4, the step steer), `solver.method` item (default 1, dopri5).
+//! step, `manoeuvre` item (default 4, the step steer), `solver.method` item (default 1, dopri5),
+//! `suspension.joints` item (default 1, compliant; 2 is rigid).
 //! Prints seconds per run; `scripts/bench-fmi` adds FMPy and the ratios.
 
 use std::hint::black_box;
@@ -26,6 +27,7 @@ fn main() {
     let h: f64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(0.001);
     let manoeuvre: i32 = args.get(3).and_then(|a| a.parse().ok()).unwrap_or(4);
     let solver: i32 = args.get(4).and_then(|a| a.parse().ok()).unwrap_or(1);
+    let joints: i32 = args.get(5).and_then(|a| a.parse().ok()).unwrap_or(1);
     let steps = (STOP / h).round() as usize;
     let info = model_info();
     let vr = |name: &str| {
@@ -34,7 +36,11 @@ fn main() {
             .find(|v| v.name == name)
             .map_or(u32::MAX, |v| v.vr)
     };
-    let settings = [vr("manoeuvre"), vr("solver.method")];
+    let settings = [
+        vr("manoeuvre"),
+        vr("solver.method"),
+        vr("suspension.joints"),
+    ];
     let outputs: Vec<usize> = info
         .variables
         .iter()
@@ -47,6 +53,7 @@ fn main() {
         let mut store = Store::from_start_values(&info);
         store.integer[settings[0] as usize] = manoeuvre;
         store.integer[settings[1] as usize] = solver;
+        store.integer[settings[2] as usize] = joints;
         let mut model = KingpinFmu::new();
         if model.initialize(&mut store, 0.0).is_err() {
             return f64::NAN;
@@ -69,7 +76,11 @@ fn main() {
     // The FMU's own references: an FMI 3.0 FMU numbers its Integers apart from its Reals.
     let md = fmu.model_description();
     let own = |name: &str| md.variable(name).map_or(u32::MAX, |v| v.value_reference);
-    let settings = [own("manoeuvre"), own("solver.method")];
+    let settings = [
+        own("manoeuvre"),
+        own("solver.method"),
+        own("suspension.joints"),
+    ];
     let vrs: Vec<u32> = info
         .variables
         .iter()
@@ -84,7 +95,9 @@ fn main() {
         let mut values = vec![0.0; vrs.len()];
         let ok = inst.reset().is_ok()
             && inst.setup_experiment(None, 0.0, None).is_ok()
-            && inst.set_integer(&settings, &[manoeuvre, solver]).is_ok()
+            && inst
+                .set_integer(&settings, &[manoeuvre, solver, joints])
+                .is_ok()
             && inst.enter_initialization_mode().is_ok()
             && inst.exit_initialization_mode().is_ok();
         if !ok {
