@@ -32,27 +32,39 @@ pub struct Wheel {
     pub heading: (f64, f64),
 }
 
-/// The compliance steer (vehicle z, left positive) and the compliance camber (top outboard
-/// positive) of the front wheels fl, fr under their tyres' loads, rad. `lateral(i, α, γ, F_z)` is
-/// the tyre's lateral force (ISO y) of wheel `i`, linear in γ with the slope ±`camber_stiffness`
-/// (N/rad, the left wheel's positive); `trail` the pneumatic trail, m.
+/// The solved front wheels fl, fr.
+pub struct Solved {
+    /// Compliance steer (vehicle z, left positive), rad.
+    pub steer: [f64; 2],
+    /// Compliance camber (top outboard positive), rad.
+    pub camber: [f64; 2],
+    /// The tyres' lateral forces (ISO y) at the slip and inclination with the compliance, N.
+    pub force: [f64; 2],
+}
+
+/// The front wheels' compliance steer and camber under their tyres' loads, and the lateral forces
+/// that load them. `lateral(i, α, γ, F_z)` is the tyre's lateral force (ISO y) of wheel `i` and its
+/// slope in α, linear in γ with the slope ±`camber_stiffness` (N/rad, the left wheel's positive);
+/// `trail` the pneumatic trail, m. All NaN when the loop has no equilibrium.
 pub fn solve(
     c: &WheelCompliance,
     wheels: &[Wheel; 2],
     trail: f64,
     camber_stiffness: [f64; 2],
-    lateral: impl Fn(usize, f64, f64, f64) -> f64,
-) -> ([f64; 2], [f64; 2]) {
+    lateral: impl Fn(usize, f64, f64, f64) -> (f64, f64),
+) -> Solved {
     const SIDE: [f64; 2] = [1.0, -1.0];
     // The wheels' (steer, camber) for lateral forces `fy`: the tyre's whole force at the contact
     // point and its aligning moment −t_p F_y, in each corner frame (the right one mirrored).
-    let response = |fy: [f64; 2]| {
-        let loads = [0, 1].map(|i| {
+    let loads = |fy: [f64; 2]| {
+        [0, 1].map(|i| {
             let w = &wheels[i];
             let f = knuckle_force(w.heading, w.fx, SIDE[i] * fy[i], w.fz);
             [f[0], f[1], f[2], -trail * SIDE[i] * fy[i]]
-        });
-        let r = c.response(&loads);
+        })
+    };
+    let response = |fy: [f64; 2]| {
+        let r = c.response(&loads(fy));
         [SIDE[0] * r[0].0, SIDE[1] * r[1].0, r[0].1, r[1].1]
     };
     // The response is linear in F_y: its value at zero and its rates, from three evaluations;
@@ -63,56 +75,62 @@ pub fn solve(
         [0, 1, 2, 3].map(|m| r[m] - base[m])
     });
     let at = |fy: [f64; 2]| [0, 1, 2, 3].map(|m| base[m] + rate[0][m] * fy[0] + rate[1][m] * fy[1]);
-    let force = |fy: [f64; 2]| {
+    // Newton's method on r(F_y) = F_tyre(α + δ_c(F_y), γ + γ_c(F_y)) − F_y from F_y = 0, with the
+    // Jacobian I − ∂F_tyre/∂F_y from the tyre's slope at each iterate (its camber thrust is linear;
+    // the right wheel's acts the other way). The F_y after the last step is the solution.
+    let mut fy = [0.0; 2];
+    let mut last = [f64::INFINITY; 2];
+    let unsolved = Solved {
+        steer: [f64::NAN; 2],
+        camber: [f64::NAN; 2],
+        force: [f64::NAN; 2],
+    };
+    for _ in 0..MAX_ITERATIONS {
         let d = at(fy);
-        [0, 1].map(|i| {
+        let tyre = [0, 1].map(|i| {
             let w = &wheels[i];
             lateral(i, w.alpha + d[i], w.gamma + d[2 + i], w.fz)
-        })
-    };
-    let mut fy = [0, 1].map(|i| lateral(i, wheels[i].alpha, wheels[i].gamma, wheels[i].fz));
-    // The tyre's slope in slip by a forward difference at the kinematic slip; in inclination its
-    // camber stiffness (the camber thrust is linear; the right wheel's acts the other way).
-    let h = 1e-7;
-    let slope = [0, 1].map(|i| {
-        let w = &wheels[i];
-        (
-            (lateral(i, w.alpha + h, w.gamma, w.fz) - fy[i]) / h,
-            SIDE[i] * camber_stiffness[i],
-        )
-    });
-    // J = I − ∂F_tyre/∂F_y.
-    let mut j = [[0.0; 2]; 2];
-    for (i, row) in j.iter_mut().enumerate() {
-        for (k, v) in row.iter_mut().enumerate() {
-            let d = slope[i].0 * rate[k][i] + slope[i].1 * rate[k][2 + i];
-            *v = f64::from(u8::from(i == k)) - d;
+        });
+        let mut j = [[0.0; 2]; 2];
+        for (i, row) in j.iter_mut().enumerate() {
+            for (k, v) in row.iter_mut().enumerate() {
+                let slope = tyre[i].1 * rate[k][i] + SIDE[i] * camber_stiffness[i] * rate[k][2 + i];
+                *v = f64::from(u8::from(i == k)) - slope;
+            }
         }
-    }
-    let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
-    // A loop gain of one or more (bushings so soft that the steer they allow takes more force
-    // than the tyre gives): no equilibrium; NaN, which the divergence check reports.
-    if !(det.is_finite() && det > 1e-3) {
-        return ([f64::NAN; 2], [f64::NAN; 2]);
-    }
-    for _ in 0..MAX_ITERATIONS {
-        let f = force(fy);
-        let r = [f[0] - fy[0], f[1] - fy[1]];
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        // A loop gain of one or more (bushings so soft that the steer they allow takes more force
+        // than the tyre gives): no equilibrium; NaN, which the divergence check reports.
+        if !(det.is_finite() && det > 1e-3) {
+            return unsolved;
+        }
+        let r = [tyre[0].0 - fy[0], tyre[1].0 - fy[1]];
         let step = [
             (j[1][1] * r[0] - j[0][1] * r[1]) / det,
             (j[0][0] * r[1] - j[1][0] * r[0]) / det,
         ];
         fy = [fy[0] + step[0], fy[1] + step[1]];
-        if step
-            .iter()
-            .zip(&fy)
-            .all(|(s, f)| s.abs() <= TOLERANCE * (1.0 + f.abs()))
-        {
-            break;
+        // Solved when the step, or the one Newton's quadratic convergence predicts next
+        // (|s_k|³/|s_k−1|², once the steps shrink), is below the tolerance: that saves the
+        // iteration that would only confirm it.
+        let solved = (0..2).all(|i| {
+            let (s, bound) = (step[i].abs(), TOLERANCE * (1.0 + fy[i].abs()));
+            s <= bound
+                || (last[i].is_finite()
+                    && s <= 0.5 * last[i]
+                    && s * s * s <= bound * last[i] * last[i])
+        });
+        last = step.map(f64::abs);
+        if solved {
+            let d = at(fy);
+            return Solved {
+                steer: [d[0], d[1]],
+                camber: [d[2], d[3]],
+                force: fy,
+            };
         }
     }
-    let d = at(fy);
-    ([d[0], d[1]], [d[2], d[3]])
+    unsolved
 }
 
 #[cfg(test)]

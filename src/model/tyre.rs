@@ -137,25 +137,83 @@ impl TyreLateral {
 
     /// Lateral force at slip angle `alpha` (rad, force positive for positive slip) and load `fz`.
     pub fn force(&self, model: TyreModel, alpha: f64, fz: f64) -> f64 {
+        self.force_and_slope(model, alpha, fz).0
+    }
+
+    /// The lateral force and its slope ∂F_y/∂α at `alpha` and `fz`, N and N/rad: the slope in
+    /// closed form, for the Newton solve of the compliance steer (docs/model.md §3.4).
+    pub fn force_and_slope(&self, model: TyreModel, alpha: f64, fz: f64) -> (f64, f64) {
         if fz <= 0.0 {
-            return 0.0;
+            return (0.0, 0.0);
         }
         let c_alpha = self.stiffness(fz);
         let d = self.friction * fz;
         match model {
-            TyreModel::Linear => d * saturate(c_alpha * alpha / d),
+            TyreModel::Linear => {
+                let s = c_alpha * alpha / d;
+                (d * saturate(s), c_alpha * saturate_slope(s))
+            }
             TyreModel::MagicFormula => {
-                let b = c_alpha / (self.shape * d);
+                // F = D sin(C φ), φ = atan u, u = x − E(x − atan x), x = Bα:
+                // ∂F/∂α = D C cos(C φ) B (1 − E + E/(1 + x²)) / (1 + u²).
+                let (c, e) = (self.shape, self.curvature);
+                let b = c_alpha / (c * d);
                 let x = b * alpha;
-                d * (self.shape * (x - self.curvature * (x - x.atan())).atan()).sin()
+                let u = x - e * (x - x.atan());
+                let (sin, cos) = (c * u.atan()).sin_cos();
+                let du = b * (1.0 - e + e / (1.0 + x * x));
+                (d * sin, d * c * cos * du / (1.0 + u * u))
             }
         }
+    }
+}
+
+/// d[`saturate`]/ds: 1 to ½, h′(|s| − ½) = (1 − t)²(1 + 2t) to 3/2, then 0.
+fn saturate_slope(s: f64) -> f64 {
+    let a = s.abs();
+    if a <= 0.5 {
+        1.0
+    } else if a >= 1.5 {
+        0.0
+    } else {
+        let t = a - 0.5;
+        (1.0 - t) * (1.0 - t) * (1.0 + 2.0 * t)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The closed-form slope against a central difference of the force, for both laws, through the
+    /// linear range, the knee and past the peak.
+    #[test]
+    fn the_slope_is_the_derivative_of_the_force() {
+        let t = TyreLateral {
+            cornering_stiffness: 45_000.0,
+            nominal_load: 3700.0,
+            load_sensitivity: 0.4,
+            friction: 0.9,
+            shape: 1.3,
+            curvature: -0.5,
+            camber_stiffness: 0.0,
+        };
+        for model in [TyreModel::Linear, TyreModel::MagicFormula] {
+            for fz in [1500.0, 3700.0, 5200.0] {
+                for alpha in [-0.2, -0.05, -0.03, -0.01, 0.0, 0.004, 0.02, 0.06, 0.3] {
+                    let (_, slope) = t.force_and_slope(model, alpha, fz);
+                    let h = 1e-6;
+                    let numeric =
+                        (t.force(model, alpha + h, fz) - t.force(model, alpha - h, fz)) / (2.0 * h);
+                    assert!(
+                        (slope - numeric).abs() <= 1e-6 * t.stiffness(fz),
+                        "{model:?}, {fz} N, {alpha} rad: {slope} against {numeric}"
+                    );
+                }
+            }
+            assert_eq!(t.force_and_slope(model, 0.1, 0.0), (0.0, 0.0));
+        }
+    }
 
     #[test]
     fn magic_formula_matches_the_linear_tyre_at_small_slip() {

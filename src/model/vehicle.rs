@@ -467,7 +467,7 @@ pub fn derivative(
     };
     let slips = [0, 1, 2, 3].map(slip_and_inclination);
     // The front wheels' compliance steer and camber under their tyres' loads (§3.4).
-    let (compliance_steer, compliance_camber) = match &s.compliance {
+    let solved = match &s.compliance {
         Some(c) => {
             let wheels = [0, 1].map(|i| {
                 let (alpha, gamma) = slips[i];
@@ -482,24 +482,32 @@ pub fn derivative(
             let camber = [0, 1].map(|i| {
                 p.tyres[i].camber_stiffness * tyre::in_contact(p.tyre_stiffness[i], aux.fz[i])
             });
-            compliance_steer::solve(c, &wheels, p.pneumatic_trail, camber, |i, a, g, fz| {
-                tyre_lateral(p, i, a, g, fz)
-            })
+            Some(compliance_steer::solve(
+                c,
+                &wheels,
+                p.pneumatic_trail,
+                camber,
+                |i, a, g, fz| tyre_lateral(p, i, a, g, fz),
+            ))
         }
-        None => ([0.0; 2], [0.0; 2]),
+        None => None,
     };
-    aux.compliance_steer = compliance_steer;
-    aux.compliance_camber = compliance_camber;
+    aux.compliance_steer = solved.as_ref().map_or([0.0; 2], |c| c.steer);
+    aux.compliance_camber = solved.as_ref().map_or([0.0; 2], |c| c.camber);
     for i in 0..4 {
         let axle = i / 2;
-        let (mut alpha, mut gamma) = slips[i];
+        let (mut alpha, gamma) = slips[i];
         let mut turn = None;
-        if axle == 0 && s.compliance.is_some() {
-            alpha += compliance_steer[i];
-            gamma += compliance_camber[i];
-            turn = Some(compliance_steer[i].sin_cos());
-        }
-        let fy = tyre_lateral(p, i, alpha, gamma, aux.fz[i]);
+        let fy = match (&solved, axle) {
+            // The compliance solve's forces are the tyres' at the slip and inclination with the
+            // compliance steer and camber.
+            (Some(c), 0) => {
+                alpha += c.steer[i];
+                turn = Some(c.steer[i].sin_cos());
+                c.force[i]
+            }
+            _ => tyre_lateral(p, i, alpha, gamma, aux.fz[i]).0,
+        };
         let fx = fx_of(i, aux.fz[i]);
         // The road-wheel angles' sines and cosines are the steering cache's (the right corner's
         // is of −δ_fr), turned by the compliance steer; the rear wheels are straight.
@@ -600,15 +608,20 @@ pub fn derivative(
 
 /// Tyre `i`'s lateral force (ISO y of its wheel) at the slip `alpha` and the inclination to the
 /// road `gamma` (top outboard positive on the left wheel's side convention of the corner) under the
-/// load `fz`: the tyre law's force plus the camber thrust, both gone when the wheel leaves the road.
-fn tyre_lateral(p: &VehicleParams, i: usize, alpha: f64, gamma: f64, fz: f64) -> f64 {
+/// load `fz`: the tyre law's force plus the camber thrust, both gone when the wheel leaves the road;
+/// and its slope in `alpha`, N/rad.
+fn tyre_lateral(p: &VehicleParams, i: usize, alpha: f64, gamma: f64, fz: f64) -> (f64, f64) {
     let tyre = &p.tyres[i];
     let camber_force = if i % 2 == 0 {
         tyre.camber_stiffness * gamma
     } else {
         -tyre.camber_stiffness * gamma
     };
-    tyre.force(p.tyre_model, alpha, fz) + camber_force * tyre::in_contact(p.tyre_stiffness[i], fz)
+    let (force, slope) = tyre.force_and_slope(p.tyre_model, alpha, fz);
+    (
+        force + camber_force * tyre::in_contact(p.tyre_stiffness[i], fz),
+        slope,
+    )
 }
 
 /// Solve M a = Q for this model's mass matrix, which has an arrow shape: the arm rows (3, 4) and the
