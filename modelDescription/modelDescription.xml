@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{aaa6308b-2dbd-ba42-1377-64211652d7f0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-23T22:54:18Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{4906c4ab-7911-d99a-6593-bf80f2a649b4}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-24T01:05:39Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -1040,7 +1040,139 @@
     <ScalarVariable name="suspension.fr.compliance_camber" valueReference="298" description="Front-right compliance camber (top outboard positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.rack_mount_rate" valueReference="299" description="Lateral rate of the rack housing's mounting on the subframe; suspension.joints = rigid makes it rigid (in kingpin kinematics, inf) [estimated: 10 kN/mm: two rubber-bushed clamps of the rack housing, 5-20 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.fl.compliance_wheel_centre_x" valueReference="299" description="Front-left wheel centre's compliant movement along vehicle x (ISO 8855): the joints' deflection under the tyre's loads against the static equilibrium" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.compliance_wheel_centre_y" valueReference="300" description="Front-left wheel centre's compliant movement along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.compliance_wheel_centre_z" valueReference="301" description="Front-left wheel centre's compliant movement along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front_bushing.deflection_x" valueReference="302" description="Front-left lower arm's front bushing's deflection along vehicle x: where its point on the arm or strut sits against the body's, static load included (0 with suspension.joints = rigid)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front_bushing.deflection_y" valueReference="303" description="Front-left lower arm's front bushing's deflection along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front_bushing.deflection_z" valueReference="304" description="Front-left lower arm's front bushing's deflection along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front_bushing.force_x" valueReference="305" description="Front-left lower arm's front bushing's force on the body along vehicle x: its rates times its deflection in its own axes (0 with suspension.joints = rigid: the kinematic corner carries no joint force)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front_bushing.force_y" valueReference="306" description="Front-left lower arm's front bushing's force on the body along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_front_bushing.force_z" valueReference="307" description="Front-left lower arm's front bushing's force on the body along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.deflection_x" valueReference="308" description="Front-left lower arm's rear bushing's deflection along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.deflection_y" valueReference="309" description="Front-left lower arm's rear bushing's deflection along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.deflection_z" valueReference="310" description="Front-left lower arm's rear bushing's deflection along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.force_x" valueReference="311" description="Front-left lower arm's rear bushing's force on the body along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.force_y" valueReference="312" description="Front-left lower arm's rear bushing's force on the body along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.lca_rear_bushing.force_z" valueReference="313" description="Front-left lower arm's rear bushing's force on the body along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount_bushing.deflection_x" valueReference="314" description="Front-left strut top mount's deflection along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount_bushing.deflection_y" valueReference="315" description="Front-left strut top mount's deflection along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount_bushing.deflection_z" valueReference="316" description="Front-left strut top mount's deflection along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount_bushing.force_x" valueReference="317" description="Front-left strut top mount's force on the body along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount_bushing.force_y" valueReference="318" description="Front-left strut top mount's force on the body along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fl.top_mount_bushing.force_z" valueReference="319" description="Front-left strut top mount's force on the body along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.compliance_wheel_centre_x" valueReference="320" description="Front-right wheel centre's compliant movement along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.compliance_wheel_centre_y" valueReference="321" description="Front-right wheel centre's compliant movement along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.compliance_wheel_centre_z" valueReference="322" description="Front-right wheel centre's compliant movement along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front_bushing.deflection_x" valueReference="323" description="Front-right lower arm's front bushing's deflection along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front_bushing.deflection_y" valueReference="324" description="Front-right lower arm's front bushing's deflection along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front_bushing.deflection_z" valueReference="325" description="Front-right lower arm's front bushing's deflection along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front_bushing.force_x" valueReference="326" description="Front-right lower arm's front bushing's force on the body along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front_bushing.force_y" valueReference="327" description="Front-right lower arm's front bushing's force on the body along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_front_bushing.force_z" valueReference="328" description="Front-right lower arm's front bushing's force on the body along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.deflection_x" valueReference="329" description="Front-right lower arm's rear bushing's deflection along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.deflection_y" valueReference="330" description="Front-right lower arm's rear bushing's deflection along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.deflection_z" valueReference="331" description="Front-right lower arm's rear bushing's deflection along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.force_x" valueReference="332" description="Front-right lower arm's rear bushing's force on the body along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.force_y" valueReference="333" description="Front-right lower arm's rear bushing's force on the body along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.lca_rear_bushing.force_z" valueReference="334" description="Front-right lower arm's rear bushing's force on the body along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount_bushing.deflection_x" valueReference="335" description="Front-right strut top mount's deflection along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount_bushing.deflection_y" valueReference="336" description="Front-right strut top mount's deflection along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount_bushing.deflection_z" valueReference="337" description="Front-right strut top mount's deflection along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount_bushing.force_x" valueReference="338" description="Front-right strut top mount's force on the body along vehicle x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount_bushing.force_y" valueReference="339" description="Front-right strut top mount's force on the body along vehicle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.fr.top_mount_bushing.force_z" valueReference="340" description="Front-right strut top mount's force on the body along vehicle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.rack_mount.deflection" valueReference="341" description="The rack housing's displacement on the subframe along vehicle y, left positive (0 with suspension.joints = rigid)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.rack_mount.force" valueReference="342" description="The rack mounting's force on the body along vehicle y: its rate times the displacement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="steering.rack_mount_rate" valueReference="343" description="Lateral rate of the rack housing's mounting on the subframe; suspension.joints = rigid makes it rigid (in kingpin kinematics, inf) [estimated: 10 kN/mm: two rubber-bushed clamps of the rack housing, 5-20 kN/mm in the class]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" displayUnit="N/mm" start="10000000" min="1000"/>
     </ScalarVariable>
     <ScalarVariable name="manoeuvre" valueReference="0" description="Which manoeuvre drives the steering, speed and road" causality="parameter" variability="fixed" initial="exact">
@@ -1192,6 +1324,50 @@
       <Unknown index="297" dependencies=""/>
       <Unknown index="298" dependencies=""/>
       <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies=""/>
+      <Unknown index="301" dependencies=""/>
+      <Unknown index="302" dependencies=""/>
+      <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies=""/>
+      <Unknown index="334" dependencies=""/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="17"/>
@@ -1338,6 +1514,50 @@
       <Unknown index="297"/>
       <Unknown index="298"/>
       <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

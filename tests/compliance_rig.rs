@@ -16,7 +16,7 @@
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use kingpin::model::compliance::{Axle, Bushing, Joints, RigCorner};
+use kingpin::model::compliance::{Axle, Bushing, Joints, RigCorner, front_axle};
 use kingpin::model::compliance_rig::{self, Test};
 use kingpin::model::vehicle::VehicleParams;
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
@@ -228,6 +228,12 @@ fn residual(corners: &[Corner; 2], rack_rate: f64, test: Test, f: f64, y: &[f64]
 
 /// The equilibrium's knuckle poses under the test's load `f`.
 fn equilibrium(corners: &[Corner; 2], rack_rate: f64, test: Test, f: f64) -> [Body; 2] {
+    let q = coordinates(corners, rack_rate, test, f);
+    [0, 1].map(|i| Body::of(corners[i].ball_joint, &q[i * PER + 6..i * PER + 12]))
+}
+
+/// The equilibrium's coordinates under the test's load `f`.
+fn coordinates(corners: &[Corner; 2], rack_rate: f64, test: Test, f: f64) -> Vec<f64> {
     let m = axle(corners, rack_rate, test, f, &[0.0; N]).1.len();
     let mut y = vec![0.0; N + m];
     for _ in 0..30 {
@@ -256,7 +262,8 @@ fn equilibrium(corners: &[Corner; 2], rack_rate: f64, test: Test, f: f64) -> [Bo
             break;
         }
     }
-    [0, 1].map(|i| Body::of(corners[i].ball_joint, &y[i * PER + 6..i * PER + 12]))
+    y.truncate(N);
+    y
 }
 
 /// Steer (vehicle z, left positive) and camber per unit load of `test`, and the wheel centres'
@@ -374,9 +381,61 @@ fn check(name: &str, p: &VehicleParams) {
     }
 }
 
+/// Each joint's deflection (its point on the arm or the strut against the body's) and the rack's
+/// displacement under the static loads and each test's full load, the rig's equilibrium
+/// (`Axle::solve`, which the FMU's joint outputs are linearised from) against the multibody
+/// statics': to 1e-4 of the largest deflection (measured: 4e-10 of it, 5e-6 under the aligning
+/// moment, whose work the two take on sin θ n and θ n).
+fn check_deflections(name: &str, p: &VehicleParams) {
+    let corners = [corner(p, 0, true), corner(p, 1, true)];
+    let s = p.statics().unwrap();
+    let front = [*s.front_dynamics(0), *s.front_dynamics(1)];
+    let joints = [p.front[0].joints, p.front[1].joints];
+    let (axle, statics) = front_axle(&front, joints, p.steering.rack_mount_rate).unwrap();
+    for test in Test::ALL {
+        let f = test.range();
+        let q = coordinates(&corners, p.steering.rack_mount_rate, test, f);
+        let loads = [0, 1].map(|i| {
+            let t = test.loads(i, f);
+            let add = |a: [f64; 3], b: [f64; 3]| [0, 1, 2].map(|k| a[k] + b[k]);
+            kingpin::model::compliance::Loads {
+                contact: add(statics[i].contact, t.contact),
+                wheel_centre: add(statics[i].wheel_centre, t.wheel_centre),
+                moment: add(statics[i].moment, t.moment),
+            }
+        });
+        let (ours, rack) = axle.solve(loads).unwrap();
+        let mut pairs = vec![(rack, q[N - 1])];
+        for (i, c) in corners.iter().enumerate() {
+            let arm = Body::of(c.arm_rear, &q[i * PER..i * PER + 6]);
+            let theirs = [
+                arm.at(&c.arm_front) - c.arm_front,
+                arm.at(&c.arm_rear) - c.arm_rear,
+                V::new(q[i * PER + 12], q[i * PER + 13], q[i * PER + 14]),
+            ];
+            for (j, t) in theirs.iter().enumerate() {
+                pairs.extend((0..3).map(|k| (ours[i].deflection[j][k], t[k])));
+            }
+        }
+        let largest = pairs.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+        let off = pairs.iter().map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        assert!(
+            largest > 1e-4 && off < 1e-4 * largest,
+            "{name}, {}: the rig's deflections differ from the multibody's by {off:e} m of \
+             {largest:e} m: {pairs:?}",
+            test.name()
+        );
+    }
+}
+
 #[test]
 fn the_presets_compliance_gradients_equal_a_multibody_statics() {
     check("preset", &kingpin::fmu::default_vehicle());
+}
+
+#[test]
+fn the_presets_joints_deflect_as_in_a_multibody_statics() {
+    check_deflections("preset", &kingpin::fmu::default_vehicle());
 }
 
 #[test]
@@ -398,4 +457,5 @@ fn another_bushing_set_with_a_rigid_front_bushing_equals_a_multibody_statics() {
     p.front[1].joints.lca_rear.radial = 2.0e6;
     p.steering.rack_mount_rate = 3.0e6;
     check("soft rear bushing", &p);
+    check_deflections("soft rear bushing", &p);
 }

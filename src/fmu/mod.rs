@@ -16,6 +16,7 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use crate::model::ParameterError;
+use crate::model::compliance::Parts;
 use crate::model::macpherson::CornerDynamics;
 use crate::model::manoeuvres::Manoeuvre;
 use crate::model::ride_spectrum;
@@ -26,7 +27,10 @@ use crate::model::vehicle::{
     self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative, divergence,
 };
 use metrics::iso3888::LaneChange;
-use outputs::{Front, Handling, Metrics, Outputs, Rear, Ride, Steering, Tyres};
+use outputs::{
+    Compliance, CornerCompliance, Front, Handling, Joint, Metrics, Outputs, Rear, Ride, Steering,
+    Tyres,
+};
 use plant::{Plant, update_online};
 use reading::{RoadMode, Settings, calculated_parameters, read_params, read_settings};
 pub use reading::{default_vehicle, model_info, vehicle_with};
@@ -356,6 +360,9 @@ impl KingpinFmu {
                     ],
                 }
             },
+            compliance: s.compliance().map_or_else(Compliance::default, |c| {
+                compliance_outputs(&c.parts(&aux.knuckle_loads))
+            }),
         };
         // The front corners, once the derivative has placed them.
         let f = &mut o.front;
@@ -383,6 +390,29 @@ impl KingpinFmu {
         f.compliance_steer = aux.compliance_steer;
         f.compliance_camber = aux.compliance_camber;
         Some(o)
+    }
+}
+
+/// The compliant parts in vehicle axes: the right corner's frame is the mirror image in y.
+fn compliance_outputs(parts: &Parts) -> Compliance {
+    let vehicle = |i: usize, v: [f64; 3]| if i == 0 { v } else { [v[0], -v[1], v[2]] };
+    let corner = |i: usize| {
+        let joint = |j: usize| Joint {
+            deflection: vehicle(i, parts.deflection[i][j]),
+            force: vehicle(i, parts.force[i][j]),
+        };
+        CornerCompliance {
+            wheel_centre: vehicle(i, parts.centre[i]),
+            lca_front: joint(0),
+            lca_rear: joint(1),
+            top_mount: joint(2),
+        }
+    };
+    Compliance {
+        fl: corner(0),
+        fr: corner(1),
+        rack_deflection: parts.rack.0,
+        rack_force: parts.rack.1,
     }
 }
 

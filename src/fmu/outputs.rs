@@ -81,6 +81,41 @@ pub struct Front {
     pub compliance_camber: [f64; 2],
 }
 
+/// One compliant joint, vehicle axes (ISO 8855: x forward, y left, z up).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Joint {
+    /// Its point on the arm or the strut against the body's, m.
+    pub deflection: [f64; 3],
+    /// The force it passes to the body, N.
+    pub force: [f64; 3],
+}
+
+/// One front corner's compliant parts, vehicle axes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct CornerCompliance {
+    /// The wheel centre's movement from its static position under the change of the tyre's loads, m.
+    pub wheel_centre: [f64; 3],
+    /// The lower arm's front bushing.
+    pub lca_front: Joint,
+    /// The lower arm's rear bushing.
+    pub lca_rear: Joint,
+    /// The strut's top mount.
+    pub top_mount: Joint,
+}
+
+/// The front axle's compliant parts (docs/model.md §3.4).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Compliance {
+    /// Front left.
+    pub fl: CornerCompliance,
+    /// Front right.
+    pub fr: CornerCompliance,
+    /// The rack housing's displacement along y (left positive), m.
+    pub rack_deflection: f64,
+    /// The rack mounting's force on the body along y, N.
+    pub rack_force: f64,
+}
+
 /// Rear (twist-beam) corners rl, rr.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Rear {
@@ -190,4 +225,6 @@ pub struct Outputs {
     pub handling: Handling,
     /// Online metrics.
     pub metrics: Metrics,
+    /// The front axle's compliant parts.
+    pub compliance: Compliance,
 }

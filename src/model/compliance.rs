@@ -428,17 +428,19 @@ impl Axle {
         let z = self.equilibrium(&loads)?;
         let n = z.len();
         let mut matrix = DMatrix::zeros(READINGS, LOADS);
+        let mut joints = DMatrix::zeros(JOINT_READINGS, LOADS);
         if n > 0 {
             let Some(factor) = self.hessian(&z, &loads).cholesky() else {
                 return Err("the compliant axle has no stable equilibrium (its stiffness is not positive definite)".into());
             };
             let (mut work, mut read) = (DMatrix::zeros(LOADS, n), DMatrix::zeros(READINGS, n));
+            let mut deflect = DMatrix::zeros(JOINT_READINGS, n);
             let mut x = z.clone();
             for k in 0..n {
                 x[k] = z[k] + GRADIENT_STEP;
-                let (wu, ru) = self.coordinates(&x, &loads);
+                let (wu, ru, ju) = self.coordinates(&x, &loads);
                 x[k] = z[k] - GRADIENT_STEP;
-                let (wd, rd) = self.coordinates(&x, &loads);
+                let (wd, rd, jd) = self.coordinates(&x, &loads);
                 x[k] = z[k];
                 for i in 0..LOADS {
                     work[(i, k)] = (wu[i] - wd[i]) / (2.0 * GRADIENT_STEP);
@@ -446,19 +448,51 @@ impl Axle {
                 for i in 0..READINGS {
                     read[(i, k)] = (ru[i] - rd[i]) / (2.0 * GRADIENT_STEP);
                 }
+                for i in 0..JOINT_READINGS {
+                    deflect[(i, k)] = (ju[i] - jd[i]) / (2.0 * GRADIENT_STEP);
+                }
             }
-            matrix = read * factor.solve(&work.transpose());
+            let response = factor.solve(&work.transpose());
+            matrix = &read * &response;
+            joints = deflect * response;
         }
-        Ok(Linearised { matrix })
+        Ok(Linearised {
+            matrix,
+            joints,
+            rest: self.coordinates(&z, &loads).2,
+        })
+    }
+
+    /// Each corner's compliant joints with their axes: the arm's front and rear bushings (the
+    /// arm's pivot line) and the top mount (the strut's design axis); and the rack mount's rate.
+    pub fn joints(&self) -> ([[(Bushing, V3); 3]; 2], f64) {
+        let each = |i: usize| {
+            let (j, l) = (&self.corners[i].joints, &self.layouts[i]);
+            [
+                (j.lca_front, l.arm_axis),
+                (j.lca_rear, l.arm_axis),
+                (j.top_mount, l.strut_axis),
+            ]
+        };
+        ([each(0), each(1)], self.rack_rate)
     }
 
     /// At the coordinates `z`: what the loads work on (per corner the contact point, the knuckle's
-    /// turn and the wheel centre, in that order) and the readings (per corner the wheel's heading,
-    /// its camber and the wheel centre).
-    fn coordinates(&self, z: &[f64], loads: &[Loads; 2]) -> ([f64; LOADS], [f64; READINGS]) {
-        let (corners, _) = self.at(z, loads);
+    /// turn and the wheel centre, in that order), the readings (per corner the wheel's heading,
+    /// its camber and the wheel centre) and the joints' deflections ([`JOINT_READINGS`]).
+    fn coordinates(
+        &self,
+        z: &[f64],
+        loads: &[Loads; 2],
+    ) -> ([f64; LOADS], [f64; READINGS], [f64; JOINT_READINGS]) {
+        let (corners, rack) = self.at(z, loads);
         let (mut work, mut read) = ([0.0; LOADS], [0.0; READINGS]);
+        let mut joints = [0.0; JOINT_READINGS];
+        joints[JOINT_READINGS - 1] = rack;
         for (i, c) in corners.iter().enumerate() {
+            for (j, d) in c.deflection.iter().enumerate() {
+                joints[9 * i + 3 * j..9 * i + 3 * j + 3].copy_from_slice(d);
+            }
             let rest = &self.rest[i];
             let w = [
                 c.knuckle.carry_from(&rest.knuckle, rest.contact),
@@ -472,7 +506,7 @@ impl Axle {
             read[i * 5 + 1] = -c.spin[2].asin();
             read[i * 5 + 2..i * 5 + 5].copy_from_slice(&c.wheel_centre);
         }
-        (work, read)
+        (work, read, joints)
     }
 
     /// Corner `i`'s share of the energy at its local coordinates `y` (its own, then the rack's when
@@ -563,11 +597,20 @@ pub const LOADS: usize = 18;
 /// (top outboard positive) and the wheel centre (x, y, z), corner frames.
 pub const READINGS: usize = 10;
 
+/// Joint readings of the linearised axle: per corner (left, then right; corner frames) the
+/// deflections of the arm's front bushing, its rear bushing and the top mount (x, y, z each), then
+/// the rack's displacement along the vehicle's y.
+pub const JOINT_READINGS: usize = 19;
+
 /// The axle's compliance matrix about an equilibrium ([`Axle::linearised`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Linearised {
     /// ∂(reading)/∂(load), [`READINGS`] × [`LOADS`] (rad/N, rad/(N m), m/N, m/(N m)).
     pub matrix: DMatrix<f64>,
+    /// ∂(joint reading)/∂(load), [`JOINT_READINGS`] × [`LOADS`] (m/N, m/(N m)).
+    pub joints: DMatrix<f64>,
+    /// The joint readings at the equilibrium itself, m.
+    pub rest: [f64; JOINT_READINGS],
 }
 
 /// The front wheels' compliance steer and camber per unit of their tyres' loads about the static
@@ -581,17 +624,86 @@ pub struct WheelCompliance {
     pub matrix: [[f64; 8]; 4],
     /// The loads the matrix is taken about: the static tyre force and aligning moment per corner.
     pub reference: [[f64; 4]; 2],
+    /// The same columns for the outputs: the wheel centres (x, y, z of the left, then the right
+    /// corner), m/N and m/(N m).
+    centre: [[f64; 8]; 6],
+    /// The same columns for the joints' deflections ([`JOINT_READINGS`]).
+    deflection: [[f64; 8]; JOINT_READINGS],
+    /// The joints' deflections under the reference loads, m.
+    rest: [f64; JOINT_READINGS],
+    /// Each corner's joints with their axes, and the rack mount's rate ([`Axle::joints`]).
+    joints: ([[(Bushing, V3); 3]; 2], f64),
+}
+
+/// The compliant parts of the front axle under the tyre loads ([`WheelCompliance::parts`]), corner
+/// frames.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Parts {
+    /// The wheel centres' movement from where the reference loads put them, m.
+    pub centre: [V3; 2],
+    /// The deflections of the arm's front bushing, its rear bushing and the top mount, m.
+    pub deflection: [[V3; 3]; 2],
+    /// The force each of them passes to the body, k δ in its own axes (none for a rigid one), N.
+    pub force: [[V3; 3]; 2],
+    /// The rack's displacement along the vehicle's y (left positive) and the force its mounting
+    /// passes to the body, m and N.
+    pub rack: (f64, f64),
 }
 
 impl WheelCompliance {
-    /// The wheels' part of `linear`, about the static loads `statics`.
-    pub fn of(linear: &Linearised, statics: &[Loads; 2]) -> WheelCompliance {
+    /// The wheels' part of `linear` about the static loads `statics`, with the joints of `axle`.
+    pub fn of(axle: &Axle, linear: &Linearised, statics: &[Loads; 2]) -> WheelCompliance {
         const ROWS: [usize; 4] = [0, 1, 5, 6];
+        const CENTRE: [usize; 6] = [2, 3, 4, 7, 8, 9];
         const COLUMNS: [usize; 8] = [0, 1, 2, 5, 9, 10, 11, 14];
+        let columns = |m: &DMatrix<f64>, r: usize| COLUMNS.map(|c| m[(r, c)]);
         WheelCompliance {
-            matrix: ROWS.map(|r| COLUMNS.map(|c| linear.matrix[(r, c)])),
+            matrix: ROWS.map(|r| columns(&linear.matrix, r)),
             reference: statics.map(|l| [l.contact[0], l.contact[1], l.contact[2], l.moment[2]]),
+            centre: CENTRE.map(|r| columns(&linear.matrix, r)),
+            deflection: std::array::from_fn(|r| columns(&linear.joints, r)),
+            rest: linear.rest,
+            joints: axle.joints(),
         }
+    }
+
+    /// The wheel centres' compliant movement and the joints' deflections and forces under the tyre
+    /// loads `loads` (as [`WheelCompliance::response`] takes them).
+    pub fn parts(&self, loads: &[[f64; 4]; 2]) -> Parts {
+        let d = self.change(loads);
+        let row = |m: &[f64; 8]| (0..8).map(|k| m[k] * d[k]).sum::<f64>();
+        let joint = |r: usize| self.rest[r] + row(&self.deflection[r]);
+        let mut parts = Parts::default();
+        let (bushings, rack_rate) = &self.joints;
+        for (i, corner) in bushings.iter().enumerate() {
+            parts.centre[i] = [0, 1, 2].map(|k| row(&self.centre[3 * i + k]));
+            for (j, (bushing, axis)) in corner.iter().enumerate() {
+                let delta = [0, 1, 2].map(|k| joint(9 * i + 3 * j + k));
+                parts.deflection[i][j] = delta;
+                if !bushing.is_rigid() {
+                    parts.force[i][j] = bushing.force(delta, *axis).map(|f| -f);
+                }
+            }
+        }
+        let rack = joint(JOINT_READINGS - 1);
+        let force = if rack_rate.is_finite() {
+            rack_rate * rack
+        } else {
+            0.0
+        };
+        parts.rack = (rack, force);
+        parts
+    }
+
+    /// The loads less the reference, [F_x, F_y, F_z, M_z] of the left then the right corner.
+    fn change(&self, loads: &[[f64; 4]; 2]) -> [f64; 8] {
+        let mut d = [0.0; 8];
+        for i in 0..2 {
+            for k in 0..4 {
+                d[4 * i + k] = loads[i][k] - self.reference[i][k];
+            }
+        }
+        d
     }
 
     /// The left wheel's compliance steer (vehicle z) and camber per newton of a lateral tyre force
@@ -615,12 +727,7 @@ impl WheelCompliance {
     /// The change of each wheel's (heading, camber) under the tyre loads `loads` (per corner the
     /// contact force x, y, z and the moment about z, corner frames).
     pub fn response(&self, loads: &[[f64; 4]; 2]) -> [(f64, f64); 2] {
-        let mut d = [0.0; 8];
-        for i in 0..2 {
-            for k in 0..4 {
-                d[4 * i + k] = loads[i][k] - self.reference[i][k];
-            }
-        }
+        let d = self.change(loads);
         let row = |r: usize| (0..8).map(|k| self.matrix[r][k] * d[k]).sum::<f64>();
         [(row(0), row(1)), (row(2), row(3))]
     }

@@ -40,6 +40,8 @@ pub struct Solved {
     pub camber: [f64; 2],
     /// The tyres' lateral forces (ISO y) at the slip and inclination with the compliance, N.
     pub force: [f64; 2],
+    /// The loads on the knuckles at that force, as [`WheelCompliance::response`] takes them.
+    pub loads: [[f64; 4]; 2],
 }
 
 /// The front wheels' compliance steer and camber under their tyres' loads, and the lateral forces
@@ -84,6 +86,7 @@ pub fn solve(
         steer: [f64::NAN; 2],
         camber: [f64::NAN; 2],
         force: [f64::NAN; 2],
+        loads: [[f64::NAN; 4]; 2],
     };
     for _ in 0..MAX_ITERATIONS {
         let d = at(fy);
@@ -127,6 +130,7 @@ pub fn solve(
                 steer: [d[0], d[1]],
                 camber: [d[2], d[3]],
                 force: fy,
+                loads: loads(fy),
             };
         }
     }

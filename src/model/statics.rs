@@ -189,7 +189,7 @@ impl VehicleParams {
                 None
             } else {
                 let (axle, loads) = front_axle(&front, joints, self.steering.rack_mount_rate)?;
-                Some(WheelCompliance::of(&axle.linearised(loads)?, &loads))
+                Some(WheelCompliance::of(&axle, &axle.linearised(loads)?, &loads))
             };
         let rest = [0, 1].map(|i| front[i].corner.solve(0.0, 0.0));
         let lambda_free = [0, 1].map(|i| front[i].free_length());

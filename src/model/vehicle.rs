@@ -242,6 +242,8 @@ pub struct Aux {
     pub compliance_steer: [f64; 2],
     /// The front wheels' compliance camber (top outboard positive) fl, fr, rad.
     pub compliance_camber: [f64; 2],
+    /// The loads on the front knuckles the compliance answers to (`compliance_steer::Solved`).
+    pub knuckle_loads: [[f64; 4]; 2],
 }
 
 /// ẋ at state `x` with inputs `inp`; `aux` receives the quantities the outputs need.
@@ -494,6 +496,7 @@ pub fn derivative(
     };
     aux.compliance_steer = solved.as_ref().map_or([0.0; 2], |c| c.steer);
     aux.compliance_camber = solved.as_ref().map_or([0.0; 2], |c| c.camber);
+    aux.knuckle_loads = solved.as_ref().map_or([[0.0; 4]; 2], |c| c.loads);
     for i in 0..4 {
         let axle = i / 2;
         let (mut alpha, gamma) = slips[i];
