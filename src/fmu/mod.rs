@@ -21,7 +21,7 @@ use crate::model::macpherson::CornerDynamics;
 use crate::model::manoeuvres::Manoeuvre;
 use crate::model::ride_spectrum;
 use crate::model::road::{RoadProfile, class_psd};
-use crate::model::solver::{Failure, Method, System};
+use crate::model::solver::{Accepted, Failure, Frontier, Method, System};
 use crate::model::statics::Statics;
 use crate::model::vehicle::{
     self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative, divergence,
@@ -31,7 +31,7 @@ use outputs::{
     Compliance, CornerCompliance, Front, Handling, Joint, Metrics, Outputs, Rear, Ride, Steering,
     Tyres,
 };
-use plant::{Plant, update_online};
+use plant::{Plant, Sample, update_online};
 use reading::{RoadMode, Settings, calculated_parameters, read_params, read_settings};
 pub use reading::{default_vehicle, model_info, vehicle_with};
 use variables::{I, R, apply_parameters, enumeration_types, real_variables, road_class};
@@ -110,12 +110,12 @@ pub struct KingpinFmu {
     /// every value in it is recomputed from the state when its key differs.
     #[serde(skip)]
     scratch: Aux,
-    /// ẋ at the current state (the solver's last evaluation), valid while the inputs equal
-    /// `fsal_inputs`. Only a cache: recomputing it gives the same bits.
-    #[serde(skip)]
-    fsal: Option<SVector<f64, STATES>>,
-    #[serde(skip)]
-    fsal_inputs: Vec<f64>,
+    /// Where the integration stands (at or past the current communication point, with ẋ there
+    /// and its last step), valid while the inputs equal `frontier_inputs`.
+    frontier: Option<Frontier<STATES>>,
+    frontier_inputs: Vec<f64>,
+    /// The online metrics' sample at the frontier when it has passed the communication point.
+    ahead: Option<Sample>,
     /// The stationary ride outputs (sprung-mass and seat Wk RMS, dynamic load) at the speed (bits)
     /// they were computed for. Only a cache: recomputed, to the same bits, whenever the speed or
     /// the parameters differ.
@@ -433,8 +433,9 @@ impl Model for KingpinFmu {
             start_time: 0.0,
             statics: None,
             scratch: Aux::default(),
-            fsal: None,
-            fsal_inputs: Vec::new(),
+            frontier: None,
+            frontier_inputs: Vec::new(),
+            ahead: None,
             spectrum: None,
             cones: None,
         }
@@ -496,7 +497,8 @@ impl Model for KingpinFmu {
             self.x[..vehicle::NQ].copy_from_slice(&rest.as_slice()[..vehicle::NQ]);
         }
         self.method = settings.method;
-        self.fsal = None;
+        self.frontier = None;
+        self.ahead = None;
         self.distance = 0.0;
         self.online = Online::default();
         self.start_time = start_time;
@@ -537,10 +539,19 @@ impl Model for KingpinFmu {
         }
         cuts[..inner].sort_by(f64::total_cmp);
         let input_speed = store.real[R::Speed as usize];
-        let same_inputs = self.fsal_inputs.len() == input_refs().len()
-            && (input_refs().iter().zip(&self.fsal_inputs))
+        let same_inputs = self.frontier_inputs.len() == input_refs().len()
+            && (input_refs().iter().zip(&self.frontier_inputs))
                 .all(|(&i, seen)| store.real[i].to_bits() == seen.to_bits());
-        let mut fsal = self.fsal.take().filter(|_| !reread && same_inputs);
+        // The adaptive solver's last step may have passed t: the integration continues from where
+        // it stands while nothing it was computed with has changed, so where the communication
+        // points fall does not change the solution (docs/model.md §8).
+        let kept = self
+            .frontier
+            .take()
+            .filter(|f| !reread && same_inputs && f.state_at(t, eps).is_some());
+        let mut ahead = kept.as_ref().and(self.ahead.take());
+        let x_t = SVector::<f64, STATES>::from_column_slice(&self.x);
+        let mut frontier = kept.unwrap_or_else(|| Frontier::at(t, x_t));
         let cones: &[[f64; 2]] = match settings.manoeuvre {
             Manoeuvre::LaneChange { course, .. } => {
                 if self.cones.as_ref().is_none_or(|(laid, _)| *laid != course) {
@@ -550,8 +561,19 @@ impl Model for KingpinFmu {
             }
             _ => &[],
         };
+        let stops: Vec<f64> = events
+            .into_iter()
+            .chain([settings.measurement_start])
+            .filter(|e| e.is_finite())
+            .collect();
+        let next_stop = |from: f64| {
+            stops
+                .iter()
+                .copied()
+                .filter(|&e| e > from + eps)
+                .fold(f64::INFINITY, f64::min)
+        };
         let mut online = std::mem::take(&mut self.online);
-        let mut x = SVector::<f64, STATES>::from_column_slice(&self.x);
         let mut method = self.method;
         let mut budget = settings.max_steps;
         let origin = (t, self.distance);
@@ -567,18 +589,23 @@ impl Model for KingpinFmu {
             aux: &mut self.scratch,
             inside: 0.5 * (t + cuts[0]),
         };
+        // The online metrics see the solution in pieces that end at internal steps' ends and at
+        // communication points: `reported` is where they stand, `ahead` their sample at the
+        // frontier when it has passed that.
+        let mut reported = (t, x_t);
         let mut from = t;
         let mut failure = None;
         for &to in &cuts[..=inner] {
             if let (None, Some(at)) = (online.released, settings.manoeuvre.release_time()) {
                 // Steering release: from now on the column is integrated, starting where it was held.
+                // The release is an event, so the integration stands on it.
                 if at <= from + eps {
+                    let mut x = reported.1;
                     let held = match plant.inputs(from, &x).steer {
                         SteerInput::Angle(a, _) => a,
                         SteerInput::Torque(_) => x[vehicle::SW],
                     };
                     // The torque that held the wheel: the steering torque at the release state.
-                    use crate::model::solver::System as _;
                     plant.derivative(from, &x);
                     online.pull.holding_torque = plant.aux.steering_torque;
                     online.pull.origin =
@@ -587,42 +614,96 @@ impl Model for KingpinFmu {
                     x[vehicle::SW + 1] = 0.0;
                     online.released = Some((at, held));
                     plant.released = true;
-                    fsal = None;
+                    frontier = Frontier::at(from, x);
+                    reported = (from, x);
+                    ahead = None;
                 }
             }
             // An interval that starts at an event integrates a new piece of the inputs: the last
             // derivative belonged to the piece before it.
             plant.inside = 0.5 * (from + to);
             if events.iter().any(|e| (e - from).abs() <= eps) {
-                fsal = None;
+                frontier.fsal = None;
             }
             // The ride integrals run from the measurement start: a new derivative past it.
             let measuring = from + eps >= settings.measurement_start;
             if measuring != plant.measuring {
                 plant.measuring = measuring;
-                fsal = None;
+                frontier.fsal = None;
             }
-            let advanced = method.advance(
-                &mut plant,
-                from,
-                to,
-                &mut x,
-                &mut fsal,
-                &mut budget,
-                |plant, step| {
-                    if let Some(reason) = divergence(step.x1, plant.aux) {
-                        return Err((step.t0, reason));
-                    }
-                    update_online(&mut online, &settings, cones, &step, plant.aux);
-                    let travelled = origin.1 + settings.manoeuvre.distance(t, step.t1, input_speed);
-                    if let Some(road) = plant.road.as_deref_mut() {
-                        road.passed(travelled);
-                    }
-                    Ok(())
-                },
-            );
+            // Steps end on the next event at the latest (no step straddles a kink of the inputs);
+            // an event within the clock's tolerance of `to` is taken at `to`, as the cuts take it.
+            let stop = match next_stop(from) {
+                _ if to < end - eps => to,
+                e if e <= to + eps => to,
+                e => e,
+            };
+            // The rest of the step that had passed the last communication point, once it ends.
+            if frontier.t <= to + eps {
+                if let Some(sample) = ahead.take() {
+                    let piece = Accepted {
+                        t0: reported.0,
+                        x0: &reported.1,
+                        t1: frontier.t,
+                        x1: &frontier.x,
+                    };
+                    update_online(&mut online, &settings, cones, &piece, &sample);
+                    reported = (frontier.t, frontier.x);
+                }
+            }
+            // When the derivative was last evaluated, and so what `plant.aux` holds.
+            let mut evaluated = f64::NAN;
+            let mut advanced = Ok(());
+            if frontier.t < to - eps {
+                advanced = method.advance(
+                    &mut plant,
+                    &mut frontier,
+                    to,
+                    stop,
+                    &mut budget,
+                    |plant, step| {
+                        if let Some(reason) = divergence(step.x1, plant.aux) {
+                            return Err((step.t0, reason));
+                        }
+                        evaluated = step.t1;
+                        let sample = Sample::of(plant.aux);
+                        if step.t1 <= to + eps {
+                            update_online(&mut online, &settings, cones, &step, &sample);
+                            reported = (step.t1, *step.x1);
+                        } else {
+                            ahead = Some(sample);
+                        }
+                        let travelled =
+                            origin.1 + settings.manoeuvre.distance(t, step.t1, input_speed);
+                        if let Some(road) = plant.road.as_deref_mut() {
+                            road.passed(travelled);
+                        }
+                        Ok(())
+                    },
+                );
+            }
             match advanced {
-                Ok(()) => from = to,
+                Ok(()) => {
+                    if frontier.t > to + eps {
+                        // The last step passed `to`: the state there from its continuous
+                        // extension, and the quantities there for the outputs and the metrics.
+                        let x = frontier.state_at(to, eps).unwrap_or(frontier.x);
+                        plant.derivative(to, &x);
+                        let piece = Accepted {
+                            t0: reported.0,
+                            x0: &reported.1,
+                            t1: to,
+                            x1: &x,
+                        };
+                        let sample = Sample::of(plant.aux);
+                        update_online(&mut online, &settings, cones, &piece, &sample);
+                        reported = (to, x);
+                    } else if (evaluated - frontier.t).abs() > eps || evaluated.is_nan() {
+                        // The integration stood at `to` already: its quantities there anew.
+                        plant.derivative(to, &reported.1);
+                    }
+                    from = to;
+                }
                 Err(Failure::Stopped((last_time, reason))) => {
                     failure = Some(StepFailure::Diverged { last_time, reason });
                     break;
@@ -646,8 +727,13 @@ impl Model for KingpinFmu {
                 }
             }
         }
-        // After a completed step the solver's last derivative call was at (end, x): its quantities
-        // are the outputs'.
+        // After a completed step the last derivative call was at (end, x): its quantities are the
+        // outputs'. After a failure the state is the last accepted one.
+        let x = if failure.is_none() {
+            reported.1
+        } else {
+            frontier.x
+        };
         let at_end = failure.is_none().then(|| plant.inputs(end, &x));
         self.online = online;
         self.method = method;
@@ -660,9 +746,10 @@ impl Model for KingpinFmu {
         self.distance = origin.1 + settings.manoeuvre.distance(t, reached, input_speed);
         match at_end {
             Some(inputs) => {
-                self.fsal = fsal;
-                self.fsal_inputs.clear();
-                (self.fsal_inputs).extend(input_refs().iter().map(|&i| store.real[i]));
+                self.frontier = Some(frontier);
+                self.ahead = ahead;
+                self.frontier_inputs.clear();
+                (self.frontier_inputs).extend(input_refs().iter().map(|&i| store.real[i]));
                 self.update_spectrum(store, inputs.speed);
                 self.write_outputs(store, end, &self.scratch, &inputs);
             }
@@ -701,9 +788,11 @@ fmpy simulate kingpin.fmu --start-values manoeuvre 8 road.class 4 --stop-time 10
 <h2>Solver</h2>
 <p><code>solver.method</code> = dopri5 (the default) integrates with the Dormand-Prince 5(4) pair at the
 tolerance given to fmi2SetupExperiment (the DefaultExperiment's 1e-6 when none is), steps up to
-<code>solver.max_step</code>; rk4 uses the fixed step <code>solver.step</code>. Each communication step is
-split at the manoeuvre's events (steering ramp and sine starts and ends, the release), so results do not
-depend on the communication step or on the importer's clock rounding; the road is a function of
+<code>solver.max_step</code> chosen by its error control, not by the communication points: they land on
+the manoeuvre's events (steering ramp and sine starts and ends, the release) and may pass a communication
+point, where the state is the step's fourth-order continuous extension; rk4 uses the fixed step
+<code>solver.step</code>, landing on each communication point. So results do not depend on the
+communication step or on the importer's clock rounding; the road is a function of
 <code>road.seed</code> and <code>path.distance</code> only. A communication step that would need more than
 <code>solver.max_steps</code> internal steps returns fmi2Error with a message.</p>
 <p>The model diverging (roll over, spin, a wheel far into the ground, non-finite state) makes fmi2DoStep

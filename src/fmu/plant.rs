@@ -5,6 +5,7 @@
 
 use fmi::export::Store;
 use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
 
 use super::reading::{RoadMode, Settings};
 use super::variables::R;
@@ -125,12 +126,29 @@ fn steer_input(
 
 /// Peaks, cones touched, and the returnability clock (ISO 3888-1 and release metrics online), after
 /// each internal step.
+/// What the online metrics read of the derivative's quantities at a piece's end.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub(super) struct Sample {
+    lateral_acceleration: f64,
+    fz: [f64; 4],
+}
+
+impl Sample {
+    pub(super) fn of(aux: &Aux) -> Sample {
+        Sample {
+            lateral_acceleration: aux.lateral_acceleration,
+            fz: aux.fz,
+        }
+    }
+}
+
+/// The online metrics after one piece of the solution (`step`, with `aux` the sample at its end).
 pub(super) fn update_online(
     online: &mut Online,
     settings: &Settings,
     cones: &[[f64; 2]],
     step: &Accepted<'_, STATES>,
-    aux: &Aux,
+    aux: &Sample,
 ) {
     let x = step.x1;
     online.peak_lateral_acceleration = online
