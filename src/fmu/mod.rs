@@ -633,8 +633,10 @@ impl Model for KingpinFmu {
             }
             // Steps end on the next event at the latest (no step straddles a kink of the inputs);
             // an event within the clock's tolerance of `to` is taken at `to`, as the cuts take it.
+            // Inputs that changed at this communication point will likely change at the next: the
+            // steps then land on it rather than integrate past it in vain.
             let stop = match next_stop(from) {
-                _ if to < end - eps => to,
+                _ if to < end - eps || !same_inputs => to,
                 e if e <= to + eps => to,
                 e => e,
             };
