@@ -321,6 +321,54 @@ fn an_event_happens_at_its_time_whatever_the_master_s_clock_rounding() {
     }
 }
 
+#[test]
+fn step_steer_metrics_do_not_depend_on_the_communication_step() {
+    // The default study's ISO 7401 step (3 s, the steering ramp from 1 s) read at 10, 1 and 0.1 ms
+    // communication steps: TB and each event time agree to 1e-3 relative, since the events are read
+    // between the samples. At the grid's own resolution TB would move by up to 5 ms of peak time,
+    // 1.5 % of it.
+    let fmu = common::load();
+    let names = [
+        "steering.wheel_angle_applied",
+        "handling.yaw_rate",
+        "handling.lateral_acceleration",
+        "handling.sideslip",
+    ];
+    let metrics = |h: f64| {
+        let mut run = Run::new(4, 3.0);
+        run.h = h;
+        let rows = simulate(&fmu, &run, &names);
+        let t: Vec<f64> = (1..=rows.len()).map(|k| k as f64 * h).collect();
+        let column = |j: usize| rows.iter().map(|r| r[j]).collect::<Vec<f64>>();
+        metrics::iso7401::step(&t, &column(0), &column(1), &column(2), &column(3))
+            .expect("step metrics")
+    };
+    let reference = metrics(1e-4);
+    let figures = |m: &metrics::iso7401::StepMetrics| {
+        [
+            ("tb", m.tb),
+            ("yaw rate peak time", m.yaw_rate.peak_time),
+            ("yaw rate response time", m.yaw_rate.response_time),
+            ("yaw rate overshoot", m.yaw_rate.overshoot),
+            (
+                "lateral acceleration response time",
+                m.lateral_acceleration.response_time,
+            ),
+            ("t0", m.t0),
+        ]
+    };
+    for h in [1e-2, 1e-3] {
+        let m = metrics(h);
+        for ((name, value), (_, want)) in figures(&m).into_iter().zip(figures(&reference)) {
+            eprintln!("{name}: {value} at {h} s steps, {want} at 0.1 ms");
+            assert!(
+                want.is_finite() && (value / want - 1.0).abs() < 1e-3,
+                "{name} at {h} s steps: {value} against {want} at 0.1 ms"
+            );
+        }
+    }
+}
+
 /// `do_step(t, h)` on a fresh step-steer instance, on a thread with a hang guard: the outcome.
 fn step_once(h: f64, settings: &[(&'static str, i32)]) -> Result<String, String> {
     let (tx, rx) = mpsc::channel();

@@ -259,6 +259,52 @@ fn the_tb_reducer_is_the_yaw_peak_time_times_the_steady_sideslip() {
 }
 
 #[test]
+fn the_default_study_s_tb_spread_does_not_depend_on_the_communication_step() {
+    // The default study's first generation (8 designs sharing 16 samples) with its step load case
+    // read at 10 ms and at 1 ms: each design's TB mean and sd agree to 0.1 % and 1 %, where the sd's
+    // own sampling error is about 18 %. With TB read at the sampled peak the sds differed by up to
+    // 65 % (the grid's 5 ms on a spread of about 2 ms).
+    let default = include_str!("../src/default_study.toml")
+        .replace(
+            "fmu = \"target/fmu/kingpin.fmu\"",
+            &format!("fmu = \"{}\"", common::fmu_path().display()),
+        )
+        .replace("population = 32", "population = 8")
+        .replace("samples = 8\n", "samples = 16\n");
+    let fine = default.replace(
+        "manoeuvre = \"iso7401_step\"\nstop_time = 3\n",
+        "manoeuvre = \"iso7401_step\"\nstop_time = 3\nstep = 0.001\n",
+    );
+    assert_ne!(
+        fine, default,
+        "the step load case is where the test expects it"
+    );
+    let tb = "min step: handling.yaw_rate tb mean+3std (s.deg): sample";
+    let columns = [format!("{tb} mean"), format!("{tb} sd")];
+    let labels: Vec<&str> = columns.iter().map(String::as_str).collect();
+    let runs: Vec<Vec<Vec<f64>>> = [("tb10ms", &default), ("tb1ms", &fine)]
+        .into_iter()
+        .map(|(name, text)| {
+            let (code, log, out) = run(name, text, &["--generations", "1"]);
+            assert_eq!(code, Some(0), "{log}");
+            evaluation_columns(&out, &labels)
+        })
+        .collect();
+    assert_eq!(runs[0].len(), 8);
+    for (coarse, fine) in runs[0].iter().zip(&runs[1]) {
+        assert!(fine[1] > 0.0, "{fine:?}");
+        assert!(
+            (coarse[0] / fine[0] - 1.0).abs() < 1e-3,
+            "mean {coarse:?} vs {fine:?}"
+        );
+        assert!(
+            (coarse[1] / fine[1] - 1.0).abs() < 1e-2,
+            "sd {coarse:?} vs {fine:?}"
+        );
+    }
+}
+
+#[test]
 fn a_load_case_is_driven_by_its_input_table() {
     // A measured steering input (in degrees) drives the external manoeuvre: the angle the FMU
     // applies is the table's, converted to radians, and the car turns.

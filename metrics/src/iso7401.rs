@@ -2,22 +2,40 @@
 //!
 //! Step: t0 is the instant the steering-wheel angle reaches 50 % of its final value; steady state is
 //! the mean over the last second; response time is from t0 to 90 % of the steady state; peak response
-//! time from t0 to the maximum; overshoot (peak − steady)/steady; gains steady response over
-//! steering-wheel angle (an overdamped response has no peak: NaN time, zero overshoot); the TB value T_peak(ψ̇) × β_steady (s·deg). Sine (one period): the lag from
-//! the steering peak to each response's peak and the ratios of the peaks.
+//! time from t0 to the first peak, the largest value before the response first falls back under its
+//! steady state; overshoot (peak − steady)/steady; gains steady response over steering-wheel angle (an
+//! overdamped response has no peak: NaN time, zero overshoot); the TB value T_peak(ψ̇) × β_steady
+//! (s·deg). Sine (one period): the lag from the steering peak to each response's peak and the ratios
+//! of the peaks. Every crossing and peak is read between the samples ([`crate::interpolate`]), so the
+//! metrics converge as the sampling step is refined.
 
 use serde::Serialize;
 
-use crate::MetricError;
+use crate::{MetricError, interpolate};
 
-/// Linear interpolation of the time where `x` first reaches `level` going from below (in the sense of
-/// `sign`) at or after index `from`.
+/// The time where `x` first reaches `level` going from below (in the sense of `sign`) at or after
+/// index `from`, between the samples.
 fn first_crossing(t: &[f64], x: &[f64], level: f64, from: usize, sign: f64) -> Option<f64> {
-    (from.max(1)..x.len()).find_map(|i| {
-        let (a, b) = (sign * x[i - 1], sign * x[i]);
-        let l = sign * level;
-        (a < l && b >= l).then(|| t[i - 1] + (l - a) / (b - a) * (t[i] - t[i - 1]))
-    })
+    let l = sign * level;
+    (from.max(1)..x.len())
+        .find(|&i| sign * x[i - 1] < l && sign * x[i] >= l)
+        .map(|i| interpolate::crossing(t, x, i, level))
+}
+
+/// The first peak of `x` at or after index `from` in the sense of `sign`: the largest value before
+/// the response, having risen over `steady`, first falls back under it; time and value between the
+/// samples. None when it never rises over the steady state, or is still rising at the last sample.
+fn first_peak(t: &[f64], x: &[f64], steady: f64, from: usize, sign: f64) -> Option<(f64, f64)> {
+    let y: Vec<f64> = x.iter().map(|v| sign * v).collect();
+    let level = sign * steady;
+    let rise = (from..y.len()).find(|&i| y[i] > level)?;
+    let end = (rise..y.len()).find(|&i| y[i] < level).unwrap_or(y.len());
+    let top = (rise..end).fold(rise, |best, i| if y[i] > y[best] { i } else { best });
+    if top + 1 >= y.len() {
+        return None;
+    }
+    let (tp, vp) = interpolate::peak(t, &y, top);
+    Some((tp, sign * vp))
 }
 
 /// The steady state of a response: its mean over the last second.
@@ -57,14 +75,10 @@ pub fn response(t: &[f64], x: &[f64], t0: f64) -> Response {
     let start = t.partition_point(|&ti| ti < t0);
     let response_time =
         first_crossing(t, x, 0.9 * steady, start, sign).map_or(f64::NAN, |tr| tr - t0);
-    // The peak: the largest response after t0, if it overshoots the steady state; an overdamped
-    // response has none (NaN time, zero overshoot).
-    let peak = (start..x.len()).fold(None, |best: Option<usize>, i| match best {
-        Some(b) if sign * x[b] >= sign * x[i] => Some(b),
-        _ => Some(i),
-    });
-    let (peak_time, peak_value) = match peak {
-        Some(i) if sign * x[i] > sign * steady * 1.001 => (t[i] - t0, x[i]),
+    // An overdamped response has no peak (NaN time, zero overshoot); nor has one that overshoots by
+    // no more than 0.1 %, within a measured signal's noise.
+    let (peak_time, peak_value) = match first_peak(t, x, steady, start, sign) {
+        Some((tp, vp)) if sign * vp > sign * steady * 1.001 => (tp - t0, vp),
         _ => (f64::NAN, steady),
     };
     Response {
@@ -150,8 +164,10 @@ pub struct SineMetrics {
     pub lateral_acceleration_gain: f64,
 }
 
-fn argmax(x: &[f64]) -> usize {
-    (0..x.len()).fold(0, |best, i| if x[i] > x[best] { i } else { best })
+/// The largest value of `x` and its time, between the samples.
+fn maximum(t: &[f64], x: &[f64]) -> (f64, f64) {
+    let i = (0..x.len()).fold(0, |best, i| if x[i] > x[best] { i } else { best });
+    interpolate::peak(t, x, i)
 }
 
 /// Metrics of a one-period sine run (the first, positive half-wave).
@@ -165,20 +181,20 @@ pub fn sine(
         return Err(MetricError::NoSamples);
     }
     let (s, r, a) = (
-        argmax(steering),
-        argmax(yaw_rate),
-        argmax(lateral_acceleration),
+        maximum(t, steering),
+        maximum(t, yaw_rate),
+        maximum(t, lateral_acceleration),
     );
-    if steering[s] <= 0.0 {
+    if s.1 <= 0.0 {
         return Err(MetricError::NotThisTest(
             "the steering-wheel angle never goes positive".into(),
         ));
     }
     Ok(SineMetrics {
-        yaw_rate_lag: t[r] - t[s],
-        lateral_acceleration_lag: t[a] - t[s],
-        yaw_rate_gain: yaw_rate[r] / steering[s],
-        lateral_acceleration_gain: lateral_acceleration[a] / steering[s],
+        yaw_rate_lag: r.0 - s.0,
+        lateral_acceleration_lag: a.0 - s.0,
+        yaw_rate_gain: r.1 / s.1,
+        lateral_acceleration_gain: a.1 / s.1,
     })
 }
 
@@ -241,6 +257,73 @@ mod tests {
         );
         assert!((m.yaw_rate_gain - 0.4).abs() < 1e-6);
         assert!((m.tb - m.yaw_rate.peak_time * 0.01f64.to_degrees()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn step_metrics_converge_with_the_sampling_step() {
+        // A 0.2 s steering ramp whose midpoint (t0) and the response's events fall between the
+        // samples; the metrics at 10, 1 and 0.1 ms against the analytic ones to 1e-3 relative (the
+        // sampled maximum alone would be off by up to half a step, 1.2 % of the peak time at 10 ms).
+        let (wn, zeta, t0) = (9.0, 0.45, 1.003_7);
+        let wd = wn * (1.0f64 - zeta * zeta).sqrt();
+        let peak = std::f64::consts::PI / wd;
+        let overshoot = (-zeta * std::f64::consts::PI / (1.0f64 - zeta * zeta).sqrt()).exp();
+        let (mut lo, mut hi) = (0.0, peak);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if second_order(t0 + mid, t0, wn, zeta) < 0.9 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        for h in [1e-2f64, 1e-3, 1e-4] {
+            let t: Vec<f64> = (0..=(4.0 / h).round() as usize)
+                .map(|k| k as f64 * h)
+                .collect();
+            let steer: Vec<f64> = t
+                .iter()
+                .map(|&ti| 0.5 * ((ti - t0) / 0.2 + 0.5).clamp(0.0, 1.0))
+                .collect();
+            let y: Vec<f64> = t
+                .iter()
+                .map(|&ti| 0.2 * second_order(ti, t0, wn, zeta))
+                .collect();
+            let m = step(&t, &steer, &y, &y, &vec![0.01; t.len()]).expect("metrics");
+            assert!((m.t0 - t0).abs() < 1e-9, "{h}: t0 {}", m.t0);
+            let r = m.yaw_rate;
+            assert!(
+                (r.peak_time / peak - 1.0).abs() < 1e-3,
+                "{h}: peak {} vs {peak}",
+                r.peak_time
+            );
+            assert!(
+                (r.response_time / lo - 1.0).abs() < 1e-3,
+                "{h}: rise {} vs {lo}",
+                r.response_time
+            );
+            assert!(
+                (r.overshoot / overshoot - 1.0).abs() < 1e-3,
+                "{h}: overshoot {}",
+                r.overshoot
+            );
+        }
+    }
+
+    #[test]
+    fn the_first_peak_not_a_later_larger_one() {
+        // Over the steady state (1) near 0.25 s, back under it, then higher near 1.25 s: the first
+        // one counts.
+        let t: Vec<f64> = (0..=300).map(|k| f64::from(k) * 0.01).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&ti| match ti {
+                ti if ti < 2.0 => 1.0 + (0.1 + 0.1 * ti) * (2.0 * std::f64::consts::PI * ti).sin(),
+                _ => 1.0,
+            })
+            .collect();
+        let r = response(&t, &y, 0.0);
+        assert!(r.peak_time > 0.25 && r.peak_time < 0.3, "{r:?}");
     }
 
     #[test]

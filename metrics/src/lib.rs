@@ -7,10 +7,12 @@
 //! - [`iso3888`]: the double lane-change course and the cone-hit test;
 //! - [`returnability`]: the steering-release test;
 //! - [`ride`]: ISO 2631-1 Wk-weighted vertical comfort;
-//! - [`analysis`]: Welch PSD and zero-crossing frequency estimates.
+//! - [`analysis`]: Welch PSD and zero-crossing frequency estimates;
+//! - [`interpolate`]: crossing and peak times between samples.
 
 pub mod analysis;
 mod error;
+pub mod interpolate;
 pub mod iso3888;
 pub mod iso4138;
 pub mod iso7401;

@@ -28,7 +28,8 @@ pub enum Reducer {
     Integral,
     /// ISO 7401 response time: from t0 to 90 % of the steady-state value.
     ResponseTime,
-    /// ISO 7401 peak response time: from t0 to the first peak.
+    /// ISO 7401 peak response time: from t0 to the first peak (the largest value before the response
+    /// first falls back under its steady state), read between the samples.
     PeakTime,
     /// ISO 7401 overshoot of the first peak over the steady state, as a fraction.
     Overshoot,
