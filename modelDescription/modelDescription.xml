@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{4906c4ab-7911-d99a-6593-bf80f2a649b4}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-24T01:05:39Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{647a7b51-ea88-8990-285a-cf8da73eefb0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-24T03:05:51Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -848,7 +848,7 @@
     <ScalarVariable name="steering.bump_steer_difference" valueReference="234" description="Front bump-steer difference, left less right: the axle steer (left positive) per metre of heave is minus half of it" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/m" displayUnit="deg/mm"/>
     </ScalarVariable>
-    <ScalarVariable name="steering.ackermann_percentage" valueReference="235" description="Ackermann percentage at the current steer: 100 (cot d_o - cot d_i) l/w with each wheel's angle from its straight-ahead value (below 5 deg of mean steer, the value at 5 deg)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="steering.ackermann_percentage" valueReference="235" description="Ackermann percentage at the current steer: 100 (cot d_o - cot d_i) l/w with each wheel's angle from its straight-ahead value (within 5 deg of mean steer on centre, the straight line between its values at -5 and +5 deg at the current travel)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="suspension.fl.static_camber" valueReference="236" description="Front-left static camber at the design position, top outboard positive (ISO 8855); with the static toe it sets the wheel's spin axis on the knuckle" causality="parameter" variability="fixed" initial="exact">

@@ -218,6 +218,68 @@ fn ackermann_matches_the_cotangent_rule_from_the_vector_computation() {
 }
 
 #[test]
+fn ackermann_is_continuous_through_centre_at_any_travel() {
+    // Within ±5° of mean steer (as a steering-wheel angle through the on-centre ratio) the output is
+    // the straight line between the cotangent rule's values at ±5° at the current travel, and the
+    // cotangent rule beyond: checked against the vector computation at the design position, in
+    // heave and in roll, on every variant, and swept finely through both ends of the band.
+    for p in variants() {
+        let s = statics(&p);
+        let r = references(&p);
+        let (l, w) = (p.wheelbase, p.track_front());
+        let band = 5f64.to_radians() * s.ratio;
+        for z in [[0.0, 0.0], [0.04, 0.04], [-0.03, 0.03]] {
+            let omega = [r[0].arm(z[0]), r[1].arm(z[1])];
+            let straight = [r[0].angle(omega[0], 0.0), r[1].angle(omega[1], 0.0)];
+            let rule = |theta: f64| {
+                let d = [0, 1].map(|i| r[i].angle(omega[i], theta) - straight[i]);
+                let (inner, outer) = if d[0] + d[1] > 0.0 {
+                    (d[0], d[1])
+                } else {
+                    (-d[1], -d[0])
+                };
+                100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * l / w
+            };
+            let expected = |theta: f64| {
+                if theta.abs() >= band {
+                    rule(theta)
+                } else {
+                    let t = 0.5 * (theta / band + 1.0);
+                    rule(-band) + t * (rule(band) - rule(-band))
+                }
+            };
+            let n = 600;
+            let sweep: Vec<f64> = (-n..=n)
+                .map(|k| {
+                    let theta = 2.0 * band * f64::from(k) / f64::from(n);
+                    let a = s.steering_kinematics(omega, theta).ackermann;
+                    let want = expected(theta);
+                    assert!(
+                        a.is_finite() && (a - want).abs() < 1e-6,
+                        "{z:?} at {theta}: {a} % against {want} %"
+                    );
+                    a
+                })
+                .collect();
+            // At each end of the band (k = ±n/2) the step is no larger than the sweep's own steps
+            // beside it.
+            for end in [n / 2, 3 * n / 2] {
+                let step = |k: usize| (sweep[k + 1] - sweep[k]).abs();
+                let (k, beside) = (
+                    end as usize,
+                    step(end as usize - 2).max(step(end as usize + 2)),
+                );
+                let jump = step(k - 1).max(step(k));
+                assert!(
+                    jump <= 2.0 * beside + 1e-9,
+                    "{z:?}: step {jump} % at the band's end, {beside} % beside it"
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn the_symmetric_preset_has_zero_toe_and_its_mirror_images_mirror() {
     let p = logan();
     let s = statics(&p);
@@ -426,5 +488,18 @@ fn a_two_millimetre_outer_joint_height_difference_gives_bump_steer_and_drift_of_
         mean > se && (mean - free_pair).abs() < 2.0 * se,
         "towards the raised side, as a frictionless column: {mean} m (standard error {se} m), \
          frictionless smooth road {free_pair} m"
+    );
+}
+
+#[test]
+fn a_linkage_that_steers_one_wheel_the_other_way_is_refused_by_name() {
+    // The right steering arm mirrored ahead of its ball joint while its rack joint stays behind:
+    // the right wheel turns against the left one, and no Ackermann reading is defined.
+    let mut p = logan();
+    p.front[1].hardpoints.tierod_outer[0] = -p.front[1].hardpoints.tierod_outer[0];
+    let e = p.statics().err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(
+        e.starts_with("suspension.fr: a steering-wheel angle of") && e.contains("the other way"),
+        "{e}"
     );
 }

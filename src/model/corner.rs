@@ -355,16 +355,25 @@ impl Corner {
         )
     }
 
+    /// Step 1 of the module docs: the ball joint with the arm turned `omega` about its pivot axis.
+    #[inline(always)]
+    fn ball_joint_at(&self, omega: f64) -> V3 {
+        let p = &self.points;
+        add(
+            p.arm_rear,
+            apply(
+                &rotation(self.arm_axis, omega.sin_cos()),
+                sub(p.ball_joint, p.arm_rear),
+            ),
+        )
+    }
+
     /// The pose at arm rotation `omega` (rad, about the pivot axis from the design position) with
     /// the inner tie-rod joint moved `rack` along y (m).
     pub fn solve(&self, omega: f64, rack: f64) -> Pose {
         let p = &self.points;
         let a = self.arm_axis;
-        // 1. The ball joint on the arm.
-        let w = add(
-            p.arm_rear,
-            apply(&rotation(a, omega.sin_cos()), sub(p.ball_joint, p.arm_rear)),
-        );
+        let w = self.ball_joint_at(omega);
         let dw = cross(a, sub(w, p.arm_rear));
         let ddw = cross(a, dw);
         let inner = [
@@ -440,6 +449,23 @@ impl Corner {
     // change (callgrind, benches/fmi_overhead).
     #[inline(always)]
     pub fn place(&self, w: V3, top: V3, inner: V3) -> Knuckle {
+        let a = self.align(w, top);
+        let (turn, reached) = self.rod_turn(&a, inner);
+        Knuckle {
+            ball_joint: w,
+            strut: a.strut,
+            inverse_length: a.inverse_length,
+            axis: a.axis,
+            strut_length: a.strut_length,
+            rotation: multiply(&rotation(a.axis, turn), &a.aligned),
+            reached,
+        }
+    }
+
+    /// Steps 2–3 of the module docs: the strut's length and the knuckle turned so that its strut
+    /// axis passes through the top mount, before the turn about the steering axis.
+    #[inline(always)]
+    fn align(&self, w: V3, top: V3) -> Aligned {
         let p = &self.points;
         // 2. The strut's length.
         let q = sub(top, w);
@@ -453,30 +479,68 @@ impl Corner {
         );
         let u = scale(q, inverse_l);
         let aligned = alignment(scale(along, inverse_l), u);
-        // 4. The turn about the steering axis that keeps the rod's length.
-        let r0 = apply(&aligned, sub(p.tie_rod_outer, p.ball_joint));
-        let (ca, cb, cc) = self.rod_coefficients(u, r0, sub(w, inner));
-        let inverse_rho = 1.0 / (ca * ca + cb * cb).sqrt();
-        let ratio = cc * inverse_rho;
-        let cg = ratio.clamp(-1.0, 1.0);
-        let sg = self.branch * (1.0 - cg * cg).sqrt();
-        let (cbeta, sbeta) = (ca * inverse_rho, cb * inverse_rho);
-        let turn = (sbeta * cg + cbeta * sg, cbeta * cg - sbeta * sg);
-        Knuckle {
+        Aligned {
             ball_joint: w,
             strut: q,
             inverse_length: inverse_l,
             axis: u,
             strut_length: tau,
-            rotation: multiply(&rotation(u, turn), &aligned),
-            reached: ratio.abs() <= 1.0,
+            aligned,
+            arm_end: apply(&aligned, sub(p.tie_rod_outer, p.ball_joint)),
         }
+    }
+
+    /// Step 4: the turn about the steering axis, as (sin, cos), that keeps the tie rod's length to
+    /// the inner joint at `inner`, and whether the rod reaches (at its toggle otherwise).
+    #[inline(always)]
+    fn rod_turn(&self, a: &Aligned, inner: V3) -> ((f64, f64), bool) {
+        let (ca, cb, cc) = self.rod_coefficients(a.axis, a.arm_end, sub(a.ball_joint, inner));
+        let inverse_rho = 1.0 / (ca * ca + cb * cb).sqrt();
+        let ratio = cc * inverse_rho;
+        let cg = ratio.clamp(-1.0, 1.0);
+        let sg = self.branch * (1.0 - cg * cg).sqrt();
+        let (cbeta, sbeta) = (ca * inverse_rho, cb * inverse_rho);
+        (
+            (sbeta * cg + cbeta * sg, cbeta * cg - sbeta * sg),
+            ratio.abs() <= 1.0,
+        )
+    }
+
+    /// The wheel's spin axis alone at arm rotation `omega` for each rack travel of `racks`: the
+    /// poses' `spin` without their rates, the knuckle aligned on the strut once for all of them
+    /// (only the turn about the steering axis depends on the rack).
+    pub fn spins_at<const N: usize>(&self, omega: f64, racks: [f64; N]) -> [V3; N] {
+        let p = &self.points;
+        let w = self.ball_joint_at(omega);
+        let a = self.align(w, p.top_mount);
+        let spin = apply(&a.aligned, self.spin);
+        racks.map(|rack| {
+            let inner = [
+                p.tie_rod_inner[0],
+                p.tie_rod_inner[1] + rack,
+                p.tie_rod_inner[2],
+            ];
+            apply(&rotation(a.axis, self.rod_turn(&a, inner).0), spin)
+        })
     }
 
     /// The wheel's spin axis (unit, outboard) of a placed knuckle.
     pub fn spin(&self, knuckle: &Knuckle) -> V3 {
         apply(&knuckle.rotation, self.spin)
     }
+}
+
+/// The knuckle aligned on its strut, before the turn about the steering axis ([`Corner::align`]).
+#[derive(Debug, Clone, Copy)]
+struct Aligned {
+    ball_joint: V3,
+    strut: V3,
+    inverse_length: f64,
+    axis: V3,
+    strut_length: f64,
+    aligned: M3,
+    /// The outer tie-rod joint less the ball joint, aligned.
+    arm_end: V3,
 }
 
 /// The knuckle placed on its joints ([`Corner::place`]).

@@ -42,9 +42,6 @@ pub struct Statics {
     /// The anti-dive and anti-lift percentages per unit of side-view slope:
     /// 100 l/h × the front brake share, and 100 l/h (front-wheel drive).
     pub(crate) anti_pitch: [f64; 2],
-    /// The Ackermann percentage and error at the design position at ±`ACKERMANN_REFERENCE` of mean
-    /// steer (left, right turn): the values reported nearer centre.
-    pub(crate) on_centre_ackermann: [[f64; 2]; 2],
     /// Static kinematic roll-centre heights front, rear, m.
     pub roll_centres: [f64; 2],
     /// Height of the roll axis (through the two roll centres) under the sprung CG: the axis the
@@ -78,8 +75,9 @@ pub struct SteeringKinematics {
     pub ackermann_error: f64,
 }
 
-/// The mean road-wheel angle below which the Ackermann outputs are the design position's at this
-/// angle (the cotangent rule is 0/0 on centre), rad.
+/// The mean road-wheel angle (as a steering-wheel angle through the on-centre ratio) below which the
+/// Ackermann outputs are interpolated between their values at ± this angle, rad: on centre the
+/// cotangent rule is 0/0.
 const ACKERMANN_REFERENCE: f64 = 5.0 * std::f64::consts::PI / 180.0;
 
 /// Standard name of each corner, for messages.
@@ -258,7 +256,6 @@ impl VehicleParams {
                 100.0 * self.wheelbase / self.cg_height * self.front_brake_fraction,
                 100.0 * self.wheelbase / self.cg_height,
             ],
-            on_centre_ackermann: [[0.0; 2]; 2],
             roll_centres: [front_rc, rear_rc],
             roll_axis_height,
             roll_arm,
@@ -266,17 +263,29 @@ impl VehicleParams {
             unsprung_roll_inertia,
             rear_roll_rates: self.twist_beam.roll_rates(tr),
         };
-        // The on-centre ratio, then the Ackermann figures near centre, from the finished linkage.
+        // The on-centre ratio, from the finished linkage.
         let e = 1e-6;
         let plus = statics.road_wheel_angles([0.0; 2], e);
         let minus = statics.road_wheel_angles([0.0; 2], -e);
         statics.ratio = 4.0 * e / (plus[0] - minus[0] + plus[1] - minus[1]);
-        for (j, sign) in [1.0, -1.0].into_iter().enumerate() {
-            let theta = sign * ACKERMANN_REFERENCE * statics.ratio;
-            let at = statics.road_wheel_angles([0.0; 2], theta);
-            let straight = statics.road_wheel_angles([0.0; 2], 0.0);
-            statics.on_centre_ackermann[j] =
-                statics.ackermann([at[0] - straight[0], at[1] - straight[1]]);
+        // The steering turns both wheels into the turn, so the Ackermann readings are defined: each
+        // wheel's angle at the band's ends has the steering's sign.
+        let band = ACKERMANN_REFERENCE * statics.ratio;
+        let straight = statics.road_wheel_angles([0.0; 2], 0.0);
+        for sign in [1.0, -1.0] {
+            let at = statics.road_wheel_angles([0.0; 2], sign * band);
+            for i in 0..2 {
+                let turn = sign * (at[i] - straight[i]);
+                if !(statics.ratio.is_finite() && statics.ratio > 0.0 && turn > 0.0) {
+                    return Err(format!(
+                        "suspension.{}: a steering-wheel angle of {:.1}° (5° of mean steer through the on-centre ratio {:.2}) turns this wheel by {:.2}°, the other way: the tie-rod joints do not steer the front wheels together",
+                        CORNER_NAMES[i],
+                        (sign * band).to_degrees(),
+                        statics.ratio,
+                        (at[i] - straight[i]).to_degrees(),
+                    ));
+                }
+            }
         }
         Ok(statics)
     }
@@ -413,10 +422,22 @@ impl Statics {
     /// Road-wheel angles fl, fr (ISO 8855 steer angles against the body, left positive) with the
     /// arms at `omega` and the steering wheel at `theta`.
     pub fn road_wheel_angles(&self, omega: [f64; 2], theta: f64) -> [f64; 2] {
-        [0, 1].map(|i| {
+        self.road_wheel_angles_at(omega, [theta])[0]
+    }
+
+    /// [`Statics::road_wheel_angles`] at each steering-wheel angle of `thetas`, the arms at
+    /// `omega`: each corner aligned on its strut once for all of them.
+    fn road_wheel_angles_at<const N: usize>(
+        &self,
+        omega: [f64; 2],
+        thetas: [f64; N],
+    ) -> [[f64; 2]; N] {
+        let spins = [0, 1].map(|i| {
             let side = if i == 0 { 1.0 } else { -1.0 };
-            side * corner::heading(self.front_wheel(i, omega[i], theta).spin)
-        })
+            let racks = thetas.map(|theta| side * self.rack * theta);
+            (side, self.front[i].corner.spins_at(omega[i], racks))
+        });
+        std::array::from_fn(|k| spins.map(|(side, s)| side * corner::heading(s[k])))
     }
 
     /// What a K&C rig reads off the steering at arms `omega` and steering-wheel angle `theta`
@@ -445,16 +466,25 @@ impl Statics {
             out.ratio[i] = 1.0 / (rack * self.rack);
             d[i] = side * heading;
         }
-        // Near centre, where the cotangents' difference is 0/0 and magnifies any left–right
-        // difference of the ratios, the design position's value at 5° of mean steer on that side.
-        [out.ackermann, out.ackermann_error] = if theta.abs() < ACKERMANN_REFERENCE * self.ratio {
-            self.on_centre_ackermann[usize::from(theta < 0.0)]
-        } else {
-            let straight = [0, 1].map(|i| {
-                let side = if i == 0 { 1.0 } else { -1.0 };
-                side * corner::heading(self.front[i].corner.solve(k[i].arm, 0.0).spin)
-            });
+        // Each wheel's angle from its straight-ahead value at the current travel.
+        let arms = [k[0].arm, k[1].arm];
+        // Each wheel's angle from its straight-ahead value at the current travel.
+        let from = |d: [f64; 2], straight: [f64; 2]| {
             self.ackermann([d[0] - straight[0], d[1] - straight[1]])
+        };
+        // Near centre the cotangents' difference is 0/0 and magnifies any left–right difference of
+        // the ratios: between ± the reference the straight line between the values there, at the
+        // current travel, which the cotangent rule meets at both ends (continuous in θ and in the
+        // travel).
+        let reference = ACKERMANN_REFERENCE * self.ratio;
+        [out.ackermann, out.ackermann_error] = if theta.abs() < reference {
+            let [straight, right, left] =
+                self.road_wheel_angles_at(arms, [0.0, -reference, reference]);
+            let (right, left) = (from(right, straight), from(left, straight));
+            let w = 0.5 * (theta / reference + 1.0);
+            [0, 1].map(|j| right[j] + w * (left[j] - right[j]))
+        } else {
+            from(d, self.road_wheel_angles(arms, 0.0))
         };
         out
     }
