@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{647a7b51-ea88-8990-285a-cf8da73eefb0}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-24T03:05:51Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{faba598c-4f43-cd44-f10f-e11a661be8d8}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-24T03:33:25Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -135,10 +135,10 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Time events and state changes of the FMU"/>
-    <Category name="logStatusWarning" description="Messages that come with fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Messages that come with fmi2Discard"/>
-    <Category name="logStatusError" description="Messages that come with fmi2Error"/>
-    <Category name="logStatusFatal" description="Messages that come with fmi2Fatal"/>
+    <Category name="logStatusWarning" description="Messages that come with a Warning status"/>
+    <Category name="logStatusDiscard" description="Messages that come with a Discard status"/>
+    <Category name="logStatusError" description="Messages that come with an Error status"/>
+    <Category name="logStatusFatal" description="Messages that come with a Fatal status"/>
     <Category name="logAll" description="Every call of the FMI API and its arguments"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="5" tolerance="0.000001" stepSize="0.01"/>
@@ -686,7 +686,7 @@
     <ScalarVariable name="handling.understeer_gradient" valueReference="180" description="Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_step" valueReference="181" description="solver.method = dopri5: the largest internal step (the tolerance is fmi2SetupExperiment's, else the DefaultExperiment's)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.max_step" valueReference="181" description="solver.method = dopri5: the largest internal step (the tolerance is the one the importer gives with the experiment, else the DefaultExperiment's)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.02" min="0.0001" max="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="path.distance" valueReference="182" description="Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" causality="output" variability="continuous" initial="calculated">
@@ -1199,7 +1199,7 @@
     <ScalarVariable name="suspension.joints" valueReference="7" description="The front axle's body-side joints: compliant at their rates, or all rigid (the kinematic corner)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Joints" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_steps" valueReference="8" description="Most internal steps (tried, rejected ones included) one fmi2DoStep may take; a step that needs more returns fmi2Error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.max_steps" valueReference="8" description="Most internal steps (tried, rejected ones included) one communication step (DoStep) may take; a step that needs more returns an Error status" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1000000" min="1"/>
     </ScalarVariable>
   </ModelVariables>

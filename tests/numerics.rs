@@ -415,13 +415,19 @@ fn absurd_steps_are_refused_with_a_message_not_run() {
 }
 
 #[test]
-fn a_tolerance_outside_0_1_is_refused_by_setup_experiment() {
+fn a_tolerance_outside_1e_12_to_1_is_refused_by_setup_experiment() {
+    // 1e-300 used to be accepted and to fail only after 10⁶ internal steps (7 s).
     let fmu = common::load();
-    for tol in [0.0, -1e-6, 1.0, f64::NAN, f64::INFINITY] {
+    for tol in [0.0, -1e-6, 1.0, f64::NAN, f64::INFINITY, 1e-300, 9.9e-13] {
         let mut inst = fmu.instantiate("tolerance", false).expect("instantiate");
         let err = inst
             .setup_experiment(Some(tol), 0.0, None)
             .expect_err("refused");
-        assert!(err.to_string().contains("tolerance"), "{tol}: {err}");
+        assert!(
+            err.to_string().contains("must be a number in [1e-12, 1)"),
+            "{tol}: {err}"
+        );
     }
+    let mut inst = fmu.instantiate("tolerance", false).expect("instantiate");
+    assert!(inst.setup_experiment(Some(1e-12), 0.0, None).is_ok());
 }

@@ -40,7 +40,7 @@ pub struct Args {
     /// Communication step in s (default: the FMU's DefaultExperiment).
     #[arg(long, allow_negative_numbers = true)]
     pub step: Option<f64>,
-    /// Integration tolerance for fmi2SetupExperiment (FMI 3.0: fmi3EnterInitializationMode), in (0, 1) (default: the FMU's own).
+    /// Integration tolerance for fmi2SetupExperiment (FMI 3.0: fmi3EnterInitializationMode), in [1e-12, 1) (default: the FMU's own).
     #[arg(long, allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
     /// Output CSV (default: standard output, unless --plot or --metrics is given).

@@ -287,13 +287,20 @@ pub struct ModelInfo {
     pub variables: Vec<Variable>,
 }
 
-/// The log categories every kingpin-built FMU declares (FMI 2.0 §2.2.4 recommended names).
+/// The log categories every kingpin-built FMU declares (FMI 2.0 §2.2.4 and FMI 3.0 §2.4.5
+/// recommended names), described in words that hold for both standards.
 pub const STANDARD_LOG_CATEGORIES: [(&str, &str); 6] = [
     ("logEvents", "Time events and state changes of the FMU"),
-    ("logStatusWarning", "Messages that come with fmi2Warning"),
-    ("logStatusDiscard", "Messages that come with fmi2Discard"),
-    ("logStatusError", "Messages that come with fmi2Error"),
-    ("logStatusFatal", "Messages that come with fmi2Fatal"),
+    (
+        "logStatusWarning",
+        "Messages that come with a Warning status",
+    ),
+    (
+        "logStatusDiscard",
+        "Messages that come with a Discard status",
+    ),
+    ("logStatusError", "Messages that come with an Error status"),
+    ("logStatusFatal", "Messages that come with a Fatal status"),
     ("logAll", "Every call of the FMI API and its arguments"),
 ];
 

@@ -520,14 +520,17 @@ fn instantiation_failures_are_logged() {
     drop(fmu);
     let _ = std::fs::remove_dir_all(&dir);
     let fmu = common::load();
-    let err = fmu
-        .instantiate("", false)
-        .err()
-        .expect("an empty instance name must fail");
-    assert!(
-        err.to_string().contains("instanceName is NULL or empty"),
-        "{err}"
-    );
+    for name in ["", "  \t"] {
+        let err = fmu
+            .instantiate(name, false)
+            .err()
+            .expect("an empty or blank instance name must fail");
+        assert!(
+            err.to_string()
+                .contains("instanceName is empty or white space only"),
+            "{err}"
+        );
+    }
 }
 
 #[test]

@@ -1,5 +1,5 @@
 //! The FMI 3.0 export layer's conformance on the oscillator packaged as FMI 3.0: every (function ×
-//! state) pair of the Co-Simulation state machine (FMI 3.0 §4.3) walked through the raw C symbols,
+//! state) pair of the Co-Simulation state machine (FMI 3.0 §4.2) walked through the raw C symbols,
 //! all 75 of them, and the misuse cases of 3.0's own arguments (instantiation token, eventModeUsed,
 //! typed getters, nValues, NULL out-pointers of fmi3DoStep …). A forbidden call must return
 //! fmi3Error with a log message, an allowed one must not be refused, and nothing may crash: the
@@ -68,14 +68,16 @@ use S::*;
 use Shape::*;
 
 const ALL: &[S] = &[Instantiated, Init, Step, Discarded, Terminated, Error];
-const LIVE: &[S] = &[Instantiated, Init, Step, Discarded, Terminated];
-const GET: &[S] = &[Init, Step, Discarded, Terminated];
+/// The getters: also in Instantiated, for the start values (§2.3.2), and after an error, which is
+/// Terminated (§2.3.1).
+const GET: &[S] = ALL;
+const DERIVATIVES: &[S] = &[Init, Step, Discarded, Terminated, Error];
 const SET: &[S] = &[Instantiated, Init, Step];
 const NONE: &[S] = &[];
 
 /// Every `fmi3*` function that takes an instance, its shape and the states in which the standard
-/// allows it (FMI 3.0 §4.3, for an FMU with hasEventMode="false", no clocks and no structural
-/// parameters; after fmi3Error only fmi3SetFMUState, fmi3Reset and fmi3FreeInstance, §2.2.4),
+/// allows it (FMI 3.0 §4.2 and §2.3, for an FMU with hasEventMode="false", no clocks and no
+/// structural parameters; a call that returned fmi3Error leaves the FMU in Terminated, §2.3.1),
 /// transcribed independently of `fmi/src/export/state_machine3.rs`.
 const TABLE: &[(&str, Shape, &[S])] = &[
     ("fmi3SetDebugLogging", Own, ALL),
@@ -112,16 +114,16 @@ const TABLE: &[(&str, Shape, &[S])] = &[
     ("fmi3SetString", Values, SET),
     ("fmi3SetBinary", Binary, SET),
     ("fmi3SetClock", Three, NONE),
-    ("fmi3GetNumberOfVariableDependencies", Own, LIVE),
-    ("fmi3GetVariableDependencies", Own, LIVE),
-    ("fmi3GetFMUState", Own, LIVE),
+    ("fmi3GetNumberOfVariableDependencies", Own, ALL),
+    ("fmi3GetVariableDependencies", Own, ALL),
+    ("fmi3GetFMUState", Own, ALL),
     ("fmi3SetFMUState", Own, ALL),
     ("fmi3FreeFMUState", Own, ALL),
-    ("fmi3SerializedFMUStateSize", Own, LIVE),
-    ("fmi3SerializeFMUState", Own, LIVE),
-    ("fmi3DeserializeFMUState", Own, LIVE),
-    ("fmi3GetDirectionalDerivative", Own, GET),
-    ("fmi3GetAdjointDerivative", Own, GET),
+    ("fmi3SerializedFMUStateSize", Own, ALL),
+    ("fmi3SerializeFMUState", Own, ALL),
+    ("fmi3DeserializeFMUState", Own, ALL),
+    ("fmi3GetDirectionalDerivative", Own, DERIVATIVES),
+    ("fmi3GetAdjointDerivative", Own, DERIVATIVES),
     ("fmi3EnterConfigurationMode", Plain, &[Instantiated, Step]),
     ("fmi3ExitConfigurationMode", Plain, NONE),
     ("fmi3GetIntervalDecimal", Four, NONE),
@@ -148,7 +150,7 @@ const TABLE: &[(&str, Shape, &[S])] = &[
     (
         "fmi3GetOutputDerivatives",
         Own,
-        &[Step, Discarded, Terminated],
+        &[Step, Discarded, Terminated, Error],
     ),
     ("fmi3DoStep", Own, &[Step]),
     ("fmi3ActivateModelPartition", Own, NONE),
@@ -464,10 +466,51 @@ fn bad_arguments(fmu: &Fmu) {
     // SAFETY: deliberately bad but memory-safe arguments; each case uses a fresh instance, since an
     // error leaves the instance in the error state.
     unsafe {
+        // In Instantiated a getter reads the start value (§2.3.2); after an error, which is
+        // Terminated (§2.3.1), the values and the FMU state can still be read.
         let inst = fresh();
         let (c, api, _) = inst.raw3().unwrap();
-        let s = (api.fmi3GetFloat64)(c, &excitation, 1, out.as_mut_ptr(), 1);
-        expect_error(&inst, s, "illegal call sequence");
+        assert_eq!(
+            (api.fmi3GetFloat64)(c, &stiffness, 1, out.as_mut_ptr(), 1),
+            0
+        );
+        assert_eq!(out[0], 100.0, "the oscillator's start stiffness");
+        assert_eq!((api.fmi3ExitInitializationMode)(c), 3);
+        inst.take_log();
+        assert_eq!(
+            (api.fmi3GetFloat64)(c, &stiffness, 1, out.as_mut_ptr(), 1),
+            0
+        );
+        let mut snapshot: fmi3FMUState = null_mut();
+        assert_eq!((api.fmi3GetFMUState)(c, &mut snapshot), 0);
+        let mut size = 0usize;
+        assert_eq!((api.fmi3SerializedFMUStateSize)(c, snapshot, &mut size), 0);
+        assert!(size > 0);
+        assert_eq!((api.fmi3FreeFMUState)(c, &mut snapshot), 0);
+        let s = (api.fmi3DoStep)(c, 0.0, 0.01, 1, &mut 0, &mut 0, &mut 0, &mut 0.0);
+        expect_error(&inst, s, "is not allowed in Terminated (after an error)");
+
+        // Messages name the states the 3.0 way.
+        let mut inst = fresh();
+        inst.setup_experiment(None, 0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        let (c, api, _) = inst.raw3().unwrap();
+        let s = (api.fmi3SetFloat64)(c, &stiffness, 1, [2.0f64].as_ptr(), 1);
+        expect_error(&inst, s, "cannot be set in Step Mode");
+
+        // A tolerance finer than a double carries through a run is refused at once.
+        let inst = fresh();
+        let (c, api, _) = inst.raw3().unwrap();
+        let s = (api.fmi3EnterInitializationMode)(c, 1, 1e-300, 0.0, 0, 0.0);
+        expect_error(&inst, s, "tolerance 1e-300 must be a number in [1e-12, 1)");
+
+        // A literal # is the standard's ## (§2.3.1: #vr# names a variable).
+        let inst = fresh();
+        let (c, api, _) = inst.raw3().unwrap();
+        let category = c"log#Nothing";
+        let s = (api.fmi3SetDebugLogging)(c, 1, 1, [category.as_ptr()].as_ptr());
+        expect_error(&inst, s, "unknown log category \"log##Nothing\"");
 
         let mut inst = fresh();
         inst.setup_experiment(None, 0.0, None).unwrap();
@@ -701,6 +744,70 @@ fn bad_instantiation(fmu: &Fmu) {
             "{needle}: {messages:?}"
         );
     }
+    // An instance name needs a character that is not white space, and is said to be not UTF-8
+    // when it is not (§2.3.1).
+    let spaces = CString::new("   ").unwrap();
+    let blank = CString::new("\t\n").unwrap();
+    let latin1 = CString::new(vec![b'r', 0xe9, b'f']).unwrap();
+    for (name, needle) in [
+        (spaces.as_ptr(), "instanceName is empty or white space only"),
+        (blank.as_ptr(), "instanceName is empty or white space only"),
+        (latin1.as_ptr(), "instanceName is not valid UTF-8"),
+        (null(), "instanceName is NULL"),
+    ] {
+        // SAFETY: valid strings and callback; the result is checked for NULL.
+        let c = unsafe {
+            (api.fmi3InstantiateCoSimulation)(
+                name,
+                token.as_ptr(),
+                path.as_ptr(),
+                0,
+                1,
+                0,
+                0,
+                null(),
+                0,
+                env,
+                Some(sink),
+                None,
+            )
+        };
+        assert!(c.is_null(), "{needle}: must be refused");
+        let messages = std::mem::take(&mut *log.lock().unwrap());
+        assert!(
+            messages.iter().any(|m| m.contains(needle)),
+            "{needle}: {messages:?}"
+        );
+    }
+    // loggingOn = true turns on every declared category (§2.3.1), logAll's trace of each call
+    // among them, and the trace names the 3.0 state.
+    // SAFETY: as above; the instance is freed below.
+    unsafe {
+        let c = (api.fmi3InstantiateCoSimulation)(
+            name.as_ptr(),
+            token.as_ptr(),
+            path.as_ptr(),
+            0,
+            1,
+            0,
+            0,
+            null(),
+            0,
+            env,
+            Some(sink),
+            None,
+        );
+        assert!(!c.is_null());
+        assert_eq!((api.fmi3Reset)(c), 0);
+        (api.fmi3FreeInstance)(c);
+    }
+    let messages = std::mem::take(&mut *log.lock().unwrap());
+    assert!(
+        messages
+            .iter()
+            .any(|m| m == "fmi3Reset called in Instantiated"),
+        "{messages:?}"
+    );
     // With logging off, a refusal is not logged (FMI 3.0 §2.3.1) but is still NULL.
     // SAFETY: as above.
     let c = unsafe {

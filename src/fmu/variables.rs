@@ -293,7 +293,7 @@ reals! {
     RollStiffness: "handling.roll_stiffness", CalculatedParameter Fixed, NoStart, "N.m/rad" "", [-INF, INF], "Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres";
     UndersteerGradient: "handling.understeer_gradient", CalculatedParameter Fixed, NoStart, "rad.s2/m" "deg/g", [-INF, INF], "Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)";
     // Appended rows keep every earlier value reference.
-    SolverMaxStep: "solver.max_step", Parameter Fixed, V(0.02), "s" "", [1.0e-4, 0.1], "solver.method = dopri5: the largest internal step (the tolerance is fmi2SetupExperiment's, else the DefaultExperiment's)";
+    SolverMaxStep: "solver.max_step", Parameter Fixed, V(0.02), "s" "", [1.0e-4, 0.1], "solver.method = dopri5: the largest internal step (the tolerance is the one the importer gives with the experiment, else the DefaultExperiment's)";
     PathDistance: "path.distance", Output Continuous, NoStart, "m" "", [-INF, INF], "Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" <= o.handling.distance;
     // Outputs: the steering axis from the hardpoints, relative to the body
     InclinationFl: "steering.fl.kingpin_inclination", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive" <= o.front.inclination[0];
@@ -506,7 +506,7 @@ integers! {
     TyreModelSel: "tyre.model", enumeration("TyreModel", tyre_model::MAGIC_FORMULA), "Lateral tyre force law";
     SolverMethod: "solver.method", enumeration("Solver", solver_method::DOPRI5), "Internal integration method";
     SuspensionJoints: "suspension.joints", enumeration("Joints", joints::COMPLIANT), "The front axle's body-side joints: compliant at their rates, or all rigid (the kinematic corner)";
-    SolverMaxSteps: "solver.max_steps", Kind::Integer { start: Some(1_000_000), min: Some(1), max: None }, "Most internal steps (tried, rejected ones included) one fmi2DoStep may take; a step that needs more returns fmi2Error";
+    SolverMaxSteps: "solver.max_steps", Kind::Integer { start: Some(1_000_000), min: Some(1), max: None }, "Most internal steps (tried, rejected ones included) one communication step (DoStep) may take; a step that needs more returns an Error status";
 }
 
 macro_rules! enumerations {

@@ -64,3 +64,12 @@ def test_the_fmi3_description_is_the_fmi2_model_variable_by_variable(kingpin_bin
     assert [u.name for u in three.unitDefinitions] == [u.name for u in two.unitDefinitions]
     assert (three.defaultExperiment.stopTime, three.defaultExperiment.stepSize) == \
         (two.defaultExperiment.stopTime, two.defaultExperiment.stepSize)
+
+
+def test_the_fmi3_description_names_no_fmi2_function(kingpin_bin, tmp_path):
+    # Every description (the model's, its variables', its log categories') holds for the standard
+    # it is read under: the 3.0 file says nothing of fmi2SetupExperiment or fmi2DoStep.
+    tree = etree.parse(str(describe(kingpin_bin, 3, tmp_path)))
+    descriptions = [e.get("description") for e in tree.iter() if e.get("description")]
+    assert len(descriptions) > 100
+    assert [d for d in descriptions if "fmi2" in d] == []

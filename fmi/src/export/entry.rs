@@ -79,7 +79,7 @@ pub(crate) unsafe fn guarded<M: Model>(
             inst.fsm = State::Error;
             return status;
         }
-        inst.trace(|| format!("{name} called in state {}", inst.fsm.name()));
+        inst.trace(|| format!("{name} called in {}", inst.state_label()));
         let status = body(inst);
         match status {
             Status::Error => inst.fsm = State::Error,
@@ -142,6 +142,23 @@ pub(crate) unsafe fn slice_mut<'a, T>(
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
 }
 
+/// The importer's `instanceName`, or why it cannot name an instance: NULL, not UTF-8, or without a
+/// character that is not white space (FMI 2.0 §2.1.5, FMI 3.0 §2.3.1: "a non-empty string, i.e.
+/// with at least one character that is not a white space").
+pub(crate) unsafe fn instance_name<'a>(ptr: *const c_char) -> Result<&'a str, &'static str> {
+    if ptr.is_null() {
+        return Err("instanceName is NULL");
+    }
+    // SAFETY: non-NULL, NUL-terminated per the standard.
+    match unsafe { CStr::from_ptr(ptr) }.to_str() {
+        Err(_) => Err("instanceName is not valid UTF-8"),
+        Ok(name) if name.trim().is_empty() => Err(
+            "instanceName is empty or white space only; give it a character that is not white space",
+        ),
+        Ok(name) => Ok(name),
+    }
+}
+
 pub(crate) unsafe fn c_str<'a>(ptr: *const c_char) -> Option<&'a str> {
     if ptr.is_null() {
         return None;
@@ -183,13 +200,8 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         let info = M::info();
         let categories = info.all_log_categories();
         // SAFETY: strings from the importer, NULL-checked.
-        let name = unsafe { c_str(instanceName) }.unwrap_or("");
-        let logger = Logger::new(
-            callbacks,
-            if name.is_empty() { "?" } else { name },
-            &categories,
-            loggingOn != 0,
-        );
+        let name = unsafe { instance_name(instanceName) };
+        let logger = Logger::new(callbacks, name.unwrap_or("?"), &categories, loggingOn != 0);
         let fail = |message: String| {
             logger.log(
                 Status::Error,
@@ -198,9 +210,10 @@ pub unsafe fn fmi2Instantiate<M: Model>(
             );
             std::ptr::null_mut::<c_void>()
         };
-        if name.is_empty() {
-            return fail("instanceName is NULL or empty".into());
-        }
+        let name = match name {
+            Ok(name) => name,
+            Err(why) => return fail(why.into()),
+        };
         if fmuType != fmi2CoSimulation {
             return fail(format!(
                 "fmuType {fmuType} is not fmi2CoSimulation ({fmi2CoSimulation}): this FMU only supports Co-Simulation"

@@ -43,6 +43,11 @@ pub enum Value<'a> {
     String(&'a str),
 }
 
+/// The finest relative tolerance an importer may ask for: a double carries 1e-16 relative, and over
+/// the 10⁵–10⁶ steps of a run the rounding reaches about 1e-12, so an integrator asked for less
+/// spends its step budget on rounding noise (a tolerance of 1e-300 ran 10⁶ steps and then failed).
+pub const FINEST_TOLERANCE: f64 = 1e-12;
+
 /// An FMU instance wrapping model `M`.
 pub struct Instance<M: Model> {
     /// [`INSTANCE_MAGIC`] while alive.
@@ -162,6 +167,16 @@ impl<M: Model> Instance<M> {
         format!("fmi3{three}")
     }
 
+    /// The current state as this instance's standard names it ("state stepComplete" in 2.0,
+    /// "Step Mode" in 3.0), for messages.
+    pub fn state_label(&self) -> String {
+        if self.logger.is_fmi3() {
+            state_name(self.fsm).to_string()
+        } else {
+            format!("state {}", self.fsm.name())
+        }
+    }
+
     /// The §4.2.4 check: is `function` legal now? Logs "illegal call sequence" when not.
     pub fn check_state(&self, function: Function, name: &str) -> Result<(), Status> {
         if function.allowed_in(self.fsm) {
@@ -174,7 +189,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// The FMI 3.0 check (§4.3, as [`Function3`] tabulates it): is `function` legal now? Logs
+    /// The FMI 3.0 check (§4.2, as [`Function3`] tabulates it): is `function` legal now? Logs
     /// "illegal call sequence" with the 3.0 name of the state when not.
     pub fn check_state3(&self, function: Function3, name: &str) -> Result<(), Status> {
         if function.allowed_in(self.fsm) {
@@ -208,7 +223,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// `fmi2SetupExperiment`.
+    /// `fmi2SetupExperiment` (in 3.0, `fmi3EnterInitializationMode`'s experiment).
     pub fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -216,9 +231,11 @@ impl<M: Model> Instance<M> {
         stop: Option<f64>,
     ) -> Status {
         if let Some(tol) = tolerance {
-            if !(tol > 0.0 && tol < 1.0) {
+            if !(FINEST_TOLERANCE..1.0).contains(&tol) {
                 return self.error(&format!(
-                    "{}: tolerance {tol} must be a number in (0, 1)",
+                    "{}: tolerance {tol:e} must be a number in [{FINEST_TOLERANCE:e}, 1): a \
+                     relative tolerance finer than that is below what double precision carries \
+                     through the steps of a run",
                     self.c_name("SetupExperiment")
                 ));
             }
@@ -486,11 +503,11 @@ impl<M: Model> Instance<M> {
             };
             if !v.settable(phase) {
                 return self.error(&format!(
-                    "{} (causality {:?}, variability {:?}) cannot be set in state {}",
+                    "{} (causality {:?}, variability {:?}) cannot be set in {}",
                     v.name,
                     v.causality,
                     v.variability,
-                    self.fsm.name()
+                    self.state_label()
                 ));
             }
             if let Err(e) = self.check_value(v, value) {

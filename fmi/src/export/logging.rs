@@ -4,9 +4,10 @@
 //!   the only vararg (a `%` in a message can then never be interpreted), and the §2.1.3 rule that
 //!   warnings, errors and fatal errors are always shown while everything else needs debug logging.
 //! - FMI 3.0: the plain `fmi3LogMessageCallback`, and the §2.3.1 rule that with `loggingOn = false`
-//!   it is never called; `loggingOn = true` turns on the warning, discard, error and fatal categories.
+//!   it is never called; `loggingOn = true` turns on every declared category.
 //!
-//! Both: a declared non-NULL category and the importer's environment pointer passed back unchanged.
+//! Both: a declared non-NULL category, the importer's environment pointer passed back unchanged, and
+//! a literal `#` written `##` (2.0 §2.1.5, 3.0 §2.3.1: `#` starts a value-reference escape `#vr#`).
 
 use std::ffi::{CString, c_char};
 
@@ -81,15 +82,7 @@ impl Logger {
         logging_on: bool,
     ) -> Logger {
         let categories: Vec<CString> = categories.iter().map(|(n, _)| to_c_string(n)).collect();
-        let statuses = [
-            Category::Warning,
-            Category::Discard,
-            Category::Error,
-            Category::Fatal,
-        ];
-        let enabled = (0..categories.len())
-            .map(|i| logging_on && statuses.iter().any(|c| *c as usize == i))
-            .collect();
+        let enabled = vec![logging_on; categories.len()];
         Logger {
             sink: Sink::Fmi3(callback),
             environment,
@@ -161,7 +154,6 @@ impl Logger {
         let category = &self.categories[category as usize];
         match self.sink {
             Sink::Fmi2(Some(logger)) => {
-                // 2.0 §2.1.3: `#` starts a value-reference escape, so a literal one is doubled.
                 let text = to_c_string(&message.replace('#', "##"));
                 let format: &[u8] = b"%s\0";
                 // SAFETY: every pointer is a valid NUL-terminated string that outlives the call;
@@ -178,7 +170,7 @@ impl Logger {
                 }
             }
             Sink::Fmi3(Some(logger)) if self.logging_on => {
-                let text = to_c_string(message);
+                let text = to_c_string(&message.replace('#', "##"));
                 // SAFETY: valid NUL-terminated strings that outlive the call.
                 unsafe {
                     logger(

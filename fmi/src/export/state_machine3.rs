@@ -1,4 +1,4 @@
-//! The Co-Simulation state machine of FMI 3.0 §4.3 for an FMU without event mode, clocks or
+//! The Co-Simulation state machine of FMI 3.0 (§4.2; the common states §2.3) for an FMU without event mode, clocks or
 //! intermediate update, as a view of the shared [`State`]: the instance is the same one the 2.0 entry
 //! points drive, and its states are named the 3.0 way (docs/fmi.md, "FMI 3.0").
 //!
@@ -9,13 +9,17 @@
 //! | StepComplete       | Step Mode                                           |
 //! | StepFailed         | Step Mode after `fmi3DoStep` returned `fmi3Discard` |
 //! | Terminated         | Terminated                                          |
-//! | Error, Fatal       | after a call returned `fmi3Error` / `fmi3Fatal`     |
+//! | Error              | Terminated, after a call returned `fmi3Error`       |
+//! | Fatal              | after a call returned `fmi3Fatal`                   |
 //!
 //! Configuration, Reconfiguration, Event, Intermediate Update and Clock Activation Mode are never
 //! entered (no structural parameters, `hasEventMode="false"`, `providesIntermediateUpdate="false"`),
 //! so the functions legal only there are legal nowhere; Model Exchange and Scheduled Execution
-//! functions are never legal on a Co-Simulation instance. After `fmi3Error` only
-//! `fmi3SetFMUState`, `fmi3Reset` and `fmi3FreeInstance` may follow (FMI 3.0 §2.2.4, "fmi3Error").
+//! functions are never legal on a Co-Simulation instance. A call that returns `fmi3Error` puts the
+//! instance in Terminated (FMI 3.0 §2.3.1): the values and the FMU state can still be read for a
+//! post-mortem, and `fmi3SetFMUState`, `fmi3Reset` or `fmi3FreeInstance` follow (§2.2.4,
+//! "fmi3Error"). In Instantiated the getters read the start values (§2.3.2). The shared instance
+//! keeps the error apart from a regular Terminated only for its FMI 2.0 view.
 
 use crate::export::state_machine::State;
 
@@ -24,7 +28,6 @@ const IM: u32 = State::InitializationMode as u32;
 const SM: u32 = State::StepComplete as u32;
 const SD: u32 = State::StepFailed as u32;
 const T: u32 = State::Terminated as u32;
-const E: u32 = State::Error as u32;
 
 /// The 3.0 name of a state, for log messages.
 pub fn state_name(state: State) -> &'static str {
@@ -35,7 +38,7 @@ pub fn state_name(state: State) -> &'static str {
         State::StepFailed => "Step Mode after a discarded step",
         State::StepInProgress | State::StepCanceled => "Step Mode",
         State::Terminated => "Terminated",
-        State::Error => "the error state",
+        State::Error => "Terminated (after an error)",
         State::Fatal => "the fatal state",
     }
 }
@@ -80,11 +83,11 @@ impl Function3 {
     pub fn allowed(self) -> u32 {
         use Function3::*;
         match self {
-            SetDebugLogging | Reset | SetFMUState | FreeFMUState => I | IM | SM | SD | T | E,
+            SetDebugLogging | Reset | SetFMUState | FreeFMUState => I | IM | SM | SD | T,
             EnterInitializationMode => I,
             ExitInitializationMode => IM,
             Terminate => SM | SD,
-            GetValues => IM | SM | SD | T,
+            GetValues => I | IM | SM | SD | T,
             SetValues => I | IM | SM,
             GetFMUState | SerializeFMUState | VariableDependencies => I | IM | SM | SD | T,
             Derivatives => IM | SM | SD | T,
@@ -95,8 +98,13 @@ impl Function3 {
         }
     }
 
-    /// Whether the call is legal in `state`.
+    /// Whether the call is legal in `state`; after an error, whether it is legal in Terminated.
     pub fn allowed_in(self, state: State) -> bool {
+        let state = if state == State::Error {
+            State::Terminated
+        } else {
+            state
+        };
         self.allowed() & state as u32 != 0
     }
 
@@ -118,7 +126,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn no_function_is_legal_in_the_fatal_state_and_free_and_reset_are_legal_after_an_error() {
+    fn no_function_is_legal_in_the_fatal_state_and_after_an_error_what_is_legal_in_terminated() {
         use Function3::*;
         let all = [
             SetDebugLogging,
@@ -146,10 +154,14 @@ mod tests {
             assert!(!f.allowed_in(State::Fatal), "{f:?}");
             assert_eq!(f.allowed() == 0, f.never_reason().is_some(), "{f:?}");
         }
-        let after_error: Vec<_> = all.iter().filter(|f| f.allowed_in(State::Error)).collect();
-        assert_eq!(
-            after_error,
-            [&SetDebugLogging, &Reset, &SetFMUState, &FreeFMUState]
-        );
+        for f in all {
+            assert_eq!(
+                f.allowed_in(State::Error),
+                f.allowed_in(State::Terminated),
+                "{f:?}"
+            );
+        }
+        assert!(GetValues.allowed_in(State::Error) && GetValues.allowed_in(State::Instantiated));
+        assert!(!DoStep.allowed_in(State::Error) && !Terminate.allowed_in(State::Error));
     }
 }

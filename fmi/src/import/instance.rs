@@ -9,7 +9,9 @@
 //! - 3.0 has no `fmi2SetupExperiment`: the experiment is kept and handed to
 //!   `fmi3EnterInitializationMode`;
 //! - a 3.0 instance is made with `loggingOn = true`, because a 3.0 FMU with logging off may not log
-//!   even its errors (FMI 3.0 §2.3.1); the log kept is bounded ([`MAX_LOG_MESSAGES`]).
+//!   even its errors (FMI 3.0 §2.3.1); unless debug logging was asked for, its declared `logStatus*`
+//!   categories are then the only ones switched on (`loggingOn = true` switches on all of them); the
+//!   log kept is bounded ([`MAX_LOG_MESSAGES`]).
 
 use std::collections::HashSet;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
@@ -242,7 +244,7 @@ impl Instance {
             .filter(|v| v.enumeration.is_some())
             .map(|v| v.value_reference)
             .collect();
-        Ok(Instance {
+        let inst = Instance {
             library: fmu.library.clone(),
             md: fmu.md.clone(),
             c,
@@ -252,7 +254,38 @@ impl Instance {
             states: Vec::new(),
             enumerations,
             experiment: (None, 0.0, None),
-        })
+        };
+        if !logging_on {
+            inst.log_statuses_only();
+        }
+        Ok(inst)
+    }
+
+    /// A 3.0 instance's debug logging narrowed to its declared status categories (those named
+    /// `logStatus…`, FMI 3.0 §2.4.5's recommended names), when it declares any. Best effort: an FMU
+    /// that refuses keeps logging everything, which costs time, not correctness.
+    fn log_statuses_only(&self) {
+        let Apis::V3(api) = &self.library.api else {
+            return;
+        };
+        let names: Vec<CString> = self
+            .md
+            .log_categories
+            .iter()
+            .flat_map(|l| &l.categories)
+            .filter(|c| c.name.starts_with("logStatus"))
+            .filter_map(|c| CString::new(c.name.as_str()).ok())
+            .collect();
+        if names.is_empty() {
+            return;
+        }
+        let pointers: Vec<*const c_char> = names.iter().map(|n| n.as_ptr()).collect();
+        // SAFETY: a live instance; the names outlive both calls.
+        unsafe {
+            (api.fmi3SetDebugLogging)(self.c, fmi3False, 0, std::ptr::null());
+            (api.fmi3SetDebugLogging)(self.c, fmi3True, pointers.len(), pointers.as_ptr());
+        }
+        self.take_log();
     }
 
     /// The FMU's modelDescription.

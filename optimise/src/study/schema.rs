@@ -357,7 +357,7 @@ pub struct LoadCase {
     /// reads only its final value (an FMU integrates a long step with its own solver; the
     /// intermediate points would only be discarded), else [`DEFAULT_STEP`].
     pub step: Option<f64>,
-    /// Integration tolerance given to `fmi2SetupExperiment`, in (0, 1); default
+    /// Integration tolerance given to `fmi2SetupExperiment`, in [1e-12, 1); default
     /// [`DEFAULT_TOLERANCE`].
     pub tolerance: Option<f64>,
     /// Start values: numbers, unit strings or Enumeration item names.
@@ -502,9 +502,9 @@ pub mod limits {
     /// The largest share of an uncertain law's draws that may fall outside its variable's declared
     /// range (each such draw would fail its runs): a normal law 4.9 sd from the nearer bound.
     pub const LAW_OUTSIDE: f64 = 1e-6;
-    /// The tightest integration tolerance a load case may ask for: below it the solver spends its
-    /// step budget on rounding (a double's 1e-16 relative precision over 10⁵–10⁶ steps).
-    pub const TOLERANCE: f64 = 1e-12;
+    /// The tightest integration tolerance a load case may ask for: the finest an FMU built by the
+    /// fmi crate accepts (a double's 1e-16 relative precision over 10⁵–10⁶ steps).
+    pub const TOLERANCE: f64 = fmi::export::instance::FINEST_TOLERANCE;
 }
 
 /// `name` for a message, cut to [`limits::NAME`] characters.

@@ -17,7 +17,7 @@ use std::ffi::c_void;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-use crate::export::entry::{c_str, fmu_state, guarded, slice, tri};
+use crate::export::entry::{c_str, fmu_state, guarded, instance_name, slice, tri};
 use crate::export::instance::Instance;
 use crate::export::logging::{Category, Logger};
 use crate::export::model::Model;
@@ -29,7 +29,7 @@ use crate::types3::*;
 mod values;
 pub use values::*;
 
-/// Run `body` on the instance behind `c` if `function` is legal in its state (FMI 3.0 §4.3).
+/// Run `body` on the instance behind `c` if `function` is legal in its state (FMI 3.0 §4.2).
 unsafe fn with_instance<M: Model>(
     c: fmi3Instance,
     function: Function3,
@@ -114,17 +114,18 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     let result = catch_unwind(AssertUnwindSafe(|| {
         let info = M::info();
         // SAFETY: strings from the importer, NULL-checked.
-        let name = unsafe { c_str(instanceName) }.unwrap_or("");
+        let name = unsafe { instance_name(instanceName) };
         let logger = Logger::new3(
             logMessage,
             instanceEnvironment,
-            if name.is_empty() { "?" } else { name },
+            name.unwrap_or("?"),
             &info.all_log_categories(),
             loggingOn != 0,
         );
-        if name.is_empty() {
-            return refuse(&logger, F, "instanceName is NULL or empty");
-        }
+        let name = match name {
+            Ok(name) => name,
+            Err(why) => return refuse(&logger, F, why),
+        };
         if eventModeUsed != 0 {
             return refuse(
                 &logger,
