@@ -503,3 +503,53 @@ fn a_linkage_that_steers_one_wheel_the_other_way_is_refused_by_name() {
         "{e}"
     );
 }
+
+#[test]
+fn the_figures_docs_logan_md_states_are_the_model_s() {
+    // docs/logan.md describes the preset's linkage in numbers; each is read here from the model, at
+    // the precision the text gives it, so the text cannot drift from the preset.
+    let p = logan();
+    let s = statics(&p);
+    let r = references(&p);
+    let h = &p.front[0].hardpoints;
+    let rod = (0..3)
+        .map(|k| (h.tierod_outer[k] - h.tierod_inner[k]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let ackermann = |theta: f64| s.steering_kinematics([0.0; 2], theta).ackermann;
+    let toe_out = |z: f64| {
+        let omega = [r[0].arm(z), r[1].arm(z)];
+        -s.steering_kinematics(omega, 0.0).toe[0].to_degrees()
+    };
+    let e = 1e-4;
+    let bump_steer = (toe_out(-e) - toe_out(e)) / (2.0 * e) * 0.1;
+    let figures = [
+        format!("each tie rod is {:.1} mm long", rod * 1e3),
+        format!("{:.0} % on centre", ackermann(0.0)),
+        format!(
+            "{:.0} % at 270° of steering-wheel angle",
+            ackermann(270f64.to_radians())
+        ),
+        format!("{:.0} % at lock", ackermann(p.steering.lock())),
+        format!("{:.1}:1 on centre", s.ratio),
+        format!("{:.2}° at 55 mm of rebound", toe_out(-0.055)),
+        format!("{:.2}° at 55 mm of bump", toe_out(0.055)),
+        format!("{:.2}° at 80 mm of\nrebound", toe_out(-0.08)),
+        format!("{:.2}° at 80 mm of bump", toe_out(0.08)),
+        format!("{:.3}°/100 mm on centre", bump_steer.abs()),
+        format!(
+            "Roll steer on centre is {:.4}°/°",
+            s.steering_kinematics([0.0; 2], 0.0).roll_steer[0].abs()
+        ),
+    ];
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/logan.md"),
+    )
+    .expect("docs/logan.md");
+    let text = text.replace("\n  ", "\n");
+    let missing: Vec<&String> = figures
+        .iter()
+        .filter(|f| !text.contains(f.as_str()))
+        .collect();
+    assert!(missing.is_empty(), "docs/logan.md does not say {missing:?}");
+}

@@ -774,10 +774,12 @@ pub fn documentation() -> String {
         .collect();
     format!(
         r#"<h2>Model</h2>
-<p>Coupled full-vehicle model: body heave, pitch and roll; Macpherson front corners with the control-arm
-rotation as coordinate (seed Appendix 1); twist-beam rear; driver seat; lateral and yaw motion on the same
-roll (seed Appendix 4); kingpin-axis geometry lifting the car and returning the wheel (seed Appendix 3);
-Ackermann steering in angle or torque control; ISO 8608 road.</p>
+<p>Coupled full-vehicle model: body heave, pitch and roll; Macpherson front corners as rigid 3-D
+mechanisms from their hardpoints (vehicle axes, ISO 8855), the control-arm rotation as coordinate, with
+compliant bushings, top mounts and rack mount; twist-beam rear; driver seat;
+lateral and yaw motion on the same roll (seed Appendix 4); the steering axis lifting the car and
+returning the wheel (seed Appendix 3); a tie-rod and rack linkage from its hardpoints, steered by angle
+or by torque; ISO 8608 road.</p>
 <h2>Manoeuvres</h2>
 <p><code>manoeuvre</code> selects (the default is iso7401_step):</p>
 <ul>
@@ -789,7 +791,8 @@ Ackermann steering in angle or torque control; ISO 8608 road.</p>
 fmpy simulate kingpin.fmu --start-values manoeuvre 8 road.class 4 --stop-time 10</pre>
 <h2>Solver</h2>
 <p><code>solver.method</code> = dopri5 (the default) integrates with the Dormand-Prince 5(4) pair at the
-tolerance given to fmi2SetupExperiment (the DefaultExperiment's 1e-6 when none is), steps up to
+tolerance the importer gives with the experiment (fmi2SetupExperiment, fmi3EnterInitializationMode;
+the DefaultExperiment's 1e-6 when none is), steps up to
 <code>solver.max_step</code> chosen by its error control, not by the communication points: they land on
 the manoeuvre's events (steering ramp and sine starts and ends, the release) and may pass a communication
 point, where the state is the step's fourth-order continuous extension; rk4 uses the fixed step
