@@ -42,7 +42,7 @@ impl Cubic {
         ((self.c[3] * s + self.c[2]) * s + self.c[1]) * s + self.c[0]
     }
 
-    /// The largest value on [a, b] and where it is: at an end or at a root of the derivative.
+    /// The largest value on `[a, b]` and where it is: at an end or at a root of the derivative.
     fn max_on(&self, a: f64, b: f64) -> (f64, f64) {
         let [_, c1, c2, c3] = self.c;
         // p'(s) = c1 + 2 c2 s + 3 c3 s²
@@ -83,9 +83,9 @@ fn window(n: usize, first: isize) -> (usize, usize) {
     (lo, lo + width)
 }
 
-/// The time in [t[i−1], t[i]] where `x` reaches `level`, given that x[i−1] and x[i] lie on either side
-/// of it (or x[i] on it): the cubic through samples i−2..=i+1 meets the level there, found by
-/// bisection (the cubic passes through both ends, so the bracket holds).
+/// The time in `[t[i − 1], t[i]]` where `x` reaches `level`, given that `x[i − 1]` and `x[i]` lie on
+/// either side of it (or `x[i]` on it): the cubic through samples `i − 2 ..= i + 1` meets the level
+/// there, found by bisection (the cubic passes through both ends, so the bracket holds).
 pub fn crossing(t: &[f64], x: &[f64], i: usize, level: f64) -> f64 {
     let (lo, hi) = window(x.len(), i as isize - 2);
     let p = Cubic::through(t, x, lo, hi);
@@ -106,8 +106,8 @@ pub fn crossing(t: &[f64], x: &[f64], i: usize, level: f64) -> f64 {
 }
 
 /// The time and value of the peak around sample `i`, a sample no smaller than its neighbours: the
-/// maximum over [t[i−1], t[i+1]] of the cubic through i−1, i, i+1 and the next sample on the side the
-/// peak leans to. At either end of the signal, the sample itself.
+/// maximum over `[t[i − 1], t[i + 1]]` of the cubic through samples `i − 1`, `i`, `i + 1` and the
+/// next one on the side the peak leans to. At either end of the signal, the sample itself.
 pub fn peak(t: &[f64], x: &[f64], i: usize) -> (f64, f64) {
     if i == 0 || i + 1 >= x.len() {
         return (t[i], x[i]);
