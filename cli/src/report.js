@@ -190,15 +190,20 @@ function convergence() {
 function validation() {
   const s = section("validation", "Optimisation against validation",
     "Each front design's robust objectives as the optimisation estimated them (its samples) and as the validation measured them (a fresh, larger sample); on the line they agree.");
-  // How much to trust each axis: the median relative error and the rank correlation.
+  // How much to trust each axis: the median relative error and the rank correlation, and how sure
+  // the validation itself is (its bootstrap standard error, and the disagreement in those errors).
   const table = html("table", { id: "agreement" }, s);
   const head = html("tr", {}, table);
-  for (const h of ["robust term", "median |opt − val| / val", "Spearman rank correlation"]) html("th", {}, head, h);
+  for (const h of ["robust term", "median |opt − val| / val", "Spearman rank correlation",
+    "validation's standard error / val (median)", "median |opt − val| in validation standard errors"]) html("th", {}, head, h);
+  const percent = (x) => x === null || x === undefined ? "–" : `${(100 * x).toFixed(2)} %`;
   D.terms.forEach((t, k) => {
     const a = D.agreement[k], tr = html("tr", {}, table);
     html("td", {}, tr, t.label);
-    html("td", {}, tr, a.median_relative_error === null ? "–" : `${(100 * a.median_relative_error).toFixed(2)} %`);
+    html("td", {}, tr, percent(a.median_relative_error));
     html("td", {}, tr, a.spearman === null ? "–" : a.spearman.toFixed(3));
+    html("td", {}, tr, percent(a.median_relative_standard_error));
+    html("td", {}, tr, a.median_error_in_standard_errors == null ? "–" : a.median_error_in_standard_errors.toFixed(2));
   });
   const panels = html("div", { class: "panels" }, s);
   for (let k = 0; k < D.terms.length; k++) {

@@ -234,6 +234,8 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
         values("validation: ", ": sample mean")?,
         values("validation: ", ": sample sd")?,
     );
+    // The validation's own standard errors (a run before they were written has none).
+    let val_se = values("validation: ", ": standard error").ok();
     let val_violation = pc("validation: constraint violation")?;
     // With noise factors, each term's product and noise sd (the variance components).
     let components = ["product sd", "noise sd"].map(|c| values("", &format!(": {c}")).ok());
@@ -248,10 +250,16 @@ pub fn write(dir: &Path, fmu: Option<&Path>) -> Result<Vec<f64>> {
     let agreement: Vec<Value> = opt
         .iter()
         .zip(&val)
-        .map(|(o, v)| {
+        .enumerate()
+        .map(|(k, (o, v))| {
             let (median, spearman) = optimise::study::report::agreement(o, v);
+            let (relative_error, in_errors) = val_se.as_ref().map_or((f64::NAN, f64::NAN), |e| {
+                optimise::study::report::agreement_in_errors(o, v, &e[k])
+            });
             let shown = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
-            json!({"median_relative_error": shown(median), "spearman": shown(spearman)})
+            json!({"median_relative_error": shown(median), "spearman": shown(spearman),
+                   "median_relative_standard_error": shown(relative_error),
+                   "median_error_in_standard_errors": shown(in_errors)})
         })
         .collect();
     let at = |cols: &[Vec<f64>], i: usize| -> Vec<f64> { cols.iter().map(|c| c[i]).collect() };

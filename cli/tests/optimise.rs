@@ -305,6 +305,66 @@ fn the_default_study_s_tb_spread_does_not_depend_on_the_communication_step() {
 }
 
 #[test]
+fn each_validation_figure_comes_with_its_standard_error() {
+    // A mean's bootstrap standard error is sd/√n of its own sample (the validation's sample sd,
+    // written beside it): within 10 % for the bootstrap's 3.5 % and the plug-in sd's √((n − 1)/n).
+    // summary.json states each member's errors and the agreement in them.
+    let text = study(&format!(
+        "{}\n[[objective]]\nload_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean\"\n",
+        SMALL.replace("validation_samples = 4", "validation_samples = 32")
+    ));
+    let (code, log, out) = run("errors", &text, &["--generations", "1"]);
+    assert_eq!(code, Some(0), "{log}");
+    let term = "min step: handling.yaw_rate max_abs mean (rad/s)";
+    let mut reader = csv::Reader::from_path(out.join("pareto.csv")).expect("pareto.csv");
+    let header = reader.headers().expect("header").clone();
+    let at = |label: String| {
+        header
+            .iter()
+            .position(|h| h == label)
+            .unwrap_or_else(|| panic!("{label}"))
+    };
+    let (sd, se) = (
+        at(format!("validation: {term}: sample sd")),
+        at(format!("validation: {term}: standard error")),
+    );
+    let mut checked = 0;
+    for row in reader.records() {
+        let row = row.expect("row");
+        let (sd, se): (f64, f64) = (row[sd].parse().unwrap(), row[se].parse().unwrap());
+        let textbook = sd / 32f64.sqrt();
+        assert!(
+            se > 0.0 && (se / textbook - 1.0).abs() < 0.1,
+            "{se} against {textbook}"
+        );
+        checked += 1;
+    }
+    assert!(checked > 0);
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    let v = &summary["validation"];
+    assert_eq!(v["standard_errors"].as_array().map(Vec::len), Some(checked));
+    let a = v["agreement"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["term"] == term)
+        .expect("the mean's agreement");
+    assert!(
+        a["median_relative_standard_error"]
+            .as_f64()
+            .is_some_and(|x| x > 0.0),
+        "{a}"
+    );
+    assert!(
+        a["median_error_in_standard_errors"]
+            .as_f64()
+            .is_some_and(|x| x >= 0.0),
+        "{a}"
+    );
+}
+
+#[test]
 fn a_load_case_is_driven_by_its_input_table() {
     // A measured steering input (in degrees) drives the external manoeuvre: the angle the FMU
     // applies is the table's, converted to radians, and the car turns.

@@ -14,6 +14,30 @@ fn moments(eval: &crate::problem::Evaluation, terms: usize, per: usize) -> Vec<S
         .collect()
 }
 
+/// The median of the finite `values` (the mean of the middle two for an even count); NaN for none.
+pub fn median(mut values: Vec<f64>) -> f64 {
+    values.retain(|v| v.is_finite());
+    values.sort_by(f64::total_cmp);
+    let n = values.len();
+    match n {
+        0 => f64::NAN,
+        _ if n % 2 == 1 => values[n / 2],
+        _ => (values[n / 2 - 1] + values[n / 2]) / 2.0,
+    }
+}
+
+/// How sure a validation is of each term: the median over the front of the validation's own
+/// standard error relative to its value, and the median of |optimisation − validation| in those
+/// standard errors (a disagreement of about 1 is the validation's noise; much more, the
+/// optimisation's estimate).
+pub fn agreement_in_errors(optimisation: &[f64], validation: &[f64], errors: &[f64]) -> (f64, f64) {
+    let rows = || optimisation.iter().zip(validation).zip(errors);
+    (
+        median(rows().map(|((_, v), e)| e / v.abs()).collect()),
+        median(rows().map(|((o, v), e)| (o - v).abs() / e).collect()),
+    )
+}
+
 /// How far the front's optimisation estimates of one term are from their validation: the
 /// median of |opt − val|/|val| and Spearman's rank correlation (average ranks for ties). NaN
 /// where fewer than two designs have finite values.
@@ -27,14 +51,8 @@ pub fn agreement(optimisation: &[f64], validation: &[f64]) -> (f64, f64) {
     if pairs.len() < 2 {
         return (f64::NAN, f64::NAN);
     }
-    let mut errors: Vec<f64> = pairs.iter().map(|(o, v)| ((o - v) / v).abs()).collect();
-    errors.sort_by(f64::total_cmp);
-    let n = errors.len();
-    let median = if n % 2 == 1 {
-        errors[n / 2]
-    } else {
-        (errors[n / 2 - 1] + errors[n / 2]) / 2.0
-    };
+    let n = pairs.len();
+    let median = median(pairs.iter().map(|(o, v)| ((o - v) / v).abs()).collect());
     // Spearman: Pearson's correlation of the (tie-averaged) ranks.
     let rank = |pick: fn(&(f64, f64)) -> f64| {
         crate::sensitivity::ranks(&pairs.iter().map(pick).collect::<Vec<f64>>())
@@ -225,10 +243,23 @@ pub fn write(
     let StudyOutcome {
         front,
         validation,
+        validation_errors,
         evaluations,
         hypervolume,
         ..
     } = outcome;
+    // Member i's validation standard error of each term (NaN where there is none).
+    let term_errors = |i: usize| -> Vec<f64> {
+        (0..terms_count(labels))
+            .map(|k| {
+                validation_errors
+                    .get(i)
+                    .and_then(|e| e.get(k))
+                    .copied()
+                    .unwrap_or(f64::NAN)
+            })
+            .collect()
+    };
     let (history, reference) = (&hypervolume.history, hypervolume.reference.as_deref());
     let sign = signs(study);
     let columns = Columns::new(study, labels);
@@ -239,6 +270,11 @@ pub fn write(
     header.extend(constraint_labels.iter().map(|l| format!("validation: {l}")));
     header.push("validation: constraint violation".into());
     header.extend(columns.moment_labels("validation: "));
+    header.extend(
+        terms
+            .iter()
+            .map(|l| format!("validation: {l}: standard error")),
+    );
     pareto.write_record(&header)?;
     let mut order: Vec<usize> = (0..front.len()).collect();
     order.sort_by(|&a, &b| {
@@ -255,8 +291,9 @@ pub fn write(
         let ind = &front[i];
         let mut row = columns.row(&ind.x, &ind.eval);
         let tail = columns.row(&[], &validation[i]);
-        // The validation's terms, violation and moments (no design columns).
+        // The validation's terms, violation and moments (no design columns), and its errors.
         row.extend(tail.into_iter().skip(columns.design_width()));
+        row.extend(term_errors(i).into_iter().map(number));
         pareto.write_record(&row)?;
     }
     let pareto = pareto
@@ -288,11 +325,17 @@ pub fn write(
                     .map(|e| term_values(e).get(k).copied().unwrap_or(f64::NAN))
                     .collect::<Vec<f64>>()
             };
-            let (median, spearman) = agreement(
-                &column(&mut front.iter().map(|i| &i.eval)),
-                &column(&mut validation.iter()),
+            let (optimised, validated) = (
+                column(&mut front.iter().map(|i| &i.eval)),
+                column(&mut validation.iter()),
             );
-            json!({"term": label, "median_relative_error": finite_or_null(median), "spearman": finite_or_null(spearman)})
+            let (median, spearman) = agreement(&optimised, &validated);
+            let errors: Vec<f64> = (0..front.len()).map(|i| term_errors(i)[k]).collect();
+            let (relative_error, in_errors) =
+                agreement_in_errors(&optimised, &validated, &errors);
+            json!({"term": label, "median_relative_error": finite_or_null(median), "spearman": finite_or_null(spearman),
+                   "median_relative_standard_error": finite_or_null(relative_error),
+                   "median_error_in_standard_errors": finite_or_null(in_errors)})
         })
         .collect();
     let summary = json!({
@@ -310,6 +353,8 @@ pub fn write(
         "validation": {"samples": study.sampling.validation_samples,
                        "front_objectives_optimisation": front.iter().map(|i| i.eval.objectives.iter().zip(&sign).map(|(v, s)| v * s).collect::<Vec<f64>>()).collect::<Vec<_>>(),
                        "front_objectives_validation": validation.iter().map(|e| e.objectives.iter().zip(&sign).map(|(v, s)| v * s).collect::<Vec<f64>>()).collect::<Vec<_>>(),
+                       "standard_errors": (0..front.len()).map(|i| term_errors(i).into_iter().map(finite_or_null).collect::<Vec<_>>()).collect::<Vec<_>>(),
+                       "bootstrap_resamples": super::statistics::BOOTSTRAP_RESAMPLES,
                        "feasible_on_validation": validation.iter().filter(|e| e.violation == 0.0).count(),
                        "agreement": agreements},
     });
@@ -319,6 +364,11 @@ pub fn write(
     write_atomic(&out.join("evaluations.csv"), &all)?;
     write_atomic(&path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
     Ok(())
+}
+
+/// How many robust terms the labels name (objectives, then constraints).
+fn terms_count((_, objectives, constraints): &Labels) -> usize {
+    objectives.len() + constraints.len()
 }
 
 /// JSON has no NaN: a missing figure is null.

@@ -31,6 +31,9 @@ pub struct StudyOutcome {
     pub front: Vec<Individual>,
     /// Its re-evaluation on the validation sample, member by member.
     pub validation: Vec<Evaluation>,
+    /// Each validation term's bootstrap standard error, member by member, in term order
+    /// (objectives, then constraints).
+    pub validation_errors: Vec<Vec<f64>>,
     /// Every design evaluated, with its generation, in order.
     pub evaluations: Vec<Evaluated>,
     /// The hypervolume per generation and its reference point.
@@ -354,8 +357,8 @@ pub fn optimise(
     let execution = problem.execution();
     let front: Vec<Individual> = algorithm.front().into_iter().cloned().collect();
     let designs: Vec<Vec<f64>> = front.iter().map(|i| i.x.clone()).collect();
-    let validation = problem
-        .evaluate_with(&designs, study.sampling.validation_samples, |i| {
+    let (validation, validation_errors) = problem
+        .validate_with(&designs, study.sampling.validation_samples, |i| {
             u64::MAX / 2 + i as u64
         })
         .map_err(|e| match e {
@@ -368,10 +371,13 @@ pub fn optimise(
                 "validating the front: {e}; the checkpoint in {} is intact",
                 path.display()
             )),
-        })?;
+        })?
+        .into_iter()
+        .unzip();
     Ok(StudyOutcome {
         front,
         validation,
+        validation_errors,
         evaluations: evaluations.into_inner(),
         hypervolume: hypervolume.into_inner(),
         optimise_seconds,

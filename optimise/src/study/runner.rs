@@ -235,6 +235,41 @@ impl FmuStudy {
         Ok(draws.iter().map(|d| self.evaluation(d)).collect())
     }
 
+    /// [`FmuStudy::evaluate_with`] for a validation: each design's evaluation with each term's
+    /// bootstrap standard error over its samples ([`Statistic::standard_error`], seeded by the
+    /// study's seed, the design's stream and the term), NaN for a failed design.
+    pub fn validate_with(
+        &self,
+        designs: &[Vec<f64>],
+        samples: usize,
+        stream: impl Fn(usize) -> u64,
+    ) -> Result<Vec<(Evaluation, Vec<f64>)>, Error> {
+        let s = &self.study;
+        let draws = self.draws(designs, samples, &stream)?;
+        Ok(draws
+            .iter()
+            .enumerate()
+            .map(|(i, d)| {
+                let errors = s
+                    .terms
+                    .iter()
+                    .zip(&d.values)
+                    .enumerate()
+                    .map(|(k, (t, v))| match &d.failure {
+                        Some(_) => f64::NAN,
+                        None => t.statistic.standard_error(
+                            &VarianceComponents::of(v, s.repeats).means,
+                            s.seed
+                                ^ stream(i).rotate_left(17)
+                                ^ (k as u64).wrapping_mul(0x9e37_79b9),
+                        ),
+                    })
+                    .collect();
+                (self.evaluation(d), errors)
+            })
+            .collect())
+    }
+
     /// Every run of `designs` on `samples` unit points each (see [`FmuStudy::evaluate_with`]):
     /// each design's draws of every term, or its first failure.
     fn draws(

@@ -3,7 +3,14 @@
 
 use std::collections::BTreeMap;
 
+use rand::{RngExt, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+
 use super::StudyError;
+
+/// Resamples behind a bootstrap standard error: the error's own relative sampling error is then
+/// about 1/√(2·400) = 3.5 %.
+pub const BOOTSTRAP_RESAMPLES: usize = 400;
 
 /// A statistic as written in a study.
 #[derive(Debug, Clone, serde::Deserialize)]
@@ -160,9 +167,68 @@ impl Statistic {
     }
 }
 
+impl Statistic {
+    /// The statistic's standard error over the sample `values`, by the bootstrap (B. Efron,
+    /// R. Tibshirani, *An Introduction to the Bootstrap*, 1993, ch. 6): its standard deviation
+    /// (ddof 1) over [`BOOTSTRAP_RESAMPLES`] resamples of the values with replacement, drawn from
+    /// `seed` alone, so the same on any thread or rank. It treats the sample as independent draws:
+    /// for a Latin hypercube or Sobol' sample, whose estimates vary less, it is an upper bound.
+    /// NaN with fewer than two values or a non-finite one.
+    pub fn standard_error(self, values: &[f64], seed: u64) -> f64 {
+        let n = values.len();
+        if n < 2 || values.iter().any(|v| !v.is_finite()) {
+            return f64::NAN;
+        }
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        let mut resample = vec![0.0; n];
+        let estimates: Vec<f64> = (0..BOOTSTRAP_RESAMPLES)
+            .map(|_| {
+                for slot in resample.iter_mut() {
+                    *slot = values[rng.random_range(0..n)];
+                }
+                self.of(&resample)
+            })
+            .collect();
+        Statistic::Std.of(&estimates)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bootstrap_errors_of_a_normal_sample_are_the_textbook_ones() {
+        // 1000 normal values (Box–Muller from a fixed stream): the bootstrap error of the mean is
+        // sd/√n and of the sd sd/√(2(n − 1)), each within 10 %: the bootstrap's own 3.5 % (1/√(2B))
+        // and the sample's kurtosis and skew; mean + 3 sd combines them (independent for a normal
+        // law).
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(11);
+        let values: Vec<f64> = (0..1000)
+            .map(|_| {
+                let (u, v): (f64, f64) = (rng.random::<f64>().max(1e-300), rng.random());
+                2.0 + 0.5 * (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+            })
+            .collect();
+        let (n, sd) = (values.len() as f64, Statistic::Std.of(&values));
+        let checks = [
+            (Statistic::Mean, sd / n.sqrt()),
+            (Statistic::Std, sd / (2.0 * (n - 1.0)).sqrt()),
+            (
+                Statistic::MeanPlusK(3.0),
+                sd * (1.0 / n + 9.0 / (2.0 * (n - 1.0))).sqrt(),
+            ),
+        ];
+        for (statistic, textbook) in checks {
+            let se = statistic.standard_error(&values, 5);
+            assert!(
+                (se / textbook - 1.0).abs() < 0.1,
+                "{statistic}: {se} against {textbook}"
+            );
+            assert_eq!(se, statistic.standard_error(&values, 5), "seeded");
+        }
+        assert!(Statistic::Mean.standard_error(&[1.0], 5).is_nan());
+    }
 
     #[test]
     fn statistics() {
