@@ -113,7 +113,9 @@ fn compare_finds_the_run_with_the_changed_parameter() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    for (_, signal, value) in table(&dir.join("csv")) {
+    let rows = table(&dir.join("csv"));
+    assert!(!rows.is_empty(), "compare wrote no rows");
+    for (_, signal, value) in rows {
         let run = rms("nominal", &signal);
         assert!(
             (value / run - 1.0).abs() < 1e-6,

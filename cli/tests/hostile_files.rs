@@ -117,14 +117,19 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
     let dir = scratch("special");
     let fmu = common::fmu_path();
     let small = common::study(common::SMALL_STUDY);
+    // Every refusal of the walk, counted, so the count below is the cases checked.
     let mut checked = 0;
+    let mut refuse = |what: &str, outcome: (Option<i32>, String), needle: &str| {
+        refused(what, outcome, needle);
+        checked += 1;
+    };
     for (k, special) in Special::ALL.into_iter().enumerate() {
         let bad = dir.join(format!("bad{k}"));
         special.make(&bad);
         let shown = bad.display().to_string();
         let out = dir.join(format!("out{k}"));
         // The study file itself.
-        refused(
+        refuse(
             &format!("optimise on a {special:?}"),
             kingpin(&args(&[&"optimise", &bad, &"--out", &out])),
             special.said(false),
@@ -136,7 +141,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
             small.replacen(&fmu.display().to_string(), &shown, 1),
         )
         .unwrap();
-        refused(
+        refuse(
             &format!("a study's fmu a {special:?}"),
             kingpin(&args(&[&"optimise", &names_fmu, &"--out", &out])),
             special.said(true),
@@ -151,18 +156,18 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
             ),
         )
         .unwrap();
-        refused(
+        refuse(
             &format!("a study's input table a {special:?}"),
             kingpin(&args(&[&"optimise", &names_input, &"--out", &out])),
             special.said(false),
         );
         // simulate's FMU and input table; compare's measured file, simulated run and FMU.
-        refused(
+        refuse(
             &format!("simulate a {special:?}"),
             kingpin(&args(&[&"simulate", &bad])),
             special.said(true),
         );
-        refused(
+        refuse(
             &format!("simulate --input a {special:?}"),
             kingpin(&args(&[
                 &"simulate",
@@ -174,7 +179,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
             ])),
             special.said(false),
         );
-        refused(
+        refuse(
             &format!("compare a measured {special:?}"),
             kingpin(&args(&[&"compare", &bad, &"--fmu", &fmu, &"--out", &out])),
             special.said(false),
@@ -185,7 +190,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
             "time [s],handling.yaw_rate [rad/s]\n0,0\n1,0.1\n",
         )
         .unwrap();
-        refused(
+        refuse(
             &format!("compare --simulated a {special:?}"),
             kingpin(&args(&[
                 &"compare",
@@ -199,7 +204,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
             ])),
             special.said(false),
         );
-        refused(
+        refuse(
             &format!("compare --fmu a {special:?}"),
             kingpin(&args(&[
                 &"compare", &measured, &"--fmu", &bad, &"--out", &out,
@@ -226,7 +231,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
             } else {
                 kingpin(&args(&[&"report", &folder]))
             };
-            refused(
+            refuse(
                 &format!("{name} a {special:?}"),
                 outcome,
                 &target.display().to_string(),
@@ -236,9 +241,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
                 Vec::<String>::new(),
                 "{name} a {special:?}: outputs changed"
             );
-            checked += 1;
         }
-        checked += 8;
     }
     assert_eq!(checked, Special::ALL.len() * 13);
 }

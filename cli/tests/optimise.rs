@@ -221,6 +221,7 @@ fn a_reducer_reads_only_its_window() {
             "min step: handling.yaw_rate max_abs [0.25 s, 0.75 s] mean (rad/s)",
         ],
     );
+    assert!(!rows.is_empty(), "no evaluated designs");
     for row in rows {
         assert!(row[0] > 0.05, "the step turns the car: {row:?}");
         assert!(row[1].abs() < 1e-9, "straight before the step: {row:?}");
@@ -392,6 +393,7 @@ fn a_load_case_is_driven_by_its_input_table() {
             "min measured: handling.yaw_rate final mean (rad/s)",
         ],
     );
+    assert!(!rows.is_empty(), "no evaluated designs");
     for row in rows {
         assert!((row[0] - 30f64.to_radians()).abs() < 1e-12, "{row:?}");
         assert!(row[1] > 0.02, "the car turns left: {row:?}");

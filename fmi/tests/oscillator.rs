@@ -64,6 +64,7 @@ fn step_response_settles_at_the_static_deflection_and_the_step_time_is_hit() {
             step: 0.01,
         };
         simulation::run(&mut inst, &grid, &mut rec).unwrap();
+        assert_eq!(rec.0.len(), 201);
         for &(t, x) in &rec.0 {
             // The step response is F/k (1 − free response of a unit release) shifted to the step time.
             let want = if t < 0.5055 {
