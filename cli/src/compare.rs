@@ -36,7 +36,8 @@ pub struct Args {
     /// The test's manoeuvre: set in every run, and it chooses the ISO metrics.
     #[arg(long)]
     manoeuvre: Option<String>,
-    /// Start values for every run, e.g. `--set vehicle.speed=22.2`.
+    /// Start values for every run, as `kingpin simulate --set` reads them, e.g. `--set
+    /// "vehicle.speed=80 km/h"`.
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     set: Vec<String>,
     /// Communication step of the runs, s (default: the FMU's DefaultExperiment).

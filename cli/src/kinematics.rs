@@ -7,17 +7,19 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, anyhow};
 use kingpin::model::kinematics::{Reading, Test, analyse};
+use optimise::study::start_value::SetValue;
 
 use crate::{kinematics_compliance, rig_files};
 
 /// `kingpin kinematics` arguments.
 #[derive(clap::Args)]
 pub struct Args {
-    /// A Real parameter of the kingpin FMU in SI units, NAME=VALUE (repeatable), e.g.
-    /// `--set suspension.fl.tierod_outer.z=0.267`.
+    /// A Real parameter of the kingpin FMU, NAME=VALUE (repeatable): a number in the variable's
+    /// unit or a quantity with a unit as study files write it, e.g.
+    /// `--set "suspension.fl.tierod_outer.z=267 mm"`.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
-    /// A vehicle file (TOML of the FMU's parameters by name, SI units): the baseline car, and the
+    /// A vehicle file (TOML of the FMU's parameters by name, read as `--set` reads them): the baseline car,
     /// design's before `--set`.
     #[arg(long)]
     pub vehicle: Option<PathBuf>,
@@ -96,30 +98,41 @@ pub fn column(name: &str) -> Option<fn(&Reading) -> f64> {
     COLUMNS.iter().find(|c| c.0 == name).map(|c| c.1)
 }
 
-/// `NAME=VALUE` pairs as numbers; errors name the offending argument.
-fn parse(set: &[String]) -> Result<Vec<(String, f64)>> {
-    set.iter()
-        .map(|a| {
-            let (name, value) = a
-                .split_once('=')
-                .with_context(|| format!("--set {a}: expected NAME=VALUE"))?;
-            let v: f64 = value
-                .trim()
-                .parse()
-                .map_err(|_| anyhow!("--set {name}: \"{value}\" is not a number (SI units)"))?;
-            // inf is a rigid joint's rate; the parameter's range decides where it is allowed.
-            if v.is_nan() {
-                return Err(anyhow!("--set {name}: NaN is not a number"));
+/// `NAME=VALUE` assignments given as `field` (`--set`, a vehicle file), read as every command reads
+/// them (units, close matches, ranges), for the Real parameters the rig's car is built from.
+fn parse(set: &[String], field: &str) -> Result<Vec<(String, f64)>> {
+    let md = fmi::model_description::from_info(&kingpin::fmu::model_info(), "");
+    let mut values = Vec::new();
+    for a in set {
+        let (name, value) = optimise::study::start_value::assignment(&md, a, field)?;
+        let input = md
+            .variable(&name)
+            .is_some_and(|v| v.causality == fmi::variables::Causality::Input);
+        match value {
+            // An input (the speed, the steering wheel) drives a run; the quasi-static rig has none.
+            _ if input => eprintln!("{field} {name}: an input, which the rig does not read"),
+            SetValue::Real(_, v) => values.push((name, v)),
+            _ => {
+                return Err(anyhow!(
+                    "{field} {name}: the rig reads Real parameters; {name} is {}",
+                    md.variable(&name).map_or("not one", |v| v.type_name())
+                ));
             }
-            Ok((name.trim().to_string(), v))
-        })
-        .collect()
+        }
+    }
+    Ok(values)
 }
 
 /// Run the analysis for the design and the baseline and write the files.
 pub fn run(args: &Args) -> Result<()> {
     let car = match &args.vehicle {
-        Some(path) => crate::vehicle_file::read_numbers(path)?,
+        Some(path) => {
+            let assignments: Vec<String> = crate::vehicle_file::read(path)?
+                .iter()
+                .map(|(name, value)| format!("{name}={}", crate::vehicle_file::assignment(value)))
+                .collect();
+            parse(&assignments, &format!("--vehicle {}:", path.display()))?
+        }
         None => Vec::new(),
     };
     let baseline = match &args.vehicle {
@@ -128,7 +141,7 @@ pub fn run(args: &Args) -> Result<()> {
         None => kingpin::fmu::default_vehicle(),
     };
     let mut values = car;
-    values.extend(parse(&args.set)?);
+    values.extend(parse(&args.set, "--set")?);
     let design_car = kingpin::fmu::vehicle_with(&values).map_err(|e| anyhow!("--set {e}"))?;
     let design = analyse(&design_car).map_err(|e| anyhow!("the design: {e}"))?;
     let base = analyse(&baseline).map_err(|e| anyhow!("the baseline: {e}"))?;

@@ -10,6 +10,7 @@ use fmi::import::simulation::{self, Grid, Hooks, SimulationError};
 use fmi::import::{Fmu, Instance};
 use fmi::model_description::{ModelDescription, VariableType};
 use fmi::variables::Causality;
+use optimise::study::start_value::{self, SetValue};
 
 /// Arguments of `kingpin simulate`.
 #[derive(clap::Args, Default)]
@@ -21,7 +22,9 @@ pub struct Args {
     /// the item's description says "default stop time N s", that stop time).
     #[arg(long)]
     pub manoeuvre: Option<String>,
-    /// Start values, e.g. `--set vehicle.speed=25 --set manoeuvre=external`.
+    /// Start values, NAME=VALUE: a number in the variable's unit, a quantity with a unit as study
+    /// files write it, an Enumeration item or a boolean, e.g. `--set "vehicle.speed=90 km/h"
+    /// --set manoeuvre=external`.
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     pub set: Vec<String>,
     /// A vehicle file (TOML of start values by name, SI units), applied before `--set`.
@@ -111,37 +114,6 @@ impl Table {
     }
 }
 
-/// A value for `--set`, converted to the variable's type.
-enum Start {
-    Real(u32, f64),
-    Integer(u32, i32),
-    Boolean(u32, bool),
-    Text(u32, String),
-}
-
-fn parse_start(md: &ModelDescription, inst: &Instance, assignment: &str) -> Result<Start> {
-    let (name, value) = assignment
-        .split_once('=')
-        .with_context(|| format!("--set {assignment}: expected NAME=VALUE"))?;
-    let (vr, ty) = inst.lookup(name.trim())?;
-    let value = value.trim();
-    let bad = |what: &str| anyhow::anyhow!("--set {name}: \"{value}\" is not {what}");
-    Ok(match ty {
-        VariableType::Real => Start::Real(vr, value.parse().map_err(|_| bad("a number"))?),
-        VariableType::Integer => Start::Integer(vr, value.parse().map_err(|_| bad("an integer"))?),
-        VariableType::Boolean => Start::Boolean(vr, matches!(value, "true" | "1")),
-        VariableType::String => Start::Text(vr, value.to_string()),
-        VariableType::Enumeration => match value.parse() {
-            Ok(i) => Start::Integer(vr, i),
-            Err(_) => Start::Integer(
-                vr,
-                md.enumeration_value(name.trim(), value)
-                    .map_err(|e| anyhow::anyhow!("--set {name}: {e}"))?,
-            ),
-        },
-    })
-}
-
 /// The stop time a manoeuvre's Enumeration item documents ("…; default stop time 6 s"), checking
 /// that the FMU has such a manoeuvre.
 fn manoeuvre_stop_time(md: &ModelDescription, manoeuvre: &str) -> Result<Option<f64>> {
@@ -167,12 +139,12 @@ fn manoeuvre_stop_time(md: &ModelDescription, manoeuvre: &str) -> Result<Option<
     }))
 }
 
-fn apply(inst: &mut Instance, start: &Start) -> Result<()> {
+fn apply(inst: &mut Instance, start: &SetValue) -> Result<()> {
     match start {
-        Start::Real(vr, v) => inst.set_real(&[*vr], &[*v])?,
-        Start::Integer(vr, v) => inst.set_integer(&[*vr], &[*v])?,
-        Start::Boolean(vr, v) => inst.set_boolean(&[*vr], &[*v])?,
-        Start::Text(vr, v) => inst.set_string(&[*vr], &[v.as_str()])?,
+        SetValue::Real(vr, v) => inst.set_real(&[*vr], &[*v])?,
+        SetValue::Integer(vr, v) => inst.set_integer(&[*vr], &[*v])?,
+        SetValue::Boolean(vr, v) => inst.set_boolean(&[*vr], &[*v])?,
+        SetValue::Text(vr, v) => inst.set_string(&[*vr], &[v.as_str()])?,
     }
     Ok(())
 }
@@ -295,19 +267,15 @@ pub fn simulate_with(args: &Args, fmu: &Fmu, inputs: Option<&InputTable>) -> Res
         );
     }
     assignments.extend(args.set.iter().cloned());
-    let starts: Vec<Start> = assignments
+    let starts: Vec<(String, SetValue)> = assignments
         .iter()
-        .map(|a| parse_start(&md, &inst, a))
-        .collect::<Result<_>>()?;
-    let parameters = assignments
+        .map(|a| start_value::assignment(&md, a, "--set"))
+        .collect::<Result<_, _>>()?;
+    let parameters = starts
         .iter()
-        .filter_map(|a| {
-            a.split_once('=').and_then(|(n, v)| {
-                v.trim()
-                    .parse::<f64>()
-                    .ok()
-                    .map(|v| (n.trim().to_string(), v))
-            })
+        .filter_map(|(name, set)| match set {
+            SetValue::Real(_, v) => Some((name.clone(), *v)),
+            _ => None,
         })
         .collect();
     let outputs: Vec<(u32, String, String)> = md
@@ -333,7 +301,7 @@ pub fn simulate_with(args: &Args, fmu: &Fmu, inputs: Option<&InputTable>) -> Res
     let vrs: Vec<u32> = outputs.iter().map(|o| o.0).collect();
 
     inst.setup_experiment(args.tolerance, start, Some(stop))?;
-    for s in &starts {
+    for (_, s) in &starts {
         apply(&mut inst, s)?;
     }
     inst.enter_initialization_mode()?;

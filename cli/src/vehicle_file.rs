@@ -1,7 +1,8 @@
 //! A vehicle file for the commands that run one car: `kingpin kinematics --vehicle` and
 //! `kingpin simulate --vehicle` read the same TOML of start values by name that a study names as
 //! `vehicle = "car.toml"` (`optimise::study::starts`: dotted keys or nested tables, values in the
-//! variable's SI unit). Each command checks the names and ranges against the FMU it drives.
+//! variable's unit, or quantities with a unit). Each command reads the values as its `--set` reads
+//! them (`optimise::study::start_value`), against the FMU it drives.
 
 use std::path::Path;
 
@@ -28,12 +29,6 @@ pub fn assignment(value: &toml::Value) -> String {
         toml::Value::String(s) => s.clone(),
         other => other.to_string(),
     }
-}
-
-/// The numeric values of the vehicle file at `path` (a kingpin car's Real parameters), refusing
-/// any other kind of value by name.
-pub fn read_numbers(path: &Path) -> Result<Vec<(String, f64)>> {
-    numbers(read(path)?, &path.display().to_string())
 }
 
 /// The start values `values` of the vehicle file `shown` as numbers, refusing any other kind of
@@ -72,7 +67,8 @@ mod tests {
             "b.toml",
             "[suspension.fl]\nstrut_stiffness = 4.9e4\n[vehicle]\nmass = 1100.0\n",
         );
-        let (a, b) = (read_numbers(&a).unwrap(), read_numbers(&b).unwrap());
+        let numbers = |p| numbers(read(p).unwrap(), "car").unwrap();
+        let (a, b) = (numbers(&a), numbers(&b));
         assert_eq!(a, b);
         assert_eq!(a[0], ("suspension.fl.strut_stiffness".into(), 49000.0));
     }
@@ -90,9 +86,8 @@ mod tests {
             let e = format!("{:#}", read(&file("bad.toml", text)).expect_err(text));
             assert!(e.contains(says), "{text}: {e}");
         }
-        let e = read_numbers(&file("text.toml", "manoeuvre = \"iso7401_step\""))
-            .expect_err("text")
-            .to_string();
+        let text = read(&file("text.toml", "manoeuvre = \"iso7401_step\"")).unwrap();
+        let e = numbers(text, "text").expect_err("text").to_string();
         assert!(e.contains("manoeuvre = iso7401_step"), "{e}");
     }
 }

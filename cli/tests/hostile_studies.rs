@@ -1225,7 +1225,9 @@ fn hostile_command_lines_are_refused_with_exit_code_2() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(
-        err.contains("vehicle.speed: -1 m/s is below its minimum"),
+        err.contains(
+            "--set vehicle.speed: -1 m/s is outside the variable's range [1, 70] m/s (-3.6 km/h; the range is [3.6, 252] km/h)"
+        ),
         "{err}"
     );
 }
@@ -1318,7 +1320,7 @@ fn huge_names_bad_input_tables_and_absurd_sample_counts_are_refused_briefly() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        err.len() < 2000 && err.contains("unknown variable"),
+        err.len() < 2000 && err.contains("the FMU has no variable \"xxx"),
         "{}",
         &err[..err.len().min(300)]
     );

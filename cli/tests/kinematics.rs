@@ -79,26 +79,37 @@ fn kinematics_refuses_what_is_not_a_real_parameter_in_range_with_exit_2() {
     for (set, says) in [
         (
             "suspension.fl.tierod_outer.q=1",
-            "suspension.fl.tierod_outer.q is not a variable",
+            "the FMU has no variable \"suspension.fl.tierod_outer.q\"; did you mean suspension.fl.tierod_outer.x",
         ),
         (
             "steering.rack_gain=7",
-            "steering.rack_gain = 7 lies outside its range",
+            "steering.rack_gain: 7 m/rad is outside the variable's range [0.002, 0.03] m/rad (43982.3 mm/rev; the range is [12.5664, 188.496] mm/rev)",
         ),
         (
             "handling.yaw_rate=1",
-            "handling.yaw_rate is not a parameter",
+            "handling.yaw_rate: the variable has causality Output",
         ),
         ("steering.rack_gain", "expected NAME=VALUE"),
-        ("steering.rack_gain=fast", "is not a number"),
+        (
+            "steering.rack_gain=fast",
+            "\"fast\" is not a number with an optional unit",
+        ),
+        (
+            "steering.rack_gain=2 kg",
+            "\"kg\" is not a unit of the variable's dimension",
+        ),
+        (
+            "manoeuvre=iso7401_step",
+            "the rig reads Real parameters; manoeuvre is Enumeration",
+        ),
         ("steering.rack_travel=0.2", "past its toggle"),
         (
             "suspension.fl.lca_rear_bushing.radial_rate=0",
-            "suspension.fl.lca_rear_bushing.radial_rate = 0 lies outside its range",
+            "suspension.fl.lca_rear_bushing.radial_rate: 0 N/m is outside the variable's range [1000, inf] N/m",
         ),
         (
             "suspension.fr.top_mount_bushing.axial_rate=-5e5",
-            "suspension.fr.top_mount_bushing.axial_rate = -500000 lies outside its range",
+            "suspension.fr.top_mount_bushing.axial_rate: -500000 N/m is outside the variable's range [1000, inf] N/m (-500 N/mm",
         ),
         ("steering.rack_mount_rate=nan", "NaN is not a number"),
         (
@@ -293,15 +304,15 @@ fn a_vehicle_file_that_is_not_a_car_is_refused_by_name_with_exit_2() {
     for (i, (text, says)) in [
         (
             "suspension.fl.tierod_outer.q = 1.0",
-            "suspension.fl.tierod_outer.q is not a variable",
+            "the FMU has no variable \"suspension.fl.tierod_outer.q\"; did you mean suspension.fl.tierod_outer.x",
         ),
         (
             "steering.rack_gain = 7.0",
-            "steering.rack_gain = 7 lies outside its range",
+            "steering.rack_gain: 7 m/rad is outside the variable's range [0.002, 0.03] m/rad (43982.3 mm/rev; the range is [12.5664, 188.496] mm/rev)",
         ),
         (
             "manoeuvre = \"iso7401_step\"",
-            "a car's parameters are numbers",
+            "the rig reads Real parameters; manoeuvre is Enumeration",
         ),
         ("steering.rack_gain = [1, 2]", "steering.rack_gain is array"),
         (

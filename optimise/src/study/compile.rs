@@ -4,7 +4,7 @@
 //! whatever is wrong is refused here, naming the study field.
 
 use fmi::import::input::InputTable;
-use fmi::model_description::{ModelDescription, VariableType};
+use fmi::model_description::ModelDescription;
 
 use super::StudyError;
 use super::reducers::Reducer;
@@ -12,6 +12,7 @@ use super::schema::{
     CommonRandomNumbers, DEFAULT_STEP, DEFAULT_TOLERANCE, Distribution, Law, Study,
     correlation_factor, discrete_values,
 };
+use super::start_value::{SetValue, start_value};
 use super::statistics::Statistic;
 use super::units::Quantity;
 use crate::sampling::{Method, normal_cdf, normal_quantile};
@@ -192,15 +193,6 @@ pub struct UncertainParam {
     pub integer: bool,
     /// With `truncate = true`, the variable's declared range, within which the law is drawn.
     pub within: Option<(f64, f64)>,
-}
-
-/// A start value of a load case.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum SetValue {
-    /// A Real.
-    Real(u32, f64),
-    /// An Integer or Enumeration.
-    Integer(u32, i32),
 }
 
 /// A load case: its settings and communication grid.
@@ -391,39 +383,6 @@ fn dist(d: &Distribution, law: Law, field: &str) -> Result<Dist, StudyError> {
     })
 }
 
-pub(super) fn set_value(
-    md: &ModelDescription,
-    name: &str,
-    value: &toml::Value,
-    field: &str,
-) -> Result<SetValue, StudyError> {
-    let v = md
-        .variable(name)
-        .ok_or_else(|| StudyError::new(format!("{field}: no such variable")))?;
-    let vr = v.value_reference;
-    Ok(match (v.variable_type(), value) {
-        (Some(VariableType::Real), toml::Value::Float(x)) => SetValue::Real(vr, *x),
-        (Some(VariableType::Real), toml::Value::Integer(x)) => SetValue::Real(vr, *x as f64),
-        (Some(VariableType::Real), toml::Value::String(s)) => {
-            SetValue::Real(vr, Quantity::Text(s.clone()).si(field)?)
-        }
-        (Some(VariableType::Integer | VariableType::Enumeration), toml::Value::Integer(x)) => {
-            SetValue::Integer(vr, *x as i32)
-        }
-        (Some(VariableType::Enumeration), toml::Value::String(s)) => SetValue::Integer(
-            vr,
-            md.enumeration_value(name, s)
-                .map_err(|e| StudyError::new(format!("{field}: {e}")))?,
-        ),
-        _ => {
-            return Err(StudyError::new(format!(
-                "{field}: {value} does not fit a variable of type {}",
-                v.type_name()
-            )));
-        }
-    })
-}
-
 impl CompiledStudy {
     /// Check `study` against `md` and compile it.
     pub fn new(study: &Study, md: &ModelDescription) -> Result<CompiledStudy, StudyError> {
@@ -549,12 +508,12 @@ impl CompiledStudy {
             }
             let vehicle = starts.iter().map(|(name, value)| {
                 let field = format!("vehicle.{name}");
-                set_value(md, name, value, &field)
+                start_value(md, name, value, &field)
             });
             let sets = vehicle
                 .chain(entries.iter().map(|(name, value)| {
                     let field = format!("load_case[{i}] ({}).set.{name}", c.name);
-                    set_value(md, name, value, &field)
+                    start_value(md, name, value, &field)
                 }))
                 .collect::<Result<_, _>>()?;
             let input = c

@@ -74,6 +74,7 @@ pub mod report;
 pub mod run;
 pub mod runner;
 pub mod schema;
+pub mod start_value;
 pub mod starts;
 pub mod statistics;
 pub mod units;

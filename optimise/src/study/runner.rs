@@ -15,9 +15,10 @@ use fmi::import::input::InputTable;
 use fmi::import::simulation::{self, Grid, Hooks, SimulationError};
 use fmi::import::{Fmu, Instance};
 
-use super::compile::{CompiledStudy, SetValue};
+use super::compile::CompiledStudy;
 use super::reducers::Signals;
 use super::schema::CommonRandomNumbers;
+use super::start_value::SetValue;
 use super::statistics::Statistic;
 use crate::Error;
 use crate::dispatch::{Dispatch, Task, TaskResult, Tasks, Threads};
@@ -632,9 +633,11 @@ pub fn record_case(
     inst.setup_experiment(Some(c.tolerance), 0.0, Some(c.stop))
         .map_err(|e| e.to_string())?;
     for set in &c.sets {
-        match *set {
-            SetValue::Real(vr, v) => inst.set_real(&[vr], &[v]),
-            SetValue::Integer(vr, v) => inst.set_integer(&[vr], &[v]),
+        match set {
+            SetValue::Real(vr, v) => inst.set_real(&[*vr], &[*v]),
+            SetValue::Integer(vr, v) => inst.set_integer(&[*vr], &[*v]),
+            SetValue::Boolean(vr, v) => inst.set_boolean(&[*vr], &[*v]),
+            SetValue::Text(vr, v) => inst.set_string(&[*vr], &[v.as_str()]),
         }
         .map_err(|e| format!("load case {}: {e}", c.name))?;
     }

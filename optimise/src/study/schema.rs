@@ -59,13 +59,13 @@
 
 use std::collections::BTreeMap;
 
-use fmi::import::close_matches;
 use fmi::model_description::{ModelDescription, RealXml, ScalarVariable};
 use fmi::variables::{Causality, Variability};
 use serde::{Deserialize, Serialize};
 
 use super::StudyError;
 use super::reducers::Reducer;
+use super::start_value::{in_range, known, start_value};
 use super::statistics::Statistic;
 use super::units::{Expected, Quantity, expected};
 use crate::sampling::Method;
@@ -516,29 +516,6 @@ fn shown(name: &str) -> String {
     }
 }
 
-pub(super) fn known<'m>(
-    md: &'m ModelDescription,
-    field: &str,
-    name: &str,
-) -> Result<&'m ScalarVariable, StudyError> {
-    if let Some(v) = md.variable(name) {
-        return Ok(v);
-    }
-    let close = close_matches(
-        name,
-        md.model_variables.variables.iter().map(|v| v.name.as_str()),
-    );
-    let name = shown(name);
-    Err(StudyError::new(if close.is_empty() {
-        format!("{field}: the FMU has no variable \"{name}\"")
-    } else {
-        format!(
-            "{field}: the FMU has no variable \"{name}\"; did you mean {}?",
-            close.join(", ")
-        )
-    }))
-}
-
 /// A Real parameter of the FMU that may be given a start value: the only kind a design variable or
 /// an uncertain parameter can be.
 fn real_parameter<'m>(
@@ -563,20 +540,6 @@ fn real_parameter<'m>(
 }
 
 /// `value` is finite and within the variable's declared range.
-fn in_range(field: &str, value: f64, real: &RealXml) -> Result<(), StudyError> {
-    let (lo, hi) = (
-        real.min.unwrap_or(f64::NEG_INFINITY),
-        real.max.unwrap_or(f64::INFINITY),
-    );
-    if !value.is_finite() || value < lo || value > hi {
-        let unit = real.unit.as_deref().unwrap_or("");
-        return Err(StudyError::new(format!(
-            "{field}: {value} {unit} is outside the variable's range [{lo}, {hi}] {unit}"
-        )));
-    }
-    Ok(())
-}
-
 fn finite(field: &str, value: f64, what: &str, ok: bool) -> Result<(), StudyError> {
     if value.is_finite() && ok {
         Ok(())
@@ -891,11 +854,11 @@ impl Study {
             if lo >= hi {
                 return fail(format!("{field}: min {lo} is not below max {hi}"));
             }
-            in_range(&format!("{field}.min"), lo, real)?;
-            in_range(&format!("{field}.max"), hi, real)?;
+            in_range(md, &format!("{field}.min"), lo, real)?;
+            in_range(md, &format!("{field}.max"), hi, real)?;
             for (at, r, sign) in linked {
-                in_range(&format!("{field}.min, for {at}"), sign * lo, r)?;
-                in_range(&format!("{field}.max, for {at}"), sign * hi, r)?;
+                in_range(md, &format!("{field}.min, for {at}"), sign * lo, r)?;
+                in_range(md, &format!("{field}.max, for {at}"), sign * hi, r)?;
             }
         }
         self.check_noise()?;
@@ -1021,8 +984,8 @@ impl Study {
             }
             for (name, value) in &c.set {
                 let at = format!("load_case[{i}] ({}).set.{}", shown(&c.name), shown(name));
-                let v = known(md, &format!("load_case[{i}].set"), name)?;
-                settable_start(md, &at, v, value)?;
+                known(md, &format!("load_case[{i}].set"), name)?;
+                start_value(md, name, value, &at)?;
             }
         }
         let check_term = |kind: &str,
@@ -1261,69 +1224,4 @@ impl Study {
         }
         Ok(())
     }
-}
-
-/// A load case's start value: the variable may be given one before initialization, and the value
-/// fits its type and range.
-pub(super) fn settable_start(
-    md: &ModelDescription,
-    field: &str,
-    v: &ScalarVariable,
-    value: &toml::Value,
-) -> Result<(), StudyError> {
-    let fail = |m: String| Err(StudyError::new(m));
-    let settable = matches!(v.causality, Causality::Parameter | Causality::Input)
-        && v.variability != Variability::Constant;
-    if !settable {
-        return fail(format!(
-            "{field}: the variable has causality {:?}; only parameters and inputs take start values",
-            v.causality
-        ));
-    }
-    if let Some(real) = &v.real {
-        let x = match value {
-            toml::Value::Float(x) => *x,
-            toml::Value::Integer(x) => *x as f64,
-            toml::Value::String(s) => {
-                Quantity::Text(s.clone()).si_as(field, expected(md, real).as_ref())?
-            }
-            other => return fail(format!("{field}: {other} is not a number")),
-        };
-        return in_range(field, x, real);
-    }
-    if let Some(int) = &v.integer {
-        let toml::Value::Integer(x) = value else {
-            return fail(format!("{field}: {value} is not an integer"));
-        };
-        let (lo, hi) = (
-            int.min.map_or(i64::from(i32::MIN), i64::from),
-            int.max.map_or(i64::from(i32::MAX), i64::from),
-        );
-        if *x < lo || *x > hi {
-            return fail(format!(
-                "{field}: {x} is outside the variable's range [{lo}, {hi}]"
-            ));
-        }
-        return Ok(());
-    }
-    if v.enumeration.is_some() {
-        let items = md.enumeration_items(v).unwrap_or_default();
-        let ok = match value {
-            toml::Value::String(s) => items.iter().any(|i| &i.name == s),
-            toml::Value::Integer(x) => items.iter().any(|i| i64::from(i.value) == *x),
-            _ => false,
-        };
-        if !ok {
-            let names: Vec<&str> = items.iter().map(|i| i.name.as_str()).collect();
-            return fail(format!(
-                "{field}: {value} is not one of {}",
-                names.join(", ")
-            ));
-        }
-        return Ok(());
-    }
-    fail(format!(
-        "{field}: the variable is {}; a study can set Real, Integer and Enumeration variables",
-        v.type_name()
-    ))
 }

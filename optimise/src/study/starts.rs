@@ -7,7 +7,7 @@
 use fmi::model_description::ModelDescription;
 
 use super::StudyError;
-use super::compile::SetValue;
+use super::start_value::SetValue;
 
 /// The start values of the file `text` (called `origin` in messages), flattened to dotted names,
 /// sorted within each table. A value that is not a finite number, an integer an f64 holds
@@ -70,9 +70,8 @@ pub fn apply(
     let mut out = md.clone();
     for (name, value) in starts {
         let at = format!("{field}.{name}");
-        let v = super::schema::known(md, field, name)?;
-        super::schema::settable_start(md, &at, v, value)?;
-        let set = super::compile::set_value(md, name, value, &at)?;
+        super::start_value::known(md, field, name)?;
+        let set = super::start_value::start_value(md, name, value, &at)?;
         let Some(var) = out
             .model_variables
             .variables
@@ -92,6 +91,16 @@ pub fn apply(
                     int.start = Some(i);
                 } else if let Some(e) = var.enumeration.as_mut() {
                     e.start = Some(i);
+                }
+            }
+            SetValue::Boolean(_, b) => {
+                if let Some(boolean) = var.boolean.as_mut() {
+                    boolean.start = Some(b);
+                }
+            }
+            SetValue::Text(_, t) => {
+                if let Some(string) = var.string.as_mut() {
+                    string.start = Some(t);
                 }
             }
         }
