@@ -1,6 +1,7 @@
 //! The robust study over any FMU, in the order its data flows:
-//! [`schema`] (the TOML study file as typed data) → [`compile`] (checked against the FMU's
-//! modelDescription: value references, SI values, distributions, terms) → [`runner`] (each design on
+//! [`schema`] (the TOML study file as typed data) → `check` (every name, unit, range and size
+//! against the FMU's modelDescription, with [`start_value`] for the values a study sets) →
+//! [`compile`] (value references, SI values, distributions, terms) → [`runner`] (each design on
 //! each uncertainty sample and load case, as runs on FMU instances) → [`reducers`] (one number per
 //! run and output) → [`statistics`] (one robust number per design and term) → NSGA-II ([`run`], with
 //! its checkpoint) → [`report`] (`pareto.csv`, `evaluations.csv`, `summary.json`).
@@ -68,6 +69,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod check;
 pub mod compile;
 pub mod reducers;
 pub mod report;
