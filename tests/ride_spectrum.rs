@@ -1,9 +1,10 @@
 //! The FMU's stationary ride outputs (`ride.*_wk_rms_spectral`, docs/model.md §6.1) against long
 //! simulations of the same FMU: 10 road seeds × 60 s at the nominal car and at two corner designs
 //! of the default study's bounds, ISO 8608 classes A–D, 40, 80 and 120 km/h. Where every wheel
-//! stays on the road the spectral value is within 3 % of the time-domain RMS; where a wheel lifts
-//! off (from a dynamic load of about 0.3 of the static), the dynamic-load output says so and the
-//! value is still within 5 %.
+//! stays on the road the spectral value is within the 1.1 % of the time-domain RMS that the README
+//! and docs/model.md §6.1 claim, with a mean signed error within 0.5 % (so a uniform bias fails);
+//! where a wheel lifts off (from a dynamic load of about 0.3 of the static), the dynamic-load output
+//! says so and the value is still within the 4 % claimed there.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -17,6 +18,14 @@ const DURATION: f64 = 60.0;
 const START: f64 = 2.0;
 /// Communication step: the tyre loads are sampled at it, to see a lift-off.
 const STEP: f64 = 0.01;
+/// The claimed relative error with every wheel on the road (measured: 1.06 %, each case's own
+/// seed error 0.4–0.85 %).
+const IN_CONTACT: f64 = 0.011;
+/// The largest mean signed error over the cases in contact, seat and sprung (measured +0.31 and
+/// +0.36 %): a uniform bias of the spectral value fails here.
+const BIAS: f64 = 0.005;
+/// The claimed relative error with a wheel lifting off (measured 3.83 % seat, 3.36 % sprung).
+const LIFTING_OFF: f64 = 0.04;
 
 /// The nominal car and the two opposite corners of the default study's design bounds (the top
 /// mount's x, the ball joint's height, strut stiffness and damping, both sides).
@@ -47,12 +56,14 @@ fn cars() -> Vec<(&'static str, Vec<(String, f64)>)> {
 struct Case {
     spectral: [f64; 2],
     simulated: [f64; 2],
+    /// The pooled RMS's relative standard error from the seeds' spread (half the mean square's).
+    seed_error: [f64; 2],
     dynamic_load: f64,
     least_load: f64,
 }
 
 fn run_case(fmu: &fmi::import::Fmu, car: &[(String, f64)], class: i32, kmh: f64) -> Case {
-    let mut squares = [0.0; 2];
+    let mut squares: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
     let mut spectral = [0.0; 2];
     let mut dynamic_load = 0.0;
     let mut least_load = f64::INFINITY;
@@ -96,14 +107,21 @@ fn run_case(fmu: &fmi::import::Fmu, car: &[(String, f64)], class: i32, kmh: f64)
             inst.get_real(&vrs, &mut v).unwrap();
             least_load = v[5..].iter().copied().fold(least_load, f64::min);
         }
-        squares[0] += v[0] * v[0] / SEEDS as f64;
-        squares[1] += v[1] * v[1] / SEEDS as f64;
+        squares[0].push(v[0] * v[0]);
+        squares[1].push(v[1] * v[1]);
         spectral = [v[2], v[3]];
         dynamic_load = v[4];
     }
+    let n = f64::from(SEEDS);
+    let mean = |x: &[f64]| x.iter().sum::<f64>() / n;
+    let sd = |x: &[f64]| {
+        let m = mean(x);
+        (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+    };
     Case {
         spectral,
-        simulated: squares.map(f64::sqrt),
+        simulated: [0, 1].map(|k| mean(&squares[k]).sqrt()),
+        seed_error: [0, 1].map(|k| 0.5 * sd(&squares[k]) / n.sqrt() / mean(&squares[k])),
         dynamic_load,
         least_load,
     }
@@ -144,30 +162,34 @@ fn the_stationary_ride_output_matches_long_simulations_where_the_wheels_stay_on_
     });
     let (mut checked, mut lifted) = (0, 0);
     let mut failures = Vec::new();
+    let mut signed = [0.0; 2];
     for ((car, _, class, _, kmh), r) in cases.iter().zip(&results) {
         let error = [0, 1].map(|k| r.spectral[k] / r.simulated[k] - 1.0);
         eprintln!(
-            "{car:>12} class {class} {kmh:>3} km/h: seat {:.4} vs {:.4} ({:+.2} %), sprung {:.4} vs {:.4} ({:+.2} %), dynamic load {:.3}, least tyre load {:.0} N",
+            "{car:>12} class {class} {kmh:>3} km/h: seat {:.4} vs {:.4} ({:+.2} % ± {:.2}), sprung {:.4} vs {:.4} ({:+.2} % ± {:.2}), dynamic load {:.3}, least tyre load {:.0} N",
             r.spectral[0],
             r.simulated[0],
             100.0 * error[0],
+            100.0 * r.seed_error[0],
             r.spectral[1],
             r.simulated[1],
             100.0 * error[1],
+            100.0 * r.seed_error[1],
             r.dynamic_load,
             r.least_load
         );
         if r.least_load > 0.0 {
             checked += 1;
-            if error.iter().any(|e| e.abs() > 0.03) {
+            signed = [0, 1].map(|k| signed[k] + error[k]);
+            if error.iter().any(|e| e.abs() > IN_CONTACT) {
                 failures.push(format!(
                     "{car} class {class} {kmh} km/h in contact: {error:?}"
                 ));
             }
         } else {
             lifted += 1;
-            // Brief lift-offs (the tyre force's floor at 0) leave the answer within 5 %.
-            if error.iter().any(|e| e.abs() > 0.05) {
+            // Brief lift-offs (the tyre force's floor at 0) leave the answer within 4 %.
+            if error.iter().any(|e| e.abs() > LIFTING_OFF) {
                 failures.push(format!(
                     "{car} class {class} {kmh} km/h lifting off: {error:?}"
                 ));
@@ -182,12 +204,18 @@ fn the_stationary_ride_output_matches_long_simulations_where_the_wheels_stay_on_
             }
         }
     }
-    assert!(failures.is_empty(), "{failures:#?}");
     assert!(
         checked >= 20 && lifted >= 10,
         "{checked} cases in contact, {lifted} lifting off"
     );
+    let bias = signed.map(|e| e / checked as f64);
+    if bias.iter().any(|b| b.abs() > BIAS) {
+        failures.push(format!(
+            "mean signed error in contact (seat, sprung): {bias:?}"
+        ));
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
     eprintln!(
-        "{checked} cases in contact within 3 %, {lifted} with a wheel lifting off within 5 %"
+        "{checked} cases in contact within {IN_CONTACT}, mean signed error {bias:?}; {lifted} with a wheel lifting off within {LIFTING_OFF}"
     );
 }
