@@ -1,5 +1,5 @@
 //! The front corner's closed-form mechanism (`kingpin::model::corner`, docs/model.md §1) against an
-//! independent numerical solution of the same joints (`kingpin::model::hardpoints`: Gauss–Newton on
+//! independent numerical solution of the same joints (`kingpin_oracle`: Gauss–Newton on
 //! the joints' residuals, continued from the design position), on four cars: the Logan preset, an
 //! arm axis inclined 5° in side view (anti-dive), an asymmetric car, and a ball joint 80 mm off the
 //! strut's axis with the arm axis inclined in plan and side view. Over ±80 mm of wheel-centre
@@ -10,8 +10,8 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use kingpin::model::corner::{Corner, CornerPoints, Pose, heading};
-use kingpin::model::hardpoints::{CornerReading, Hardpoints, Reference, roll_centre_of_lines};
 use kingpin::model::roll_centre_height;
+use kingpin_oracle::{CornerReading, Hardpoints, Reference, roll_centre_of_lines};
 
 type V3 = [f64; 3];
 

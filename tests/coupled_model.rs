@@ -9,10 +9,10 @@
 
 mod common;
 
-use kingpin::model::hardpoints::{CornerReading, Hardpoints, Reference};
 use kingpin::model::linear_handling::G;
 use kingpin::model::quarter_car::{QuarterCar, rk4};
 use kingpin::model::vehicle::{Aux, derivative};
+use kingpin_oracle::{CornerReading, Hardpoints, Reference};
 use metrics::analysis::crossing_frequency;
 use nalgebra::SVector;
 

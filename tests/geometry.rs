@@ -5,9 +5,9 @@
 
 mod common;
 
-use kingpin::model::hardpoints::{Hardpoints, Reference, front_roll_centre};
 use kingpin::model::linear_handling::G;
 use kingpin::model::vehicle::{self, Aux, STATES, VehicleParams, derivative};
+use kingpin_oracle::{Hardpoints, Reference, front_roll_centre};
 use nalgebra::SVector;
 
 fn logan() -> VehicleParams {
@@ -356,7 +356,7 @@ fn rear_roll_centre_by_velocities(p: &VehicleParams, travel: [f64; 2]) -> f64 {
         let v = [a[2] * d[0] - a[0] * d[2], a[0] * d[1] - a[1] * d[0]];
         ([contact[1], contact[2]], [-v[1], v[0]])
     };
-    kingpin::model::hardpoints::roll_centre_of_lines(line(0, 1.0), line(1, -1.0))
+    kingpin_oracle::roll_centre_of_lines(line(0, 1.0), line(1, -1.0))
 }
 
 #[test]

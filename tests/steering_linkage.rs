@@ -1,6 +1,6 @@
 //! The steering linkage from its hardpoints (docs/model.md §3.2): the road-wheel angles, toe, bump
 //! steer, roll steer, ratio and Ackermann of the tie-rod model against an independent 3-D vector
-//! numerical solution of the corner's constraint equations (`kingpin::model::hardpoints`: the
+//! numerical solution of the corner's constraint equations (`kingpin_oracle`: the
 //! knuckle placed by Gauss–Newton on its joints' residuals, no code shared with `corner`), over
 //! ±80 mm of travel, ±4° of roll and the whole steer range; the tie-rod and rack forces against
 //! virtual work.
@@ -8,9 +8,9 @@
 
 mod common;
 
-use kingpin::model::hardpoints::{Hardpoints, Reference as Corner};
 use kingpin::model::statics::Statics;
 use kingpin::model::vehicle::VehicleParams;
+use kingpin_oracle::{Hardpoints, Reference as Corner};
 
 fn logan() -> VehicleParams {
     kingpin::fmu::default_vehicle()

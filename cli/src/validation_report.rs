@@ -7,7 +7,6 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use kingpin::model::corner::Corner;
-use kingpin::model::hardpoints::{Hardpoints, Reference, front_roll_centre};
 use kingpin::model::kingpin::{cross, dot, turned_contact_height};
 use kingpin::model::linear_handling::{G, system};
 use kingpin::model::logan;
@@ -18,6 +17,7 @@ use kingpin::model::quarter_car::{QuarterCar, rk4 as quarter_rk4};
 use kingpin::model::road::{N0, RoadProfile, class_psd, stationary_variance};
 use kingpin::model::tyre::TyreModel;
 use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehicleParams};
+use kingpin_oracle::{Hardpoints, Reference, front_roll_centre};
 use metrics::analysis::{band_psd, crossing_frequency};
 use nalgebra::SVector;
 
@@ -454,7 +454,7 @@ fn kinematics(dir: &Path) -> Result<Section> {
     Ok(Section {
         title: "Suspension kinematics against travel and roll",
         text: format!(
-            "The curves a suspension engineer reads, from the model's closed forms (lines) and from an independent numerical solution of the 3-D corner's constraint equations (dots; `kingpin::model::hardpoints`: the knuckle placed by Gauss–Newton on its joints' residuals, continued from the design position; leans, bisection and least-squares line intersections): both front wheels through ±80 mm of wheel-centre travel, and the body through ±4° of roll (contact points ±(t/2) tan φ against the body). Static front roll centre {:.0} mm, rear (twist beam) {:.0} mm, sprung CG {:.0} mm above the roll axis. Over +80 / −80 mm: inclination {:.2}° / {:.2}°, scrub {:.1} / {:.1} mm, caster {:.2}° / {:.2}°, roll centre {:.0} / {:.0} mm.",
+            "The curves a suspension engineer reads, from the model's closed forms (lines) and from an independent numerical solution of the 3-D corner's constraint equations (dots; `kingpin_oracle`: the knuckle placed by Gauss–Newton on its joints' residuals, continued from the design position; leans, bisection and least-squares line intersections): both front wheels through ±80 mm of wheel-centre travel, and the body through ±4° of roll (contact points ±(t/2) tan φ against the body). Static front roll centre {:.0} mm, rear (twist beam) {:.0} mm, sprung CG {:.0} mm above the roll axis. Over +80 / −80 mm: inclination {:.2}° / {:.2}°, scrub {:.1} / {:.1} mm, caster {:.2}° / {:.2}°, roll centre {:.0} / {:.0} mm.",
             s.roll_centres[0] * 1000.0,
             s.roll_centres[1] * 1000.0,
             s.roll_arm * 1000.0,

@@ -1,4 +1,5 @@
-//! An independent reference for the front corner: the rigid 3-D Macpherson corner placed by solving
+//! An independent reference for the front corner, kept out of the FMU (only the tests and the
+//! validation report use it): the rigid 3-D Macpherson corner placed by solving
 //! its constraint equations numerically, and what a suspension rig reads off it by construction.
 //!
 //! The knuckle's orientation is found by Gauss–Newton iteration on the residuals of its joints
@@ -8,12 +9,12 @@
 //! element by element. Angles are projected leans, ground points come from bisection along the
 //! axis, velocities from central differences of the knuckle's material points, instant centres and
 //! the roll centre from least-squares line intersections. It shares no computation with
-//! [`crate::model::corner`], which solves the same mechanism in closed form; the tests and the
+//! [`kingpin::model::corner`], which solves the same mechanism in closed form; the tests and the
 //! validation report compare the two.
 //!
 //! Corner frame: x forward, y outboard, z up (the right corner is the mirror image of the left).
 
-use crate::model::macpherson::FrontCorner;
+use kingpin::model::macpherson::FrontCorner;
 
 type V3 = [f64; 3];
 type M3 = [[f64; 3]; 3];
