@@ -67,8 +67,10 @@ impl Special {
         }
     }
 
-    /// What the message says about it (a directory in the FMU's place is an unpacked FMU, whose
-    /// modelDescription.xml is then missing; FMU archives may be larger than tables).
+    /// What the message says about it besides the path (a directory in the FMU's place is an
+    /// unpacked FMU, whose modelDescription.xml is then missing; FMU archives may be larger than
+    /// tables; a file too large is given with its size and the limit, "… bytes; a table may have at
+    /// most …").
     fn said(self, fmu: bool) -> &'static str {
         match self {
             Special::Fifo => "is a FIFO (named pipe), not a regular file",
@@ -77,7 +79,7 @@ impl Special {
             Special::LinkToZero => "is a character device, not a regular file",
             // Within the archive limit: the zip reader finds no central directory at its end.
             Special::Sparse300M if fmu => "not a valid FMU archive",
-            Special::Sparse300M | Special::Sparse2G => "bytes;",
+            Special::Sparse300M | Special::Sparse2G => " bytes; a",
         }
     }
 }
@@ -117,9 +119,16 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
     let dir = scratch("special");
     let fmu = common::fmu_path();
     let small = common::study(common::SMALL_STUDY);
-    // Every refusal of the walk, counted, so the count below is the cases checked.
+    // Every refusal of the walk, counted, so the count below is the cases checked. Each names
+    // the offending path as well as what it is.
     let mut checked = 0;
-    let mut refuse = |what: &str, outcome: (Option<i32>, String), needle: &str| {
+    let mut refuse = |what: &str, outcome: (Option<i32>, String), path: &Path, needle: &str| {
+        let shown = path.display().to_string();
+        assert!(
+            outcome.1.contains(&shown),
+            "{what}: {shown} not in {}",
+            outcome.1
+        );
         refused(what, outcome, needle);
         checked += 1;
     };
@@ -132,6 +141,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
         refuse(
             &format!("optimise on a {special:?}"),
             kingpin(&args(&[&"optimise", &bad, &"--out", &out])),
+            &bad,
             special.said(false),
         );
         // The FMU a study names, and an input table it names.
@@ -144,6 +154,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
         refuse(
             &format!("a study's fmu a {special:?}"),
             kingpin(&args(&[&"optimise", &names_fmu, &"--out", &out])),
+            &bad,
             special.said(true),
         );
         let names_input = dir.join(format!("input{k}.toml"));
@@ -159,12 +170,14 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
         refuse(
             &format!("a study's input table a {special:?}"),
             kingpin(&args(&[&"optimise", &names_input, &"--out", &out])),
+            &bad,
             special.said(false),
         );
         // simulate's FMU and input table; compare's measured file, simulated run and FMU.
         refuse(
             &format!("simulate a {special:?}"),
             kingpin(&args(&[&"simulate", &bad])),
+            &bad,
             special.said(true),
         );
         refuse(
@@ -177,11 +190,13 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
                 &"--input",
                 &bad,
             ])),
+            &bad,
             special.said(false),
         );
         refuse(
             &format!("compare a measured {special:?}"),
             kingpin(&args(&[&"compare", &bad, &"--fmu", &fmu, &"--out", &out])),
+            &bad,
             special.said(false),
         );
         let measured = dir.join("measured.csv");
@@ -202,6 +217,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
                 &"--out",
                 &out,
             ])),
+            &bad,
             special.said(false),
         );
         refuse(
@@ -209,6 +225,7 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
             kingpin(&args(&[
                 &"compare", &measured, &"--fmu", &bad, &"--out", &out,
             ])),
+            &bad,
             special.said(true),
         );
         // A results folder whose files are the special thing: the checkpoint --resume reads, and
@@ -231,11 +248,12 @@ fn special_files_are_refused_in_every_place_a_path_is_read() {
             } else {
                 kingpin(&args(&[&"report", &folder]))
             };
-            refuse(
-                &format!("{name} a {special:?}"),
-                outcome,
-                &target.display().to_string(),
-            );
+            // A checkpoint may be larger than 300 MB: that one is read and is not a checkpoint.
+            let said = match (special, name) {
+                (Special::Sparse300M, "checkpoint.json") => "is not a kingpin checkpoint",
+                _ => special.said(false),
+            };
+            refuse(&format!("{name} a {special:?}"), outcome, &target, said);
             assert_eq!(
                 changed(&before, &snapshot(&folder)),
                 Vec::<String>::new(),
