@@ -277,13 +277,19 @@ fn a_hundred_damaged_results_folders_are_refused_or_reported() {
                 refused += 1;
             }
             // A change the files allow (a comment, a digit in a number): the report is rebuilt
-            // from them, or the finished run resumes to nothing new.
+            // from them, or the finished run resumes to nothing new: its front and evaluations
+            // stay byte-identical (the summary's timings and the checkpoint may be rewritten).
             Some(0) => {
                 let changes = changed(&before, &snapshot(&folder));
+                let allowed: &[&str] = if files[which] == "checkpoint.json" {
+                    &["report.html", "summary.json", "checkpoint.json"]
+                } else {
+                    &["report.html"]
+                };
                 assert!(
                     changes
                         .iter()
-                        .all(|c| c.ends_with("report.html") || files[which] == "checkpoint.json"),
+                        .all(|c| allowed.iter().any(|a| c.ends_with(a))),
                     "{what}: {changes:?}"
                 );
                 reported += 1;
