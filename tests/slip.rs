@@ -68,15 +68,21 @@ fn each_tyre_slips_as_its_contact_patch_moves_scrub_included() {
             "tyre {i}: largest difference {:.2e} rad of a peak slip {:.2e} rad; the scrub alone reaches {:.2e} rad",
             worst[i], peak[i], scrub_share[i]
         );
-        // The rear contact points move as their track change says; a steered front wheel's
-        // lowest point also slides round the rim as it cambers, which its slip (of the material
-        // point) rightly leaves out.
-        let limit = if i < 2 { 0.005 * peak[i] } else { 1e-7 };
+        // The rear contact points move as their track change says (measured 2.7e-8 rad: the
+        // central difference of the track change); a steered front wheel's lowest point also
+        // slides round the rim as it cambers, which its slip (of the material point) rightly
+        // leaves out (measured 0.39 % of the peak).
+        let limit = if i < 2 { 0.005 * peak[i] } else { 5e-8 };
         assert!(worst[i] < limit, "tyre {i}: {} of {}", worst[i], peak[i]);
+        // The scrub matters at every corner, far above what is left: a scrub term off by a
+        // fraction shows (at the front it is 4.6–6 times the rim's share, at the rear 10⁴ times
+        // the bound).
+        let above = if i < 2 { 3.0 * worst[i] } else { 1e3 * limit };
+        assert!(
+            scrub_share[i] > above,
+            "tyre {i}: the scrub reaches {} rad, {} is left",
+            scrub_share[i],
+            worst[i]
+        );
     }
-    // The scrub matters: at the rear it is more than 1 % of the slip's peak.
-    assert!(
-        scrub_share[3] > 0.01 * peak[3],
-        "{scrub_share:?} against {peak:?}"
-    );
 }
