@@ -552,4 +552,22 @@ fn the_figures_docs_logan_md_states_are_the_model_s() {
         .filter(|f| !text.contains(f.as_str()))
         .collect();
     assert!(missing.is_empty(), "docs/logan.md does not say {missing:?}");
+    // The README's summary of the same linkage, one phrase.
+    let readme =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+            .expect("README.md");
+    let summary = format!(
+        "{:.1}:1 on centre, {:.0} % Ackermann rising to {:.0} % at lock, {:.1} turns lock to lock, and toe-out of {:.2}° at 80 mm of rebound and {:.2}° at 80 mm of bump",
+        s.ratio,
+        ackermann(0.0),
+        ackermann(p.steering.lock()),
+        2.0 * p.steering.lock() / std::f64::consts::TAU,
+        toe_out(-0.08),
+        toe_out(0.08)
+    );
+    let readme = readme.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(
+        readme.contains(&summary),
+        "README.md does not say {summary:?}"
+    );
 }
