@@ -1,5 +1,5 @@
 //! The ISO manoeuvres end to end through `kingpin simulate --metrics` on the packaged FMU (issue 4
-//! acceptance): ISO 7401 gains against the linear oracle, the ISO 4138 understeer gradient against the
+//! acceptance): ISO 7401 gains and yaw-rate times against the linear oracle, the ISO 4138 understeer gradient against the
 //! closed form, ISO 3888-1 cone detection both ways, returnability with and without the steering-axis
 //! offsets, and ride RMS against road class and damping.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
@@ -50,7 +50,7 @@ fn num(v: &Value, path: &[&str]) -> f64 {
 }
 
 #[test]
-fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
+fn iso7401_step_gain_matches_the_linear_oracle() {
     let mut set = common::LIKE_THE_CLOSED_FORMS.to_vec();
     set.push(("manoeuvre.target_lateral_acceleration", 1.0));
     // The seed's linear model has no aligning moment in the yaw balance, and a rigid axle whose
@@ -81,22 +81,115 @@ fn iso7401_step_gain_matches_the_linear_oracle_and_the_times_are_plausible() {
         (gain / oracle - 1.0).abs() < 0.01,
         "yaw-rate gain {gain} vs linear oracle {oracle} (per rad road wheel)"
     );
-    // Default car at the ISO 4 m/s²: passenger-car magnitudes (docs/manoeuvres.md: 0.17 s, 0.33 s, 5 %).
+    // The default car at the ISO 4 m/s² reaches it and has a TB value.
     let d = metrics("iso7401_step", &[], &[]);
-    let (tr, tp, os) = (
-        num(&d, &["metrics", "yaw_rate", "response_time"]),
-        num(&d, &["metrics", "yaw_rate", "peak_time"]),
-        num(&d, &["metrics", "yaw_rate", "overshoot"]),
-    );
-    assert!(
-        (0.08..0.35).contains(&tr) && (0.15..0.7).contains(&tp) && (0.0..0.3).contains(&os),
-        "T_r {tr}, T_peak {tp}, overshoot {os}"
-    );
     assert!(
         (num(&d, &["metrics", "lateral_acceleration", "steady"]) - 4.0).abs() < 0.4,
         "reference a_y of 4 m/s²"
     );
     assert!(num(&d, &["metrics", "tb"]) > 0.0);
+}
+
+#[test]
+fn iso7401_step_times_match_the_linear_oracle_driven_by_the_same_steering() {
+    // The linear car of the gain test above, its steering-wheel angle recorded at 1 ms; the linear
+    // 3-DOF oracle is driven by that angle over the on-centre ratio (RK4 on the same grid), and the
+    // same ISO 7401 reducer reads both yaw rates.
+    let fmu = common::load();
+    let axle = logan::CORNERING_FRONT.value / 2.0;
+    let mut reals = common::LIKE_THE_CLOSED_FORMS.to_vec();
+    reals.extend([
+        ("manoeuvre.target_lateral_acceleration", 1.0),
+        ("tyre.pneumatic_trail", 0.0),
+        ("tyre.fl.cornering_stiffness", axle),
+        ("tyre.fr.cornering_stiffness", axle),
+    ]);
+    let mut inst = fmu.instantiate("oracle-step", false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    for (n, v) in &reals {
+        inst.set_real_by_name(n, *v).unwrap();
+    }
+    for (name, item) in [
+        ("manoeuvre", "iso7401_step"),
+        ("tyre.model", "linear"),
+        ("suspension.joints", "rigid"),
+    ] {
+        let (vr, _) = inst.lookup(name).unwrap();
+        let value = fmu
+            .model_description()
+            .enumeration_value(name, item)
+            .unwrap();
+        inst.set_integer(&[vr], &[value]).unwrap();
+    }
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let names = [
+        "steering.wheel_angle_applied",
+        "handling.yaw_rate",
+        "handling.lateral_acceleration",
+        "handling.sideslip",
+    ];
+    let vrs: Vec<u32> = names.iter().map(|n| inst.lookup(n).unwrap().0).collect();
+    let h = 1e-3;
+    let n = 4000;
+    let mut rows = vec![vec![0.0; 4]];
+    inst.get_real(&vrs, &mut rows[0]).unwrap();
+    rows.extend(common::run(&mut inst, &vrs, 0.0, h, n));
+    let t: Vec<f64> = (0..=n).map(|k| k as f64 * h).collect();
+    let col = |j: usize| rows.iter().map(|r| r[j]).collect::<Vec<f64>>();
+    let (sw, yaw, ay, beta) = (col(0), col(1), col(2), col(3));
+    let fmu_step = metrics::iso7401::step(&t, &sw, &yaw, &ay, &beta).unwrap();
+
+    let u = 80.0 / 3.6;
+    let p = logan::linear_handling();
+    let sys = system(&p, u).unwrap();
+    let ratio = kingpin::fmu::default_vehicle().statics().unwrap().ratio;
+    let delta = |k: f64| {
+        let i = (k.floor() as usize).min(n - 1);
+        let f = k - i as f64;
+        (sw[i] + f * (sw[i + 1] - sw[i])) / ratio
+    };
+    let mut x = nalgebra::Vector4::zeros();
+    let (mut yaw_o, mut ay_o, mut beta_o) = (vec![0.0], vec![0.0], vec![0.0]);
+    for k in 0..n {
+        let kf = k as f64;
+        let d = |x: &nalgebra::Vector4<f64>, s: f64| sys.derivative(x, delta(kf + s));
+        let k1 = d(&x, 0.0);
+        let k2 = d(&(x + 0.5 * h * k1), 0.5);
+        let k3 = d(&(x + 0.5 * h * k2), 0.5);
+        let k4 = d(&(x + h * k3), 1.0);
+        x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        yaw_o.push(x[1]);
+        ay_o.push(kingpin::model::linear_handling::lateral_acceleration(
+            &sys,
+            u,
+            &x,
+            delta(kf + 1.0),
+        ));
+        beta_o.push((x[0] / u).atan());
+    }
+    let oracle = metrics::iso7401::step(&t, &sw, &yaw_o, &ay_o, &beta_o).unwrap();
+    eprintln!("FMU {fmu_step:?}\noracle {oracle:?}");
+    // Measured: the FMU's response and peak times are 5.9 % and 6.2 % shorter than the oracle's
+    // (0.158 against 0.168 s, 0.314 against 0.335 s) and it overshoots 6.2 % against 4.5 %; the
+    // bands below are those differences with a margin, where the old plausibility bands passed a
+    // factor of two.
+    let (fy, oy) = (fmu_step.yaw_rate, oracle.yaw_rate);
+    for (what, got, want) in [
+        ("response time", fy.response_time, oy.response_time),
+        ("peak time", fy.peak_time, oy.peak_time),
+    ] {
+        assert!(
+            (got / want - 1.0).abs() < 0.08,
+            "yaw-rate {what}: {got} against the linear oracle's {want}"
+        );
+    }
+    assert!(
+        (fy.overshoot - oy.overshoot).abs() < 0.03,
+        "yaw-rate overshoot: {} against the linear oracle's {}",
+        fy.overshoot,
+        oy.overshoot
+    );
 }
 
 #[test]
@@ -212,13 +305,15 @@ fn unknown_names_and_bad_values_give_clear_errors() {
     let (code, err) = run(&["--set", "vehicle.mas=1300"]);
     assert_eq!(code, Some(2));
     assert!(
-        err.contains("unknown variable \"vehicle.mas\"") && err.contains("vehicle.mass"),
+        err.contains(
+            "--set vehicle.mas: the FMU has no variable \"vehicle.mas\"; did you mean vehicle.mass?"
+        ),
         "{err}"
     );
     let (code, err) = run(&["--set", "vehicle.mass=-3"]);
     assert_eq!(code, Some(2));
     assert!(
-        err.contains("vehicle.mass: -3 kg is below its minimum 300 kg"),
+        err.contains("--set vehicle.mass: -3 kg is outside the variable's range [300, 5000] kg"),
         "{err}"
     );
     let (code, err) = run(&["--set", "road.class=Z"]);
