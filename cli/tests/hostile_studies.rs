@@ -58,10 +58,20 @@ max = 0.5
 }
 
 /// (what, replace this, by this, a piece of the message); an empty "replace" appends.
-type Case = (&'static str, &'static str, String, &'static str);
+type Case = (&'static str, &'static str, String, String);
 
-fn case(what: &'static str, from: &'static str, to: &str, needle: &'static str) -> Case {
-    (what, from, to.to_string(), needle)
+fn case(what: &'static str, from: &'static str, to: &str, needle: &str) -> Case {
+    (what, from, to.to_string(), needle.to_string())
+}
+
+/// What a count out of its range is refused with: a number of the field's type is named with its
+/// range (`nsga2.population: 0 is not within …`, or `… = 0; …`), one the type cannot hold (a
+/// negative or a huge count, a fraction) is quoted from its line.
+fn within_or_typed(field: &str, key: &str, bad: &str) -> String {
+    match bad.parse::<u64>() {
+        Ok(_) => format!("{field}: {bad} "),
+        Err(_) => format!("(the line reads: {key} = {bad})"),
+    }
 }
 
 fn cases() -> Vec<Case> {
@@ -72,7 +82,7 @@ fn cases() -> Vec<Case> {
             "population",
             "population = 8",
             &format!("population = {bad}"),
-            "population",
+            &within_or_typed("nsga2.population", "population", bad),
         ));
     }
     for bad in ["1e12", "\"eight\"", "8.5"] {
@@ -80,7 +90,7 @@ fn cases() -> Vec<Case> {
             "population type",
             "population = 8",
             &format!("population = {bad}"),
-            "population",
+            &format!("(the line reads: population = {bad})"),
         ));
     }
     for bad in ["0", "-1", "100001", "1.5"] {
@@ -88,21 +98,21 @@ fn cases() -> Vec<Case> {
             "generations",
             "generations = 2",
             &format!("generations = {bad}"),
-            "generations",
+            &within_or_typed("nsga2.generations", "generations", bad),
         ));
     }
     c.push(case(
         "population × generations",
         "population = 8\ngenerations = 2",
         "population = 16\ngenerations = 100000",
-        "evaluations",
+        "nsga2: population × generations = 1600000 evaluations; at most",
     ));
     for bad in ["nan", "-0.5", "1.5", "inf", "-inf"] {
         c.push(case(
             "crossover probability",
             "crossover_probability = 0.9",
             &format!("crossover_probability = {bad}"),
-            "crossover_probability",
+            "nsga2.crossover_probability: ",
         ));
     }
     for (field, from) in [
@@ -110,7 +120,16 @@ fn cases() -> Vec<Case> {
         ("mutation_eta", "mutation_eta = 20"),
     ] {
         for bad in ["nan", "-1", "inf", "\"high\""] {
-            c.push(case("eta", from, &format!("{field} = {bad}"), field));
+            c.push(case(
+                "eta",
+                from,
+                &format!("{field} = {bad}"),
+                &if bad.starts_with('"') {
+                    format!("(the line reads: {field} = {bad})")
+                } else {
+                    format!("nsga2.{field}: ")
+                },
+            ));
         }
     }
     for bad in [
@@ -125,14 +144,18 @@ fn cases() -> Vec<Case> {
             "reference point",
             "mutation_eta = 20",
             &format!("mutation_eta = 20\nreference_point = {bad}"),
-            "reference_point",
+            &if bad.starts_with('"') {
+                format!("(the line reads: reference_point = {bad})")
+            } else {
+                "nsga2.reference_point".to_string()
+            },
         ));
     }
     c.push(case(
         "unknown nsga2 field",
         "mutation_eta = 20",
         "mutation_eta = 20\nelitism = true",
-        "elitism",
+        "unknown field `elitism`, expected one of",
     ));
     // [sampling]
     for bad in ["0", "-1", "100001", "2.5"] {
@@ -140,7 +163,7 @@ fn cases() -> Vec<Case> {
             "samples",
             "samples = 2",
             &format!("samples = {bad}"),
-            "samples",
+            &within_or_typed("sampling.samples", "samples", bad),
         ));
     }
     for bad in ["0", "100001"] {
@@ -148,7 +171,7 @@ fn cases() -> Vec<Case> {
             "validation samples",
             "validation_samples = 2",
             &format!("validation_samples = {bad}"),
-            "validation_samples",
+            &format!("sampling.validation_samples: {bad} is not within 1 … 100000"),
         ));
     }
     for bad in ["\"lhc\"", "\"\"", "3", "\"LHS\""] {
@@ -156,7 +179,7 @@ fn cases() -> Vec<Case> {
             "method",
             "method = \"lhs\"",
             &format!("method = {bad}"),
-            "method",
+            &format!("(the line reads: method = {bad})"),
         ));
     }
     for bad in ["\"always\"", "\"\"", "true"] {
@@ -164,7 +187,7 @@ fn cases() -> Vec<Case> {
             "common random numbers",
             "common_random_numbers = \"generation\"",
             &format!("common_random_numbers = {bad}"),
-            "common_random_numbers",
+            &format!("(the line reads: common_random_numbers = {bad})"),
         ));
     }
     c.push(case(
@@ -526,7 +549,7 @@ fn cases() -> Vec<Case> {
             "stop time",
             "stop_time = 2",
             &format!("stop_time = {bad}"),
-            "stop_time",
+            "load_case[0] (step)",
         ));
     }
     for bad in ["0", "-0.01", "1e-300", "3", "nan", "inf"] {
@@ -534,7 +557,7 @@ fn cases() -> Vec<Case> {
             "step",
             "step = 0.01",
             &format!("step = {bad}"),
-            "step",
+            "load_case[0] (step)",
         ));
     }
     c.push(case(
@@ -548,7 +571,7 @@ fn cases() -> Vec<Case> {
             "tolerance",
             "step = 0.01",
             &format!("step = 0.01\ntolerance = {bad}"),
-            "tolerance",
+            "load_case[0] (step).tolerance: ",
         ));
     }
     c.push(case(
@@ -651,7 +674,7 @@ fn cases() -> Vec<Case> {
         "unknown manoeuvre",
         "manoeuvre = \"iso7401_step\"",
         "manoeuvre = \"moose\"",
-        "moose",
+        "\"moose\" is not one of external, ",
     ));
     c.push(case(
         "empty case name",
@@ -669,7 +692,7 @@ fn cases() -> Vec<Case> {
         "unknown case field",
         "step = 0.01",
         "step = 0.01\nspeed = 3",
-        "speed",
+        "unknown field `speed`, expected one of",
     ));
     // [[objective]] and [[constraint]]
     let objective = "load_case = \"step\"\noutput = \"handling.yaw_rate\"\nreduce = \"max_abs\"\nstatistic = \"mean\"\nsense = \"min\"";
@@ -928,21 +951,26 @@ fn cases() -> Vec<Case> {
             "correlation[0].names: \"road.seed\" is not an uncertain parameter",
         ),
     ] {
-        c.push((what, from, to, needle));
+        c.push((what, from, to, needle.to_string()));
     }
     // The file as a whole.
     c.push(case(
         "unknown top-level field",
         "seed = 7",
         "seed = 7\nthreads = 4",
-        "threads",
+        "unknown field `threads`, expected one of",
     ));
-    c.push(case("negative seed", "seed = 7", "seed = -7", "seed"));
+    c.push(case(
+        "negative seed",
+        "seed = 7",
+        "seed = -7",
+        "(the line reads: seed = -7)",
+    ));
     c.push(case(
         "seed too large",
         "seed = 7",
         "seed = 99999999999999999999999",
-        "seed",
+        "(the line reads: seed = 99999999999999999999999)",
     ));
     c.push(case(
         "missing FMU",
@@ -950,7 +978,12 @@ fn cases() -> Vec<Case> {
         "fmu = \"/nonexistent/",
         "does not exist",
     ));
-    c.push(case("TOML syntax", "[nsga2]", "[nsga2", "expected"));
+    c.push(case(
+        "TOML syntax",
+        "[nsga2]",
+        "[nsga2",
+        "line 3, column 7: ",
+    ));
     c.push(case(
         "duplicate key",
         "seed = 7",
