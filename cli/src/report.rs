@@ -238,14 +238,14 @@ impl Front {
     fn read(dir: &Path, compiled: &CompiledStudy) -> Result<Front> {
         let (design_labels, objective_labels, constraint_labels) = &compiled.labels;
         let (ph, pr) = read_csv(&dir.join("pareto.csv"), limits::PARETO_BYTES)?;
+        let pc = |label: &str| column(&ph, &pr, label, "pareto.csv");
+        let xs: Vec<Vec<f64>> = design_labels.iter().map(|l| pc(l)).collect::<Result<_>>()?;
         if pr.is_empty() {
             bail!(
                 "{}: no front designs (only a header)",
                 dir.join("pareto.csv").display()
             );
         }
-        let pc = |label: &str| column(&ph, &pr, label, "pareto.csv");
-        let xs: Vec<Vec<f64>> = design_labels.iter().map(|l| pc(l)).collect::<Result<_>>()?;
         let terms: Vec<&String> = objective_labels.iter().chain(constraint_labels).collect();
         let values = |prefix: &str, suffix: &str| -> Result<Vec<Vec<f64>>> {
             terms
