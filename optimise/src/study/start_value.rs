@@ -155,10 +155,14 @@ pub fn start_value(
             other => Ok(SetValue::Text(vr, other.to_string())),
         };
     }
-    fail(format!(
-        "the variable is {}, which has no start value to set",
-        v.type_name()
-    ))
+    // A type the importer does not drive (an FMI 3.0 Float32, say) is named as the FMU declares it.
+    match &v.unsupported {
+        Some(why) => fail(format!("the variable is {why}")),
+        None => fail(format!(
+            "the variable is {}, which has no start value to set",
+            v.type_name()
+        )),
+    }
 }
 
 /// Refuse `value` (in `real`'s unit) outside `real`'s range, or not a number; the message gives
