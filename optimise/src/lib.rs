@@ -10,6 +10,8 @@
 //!   checkpoint, interrupt);
 //! - [`checkpoint`]: the one codec for a run's saved state;
 //! - [`hypervolume`], [`benchmarks`] (ZDT, DTLZ2) and [`sampling`] (MC, LHS, scrambled Sobol');
+//! - [`least_squares`]: bounded nonlinear least squares and its estimate's uncertainty (the fit
+//!   behind `kingpin calibrate`);
 //! - [`lock`]: the advisory lock on an output folder;
 //! - [`dispatch`]: where a generation's runs execute (threads; MPI ranks behind the `mpi` feature);
 //! - [`study`]: the robust study over an FMU — schema, compile, runner, reducers, statistics, run
@@ -43,6 +45,7 @@ pub mod dispatch;
 mod error;
 pub mod hypervolume;
 pub mod interrupt;
+pub mod least_squares;
 pub mod lock;
 #[cfg(feature = "mpi")]
 pub mod mpi;
