@@ -55,6 +55,9 @@ pub struct Args {
     /// JSON with the metrics of the manoeuvre.
     #[arg(long)]
     pub metrics: Option<PathBuf>,
+    /// No progress bar (a caller running many simulations at once).
+    #[arg(skip)]
+    pub quiet: bool,
 }
 
 /// The most communication steps (rows) one simulation may have.
@@ -318,7 +321,12 @@ pub fn simulate_with(args: &Args, fmu: &Fmu, inputs: Option<&InputTable>) -> Res
         parameters,
     };
     let grid = Grid { start, stop, step };
-    let progress = indicatif::ProgressBar::new(grid.steps()).with_style(
+    let progress = if args.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(grid.steps())
+    }
+    .with_style(
         indicatif::ProgressStyle::with_template(
             "{spinner} simulating [{bar:30}] {percent}% t = {msg} s, ETA {eta}",
         )
@@ -349,6 +357,12 @@ struct Collect<'a> {
 
 impl Hooks for Collect<'_> {
     fn before_step(&mut self, inst: &mut Instance, t: f64) -> Result<(), SimulationError> {
+        // A command that installed the signal handler (calibrate) stops its runs at the next step.
+        if let Some(signal) = optimise::interrupt::received() {
+            return Err(SimulationError::Hook(format!(
+                "stopped by {signal} at t = {t} s"
+            )));
+        }
         if let Some(table) = self.inputs {
             inst.set_real(table.value_references(), &table.at(t))?;
         }
