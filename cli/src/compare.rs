@@ -65,7 +65,7 @@ struct SignalError {
 }
 
 /// `y(t)` of a record at `at`, linear between samples; `None` outside the record.
-fn interpolate(t: &[f64], y: &[f64], at: f64) -> Option<f64> {
+pub fn interpolate(t: &[f64], y: &[f64], at: f64) -> Option<f64> {
     let (first, last) = (*t.first()?, *t.last()?);
     if at < first || at > last {
         return None;
@@ -436,7 +436,7 @@ pub fn run(args: &Args) -> Result<()> {
 }
 
 /// One panel per signal: the measured samples as points, each simulation as a line.
-fn overlay<'a>(
+pub fn overlay<'a>(
     path: &Path,
     measured: &Table,
     simulations: &[(String, Table)],

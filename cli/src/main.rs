@@ -1,6 +1,7 @@
 //! The `kingpin` command-line tool, a thin layer over the packages: clap commands, plots and progress
 //! bars. `build-fmu` and `describe` use the vehicle package's FMU; `simulate` drives any FMI 2.0 or
-//! 3.0 Co-Simulation FMU through `fmi::import`, and `compare` sets such runs against a measured test;
+//! 3.0 Co-Simulation FMU through `fmi::import`, `compare` sets such runs against a measured test and
+//! `calibrate` fits parameters to it;
 //! `optimise` and `sensitivity` call the `optimise` library.
 
 /// `println!` that returns the write error instead of panicking (a full disk or a closed pipe on
@@ -14,6 +15,7 @@ macro_rules! say {
 }
 
 mod build_fmu;
+mod calibrate;
 mod compare;
 mod hardpoint_table;
 mod hardpoints;
@@ -81,6 +83,9 @@ enum Command {
     Simulate(simulate::Args),
     /// Compare simulations (CSV files or FMU runs) with a measured test: errors, ISO metrics, overlay.
     Compare(compare::Args),
+    /// Identify parameters from measured tests and K&C rig tables (bounded least squares), with
+    /// standard errors, 95 % intervals, correlations and identifiability warnings.
+    Calibrate(calibrate::Args),
     /// Robust NSGA-II over an FMU study (or a benchmark with --problem), on threads or MPI ranks.
     Optimise(optimise::Args),
     /// Rebuild report.html in a study's output folder from the files there.
@@ -173,6 +178,7 @@ fn main() -> ExitCode {
         Command::Describe { fmi } => build_fmu::describe(build_fmu::version(fmi)),
         Command::Simulate(args) => simulate::run(&args),
         Command::Compare(args) => compare::run(&args),
+        Command::Calibrate(args) => calibrate::run(&args),
         Command::ValidationReport { out } => validation_report::run(&out),
         Command::Optimise(args) => optimise::run(&args),
         Command::Kinematics(args) => kinematics::run(&args),

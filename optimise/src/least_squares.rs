@@ -499,9 +499,9 @@ mod tests {
         // Normal equations by hand: n = 5, Σt = 10, Σt² = 30, det = 50.
         let u = uncertainty(&f.jacobian, &f.residuals, true);
         let want = [[30.0 / 50.0, -10.0 / 50.0], [-10.0 / 50.0, 5.0 / 50.0]];
-        for a in 0..2 {
-            for b in 0..2 {
-                assert!((u.covariance[(a, b)] - want[a][b]).abs() < 1e-9);
+        for (a, row) in want.iter().enumerate() {
+            for (b, w) in row.iter().enumerate() {
+                assert!((u.covariance[(a, b)] - w).abs() < 1e-9);
             }
         }
         // Least-squares slope and intercept of the data.

@@ -1,0 +1,189 @@
+//! `kingpin calibrate STUDY`: the parameters that explain measured tests and rig tables, with how
+//! sure they are. The study ([`study`]) names the parameters with bounds and optional priors, the
+//! measured time histories (driven through the FMU as `kingpin compare` drives them) and K&C rig
+//! tables; [`residuals`] turns a parameter point into weighted residuals; the bounded
+//! Levenberg–Marquardt fit and its linearised covariance are `optimise::least_squares`; [`outputs`]
+//! writes calibration.json, the calibrated vehicle file, the `[[uncertain]]` fragment, the overlays
+//! and the HTML report.
+
+mod outputs;
+mod residuals;
+pub mod study;
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use anyhow::{Result, bail};
+use optimise::least_squares::{self, Fit, FitError, Settings};
+use optimise::sampling::{Method, unit_points};
+
+use residuals::Model;
+use study::limits;
+
+/// `kingpin calibrate` arguments.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The calibration study (TOML; docs/calibrate.md).
+    study: PathBuf,
+    /// Output folder: calibration.json, calibrated.toml, uncertain.toml, the overlays and
+    /// calibration.html.
+    #[arg(long, default_value = "target/calibrate")]
+    out: PathBuf,
+    /// Worker threads, each running one FMU instance (default: one per core).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Seed of the extra starts' draws (default: the study's, else 1).
+    #[arg(long)]
+    seed: Option<u64>,
+}
+
+/// A correlation above this in magnitude means the tests cannot separate the pair.
+pub const INSEPARABLE: f64 = 0.95;
+
+/// The best of the fits from every start, with where each start began and ended.
+pub struct Outcome {
+    /// The best fit (lowest cost; the earlier start on a tie).
+    pub best: Fit,
+    /// Per start: its first point, its cost at the end, its stop reason and Jacobians.
+    pub starts: Vec<(Vec<f64>, f64, least_squares::Stop, usize)>,
+    /// The linearised uncertainty at the best fit.
+    pub uncertainty: least_squares::Uncertainty,
+    /// FMU runs in all.
+    pub runs: usize,
+}
+
+/// The fit's starting points: the study's start values, then `starts − 1` Latin-hypercube points
+/// in the bounds from the seed.
+fn starting_points(s: &study::Checked) -> Vec<Vec<f64>> {
+    let first: Vec<f64> = s.parameters.iter().map(|p| p.start).collect();
+    let extra = unit_points(
+        Method::LatinHypercube,
+        s.fit.starts - 1,
+        s.parameters.len(),
+        s.seed,
+        0,
+    );
+    std::iter::once(first)
+        .chain(extra.into_iter().map(|u| {
+            u.iter()
+                .zip(&s.parameters)
+                .map(|(u, p)| p.lower + u * (p.upper - p.lower))
+                .collect()
+        }))
+        .collect()
+}
+
+/// Fit from every start and keep the best.
+pub fn calibrate(model: &Model) -> Result<Outcome> {
+    let s = model.study;
+    let lower: Vec<f64> = s.parameters.iter().map(|p| p.lower).collect();
+    let upper: Vec<f64> = s.parameters.iter().map(|p| p.upper).collect();
+    let settings = Settings {
+        iterations: s.fit.iterations,
+        difference: s.fit.difference,
+        ..Settings::default()
+    };
+    let mut best: Option<Fit> = None;
+    let mut starts = Vec::new();
+    for (k, x0) in starting_points(s).into_iter().enumerate() {
+        let fit = least_squares::fit(model, &x0, &lower, &upper, &settings).map_err(|e| {
+            let runs = model.runs.load(Ordering::Relaxed);
+            match (e, optimise::interrupt::received()) {
+                (_, Some(signal)) => anyhow::anyhow!(
+                    "stopped by {signal} in start {} of {} after {runs} runs; nothing written",
+                    k + 1,
+                    s.fit.starts
+                ),
+                (FitError::Residuals(e), None) => e.context(format!(
+                    "start {} of {}, after {runs} runs",
+                    k + 1,
+                    s.fit.starts
+                )),
+                (FitError::Problem(text), None) => anyhow::anyhow!("start {}: {text}", k + 1),
+            }
+        })?;
+        say!(
+            "start {}: cost {} → {} after {} Jacobians ({:?}), {} runs so far",
+            k + 1,
+            short(fit.cost.0),
+            short(fit.cost.1),
+            fit.iterations,
+            fit.stop,
+            model.runs.load(Ordering::Relaxed)
+        )?;
+        starts.push((x0, fit.cost.1, fit.stop, fit.iterations));
+        if best.as_ref().is_none_or(|b| fit.cost.1 < b.cost.1) {
+            best = Some(fit);
+        }
+    }
+    let Some(best) = best else {
+        bail!("fit.starts = 0: nothing was fitted");
+    };
+    let uncertainty = least_squares::uncertainty(&best.jacobian, &best.residuals, s.known_noise);
+    Ok(Outcome {
+        best,
+        starts,
+        uncertainty,
+        runs: model.runs.load(Ordering::Relaxed),
+    })
+}
+
+fn short(x: f64) -> String {
+    optimise::study::schema::short(x)
+}
+
+/// Run the calibration and write what it found.
+pub fn run(args: &Args) -> Result<()> {
+    let began = std::time::Instant::now();
+    let text = fmi::files::read_text(&args.study, "a calibration study", limits::STUDY_BYTES)?;
+    let mut spec = study::parse(&text, &args.study.display().to_string())?;
+    if let Some(seed) = args.seed {
+        spec.seed = Some(seed);
+    }
+    let threads = crate::check_threads(args.threads)?;
+    let fmu_path = spec
+        .fmu
+        .clone()
+        .unwrap_or_else(|| crate::optimise::DEFAULT_FMU.to_string());
+    if !Path::new(&fmu_path).exists() {
+        bail!(
+            "fmu: {fmu_path} does not exist (build it with scripts/build-fmu, or set fmu in the study)"
+        );
+    }
+    let fmu = crate::load_fmu(Path::new(&fmu_path), "")?;
+    let checked = spec.check(fmu.model_description())?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| anyhow::anyhow!("--out {}: {e}", args.out.display()))?;
+    optimise::interrupt::install();
+    say!(
+        "kingpin calibrate: {} parameters from {} tests and {} rig tables, {} residuals ({}), {} starts, seed {}, {} threads",
+        checked.parameters.len(),
+        checked.tests.len(),
+        checked.rigs.len(),
+        checked.residual_count(),
+        if checked.known_noise {
+            "weighted by the stated sensor noise"
+        } else {
+            "weighted; the noise is estimated from the residuals"
+        },
+        checked.fit.starts,
+        checked.seed,
+        threads
+    )?;
+    let model = Model {
+        study: &checked,
+        fmu: &fmu,
+        threads,
+        runs: AtomicUsize::new(0),
+    };
+    let outcome = calibrate(&model)?;
+    let flags = outputs::flags(&checked, &outcome);
+    outputs::print(&checked, &outcome, &flags)?;
+    outputs::write(&args.out, &args.study, &model, &outcome, &flags)?;
+    say!(
+        "{} runs in {:.1} s; wrote calibration.json, calibrated.toml, uncertain.toml, the overlays and calibration.html in {}",
+        outcome.runs,
+        began.elapsed().as_secs_f64(),
+        args.out.display()
+    )
+}
