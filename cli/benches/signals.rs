@@ -1,5 +1,5 @@
 //! How long `kingpin` takes to end after one SIGTERM, in each phase of a study run and in the other
-//! long commands (issue 23: within about a second in every phase). A run of the small test study
+//! long commands, calibrate among them (issue 23: within about a second in every phase). A run of the small test study
 //! with 60 s load cases on one thread, so that every phase lasts long enough to be hit; each
 //! phase three times, the median against the 1 s target. `scripts/bench-signals` runs it.
 
@@ -153,6 +153,27 @@ fn main() {
                     .spawn()
                     .ok()?;
                 terminate(child, &started(Instant::now(), 500))
+            }),
+        ),
+        (
+            "calibrate: the worked example, 200 starts",
+            Box::new(|| {
+                let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+                let text =
+                    std::fs::read_to_string(root.join("docs/examples/calibration/calibrate.toml"))
+                        .ok()?
+                        .replace("iterations = 30", "iterations = 30\nstarts = 200");
+                let file = dir.join("calibrate.toml");
+                std::fs::write(&file, text).ok()?;
+                let child = kingpin()
+                    .current_dir(&root)
+                    .arg("calibrate")
+                    .arg(&file)
+                    .arg("--out")
+                    .arg(dir.join("calibrate"))
+                    .spawn()
+                    .ok()?;
+                terminate(child, &started(Instant::now(), 1500))
             }),
         ),
     ];
