@@ -287,17 +287,9 @@ impl Checked {
     }
 }
 
-/// Parse a study's text; the message names the line (toml's span) and field.
+/// Parse a study's text; a refusal names the line and quotes it, as for an optimiser's study.
 pub fn parse(text: &str, origin: &str) -> Result<Calibration> {
-    toml::from_str(text).map_err(|e: toml::de::Error| {
-        let line = e
-            .span()
-            .map(|s| text.get(..s.start).unwrap_or("").matches('\n').count() + 1);
-        match line {
-            Some(line) => anyhow!("{origin}: line {line}: {}", e.message().trim()),
-            None => anyhow!("{origin}: {}", e.message().trim()),
-        }
-    })
+    Ok(optimise::study::schema::parse_toml(text, origin)?)
 }
 
 /// The residual factor of a signal: 1/noise (noise in SI, `expected` its dimension) or the weight.
@@ -316,10 +308,11 @@ fn scale_of(
         (Some(q), None) => {
             let sd = noise_si(q)?;
             if !(sd.is_finite() && sd > 0.0) {
-                bail!(
-                    "{field}.noise = {}: the noise sd must be a finite number > 0",
-                    short(sd)
-                );
+                let written = match q {
+                    Quantity::Number(x) => short(*x),
+                    Quantity::Text(t) => fmi::import::echo(t),
+                };
+                bail!("{field}.noise = {written}: the noise sd must be a finite number > 0");
             }
             Ok((1.0 / sd, Some(sd)))
         }

@@ -694,33 +694,42 @@ pub fn correlation_factor(study: &Study) -> Result<Option<nalgebra::DMatrix<f64>
     Ok(r.cholesky().map(|c| c.l()))
 }
 
+/// A TOML file of the study conventions read into `T`; a refusal names the line and column and
+/// quotes the line (at most 80 characters of it), with the parser's reason.
+pub fn parse_toml<T: serde::de::DeserializeOwned>(
+    text: &str,
+    origin: &str,
+) -> Result<T, StudyError> {
+    toml::from_str(text).map_err(|e: toml::de::Error| {
+        // The parser's own rendering quotes the offending line, which may be megabytes long:
+        // keep its reason whole and quote at most 80 characters of the line instead.
+        let reason = e.message().trim();
+        let Some(span) = e.span() else {
+            return StudyError::new(format!("{origin}: {reason}"));
+        };
+        let start = span.start.min(text.len());
+        let before = text.get(..start).unwrap_or("");
+        let line = before.matches('\n').count() + 1;
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        let column = before[line_start..].chars().count() + 1;
+        let rest = &text[line_start..];
+        let quoted = rest.lines().next().unwrap_or("");
+        let shown: String = quoted.chars().take(80).collect();
+        let more = if quoted.chars().count() > 80 {
+            " …"
+        } else {
+            ""
+        };
+        StudyError::new(format!(
+            "{origin}: line {line}, column {column}: {reason} (the line reads: {shown}{more})"
+        ))
+    })
+}
+
 impl Study {
     /// Parse a study; errors name the field (toml reports line and column).
     pub fn parse(text: &str, origin: &str) -> Result<Study, StudyError> {
-        toml::from_str(text).map_err(|e: toml::de::Error| {
-            // The parser's own rendering quotes the offending line, which may be megabytes long:
-            // keep its reason whole and quote at most 80 characters of the line instead.
-            let reason = e.message().trim();
-            let Some(span) = e.span() else {
-                return StudyError::new(format!("{origin}: {reason}"));
-            };
-            let start = span.start.min(text.len());
-            let before = text.get(..start).unwrap_or("");
-            let line = before.matches('\n').count() + 1;
-            let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-            let column = before[line_start..].chars().count() + 1;
-            let rest = &text[line_start..];
-            let quoted = rest.lines().next().unwrap_or("");
-            let shown: String = quoted.chars().take(80).collect();
-            let more = if quoted.chars().count() > 80 {
-                " …"
-            } else {
-                ""
-            };
-            StudyError::new(format!(
-                "{origin}: line {line}, column {column}: {reason} (the line reads: {shown}{more})"
-            ))
-        })
+        parse_toml(text, origin)
     }
 
     /// Read the input tables the load cases name (at most [`limits::INPUT_BYTES`] each) and the
