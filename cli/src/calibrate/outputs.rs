@@ -338,7 +338,7 @@ fn fragment(study_path: &Path, s: &Checked, o: &Outcome) -> String {
 }
 
 /// The measured signals against the runs at the first start and at the estimate, one SVG per test.
-fn test_overlays(out: &Path, model: &Model, o: &Outcome) -> Result<Vec<String>> {
+fn test_overlays(out: &Path, model: &Model, o: &Outcome) -> Result<Vec<(String, String)>> {
     let s = model.study;
     let mut files = Vec::new();
     for (k, t) in s.tests.iter().enumerate() {
@@ -360,13 +360,13 @@ fn test_overlays(out: &Path, model: &Model, o: &Outcome) -> Result<Vec<String>> 
             t.offset,
             unit_of,
         )?;
-        files.push(file);
+        files.push((file, format!("test: {} ({})", t.name, t.file)));
     }
     Ok(files)
 }
 
 /// Each rig column's measured rows against the rig's curves at the start and at the estimate.
-fn rig_overlays(out: &Path, s: &Checked, o: &Outcome) -> Result<Vec<String>> {
+fn rig_overlays(out: &Path, s: &Checked, o: &Outcome) -> Result<Vec<(String, String)>> {
     let mut files = Vec::new();
     if s.rigs.is_empty() {
         return Ok(files);
@@ -435,7 +435,7 @@ fn rig_overlays(out: &Path, s: &Checked, o: &Outcome) -> Result<Vec<String>> {
             .collect();
         let file = format!("rig-{}.svg", k + 1);
         panels(&out.join(&file), &refs, (760, 280))?;
-        files.push(file);
+        files.push((file, format!("rig: {} ({})", rig.name, rig.file)));
     }
     Ok(files)
 }
@@ -456,13 +456,13 @@ fn html(
     o: &Outcome,
     flags: &[String],
     report: &Value,
-    svgs: &[String],
+    svgs: &[(String, String)],
 ) -> Result<String> {
     let mut h = String::from(
         "<!doctype html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>kingpin calibrate</title>\
          <style>body{font:14px/1.45 system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em}\
          table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}\
-         th:first-child,td:first-child{text-align:left}.flag{color:#a40000}svg{max-width:100%;height:auto}</style>\
+         th:first-child,td:first-child,td:nth-child(2){text-align:left}.flag{color:#a40000}svg{max-width:100%;height:auto}</style>\
          </head><body><h1>Calibration</h1>",
     );
     let _ = write!(
@@ -544,10 +544,10 @@ fn html(
         );
     }
     h.push_str("</table><h2>Measured against the model, at the start and calibrated</h2>");
-    for file in svgs {
+    for (file, title) in svgs {
         let svg = std::fs::read_to_string(out.join(file))
             .with_context(|| format!("{}", out.join(file).display()))?;
-        let _ = write!(h, "<h3>{}</h3>{svg}", escape(file));
+        let _ = write!(h, "<h3>{}</h3>{svg}", escape(title));
     }
     h.push_str("</body></html>\n");
     Ok(h)
