@@ -505,6 +505,29 @@ fn threads_do_not_change_a_byte_and_ctrl_c_stops_the_fit_saying_where() {
     let fragment = std::fs::read_to_string(one.join("uncertain.toml")).unwrap();
     assert!(fragment.contains("name = \"tyre.fr.cornering_stiffness\""));
     assert!(fragment.contains("coefficient = 0.999000"), "{fragment}");
+    // A robust study takes the fragment as its laws (here without the strut damping, which the
+    // small study designs), its correlations included, and runs.
+    let kept: Vec<&str> = fragment
+        .split("\n[[")
+        .filter(|block| !block.contains("strut_damping"))
+        .collect();
+    let robust = dir.join("robust.toml");
+    std::fs::write(
+        &robust,
+        common::study(&format!(
+            "{}\n{}",
+            common::SMALL_STUDY.replace("generations = 3", "generations = 1"),
+            kept.join("\n[[")
+        )),
+    )
+    .unwrap();
+    let printed = ok(&kingpin(&[
+        "optimise",
+        robust.to_str().unwrap(),
+        "--out",
+        dir.join("robust").to_str().unwrap(),
+    ]));
+    assert!(printed.contains("designs on the front"), "{printed}");
 
     // Many starts keep it busy; SIGINT after a second must end it within another, saying where.
     let long = dir.join("long.toml");
