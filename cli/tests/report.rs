@@ -13,8 +13,6 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-const CHROMIUM: &str = "/usr/bin/chromium";
-
 fn kingpin(args: &[&str]) {
     let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
         .args(args)
@@ -25,32 +23,6 @@ fn kingpin(args: &[&str]) {
         "kingpin {args:?}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-}
-
-/// Chromium headless with no network: every host unresolvable, a dead proxy, no background
-/// connections.
-fn chromium(profile: &Path, extra: &[&str], page: &Path) -> std::process::Output {
-    Command::new(CHROMIUM)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--host-resolver-rules=MAP * ~NOTFOUND",
-            "--proxy-server=127.0.0.1:9",
-            "--enable-logging=stderr",
-            "--v=0",
-            "--virtual-time-budget=10000",
-        ])
-        .arg(format!("--user-data-dir={}", profile.display()))
-        .args(extra)
-        .arg(format!("file://{}", page.display()))
-        .output()
-        .expect("run chromium")
 }
 
 /// A fresh folder `name` with the small study optimised into `out/`: (the folder, the study file,
@@ -67,22 +39,9 @@ fn optimised(name: &str) -> (PathBuf, String, PathBuf) {
     (dir, study, out)
 }
 
-/// Whether Chromium is here to test with (under CI it must be).
-fn have_chromium() -> bool {
-    if Path::new(CHROMIUM).exists() {
-        return true;
-    }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "{CHROMIUM} is missing: .ci/run installs Debian's chromium"
-    );
-    eprintln!("report test skipped: no {CHROMIUM} (apt-get install chromium)");
-    false
-}
-
 #[test]
 fn the_report_makes_no_network_request() {
-    if !have_chromium() {
+    if !common::have_chromium() {
         return;
     }
     let (dir, _, out) = optimised("report-net");
@@ -102,7 +61,7 @@ fn the_report_makes_no_network_request() {
         assert!(!stripped.contains(what), "report.html names {what}");
     }
     // With the network disabled the page still draws, and the browser fetched nothing for it.
-    let dom = chromium(&dir.join("profile"), &["--dump-dom"], &page);
+    let dom = common::chromium(&dir.join("profile"), &["--dump-dom"], &page);
     let html = String::from_utf8_lossy(&dom.stdout);
     assert!(
         html.contains("data-status=\"ok\""),
@@ -117,7 +76,7 @@ fn the_report_makes_no_network_request() {
 
 #[test]
 fn the_report_renders_every_panel_and_point_in_chromium_offline() {
-    if !have_chromium() {
+    if !common::have_chromium() {
         return;
     }
     let (dir, study, out) = optimised("report");
@@ -132,7 +91,7 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
         .records()
         .count();
     let objectives = 2;
-    let dom = chromium(&dir.join("profile"), &["--dump-dom"], &page);
+    let dom = common::chromium(&dir.join("profile"), &["--dump-dom"], &page);
     let html = String::from_utf8_lossy(&dom.stdout);
     let log = String::from_utf8_lossy(&dom.stderr);
     assert!(dom.status.success(), "{log}");
@@ -200,7 +159,7 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
     // Selecting a design (here through the link's #design=N, the same path as a click) moves the
     // highlight in every panel and fills the table with it.
     let last = front - 1;
-    let chosen = chromium(
+    let chosen = common::chromium(
         &dir.join("profile"),
         &["--dump-dom"],
         Path::new(&format!("{}#design={last}", page.display())),
@@ -217,7 +176,7 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
     );
 
     let shot = dir.join("report.png");
-    let took = chromium(
+    let took = common::chromium(
         &dir.join("profile"),
         &[
             "--hide-scrollbars",

@@ -299,3 +299,45 @@ pub fn ride_study(table: &str, repeats: usize) -> String {
     RIDE.replace("[[ROAD]]", &format!("[[{table}]]"))
         .replace("REPEATS", &format!("repeats = {repeats}"))
 }
+
+/// Debian's Chromium, for the tests of the HTML reports in a real browser (`.ci/run` installs it).
+pub const CHROMIUM: &str = "/usr/bin/chromium";
+
+/// Chromium headless with no network: every host unresolvable, a dead proxy, no background
+/// connections.
+pub fn chromium(profile: &Path, extra: &[&str], page: &Path) -> std::process::Output {
+    std::process::Command::new(CHROMIUM)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--host-resolver-rules=MAP * ~NOTFOUND",
+            "--proxy-server=127.0.0.1:9",
+            "--enable-logging=stderr",
+            "--v=0",
+            "--virtual-time-budget=10000",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .args(extra)
+        .arg(format!("file://{}", page.display()))
+        .output()
+        .expect("run chromium")
+}
+
+/// Whether Chromium is here to test with (under CI it must be).
+pub fn have_chromium() -> bool {
+    if Path::new(CHROMIUM).exists() {
+        return true;
+    }
+    assert!(
+        std::env::var_os("CI").is_none(),
+        "{CHROMIUM} is missing: .ci/run installs Debian's chromium"
+    );
+    eprintln!("browser test skipped: no {CHROMIUM} (apt-get install chromium)");
+    false
+}
