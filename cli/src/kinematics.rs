@@ -34,7 +34,7 @@ const DEG: f64 = 180.0 / std::f64::consts::PI;
 type Column = rig_files::Column<Reading>;
 
 /// Every quantity, in display units; one list for the CSV and the plots.
-const COLUMNS: &[Column] = &[
+pub const COLUMNS: &[Column] = &[
     ("travel_fl [mm]", |r| r.travel[0] * 1e3),
     ("travel_fr [mm]", |r| r.travel[1] * 1e3),
     ("toe_fl [deg]", |r| r.toe[0] * DEG),

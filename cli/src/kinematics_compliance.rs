@@ -20,7 +20,9 @@ pub const POINTS: usize = 13;
 /// list gives the gradients, per kN (per 100 N m for the aligning moment).
 type Column = rig_files::Column<Reading>;
 
-const COLUMNS: &[Column] = &[
+/// Every quantity of a sweep point, in display units; one list for the CSV, the plots and a
+/// calibration's rig tables.
+pub const COLUMNS: &[Column] = &[
     ("steer_fl [deg]", |r| r.steer[0] * DEG),
     ("steer_fr [deg]", |r| r.steer[1] * DEG),
     ("toe_fl [deg]", |r| r.toe[0] * DEG),

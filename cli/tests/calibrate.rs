@@ -3,7 +3,7 @@
 //! reported 95 % interval at least 17 times, with the estimates' spread matching the reported
 //! standard errors within a factor of 1.5; a pair one steady-state test cannot separate is flagged
 //! by name and a second test removes the flag; threads do not change a byte of calibration.json;
-//! Ctrl-C stops it, saying where; bad studies are refused before any run.
+//! Ctrl-C stops it, saying where; its report opens offline in Chromium.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -567,4 +567,183 @@ fn threads_do_not_change_a_byte_and_ctrl_c_stops_the_fit_saying_where() {
     // The latency is measured, not asserted here (cli/benches/signals.rs reports it).
     eprintln!("stopped {took:.3} s after SIGINT: {stderr}");
     assert!(!dir.join("out-long/calibration.json").exists());
+}
+
+#[test]
+fn the_calibration_report_opens_offline_in_chromium_with_every_estimate_and_overlay() {
+    if !common::have_chromium() {
+        return;
+    }
+    let dir = scratch("report");
+    let study = dir.join("calibrate.toml");
+    std::fs::write(
+        &study,
+        example_study(&root().join("docs/examples/calibration")),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    ok(&kingpin(&[
+        "calibrate",
+        study.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let page = out.join("calibration.html");
+    let text = std::fs::read_to_string(&page).unwrap();
+    let stripped = text.replace("http://www.w3.org/2000/svg", "");
+    for what in [
+        "http://",
+        "https://",
+        "<link",
+        "@import",
+        "<script src",
+        "url(",
+    ] {
+        assert!(!stripped.contains(what), "calibration.html names {what}");
+    }
+    let dom = common::chromium(&dir.join("profile"), &["--dump-dom"], &page);
+    assert!(
+        dom.status.success(),
+        "{}",
+        String::from_utf8_lossy(&dom.stderr)
+    );
+    let html = String::from_utf8_lossy(&dom.stdout);
+    let c = calibration(&out);
+    // Every parameter's row with its estimate as printed, the three overlays drawn inline.
+    for p in c["parameters"].as_array().unwrap() {
+        let shown = format!(
+            "<td>{:.6}</td>",
+            p["estimate"].as_f64().unwrap() / p["display_factor"].as_f64().unwrap()
+        );
+        assert!(html.contains(&shown), "{} {shown}", p["name"]);
+    }
+    assert_eq!(html.matches("<svg").count(), 3, "overlays");
+    assert!(html.contains("No warnings"));
+    let shot = dir.join("calibration.png");
+    common::chromium(
+        &dir.join("profile"),
+        &[
+            &format!("--screenshot={}", shot.display()),
+            "--window-size=1200,2400",
+        ],
+        &page,
+    );
+    assert!(
+        std::fs::metadata(&shot).unwrap().len() > 50_000,
+        "screenshot"
+    );
+}
+
+#[test]
+fn bushing_rates_come_back_from_a_compliance_rig_table() {
+    // The compliance half of the rig: a lateral-force and a braking sweep of a car whose rear
+    // lower-arm bushings and top mounts are softer than nominal, read as a K&C rig reports them
+    // (compliance steer, camber and wheel-centre movement), with 0.005° and 0.02 mm of noise.
+    let dir = scratch("compliance");
+    let truth = [
+        ("suspension.fl.lca_rear_bushing.radial_rate", 1.6e6),
+        ("suspension.fr.lca_rear_bushing.radial_rate", 1.6e6),
+        ("suspension.fl.top_mount_bushing.radial_rate", 1.5e6),
+        ("suspension.fr.top_mount_bushing.radial_rate", 1.5e6),
+    ];
+    let rig = dir.join("rig");
+    let mut args = vec![
+        "kinematics".to_string(),
+        "--out".into(),
+        rig.display().to_string(),
+    ];
+    for (name, value) in truth {
+        args.push("--set".into());
+        args.push(format!("{name}={value}"));
+    }
+    ok(&kingpin(
+        &args.iter().map(String::as_str).collect::<Vec<_>>(),
+    ));
+    let (header, rows) = read_table(&rig.join("compliance.csv"));
+    let at = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let columns = [
+        ("steer_fl [deg]", 0.005),
+        ("camber_fl [deg]", 0.005),
+        ("centre_y_fl [mm]", 0.02),
+        ("centre_x_fl [mm]", 0.02),
+    ];
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
+    let mut head = vec!["test".to_string(), "input".into()];
+    head.extend(columns.iter().map(|c| c.0.to_string()));
+    let body: Vec<Vec<String>> = rows
+        .iter()
+        .filter(|r| {
+            r[at("car")] == "design"
+                && ["lateral_in_phase", "braking"].contains(&r[at("test")].as_str())
+        })
+        .map(|r| {
+            let mut row = vec![r[at("test")].clone(), r[at("input")].clone()];
+            for (c, sd) in columns {
+                let x: f64 = r[at(c)].parse().unwrap();
+                row.push(format!(
+                    "{:.6}",
+                    x + Normal::new(0.0, sd).unwrap().sample(&mut rng)
+                ));
+            }
+            row
+        })
+        .collect();
+    assert_eq!(body.len(), 26, "two sweeps of 13 points");
+    write_table(&dir.join("compliance.csv"), &head, &body);
+    let study = dir.join("calibrate.toml");
+    std::fs::write(
+        &study,
+        format!(
+            r#"fmu = "{}"
+[[parameter]]
+name = "suspension.fl.lca_rear_bushing.radial_rate"
+also = ["suspension.fr.lca_rear_bushing.radial_rate"]
+min = 5e5
+max = 5e6
+[[parameter]]
+name = "suspension.fl.top_mount_bushing.radial_rate"
+also = ["suspension.fr.top_mount_bushing.radial_rate"]
+min = 5e5
+max = 5e6
+[[rig]]
+name = "compliance"
+measured = "{}"
+[[rig.signal]]
+name = "steer_fl [deg]"
+noise = 0.005
+[[rig.signal]]
+name = "camber_fl [deg]"
+noise = "0.005 deg"
+[[rig.signal]]
+name = "centre_y_fl [mm]"
+noise = "0.02 mm"
+[[rig.signal]]
+name = "centre_x_fl [mm]"
+noise = 0.02
+"#,
+            common::fmu_path().display(),
+            dir.join("compliance.csv").display()
+        ),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    ok(&kingpin(&[
+        "calibrate",
+        study.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let c = calibration(&out);
+    for (j, truth) in [1.6e6, 1.5e6].into_iter().enumerate() {
+        let p = &c["parameters"][j];
+        let (x, se) = (
+            p["estimate"].as_f64().unwrap(),
+            p["standard_error"].as_f64().unwrap(),
+        );
+        eprintln!("{}: {x} ± {se} (truth {truth})", p["name"]);
+        assert!((x - truth).abs() < 3.0 * se, "{}: {x} ± {se}", p["name"]);
+        assert!(se < 0.1 * truth, "{}: se {se}", p["name"]);
+    }
+    assert!(c["flags"].as_array().unwrap().is_empty(), "{}", c["flags"]);
+    assert!(out.join("rig-1.svg").exists());
 }

@@ -103,6 +103,36 @@ fn bad_studies_and_files_are_refused_before_any_run_naming_the_field() {
     );
     assert!(e.contains("huge.csv") && e.contains("bytes"), "{e}");
 
+    // A rig row outside the rig's sweep, and a test the rig does not have.
+    let rig = dir.join("rig.csv");
+    let rig_text = std::fs::read_to_string(&rig).unwrap();
+    for (text, needles) in [
+        (
+            rig_text.replacen("parallel_travel,-80,", "parallel_travel,-90,", 1),
+            vec![
+                "rig K&C: parallel travel and roll",
+                "input -90",
+                "outside the rig's range [-80, 80]",
+            ],
+        ),
+        (
+            rig_text.replacen("parallel_travel,-80,", "heave,-80,", 1),
+            vec![
+                "rig[0]",
+                "rig.csv row 2",
+                "\"heave\"",
+                "parallel_travel, roll, steer, lateral_in_phase",
+            ],
+        ),
+    ] {
+        std::fs::write(&rig, text).unwrap();
+        let e = refused(&dir, &good);
+        for n in needles {
+            assert!(e.contains(n), "{n}: {e}");
+        }
+    }
+    std::fs::write(&rig, &rig_text).unwrap();
+
     // The study's fields.
     let studies: Vec<(String, Vec<&str>)> = vec![
         (

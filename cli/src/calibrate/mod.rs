@@ -1,13 +1,14 @@
 //! `kingpin calibrate STUDY`: the parameters that explain measured tests and rig tables, with how
 //! sure they are. The study ([`study`]) names the parameters with bounds and optional priors, the
 //! measured time histories (driven through the FMU as `kingpin compare` drives them) and K&C rig
-//! tables; [`residuals`] turns a parameter point into weighted residuals; the bounded
+//! tables ([`rig`]: both halves of `kingpin kinematics`); [`residuals`] turns a parameter point into weighted residuals; the bounded
 //! Levenberg–Marquardt fit and its linearised covariance are `optimise::least_squares`; [`outputs`]
 //! writes calibration.json, the calibrated vehicle file, the `[[uncertain]]` fragment, the overlays
 //! and the HTML report.
 
 mod outputs;
 mod residuals;
+mod rig;
 pub mod study;
 
 use std::path::{Path, PathBuf};

@@ -10,7 +10,8 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use serde_json::{Value, json};
 
-use super::residuals::{Model, rig_readings};
+use super::residuals::Model;
+use super::rig;
 use super::study::Checked;
 use super::{INSEPARABLE, Outcome};
 use crate::plot::{Axes, Series, Style, panels};
@@ -371,23 +372,14 @@ fn rig_overlays(out: &Path, s: &Checked, o: &Outcome) -> Result<Vec<(String, Str
     if s.rigs.is_empty() {
         return Ok(files);
     }
-    let before = rig_readings(s, &o.starts[0].0)?;
-    let after = rig_readings(s, &o.best.estimate)?;
-    for (k, rig) in s.rigs.iter().enumerate() {
+    let before = rig::readings(s, &o.starts[0].0)?;
+    let after = rig::readings(s, &o.best.estimate)?;
+    for (k, table) in s.rigs.iter().enumerate() {
         let mut charts = Vec::new();
-        for sig in &rig.signals {
-            let f = crate::kinematics::column(&sig.name)
-                .ok_or_else(|| anyhow::anyhow!("no column {}", sig.name))?;
-            let mut tests: Vec<_> = sig.rows.iter().map(|r| r.0).collect();
+        for sig in &table.signals {
+            let mut tests: Vec<&str> = sig.rows.iter().map(|r| r.0).collect();
             tests.dedup();
             for test in tests {
-                let curve = |readings: &[kingpin::model::kinematics::Reading]| {
-                    readings
-                        .iter()
-                        .filter(|r| r.test == test)
-                        .map(|r| (crate::kinematics::input_value(r), f(r)))
-                        .collect()
-                };
                 let series = vec![
                     Series {
                         name: "measured".into(),
@@ -401,18 +393,18 @@ fn rig_overlays(out: &Path, s: &Checked, o: &Outcome) -> Result<Vec<(String, Str
                     },
                     Series {
                         name: "start".into(),
-                        points: curve(&before),
+                        points: before.curve(test, &sig.name),
                         style: Style::Line,
                     },
                     Series {
                         name: "calibrated".into(),
-                        points: curve(&after),
+                        points: after.curve(test, &sig.name),
                         style: Style::Line,
                     },
                 ];
                 charts.push((
-                    format!("{} in {}", sig.name, test.name()),
-                    crate::kinematics::input_label(test),
+                    format!("{} in {test}", sig.name),
+                    after.input_label(test),
                     sig.name.clone(),
                     series,
                 ));
@@ -435,7 +427,7 @@ fn rig_overlays(out: &Path, s: &Checked, o: &Outcome) -> Result<Vec<(String, Str
             .collect();
         let file = format!("rig-{}.svg", k + 1);
         panels(&out.join(&file), &refs, (760, 280))?;
-        files.push((file, format!("rig: {} ({})", rig.name, rig.file)));
+        files.push((file, format!("rig: {} ({})", table.name, table.file)));
     }
     Ok(files)
 }

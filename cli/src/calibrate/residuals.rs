@@ -1,17 +1,17 @@
 //! The residuals of a calibration at a parameter point: each test run through the FMU as `kingpin
 //! compare` runs it, each rig table against `kingpin kinematics`' curves of the same car, and the
-//! priors, each divided by its noise sd (or multiplied by its weight). A batch of points runs on
-//! the worker threads, one run per (point, test), collected by index, so the numbers do not depend
-//! on the thread count.
+//! priors, each divided by its noise sd (or multiplied by its weight). A batch of points runs as
+//! the optimiser's runs do (`optimise::dispatch`), one task per (point, test) on the worker
+//! threads, the results in task order, so the numbers do not depend on the thread count.
 
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::{Result, anyhow};
 use fmi::import::Fmu;
+use optimise::dispatch::{Task, TaskResult, Tasks, run_local};
 use optimise::least_squares::Residuals;
 
-use super::study::{Checked, Rig, Test};
+use super::study::{Checked, Test};
 use crate::simulate::{self, Table};
 
 /// The calibration's model: the study, the loaded FMU and the threads it may use.
@@ -75,15 +75,15 @@ impl Model<'_> {
         Ok(())
     }
 
-    /// The residuals of every rig table at `x`: the kinematic analysis of the car with the
-    /// vehicle file's and the parameters' values.
+    /// The residuals of every rig table at `x`: the rig's analysis of the car with the vehicle
+    /// file's and the parameters' values.
     fn rig_residuals(&self, x: &[f64], out: &mut Vec<f64>) -> Result<()> {
         if self.study.rigs.is_empty() {
             return Ok(());
         }
-        let readings = rig_readings(self.study, x)?;
+        let readings = super::rig::readings(self.study, x)?;
         for rig in &self.study.rigs {
-            rig_residuals(rig, &readings, out)?;
+            super::rig::residuals(rig, &readings, out)?;
         }
         Ok(())
     }
@@ -98,117 +98,55 @@ impl Model<'_> {
     }
 }
 
-/// The kinematic rig's readings of the car at `x`.
-pub fn rig_readings(
-    study: &Checked,
-    x: &[f64],
-) -> Result<Vec<kingpin::model::kinematics::Reading>> {
-    let md = fmi::model_description::from_info(&kingpin::fmu::model_info(), "");
-    let mut values = Vec::new();
-    for a in &study.vehicle {
-        if let (name, optimise::study::start_value::SetValue::Real(_, v)) =
-            optimise::study::start_value::assignment(&md, a, "vehicle")?
-        {
-            values.push((name, v));
-        }
+/// One run of the calibration, as the optimiser's dispatch executes it: the task is the test's
+/// index followed by the parameter point, the result that test's residuals.
+impl Tasks for Model<'_> {
+    fn slots(&self) -> usize {
+        self.threads
     }
-    for (p, &value) in study.parameters.iter().zip(x) {
-        values.extend(p.variables.iter().map(|v| (v.clone(), value)));
-    }
-    let car = kingpin::fmu::vehicle_with(&values).map_err(|e| anyhow!("rig: {e}"))?;
-    kingpin::model::kinematics::analyse(&car).map_err(|e| anyhow!("rig: {e}"))
-}
 
-/// One rig table's residuals against the readings: each measured row against the rig's curve for
-/// its test, linear between the rig's points (5 mm, 0.25°, lock/20 apart).
-pub fn rig_residuals(
-    rig: &Rig,
-    readings: &[kingpin::model::kinematics::Reading],
-    out: &mut Vec<f64>,
-) -> Result<()> {
-    for s in &rig.signals {
-        let f = crate::kinematics::column(&s.name)
-            .ok_or_else(|| anyhow!("rig {}: no column {}", rig.name, s.name))?;
-        for &(test, input, measured) in &s.rows {
-            let curve: Vec<(f64, f64)> = readings
-                .iter()
-                .filter(|r| r.test == test)
-                .map(|r| (crate::kinematics::input_value(r), f(r)))
-                .collect();
-            let (xs, ys): (Vec<f64>, Vec<f64>) = curve.into_iter().unzip();
-            let model = crate::compare::interpolate(&xs, &ys, input).ok_or_else(|| {
-                anyhow!(
-                    "rig {}: {} input {input} is outside the rig's range [{}, {}] ({})",
-                    rig.name,
-                    test.name(),
-                    xs.first().copied().unwrap_or(0.0),
-                    xs.last().copied().unwrap_or(0.0),
-                    crate::kinematics::input_label(test)
-                )
-            })?;
-            out.push(s.scale * (model - measured));
-        }
+    fn run_task(&self, _slot: usize, task: &[f64]) -> TaskResult {
+        let (index, x) = task.split_first().ok_or("an empty task")?;
+        let test = self
+            .study
+            .tests
+            .get(*index as usize)
+            .ok_or_else(|| format!("no test {index}"))?;
+        let table = self
+            .simulate(test, x)
+            .map_err(|e| format!("test {}: {e:#}", test.name))?;
+        let mut r = Vec::new();
+        Self::test_residuals(test, &table, &mut r).map_err(|e| format!("{e:#}"))?;
+        Ok(r)
     }
-    Ok(())
 }
 
 impl Residuals for Model<'_> {
     type Error = anyhow::Error;
 
     fn evaluate(&self, points: &[Vec<f64>]) -> Result<Vec<Vec<f64>>> {
-        let tests = self.study.tests.len();
-        let jobs = points.len() * tests;
-        let tables: Vec<Mutex<Option<Result<Table>>>> =
-            (0..jobs).map(|_| Mutex::new(None)).collect();
-        let next = AtomicUsize::new(0);
-        std::thread::scope(|scope| {
-            for _ in 0..self.threads.min(jobs) {
-                scope.spawn(|| {
-                    loop {
-                        let job = next.fetch_add(1, Ordering::Relaxed);
-                        if job >= jobs {
-                            break;
-                        }
-                        let run =
-                            self.simulate(&self.study.tests[job % tests], &points[job / tests]);
-                        let failed = run.is_err();
-                        if let Ok(mut slot) = tables[job].lock() {
-                            *slot = Some(run);
-                        }
-                        if failed {
-                            // The batch fails as a whole: leave the rest of its runs.
-                            next.store(jobs, Ordering::Relaxed);
-                        }
-                    }
-                });
-            }
-        });
-        let mut tables = tables.into_iter().map(|m| {
-            m.into_inner()
-                .map_err(|_| anyhow!("a worker thread panicked"))
-        });
+        // Every (point, test) run on the worker threads, the results in that order.
+        let list: Vec<Task> = points
+            .iter()
+            .flat_map(|x| {
+                (0..self.study.tests.len())
+                    .map(move |k| std::iter::once(k as f64).chain(x.iter().copied()).collect())
+            })
+            .collect();
+        let mut runs = run_local(self, &list).into_iter();
         let mut out = Vec::with_capacity(points.len());
         for x in points {
             let mut r = Vec::new();
-            for test in &self.study.tests {
-                let table = match tables.next() {
-                    Some(Ok(Some(Ok(table)))) => table,
-                    Some(Ok(Some(Err(e)))) => {
-                        return Err(e.context(format!("test {}", test.name)));
-                    }
-                    Some(Err(e)) => return Err(e),
-                    // A run left after another failed: the failure is reported where it is.
-                    _ => continue,
-                };
-                Self::test_residuals(test, &table, &mut r)?;
+            for _ in &self.study.tests {
+                match runs.next() {
+                    Some(Ok(residuals)) => r.extend(residuals),
+                    Some(Err(e)) => return Err(anyhow!(e)),
+                    None => return Err(anyhow!("a run of the batch returned nothing")),
+                }
             }
             self.rig_residuals(x, &mut r)?;
             self.prior_residuals(x, &mut r);
             out.push(r);
-        }
-        if out.iter().any(|r| r.len() != self.study.residual_count()) {
-            // Only reachable when a run failed and the others were left: find that failure.
-            return Err(anyhow!("a run of the batch failed"));
         }
         Ok(out)
     }

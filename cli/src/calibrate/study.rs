@@ -224,12 +224,12 @@ pub struct Test {
     pub signals: Vec<Signal>,
 }
 
-/// A rig column: (test, input in display units, measured value) rows, and its residual factor.
+/// A rig column: (test name, input in display units, measured value) rows, and its residual factor.
 pub struct RigSignal {
     /// kinematics.csv column.
     pub name: String,
     /// Rows.
-    pub rows: Vec<(kingpin::model::kinematics::Test, f64, f64)>,
+    pub rows: Vec<(&'static str, f64, f64)>,
     /// Residual factor.
     pub scale: f64,
     /// The stated noise sd, in the column's unit.
@@ -605,7 +605,6 @@ fn check_test(md: &ModelDescription, t: &TestSection, i: usize) -> Result<Test> 
 
 /// A rig table checked: its columns exist in `kingpin kinematics`, its tests are the rig's.
 fn check_rig(r: &RigSection, i: usize) -> Result<Rig> {
-    use kingpin::model::kinematics::Test as RigTest;
     let field = format!("rig[{i}] ({})", r.name);
     let text =
         simulate::read_text(Path::new(&r.measured)).with_context(|| format!("{field}.measured"))?;
@@ -632,9 +631,11 @@ fn check_rig(r: &RigSection, i: usize) -> Result<Rig> {
     let mut columns = Vec::new();
     for (k, s) in r.signal.iter().enumerate() {
         let sfield = format!("{field}.signal[{k}] ({})", s.name);
-        if crate::kinematics::column(&s.name).is_none() {
+        if !super::rig::has_column(super::rig::Half::Kinematic, &s.name)
+            && !super::rig::has_column(super::rig::Half::Compliance, &s.name)
+        {
             bail!(
-                "{sfield}: kingpin kinematics has no column {} (see its kinematics.csv)",
+                "{sfield}: kingpin kinematics has no column {} (see its kinematics.csv and compliance.csv)",
                 s.name
             );
         }
@@ -679,16 +680,23 @@ fn check_rig(r: &RigSection, i: usize) -> Result<Rig> {
             );
         }
         let row = line + 2;
-        let test = match record.get(test_col).unwrap_or("") {
-            "parallel_travel" => RigTest::ParallelTravel,
-            "roll" => RigTest::Roll,
-            "steer" => RigTest::Steer,
-            other => bail!(
-                "{field}: {} row {row}: test \"{}\" is not parallel_travel, roll or steer",
+        let cell = record.get(test_col).unwrap_or("");
+        let Some((test, half)) = super::rig::half(cell) else {
+            let names: Vec<&str> = super::rig::tests().iter().map(|t| t.0).collect();
+            bail!(
+                "{field}: {} row {row}: test {} is not one of the rig's tests ({})",
                 r.measured,
-                fmi::import::echo(other)
-            ),
+                fmi::import::echo(cell),
+                names.join(", ")
+            );
         };
+        if let Some(c) = columns.iter().find(|c| !super::rig::has_column(half, &c.0)) {
+            bail!(
+                "{field}: {} row {row}: the {test} test has no column {} (kingpin kinematics writes it for the other half of the rig)",
+                r.measured,
+                c.0
+            );
+        }
         let number = |index: usize, name: &str| -> Result<f64> {
             let cell = record.get(index).unwrap_or("");
             match cell.parse::<f64>() {
@@ -875,6 +883,15 @@ impl Calibration {
             rigs,
             known_noise,
         };
+        // A rig row outside the rig's sweep is refused now, not at the first evaluation.
+        if !checked.rigs.is_empty() {
+            let start: Vec<f64> = checked.parameters.iter().map(|p| p.start).collect();
+            let readings = super::rig::readings(&checked, &start)?;
+            let mut residuals = Vec::new();
+            for rig in &checked.rigs {
+                super::rig::residuals(rig, &readings, &mut residuals)?;
+            }
+        }
         let m = checked.residual_count();
         if m > limits::RESIDUALS {
             bail!(
