@@ -28,6 +28,15 @@ fn short(x: f64) -> String {
     optimise::study::schema::short(x)
 }
 
+/// The Jacobian's singular values (unit-norm columns) as printed.
+fn singular_values(u: &optimise::least_squares::Uncertainty) -> String {
+    u.singular_values
+        .iter()
+        .map(|v| format!("{v:.3e}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The warnings a user must read, by name: pairs the tests cannot separate, a rank-deficient
 /// Jacobian, estimates on a bound, fits out of iterations, residuals unlike the stated noise.
 pub fn flags(s: &Checked, o: &Outcome) -> Vec<String> {
@@ -62,11 +71,7 @@ pub fn flags(s: &Checked, o: &Outcome) -> Vec<String> {
         flags.push(format!(
             "rank deficient: the Jacobian has rank {} of {n} (singular values {}); the tests do not determine the direction of {}",
             u.rank,
-            u.singular_values
-                .iter()
-                .map(|v| format!("{v:.3e}"))
-                .collect::<Vec<_>>()
-                .join(", "),
+            singular_values(u),
             involved.join(", ")
         ));
     }
@@ -135,12 +140,7 @@ pub fn print(s: &Checked, o: &Outcome, flags: &[String]) -> Result<()> {
         short(o.best.cost.1),
         o.uncertainty.reduced_chi_square,
         o.uncertainty.dof,
-        o.uncertainty
-            .singular_values
-            .iter()
-            .map(|v| format!("{v:.3e}"))
-            .collect::<Vec<_>>()
-            .join(", ")
+        singular_values(&o.uncertainty)
     )?;
     if s.parameters.len() > 1 {
         say!("correlation:")?;
@@ -509,12 +509,7 @@ fn html(
     let _ = write!(
         h,
         "</table><p>Singular values of the Jacobian with unit-norm columns: {}.</p>",
-        o.uncertainty
-            .singular_values
-            .iter()
-            .map(|v| format!("{v:.3e}"))
-            .collect::<Vec<_>>()
-            .join(", ")
+        singular_values(&o.uncertainty)
     );
     h.push_str("<h2>Residuals per signal</h2><table><tr><th>test</th><th>signal</th><th>unit</th><th>samples</th><th>RMS at the start</th><th>RMS calibrated</th><th>noise sd</th></tr>");
     for row in report["residuals"]["per_signal"]
