@@ -293,7 +293,7 @@ pub fn parse(text: &str, origin: &str) -> Result<Calibration> {
 }
 
 /// The residual factor of a signal: 1/noise (noise in SI, `expected` its dimension) or the weight.
-fn scale_of(
+pub(super) fn scale_of(
     s: &SignalSection,
     field: &str,
     noise_si: impl Fn(&Quantity) -> Result<f64>,
@@ -603,138 +603,6 @@ fn check_test(md: &ModelDescription, t: &TestSection, i: usize) -> Result<Test> 
     })
 }
 
-/// A rig table checked: its columns exist in `kingpin kinematics`, its tests are the rig's.
-fn check_rig(r: &RigSection, i: usize) -> Result<Rig> {
-    let field = format!("rig[{i}] ({})", r.name);
-    let text =
-        simulate::read_text(Path::new(&r.measured)).with_context(|| format!("{field}.measured"))?;
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let header: Vec<String> = reader
-        .headers()
-        .with_context(|| format!("{field}: {}", r.measured))?
-        .iter()
-        .map(str::to_string)
-        .collect();
-    let at = |name: &str| header.iter().position(|h| h == name);
-    let (Some(test_col), Some(input_col)) = (at("test"), at("input")) else {
-        bail!(
-            "{field}: {} needs the columns test and input (it has {})",
-            r.measured,
-            header.join(", ")
-        );
-    };
-    if r.signal.is_empty() {
-        bail!("{field}: give the columns to match, [[rig.signal]] with name and noise");
-    }
-    let mut columns = Vec::new();
-    for (k, s) in r.signal.iter().enumerate() {
-        let sfield = format!("{field}.signal[{k}] ({})", s.name);
-        if !super::rig::has_column(super::rig::Half::Kinematic, &s.name)
-            && !super::rig::has_column(super::rig::Half::Compliance, &s.name)
-        {
-            bail!(
-                "{sfield}: kingpin kinematics has no column {} (see its kinematics.csv and compliance.csv)",
-                s.name
-            );
-        }
-        let Some(index) = at(&s.name) else {
-            bail!(
-                "{sfield}: {} has no such column (it has {})",
-                r.measured,
-                header.join(", ")
-            );
-        };
-        // A noise with a unit comes to the column's unit (the bracket of its name).
-        let unit = s
-            .name
-            .split_once('[')
-            .map(|(_, u)| u.trim_end_matches(']').to_string());
-        let (scale, noise) = scale_of(s, &sfield, |q| match q {
-            Quantity::Number(x) => Ok(*x),
-            Quantity::Text(_) => {
-                let si = q.si(&format!("{sfield}.noise"))?;
-                let factor = unit
-                    .as_ref()
-                    .and_then(|u| Quantity::Text(format!("1 {u}")).si("").ok())
-                    .ok_or_else(|| {
-                        anyhow!(
-                            "{sfield}.noise: give a number in the column's own unit; it has none kingpin converts"
-                        )
-                    })?;
-                Ok(si / factor)
-            }
-        })?;
-        columns.push((s.name.clone(), index, scale, noise, Vec::new()));
-    }
-    let mut rows = 0usize;
-    for (line, record) in reader.records().enumerate() {
-        let record = record.with_context(|| format!("{field}: {}", r.measured))?;
-        rows += 1;
-        if rows > limits::RESIDUALS {
-            bail!(
-                "{field}: {} has more than {} rows",
-                r.measured,
-                limits::RESIDUALS
-            );
-        }
-        let row = line + 2;
-        let cell = record.get(test_col).unwrap_or("");
-        let Some((test, half)) = super::rig::half(cell) else {
-            let names: Vec<&str> = super::rig::tests().iter().map(|t| t.0).collect();
-            bail!(
-                "{field}: {} row {row}: test {} is not one of the rig's tests ({})",
-                r.measured,
-                fmi::import::echo(cell),
-                names.join(", ")
-            );
-        };
-        if let Some(c) = columns.iter().find(|c| !super::rig::has_column(half, &c.0)) {
-            bail!(
-                "{field}: {} row {row}: the {test} test has no column {} (kingpin kinematics writes it for the other half of the rig)",
-                r.measured,
-                c.0
-            );
-        }
-        let number = |index: usize, name: &str| -> Result<f64> {
-            let cell = record.get(index).unwrap_or("");
-            match cell.parse::<f64>() {
-                Ok(x) if x.is_finite() => Ok(x),
-                _ => bail!(
-                    "{field}: {} row {row}, column {name}: \"{}\" is not a finite number",
-                    r.measured,
-                    fmi::import::echo(cell)
-                ),
-            }
-        };
-        let input = number(input_col, "input")?;
-        for c in &mut columns {
-            let y = number(c.1, &c.0)?;
-            c.4.push((test, input, y));
-        }
-    }
-    if rows < 2 {
-        bail!(
-            "{field}: {} has {rows} data rows; a rig table needs at least two",
-            r.measured
-        );
-    }
-    Ok(Rig {
-        name: r.name.clone(),
-        file: r.measured.clone(),
-        signals: columns
-            .into_iter()
-            .map(|(name, _, scale, noise, rows)| RigSignal {
-                name,
-                rows,
-                scale,
-                noise,
-            })
-            .collect(),
-    })
-}
-
 impl Calibration {
     /// Check everything against the FMU's modelDescription `md` and read the measured files.
     pub fn check(&self, md: &ModelDescription) -> Result<Checked> {
@@ -847,7 +715,7 @@ impl Calibration {
             .rigs
             .iter()
             .enumerate()
-            .map(|(i, r)| check_rig(r, i))
+            .map(|(i, r)| super::rig::read_table(r, i))
             .collect::<Result<Vec<_>>>()?;
         let stated: Vec<bool> = tests
             .iter()
