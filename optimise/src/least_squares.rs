@@ -205,8 +205,11 @@ pub fn fit<R: Residuals>(
     let mut lambda = 1e-3;
     let mut stop = Stop::Iterations;
     let mut jac = DMatrix::zeros(m, n);
+    // Whether `jac` is the Jacobian at `x` (no step accepted since it was evaluated).
+    let mut current = false;
     while iterations < settings.iterations {
         jac = jacobian(model, &x, m, lower, upper, settings.difference)?;
+        current = true;
         iterations += 1;
         evaluations += 2 * n;
         // In the range-scaled coordinates u = (θ − lower) / range the problem is well scaled
@@ -245,6 +248,7 @@ pub fn fit<R: Residuals>(
             if trial_cost < cost {
                 let gain = (cost - trial_cost) / cost.max(f64::MIN_POSITIVE);
                 x = trial;
+                current = false;
                 r = rt;
                 cost = trial_cost;
                 lambda = (lambda / 3.0).max(1e-12);
@@ -270,7 +274,7 @@ pub fn fit<R: Residuals>(
             break;
         }
     }
-    if stop.converged() || iterations == settings.iterations {
+    if !current {
         // The Jacobian at the estimate itself, for its uncertainty.
         jac = jacobian(model, &x, m, lower, upper, settings.difference)?;
         evaluations += 2 * n;
