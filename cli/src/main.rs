@@ -23,9 +23,9 @@ mod kinematics;
 mod kinematics_compliance;
 mod manoeuvre_report;
 mod optimise;
-#[cfg(feature = "mpi")]
-mod optimise_mpi;
 mod plot;
+#[cfg(feature = "mpi")]
+mod ranks;
 mod report;
 mod report_kinematics;
 mod rig_files;
@@ -143,6 +143,10 @@ pub fn load_fmu(path: &std::path::Path, hint: &str) -> anyhow::Result<fmi::impor
         }
     })
 }
+
+/// The refusal of `--mpi` by a kingpin built without the feature.
+#[cfg(not(feature = "mpi"))]
+pub const NO_MPI: &str = "--mpi: this kingpin was built without MPI; build it with `cargo build --release --features mpi` (needs an MPI library and libclang, e.g. Debian's libopenmpi-dev and libclang-dev)";
 
 /// The worker threads a command runs: `--threads` if given (each owns an FMU instance, and more
 /// than a few per core only add memory, so at most 8 per core), else one per core.

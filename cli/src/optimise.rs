@@ -124,11 +124,9 @@ pub fn run(args: &Args) -> Result<()> {
     }
     if args.mpi {
         #[cfg(feature = "mpi")]
-        return crate::optimise_mpi::run(args);
+        return crate::ranks::optimise(args);
         #[cfg(not(feature = "mpi"))]
-        bail!(
-            "--mpi: this kingpin was built without MPI; build it with `cargo build --release --features mpi` (needs an MPI library and libclang, e.g. Debian's libopenmpi-dev and libclang-dev)"
-        );
+        bail!(crate::NO_MPI);
     }
     run_here(args, None)
 }

@@ -83,9 +83,13 @@ impl Table {
     /// declares for the variable of that name (a display unit such as deg or km/h is converted);
     /// a column the FMU does not know keeps its values and unit. At most `MAX_STEPS` rows.
     pub fn read_csv(path: &Path, md: &ModelDescription) -> Result<Table> {
-        let text = read_text(path)?;
+        Self::parse_csv(&read_text(path)?, &path.display().to_string(), md)
+    }
+
+    /// [`Table::read_csv`] of a table's text, named `origin` in messages.
+    pub fn parse_csv(text: &str, origin: &str, md: &ModelDescription) -> Result<Table> {
         let mut units = Vec::new();
-        let series = TimeSeries::parse(&text, &path.display().to_string(), |name, unit| {
+        let series = TimeSeries::parse(text, origin, |name, unit| {
             let declared = md.variable(name).and_then(|v| v.real.as_ref());
             match declared {
                 Some(real) => {
@@ -99,7 +103,7 @@ impl Table {
             }
         })?;
         if series.times.len() < 2 {
-            bail!("{}: needs at least two rows", path.display());
+            bail!("{origin}: needs at least two rows");
         }
         Ok(Table {
             names: series.names,

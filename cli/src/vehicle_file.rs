@@ -15,10 +15,12 @@ pub fn read(path: &Path) -> Result<Vec<(String, toml::Value)>> {
         "a vehicle file",
         optimise::study::limits::VEHICLE_BYTES,
     )?;
-    Ok(optimise::study::starts::parse(
-        &text,
-        &path.display().to_string(),
-    )?)
+    parse(&text, &path.display().to_string())
+}
+
+/// [`read`] of a vehicle file's text, named `origin` in messages.
+pub fn parse(text: &str, origin: &str) -> Result<Vec<(String, toml::Value)>> {
+    Ok(optimise::study::starts::parse(text, origin)?)
 }
 
 /// A start value as `kingpin simulate --set` reads it (a number's shortest exact decimal, so an

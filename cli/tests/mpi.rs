@@ -391,3 +391,86 @@ fn a_rank_whose_fmu_does_not_load_is_named() {
         "{text}"
     );
 }
+
+/// `kingpin calibrate`'s worked example in `d`: the measured files copied beside a study that
+/// names them by relative path, and the FMU under test by absolute path.
+fn calibration_example(d: &Path) -> String {
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/examples/calibration");
+    for f in ["step.csv", "release.csv", "rig.csv"] {
+        std::fs::copy(example.join(f), d.join(f)).expect(f);
+    }
+    let text = std::fs::read_to_string(example.join("calibrate.toml")).expect("study");
+    let fmu = format!("fmu = \"{}\"", common::fmu_path().display());
+    let study = text
+        .replace("fmu = \"target/fmu/kingpin.fmu\"", &fmu)
+        .replace("docs/examples/calibration/", "");
+    assert!(study.contains(&fmu) && study.contains("measured = \"step.csv\""));
+    let file = d.join("calibrate.toml");
+    std::fs::write(&file, study).expect("study");
+    file.display().to_string()
+}
+
+#[test]
+fn a_calibration_is_byte_identical_under_mpi_and_its_workers_read_no_file() {
+    let d = dir("calibrate");
+    let study = calibration_example(&d);
+    let out = |name: &str| d.join(name).display().to_string();
+    let mut here = threaded();
+    here.current_dir(&d);
+    ok(
+        here,
+        &[
+            "calibrate",
+            &study,
+            "--threads",
+            "2",
+            "--out",
+            &out("threads"),
+        ],
+    );
+    // MPMD: rank 0 in the study's folder, the two workers in / where its relative paths lead
+    // nowhere, so they fit from what rank 0 broadcast or not at all.
+    let args = ["calibrate", &study, "--mpi", "--mpi-batch", "3"];
+    let mut ranks = mpirun(1);
+    ranks
+        .current_dir(&d)
+        .arg(KINGPIN)
+        .args(args)
+        .args(["--out", &out("mpi3")])
+        .args([":", "-n", "2", "env", "-C", "/", KINGPIN])
+        .args(args)
+        .args(["--out", &out("mpi3")]);
+    let text = ok(ranks, &[] as &[&str]);
+    assert!(text.contains("runs on MPI: 2 worker ranks"), "{text}");
+    same_files(
+        &d.join("threads"),
+        &d.join("mpi3"),
+        &["calibration.json", "calibrated.toml", "uncertain.toml"],
+    );
+}
+
+#[test]
+fn a_calibration_study_refused_on_rank_0_stops_every_rank() {
+    let d = dir("calibrate-refused");
+    let study = calibration_example(&d);
+    let text = std::fs::read_to_string(&study).expect("study");
+    std::fs::write(&study, text.replacen("min = 30000", "min = -5", 1)).expect("study");
+    let out = mpi(3)
+        .current_dir(&d)
+        .args([
+            "calibrate",
+            &study,
+            "--mpi",
+            "--out",
+            &d.join("out").display().to_string(),
+        ])
+        .output()
+        .expect("mpirun");
+    let text = log(&out);
+    assert!(!out.status.success(), "{text}");
+    assert!(
+        text.contains("tyre.fl.cornering_stiffness") && text.contains("-5"),
+        "{text}"
+    );
+    assert!(!d.join("out/calibration.json").exists());
+}

@@ -50,7 +50,27 @@ pub enum Setup {
         /// Its input tables, by path (so the workers need no shared file system).
         inputs: std::collections::BTreeMap<String, String>,
     },
+    /// Another command's runs (`kingpin calibrate`'s, say), which the worker's [`serve`] is told
+    /// how to build (the FMU's bytes follow in a second broadcast).
+    Command(CommandSetup),
 }
+
+/// What a worker needs to build another command's runs: the command, its input file's text and the
+/// files that names, by path.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct CommandSetup {
+    /// The command, as the builder given to [`serve`] knows it.
+    pub command: String,
+    /// Its input file's text.
+    pub text: String,
+    /// How to name it in messages.
+    pub origin: String,
+    /// The files it names, by path.
+    pub files: std::collections::BTreeMap<String, String>,
+}
+
+/// How a worker builds a [`Setup::Command`]'s runs from the setup, the FMU's bytes and its threads.
+pub type Build<'a> = &'a dyn Fn(&CommandSetup, &[u8], usize) -> Result<Box<dyn Tasks>, String>;
 
 /// A worker's answer to the setup.
 #[derive(serde::Serialize, serde::Deserialize)]
@@ -586,12 +606,13 @@ fn receive_setup(world: &SimpleCommunicator) -> Result<(Setup, Vec<u8>), Error> 
     Ok((serde_json::from_slice(&json)?, fmu))
 }
 
-/// A worker rank: build the problem from the setup, say hello, serve batches on `threads` FMU
-/// instances until told to stop.
-pub fn serve(world: &SimpleCommunicator, threads: usize) -> Result<(), Error> {
+/// A worker rank: build the problem from the setup (a [`Setup::Command`] with `build`), say hello,
+/// serve batches on `threads` FMU instances until told to stop.
+pub fn serve(world: &SimpleCommunicator, threads: usize, build: Build) -> Result<(), Error> {
     let (setup, fmu_bytes) = receive_setup(world)?;
     let built: Result<Box<dyn Tasks>, String> = match setup {
         Setup::Quit => return Ok(()),
+        Setup::Command(command) => build(&command, &fmu_bytes, threads),
         Setup::Benchmark(name) => Benchmark::parse(&name)
             .map(|b| Box::new(b.problem()) as Box<dyn Tasks>)
             .ok_or_else(|| format!("unknown benchmark {name}")),

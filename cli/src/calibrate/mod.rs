@@ -12,7 +12,7 @@ mod rig;
 pub mod study;
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::Ordering;
 
 use anyhow::{Result, bail};
 use optimise::least_squares::{self, Fit, FitError, Settings};
@@ -25,17 +25,24 @@ use study::limits;
 #[derive(clap::Args)]
 pub struct Args {
     /// The calibration study (TOML; docs/calibrate.md).
-    study: PathBuf,
+    pub study: PathBuf,
     /// Output folder: calibration.json, calibrated.toml, uncertain.toml, the overlays and
     /// calibration.html.
     #[arg(long, default_value = "target/calibrate")]
-    out: PathBuf,
+    pub out: PathBuf,
     /// Worker threads, each running one FMU instance (default: one per core).
     #[arg(long)]
-    threads: Option<usize>,
+    pub threads: Option<usize>,
     /// Seed of the extra starts' draws (default: the study's, else 1).
     #[arg(long)]
-    seed: Option<u64>,
+    pub seed: Option<u64>,
+    /// Run under MPI (`mpirun -n K kingpin calibrate … --mpi`): rank 0 fits, ranks 1…K−1 run the
+    /// tests (--threads each, default 1). Needs a kingpin built with `--features mpi`.
+    #[arg(long)]
+    pub mpi: bool,
+    /// With --mpi: runs per message to a worker (default: about 1/16 of a batch's runs per worker).
+    #[arg(long, requires = "mpi", value_parser = crate::whole::<usize>, allow_negative_numbers = true)]
+    pub mpi_batch: Option<usize>,
 }
 
 /// A correlation above this in magnitude means the tests cannot separate the pair.
@@ -76,7 +83,7 @@ fn starting_points(s: &study::Checked) -> Vec<Vec<f64>> {
 
 /// Fit from every start and keep the best.
 pub fn calibrate(model: &Model) -> Result<Outcome> {
-    let s = model.study;
+    let s = &model.study;
     let lower: Vec<f64> = s.parameters.iter().map(|p| p.lower).collect();
     let upper: Vec<f64> = s.parameters.iter().map(|p| p.upper).collect();
     let settings = Settings {
@@ -133,15 +140,34 @@ fn short(x: f64) -> String {
     optimise::study::schema::short(x)
 }
 
-/// Run the calibration and write what it found.
-pub fn run(args: &Args) -> Result<()> {
-    let began = std::time::Instant::now();
+/// The command's name in an MPI setup.
+#[cfg(feature = "mpi")]
+pub const COMMAND: &str = "calibrate";
+
+/// Everything before the first run: the study's text and the files it names, checked against the
+/// FMU, as the model the fit runs.
+pub struct Prepared {
+    /// The study's text (for the MPI workers).
+    #[cfg_attr(not(feature = "mpi"), allow(dead_code))]
+    pub text: String,
+    /// Its files, by path (for the MPI workers).
+    #[cfg_attr(not(feature = "mpi"), allow(dead_code))]
+    pub files: study::Files,
+    /// The model.
+    pub model: Model,
+}
+
+/// Read and check the study of `args` and load its FMU.
+pub fn prepare(args: &Args) -> Result<Prepared> {
     let text = fmi::files::read_text(&args.study, "a calibration study", limits::STUDY_BYTES)?;
     let mut spec = study::parse(&text, &args.study.display().to_string())?;
     if let Some(seed) = args.seed {
         spec.seed = Some(seed);
     }
     let threads = crate::check_threads(args.threads)?;
+    if args.mpi_batch == Some(0) {
+        bail!("--mpi-batch 0: give at least 1 run per message");
+    }
     let fmu_path = spec
         .fmu
         .clone()
@@ -152,12 +178,53 @@ pub fn run(args: &Args) -> Result<()> {
         );
     }
     let fmu = crate::load_fmu(Path::new(&fmu_path), "")?;
-    let checked = spec.check(fmu.model_description())?;
+    let files = spec.read_files()?;
+    let checked = spec.check(fmu.model_description(), &files)?;
+    Ok(Prepared {
+        text,
+        files,
+        model: Model::new(checked, fmu, threads),
+    })
+}
+
+#[cfg(feature = "mpi")]
+/// An MPI worker's model, from rank 0's setup and the FMU's bytes: the same study checked against
+/// the same files, its runs on `threads` of this rank.
+pub fn worker(setup: &optimise::mpi::CommandSetup, fmu: &[u8], threads: usize) -> Result<Model> {
+    let spec = study::parse(&setup.text, &setup.origin)?;
+    let name = format!("kingpin-calibrate-{}", std::process::id());
+    let fmu = fmi::import::Fmu::from_bytes(fmu, &name)
+        .map_err(|e| anyhow::anyhow!("cannot load the FMU here: {e}"))?;
+    let checked = spec.check(fmu.model_description(), &setup.files)?;
+    Ok(Model::new(checked, fmu, threads))
+}
+
+/// Run the calibration and write what it found.
+pub fn run(args: &Args) -> Result<()> {
+    if args.mpi {
+        #[cfg(feature = "mpi")]
+        return crate::ranks::calibrate(args);
+        #[cfg(not(feature = "mpi"))]
+        bail!(crate::NO_MPI);
+    }
+    optimise::interrupt::install();
+    lead(args, prepare(args)?)
+}
+
+/// Fit the prepared model and write the outputs (on MPI's rank 0, with the model's runs on the
+/// worker ranks).
+pub fn lead(args: &Args, prepared: Prepared) -> Result<()> {
+    let began = std::time::Instant::now();
+    let model = prepared.model;
+    let checked = &model.study;
     std::fs::create_dir_all(&args.out)
         .map_err(|e| anyhow::anyhow!("--out {}: {e}", args.out.display()))?;
-    optimise::interrupt::install();
+    let executed = match &model.dispatch {
+        Some(d) => d.report()["summary"].as_str().unwrap_or("MPI").to_string(),
+        None => format!("{} threads", model.threads),
+    };
     say!(
-        "kingpin calibrate: {} parameters from {} tests and {} rig tables, {} residuals ({}), {} starts, seed {}, {} threads",
+        "kingpin calibrate: {} parameters from {} tests and {} rig tables, {} residuals ({}), {} starts, seed {}, runs on {executed}",
         checked.parameters.len(),
         checked.tests.len(),
         checked.rigs.len(),
@@ -169,17 +236,10 @@ pub fn run(args: &Args) -> Result<()> {
         },
         checked.fit.starts,
         checked.seed,
-        threads
     )?;
-    let model = Model {
-        study: &checked,
-        fmu: &fmu,
-        threads,
-        runs: AtomicUsize::new(0),
-    };
     let outcome = calibrate(&model)?;
-    let flags = outputs::flags(&checked, &outcome);
-    outputs::print(&checked, &outcome, &flags)?;
+    let flags = outputs::flags(checked, &outcome);
+    outputs::print(checked, &outcome, &flags)?;
     outputs::write(&args.out, &args.study, &model, &outcome, &flags)?;
     say!(
         "{} runs in {:.1} s; wrote calibration.json, calibrated.toml, uncertain.toml, the overlays and calibration.html in {}",

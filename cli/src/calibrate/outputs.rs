@@ -340,7 +340,7 @@ fn fragment(study_path: &Path, s: &Checked, o: &Outcome) -> String {
 
 /// The measured signals against the runs at the first start and at the estimate, one SVG per test.
 fn test_overlays(out: &Path, model: &Model, o: &Outcome) -> Result<Vec<(String, String)>> {
-    let s = model.study;
+    let s = &model.study;
     let mut files = Vec::new();
     for (k, t) in s.tests.iter().enumerate() {
         let before = model.simulate(t, &o.starts[0].0)?;
@@ -548,7 +548,7 @@ pub fn write(
     o: &Outcome,
     flags: &[String],
 ) -> Result<()> {
-    let s = model.study;
+    let s = &model.study;
     let start_r = {
         use optimise::least_squares::Residuals as _;
         model

@@ -4,29 +4,44 @@
 //! the optimiser's runs do (`optimise::dispatch`), one task per (point, test) on the worker
 //! threads, the results in task order, so the numbers do not depend on the thread count.
 
+use std::ops::Range;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::{Result, anyhow};
 use fmi::import::Fmu;
-use optimise::dispatch::{Task, TaskResult, Tasks, run_local};
+use optimise::dispatch::{Dispatch, Task, TaskResult, Tasks, run_local};
 use optimise::least_squares::Residuals;
 
 use super::study::{Checked, Test};
 use crate::simulate::{self, Table};
 
-/// The calibration's model: the study, the loaded FMU and the threads it may use.
-pub struct Model<'a> {
+/// The calibration's model: the study, the loaded FMU and where its runs execute.
+pub struct Model {
     /// The checked study.
-    pub study: &'a Checked,
+    pub study: Checked,
     /// The FMU the tests run on.
-    pub fmu: &'a Fmu,
+    pub fmu: Fmu,
     /// Worker threads.
     pub threads: usize,
-    /// FMU runs so far.
+    /// Where the runs execute: None on this process's threads, else MPI worker ranks, say.
+    pub dispatch: Option<Arc<dyn Dispatch>>,
+    /// FMU runs of the fit so far.
     pub runs: AtomicUsize,
 }
 
-impl Model<'_> {
+impl Model {
+    /// The model of `study` on `fmu`, its runs on `threads` of this process.
+    pub fn new(study: Checked, fmu: Fmu, threads: usize) -> Model {
+        Model {
+            study,
+            fmu,
+            threads,
+            dispatch: None,
+            runs: AtomicUsize::new(0),
+        }
+    }
+
     /// The `--set` assignments of a run at `x`: the vehicle file's, the test's, then the
     /// parameters' (each value's shortest exact decimal).
     fn assignments(&self, test: &Test, x: &[f64]) -> Vec<String> {
@@ -40,7 +55,6 @@ impl Model<'_> {
 
     /// One run of `test` at `x`: every Real output at every communication point.
     pub fn simulate(&self, test: &Test, x: &[f64]) -> Result<Table> {
-        self.runs.fetch_add(1, Ordering::Relaxed);
         let args = simulate::Args {
             fmu: self.study.fmu.clone().into(),
             manoeuvre: test.manoeuvre.clone(),
@@ -51,7 +65,7 @@ impl Model<'_> {
             quiet: true,
             ..simulate::Args::default()
         };
-        simulate::simulate_with(&args, self.fmu, test.inputs.as_ref())
+        simulate::simulate_with(&args, &self.fmu, test.inputs.as_ref())
     }
 
     /// The residuals of `test`'s signals in the run `table`.
@@ -81,7 +95,7 @@ impl Model<'_> {
         if self.study.rigs.is_empty() {
             return Ok(());
         }
-        let readings = super::rig::readings(self.study, x)?;
+        let readings = super::rig::readings(&self.study, x)?;
         for rig in &self.study.rigs {
             super::rig::residuals(rig, &readings, out)?;
         }
@@ -100,7 +114,7 @@ impl Model<'_> {
 
 /// One run of the calibration, as the optimiser's dispatch executes it: the task is the test's
 /// index followed by the parameter point, the result that test's residuals.
-impl Tasks for Model<'_> {
+impl Tasks for Model {
     fn slots(&self) -> usize {
         self.threads
     }
@@ -121,19 +135,39 @@ impl Tasks for Model<'_> {
     }
 }
 
-impl Residuals for Model<'_> {
+impl Residuals for Model {
     type Error = anyhow::Error;
 
     fn evaluate(&self, points: &[Vec<f64>]) -> Result<Vec<Vec<f64>>> {
-        // Every (point, test) run on the worker threads, the results in that order.
+        // Every (point, test) run on the worker threads or ranks, the results in that order.
+        let tests = self.study.tests.len();
         let list: Vec<Task> = points
             .iter()
             .flat_map(|x| {
-                (0..self.study.tests.len())
+                (0..tests)
                     .map(move |k| std::iter::once(k as f64).chain(x.iter().copied()).collect())
             })
             .collect();
-        let mut runs = run_local(self, &list).into_iter();
+        let describe = |r: Range<usize>| {
+            let name = |k: usize| {
+                let test = self
+                    .study
+                    .tests
+                    .get(k % tests.max(1))
+                    .map_or("", |t| &t.name);
+                format!("test {test} at point {} of the batch", k / tests.max(1) + 1)
+            };
+            match r.len() {
+                1 => name(r.start),
+                _ => format!("{} to {}", name(r.start), name(r.end.saturating_sub(1))),
+            }
+        };
+        self.runs.fetch_add(list.len(), Ordering::Relaxed);
+        let results = match &self.dispatch {
+            Some(d) => d.run(self, &list, &describe)?,
+            None => run_local(self, &list),
+        };
+        let mut runs = results.into_iter();
         let mut out = Vec::with_capacity(points.len());
         for x in points {
             let mut r = Vec::new();

@@ -4,15 +4,12 @@
 //! curves read in the display units of kinematics.csv and compliance.csv, and the measured table
 //! read against them.
 
-use std::path::Path;
-
 use anyhow::{Context, Result, anyhow, bail};
 use kingpin::model::{compliance_rig, kinematics};
 use optimise::study::units::Quantity;
 
 use super::study::{Checked, Rig, RigSection, RigSignal, scale_of};
 use crate::rig_files::{Column, RigReading};
-use crate::simulate;
 
 /// Which half of the rig a test belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -164,12 +161,10 @@ pub fn residuals(rig: &Rig, readings: &Readings, out: &mut Vec<f64>) -> Result<(
     Ok(())
 }
 
-/// A measured rig table read and checked: its tests are the rig's, its columns those of their half,
+/// A measured rig table's `text` read and checked: its tests are the rig's, its columns those of their half,
 /// its cells finite numbers.
-pub fn read_table(r: &RigSection, i: usize) -> Result<Rig> {
+pub fn read_table(r: &RigSection, i: usize, text: &str) -> Result<Rig> {
     let field = format!("rig[{i}] ({})", r.name);
-    let text =
-        simulate::read_text(Path::new(&r.measured)).with_context(|| format!("{field}.measured"))?;
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_reader(text.as_bytes());

@@ -292,6 +292,50 @@ pub fn parse(text: &str, origin: &str) -> Result<Calibration> {
     Ok(optimise::study::schema::parse_toml(text, origin)?)
 }
 
+/// The text of every file a study names (its measured tables and its vehicle file), by the path the
+/// study writes: read once, where the study is read, and handed to the MPI workers with it, so a
+/// worker checks the same study against the same data and needs no shared file system.
+pub type Files = BTreeMap<String, String>;
+
+impl Calibration {
+    /// Read every file the study names; a refusal names the field.
+    pub fn read_files(&self) -> Result<Files> {
+        let mut files = Files::new();
+        if let Some(path) = &self.vehicle {
+            let limit = optimise::study::limits::VEHICLE_BYTES;
+            let text = fmi::files::read_text(Path::new(path), "a vehicle file", limit)
+                .context("vehicle")?;
+            files.insert(path.clone(), text);
+        }
+        let tests = self
+            .tests
+            .iter()
+            .enumerate()
+            .map(|(i, t)| ("test", i, &t.name, &t.measured));
+        let rigs = self
+            .rigs
+            .iter()
+            .enumerate()
+            .map(|(i, r)| ("rig", i, &r.name, &r.measured));
+        for (kind, i, name, path) in tests.chain(rigs) {
+            if !files.contains_key(path) {
+                let text = simulate::read_text(Path::new(path))
+                    .with_context(|| format!("{kind}[{i}] ({name}).measured"))?;
+                files.insert(path.clone(), text);
+            }
+        }
+        Ok(files)
+    }
+}
+
+/// The text of `path` among the study's `files`.
+fn file<'a>(files: &'a Files, path: &str) -> Result<&'a str> {
+    files
+        .get(path)
+        .map(String::as_str)
+        .ok_or_else(|| anyhow!("{path}: not among the files read with the study"))
+}
+
 /// The residual factor of a signal: 1/noise (noise in SI, `expected` its dimension) or the weight.
 pub(super) fn scale_of(
     s: &SignalSection,
@@ -472,11 +516,12 @@ fn check_parameter(
 }
 
 /// A test checked against the FMU and its measured file.
-fn check_test(md: &ModelDescription, t: &TestSection, i: usize) -> Result<Test> {
+fn check_test(md: &ModelDescription, t: &TestSection, i: usize, files: &Files) -> Result<Test> {
     let field = format!("test[{i}] ({})", t.name);
-    let path = Path::new(&t.measured);
-    let measured = Table::read_csv(path, md).with_context(|| format!("{field}.measured"))?;
-    let inputs = InputTable::inputs_of(&simulate::read_text(path)?, &t.measured, md)
+    let text = file(files, &t.measured)?;
+    let measured =
+        Table::parse_csv(text, &t.measured, md).with_context(|| format!("{field}.measured"))?;
+    let inputs = InputTable::inputs_of(text, &t.measured, md)
         .with_context(|| format!("{field}.measured"))?
         .map(|table| table.shifted(t.offset));
     if !t.offset.is_finite() {
@@ -604,8 +649,9 @@ fn check_test(md: &ModelDescription, t: &TestSection, i: usize) -> Result<Test> 
 }
 
 impl Calibration {
-    /// Check everything against the FMU's modelDescription `md` and read the measured files.
-    pub fn check(&self, md: &ModelDescription) -> Result<Checked> {
+    /// Check everything against the FMU's modelDescription `md` and the measured `files`
+    /// ([`Calibration::read_files`]).
+    pub fn check(&self, md: &ModelDescription, files: &Files) -> Result<Checked> {
         let fit = &self.fit;
         if !(1..=limits::ITERATIONS).contains(&fit.iterations) {
             bail!(
@@ -648,7 +694,7 @@ impl Calibration {
         }
         let vehicle_values = match &self.vehicle {
             Some(path) => {
-                crate::vehicle_file::read(Path::new(path)).with_context(|| "vehicle".to_string())?
+                crate::vehicle_file::parse(file(files, path)?, path).context("vehicle")?
             }
             None => Vec::new(),
         };
@@ -688,7 +734,7 @@ impl Calibration {
             .tests
             .iter()
             .enumerate()
-            .map(|(i, t)| check_test(md, t, i))
+            .map(|(i, t)| check_test(md, t, i, files))
             .collect::<Result<Vec<_>>>()?;
         for t in &tests {
             if let Some(name) = t.set.iter().find_map(|a| {
@@ -715,7 +761,7 @@ impl Calibration {
             .rigs
             .iter()
             .enumerate()
-            .map(|(i, r)| super::rig::read_table(r, i))
+            .map(|(i, r)| super::rig::read_table(r, i, file(files, &r.measured)?))
             .collect::<Result<Vec<_>>>()?;
         let stated: Vec<bool> = tests
             .iter()
