@@ -40,6 +40,7 @@
 //! [`study`] for an example that runs one.
 
 pub mod benchmarks;
+pub mod bootstrap;
 pub mod checkpoint;
 pub mod dispatch;
 mod error;
