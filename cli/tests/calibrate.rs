@@ -535,7 +535,7 @@ fn threads_do_not_change_a_byte_and_ctrl_c_stops_the_fit_saying_where() {
         .unwrap()
         .replace("iterations = 30", "iterations = 30\nstarts = 200");
     std::fs::write(&long, text).unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+    let child = Command::new(env!("CARGO_BIN_EXE_kingpin"))
         .current_dir(root())
         .args(["calibrate", long.to_str().unwrap(), "--out"])
         .arg(dir.join("out-long"))
@@ -544,20 +544,7 @@ fn threads_do_not_change_a_byte_and_ctrl_c_stops_the_fit_saying_where() {
         .spawn()
         .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1500));
-    // SAFETY: signalling our own child.
-    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
-    let sent = std::time::Instant::now();
-    let out = loop {
-        if let Some(_status) = child.try_wait().unwrap() {
-            break child.wait_with_output().unwrap();
-        }
-        assert!(
-            sent.elapsed().as_secs_f64() < 30.0,
-            "still running 30 s after SIGINT: the signal is not seen"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    };
-    let took = sent.elapsed().as_secs_f64();
+    let (out, took) = interrupt(child);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(
@@ -565,6 +552,104 @@ fn threads_do_not_change_a_byte_and_ctrl_c_stops_the_fit_saying_where() {
         "{stderr}"
     );
     // The latency is measured, not asserted here (cli/benches/signals.rs reports it).
+    eprintln!("stopped {took:.3} s after SIGINT: {stderr}");
+    assert!(!dir.join("out-long/calibration.json").exists());
+}
+
+/// Send SIGINT to `child` and wait for it; the output and the seconds it took to stop.
+fn interrupt(mut child: std::process::Child) -> (Output, f64) {
+    // SAFETY: signalling our own child.
+    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
+    let sent = std::time::Instant::now();
+    loop {
+        if let Some(_status) = child.try_wait().unwrap() {
+            return (
+                child.wait_with_output().unwrap(),
+                sent.elapsed().as_secs_f64(),
+            );
+        }
+        assert!(
+            sent.elapsed().as_secs_f64() < 30.0,
+            "still running 30 s after SIGINT: the signal is not seen"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
+#[test]
+fn the_bootstrap_spread_matches_the_linearised_errors_on_the_example_and_ctrl_c_stops_it() {
+    // The example's tests carry white sensor noise and the model is nearly linear over the
+    // intervals, so the refits' spread must match the linearised standard errors: with 20
+    // replicates an sd is known to about 16 %, hence the band 0.6 … 1.6.
+    let dir = scratch("bootstrap");
+    let study = dir.join("calibrate.toml");
+    let text = example_study(&root().join("docs/examples/calibration"));
+    std::fs::write(
+        &study,
+        text.replace("iterations = 30", "iterations = 30\nbootstrap = 20"),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let printed = ok(&kingpin(&[
+        "calibrate",
+        study.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    assert!(printed.contains("bootstrap (20 replicates"), "{printed}");
+    let c = calibration(&out);
+    let b = &c["bootstrap"];
+    assert_eq!(b["replicates"], 20);
+    assert_eq!(b["seed"], c["seed"]);
+    // One segment per measured signal, the rig's columns included.
+    let signals = c["residuals"]["per_signal"].as_array().unwrap();
+    assert_eq!(b["segments"].as_array().unwrap().len(), signals.len());
+    for (p, q) in c["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(b["parameters"].as_array().unwrap())
+    {
+        let ratio = q["sd_over_standard_error"].as_f64().unwrap();
+        let se = p["standard_error"].as_f64().unwrap();
+        assert!(
+            (ratio - q["sd"].as_f64().unwrap() / se).abs() < 1e-12 && (0.6..1.6).contains(&ratio),
+            "{}: bootstrap sd / linearised se = {ratio}",
+            p["name"]
+        );
+        let (lo, hi) = (
+            q["interval_95"][0].as_f64().unwrap(),
+            q["interval_95"][1].as_f64().unwrap(),
+        );
+        let x = p["estimate"].as_f64().unwrap();
+        assert!(lo < x && x < hi, "{}: {x} outside [{lo}, {hi}]", p["name"]);
+    }
+    let html = std::fs::read_to_string(out.join("calibration.html")).unwrap();
+    assert!(html.contains("<h2>Bootstrap</h2>"));
+
+    // A long bootstrap is stopped by SIGINT within a second, naming the replicate.
+    std::fs::write(
+        &study,
+        text.replace("iterations = 30", "iterations = 30\nbootstrap = 2000"),
+    )
+    .unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .current_dir(root())
+        .args(["calibrate", study.to_str().unwrap(), "--out"])
+        .arg(dir.join("out-long"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(4000));
+    let (out, took) = interrupt(child);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("stopped by SIGINT in bootstrap replicate ")
+            && stderr.contains("nothing written"),
+        "{stderr}"
+    );
     eprintln!("stopped {took:.3} s after SIGINT: {stderr}");
     assert!(!dir.join("out-long/calibration.json").exists());
 }

@@ -245,6 +245,10 @@ fn bad_studies_and_files_are_refused_before_any_run_naming_the_field() {
             vec!["fit.difference = 0.5"],
         ),
         (
+            good.replacen("iterations = 30", "iterations = 30\nbootstrap = 5", 1),
+            vec!["fit.bootstrap = 5", "20 … 2000"],
+        ),
+        (
             good.replacen("[fit]", "[fit]\npopulation = 4", 1),
             vec!["line", "unknown field `population`"],
         ),

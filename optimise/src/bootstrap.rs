@@ -239,7 +239,7 @@ mod tests {
         let b = bootstrap(
             &model,
             &fit,
-            &[0..120],
+            std::slice::from_ref(&(0..120)),
             &lower,
             &upper,
             &settings,
@@ -287,7 +287,7 @@ mod tests {
         let b = bootstrap(
             &model,
             &fit,
-            &[0..120],
+            std::slice::from_ref(&(0..120)),
             &lower,
             &upper,
             &settings,
@@ -331,7 +331,7 @@ mod tests {
             bootstrap(
                 &model,
                 &fit,
-                &[0..121],
+                std::slice::from_ref(&(0..121)),
                 &lower,
                 &upper,
                 &settings,
@@ -345,7 +345,7 @@ mod tests {
             bootstrap(
                 &model,
                 &fit,
-                &[0..2],
+                std::slice::from_ref(&(0..2)),
                 &lower,
                 &upper,
                 &settings,

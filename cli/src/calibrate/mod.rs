@@ -6,6 +6,7 @@
 //! writes calibration.json, the calibrated vehicle file, the `[[uncertain]]` fragment, the overlays
 //! and the HTML report.
 
+mod bootstrap;
 mod outputs;
 mod residuals;
 mod rig;
@@ -56,8 +57,10 @@ pub struct Outcome {
     pub starts: Vec<(Vec<f64>, f64, least_squares::Stop, usize)>,
     /// The linearised uncertainty at the best fit.
     pub uncertainty: least_squares::Uncertainty,
-    /// FMU runs in all.
+    /// FMU runs of the fit.
     pub runs: usize,
+    /// The bootstrap's refits, if the study asks for them.
+    pub bootstrap: Option<bootstrap::Replicates>,
 }
 
 /// The fit's starting points: the study's start values, then `starts − 1` Latin-hypercube points
@@ -128,12 +131,17 @@ pub fn calibrate(model: &Model) -> Result<Outcome> {
         bail!("fit.starts = 0: nothing was fitted");
     };
     let uncertainty = least_squares::uncertainty(&best.jacobian, &best.residuals, s.known_noise);
-    Ok(Outcome {
+    let mut outcome = Outcome {
         best,
         starts,
         uncertainty,
         runs: model.runs.load(Ordering::Relaxed),
-    })
+        bootstrap: None,
+    };
+    if s.fit.bootstrap > 0 {
+        outcome.bootstrap = Some(bootstrap::run(model, &outcome, s.fit.bootstrap)?);
+    }
+    Ok(outcome)
 }
 
 fn short(x: f64) -> String {
@@ -241,8 +249,12 @@ pub fn lead(args: &Args, prepared: Prepared) -> Result<()> {
     let flags = outputs::flags(checked, &outcome);
     outputs::print(checked, &outcome, &flags)?;
     outputs::write(&args.out, &args.study, &model, &outcome, &flags)?;
+    let bootstrap_runs = outcome
+        .bootstrap
+        .as_ref()
+        .map_or(String::new(), |b| format!(" and {} bootstrap runs", b.runs));
     say!(
-        "{} runs in {:.1} s; wrote calibration.json, calibrated.toml, uncertain.toml, the overlays and calibration.html in {}",
+        "{} runs{bootstrap_runs} in {:.1} s; wrote calibration.json, calibrated.toml, uncertain.toml, the overlays and calibration.html in {}",
         outcome.runs,
         began.elapsed().as_secs_f64(),
         args.out.display()

@@ -100,6 +100,9 @@ pub fn flags(s: &Checked, o: &Outcome) -> Vec<String> {
             }
         ));
     }
+    if let Some(b) = &o.bootstrap {
+        flags.extend(super::bootstrap::flags(s, o, b));
+    }
     flags
 }
 
@@ -142,6 +145,9 @@ pub fn print(s: &Checked, o: &Outcome, flags: &[String]) -> Result<()> {
         o.uncertainty.dof,
         singular_values(&o.uncertainty)
     )?;
+    if let Some(b) = &o.bootstrap {
+        super::bootstrap::print(s, o, b)?;
+    }
     if s.parameters.len() > 1 {
         say!("correlation:")?;
         for (a, p) in s.parameters.iter().enumerate() {
@@ -265,6 +271,7 @@ fn report(study_path: &Path, s: &Checked, o: &Outcome, flags: &[String], start_r
             "residual_variance": o.uncertainty.residual_variance,
             "per_signal": signal_table(s, start_r, &o.best.residuals),
         },
+        "bootstrap": o.bootstrap.as_ref().map(|b| super::bootstrap::json(s, o, b)),
         "fit": {
             "iterations": o.best.iterations,
             "stop": o.best.stop,
@@ -485,6 +492,9 @@ fn html(
         );
     }
     h.push_str("</table>");
+    if let Some(b) = &o.bootstrap {
+        h.push_str(&super::bootstrap::html(s, o, b, &escape));
+    }
     if flags.is_empty() {
         h.push_str("<p>No warnings: every pair separable, the Jacobian of full rank, no estimate on a bound.</p>");
     } else {

@@ -52,6 +52,9 @@ pub struct FitSection {
     /// Integration tolerance of every run (fmi2SetupExperiment): tight, so a difference of two
     /// runs measures the model and not the step-size control.
     pub tolerance: f64,
+    /// Replicates of the moving-block residual bootstrap (0: none), the nonlinear check of the
+    /// linearised intervals.
+    pub bootstrap: usize,
 }
 
 impl Default for FitSection {
@@ -61,6 +64,7 @@ impl Default for FitSection {
             starts: 1,
             difference: 1e-3,
             tolerance: 1e-9,
+            bootstrap: 0,
         }
     }
 }
@@ -158,6 +162,9 @@ pub mod limits {
     pub const ITERATIONS: usize = 1000;
     /// Starts at most.
     pub const STARTS: usize = 256;
+    /// Bootstrap replicates: none, or from enough for a 95 % percentile interval's ends to mean
+    /// something up to a bound on the runs.
+    pub const BOOTSTRAP: std::ops::RangeInclusive<usize> = 20..=2000;
     /// Residuals at most (a Jacobian holds `residuals × parameters` numbers).
     pub const RESIDUALS: usize = 2_000_000;
     /// A study file's size at most.
@@ -662,6 +669,14 @@ impl Calibration {
         }
         if !(1..=limits::STARTS).contains(&fit.starts) {
             bail!("fit.starts = {}: give 1 … {}", fit.starts, limits::STARTS);
+        }
+        if fit.bootstrap != 0 && !limits::BOOTSTRAP.contains(&fit.bootstrap) {
+            bail!(
+                "fit.bootstrap = {}: give 0 (no bootstrap) or {} … {} replicates",
+                fit.bootstrap,
+                limits::BOOTSTRAP.start(),
+                limits::BOOTSTRAP.end()
+            );
         }
         if !(1e-8..=0.1).contains(&fit.difference) {
             bail!(
