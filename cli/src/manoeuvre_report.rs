@@ -67,10 +67,19 @@ pub fn metrics(manoeuvre: Option<&str>, table: &Table) -> Result<Value> {
     let seat = column(table, "seat.acceleration")?;
     let ride = ride::ride(&sprung, &seat, dt);
     let specific = test_metrics(manoeuvre, table)?;
+    let mut flat = Vec::new();
+    crate::compare::flatten("", &specific, &mut flat);
+    let units = units_of(manoeuvre.unwrap_or("external"), &flat, table)?;
+    let units: serde_json::Map<String, Value> = flat
+        .into_iter()
+        .zip(units)
+        .map(|((key, _), unit)| (key, Value::String(unit)))
+        .collect();
     Ok(json!({
         "manoeuvre": manoeuvre.unwrap_or("external"),
         "stop_time": t.last().copied().unwrap_or(0.0),
         "metrics": specific,
+        "units": units,
         "ride": ride,
         "peak_lateral_acceleration": last(table, "dlc.peak_lateral_acceleration")?,
     }))
@@ -159,6 +168,105 @@ pub fn test_metrics(manoeuvre: Option<&str>, table: &Table) -> Result<Value> {
         }),
         _ => json!({}),
     })
+}
+
+/// Where a test metric's unit comes from: the metrics crate's definition (SI), or the FMU output
+/// the metric copies (its declared unit).
+enum Unit {
+    Si(&'static str),
+    Output(&'static str),
+}
+
+/// The unit of every metric [`test_metrics`] gives for `manoeuvre`, by dotted key (its SI units
+/// are those the `metrics` crate documents on each field).
+fn metric_units(manoeuvre: &str) -> &'static [(&'static str, Unit)] {
+    use Unit::{Output, Si};
+    match manoeuvre {
+        "iso7401_step" => &[
+            ("t0", Si("s")),
+            ("steering", Si("rad")),
+            ("yaw_rate.steady", Si("rad/s")),
+            ("yaw_rate.response_time", Si("s")),
+            ("yaw_rate.peak_time", Si("s")),
+            ("yaw_rate.overshoot", Si("1")),
+            ("lateral_acceleration.steady", Si("m/s2")),
+            ("lateral_acceleration.response_time", Si("s")),
+            ("lateral_acceleration.peak_time", Si("s")),
+            ("lateral_acceleration.overshoot", Si("1")),
+            ("yaw_rate_gain", Si("1/s")),
+            ("lateral_acceleration_gain", Si("(m/s2)/rad")),
+            ("sideslip", Si("rad")),
+            ("tb", Si("s.deg")),
+        ],
+        "iso7401_sine" => &[
+            ("yaw_rate_lag", Si("s")),
+            ("lateral_acceleration_lag", Si("s")),
+            ("yaw_rate_gain", Si("1/s")),
+            ("lateral_acceleration_gain", Si("(m/s2)/rad")),
+        ],
+        "iso4138_constant_radius" | "iso4138_constant_steer" => &[
+            ("samples", Si("1")),
+            ("steering_wheel_angle", Si("rad/(m/s2)")),
+            ("sideslip", Si("rad/(m/s2)")),
+            ("roll", Si("rad/(m/s2)")),
+            ("understeer", Si("rad/(m/s2)")),
+        ],
+        "iso3888_1_double_lane_change" => &[
+            ("cones_hit", Output("dlc.cones_hit")),
+            ("cones", Si("1")),
+            (
+                "peak_lateral_acceleration",
+                Output("dlc.peak_lateral_acceleration"),
+            ),
+            ("peak_load_transfer_ratio", Output("dlc.peak_load_transfer")),
+        ],
+        "steering_release" => &[
+            ("released_angle", Si("rad")),
+            ("residual_angle", Si("rad")),
+            ("residual_fraction", Si("1")),
+            ("return_time", Si("s")),
+        ],
+        "straight_pull" => &[
+            ("holding_torque", Output("pull.holding_torque")),
+            ("lateral_drift_100m", Output("pull.lateral_drift")),
+            ("yaw_drift_100m", Output("pull.yaw_drift")),
+        ],
+        _ => &[],
+    }
+}
+
+/// The unit an engineer reads an SI `unit` in, and the factor from SI: angles in degrees.
+pub fn display_unit(unit: &str) -> (String, f64) {
+    let deg = std::f64::consts::PI / 180.0;
+    match unit {
+        "rad" | "rad/s" | "rad/(m/s2)" => (unit.replacen("rad", "deg", 1), 1.0 / deg),
+        "(m/s2)/rad" => ("(m/s2)/deg".into(), deg),
+        _ => (unit.to_string(), 1.0),
+    }
+}
+
+/// The SI unit of each metric of `flat` (flattened, as [`crate::compare::flatten`] gives them)
+/// for `manoeuvre`; the units of copied outputs are read from the run's `table`. A metric without a
+/// unit here is an error, so a new metric cannot reach a user unlabelled.
+pub fn units_of(manoeuvre: &str, flat: &[(String, f64)], table: &Table) -> Result<Vec<String>> {
+    let units = metric_units(manoeuvre);
+    flat.iter()
+        .map(|(key, _)| {
+            let (_, unit) = units
+                .iter()
+                .find(|(k, _)| k == key)
+                .ok_or_else(|| anyhow!("{manoeuvre}: the metric {key} has no unit"))?;
+            Ok(match unit {
+                Unit::Si(u) => (*u).to_string(),
+                Unit::Output(name) => {
+                    let i = table.names.iter().position(|n| n == name).ok_or_else(|| {
+                        anyhow!("{manoeuvre}: the run has no output {name} for {key}")
+                    })?;
+                    table.units[i].clone()
+                }
+            })
+        })
+        .collect()
 }
 
 fn series(table: &Table, name: &str, label: &str, scale: f64) -> Result<Series> {

@@ -258,11 +258,11 @@ function details() {
       const mine = (D.metrics[selected] || [])[ci] || [];
       if (!mine.length) return;
       const head = html("tr", {}, metrics);
-      for (const h of [`${c.name}: test metrics (nominal run)`, `design ${selected}`, "baseline"]) html("th", {}, head, h);
-      const theirs = Object.fromEntries(base[ci] || []);
-      for (const [key, value] of mine) {
+      for (const h of [`${c.name}: test metrics (nominal run)`, "unit", `design ${selected}`, "baseline"]) html("th", {}, head, h);
+      const theirs = Object.fromEntries((base[ci] || []).map(([key, value]) => [key, value]));
+      for (const [key, value, unit] of mine) {
         const tr = html("tr", {}, metrics);
-        for (const v of [key, fmt(value), fmt(theirs[key])]) html("td", {}, tr, v);
+        for (const v of [key, unit, fmt(value), fmt(theirs[key])]) html("td", {}, tr, v);
       }
     });
   };

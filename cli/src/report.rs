@@ -119,14 +119,15 @@ fn convergence(
 }
 
 /// The metrics of the test `manoeuvre` is (as `kingpin simulate --metrics` gives them) from a
-/// nominal run of `design`, as (dotted name, value); none for another manoeuvre or FMU.
+/// nominal run of `design`, as (dotted name, value, unit) in display units (angles in degrees);
+/// none for another manoeuvre or FMU.
 fn test_metrics(
     manoeuvre: Option<&str>,
     run: &CaseRun,
     study: &Study,
     design: &[f64],
     unit_of: &dyn Fn(u32) -> (String, String),
-) -> Vec<(String, f64)> {
+) -> Vec<(String, f64, String)> {
     let Some(manoeuvre) = manoeuvre.filter(|m| *m != "external") else {
         return Vec::new();
     };
@@ -153,7 +154,16 @@ fn test_metrics(
     if let Ok(value) = crate::manoeuvre_report::test_metrics(Some(manoeuvre), &table) {
         crate::compare::flatten("", &value, &mut out);
     }
-    out.into_iter().map(|(k, v)| (k, round(v))).collect()
+    // A metric the unit table misses keeps its SI value, labelled as such.
+    let units = crate::manoeuvre_report::units_of(manoeuvre, &out, &table)
+        .unwrap_or_else(|_| vec!["SI".into(); out.len()]);
+    out.into_iter()
+        .zip(units)
+        .map(|((k, v), unit)| {
+            let (shown, factor) = crate::manoeuvre_report::display_unit(&unit);
+            (k, round(v * factor), shown)
+        })
+        .collect()
 }
 
 /// A history cut to about [`POINTS`] samples.
@@ -374,7 +384,7 @@ fn read_convergence(
 struct Nominal {
     cases: Vec<Value>,
     histories: Vec<Vec<Vec<Vec<f64>>>>,
-    metrics: Vec<Vec<Vec<(String, f64)>>>,
+    metrics: Vec<Vec<Vec<(String, f64, String)>>>,
     values: Vec<Vec<f64>>,
     failures: Vec<String>,
 }
@@ -416,7 +426,7 @@ fn nominal_runs(
         })
         .map(|v| v.value_reference)
         .collect();
-    let mut metrics: Vec<Vec<Vec<(String, f64)>>> = vec![Vec::new(); designs.len()];
+    let mut metrics: Vec<Vec<Vec<(String, f64, String)>>> = vec![Vec::new(); designs.len()];
     let mut cases = Vec::new();
     let mut failures = Vec::new();
     let mut histories: Vec<Vec<Vec<Vec<f64>>>> = vec![Vec::new(); designs.len()];

@@ -39,7 +39,40 @@ fn metrics(manoeuvre: &str, set: &[(&str, f64)], strings: &[&str]) -> Value {
     let json: Value =
         serde_json::from_str(&std::fs::read_to_string(&out).expect("metrics file")).expect("JSON");
     let _ = std::fs::remove_file(&out);
+    every_metric_has_a_unit(manoeuvre, &json);
     json
+}
+
+/// Every numeric metric of a `--metrics` file is named in its `units`, and nothing else is.
+fn every_metric_has_a_unit(manoeuvre: &str, json: &Value) {
+    fn leaves(prefix: &str, v: &Value, out: &mut Vec<String>) {
+        match v {
+            Value::Object(map) => {
+                for (k, v) in map {
+                    let key = if prefix.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{prefix}.{k}")
+                    };
+                    leaves(&key, v, out);
+                }
+            }
+            Value::Number(_) => out.push(prefix.to_string()),
+            _ => {}
+        }
+    }
+    let mut keys = Vec::new();
+    leaves("", &json["metrics"], &mut keys);
+    let units = json["units"].as_object().expect("units");
+    let mut named: Vec<String> = units.keys().cloned().collect();
+    keys.sort();
+    named.sort();
+    assert_eq!(keys, named, "{manoeuvre}: the metrics and their units");
+    assert!(
+        units
+            .values()
+            .all(|u| u.as_str().is_some_and(|u| !u.is_empty()))
+    );
 }
 
 fn num(v: &Value, path: &[&str]) -> f64 {
@@ -83,6 +116,21 @@ fn iso7401_step_gain_matches_the_linear_oracle() {
     );
     // The default car at the ISO 4 m/s² reaches it and has a TB value.
     let d = metrics("iso7401_step", &[], &[]);
+    // Units by dimension: the steady yaw rate is the gain times the steering angle.
+    assert_eq!(
+        [
+            &d["units"]["yaw_rate.steady"],
+            &d["units"]["yaw_rate_gain"],
+            &d["units"]["steering"]
+        ],
+        ["rad/s", "1/s", "rad"]
+    );
+    let steady = num(&d, &["metrics", "yaw_rate", "steady"]);
+    let product = num(&d, &["metrics", "yaw_rate_gain"]) * num(&d, &["metrics", "steering"]);
+    assert!(
+        (steady - product).abs() < 1e-9 * steady.abs(),
+        "{steady} vs {product}"
+    );
     assert!(
         (num(&d, &["metrics", "lateral_acceleration", "steady"]) - 4.0).abs() < 0.4,
         "reference a_y of 4 m/s²"
@@ -326,6 +374,35 @@ fn unknown_names_and_bad_values_give_clear_errors() {
             && err.contains("iso7401_step, iso7401_sine"),
         "the manoeuvres come from the FMU's enumeration: {err}"
     );
+}
+
+#[test]
+fn the_sine_and_the_straight_pull_label_their_metrics_with_the_units_they_are_in() {
+    // ISO 7401 sine: a gain is its peak response over the peak steering, so its unit is the
+    // response's over the steering's, and a lag is a time.
+    let sine = metrics("iso7401_sine", &[], &[]);
+    assert_eq!(sine["units"]["yaw_rate_gain"], "1/s");
+    assert_eq!(sine["units"]["lateral_acceleration_gain"], "(m/s2)/rad");
+    assert_eq!(sine["units"]["yaw_rate_lag"], "s");
+    // The straight pull copies FMU outputs: their units are the modelDescription's.
+    let pull = metrics("straight_pull", &[], &[]);
+    let fmu = fmi::import::Fmu::load(&common::fmu_path()).expect("load");
+    let md = fmu.model_description();
+    for (metric, output) in [
+        ("holding_torque", "pull.holding_torque"),
+        ("lateral_drift_100m", "pull.lateral_drift"),
+        ("yaw_drift_100m", "pull.yaw_drift"),
+    ] {
+        let declared = md
+            .variable(output)
+            .and_then(|v| v.real.as_ref())
+            .and_then(|r| r.unit.clone());
+        assert_eq!(
+            pull["units"][metric].as_str(),
+            declared.as_deref(),
+            "{metric}"
+        );
+    }
 }
 
 /// `--manoeuvre` takes its stop time from the FMU's modelDescription (the Enumeration item's

@@ -121,9 +121,16 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
         html.contains("lateral force compliance steer") && html.contains("deg/100 N m"),
         "the compliance gradients are in the kinematics section"
     );
-    // The ISO 7401 step metrics of the selected design and the baseline, side by side.
+    // The ISO 7401 step metrics of the selected design and the baseline, side by side, each with
+    // its unit and the angles in degrees (the DOM as the browser built it).
     assert!(
-        html.contains("step: test metrics (nominal run)") && html.contains("yaw_rate.peak_time")
+        html.contains("step: test metrics (nominal run)</th><th>unit</th>")
+            && html.contains("<td>yaw_rate.peak_time</td><td>s</td>")
+            && html.contains("<td>yaw_rate.steady</td><td>deg/s</td>")
+            && html.contains("<td>sideslip</td><td>deg</td>")
+            && html.contains("<td>lateral_acceleration_gain</td><td>(m/s2)/deg</td>"),
+        "{}",
+        html.split("id=\"metrics\"").nth(1).unwrap_or("").get(..1500).unwrap_or("")
     );
     let pairs = objectives * (objectives - 1) / 2;
     assert!(
