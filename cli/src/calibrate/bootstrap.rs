@@ -14,7 +14,7 @@ use serde_json::{Value, json};
 
 use super::Outcome;
 use super::residuals::Model;
-use super::study::Checked;
+use super::check::Checked;
 
 /// A bootstrap's spread disagreeing with the linearised standard error by more than this factor
 /// either way is flagged: the linearisation does not describe the fit there.

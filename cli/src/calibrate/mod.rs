@@ -1,12 +1,14 @@
 //! `kingpin calibrate STUDY`: the parameters that explain measured tests and rig tables, with how
-//! sure they are. The study ([`study`]) names the parameters with bounds and optional priors, the
-//! measured time histories (driven through the FMU as `kingpin compare` drives them) and K&C rig
-//! tables ([`rig`]: both halves of `kingpin kinematics`); [`residuals`] turns a parameter point into weighted residuals; the bounded
-//! Levenberg–Marquardt fit and its linearised covariance are `optimise::least_squares`; [`outputs`]
-//! writes calibration.json, the calibrated vehicle file, the `[[uncertain]]` fragment, the overlays
-//! and the HTML report.
+//! sure they are. The study ([`study`], checked by [`check`]) names the parameters with bounds and
+//! optional priors, the measured time histories (driven through the FMU as `kingpin compare`
+//! drives them) and K&C rig tables ([`rig`]: both halves of `kingpin kinematics`); [`residuals`]
+//! turns a parameter point into weighted residuals; the bounded Levenberg–Marquardt fit and its
+//! linearised covariance are `optimise::least_squares`, the optional residual bootstrap
+//! `optimise::bootstrap` ([`bootstrap`]); [`outputs`] writes calibration.json, the calibrated
+//! vehicle file, the `[[uncertain]]` fragment, the overlays and the HTML report.
 
 mod bootstrap;
+pub mod check;
 mod outputs;
 mod residuals;
 mod rig;
@@ -65,7 +67,7 @@ pub struct Outcome {
 
 /// The fit's starting points: the study's start values, then `starts − 1` Latin-hypercube points
 /// in the bounds from the seed.
-fn starting_points(s: &study::Checked) -> Vec<Vec<f64>> {
+fn starting_points(s: &check::Checked) -> Vec<Vec<f64>> {
     let first: Vec<f64> = s.parameters.iter().map(|p| p.start).collect();
     let extra = unit_points(
         Method::LatinHypercube,

@@ -12,7 +12,7 @@ use serde_json::{Value, json};
 
 use super::residuals::Model;
 use super::rig;
-use super::study::Checked;
+use super::check::Checked;
 use super::{INSEPARABLE, Outcome};
 use crate::plot::{Axes, Series, Style, panels};
 

@@ -13,7 +13,7 @@ use fmi::import::Fmu;
 use optimise::dispatch::{Dispatch, Task, TaskResult, Tasks, run_local};
 use optimise::least_squares::Residuals;
 
-use super::study::{Checked, Test};
+use super::check::{Checked, Test};
 use crate::simulate::{self, Table};
 
 /// The calibration's model: the study, the loaded FMU and where its runs execute.

@@ -8,7 +8,8 @@ use anyhow::{Context, Result, anyhow, bail};
 use kingpin::model::{compliance_rig, kinematics};
 use optimise::study::units::Quantity;
 
-use super::study::{Checked, Rig, RigSection, RigSignal, scale_of};
+use super::check::{Checked, Rig, RigSignal, scale_of};
+use super::study::RigSection;
 use crate::rig_files::{Column, RigReading};
 
 /// Which half of the rig a test belongs to.
