@@ -12,8 +12,8 @@ use std::path::Path;
 
 use anyhow::{Context, Result, anyhow, bail};
 use optimise::problem::Problem;
+use optimise::study::case_run::{CaseRun, record_case};
 use optimise::study::report::signs;
-use optimise::study::runner::{CaseRun, record_case};
 
 use crate::simulate::Table;
 use fmi::model_description::ModelDescription;

@@ -130,7 +130,11 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
             && html.contains("<td>sideslip</td><td>deg</td>")
             && html.contains("<td>lateral_acceleration_gain</td><td>(m/s2)/deg</td>"),
         "{}",
-        html.split("id=\"metrics\"").nth(1).unwrap_or("").get(..1500).unwrap_or("")
+        html.split("id=\"metrics\"")
+            .nth(1)
+            .unwrap_or("")
+            .get(..1500)
+            .unwrap_or("")
     );
     let pairs = objectives * (objectives - 1) / 2;
     assert!(

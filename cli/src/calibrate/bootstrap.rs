@@ -13,8 +13,8 @@ use optimise::least_squares::{FitError, Settings};
 use serde_json::{Value, json};
 
 use super::Outcome;
-use super::residuals::Model;
 use super::check::Checked;
+use super::residuals::Model;
 
 /// A bootstrap's spread disagreeing with the linearised standard error by more than this factor
 /// either way is flagged: the linearisation does not describe the fit there.

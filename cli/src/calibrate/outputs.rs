@@ -10,9 +10,9 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use serde_json::{Value, json};
 
+use super::check::Checked;
 use super::residuals::Model;
 use super::rig;
-use super::check::Checked;
 use super::{INSEPARABLE, Outcome};
 use crate::plot::{Axes, Series, Style, panels};
 

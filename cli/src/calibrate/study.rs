@@ -215,4 +215,3 @@ pub(super) fn file<'a>(files: &'a Files, path: &str) -> Result<&'a str> {
         .map(String::as_str)
         .ok_or_else(|| anyhow!("{path}: not among the files read with the study"))
 }
-

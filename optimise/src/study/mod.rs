@@ -69,6 +69,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod case_run;
 mod check;
 pub mod compile;
 pub mod reducers;
