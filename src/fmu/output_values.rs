@@ -10,9 +10,9 @@ use super::outputs::{
     Tyres,
 };
 use super::{KingpinFmu, settings_pull};
-use crate::model::compliance::Parts;
 use crate::model::macpherson::CornerDynamics;
 use crate::model::vehicle::{self, Aux, Inputs, STATES, SteerInput};
+use crate::model::wheel_compliance::Parts;
 
 impl KingpinFmu {
     /// Every output at time `t` from the current state, `aux` and `inputs` evaluated there (none

@@ -1,15 +1,15 @@
 //! The front wheels' compliance steer and camber in the equations of motion (docs/model.md §3.4):
 //! the joints are massless, so at every instant the wheels stand where the tyres' loads put them
 //! through the axle's compliance matrix about the static equilibrium
-//! ([`crate::model::compliance::WheelCompliance`]). The tyre's lateral force depends on the slip
+//! ([`crate::model::wheel_compliance::WheelCompliance`]). The tyre's lateral force depends on the slip
 //! the compliance steer changes, so the two front lateral forces and the wheels' compliance steer
 //! and camber are solved together at each derivative call: Newton's method on
 //! F_y,i = F_tyre,i(α_i + δ_c,i(F_y), γ_i + γ_c,i(F_y)), the Jacobian from the matrix and the
 //! tyre's slope, to 1e-10 of the force. With every joint rigid there is no matrix and nothing to
 //! solve.
 
-use crate::model::compliance::WheelCompliance;
 use crate::model::statics::knuckle_force;
+use crate::model::wheel_compliance::WheelCompliance;
 
 /// Newton steps at most (two or three are needed: the loop's gain is a few per cent).
 const MAX_ITERATIONS: usize = 12;

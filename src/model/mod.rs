@@ -21,6 +21,7 @@ pub mod steering;
 pub mod twist_beam;
 pub mod tyre;
 pub mod vehicle;
+pub mod wheel_compliance;
 
 /// The kinematic roll centre's height above the ground line through the two contact points, in
 /// front view: each side is (contact point, direction of the line from it through its instant

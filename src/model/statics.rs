@@ -5,13 +5,14 @@
 //! Every refusal names the parameter that makes the car impossible.
 
 use crate::model::ParameterError;
-use crate::model::compliance::{Joints, WheelCompliance, front_axle};
+use crate::model::compliance::{Joints, front_axle};
 use crate::model::corner::{self, Corner, Pose};
 use crate::model::kingpin::V3;
 use crate::model::linear_handling::G;
 use crate::model::macpherson::CornerDynamics;
 use crate::model::tyre;
 use crate::model::vehicle::VehicleParams;
+use crate::model::wheel_compliance::WheelCompliance;
 
 /// Values fixed by the parameters: static loads, preloads, positions and the roll axis (computed
 /// once).

@@ -1,0 +1,129 @@
+//! The front wheels' compliance as the equations of motion use it (docs/model.md §3.4): the
+//! compliant axle's linearisation about its static equilibrium ([`Axle::linearised`]) cut to the
+//! wheels' heading and camber per unit of the tyres' loads, with the wheel centres' movement and
+//! the joints' deflections and forces for the outputs.
+
+use nalgebra::DMatrix;
+
+use crate::model::compliance::{Axle, Bushing, JOINT_READINGS, Linearised, Loads};
+use crate::model::kingpin::V3;
+
+/// The front wheels' compliance steer and camber per unit of their tyres' loads about the static
+/// equilibrium, as the equations of motion use it (docs/model.md §3.4): rows the heading and the
+/// camber of the left, then the right wheel, columns the tyre's force at the contact point (x, y,
+/// z) and its moment about z on the left, then the right knuckle, all in the corner frames; from
+/// [`Axle::linearised`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelCompliance {
+    /// ∂(heading, camber)/∂(F_x, F_y, F_z, M_z), rad/N and rad/(N m).
+    pub matrix: [[f64; 8]; 4],
+    /// The loads the matrix is taken about: the static tyre force and aligning moment per corner.
+    pub reference: [[f64; 4]; 2],
+    /// The same columns for the outputs: the wheel centres (x, y, z of the left, then the right
+    /// corner), m/N and m/(N m).
+    centre: [[f64; 8]; 6],
+    /// The same columns for the joints' deflections ([`JOINT_READINGS`]).
+    deflection: [[f64; 8]; JOINT_READINGS],
+    /// The joints' deflections under the reference loads, m.
+    rest: [f64; JOINT_READINGS],
+    /// Each corner's joints with their axes, and the rack mount's rate ([`Axle::joints`]).
+    joints: ([[(Bushing, V3); 3]; 2], f64),
+}
+
+/// The compliant parts of the front axle under the tyre loads ([`WheelCompliance::parts`]), corner
+/// frames.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Parts {
+    /// The wheel centres' movement from where the reference loads put them, m.
+    pub centre: [V3; 2],
+    /// The deflections of the arm's front bushing, its rear bushing and the top mount, m.
+    pub deflection: [[V3; 3]; 2],
+    /// The force each of them passes to the body, k δ in its own axes (none for a rigid one), N.
+    pub force: [[V3; 3]; 2],
+    /// The rack's displacement along the vehicle's y (left positive) and the force its mounting
+    /// passes to the body, m and N.
+    pub rack: (f64, f64),
+}
+
+impl WheelCompliance {
+    /// The wheels' part of `linear` about the static loads `statics`, with the joints of `axle`.
+    pub fn of(axle: &Axle, linear: &Linearised, statics: &[Loads; 2]) -> WheelCompliance {
+        const ROWS: [usize; 4] = [0, 1, 5, 6];
+        const CENTRE: [usize; 6] = [2, 3, 4, 7, 8, 9];
+        const COLUMNS: [usize; 8] = [0, 1, 2, 5, 9, 10, 11, 14];
+        let columns = |m: &DMatrix<f64>, r: usize| COLUMNS.map(|c| m[(r, c)]);
+        WheelCompliance {
+            matrix: ROWS.map(|r| columns(&linear.matrix, r)),
+            reference: statics.map(|l| [l.contact[0], l.contact[1], l.contact[2], l.moment[2]]),
+            centre: CENTRE.map(|r| columns(&linear.matrix, r)),
+            deflection: std::array::from_fn(|r| columns(&linear.joints, r)),
+            rest: linear.rest,
+            joints: axle.joints(),
+        }
+    }
+
+    /// The wheel centres' compliant movement and the joints' deflections and forces under the tyre
+    /// loads `loads` (as [`WheelCompliance::response`] takes them).
+    pub fn parts(&self, loads: &[[f64; 4]; 2]) -> Parts {
+        let d = self.change(loads);
+        let row = |m: &[f64; 8]| (0..8).map(|k| m[k] * d[k]).sum::<f64>();
+        let joint = |r: usize| self.rest[r] + row(&self.deflection[r]);
+        let mut parts = Parts::default();
+        let (bushings, rack_rate) = &self.joints;
+        for (i, corner) in bushings.iter().enumerate() {
+            parts.centre[i] = [0, 1, 2].map(|k| row(&self.centre[3 * i + k]));
+            for (j, (bushing, axis)) in corner.iter().enumerate() {
+                let delta = [0, 1, 2].map(|k| joint(9 * i + 3 * j + k));
+                parts.deflection[i][j] = delta;
+                if !bushing.is_rigid() {
+                    parts.force[i][j] = bushing.force(delta, *axis).map(|f| -f);
+                }
+            }
+        }
+        let rack = joint(JOINT_READINGS - 1);
+        let force = if rack_rate.is_finite() {
+            rack_rate * rack
+        } else {
+            0.0
+        };
+        parts.rack = (rack, force);
+        parts
+    }
+
+    /// The loads less the reference, [F_x, F_y, F_z, M_z] of the left then the right corner.
+    fn change(&self, loads: &[[f64; 4]; 2]) -> [f64; 8] {
+        let mut d = [0.0; 8];
+        for i in 0..2 {
+            for k in 0..4 {
+                d[4 * i + k] = loads[i][k] - self.reference[i][k];
+            }
+        }
+        d
+    }
+
+    /// The left wheel's compliance steer (vehicle z) and camber per newton of a lateral tyre force
+    /// on both front wheels the same way, with its aligning moment −`trail` F_y (the right wheel's
+    /// are the mirror image), rad/N: the loop gains the effective cornering stiffness follows from,
+    /// C_eff = C_t / (1 − C_t K − C_γ K_γ).
+    pub fn in_phase_gains(&self, trail: f64) -> (f64, f64) {
+        let at = |f: f64| {
+            let loads = [0, 1].map(|i| {
+                let side = [1.0, -1.0][i];
+                let r = self.reference[i];
+                [r[0], r[1] + side * f, r[2], r[3] - trail * side * f]
+            });
+            self.response(&loads)[0]
+        };
+        // The response is linear: one newton's difference is its rate.
+        let (up, zero) = (at(1.0), at(0.0));
+        (up.0 - zero.0, up.1 - zero.1)
+    }
+
+    /// The change of each wheel's (heading, camber) under the tyre loads `loads` (per corner the
+    /// contact force x, y, z and the moment about z, corner frames).
+    pub fn response(&self, loads: &[[f64; 4]; 2]) -> [(f64, f64); 2] {
+        let d = self.change(loads);
+        let row = |r: usize| (0..8).map(|k| self.matrix[r][k] * d[k]).sum::<f64>();
+        [(row(0), row(1)), (row(2), row(3))]
+    }
+}
