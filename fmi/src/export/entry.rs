@@ -1,7 +1,7 @@
-//! The bodies of the 34 `fmi2*` C functions, generic over the model. Each one: catches panics
-//! (→ `fmi2Fatal` and a log), checks the instance pointer, the §4.2.4 state, NULL arrays with `n > 0`
-//! and NULL strings, then calls [`Instance`]. A call that returns `fmi2Error` moves the instance to the
-//! error state, `fmi2Fatal` to the fatal state. The `export_fmu!` macro wraps these as `#[no_mangle]`
+//! The bodies of the 34 `fmi2*` C functions, generic over the model. Each one runs the guards of
+//! `export::guard` (panics caught → `fmi2Fatal` and a log, the instance pointer, the §4.2.4 state,
+//! NULL arrays with `n > 0` and NULL strings), then calls [`Instance`]. A call that returns
+//! `fmi2Error` moves the instance to the error state, `fmi2Fatal` to the fatal state. The `export_fmu!` macro wraps these as `#[no_mangle]`
 //! symbols.
 #![allow(
     non_snake_case,
@@ -10,172 +10,20 @@
     missing_docs
 )]
 
-use std::ffi::{CStr, c_char, c_int, c_void};
+use std::ffi::{c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use crate::export::fmu_state;
+use crate::export::guard::{c_str, instance_name, slice, slice_mut, tri, with_instance};
 use crate::export::instance::{INSTANCE_MAGIC, Instance, Value};
 use crate::export::logging::{Category, Logger};
 use crate::export::model::Model;
 use crate::export::resource_uri::resource_path;
-use crate::export::state_machine::{Function, State};
+use crate::export::state_machine::Function;
 use crate::guid::guid;
 use crate::start_values;
 use crate::types::*;
 use crate::variables::BaseType;
-
-pub(crate) const ERROR: fmi2Status = 3;
-const FATAL: fmi2Status = 4;
-
-pub(crate) fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic".to_string()
-    }
-}
-
-/// Run `body` on the instance behind `c` if `function` is legal in its state.
-unsafe fn with_instance<M: Model>(
-    c: fmi2Component,
-    function: Function,
-    name: &str,
-    body: impl FnOnce(&mut Instance<M>) -> Status,
-) -> fmi2Status {
-    unsafe { guarded(c, name, |inst| inst.check_state(function, name), body) }
-}
-
-/// The frame of every entry point of either standard: a NULL or foreign pointer is refused, a
-/// fatal instance refuses everything, `check` (the state machine) runs first, an Error or Fatal
-/// status moves the instance to that state, and a panic is caught and makes the instance fatal.
-pub(crate) unsafe fn guarded<M: Model>(
-    c: *mut c_void,
-    name: &str,
-    check: impl FnOnce(&Instance<M>) -> Result<(), Status>,
-    body: impl FnOnce(&mut Instance<M>) -> Status,
-) -> c_int {
-    if c.is_null() {
-        return ERROR;
-    }
-    let ptr = c.cast::<Instance<M>>();
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: the importer passes back the pointer the instantiate call returned; the magic
-        // check catches most stale or foreign pointers.
-        let inst = unsafe { &mut *ptr };
-        if inst.magic != INSTANCE_MAGIC {
-            return Status::Error;
-        }
-        if inst.fsm == State::Fatal {
-            let free = inst.c_name("FreeInstance");
-            inst.logger.log(
-                Status::Error,
-                Category::Error,
-                &format!("{name}: the instance is in the fatal state; only {free} is possible"),
-            );
-            return Status::Error;
-        }
-        if let Err(status) = check(inst) {
-            inst.fsm = State::Error;
-            return status;
-        }
-        inst.trace(|| format!("{name} called in {}", inst.state_label()));
-        let status = body(inst);
-        match status {
-            Status::Error => inst.fsm = State::Error,
-            Status::Fatal => inst.fsm = State::Fatal,
-            _ => {}
-        }
-        status
-    }));
-    match result {
-        Ok(status) => status.raw(),
-        Err(payload) => {
-            // SAFETY: as above; the body panicked, so the model may be inconsistent: go fatal.
-            let inst = unsafe { &mut *ptr };
-            inst.fsm = State::Fatal;
-            inst.logger.log(
-                Status::Fatal,
-                Category::Fatal,
-                &format!(
-                    "{name}: internal error (panic: {}); the instance is unusable",
-                    panic_text(payload.as_ref())
-                ),
-            );
-            FATAL
-        }
-    }
-}
-
-/// Borrow a C array of `n` items, rejecting NULL when `n > 0`.
-pub(crate) unsafe fn slice<'a, T>(
-    inst: &Instance<impl Model>,
-    ptr: *const T,
-    n: usize,
-    what: &str,
-    function: &str,
-) -> Result<&'a [T], Status> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if ptr.is_null() {
-        return Err(inst.error(&format!("{function}: {what} is NULL but its length is {n}")));
-    }
-    // SAFETY: non-NULL and the importer promises `n` elements.
-    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
-}
-
-pub(crate) unsafe fn slice_mut<'a, T>(
-    inst: &Instance<impl Model>,
-    ptr: *mut T,
-    n: usize,
-    what: &str,
-    function: &str,
-) -> Result<&'a mut [T], Status> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if ptr.is_null() {
-        return Err(inst.error(&format!("{function}: {what} is NULL but its length is {n}")));
-    }
-    // SAFETY: non-NULL and the importer promises `n` writable elements.
-    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
-}
-
-/// The importer's `instanceName`, or why it cannot name an instance: NULL, not UTF-8, or without a
-/// character that is not white space (FMI 2.0 §2.1.5, FMI 3.0 §2.3.1: "a non-empty string, i.e.
-/// with at least one character that is not a white space").
-pub(crate) unsafe fn instance_name<'a>(ptr: *const c_char) -> Result<&'a str, &'static str> {
-    if ptr.is_null() {
-        return Err("instanceName is NULL");
-    }
-    // SAFETY: non-NULL, NUL-terminated per the standard.
-    match unsafe { CStr::from_ptr(ptr) }.to_str() {
-        Err(_) => Err("instanceName is not valid UTF-8"),
-        Ok(name) if name.trim().is_empty() => Err(
-            "instanceName is empty or white space only; give it a character that is not white space",
-        ),
-        Ok(name) => Ok(name),
-    }
-}
-
-pub(crate) unsafe fn c_str<'a>(ptr: *const c_char) -> Option<&'a str> {
-    if ptr.is_null() {
-        return None;
-    }
-    // SAFETY: non-NULL, NUL-terminated per the standard.
-    unsafe { CStr::from_ptr(ptr) }.to_str().ok()
-}
-
-macro_rules! tri {
-    ($e:expr) => {
-        match $e {
-            Ok(v) => v,
-            Err(s) => return s,
-        }
-    };
-}
-pub(crate) use tri;
 
 pub fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
@@ -474,125 +322,6 @@ pub unsafe fn fmi2SetString<M: Model>(
             }
             inst.set_values(BaseType::String, vrs, &values)
         })
-    }
-}
-
-/// The bodies the FMU-state functions of both standards share (FMI 2.0 §2.1.8, FMI 3.0 §2.2.10),
-/// after the state check; `f` names the calling function in messages.
-pub(crate) mod fmu_state {
-    use std::ffi::c_void;
-
-    use super::{slice, slice_mut};
-    use crate::export::instance::{Instance, Snapshot};
-    use crate::export::model::Model;
-    use crate::types::Status;
-
-    /// The parameter's name as the standard of `inst` spells it.
-    fn word(inst: &Instance<impl Model>) -> &'static str {
-        if inst.logger.is_fmi3() {
-            "FMUState"
-        } else {
-            "FMUstate"
-        }
-    }
-
-    /// `fmi2GetFMUstate` / `fmi3GetFMUState`.
-    pub unsafe fn get<M: Model>(
-        inst: &mut Instance<M>,
-        state: *mut *mut c_void,
-        f: &str,
-    ) -> Status {
-        if state.is_null() {
-            return inst.error(&format!("{f}: {} is NULL", word(inst)));
-        }
-        // SAFETY: non-NULL, the importer's pointer to its state slot.
-        match inst.get_state(unsafe { *state }.cast::<Snapshot<M>>()) {
-            Ok(p) => {
-                // SAFETY: as above.
-                unsafe { *state = p.cast::<c_void>() };
-                Status::Ok
-            }
-            Err(s) => s,
-        }
-    }
-
-    /// `fmi2FreeFMUstate` / `fmi3FreeFMUState`.
-    pub unsafe fn free<M: Model>(
-        inst: &mut Instance<M>,
-        state: *mut *mut c_void,
-        f: &str,
-    ) -> Status {
-        if state.is_null() {
-            return inst.error(&format!("{f}: {} is NULL", word(inst)));
-        }
-        // SAFETY: non-NULL, the importer's pointer to its state slot.
-        let status = inst.free_state(unsafe { *state }.cast());
-        if status == Status::Ok {
-            // SAFETY: as above.
-            unsafe { *state = std::ptr::null_mut() };
-        }
-        status
-    }
-
-    /// `fmi2SerializedFMUstateSize` / `fmi3SerializedFMUStateSize`.
-    pub unsafe fn size<M: Model>(
-        inst: &mut Instance<M>,
-        state: *mut c_void,
-        size: *mut usize,
-        f: &str,
-    ) -> Status {
-        if size.is_null() {
-            return inst.error(&format!("{f}: size is NULL"));
-        }
-        let bytes = tri!(inst.serialize_state(state.cast()));
-        // SAFETY: non-NULL, the importer's size slot.
-        unsafe { *size = bytes.len() };
-        Status::Ok
-    }
-
-    /// `fmi2SerializeFMUstate` / `fmi3SerializeFMUState`.
-    pub unsafe fn serialize<M: Model>(
-        inst: &mut Instance<M>,
-        state: *mut c_void,
-        buffer: *mut u8,
-        size: usize,
-        f: &str,
-    ) -> Status {
-        let bytes = tri!(inst.serialize_state(state.cast()));
-        if size < bytes.len() {
-            return inst.error(&format!(
-                "{f}: buffer of {size} bytes is smaller than the {} bytes {} gave",
-                bytes.len(),
-                inst.c_name("SerializedFMUstateSize")
-            ));
-        }
-        // SAFETY: the importer promises `size` writable bytes, at least `bytes.len()`.
-        let out = tri!(unsafe { slice_mut(inst, buffer, bytes.len(), "serializedState", f) });
-        out.copy_from_slice(&bytes);
-        Status::Ok
-    }
-
-    /// `fmi2DeSerializeFMUstate` / `fmi3DeserializeFMUState`.
-    pub unsafe fn deserialize<M: Model>(
-        inst: &mut Instance<M>,
-        buffer: *const u8,
-        size: usize,
-        state: *mut *mut c_void,
-        f: &str,
-    ) -> Status {
-        if state.is_null() {
-            return inst.error(&format!("{f}: {} is NULL", word(inst)));
-        }
-        // SAFETY: the importer promises `size` readable bytes.
-        let bytes = tri!(unsafe { slice(inst, buffer, size, "serializedState", f) });
-        match inst.deserialize_state(bytes) {
-            Ok(p) => {
-                // SAFETY: non-NULL, the importer's pointer to its state slot.
-                unsafe { *state = p.cast::<c_void>() };
-                Status::Ok
-            }
-            Err(s) => s,
-        }
     }
 }
 

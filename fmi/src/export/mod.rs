@@ -7,6 +7,8 @@
 
 pub mod entry;
 pub mod entry3;
+pub(crate) mod fmu_state;
+pub(crate) mod guard;
 pub mod instance;
 pub mod logging;
 mod macros;

@@ -17,7 +17,8 @@ use std::ffi::c_void;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-use crate::export::entry::{c_str, fmu_state, guarded, instance_name, slice, tri};
+use crate::export::fmu_state;
+use crate::export::guard::{c_str, guarded, instance_name, slice, tri};
 use crate::export::instance::Instance;
 use crate::export::logging::{Category, Logger};
 use crate::export::model::Model;

@@ -13,7 +13,7 @@
 use std::borrow::Cow;
 
 use super::with_instance;
-use crate::export::entry::{c_str, slice, slice_mut, tri};
+use crate::export::guard::{c_str, slice, slice_mut, tri};
 use crate::export::instance::{Instance, Value};
 use crate::export::model::Model;
 use crate::export::state_machine3::Function3;
