@@ -111,7 +111,7 @@ fn more_top_mount_offset_means_more_caster_and_more_trail() {
 
 fn settle(p: &VehicleParams, u: f64, steer: f64) -> (SVector<f64, STATES>, Aux) {
     let s = p.statics().unwrap();
-    vehicle::settle(p, &s, &common::straight_inputs(u, steer), 12.0)
+    kingpin::model::equilibrium::settle(p, &s, &common::straight_inputs(u, steer), 12.0)
 }
 
 #[test]

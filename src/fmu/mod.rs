@@ -18,14 +18,13 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use crate::model::ParameterError;
+use crate::model::equilibrium::{self, divergence};
 use crate::model::manoeuvres::Manoeuvre;
 use crate::model::ride_spectrum;
 use crate::model::road::{RoadProfile, class_psd};
 use crate::model::solver::{Accepted, Failure, Frontier, Method, System};
 use crate::model::statics::Statics;
-use crate::model::vehicle::{
-    self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative, divergence,
-};
+use crate::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative};
 use metrics::iso3888::LaneChange;
 use plant::{Plant, Sample, update_online};
 use reading::{RoadMode, Settings, calculated_parameters, read_params, read_settings};
@@ -294,7 +293,7 @@ impl Model for KingpinFmu {
                     "no static equilibrium on the road heights {road:?} m at the start (fl, fr, rl, rr): {why}"
                 )
             };
-            let rest = vehicle::equilibrium(p, s, road)
+            let rest = equilibrium::equilibrium(p, s, road)
                 .ok_or_else(|| cannot("the car cannot stand there"))?;
             let mut aux = Aux::default();
             let inputs = Inputs {

@@ -6,6 +6,7 @@ pub mod compliance;
 pub mod compliance_rig;
 pub mod compliance_steer;
 pub mod corner;
+pub mod equilibrium;
 pub mod kinematics;
 pub mod kingpin;
 pub mod linear_handling;

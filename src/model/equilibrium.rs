@@ -1,0 +1,170 @@
+//! The vehicle at rest and in steady state: its static equilibrium on uneven road heights, the
+//! state it settles to under constant inputs, and the check that a state has left the range where
+//! the model holds.
+
+use nalgebra::{SMatrix, SVector};
+
+use crate::model::statics::Statics;
+use crate::model::vehicle::{
+    ARM, Aux, HEAVE, Inputs, NQ, PITCH, R, REAR, ROLL, SEAT, STATES, SteerInput, VehicleParams,
+    derivative,
+};
+
+/// The state after `seconds` at constant `inputs` from static equilibrium (RK4 at 1 ms), with the
+/// quantities there: the steady state the steady-state checks read.
+pub fn settle(
+    p: &VehicleParams,
+    s: &Statics,
+    inputs: &Inputs,
+    seconds: f64,
+) -> (SVector<f64, STATES>, Aux) {
+    const DT: f64 = 1e-3;
+    let mut aux = Aux::default();
+    let mut f = |_: f64, x: &SVector<f64, STATES>| derivative(p, s, x, inputs, &mut aux);
+    let mut x = SVector::zeros();
+    for k in 0..(seconds / DT).round() as usize {
+        x = crate::model::solver::rk4(&mut f, k as f64 * DT, &x, DT);
+    }
+    derivative(p, s, &x, inputs, &mut aux);
+    (x, aux)
+}
+
+/// The static equilibrium on road heights `road` (fl, fr, rl, rr): the body, arm, rear-wheel and
+/// seat positions at which every acceleration vanishes with the car at rest and the wheel straight,
+/// by Newton's method with a finite-difference Jacobian from the plane through the four heights. On
+/// a flat road it is the zero state. `None` if it does not converge (a road the car cannot stand
+/// on).
+pub fn equilibrium(p: &VehicleParams, s: &Statics, road: [f64; 4]) -> Option<SVector<f64, STATES>> {
+    let mut x = SVector::<f64, STATES>::zeros();
+    if road == [0.0; 4] {
+        return Some(x);
+    }
+    let inputs = Inputs {
+        speed: 1.0,
+        road,
+        road_rate: [0.0; 4],
+        steer: SteerInput::Angle(0.0, 0.0),
+        measuring: true,
+    };
+    // Start from the plane through the heights: heave at the CG, pitch nose down, roll left up.
+    let (front, rear) = ((road[0] + road[1]) / 2.0, (road[2] + road[3]) / 2.0);
+    let pitch = (rear - front) / p.wheelbase;
+    let roll = ((road[0] - road[1]) / s.track + (road[2] - road[3]) / p.track_rear) / 2.0;
+    x[HEAVE] = front + (rear - front) * p.cg_to_front / p.wheelbase;
+    x[PITCH] = pitch;
+    x[ROLL] = roll;
+    for i in 0..2 {
+        let c = s.corners[2 + i];
+        x[REAR + i] = x[HEAVE] - c[0] * pitch + c[1] * roll;
+    }
+    let seat = p.seat_position;
+    x[SEAT] = x[HEAVE] - seat[0] * pitch + seat[1] * roll;
+    let mut aux = Aux::default();
+    let mut residual = |x: &SVector<f64, STATES>| {
+        derivative(p, s, x, &inputs, &mut aux);
+        SVector::<f64, NQ>::from_fn(|i, _| aux.accel[i])
+    };
+    let mut r = residual(&x);
+    for _ in 0..50 {
+        if !r.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        if r.norm() < 1e-10 {
+            return Some(x);
+        }
+        let mut jacobian = SMatrix::<f64, NQ, NQ>::zeros();
+        for j in 0..NQ {
+            let h = 1e-7;
+            let mut xh = x;
+            xh[j] += h;
+            jacobian.set_column(j, &((residual(&xh) - r) / h));
+        }
+        let dq = jacobian.lu().solve(&(-r))?;
+        // Backtrack until the residual falls (the linkage is nonlinear far from the start).
+        let mut alpha = 1.0;
+        loop {
+            let mut trial = x;
+            for j in 0..NQ {
+                trial[j] += alpha * dq[j];
+            }
+            let rt = residual(&trial);
+            if rt.norm() < r.norm() || alpha < 1e-6 {
+                x = trial;
+                r = rt;
+                break;
+            }
+            alpha *= 0.5;
+        }
+    }
+    None
+}
+
+/// Why a state is unphysical, naming the quantity; `None` when it is fine.
+pub fn divergence(x: &SVector<f64, STATES>, aux: &Aux) -> Option<String> {
+    const NAMES: [&str; STATES] = [
+        "body heave",
+        "pitch",
+        "roll",
+        "front-left arm angle",
+        "front-right arm angle",
+        "rear-left wheel travel",
+        "rear-right wheel travel",
+        "seat travel",
+        "heave rate",
+        "pitch rate",
+        "roll rate",
+        "front-left arm rate",
+        "front-right arm rate",
+        "rear-left wheel rate",
+        "rear-right wheel rate",
+        "seat rate",
+        "lateral velocity",
+        "yaw rate",
+        "x",
+        "y",
+        "heading",
+        "steering-wheel angle",
+        "steering-wheel rate",
+        "ride integral",
+        "seat integral",
+        "sprung-mass Wk filter state 1",
+        "sprung-mass Wk filter state 2",
+        "sprung-mass Wk filter state 3",
+        "sprung-mass Wk filter state 4",
+        "sprung-mass Wk filter state 5",
+        "sprung-mass Wk filter state 6",
+        "seat Wk filter state 1",
+        "seat Wk filter state 2",
+        "seat Wk filter state 3",
+        "seat Wk filter state 4",
+        "seat Wk filter state 5",
+        "seat Wk filter state 6",
+        "weighted ride integral",
+        "weighted seat integral",
+    ];
+    if let Some(i) = (0..STATES).find(|&i| !x[i].is_finite()) {
+        return Some(format!("{} is not finite", NAMES[i]));
+    }
+    if let Some(i) = (0..4).find(|&i| aux.tyre_deflection[i] > 0.15) {
+        let corner = ["front-left", "front-right", "rear-left", "rear-right"][i];
+        return Some(format!(
+            "the {corner} wheel is {:.0} mm into the ground: beyond the tyre's section height, the rim would be on the road",
+            aux.tyre_deflection[i] * 1000.0
+        ));
+    }
+    if x[ROLL].abs() > 0.5 {
+        return Some(format!(
+            "roll angle {:.1} deg: the body rolled over",
+            x[ROLL].to_degrees()
+        ));
+    }
+    if x[ARM].abs().max(x[ARM + 1].abs()) > 0.6 {
+        return Some(
+            "a front control arm rotated beyond ±34 deg: outside the linkage's range, the wheel beyond its bump or rebound stop".into(),
+        );
+    }
+    if x[R].abs() > 10.0 {
+        return Some(format!("yaw rate {:.1} rad/s: the vehicle spun", x[R]));
+    }
+    None
+}
