@@ -22,7 +22,12 @@ fn settle(p: &VehicleParams, u: f64, steer: f64) -> Result<(SVector<f64, STATES>
         steer: SteerInput::Angle(steer, 0.0),
         measuring: true,
     };
-    Ok(kingpin::model::equilibrium::settle(p, &p.statics()?, &inputs, 12.0))
+    Ok(kingpin::model::equilibrium::settle(
+        p,
+        &p.statics()?,
+        &inputs,
+        12.0,
+    ))
 }
 
 pub(super) fn handling(dir: &Path) -> Result<Section> {
