@@ -9,7 +9,7 @@ use std::sync::atomic::Ordering;
 
 use anyhow::{Result, anyhow};
 use optimise::bootstrap::{self, Spread};
-use optimise::least_squares::{FitError, Settings};
+use optimise::least_squares::FitError;
 use serde_json::{Value, json};
 
 use super::Outcome;
@@ -60,13 +60,7 @@ fn segments(s: &Checked) -> Vec<(String, Range<usize>)> {
 /// Run `replicates` refits of the outcome's best fit.
 pub fn run(model: &Model, o: &Outcome, replicates: usize) -> Result<Replicates> {
     let s = &model.study;
-    let lower: Vec<f64> = s.parameters.iter().map(|p| p.lower).collect();
-    let upper: Vec<f64> = s.parameters.iter().map(|p| p.upper).collect();
-    let settings = Settings {
-        iterations: s.fit.iterations,
-        difference: s.fit.difference,
-        ..Settings::default()
-    };
+    let (lower, upper, settings) = super::fit_problem(s);
     let labelled = segments(s);
     let ranges: Vec<Range<usize>> = labelled.iter().map(|(_, r)| r.clone()).collect();
     let before = model.runs.load(Ordering::Relaxed);

@@ -86,16 +86,23 @@ fn starting_points(s: &check::Checked) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// Fit from every start and keep the best.
-pub fn calibrate(model: &Model) -> Result<Outcome> {
-    let s = &model.study;
-    let lower: Vec<f64> = s.parameters.iter().map(|p| p.lower).collect();
-    let upper: Vec<f64> = s.parameters.iter().map(|p| p.upper).collect();
+/// The fit's bounds (lower, upper) and settings from the study: every fit of a calibration, the
+/// bootstrap's refits included, runs with these.
+fn fit_problem(s: &check::Checked) -> (Vec<f64>, Vec<f64>, Settings) {
+    let lower = s.parameters.iter().map(|p| p.lower).collect();
+    let upper = s.parameters.iter().map(|p| p.upper).collect();
     let settings = Settings {
         iterations: s.fit.iterations,
         difference: s.fit.difference,
         ..Settings::default()
     };
+    (lower, upper, settings)
+}
+
+/// Fit from every start and keep the best.
+pub fn calibrate(model: &Model) -> Result<Outcome> {
+    let s = &model.study;
+    let (lower, upper, settings) = fit_problem(s);
     let mut best: Option<Fit> = None;
     let mut starts = Vec::new();
     for (k, x0) in starting_points(s).into_iter().enumerate() {
