@@ -132,10 +132,25 @@ fn fmu_step_steer_settles_on_the_oracle_gain() {
         .get_real_by_name("steering.wheel_angle_applied")
         .expect("θ")
         / inst.get_real_by_name("steering.ratio").expect("i");
-    let k = inst
-        .get_real_by_name("handling.understeer_gradient")
-        .expect("K");
-    let l = inst.get_real_by_name("vehicle.wheelbase").expect("L");
+    // The understeer gradient from the car's own parameters, written here from the bicycle
+    // model's closed form (Milliken & Milliken 1995, §5.4; the lateral forces act the pneumatic
+    // trail t behind each axle): K = m [(b + t)/C_f − (a − t)/C_r] / L, C the axle's cornering
+    // stiffness. The FMU's calculated parameter must agree with it.
+    let mut get = |name: &str| inst.get_real_by_name(name).expect(name);
+    let (m, a, l, t) = (
+        get("vehicle.mass"),
+        get("vehicle.cg_to_front_axle"),
+        get("vehicle.wheelbase"),
+        get("tyre.pneumatic_trail"),
+    );
+    let cf = get("tyre.fl.cornering_stiffness") + get("tyre.fr.cornering_stiffness");
+    let cr = get("tyre.rl.cornering_stiffness") + get("tyre.rr.cornering_stiffness");
+    let k = m * ((l - a + t) / cf - (a - t) / cr) / l;
+    let reported = get("handling.understeer_gradient");
+    assert!(
+        (reported - k).abs() < 1e-12 * k.abs(),
+        "K: the FMU's {reported} against {k}"
+    );
     let oracle = u / (l + k * u * u);
     assert!(
         (r / delta / oracle - 1.0).abs() < 0.02,
