@@ -282,3 +282,38 @@ fn bad_studies_and_files_are_refused_before_any_run_naming_the_field() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn bad_execution_options_are_refused_with_exit_code_2() {
+    let dir = std::env::temp_dir().join(format!("kingpin-calrefuse-opts-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let study = dir.join("study.toml");
+    std::fs::write(&study, example(&dir)).unwrap();
+    let run = |extra: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+            .args(["calibrate", study.to_str().unwrap(), "--out"])
+            .arg(dir.join("out"))
+            .args(extra)
+            .output()
+            .unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let mut cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["--threads", "0"], "--threads 0"),
+        (vec!["--mpi-batch", "2"], "--mpi"),
+    ];
+    if !cfg!(feature = "mpi") {
+        cases.push((vec!["--mpi"], "--features mpi"));
+    }
+    for (extra, needle) in cases {
+        let (code, log) = run(&extra);
+        assert_eq!(code, Some(2), "{extra:?}: {log}");
+        assert!(log.contains(needle), "{extra:?}: {needle} not in {log}");
+    }
+    assert!(!dir.join("out/calibration.json").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
