@@ -229,37 +229,63 @@ mod tests {
         Decay { t, y, sd }
     }
 
+    /// The decay's bounds, and its fit from (1, 1).
+    const LOWER: [f64; 2] = [0.1, 0.01];
+    const UPPER: [f64; 2] = [10.0, 5.0];
+
+    fn fitted(model: &Decay) -> Fit {
+        least_squares::fit(model, &[1.0, 1.0], &LOWER, &UPPER, &Settings::default()).unwrap()
+    }
+
+    /// `n` refits of `fit` with `segments` resampled from `seed`.
+    fn refits(
+        model: &Decay,
+        fit: &Fit,
+        segments: &[Range<usize>],
+        n: usize,
+        seed: u64,
+    ) -> Result<Bootstrap, FitError<String>> {
+        let settings = Settings::default();
+        bootstrap(
+            model,
+            fit,
+            segments,
+            &LOWER,
+            &UPPER,
+            &settings,
+            n,
+            seed,
+            &mut |_| {},
+        )
+    }
+
+    /// Each parameter's bootstrap sd over its linearised standard error (residual variance).
+    fn ratios(b: &Bootstrap, fit: &Fit) -> Vec<f64> {
+        let linear = least_squares::uncertainty(&fit.jacobian, &fit.residuals, false);
+        b.spreads()
+            .unwrap()
+            .iter()
+            .zip(&linear.standard_errors)
+            .map(|(s, se)| s.sd / se)
+            .collect()
+    }
+
     #[test]
     fn with_white_noise_the_bootstrap_spread_matches_the_linearised_standard_errors() {
         let model = decay(5, 0.05);
-        let (lower, upper) = ([0.1, 0.01], [10.0, 5.0]);
-        let settings = Settings::default();
-        let fit = least_squares::fit(&model, &[1.0, 1.0], &lower, &upper, &settings).unwrap();
-        let linear = least_squares::uncertainty(&fit.jacobian, &fit.residuals, false);
-        let b = bootstrap(
-            &model,
-            &fit,
-            std::slice::from_ref(&(0..120)),
-            &lower,
-            &upper,
-            &settings,
-            400,
-            9,
-            &mut |_| {},
-        )
-        .unwrap();
+        let fit = fitted(&model);
+        let b = refits(&model, &fit, std::slice::from_ref(&(0..120)), 400, 9).unwrap();
         assert_eq!(b.unconverged, 0);
         assert_eq!(b.blocks, vec![5]);
-        let spreads = b.spreads().unwrap();
-        for (j, s) in spreads.iter().enumerate() {
+        let linear = least_squares::uncertainty(&fit.jacobian, &fit.residuals, false);
+        for (j, (ratio, s)) in ratios(&b, &fit)
+            .iter()
+            .zip(b.spreads().unwrap())
+            .enumerate()
+        {
             // 400 replicates: the sd's own sampling error is about 1/√800 ≈ 3.5 %, and blocks of
-            // white residuals add no correlation; the fitted residuals' variance (≈ 1) sets the
-            // scale here as the stated noise does for the linear interval.
-            let ratio = s.sd / linear.standard_errors[j];
-            assert!(
-                (0.85..1.15).contains(&ratio),
-                "parameter {j}: ratio {ratio}"
-            );
+            // white residuals add no correlation; both scales come from the fitted residuals.
+            assert!((0.9..1.1).contains(ratio), "parameter {j}: ratio {ratio}");
             let (lo, hi) = s.interval;
             assert!(lo < fit.estimate[j] && fit.estimate[j] < hi);
             let width = (hi - lo) / (2.0 * 1.96 * linear.standard_errors[j]);
@@ -272,7 +298,7 @@ mod tests {
 
     #[test]
     fn correlated_residuals_widen_the_bootstrap_beyond_the_linearised_interval() {
-        // Noise that is a random walk's increments smoothed over 8 samples: each residual is
+        // Noise that is white noise summed over 8 neighbouring samples: each residual is
         // correlated with its neighbours, which the stated-noise interval ignores.
         let mut model = decay(3, 0.05);
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(11);
@@ -280,24 +306,9 @@ mod tests {
         for (k, y) in model.y.iter_mut().enumerate() {
             *y = 2.0 * (-0.7 * model.t[k]).exp() + white[k..k + 8].iter().sum::<f64>() * 0.06;
         }
-        let (lower, upper) = ([0.1, 0.01], [10.0, 5.0]);
-        let settings = Settings::default();
-        let fit = least_squares::fit(&model, &[1.0, 1.0], &lower, &upper, &settings).unwrap();
-        let linear = least_squares::uncertainty(&fit.jacobian, &fit.residuals, false);
-        let b = bootstrap(
-            &model,
-            &fit,
-            std::slice::from_ref(&(0..120)),
-            &lower,
-            &upper,
-            &settings,
-            300,
-            2,
-            &mut |_| {},
-        )
-        .unwrap();
-        let spreads = b.spreads().unwrap();
-        let ratio = spreads[0].sd / linear.standard_errors[0];
+        let fit = fitted(&model);
+        let b = refits(&model, &fit, std::slice::from_ref(&(0..120)), 300, 2).unwrap();
+        let ratio = ratios(&b, &fit)[0];
         assert!(
             ratio > 1.3,
             "blocks keep the correlation the linear interval ignores: {ratio}"
@@ -307,54 +318,16 @@ mod tests {
     #[test]
     fn replicates_are_reproducible_and_a_bad_segment_is_refused() {
         let model = decay(1, 0.05);
-        let (lower, upper) = ([0.1, 0.01], [10.0, 5.0]);
-        let settings = Settings::default();
-        let fit = least_squares::fit(&model, &[1.0, 1.0], &lower, &upper, &settings).unwrap();
+        let fit = fitted(&model);
         let run = |n| {
-            bootstrap(
-                &model,
-                &fit,
-                &[0..60, 60..120],
-                &lower,
-                &upper,
-                &settings,
-                n,
-                4,
-                &mut |_| {},
-            )
-            .unwrap()
-            .estimates
+            refits(&model, &fit, &[0..60, 60..120], n, 4)
+                .unwrap()
+                .estimates
         };
         // Replicate k is the same whether 5 or 10 are drawn.
         assert_eq!(run(5)[..], run(10)[..5]);
-        assert!(
-            bootstrap(
-                &model,
-                &fit,
-                std::slice::from_ref(&(0..121)),
-                &lower,
-                &upper,
-                &settings,
-                1,
-                4,
-                &mut |_| {}
-            )
-            .is_err()
-        );
-        assert!(
-            bootstrap(
-                &model,
-                &fit,
-                std::slice::from_ref(&(0..2)),
-                &lower,
-                &upper,
-                &settings,
-                1,
-                4,
-                &mut |_| {}
-            )
-            .is_err()
-        );
+        assert!(refits(&model, &fit, std::slice::from_ref(&(0..121)), 1, 4).is_err());
+        assert!(refits(&model, &fit, std::slice::from_ref(&(0..2)), 1, 4).is_err());
         assert_eq!(quantile(&[1.0, 2.0, 3.0, 4.0, 5.0], 0.25), 2.0);
         assert_eq!(quantile(&[0.0, 10.0], 0.975), 9.75);
     }
