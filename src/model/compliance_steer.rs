@@ -11,7 +11,8 @@
 use crate::model::statics::knuckle_force;
 use crate::model::wheel_compliance::WheelCompliance;
 
-/// Newton steps at most (two or three are needed: the loop's gain is a few per cent).
+/// Newton steps at most (two or three are needed: the loop's gain is a few per cent; one when the
+/// tyres answer to their lagged slips).
 const MAX_ITERATIONS: usize = 12;
 /// The last Newton step at which the forces are taken as solved, relative: 1e-10 of the force,
 /// ten thousand times below the integration's tolerance.
@@ -124,7 +125,10 @@ pub fn solve(
                     && s * s * s <= bound * last[i] * last[i])
         });
         last = step.map(f64::abs);
-        if solved {
+        // Tyres that answer to their lagged slip (zero slope in α) make the residual linear in
+        // F_y (the camber thrust is): the first Newton step is then the solution.
+        let linear = tyre.iter().all(|t| t.1 == 0.0);
+        if solved || linear {
             let d = at(fy);
             return Solved {
                 steer: [d[0], d[1]],
