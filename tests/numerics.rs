@@ -398,9 +398,10 @@ fn absurd_steps_are_refused_with_a_message_not_run() {
         (-0.01, vec![], "positive finite"),
         (0.0, vec![], "positive finite"),
         (f64::INFINITY, vec![], "positive finite"),
-        // A budget too small for the work: the adaptive solver stops where it ran out.
+        // A budget too small for the work (twenty steps at `solver.max_step` would cover 0.6 s;
+        // the steering ramp needs shorter ones): the adaptive solver stops where it ran out.
         (
-            0.399,
+            0.599,
             vec![("solver.max_steps", 20)],
             "took solver.max_steps = 20",
         ),
