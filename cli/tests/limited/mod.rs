@@ -130,3 +130,24 @@ pub fn changed(before: &[(PathBuf, Vec<u8>)], after: &[(PathBuf, Vec<u8>)]) -> V
         .map(|(a, _)| a.0.display().to_string())
         .collect()
 }
+
+/// Run `cmd` to its end with at most [`MEMORY`] of data and its output captured, or kill it after
+/// `seconds` (None): a refusal must come before any run.
+pub fn output_within(mut cmd: Command, seconds: u64) -> Option<std::process::Output> {
+    limit(&mut cmd);
+    let mut child = cmd
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn kingpin");
+    let start = Instant::now();
+    while child.try_wait().expect("wait").is_none() {
+        if start.elapsed().as_secs() >= seconds {
+            let _ = child.kill();
+            let _ = child.wait();
+            return None;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    Some(child.wait_with_output().expect("output"))
+}
