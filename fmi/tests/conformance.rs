@@ -377,7 +377,18 @@ fn bad_arguments(fmu: &Fmu) {
         let (c, api) = inst.raw().expect("an FMI 2.0 instance");
         assert_eq!((api.fmi2GetReal)(c, vrs.as_ptr(), 2, out.as_mut_ptr()), 0);
         assert_eq!(out, [1.0, 100.0], "the start values, untouched");
-        // Step-size and time checks.
+    }
+}
+
+/// fmi2DoStep's step size and time, and a NULL instance.
+fn bad_steps(fmu: &Fmu) {
+    let fresh = || fmu.instantiate("misuse", false).expect("instantiate");
+    let mut out = [0.0f64; 2];
+    // SAFETY: deliberately bad but memory-safe arguments.
+    unsafe {
+        let mut inst = fresh();
+        inst.setup_experiment(None, 0.0, None).expect("setup");
+        inst.enter_initialization_mode().expect("init");
         inst.exit_initialization_mode().expect("exit");
         let (c, api) = inst.raw().expect("an FMI 2.0 instance");
         expect_error(
@@ -541,6 +552,7 @@ fn misuse_child() {
     let fmu = common::load();
     walk_state_machine(&fmu);
     bad_arguments(&fmu);
+    bad_steps(&fmu);
     bad_instantiation(&fmu);
     instantiation_failures_are_logged();
     println!("misuse checks passed");
