@@ -10,7 +10,9 @@ use super::outputs::{
     Tyres,
 };
 use super::{KingpinFmu, settings_pull};
+use crate::model::corner::Pose;
 use crate::model::macpherson::CornerDynamics;
+use crate::model::statics::Statics;
 use crate::model::vehicle::{self, Aux, Inputs, STATES, SteerInput};
 use crate::model::wheel_compliance::Parts;
 
@@ -45,7 +47,7 @@ impl KingpinFmu {
         };
         // The same arms with the rack centred: what the travel does, apart from the steer.
         let centred = [0, 1].map(|i| s.front_wheel(i, x[vehicle::ARM + i], 0.0));
-        let mut o = Outputs {
+        Some(Outputs {
             ride: Ride {
                 heave: x[vehicle::HEAVE],
                 pitch: x[vehicle::PITCH],
@@ -63,7 +65,7 @@ impl KingpinFmu {
                 slip: aux.slip,
                 lateral_force: aux.fy,
             },
-            front: Front::default(),
+            front: front(s, &x, aux, &centred),
             rear: Rear {
                 travel: aux.rear_travel,
                 camber: aux.rear_camber,
@@ -145,34 +147,38 @@ impl KingpinFmu {
             compliance: s.compliance().map_or_else(Compliance::default, |c| {
                 compliance_outputs(&c.parts(&aux.knuckle_loads))
             }),
-        };
-        // The front corners, once the derivative has placed them.
-        let f = &mut o.front;
-        for (i, k) in aux.front.iter().enumerate() {
-            let Some(k) = k else { continue };
-            let rest = &s.rest()[i];
-            f.arm[i] = x[vehicle::ARM + i];
-            f.strut[i] = rest.strut_length - k.strut_length;
-            f.strut_rate[i] = -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i];
-            f.travel[i] = k.wheel_centre[2] - rest.wheel_centre[2];
-            f.camber[i] = centred[i].camber() - rest.camber();
-            f.track[i] = k.contact[1] - rest.contact[1];
-            f.recession[i] = k.wheel_centre[0] - rest.wheel_centre[0];
-            (f.anti_dive[i], f.anti_lift[i]) = s.anti_pitch(k);
-            f.motion_ratio[i] = CornerDynamics::motion_ratio(k);
-            let a = k.axis_angles();
-            f.inclination[i] = a.inclination;
-            f.scrub[i] = a.scrub_radius;
-            f.caster[i] = a.caster;
-            f.caster_trail[i] = a.caster_trail;
-        }
-        if let [Some(fl), Some(fr)] = aux.front {
-            f.roll_centre = s.front_roll_centre(&[fl, fr]).1;
-        }
-        f.compliance_steer = aux.compliance_steer;
-        f.compliance_camber = aux.compliance_camber;
-        Some(o)
+        })
     }
+}
+
+/// The front corners' outputs, once the derivative has placed them (`aux.front`); `centred` the
+/// same arms with the rack centred.
+fn front(s: &Statics, x: &SVector<f64, STATES>, aux: &Aux, centred: &[Pose; 2]) -> Front {
+    let mut f = Front::default();
+    for (i, k) in aux.front.iter().enumerate() {
+        let Some(k) = k else { continue };
+        let rest = &s.rest()[i];
+        f.arm[i] = x[vehicle::ARM + i];
+        f.strut[i] = rest.strut_length - k.strut_length;
+        f.strut_rate[i] = -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i];
+        f.travel[i] = k.wheel_centre[2] - rest.wheel_centre[2];
+        f.camber[i] = centred[i].camber() - rest.camber();
+        f.track[i] = k.contact[1] - rest.contact[1];
+        f.recession[i] = k.wheel_centre[0] - rest.wheel_centre[0];
+        (f.anti_dive[i], f.anti_lift[i]) = s.anti_pitch(k);
+        f.motion_ratio[i] = CornerDynamics::motion_ratio(k);
+        let a = k.axis_angles();
+        f.inclination[i] = a.inclination;
+        f.scrub[i] = a.scrub_radius;
+        f.caster[i] = a.caster;
+        f.caster_trail[i] = a.caster_trail;
+    }
+    if let [Some(fl), Some(fr)] = aux.front {
+        f.roll_centre = s.front_roll_centre(&[fl, fr]).1;
+    }
+    f.compliance_steer = aux.compliance_steer;
+    f.compliance_camber = aux.compliance_camber;
+    f
 }
 
 /// The compliant parts in vehicle axes: the right corner's frame is the mirror image in y.
