@@ -120,16 +120,39 @@ mod tests {
 
     #[test]
     fn steering_lifts_the_corner_either_way() {
-        // Worked example: ν 3°, σ 13°, s_a 20 mm, s_b 10 mm at 20°: the material contact point
-        // 1.78 mm down (the closed form), so the wheel's lowest point lifts the corner.
+        // ν 3°, σ 13°, s_a 20 mm, s_b 10 mm, turned 20°: the material contact point goes 1.78 mm
+        // down, as the contact point turned about the axis by Rodrigues' formula puts it (the axis
+        // through (s_a, −s_b, 0), as in `from_angles`), so the wheel's lowest point lifts the corner.
         let a = AxisAngles {
             caster: 3f64.to_radians(),
             inclination: 13f64.to_radians(),
             caster_trail: 0.02,
             scrub_radius: 0.01,
         };
+        let n = (1.0 + a.caster.tan().powi(2) + a.inclination.tan().powi(2)).sqrt();
+        let u = [-a.caster.tan() / n, -a.inclination.tan() / n, 1.0 / n];
+        let rodrigues = |d: f64| {
+            // v = P − A with P the contact point at the origin.
+            let v = [-a.caster_trail, a.scrub_radius, 0.0];
+            let w = cross(u, v);
+            let along = dot(u, v) * (1.0 - d.cos());
+            // z of A + R(u, δ) v, A on the ground.
+            v[2] * d.cos() + w[2] * d.sin() + u[2] * along
+        };
+        for d in [20f64.to_radians(), -20f64.to_radians(), 0.1, 0.7] {
+            assert!(
+                (turned_contact_height(&a, d) - rodrigues(d)).abs() < 1e-15,
+                "{d}: {} against {}",
+                turned_contact_height(&a, d),
+                rodrigues(d)
+            );
+        }
         let d = 20f64.to_radians();
-        assert!((turned_contact_height(&a, d) + 1.78e-3).abs() < 0.05e-3);
+        assert!(
+            (rodrigues(d) + 1.78e-3).abs() < 0.005e-3,
+            "{}",
+            rodrigues(d)
+        );
         assert!(turned_contact_height(&a, d) + turned_contact_height(&a, -d) < 0.0);
     }
 }

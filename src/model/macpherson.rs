@@ -465,11 +465,26 @@ mod tests {
             assert!((k.camber() - camber).abs() < 1e-9, "camber at {omega}");
             assert!(k.spin[0].abs() < 1e-12, "the wheel steers at {omega}");
         }
-        // Static values of Hurel's hardpoints (docs/model.md §1): strut 0.6587 m, dz_C/dΩ 0.270
-        // m/rad, motion ratio 0.852.
+        // The static rates on Hurel's hardpoints against central differences of the vector
+        // computation: dz_C/dΩ (0.270 m/rad) and the motion ratio, the strut's shortening per
+        // wheel-centre rise (0.852); the strut itself is |F − W| = 0.6587 m.
         let k = corner.solve(0.0, 0.0);
-        assert!((k.strut_length - 0.6587).abs() < 2e-4);
-        assert!((k.velocity(k.wheel_centre)[2] - 0.270).abs() < 2e-3);
-        assert!((CornerDynamics::motion_ratio(&k) - 0.852).abs() < 3e-3);
+        let h = 1e-6;
+        let (ahead, behind) = (
+            from_hardpoints_by_vectors(O, W, F, C, h),
+            from_hardpoints_by_vectors(O, W, F, C, -h),
+        );
+        let rise = (ahead.1[1] - behind.1[1]) / (2.0 * h);
+        let ratio = -(ahead.0 - behind.0) / (ahead.1[1] - behind.1[1]);
+        assert!(
+            (k.velocity(k.wheel_centre)[2] - rise).abs() < 1e-8,
+            "{rise}"
+        );
+        assert!(
+            (CornerDynamics::motion_ratio(&k) - ratio).abs() < 1e-8,
+            "{ratio}"
+        );
+        assert!((rise - 0.270).abs() < 5e-4 && (ratio - 0.852).abs() < 5e-4);
+        assert!((k.strut_length - 0.6587).abs() < 5e-5);
     }
 }
