@@ -342,9 +342,7 @@ fn the_tie_rod_force_under_a_known_axis_moment_equals_the_virtual_work_of_the_re
                 );
                 let here = side.reference.at(arm, rack);
                 let u = unit(sub(pose.top_mount, here.ball_joint));
-                let e = here.spin;
-                let across = sub(e, scale(u, dot(u, e)));
-                let rate = dot(u, cross(behind.spin, ahead.spin)) / dot(across, across) / (2.0 * h);
+                let rate = turn_rate(u, [behind.spin, here.spin, ahead.spin], h);
                 let reference = -moment * rate;
                 assert!(
                     (rack_force - reference).abs() < 1e-6 * reference.abs(),
@@ -357,6 +355,87 @@ fn the_tie_rod_force_under_a_known_axis_moment_equals_the_virtual_work_of_the_re
                 assert!((along - n[1]).abs() < 1e-9, "{along} {}", n[1]);
             }
         }
+    }
+}
+
+/// The wheel's rate of turn about the axis `u` from its spin axis a step `h` behind, at and a step
+/// ahead (central differences): the part of the spin axis across `u` turns at u·(e₋ × e₊)/(2h|e⊥|²).
+fn turn_rate(u: V3, [behind, here, ahead]: [V3; 3], h: f64) -> f64 {
+    let across = sub(here, scale(u, dot(u, here)));
+    dot(u, cross(behind, ahead)) / dot(across, across) / (2.0 * h)
+}
+
+/// The FMU's steering forces as the derivative reports them (`steering.{fl,fr}.tie_rod_force`,
+/// `steering.rack_force`, `steering.wheel_torque`) hold the kingpin moments it reports by virtual
+/// work, with the knuckles' turns per unit of rack and of steering-wheel angle from central
+/// differences of the corners' poses (not the closed-form rates the model uses): each rod's pull
+/// along the rack F_i = −M_i dδ_i/ds_i, the rack force Σ F_i, the wheel torque −Σ M_i dδ_i/dθ. On the
+/// preset in a steady left turn at 20 m/s with the arms off their design position.
+#[test]
+fn the_fmu_s_tie_rod_rack_and_wheel_forces_hold_its_kingpin_moments_by_virtual_work() {
+    use kingpin::model::vehicle::{self, Aux, Inputs, STATES, SteerInput};
+    let p = kingpin::fmu::default_vehicle();
+    let s = p.statics().unwrap();
+    for (theta, arms) in [
+        (0.6f64, [0.03, -0.02]),
+        (-1.2, [-0.05, 0.04]),
+        (2.5, [0.0, 0.0]),
+    ] {
+        let mut x = nalgebra::SVector::<f64, STATES>::zeros();
+        x[vehicle::ARM] = arms[0];
+        x[vehicle::ARM + 1] = arms[1];
+        x[vehicle::V] = -0.4;
+        x[vehicle::R] = 0.25;
+        for i in 0..4 {
+            x[vehicle::LAG + i] = 0.02 * theta.signum();
+        }
+        let inputs = Inputs {
+            speed: 20.0,
+            road: [0.0; 4],
+            road_rate: [0.0; 4],
+            steer: SteerInput::Angle(theta, 0.0),
+            measuring: false,
+        };
+        let mut aux = Aux::default();
+        vehicle::derivative(&p, &s, &x, &inputs, &mut aux);
+        let h = 1e-6;
+        let mut rack_force = 0.0;
+        let mut torque = 0.0;
+        for (i, arm) in arms.into_iter().enumerate() {
+            let side = if i == 0 { 1.0 } else { -1.0 };
+            // The moment about the axis in the corner's own frame (the right one mirrored).
+            let local = side * aux.kingpin_moment[i];
+            assert!(
+                local.abs() > 1.0,
+                "theta {theta}, corner {i}: no moment ({local} N m)"
+            );
+            let at = |t: f64| s.front_wheel(i, arm, t);
+            let here = at(theta);
+            let u = unit(sub(here.top_mount, here.ball_joint));
+            let per_theta = turn_rate(u, [at(theta - h).spin, here.spin, at(theta + h).spin], h);
+            // The corner's rack travel per steering-wheel angle, in its own frame.
+            let per_rack = per_theta / (side * s.rack);
+            let pull = -local * per_rack;
+            let rod = sub(here.tie_rod_inner, here.tie_rod_outer);
+            let along = rod[1] / dot(rod, rod).sqrt();
+            let held = aux.tie_rod_force[i] * along;
+            assert!(
+                (held - pull).abs() < 1e-6 * pull.abs(),
+                "theta {theta}, corner {i}: the rod holds {held} N along the rack, virtual work {pull} N"
+            );
+            rack_force += side * pull;
+            torque -= local * per_theta;
+        }
+        assert!(
+            (aux.rack_force - rack_force).abs() < 1e-6 * rack_force.abs(),
+            "theta {theta}: rack force {} N, virtual work {rack_force} N",
+            aux.rack_force
+        );
+        assert!(
+            (aux.steering_torque - torque).abs() < 1e-6 * torque.abs(),
+            "theta {theta}: wheel torque {} N m, virtual work {torque} N m",
+            aux.steering_torque
+        );
     }
 }
 
