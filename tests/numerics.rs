@@ -146,20 +146,24 @@ fn relative_errors(run: &[Vec<f64>], reference: &[Vec<f64>]) -> Vec<f64> {
 /// and the RK4 steps of its order check and of its reference: in the asymptotic range. Two fast
 /// time scales push it down: the steering column after a release (near rest its smoothed friction is
 /// a damper with a 0.3 ms time constant), and the wheels lifting off the rough road through the
-/// tyre's 4 mm contact onset.
-fn manoeuvres() -> Vec<(Run, &'static [&'static str], [f64; 3])> {
+/// tyre's 4 mm contact onset. The last figure is the error below which the order is not read
+/// (the rounding of the fine runs' many steps is then part of it). The lane change is smooth
+/// enough that its errors are below that at 1 ms, so its order is checked at 5 and 2.5 ms; after
+/// a release the errors at 0.1 ms are 3e-11–5e-9, fourth order from there (3.8), and on the rough
+/// road 9e-11–1.4e-9 at 0.125 ms (orders 4.0–4.3): both are read down to 1e-10.
+fn manoeuvres() -> Vec<(Run, &'static [&'static str], [f64; 3], f64)> {
     let mut external = Run::new(1, 4.0);
     external.reals.push(("steering.wheel_angle", 0.5));
     let usual = [1e-3, 5e-4, 5e-5];
     vec![
-        (external, HANDLING, usual),
-        (Run::new(2, 20.0), HANDLING, usual),
-        (Run::new(3, 20.0), HANDLING, usual),
-        (Run::new(4, 6.0), HANDLING, usual),
-        (Run::new(5, 5.0), HANDLING, usual),
-        (Run::new(6, 9.0), HANDLING, usual),
-        (Run::new(7, 8.0), HANDLING, [1e-4, 5e-5, 1.25e-5]),
-        (Run::new(8, 5.0), RIDE, [1.25e-4, 6.25e-5, 1.25e-5]),
+        (external, HANDLING, usual, 1e-8),
+        (Run::new(2, 20.0), HANDLING, usual, 1e-8),
+        (Run::new(3, 20.0), HANDLING, usual, 1e-8),
+        (Run::new(4, 6.0), HANDLING, usual, 1e-8),
+        (Run::new(5, 5.0), HANDLING, usual, 1e-8),
+        (Run::new(6, 9.0), HANDLING, [5e-3, 2.5e-3, 5e-5], 1e-8),
+        (Run::new(7, 8.0), HANDLING, [1e-4, 5e-5, 1.25e-5], 1e-10),
+        (Run::new(8, 5.0), RIDE, [1.25e-4, 6.25e-5, 1.25e-5], 1e-10),
     ]
 }
 
@@ -167,7 +171,8 @@ fn manoeuvres() -> Vec<(Run, &'static [&'static str], [f64; 3])> {
 fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5() {
     let fmu = common::load();
     let mut orders = 0;
-    for (base, outputs, [coarse_step, fine_step, reference_step]) in manoeuvres() {
+    for (base, outputs, [coarse_step, fine_step, reference_step], floor) in manoeuvres() {
+        let checked_before = orders;
         let reference = simulate(&fmu, &base.rk4(reference_step), outputs);
         let error = |run: &Run| relative_errors(&simulate(&fmu, run, outputs), &reference);
         let coarse = error(&base.rk4(coarse_step));
@@ -177,9 +182,9 @@ fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5()
         for (j, name) in outputs.iter().enumerate() {
             let m = base.manoeuvre;
             // Halving the step divides RK4's error by 2⁴ = 16 (more where terms still cancel before
-            // the asymptotic range). Below 1e-8 the rounding of some 10⁵
-            // steps is part of the error.
-            if coarse[j] > 1e-8 {
+            // the asymptotic range). Below `floor` the rounding of some 10⁵ steps is part of the
+            // error.
+            if coarse[j] > floor {
                 orders += 1;
                 let order = (coarse[j] / fine[j]).log2();
                 assert!(
@@ -217,14 +222,21 @@ fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5()
                 default[j]
             );
         }
+        // docs/model.md §8 claims the order for every manoeuvre: each has an output whose coarse
+        // error is above rounding.
+        assert!(
+            orders > checked_before,
+            "manoeuvre {}: the order was checked on none of its outputs",
+            base.manoeuvre
+        );
     }
-    // The order check runs where the coarse step's error is above rounding (1e-8): 13 of the 63
-    // outputs at 1 ms and 0.5 ms; the others are already within 1e-8 of the reference at the coarse
+    // The order check runs where the coarse step's error is above its floor: 32 of the 63 outputs,
+    // some on every manoeuvre; the others are already within it of the reference at the coarse
     // step. Counted, so that a change which silences the check shows.
     let total: usize = manoeuvres().iter().map(|m| m.1.len()).sum();
     println!("fourth order checked on {orders} of {total} outputs");
     assert!(
-        orders >= 10,
+        orders >= 30,
         "the order was checked on {orders} of {total} outputs"
     );
 }
