@@ -9,6 +9,7 @@ mod calibrate_example;
 #[path = "../../tests/common/mod.rs"]
 mod common;
 
+use std::path::Path;
 use std::process::{Command, Output};
 
 use rand::SeedableRng;
@@ -87,16 +88,7 @@ fn threads_do_not_change_a_byte_and_ctrl_c_stops_the_fit_saying_where() {
         .unwrap()
         .replace("iterations = 30", "iterations = 30\nstarts = 200");
     std::fs::write(&long, text).unwrap();
-    let child = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .current_dir(root())
-        .args(["calibrate", long.to_str().unwrap(), "--out"])
-        .arg(dir.join("out-long"))
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    let (out, took) = interrupt(child);
+    let (out, took) = interrupted(&long, &dir.join("out-long"), 1500);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(
@@ -165,16 +157,7 @@ fn the_bootstrap_spread_matches_the_linearised_errors_on_the_example_and_ctrl_c_
         text.replace("iterations = 30", "iterations = 30\nbootstrap = 2000"),
     )
     .unwrap();
-    let child = Command::new(env!("CARGO_BIN_EXE_kingpin"))
-        .current_dir(root())
-        .args(["calibrate", study.to_str().unwrap(), "--out"])
-        .arg(dir.join("out-long"))
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(4000));
-    let (out, took) = interrupt(child);
+    let (out, took) = interrupted(&study, &dir.join("out-long"), 4000);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(
@@ -365,8 +348,18 @@ noise = 0.02
     assert!(out.join("rig-1.svg").exists());
 }
 
-/// Send SIGINT to `child` and wait for it; the output and the seconds it took to stop.
-fn interrupt(mut child: std::process::Child) -> (Output, f64) {
+/// `kingpin calibrate STUDY --out OUT`, sent SIGINT `after_ms` into its run; its output and the
+/// seconds it took to stop.
+fn interrupted(study: &Path, out: &Path, after_ms: u64) -> (Output, f64) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_kingpin"))
+        .current_dir(root())
+        .args(["calibrate", study.to_str().unwrap(), "--out"])
+        .arg(out)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(after_ms));
     // SAFETY: signalling our own child.
     unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
     let sent = std::time::Instant::now();
