@@ -325,71 +325,14 @@ pub unsafe fn fmi2SetString<M: Model>(
     }
 }
 
-pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2GetFMUstate";
-    unsafe {
-        with_instance::<M>(c, Function::GetFMUstate, F, |inst| {
-            fmu_state::get(inst, state, F)
-        })
-    }
-}
-
-pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, Function::SetFMUstate, "fmi2SetFMUstate", |inst| {
-            inst.set_state(state.cast())
-        })
-    }
-}
-
-pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2FreeFMUstate";
-    unsafe {
-        with_instance::<M>(c, Function::FreeFMUstate, F, |inst| {
-            fmu_state::free(inst, state, F)
-        })
-    }
-}
-
-pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
-    unsafe {
-        with_instance::<M>(c, Function::SerializedFMUstateSize, F, |inst| {
-            fmu_state::size(inst, state, size, F)
-        })
-    }
-}
-
-pub unsafe fn fmi2SerializeFMUstate<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    buffer: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
-    unsafe {
-        with_instance::<M>(c, Function::SerializeFMUstate, F, |inst| {
-            fmu_state::serialize(inst, state, buffer.cast(), size, F)
-        })
-    }
-}
-
-pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
-    c: fmi2Component,
-    buffer: *const fmi2Byte,
-    size: usize,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
-    unsafe {
-        with_instance::<M>(c, Function::DeSerializeFMUstate, F, |inst| {
-            fmu_state::deserialize(inst, buffer.cast(), size, state, F)
-        })
-    }
+fmu_state::fmu_state_entry_points! {
+    fmi2Component, fmi2FMUstate, fmi2Byte, fmi2Status;
+    fmi2GetFMUstate: Function::GetFMUstate,
+    fmi2SetFMUstate: Function::SetFMUstate,
+    fmi2FreeFMUstate: Function::FreeFMUstate,
+    fmi2SerializedFMUstateSize: Function::SerializedFMUstateSize,
+    fmi2SerializeFMUstate: Function::SerializeFMUstate,
+    fmi2DeSerializeFMUstate: Function::DeSerializeFMUstate,
 }
 
 pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(

@@ -8,6 +8,72 @@ use crate::export::instance::{Instance, Snapshot};
 use crate::export::model::Model;
 use crate::types::Status;
 
+/// The six FMU-state entry points of one standard, each the state check of its `with_instance`
+/// (the function's state-machine entry) and then this module's body: 2.0 and 3.0 differ only in
+/// the names, the C types and those entries. Expanded in `entry.rs` and `entry3/mod.rs`.
+macro_rules! fmu_state_entry_points {
+    (
+        $instance:ty, $state:ty, $byte:ty, $status:ty;
+        $get:ident: $on_get:expr,
+        $set:ident: $on_set:expr,
+        $free:ident: $on_free:expr,
+        $size:ident: $on_size:expr,
+        $serialize:ident: $on_serialize:expr,
+        $deserialize:ident: $on_deserialize:expr $(,)?
+    ) => {
+        pub unsafe fn $get<M: Model>(c: $instance, state: *mut $state) -> $status {
+            const F: &str = stringify!($get);
+            unsafe { with_instance::<M>(c, $on_get, F, |inst| fmu_state::get(inst, state, F)) }
+        }
+
+        pub unsafe fn $set<M: Model>(c: $instance, state: $state) -> $status {
+            const F: &str = stringify!($set);
+            unsafe { with_instance::<M>(c, $on_set, F, |inst| inst.set_state(state.cast())) }
+        }
+
+        pub unsafe fn $free<M: Model>(c: $instance, state: *mut $state) -> $status {
+            const F: &str = stringify!($free);
+            unsafe { with_instance::<M>(c, $on_free, F, |inst| fmu_state::free(inst, state, F)) }
+        }
+
+        pub unsafe fn $size<M: Model>(c: $instance, state: $state, size: *mut usize) -> $status {
+            const F: &str = stringify!($size);
+            unsafe {
+                with_instance::<M>(c, $on_size, F, |inst| fmu_state::size(inst, state, size, F))
+            }
+        }
+
+        pub unsafe fn $serialize<M: Model>(
+            c: $instance,
+            state: $state,
+            buffer: *mut $byte,
+            size: usize,
+        ) -> $status {
+            const F: &str = stringify!($serialize);
+            unsafe {
+                with_instance::<M>(c, $on_serialize, F, |inst| {
+                    fmu_state::serialize(inst, state, buffer.cast(), size, F)
+                })
+            }
+        }
+
+        pub unsafe fn $deserialize<M: Model>(
+            c: $instance,
+            buffer: *const $byte,
+            size: usize,
+            state: *mut $state,
+        ) -> $status {
+            const F: &str = stringify!($deserialize);
+            unsafe {
+                with_instance::<M>(c, $on_deserialize, F, |inst| {
+                    fmu_state::deserialize(inst, buffer.cast(), size, state, F)
+                })
+            }
+        }
+    };
+}
+pub(crate) use fmu_state_entry_points;
+
 /// The parameter's name as the standard of `inst` spells it.
 fn word(inst: &Instance<impl Model>) -> &'static str {
     if inst.logger.is_fmi3() {

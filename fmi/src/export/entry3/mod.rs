@@ -316,71 +316,14 @@ pub unsafe fn fmi3GetVariableDependencies<M: Model>(
     unsafe { unsupported::<M>(c, Function3::VariableDependencies, f, DEPENDENCIES) }
 }
 
-pub unsafe fn fmi3GetFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    const F: &str = "fmi3GetFMUState";
-    unsafe {
-        with_instance::<M>(c, Function3::GetFMUState, F, |inst| {
-            fmu_state::get(inst, state, F)
-        })
-    }
-}
-
-pub unsafe fn fmi3SetFMUState<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    unsafe {
-        with_instance::<M>(c, Function3::SetFMUState, "fmi3SetFMUState", |inst| {
-            inst.set_state(state.cast())
-        })
-    }
-}
-
-pub unsafe fn fmi3FreeFMUState<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    const F: &str = "fmi3FreeFMUState";
-    unsafe {
-        with_instance::<M>(c, Function3::FreeFMUState, F, |inst| {
-            fmu_state::free(inst, state, F)
-        })
-    }
-}
-
-pub unsafe fn fmi3SerializedFMUStateSize<M: Model>(
-    c: fmi3Instance,
-    state: fmi3FMUState,
-    size: *mut usize,
-) -> fmi3Status {
-    const F: &str = "fmi3SerializedFMUStateSize";
-    unsafe {
-        with_instance::<M>(c, Function3::SerializeFMUState, F, |inst| {
-            fmu_state::size(inst, state, size, F)
-        })
-    }
-}
-
-pub unsafe fn fmi3SerializeFMUState<M: Model>(
-    c: fmi3Instance,
-    state: fmi3FMUState,
-    buffer: *mut fmi3Byte,
-    size: usize,
-) -> fmi3Status {
-    const F: &str = "fmi3SerializeFMUState";
-    unsafe {
-        with_instance::<M>(c, Function3::SerializeFMUState, F, |inst| {
-            fmu_state::serialize(inst, state, buffer, size, F)
-        })
-    }
-}
-
-pub unsafe fn fmi3DeserializeFMUState<M: Model>(
-    c: fmi3Instance,
-    buffer: *const fmi3Byte,
-    size: usize,
-    state: *mut fmi3FMUState,
-) -> fmi3Status {
-    const F: &str = "fmi3DeserializeFMUState";
-    unsafe {
-        with_instance::<M>(c, Function3::SerializeFMUState, F, |inst| {
-            fmu_state::deserialize(inst, buffer, size, state, F)
-        })
-    }
+fmu_state::fmu_state_entry_points! {
+    fmi3Instance, fmi3FMUState, fmi3Byte, fmi3Status;
+    fmi3GetFMUState: Function3::GetFMUState,
+    fmi3SetFMUState: Function3::SetFMUState,
+    fmi3FreeFMUState: Function3::FreeFMUState,
+    fmi3SerializedFMUStateSize: Function3::SerializeFMUState,
+    fmi3SerializeFMUState: Function3::SerializeFMUState,
+    fmi3DeserializeFMUState: Function3::SerializeFMUState,
 }
 
 pub unsafe fn fmi3GetDirectionalDerivative<M: Model>(
