@@ -341,6 +341,21 @@ fn bad_arguments(fmu: &Fmu) {
             (api.fmi2SetDebugLogging)(c, 1, 1, &cat.as_ptr()),
             "unknown log category \"logNoSuchThing\"",
         );
+        // A NULL among the strings is named by its index.
+        let inst = fresh();
+        let (c, api) = inst.raw().expect("an FMI 2.0 instance");
+        expect_error(
+            &inst,
+            (api.fmi2SetDebugLogging)(c, 1, 1, [null()].as_ptr()),
+            "fmi2SetDebugLogging: categories[0] is NULL or not UTF-8",
+        );
+        let inst = fresh();
+        let (c, api) = inst.raw().expect("an FMI 2.0 instance");
+        expect_error(
+            &inst,
+            (api.fmi2SetString)(c, &0, 1, [null()].as_ptr()),
+            "fmi2SetString: value[0] is NULL or not UTF-8",
+        );
         let inst = fresh();
         let (c, api) = inst.raw().expect("an FMI 2.0 instance");
         expect_error(

@@ -458,6 +458,7 @@ fn fmi3_misuse_child() {
     let fmu = common::fmu3();
     walk_state_machine(&fmu);
     arguments::bad_arguments(&fmu);
+    arguments::bad_messages(&fmu);
     arguments::bad_steps(&fmu);
     arguments::bad_instantiation(&fmu);
     println!("fmi3 misuse checks passed");

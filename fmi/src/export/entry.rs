@@ -14,7 +14,7 @@ use std::ffi::{c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::export::fmu_state;
-use crate::export::guard::{c_str, instance_name, slice, slice_mut, tri, with_instance};
+use crate::export::guard::{c_str, c_strs, instance_name, slice, slice_mut, tri, with_instance};
 use crate::export::instance::{INSTANCE_MAGIC, Instance, Value};
 use crate::export::logging::{Category, Logger};
 use crate::export::model::Model;
@@ -112,15 +112,10 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
     unsafe {
         with_instance::<M>(c, Function::SetDebugLogging, F, |inst| {
             let cats = tri!(slice(inst, categories, n, "categories", F));
-            let mut names = Vec::with_capacity(n);
-            for (i, &p) in cats.iter().enumerate() {
-                match c_str(p) {
-                    Some(s) => names.push(s.to_string()),
-                    None => {
-                        return inst.error(&format!("{F}: categories[{i}] is NULL or not UTF-8"));
-                    }
-                }
-            }
+            let names: Vec<String> = tri!(c_strs(inst, cats, "categories", F))
+                .into_iter()
+                .map(str::to_string)
+                .collect();
             inst.set_debug_logging(loggingOn != 0, &names)
         })
     }
@@ -313,13 +308,10 @@ pub unsafe fn fmi2SetString<M: Model>(
         with_instance::<M>(c, Function::SetValues, F, |inst| {
             let vrs = tri!(slice(inst, vr, n, "vr", F));
             let vals = tri!(slice(inst, value, n, "value", F));
-            let mut values = Vec::with_capacity(n);
-            for (i, &p) in vals.iter().enumerate() {
-                match c_str(p) {
-                    Some(s) => values.push(Value::String(s)),
-                    None => return inst.error(&format!("{F}: value[{i}] is NULL or not UTF-8")),
-                }
-            }
+            let values: Vec<Value> = tri!(c_strs(inst, vals, "value", F))
+                .into_iter()
+                .map(Value::String)
+                .collect();
             inst.set_values(BaseType::String, vrs, &values)
         })
     }

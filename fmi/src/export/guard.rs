@@ -149,6 +149,23 @@ pub(crate) unsafe fn instance_name<'a>(ptr: *const c_char) -> Result<&'a str, &'
     }
 }
 
+/// The UTF-8 strings of the C array `ptrs`; `what[i]` named when one is NULL or not UTF-8.
+pub(crate) unsafe fn c_strs<'a>(
+    inst: &Instance<impl Model>,
+    ptrs: &[*const c_char],
+    what: &str,
+    function: &str,
+) -> Result<Vec<&'a str>, Status> {
+    ptrs.iter()
+        .enumerate()
+        // SAFETY: each the importer's NUL-terminated string, NULL-checked by c_str.
+        .map(|(i, &p)| {
+            unsafe { c_str(p) }
+                .ok_or_else(|| inst.error(&format!("{function}: {what}[{i}] is NULL or not UTF-8")))
+        })
+        .collect()
+}
+
 pub(crate) unsafe fn c_str<'a>(ptr: *const c_char) -> Option<&'a str> {
     if ptr.is_null() {
         return None;

@@ -46,28 +46,6 @@ pub fn bad_arguments(fmu: &Fmu) {
         let s = (api.fmi3DoStep)(c, 0.0, 0.01, 1, &mut 0, &mut 0, &mut 0, &mut 0.0);
         expect_error(&inst, s, "is not allowed in Terminated (after an error)");
 
-        // Messages name the states the 3.0 way.
-        let mut inst = fresh();
-        inst.setup_experiment(None, 0.0, None).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        inst.exit_initialization_mode().unwrap();
-        let (c, api, _) = inst.raw3().unwrap();
-        let s = (api.fmi3SetFloat64)(c, &stiffness, 1, [2.0f64].as_ptr(), 1);
-        expect_error(&inst, s, "cannot be set in Step Mode");
-
-        // A tolerance finer than a double carries through a run is refused at once.
-        let inst = fresh();
-        let (c, api, _) = inst.raw3().unwrap();
-        let s = (api.fmi3EnterInitializationMode)(c, 1, 1e-300, 0.0, 0, 0.0);
-        expect_error(&inst, s, "tolerance 1e-300 must be a number in [1e-12, 1)");
-
-        // A literal # is the standard's ## (§2.3.1: #vr# names a variable).
-        let inst = fresh();
-        let (c, api, _) = inst.raw3().unwrap();
-        let category = c"log#Nothing";
-        let s = (api.fmi3SetDebugLogging)(c, 1, 1, [category.as_ptr()].as_ptr());
-        expect_error(&inst, s, "unknown log category \"log##Nothing\"");
-
         let mut inst = fresh();
         inst.setup_experiment(None, 0.0, None).unwrap();
         inst.enter_initialization_mode().unwrap();
@@ -164,6 +142,50 @@ pub fn bad_arguments(fmu: &Fmu) {
             };
             expect_error(&inst, status, needle);
         }
+    }
+}
+
+/// What the 3.0 FMU's messages say: its states by 3.0's names, a tolerance no run can keep refused at
+/// once, `#` escaped as the standard asks, a NULL log category named by its index.
+pub fn bad_messages(fmu: &Fmu) {
+    let fresh = || fmu.instantiate("misuse", false).expect("instantiate");
+    let stiffness = fmu
+        .variable("stiffness")
+        .expect("stiffness")
+        .value_reference;
+    // SAFETY: deliberately bad but memory-safe arguments, a fresh instance for each.
+    unsafe {
+        // Messages name the states the 3.0 way.
+        let mut inst = fresh();
+        inst.setup_experiment(None, 0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        let (c, api, _) = inst.raw3().unwrap();
+        let s = (api.fmi3SetFloat64)(c, &stiffness, 1, [2.0f64].as_ptr(), 1);
+        expect_error(&inst, s, "cannot be set in Step Mode");
+
+        // A tolerance finer than a double carries through a run is refused at once.
+        let inst = fresh();
+        let (c, api, _) = inst.raw3().unwrap();
+        let s = (api.fmi3EnterInitializationMode)(c, 1, 1e-300, 0.0, 0, 0.0);
+        expect_error(&inst, s, "tolerance 1e-300 must be a number in [1e-12, 1)");
+
+        // A literal # is the standard's ## (§2.3.1: #vr# names a variable).
+        let inst = fresh();
+        let (c, api, _) = inst.raw3().unwrap();
+        let category = c"log#Nothing";
+        let s = (api.fmi3SetDebugLogging)(c, 1, 1, [category.as_ptr()].as_ptr());
+        expect_error(&inst, s, "unknown log category \"log##Nothing\"");
+
+        // A category that is NULL is named by its index.
+        let inst = fresh();
+        let (c, api, _) = inst.raw3().unwrap();
+        let s = (api.fmi3SetDebugLogging)(c, 1, 1, [null()].as_ptr());
+        expect_error(
+            &inst,
+            s,
+            "fmi3SetDebugLogging: categories[0] is NULL or not UTF-8",
+        );
     }
 }
 

@@ -18,7 +18,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use crate::export::fmu_state;
-use crate::export::guard::{c_str, guarded, instance_name, slice, tri};
+use crate::export::guard::{c_str, c_strs, guarded, instance_name, slice, tri};
 use crate::export::instance::Instance;
 use crate::export::logging::{Category, Logger};
 use crate::export::model::Model;
@@ -73,15 +73,10 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
     unsafe {
         with_instance::<M>(c, Function3::SetDebugLogging, F, |inst| {
             let cats = tri!(slice(inst, categories, n, "categories", F));
-            let mut names = Vec::with_capacity(n);
-            for (i, &p) in cats.iter().enumerate() {
-                match c_str(p) {
-                    Some(s) => names.push(s.to_string()),
-                    None => {
-                        return inst.error(&format!("{F}: categories[{i}] is NULL or not UTF-8"));
-                    }
-                }
-            }
+            let names: Vec<String> = tri!(c_strs(inst, cats, "categories", F))
+                .into_iter()
+                .map(str::to_string)
+                .collect();
             inst.set_debug_logging(loggingOn != 0, &names)
         })
     }
