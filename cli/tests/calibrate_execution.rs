@@ -19,13 +19,7 @@ use calibrate_example::*;
 
 #[test]
 fn threads_do_not_change_a_byte_and_ctrl_c_stops_the_fit_saying_where() {
-    let dir = scratch("threads");
-    let study = dir.join("calibrate.toml");
-    std::fs::write(
-        &study,
-        example_study(&root().join("docs/examples/calibration")),
-    )
-    .unwrap();
+    let (dir, study) = example_in("threads");
     let run = |threads: &str| {
         let out = dir.join(format!("out-{threads}"));
         ok(&kingpin(&[
@@ -174,13 +168,7 @@ fn the_calibration_report_opens_offline_in_chromium_with_every_estimate_and_over
     if !common::have_chromium() {
         return;
     }
-    let dir = scratch("report");
-    let study = dir.join("calibrate.toml");
-    std::fs::write(
-        &study,
-        example_study(&root().join("docs/examples/calibration")),
-    )
-    .unwrap();
+    let (dir, study) = example_in("report");
     let out = dir.join("out");
     ok(&kingpin(&[
         "calibrate",

@@ -59,6 +59,19 @@ pub fn example_study(dir: &Path) -> String {
     replaced
 }
 
+/// A fresh scratch folder `name` holding the example study on the example's own files, and the
+/// study's path.
+pub fn example_in(name: &str) -> (PathBuf, PathBuf) {
+    let dir = scratch(name);
+    let study = dir.join("calibrate.toml");
+    std::fs::write(
+        &study,
+        example_study(&root().join("docs/examples/calibration")),
+    )
+    .unwrap();
+    (dir, study)
+}
+
 /// A CSV of `columns` (header, values) with `time` first.
 pub fn write_table(path: &Path, header: &[String], rows: &[Vec<String>]) {
     let mut text = header.join(",");
