@@ -48,12 +48,14 @@ pub struct Solved {
 /// The front wheels' compliance steer and camber under their tyres' loads, and the lateral forces
 /// that load them. `lateral(i, α, γ, F_z)` is the tyre's lateral force (ISO y) of wheel `i` and its
 /// slope in α, linear in γ with the slope ±`camber_stiffness` (N/rad, the left wheel's positive);
-/// `trail` the pneumatic trail, m. All NaN when the loop has no equilibrium.
+/// `trail` the pneumatic trail, m; `lagged` when both tyres answer to their lagged slips, so that
+/// their forces do not depend on the compliance steer. All NaN when the loop has no equilibrium.
 pub fn solve(
     c: &WheelCompliance,
     wheels: &[Wheel; 2],
     trail: f64,
     camber_stiffness: [f64; 2],
+    lagged: bool,
     lateral: impl Fn(usize, f64, f64, f64) -> (f64, f64),
 ) -> Solved {
     const SIDE: [f64; 2] = [1.0, -1.0];
@@ -125,10 +127,10 @@ pub fn solve(
                     && s * s * s <= bound * last[i] * last[i])
         });
         last = step.map(f64::abs);
-        // Tyres that answer to their lagged slip (zero slope in α) make the residual linear in
-        // F_y (the camber thrust is): the first Newton step is then the solution.
-        let linear = tyre.iter().all(|t| t.1 == 0.0);
-        if solved || linear {
+        // Tyres that answer to their lagged slips make the residual linear in F_y (the camber
+        // thrust is): the first Newton step is then the solution. (A zero slope alone does not say
+        // so: a saturated tyre may leave saturation as the compliance steers it.)
+        if solved || lagged {
             let d = at(fy);
             return Solved {
                 steer: [d[0], d[1]],

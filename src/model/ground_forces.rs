@@ -64,6 +64,7 @@ pub(crate) fn tyres(
                 &wheels,
                 p.pneumatic_trail,
                 camber,
+                lagged[0].is_some() && lagged[1].is_some(),
                 lateral_at,
             ))
         }
