@@ -10,7 +10,7 @@ use super::outputs::{
     Tyres,
 };
 use super::{KingpinFmu, settings_pull};
-use crate::model::corner::Pose;
+use crate::model::corner::Wheel;
 use crate::model::macpherson::CornerDynamics;
 use crate::model::statics::Statics;
 use crate::model::vehicle::{self, Aux, Inputs, STATES, SteerInput};
@@ -46,7 +46,7 @@ impl KingpinFmu {
             _ => s.steering_kinematics([x[vehicle::ARM], x[vehicle::ARM + 1]], sw),
         };
         // The same arms with the rack centred: what the travel does, apart from the steer.
-        let centred = [0, 1].map(|i| s.front_wheel(i, x[vehicle::ARM + i], 0.0));
+        let centred = kc.centred;
         Some(Outputs {
             ride: Ride {
                 heave: x[vehicle::HEAVE],
@@ -153,7 +153,7 @@ impl KingpinFmu {
 
 /// The front corners' outputs, once the derivative has placed them (`aux.front`); `centred` the
 /// same arms with the rack centred.
-fn front(s: &Statics, x: &SVector<f64, STATES>, aux: &Aux, centred: &[Pose; 2]) -> Front {
+fn front(s: &Statics, x: &SVector<f64, STATES>, aux: &Aux, centred: &[Wheel; 2]) -> Front {
     let mut f = Front::default();
     for (i, k) in aux.front.iter().enumerate() {
         let Some(k) = k else { continue };

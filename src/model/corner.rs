@@ -165,6 +165,22 @@ pub fn heading(spin: V3) -> f64 {
     (-spin[0] / spin[1]).atan()
 }
 
+/// A wheel alone, without the pose's rates ([`Corner::wheels_at`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Wheel {
+    /// The spin axis (unit, outboard).
+    pub spin: V3,
+    /// The contact point on a flat road.
+    pub contact: V3,
+}
+
+impl Wheel {
+    /// Its camber against the corner frame's y–z plane, top outboard positive: −asin e_z.
+    pub fn camber(&self) -> f64 {
+        -self.spin[2].asin()
+    }
+}
+
 /// A corner ready to solve: its hardpoints and the quantities the design position fixes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Corner {
@@ -506,21 +522,27 @@ impl Corner {
         )
     }
 
-    /// The wheel's spin axis alone at arm rotation `omega` for each rack travel of `racks`: the
-    /// poses' `spin` without their rates, the knuckle aligned on the strut once for all of them
-    /// (only the turn about the steering axis depends on the rack).
-    pub fn spins_at<const N: usize>(&self, omega: f64, racks: [f64; N]) -> [V3; N] {
+    /// The wheel alone (spin axis and contact point) at arm rotation `omega` for each rack travel
+    /// of `racks`: the poses' `spin` and `contact` without their rates, the knuckle aligned on the
+    /// strut once for all of them (only the turn about the steering axis depends on the rack).
+    pub fn wheels_at<const N: usize>(&self, omega: f64, racks: [f64; N]) -> [Wheel; N] {
         let p = &self.points;
         let w = self.ball_joint_at(omega);
         let a = self.align(w, p.top_mount);
         let spin = apply(&a.aligned, self.spin);
+        let centre = apply(&a.aligned, sub(p.wheel_centre, p.ball_joint));
         racks.map(|rack| {
             let inner = [
                 p.tie_rod_inner[0],
                 p.tie_rod_inner[1] + rack,
                 p.tie_rod_inner[2],
             ];
-            apply(&rotation(a.axis, self.rod_turn(&a, inner).0), spin)
+            let turn = rotation(a.axis, self.rod_turn(&a, inner).0);
+            let spin = apply(&turn, spin);
+            Wheel {
+                spin,
+                contact: lowest_point(add(w, apply(&turn, centre)), spin, p.wheel_radius),
+            }
         })
     }
 

@@ -6,7 +6,7 @@
 
 use crate::model::ParameterError;
 use crate::model::compliance::{Joints, front_axle};
-use crate::model::corner::{self, Corner, Pose};
+use crate::model::corner::{self, Corner, Pose, Wheel};
 use crate::model::kingpin::V3;
 use crate::model::linear_handling::G;
 use crate::model::macpherson::CornerDynamics;
@@ -78,6 +78,9 @@ pub struct SteeringKinematics {
     /// Ackermann error: the outer wheel's angle less the one exact Ackermann gives for the inner
     /// wheel's, acot(cot δ_i + w/l), rad (positive: towards parallel steer).
     pub ackermann_error: f64,
+    /// Each wheel at the same travel with the rack centred: what the travel does, apart from the
+    /// steer.
+    pub centred: [Wheel; 2],
 }
 
 /// The mean road-wheel angle (as a steering-wheel angle through the on-centre ratio) below which the
@@ -420,22 +423,25 @@ impl Statics {
     /// Road-wheel angles fl, fr (ISO 8855 steer angles against the body, left positive) with the
     /// arms at `omega` and the steering wheel at `theta`.
     pub fn road_wheel_angles(&self, omega: [f64; 2], theta: f64) -> [f64; 2] {
-        self.road_wheel_angles_at(omega, [theta])[0]
+        self.road_wheel_angles_at(omega, [theta]).0[0]
     }
 
     /// [`Statics::road_wheel_angles`] at each steering-wheel angle of `thetas`, the arms at
-    /// `omega`: each corner aligned on its strut once for all of them.
+    /// `omega`, with the wheels there: each corner aligned on its strut once for all of them.
     fn road_wheel_angles_at<const N: usize>(
         &self,
         omega: [f64; 2],
         thetas: [f64; N],
-    ) -> [[f64; 2]; N] {
-        let spins = [0, 1].map(|i| {
+    ) -> ([[f64; 2]; N], [[Wheel; N]; 2]) {
+        let wheels = [0, 1].map(|i| {
             let side = if i == 0 { 1.0 } else { -1.0 };
             let racks = thetas.map(|theta| side * self.rack * theta);
-            (side, self.front[i].corner.spins_at(omega[i], racks))
+            self.front[i].corner.wheels_at(omega[i], racks)
         });
-        std::array::from_fn(|k| spins.map(|(side, s)| side * corner::heading(s[k])))
+        let angles = std::array::from_fn(|k| {
+            [0, 1].map(|i| [1.0, -1.0][i] * corner::heading(wheels[i][k].spin))
+        });
+        (angles, wheels)
     }
 
     /// What a K&C rig reads off the steering at arms `omega` and steering-wheel angle `theta`
@@ -476,13 +482,16 @@ impl Statics {
         // travel).
         let reference = ACKERMANN_REFERENCE * self.ratio;
         [out.ackermann, out.ackermann_error] = if theta.abs() < reference {
-            let [straight, right, left] =
+            let ([straight, right, left], wheels) =
                 self.road_wheel_angles_at(arms, [0.0, -reference, reference]);
+            out.centred = wheels.map(|w| w[0]);
             let (right, left) = (from(right, straight), from(left, straight));
             let w = 0.5 * (theta / reference + 1.0);
             [0, 1].map(|j| right[j] + w * (left[j] - right[j]))
         } else {
-            from(d, self.road_wheel_angles(arms, 0.0))
+            let ([straight], wheels) = self.road_wheel_angles_at(arms, [0.0]);
+            out.centred = wheels.map(|w| w[0]);
+            from(d, straight)
         };
         out
     }
