@@ -110,7 +110,8 @@ pub struct KingpinFmu {
     scratch: Aux,
     /// Where the integration stands (at or past the current communication point, with ẋ there
     /// and its last step), valid while the inputs equal `frontier_inputs`.
-    frontier: Option<Frontier<STATES>>,
+    // Boxed: it is handed from step to step, and its dense step is a few kB.
+    frontier: Option<Box<Frontier<STATES>>>,
     frontier_inputs: Vec<f64>,
     /// The online metrics' sample at the frontier when it has passed the communication point.
     ahead: Option<Sample>,
@@ -378,7 +379,7 @@ impl Model for KingpinFmu {
                 && at <= from + eps
             {
                 let x = release(&mut plant, &mut online, from, at, reported.1);
-                frontier = Frontier::at(from, x);
+                *frontier = Frontier::at(from, x);
                 reported = (from, x);
                 ahead = None;
             }
@@ -491,7 +492,7 @@ impl KingpinFmu {
     fn keep_and_write(
         &mut self,
         store: &mut Store,
-        frontier: Frontier<STATES>,
+        frontier: Box<Frontier<STATES>>,
         ahead: Option<Sample>,
         end: f64,
         inputs: &Inputs,
@@ -511,17 +512,18 @@ impl KingpinFmu {
 /// communication points fall does not change the solution (docs/model.md §8); else afresh from
 /// (t, x_t).
 fn resume(
-    frontier: &mut Option<Frontier<STATES>>,
+    frontier: &mut Option<Box<Frontier<STATES>>>,
     ahead: &mut Option<Sample>,
     (t, x_t): (f64, SVector<f64, STATES>),
     eps: f64,
     unchanged: bool,
-) -> (Frontier<STATES>, Option<Sample>) {
-    let kept = frontier
-        .take()
-        .filter(|f| unchanged && f.state_at(t, eps).is_some());
+) -> (Box<Frontier<STATES>>, Option<Sample>) {
+    let kept = frontier.take().filter(|f| unchanged && f.knows(t, eps));
     let ahead = kept.as_ref().and(ahead.take());
-    (kept.unwrap_or_else(|| Frontier::at(t, x_t)), ahead)
+    (
+        kept.unwrap_or_else(|| Box::new(Frontier::at(t, x_t))),
+        ahead,
+    )
 }
 
 /// The plant set for the interval `from`..`to`; where it begins a new piece of the inputs, the

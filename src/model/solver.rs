@@ -145,8 +145,13 @@ impl<const N: usize> Frontier<N> {
         }
         self.last
             .as_ref()
-            .filter(|d| t >= d.t0 && t <= self.t)
+            .filter(|_| self.knows(t, 0.0))
             .map(|d| d.at(t))
+    }
+
+    /// Whether [`Frontier::state_at`] has the state at `t`, without interpolating it.
+    pub fn knows(&self, t: f64, within: f64) -> bool {
+        (t - self.t).abs() <= within || self.last.as_ref().is_some_and(|d| t >= d.t0 && t <= self.t)
     }
 }
 
