@@ -77,7 +77,8 @@ impl LaneChange {
 }
 
 /// Indices of the cones inside the vehicle's footprint: a rectangle `length` × `width` centred on
-/// (x, y) with heading `yaw`.
+/// (x, y) with heading `yaw`. The cones are in ascending x, as [`LaneChange::cones`] lays them:
+/// only those within the rectangle's half-diagonal of x can be inside it, so only those are tried.
 pub fn cones_touched(
     cones: &[[f64; 2]],
     x: f64,
@@ -87,11 +88,14 @@ pub fn cones_touched(
     width: f64,
 ) -> impl Iterator<Item = usize> + '_ {
     let (s, c) = yaw.sin_cos();
-    cones.iter().enumerate().filter_map(move |(i, p)| {
+    let reach = 0.5 * length.hypot(width);
+    let first = cones.partition_point(|p| p[0] < x - reach);
+    let near = cones[first..].iter().take_while(move |p| p[0] <= x + reach);
+    near.enumerate().filter_map(move |(k, p)| {
         let (dx, dy) = (p[0] - x, p[1] - y);
         let along = dx * c + dy * s;
         let across = -dx * s + dy * c;
-        (along.abs() <= length / 2.0 && across.abs() <= width / 2.0).then_some(i)
+        (along.abs() <= length / 2.0 && across.abs() <= width / 2.0).then_some(first + k)
     })
 }
 
@@ -126,5 +130,42 @@ mod tests {
             0
         );
         assert!(cones_touched(&cones, 27.0, 1.0, 0.0, 4.288, 1.74).count() > 0);
+    }
+
+    /// The cones tried near x only are those a test of every cone against the rotated footprint
+    /// finds, over poses along and across the course at headings up to ±60°.
+    #[test]
+    fn the_near_cones_are_all_the_touched_ones() {
+        let cones = LaneChange {
+            width: 1.74,
+            offset: 3.5,
+            approach: 20.0,
+        }
+        .cones();
+        let (length, width) = (4.288, 1.74);
+        let every = |x: f64, y: f64, yaw: f64| -> Vec<usize> {
+            let (s, c) = yaw.sin_cos();
+            (0..cones.len())
+                .filter(|&i| {
+                    let (dx, dy) = (cones[i][0] - x, cones[i][1] - y);
+                    (dx * c + dy * s).abs() <= length / 2.0
+                        && (dy * c - dx * s).abs() <= width / 2.0
+                })
+                .collect()
+        };
+        let mut hits = 0;
+        for step in 0..=600 {
+            let x = 10.0 + 0.25 * f64::from(step);
+            for y in [-1.0, 0.0, 0.9, 2.5, 3.5, 4.4] {
+                for yaw in [-1.05, -0.3, 0.0, 0.2, 1.05] {
+                    let near: Vec<usize> =
+                        cones_touched(&cones, x, y, yaw, length, width).collect();
+                    let all = every(x, y, yaw);
+                    hits += all.len();
+                    assert_eq!(near, all, "at x {x}, y {y}, yaw {yaw}");
+                }
+            }
+        }
+        assert!(hits > 1000, "the poses must touch cones: {hits}");
     }
 }
