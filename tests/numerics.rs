@@ -3,7 +3,8 @@
 //! default Dormand–Prince run is within 1e-5 of an RK4 reference at 0.05 ms or finer (5e-5 for the body's heave
 //! acceleration after a steering release, 2e-5 for the body's accelerations on the rough road); the
 //! road is a function of seed and
-//! distance; events do not move with the master's clock rounding; absurd steps are refused, not run.
+//! distance; events do not move with the master's clock rounding; the lane change's cone count does
+//! not move with the communication step or the tolerance; absurd steps are refused, not run.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -379,6 +380,36 @@ fn step_steer_metrics_do_not_depend_on_the_communication_step() {
             assert!(
                 want.is_finite() && (value / want - 1.0).abs() < 1e-3,
                 "{name} at {h} s steps: {value} against {want} at 0.1 ms"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_cones_a_lane_change_hits_do_not_depend_on_the_communication_step_or_the_tolerance() {
+    // The footprint is swept over each piece of the solution between the samples, so a cone
+    // brushed between two of them counts. Read only where the pieces end, the count at 120 km/h
+    // was 13 at 1 ms communication steps and 12 at 50 ms.
+    let fmu = common::load();
+    for kmh in [90.0, 100.0, 120.0] {
+        let hits = |h: f64, tolerance: Option<f64>| {
+            let mut run = Run::new(6, 10.0);
+            run.reals.push(("vehicle.speed", kmh / 3.6));
+            run.h = h;
+            run.tolerance = tolerance;
+            let rows = simulate(&fmu, &run, &["dlc.cones_hit"]);
+            rows.last().map_or(f64::NAN, |r| r[0])
+        };
+        let reference = hits(1e-3, None);
+        assert!(
+            reference >= 5.0,
+            "at {kmh} km/h the car must hit cones: {reference}"
+        );
+        for (h, tolerance) in [(1e-2, None), (5e-2, None), (1e-2, Some(1e-8))] {
+            assert_eq!(
+                hits(h, tolerance),
+                reference,
+                "cones hit at {kmh} km/h, {h} s steps, tolerance {tolerance:?}"
             );
         }
     }

@@ -396,6 +396,7 @@ impl Model for KingpinFmu {
                         &mut reported,
                         end_of,
                         &sample,
+                        input_speed,
                     );
                 }
             }
@@ -416,7 +417,14 @@ impl Model for KingpinFmu {
                         evaluated = step.t1;
                         let sample = Sample::of(plant.aux);
                         if step.t1 <= to + eps {
-                            update_online(&mut online, &settings, cones, &step, &sample);
+                            update_online(
+                                &mut online,
+                                &settings,
+                                cones,
+                                &step,
+                                &sample,
+                                input_speed,
+                            );
                             reported = (step.t1, *step.x1);
                         } else {
                             ahead = Some(sample);
@@ -445,6 +453,7 @@ impl Model for KingpinFmu {
                             &mut reported,
                             (to, x),
                             &sample,
+                            input_speed,
                         );
                     } else if (evaluated - frontier.t).abs() > eps || evaluated.is_nan() {
                         // The integration stood at `to` already: its quantities there anew.
@@ -550,7 +559,8 @@ fn new_piece(
 /// The online metrics shown the solution's piece from `reported` to `to` (time, state) with its
 /// `sample` there; `reported` moves to `to`. They see the solution in pieces that end at internal
 /// steps' ends and at communication points: `reported` is where they stand, and the step keeps
-/// their sample at the frontier (`ahead`) when that has passed the communication point.
+/// their sample at the frontier (`ahead`) when that has passed the communication point; `speed`
+/// is the forward-speed input.
 fn watch(
     online: &mut Online,
     settings: &Settings,
@@ -558,6 +568,7 @@ fn watch(
     reported: &mut (f64, SVector<f64, STATES>),
     to: (f64, SVector<f64, STATES>),
     sample: &Sample,
+    speed: f64,
 ) {
     let piece = Accepted {
         t0: reported.0,
@@ -565,7 +576,7 @@ fn watch(
         t1: to.0,
         x1: &to.1,
     };
-    update_online(online, settings, cones, &piece, sample);
+    update_online(online, settings, cones, &piece, sample, speed);
     *reported = to;
 }
 

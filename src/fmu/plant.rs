@@ -15,7 +15,7 @@ use crate::model::road::RoadProfile;
 use crate::model::solver::{Accepted, System};
 use crate::model::statics::Statics;
 use crate::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative};
-use metrics::iso3888::cones_touched;
+use metrics::iso3888::{PathPiece, cones_touched};
 
 /// The coupled model as the solver sees it within one communication step: the derivative at
 /// `(t, x)` with the inputs of that instant (speed, road under each wheel, steering).
@@ -142,13 +142,15 @@ impl Sample {
     }
 }
 
-/// The online metrics after one piece of the solution (`step`, with `aux` the sample at its end).
+/// The online metrics after one piece of the solution (`step`, with `aux` the sample at its end;
+/// `speed` the forward-speed input the manoeuvre may follow).
 pub(super) fn update_online(
     online: &mut Online,
     settings: &Settings,
     cones: &[[f64; 2]],
     step: &Accepted<'_, STATES>,
     aux: &Sample,
+    speed: f64,
 ) {
     let x = step.x1;
     online.peak_lateral_acceleration = online
@@ -162,8 +164,18 @@ pub(super) fn update_online(
     if !cones.is_empty() {
         online.cones_touched.resize(cones.len(), false);
         let [length, width] = settings.footprint;
-        let (px, py, yaw) = (x[vehicle::PATH], x[vehicle::PATH + 1], x[vehicle::PATH + 2]);
-        for i in cones_touched(cones, px, py, yaw, length, width) {
+        // The footprint swept over the whole piece, not only where it ends: a touch between two
+        // steps' ends counts too, so the count does not depend on the steps.
+        let pose = |x: &SVector<f64, STATES>| [0, 1, 2].map(|k| x[vehicle::PATH + k]);
+        let rate = |t: f64, x: &SVector<f64, STATES>| {
+            vehicle::path_rate(x, settings.manoeuvre.speed(t, speed))
+        };
+        let piece = PathPiece {
+            duration: step.t1 - step.t0,
+            pose: [pose(step.x0), pose(x)],
+            rate: [rate(step.t0, step.x0), rate(step.t1, x)],
+        };
+        for i in cones_touched(cones, &piece, length, width) {
             online.cones_touched[i] = true;
         }
     }

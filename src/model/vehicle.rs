@@ -275,6 +275,17 @@ pub(crate) fn body_point(x: &SVector<f64, STATES>, g: &[f64; 3], base: usize) ->
     g[0] * x[base] + g[1] * x[base + 1] + g[2] * x[base + 2]
 }
 
+/// The rates of the path X, Y and heading ψ (`PATH`…) at the state `x` and forward speed `u`: the
+/// body's velocity (u, v) turned into the ground's axes, and the yaw rate.
+pub fn path_rate(x: &SVector<f64, STATES>, u: f64) -> [f64; 3] {
+    let (sin_psi, cos_psi) = x[PATH + 2].sin_cos();
+    [
+        u * cos_psi - x[V] * sin_psi,
+        u * sin_psi + x[V] * cos_psi,
+        x[R],
+    ]
+}
+
 /// ẋ at state `x` with inputs `inp`; `aux` receives the quantities the outputs need. The rows are
 /// assembled part by part: the body, the front corners, the rear corners, the seat, the tyres'
 /// forces at the ground and their slips' lag (`ground_forces`), then the steering's loads and the
@@ -486,11 +497,8 @@ fn rates(
     }
     dx[V] = a[8];
     dx[R] = a[9];
-    let psi = x[PATH + 2];
-    let (sin_psi, cos_psi) = psi.sin_cos();
-    dx[PATH] = u * cos_psi - x[V] * sin_psi;
-    dx[PATH + 1] = u * sin_psi + x[V] * cos_psi;
-    dx[PATH + 2] = x[R];
+    dx.fixed_rows_mut::<3>(PATH)
+        .copy_from_slice(&path_rate(x, u));
     if let SteerInput::Torque(t) = inp.steer {
         dx[SW] = omega_sw;
         dx[SW + 1] = p.steering.acceleration(t, reflected, omega_sw);
