@@ -3,9 +3,10 @@
 //! (`handling.yaw_rate [deg/s]`, converted with the FMU's display units). Each simulation — a CSV
 //! from `kingpin simulate`, or a run of the FMU per `--variant`, driven by the measured table's input
 //! columns — is interpolated linearly onto the measured sample times (shifted by `--offset`) where
-//! both records overlap. Per signal: the RMS error, the peak error and when it occurs, and the RMS
-//! error over the measured signal's range; the simulations are ranked by that last figure averaged
-//! over the signals. The test's ISO metrics (by `--manoeuvre`) are set side by side, and an overlay
+//! both records overlap. A step or constant-steer test steers every run with the test's measured
+//! amplitude, as the test car was steered. Per signal: the RMS error, the peak error and when it
+//! occurs, and the RMS error over the measured signal's range; the simulations are ranked by that
+//! last figure averaged over the signals. The test's ISO metrics (by `--manoeuvre`) are set side by side, and an overlay
 //! plot shows every signal.
 
 use std::path::{Path, PathBuf};
@@ -288,8 +289,13 @@ fn simulations(
     }
     let stop = measured.time.last().copied().unwrap_or(0.0) + args.offset;
     check_offset(args, measured, md, stop)?;
+    let steered = measured_amplitude(args, measured, &runs);
     for (label, sets) in runs {
-        let mut set = args.set.clone();
+        let mut set = steered
+            .iter()
+            .cloned()
+            .chain(args.set.clone())
+            .collect::<Vec<_>>();
         set.extend(sets);
         let run = simulate::Args {
             fmu: args.fmu.clone(),
@@ -304,6 +310,51 @@ fn simulations(
         simulations.push((label, table));
     }
     Ok(simulations)
+}
+
+/// A measured step or constant-steer test has one steering input: unless a run sets
+/// `manoeuvre.steering_amplitude`, every run is steered with the test's, the mean of its
+/// `steering.wheel_angle_applied` over the plateau (the samples within 10 % of the largest), rather
+/// than each car with its own steady-turn angle for the target lateral acceleration. Says so.
+fn measured_amplitude(
+    args: &Args,
+    measured: &Table,
+    runs: &[(String, Vec<String>)],
+) -> Option<String> {
+    const AMPLITUDE: &str = "manoeuvre.steering_amplitude";
+    let plateau = matches!(
+        args.manoeuvre.as_deref(),
+        Some("iso7401_step" | "iso4138_constant_steer")
+    );
+    let sets = args.set.iter().chain(runs.iter().flat_map(|(_, s)| s));
+    let given = sets
+        .filter_map(|s| s.split_once('='))
+        .any(|(name, _)| name.trim() == AMPLITUDE);
+    let angle = measured.column("steering.wheel_angle_applied")?;
+    if !plateau || given || runs.is_empty() {
+        return None;
+    }
+    let largest = angle.iter().fold(0.0_f64, |m, a| m.max(a.abs()));
+    let held: Vec<f64> = angle
+        .iter()
+        .copied()
+        .filter(|a| a.abs() >= 0.9 * largest)
+        .collect();
+    let n = held.len() as f64;
+    let amplitude = held.iter().sum::<f64>() / n.max(1.0);
+    if !(amplitude.is_finite() && amplitude != 0.0) {
+        return None;
+    }
+    let spread = held.iter().map(|a| (a - amplitude).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+    println!(
+        "every run steered with the test's amplitude, {:.3} ± {:.3} deg: the mean of \
+         steering.wheel_angle_applied over its plateau and its standard error ({} samples); \
+         --set {AMPLITUDE}=… overrides it",
+        amplitude.to_degrees(),
+        (spread / n).sqrt().to_degrees(),
+        held.len()
+    );
+    Some(format!("{AMPLITUDE}={amplitude}"))
 }
 
 /// The signals compared: `--signals`, each checked to be in the measured table and in every

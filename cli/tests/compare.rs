@@ -67,6 +67,10 @@ fn compare_finds_the_run_with_the_changed_parameter() {
     );
     assert!(stdout.contains("best match: stiffer"), "{stdout}");
     assert!(
+        stdout.contains("every run steered with the test's amplitude"),
+        "{stdout}"
+    );
+    assert!(
         stdout.contains("yaw_rate.peak_time"),
         "the ISO 7401 metrics: {stdout}"
     );
@@ -87,6 +91,16 @@ fn compare_finds_the_run_with_the_changed_parameter() {
         "{right} vs noise {noise}"
     );
     assert!(rms("nominal", "handling.roll_angle") > 5.0 * right);
+    // One steering input for every run, the test's: each run's steering error is the sensor
+    // noise (0.2 deg), not the difference between two cars' steady-turn angles.
+    let steering_noise = 0.2f64.to_radians();
+    for run in ["nominal", "softer", "stiffer"] {
+        let e = rms(run, "steering.wheel_angle_applied");
+        assert!(
+            (e / steering_noise - 1.0).abs() < 0.25,
+            "{run}: steering error {e} against the noise {steering_noise}"
+        );
+    }
     assert!(rms("softer", "handling.roll_angle") > rms("nominal", "handling.roll_angle"));
     let svg = std::fs::read_to_string(dir.join("out/compare.svg")).expect("overlay");
     assert!(svg.contains("handling.roll_angle") && svg.contains("stiffer"));
@@ -97,12 +111,32 @@ fn compare_finds_the_run_with_the_changed_parameter() {
     assert_eq!(metrics["ranking"][0]["simulation"], "stiffer");
     assert!(metrics["measured"]["yaw_rate"]["steady"].as_f64().unwrap() > 0.1);
 
-    // The same nominal run as a CSV from `kingpin simulate`: the same errors.
+    // The same nominal run as a CSV from `kingpin simulate`, steered with the test's amplitude
+    // worked out here from the example (the mean over the samples within 10 % of the largest
+    // angle): the same errors.
+    let mut reader = csv::Reader::from_path(example()).expect("example");
+    let angles: Vec<f64> = reader
+        .records()
+        .map(|r| {
+            r.expect("row")[1]
+                .parse::<f64>()
+                .expect("angle")
+                .to_radians()
+        })
+        .collect();
+    let largest = angles.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    let held: Vec<f64> = angles
+        .into_iter()
+        .filter(|a| a.abs() >= 0.9 * largest)
+        .collect();
+    let amplitude = held.iter().sum::<f64>() / held.len() as f64;
     let csv = dir.join("nominal.csv");
     let sim = Command::new(env!("CARGO_BIN_EXE_kingpin"))
         .arg("simulate")
         .arg(common::fmu_path())
-        .args(["--manoeuvre", "iso7401_step", "--out"])
+        .args(["--manoeuvre", "iso7401_step", "--set"])
+        .arg(format!("manoeuvre.steering_amplitude={amplitude}"))
+        .arg("--out")
         .arg(&csv)
         .output()
         .expect("simulate");
