@@ -108,12 +108,7 @@ fn the_bootstrap_spread_matches_the_linearised_errors_on_the_example_and_ctrl_c_
     )
     .unwrap();
     let out = dir.join("out");
-    let printed = ok(&kingpin(&[
-        "calibrate",
-        study.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]));
+    let printed = calibrate_into(&study, &out);
     assert!(printed.contains("bootstrap (20 replicates"), "{printed}");
     let c = calibration(&out);
     let b = &c["bootstrap"];
@@ -170,12 +165,7 @@ fn the_calibration_report_opens_offline_in_chromium_with_every_estimate_and_over
     }
     let (dir, study) = example_in("report");
     let out = dir.join("out");
-    ok(&kingpin(&[
-        "calibrate",
-        study.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]));
+    calibrate_into(&study, &out);
     let page = out.join("calibration.html");
     let text = std::fs::read_to_string(&page).unwrap();
     let stripped = text.replace("http://www.w3.org/2000/svg", "");
@@ -315,12 +305,7 @@ noise = 0.02
     )
     .unwrap();
     let out = dir.join("out");
-    ok(&kingpin(&[
-        "calibrate",
-        study.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]));
+    calibrate_into(&study, &out);
     let c = calibration(&out);
     for (j, truth) in [1.6e6, 1.5e6].into_iter().enumerate() {
         let p = &c["parameters"][j];

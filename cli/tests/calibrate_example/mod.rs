@@ -37,6 +37,16 @@ pub fn ok(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into()
 }
 
+/// `kingpin calibrate STUDY --out OUT`, which must succeed: what it printed.
+pub fn calibrate_into(study: &Path, out: &Path) -> String {
+    ok(&kingpin(&[
+        "calibrate",
+        study.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]))
+}
+
 pub fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("kingpin-calibrate-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
