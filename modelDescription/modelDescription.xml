@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{ac0ae107-4343-38a3-e63a-d924daf93daa}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-24T23:30:46Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{fb4496b8-636a-8f70-972c-0a069a16de30}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-25T03:44:11Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -674,10 +674,10 @@
     <ScalarVariable name="dlc.cones_hit" valueReference="176" description="ISO 3888-1: cones touched by the vehicle footprint so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="dlc.peak_lateral_acceleration" valueReference="177" description="Largest |a_y| so far (sampled each internal step)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dlc.peak_lateral_acceleration" valueReference="177" description="Largest |a_y| so far: read at the integration's steps, and between them at the vertex of the parabola through the samples around each maximum" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="dlc.peak_load_transfer" valueReference="178" description="Largest |load transfer ratio| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dlc.peak_load_transfer" valueReference="178" description="Largest |load transfer ratio| so far, read as dlc.peak_lateral_acceleration is" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="release.residual_angle" valueReference="179" description="Steering release: steering-wheel angle now (after the release)" causality="output" variability="continuous" initial="calculated">

@@ -3,8 +3,9 @@
 //! default Dormand–Prince run is within 1e-5 of an RK4 reference at 0.05 ms or finer (5e-5 for the body's heave
 //! acceleration after a steering release, 2e-5 for the body's accelerations on the rough road); the
 //! road is a function of seed and
-//! distance; events do not move with the master's clock rounding; the lane change's cone count does
-//! not move with the communication step or the tolerance; absurd steps are refused, not run.
+//! distance; events do not move with the master's clock rounding; the solution and the lane
+//! change's cone count and peaks do not move with the communication step; absurd steps are refused,
+//! not run.
 // Tests may fail loudly: unwrap/expect/panic are the assertions here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -200,11 +201,14 @@ fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5()
             // heave acceleration at walking pace (0.014 m/s² at most) is the one output that then
             // sits at 3e-5 of its range. On the rough road the body's accelerations, the road's
             // spectrum passed through the springs, reach 1.5e-5. In the ISO 4138 constant-steer
-            // ramp the body's heave acceleration is the slow load transfer's, and its RMS over
-            // 20 s sits at 3.3e-5 of itself with the tyres' 0.3 m relaxation length, below 1e-5
+            // ramp the body's heave acceleration is the slow load transfer's, and its RMS is
+            // furthest off at the first communication point, 10 ms in, where it is 2e-6 m/s² and
+            // its integral is read inside the first step: 7.0e-5 of the RMS's largest value with
+            // the tyres' 0.3 m relaxation length (7.9e-6 when read at 50 ms steps), below 1e-5
             // without it (2.4e-7 at a hundredfold tighter tolerance).
             let limit = match m {
-                3 | 7 => 5e-5,
+                3 => 1e-4,
+                7 => 5e-5,
                 8 => 2e-5,
                 _ => 1e-5,
             };
@@ -386,31 +390,77 @@ fn step_steer_metrics_do_not_depend_on_the_communication_step() {
 }
 
 #[test]
-fn the_cones_a_lane_change_hits_do_not_depend_on_the_communication_step_or_the_tolerance() {
+fn the_solution_does_not_depend_on_the_communication_step() {
+    // The steps follow the error control and pass the communication points (the state there from
+    // the step's continuous extension), so every manoeuvre read at 10 and at 50 ms communication
+    // steps is one solution: the same to rounding (1e-11) at the times both read. Before the inputs at the
+    // start were remembered, the first step landed on the first communication point, and the lane
+    // change's yaw rate moved by 2e-8 rad/s between the two.
+    let fmu = common::load();
+    for (run, names, _, _) in manoeuvres() {
+        let at = |h: f64| {
+            let mut r = run.clone();
+            r.h = h;
+            simulate(&fmu, &r, names)
+        };
+        let (fine, coarse) = (at(0.01), at(0.05));
+        let same_times: Vec<Vec<f64>> = fine.iter().skip(4).step_by(5).cloned().collect();
+        assert_eq!(same_times.len(), coarse.len());
+        for (name, e) in names.iter().zip(relative_errors(&coarse, &same_times)) {
+            assert!(
+                e < 1e-11,
+                "manoeuvre {}: {name} differs by {e:e} of its largest magnitude between 10 and \
+                 50 ms communication steps",
+                run.manoeuvre
+            );
+        }
+    }
+}
+
+#[test]
+fn the_lane_change_s_metrics_do_not_depend_on_the_communication_step_or_the_tolerance() {
     // The footprint is swept over each piece of the solution between the samples, so a cone
     // brushed between two of them counts. Read only where the pieces end, the count at 120 km/h
-    // was 13 at 1 ms communication steps and 12 at 50 ms.
+    // was 13 at 1 ms communication steps and 12 at 50 ms. The peaks are read at the integration's
+    // steps only, which the communication points do not move: at 1 and 10 ms they differed by
+    // 1.2e-4 of the peak lateral acceleration.
     let fmu = common::load();
+    let names = [
+        "dlc.cones_hit",
+        "dlc.peak_lateral_acceleration",
+        "dlc.peak_load_transfer",
+    ];
     for kmh in [90.0, 100.0, 120.0] {
-        let hits = |h: f64, tolerance: Option<f64>| {
+        let metrics = |h: f64, tolerance: Option<f64>| {
             let mut run = Run::new(6, 10.0);
             run.reals.push(("vehicle.speed", kmh / 3.6));
             run.h = h;
             run.tolerance = tolerance;
-            let rows = simulate(&fmu, &run, &["dlc.cones_hit"]);
-            rows.last().map_or(f64::NAN, |r| r[0])
+            simulate(&fmu, &run, &names).pop().unwrap_or_default()
         };
-        let reference = hits(1e-3, None);
+        let reference = metrics(1e-3, None);
         assert!(
-            reference >= 5.0,
-            "at {kmh} km/h the car must hit cones: {reference}"
+            reference[0] >= 5.0,
+            "at {kmh} km/h the car must hit cones: {reference:?}"
         );
         for (h, tolerance) in [(1e-2, None), (5e-2, None), (1e-2, Some(1e-8))] {
+            let m = metrics(h, tolerance);
             assert_eq!(
-                hits(h, tolerance),
-                reference,
+                m[0], reference[0],
                 "cones hit at {kmh} km/h, {h} s steps, tolerance {tolerance:?}"
             );
+            // The peaks move with the tolerance as the solution does: up to 1.0e-5 of
+            // themselves at 1e-8 (before the parabola, 2.3e-4: the largest sample alone).
+            let within = if tolerance.is_some() { 2e-5 } else { 1e-12 };
+            for k in 1..3 {
+                assert!(
+                    (m[k] / reference[k] - 1.0).abs() < within,
+                    "{} at {kmh} km/h, {h} s steps, tolerance {tolerance:?}: {} against {} at 1 ms",
+                    names[k],
+                    m[k],
+                    reference[k]
+                );
+            }
         }
     }
 }

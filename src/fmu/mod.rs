@@ -27,7 +27,7 @@ use crate::model::solver::{Accepted, Frontier, Method, System};
 use crate::model::statics::Statics;
 use crate::model::vehicle::{self, Aux, Inputs, STATES, SteerInput, VehicleParams, derivative};
 use metrics::iso3888::LaneChange;
-use plant::{Plant, Sample, update_online};
+use plant::{Peak, Plant, Sample, update_online};
 use reading::{
     RoadMode, Settings, calculated_parameters, read_params, read_settings, with_reference_amplitude,
 };
@@ -49,8 +49,8 @@ pub const MODEL_IDENTIFIER: &str = "kingpin";
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 struct Online {
     cones_touched: Vec<bool>,
-    peak_lateral_acceleration: f64,
-    peak_load_transfer: f64,
+    peak_lateral_acceleration: Peak,
+    peak_load_transfer: Peak,
     /// (release time, steering-wheel angle held then).
     released: Option<(f64, f64)>,
     return_time: Option<f64>,
@@ -323,6 +323,7 @@ impl Model for KingpinFmu {
         self.distance = 0.0;
         self.online = Online::default();
         self.start_time = start_time;
+        self.remember_inputs(store);
         self.evaluate_and_write(store, start_time);
         Ok(())
     }
@@ -415,7 +416,7 @@ impl Model for KingpinFmu {
                             return Err((step.t0, reason));
                         }
                         evaluated = step.t1;
-                        let sample = Sample::of(plant.aux);
+                        let sample = Sample::at_step_end(plant.aux);
                         if step.t1 <= to + eps {
                             update_online(
                                 &mut online,
@@ -445,7 +446,7 @@ impl Model for KingpinFmu {
                         // extension, and the quantities there for the outputs and the metrics.
                         let x = frontier.state_at(to, eps).unwrap_or(frontier.x);
                         plant.derivative(to, &x);
-                        let sample = Sample::of(plant.aux);
+                        let sample = Sample::inside_step(plant.aux);
                         watch(
                             &mut online,
                             &settings,
@@ -496,6 +497,15 @@ impl KingpinFmu {
                 .all(|(&i, seen)| store.real[i].to_bits() == seen.to_bits())
     }
 
+    /// The inputs in `store`, as the state was computed with them: the first step, and every step
+    /// after one whose frontier was kept, then knows whether they changed (`same_inputs`). At the
+    /// start they have not unless the importer changed them, so the first steps too may pass the
+    /// communication point, and the solution does not depend on where the first one falls.
+    fn remember_inputs(&mut self, store: &Store) {
+        self.frontier_inputs.clear();
+        (self.frontier_inputs).extend(input_refs().iter().map(|&i| store.real[i]));
+    }
+
     /// After a completed step: the frontier and its sample kept for the next step with the inputs
     /// they were computed with, and the outputs at `end` written.
     fn keep_and_write(
@@ -508,8 +518,7 @@ impl KingpinFmu {
     ) {
         self.frontier = Some(frontier);
         self.ahead = ahead;
-        self.frontier_inputs.clear();
-        (self.frontier_inputs).extend(input_refs().iter().map(|&i| store.real[i]));
+        self.remember_inputs(store);
         self.update_spectrum(store, inputs.speed);
         self.write_outputs(store, end, &self.scratch, inputs);
     }

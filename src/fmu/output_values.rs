@@ -125,8 +125,8 @@ impl KingpinFmu {
                 let drift = pull.drift.unwrap_or_else(|| pull.since_release(&x));
                 Metrics {
                     cones_hit: self.online.cones_touched.iter().filter(|c| **c).count() as f64,
-                    peak_lateral_acceleration: self.online.peak_lateral_acceleration,
-                    peak_load_transfer: self.online.peak_load_transfer,
+                    peak_lateral_acceleration: self.online.peak_lateral_acceleration.value,
+                    peak_load_transfer: self.online.peak_load_transfer.value,
                     residual_angle: if self.online.released.is_some() {
                         sw
                     } else {

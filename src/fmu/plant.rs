@@ -124,20 +124,66 @@ fn steer_input(
     SteerInput::Angle(a, rate)
 }
 
-/// Peaks, cones touched, and the returnability clock (ISO 3888-1 and release metrics online), after
-/// each internal step.
+/// The running peak of a signal read at the integration's step ends, and between them at the
+/// vertex of the parabola through the three samples around each local maximum: the largest sample
+/// alone is second order in the step (2.3e-4 low on the lane change's lateral acceleration at the
+/// default tolerance), the vertex higher order.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub(super) struct Peak {
+    /// The peak so far.
+    pub(super) value: f64,
+    /// The last two samples, (t, value).
+    recent: [Option<(f64, f64)>; 2],
+}
+
+impl Peak {
+    /// The sample `v` at `t` (after the ones before it).
+    pub(super) fn add(&mut self, t: f64, v: f64) {
+        self.value = self.value.max(v);
+        if let [Some((t0, v0)), Some((t1, v1))] = self.recent
+            && v1 >= v0
+            && v1 >= v
+            && t0 < t1
+            && t1 < t
+        {
+            // Newton's form about t1: p(s) = v1 + b (s − t1) + a (s − t1)², a the second divided
+            // difference, b = p′(t1); the vertex at t1 − b/(2a) holds v1 − b²/(4a).
+            let d0 = (v1 - v0) / (t1 - t0);
+            let a = ((v - v1) / (t - t1) - d0) / (t - t0);
+            let b = d0 + a * (t1 - t0);
+            let vertex = t1 - b / (2.0 * a);
+            if a < 0.0 && (t0..=t).contains(&vertex) {
+                self.value = self.value.max(v1 - b * b / (4.0 * a));
+            }
+        }
+        self.recent = [self.recent[1], Some((t, v))];
+    }
+}
+
 /// What the online metrics read of the derivative's quantities at a piece's end.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub(super) struct Sample {
     lateral_acceleration: f64,
     fz: [f64; 4],
+    /// At the end of an integration step rather than at a communication point inside one.
+    step_end: bool,
 }
 
 impl Sample {
-    pub(super) fn of(aux: &Aux) -> Sample {
+    /// The quantities at the end of an integration step.
+    pub(super) fn at_step_end(aux: &Aux) -> Sample {
         Sample {
             lateral_acceleration: aux.lateral_acceleration,
             fz: aux.fz,
+            step_end: true,
+        }
+    }
+
+    /// The quantities at a communication point inside an integration step.
+    pub(super) fn inside_step(aux: &Aux) -> Sample {
+        Sample {
+            step_end: false,
+            ..Sample::at_step_end(aux)
         }
     }
 }
@@ -153,13 +199,17 @@ pub(super) fn update_online(
     speed: f64,
 ) {
     let x = step.x1;
-    online.peak_lateral_acceleration = online
-        .peak_lateral_acceleration
-        .max(aux.lateral_acceleration.abs());
-    let total: f64 = aux.fz.iter().sum();
-    if total > 0.0 {
-        let ltr = (2.0 * (aux.fz[1] + aux.fz[3]) - total) / total;
-        online.peak_load_transfer = online.peak_load_transfer.max(ltr.abs());
+    // The peaks are read at the integration's steps, which do not depend on where the
+    // communication points fall, so that they do not either.
+    if aux.step_end {
+        online
+            .peak_lateral_acceleration
+            .add(step.t1, aux.lateral_acceleration.abs());
+        let total: f64 = aux.fz.iter().sum();
+        if total > 0.0 {
+            let ltr = (2.0 * (aux.fz[1] + aux.fz[3]) - total) / total;
+            online.peak_load_transfer.add(step.t1, ltr.abs());
+        }
     }
     if !cones.is_empty() {
         online.cones_touched.resize(cones.len(), false);
@@ -222,4 +272,30 @@ fn return_crossing(step: &Accepted<'_, STATES>, threshold: f64) -> f64 {
         }
     }
     hi
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Peak;
+
+    /// cos(t − 0.013) read at uneven steps of 40–60 ms around its maximum: the largest sample is
+    /// 8e-5 low, the parabola's vertex 5e-8; at even 12 ms steps 1.4e-5 and 4e-10.
+    #[test]
+    fn the_peak_between_samples_is_far_closer_than_the_largest_sample() {
+        let signal = |t: f64| (t - 0.013).cos();
+        let read = |times: &[f64]| {
+            let mut peak = Peak::default();
+            let mut sampled: f64 = 0.0;
+            for &t in times {
+                peak.add(t, signal(t));
+                sampled = sampled.max(signal(t));
+            }
+            (1.0 - sampled, (peak.value - 1.0).abs())
+        };
+        let (sampled, parabola) = read(&[-0.21, -0.16, -0.11, -0.05, 0.0, 0.06, 0.1, 0.15]);
+        assert!(sampled > 5e-5 && parabola < 1e-6, "{sampled} {parabola}");
+        let even: Vec<f64> = (0..=30).map(|k| -0.21 + 0.0121 * f64::from(k)).collect();
+        let (sampled, parabola) = read(&even);
+        assert!(sampled > 1e-5 && parabola < 1e-8, "{sampled} {parabola}");
+    }
 }

@@ -287,8 +287,8 @@ reals! {
     RoadRr: "road.height_rr", Output Continuous, NoStart, "m" "mm", [-INF, INF], "Road height under the rear-right wheel" <= o.handling.road[3];
     // Outputs: online metrics
     ConesHit: "dlc.cones_hit", Output Continuous, NoStart, "" "", [-INF, INF], "ISO 3888-1: cones touched by the vehicle footprint so far" <= o.metrics.cones_hit;
-    PeakAy: "dlc.peak_lateral_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Largest |a_y| so far (sampled each internal step)" <= o.metrics.peak_lateral_acceleration;
-    PeakLtr: "dlc.peak_load_transfer", Output Continuous, NoStart, "" "", [-INF, INF], "Largest |load transfer ratio| so far" <= o.metrics.peak_load_transfer;
+    PeakAy: "dlc.peak_lateral_acceleration", Output Continuous, NoStart, "m/s2" "", [-INF, INF], "Largest |a_y| so far: read at the integration's steps, and between them at the vertex of the parabola through the samples around each maximum" <= o.metrics.peak_lateral_acceleration;
+    PeakLtr: "dlc.peak_load_transfer", Output Continuous, NoStart, "" "", [-INF, INF], "Largest |load transfer ratio| so far, read as dlc.peak_lateral_acceleration is" <= o.metrics.peak_load_transfer;
     ResidualAngle: "release.residual_angle", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Steering release: steering-wheel angle now (after the release)" <= o.metrics.residual_angle;
     ReturnTime: "release.return_time", Output Continuous, NoStart, "s" "", [-INF, INF], "Steering release: time from the release to 10 % of the released angle (-1 until then)" <= o.metrics.return_time;
     // Calculated parameters
