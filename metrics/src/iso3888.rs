@@ -148,13 +148,27 @@ pub fn cones_touched<'a>(
     width: f64,
 ) -> impl Iterator<Item = usize> + use<'a> {
     let piece = *piece;
-    // The footprint at s: its centre and heading as (x, y, sin ψ, cos ψ); the ends' once.
+    let ([rx, ry, rpsi], [cx, cy, _]) = piece.rate_bounds();
+    let h = piece.duration;
+    let travel = rx.hypot(ry) * h;
+    let [[x0, y0, yaw0], [x1, _, _]] = piece.pose;
+    let reach = 0.5 * length.hypot(width);
+    let (low, high) = (x0.min(x1) - travel - reach, x0.max(x1) + travel + reach);
+    let first = cones.partition_point(|p| p[0] < low);
+    let count = cones[first..].iter().take_while(|p| p[0] <= high).count();
+    let near = &cones[first..first + count];
+    // The footprint at s: its centre and heading as (x, y, sin ψ, cos ψ); the ends' once, and only
+    // when a cone is near (most pieces of the course have none).
     let frame = move |s: f64| {
         let [x, y, yaw] = piece.at(s);
         let (sin, cos) = yaw.sin_cos();
         [x, y, sin, cos]
     };
-    let ends = [frame(0.0), frame(1.0)];
+    let ends = if near.is_empty() {
+        [[0.0; 4]; 2]
+    } else {
+        [frame(0.0), frame(1.0)]
+    };
     let g = move |cone: &[f64; 2], s: f64| {
         let [x, y, sin, cos] = match s {
             0.0 => ends[0],
@@ -166,23 +180,15 @@ pub fn cones_touched<'a>(
         let across = dy * cos - dx * sin;
         [along.abs() - length / 2.0, across.abs() - width / 2.0]
     };
-    let ([rx, ry, rpsi], [cx, cy, _]) = piece.rate_bounds();
-    let h = piece.duration;
-    let travel = rx.hypot(ry) * h;
-    let [[x0, y0, yaw0], [x1, _, _]] = piece.pose;
     let [vx, vy, _] = piece.rate[0];
     // The body's lateral velocity at the start, and how far it can move from it: the rate's own
     // change, and the start's velocity turned by the heading's change.
     let lateral =
         (vy * yaw0.cos() - vx * yaw0.sin()).abs() + cx.hypot(cy) + vx.hypot(vy) * rpsi * h;
-    let reach = 0.5 * length.hypot(width);
-    let (low, high) = (x0.min(x1) - travel - reach, x0.max(x1) + travel + reach);
-    let first = cones.partition_point(|p| p[0] < low);
-    let near = cones[first..].iter().take_while(move |p| p[0] <= high);
-    near.enumerate()
+    near.iter()
+        .enumerate()
         .filter(move |(_, cone)| {
-            // In the car's axes the cone moves at ȧ = −u_b + ψ̇ c and ċ = −v_b − ψ̇ a, with
-            // |a|, |c| at most its distance.
+            // |a| and |c| in ȧ and ċ (above) are at most the cone's distance.
             let distance = (cone[0] - x0).hypot(cone[1] - y0) + travel;
             let slopes = [
                 (rx.hypot(ry) + rpsi * distance) * h,

@@ -503,7 +503,7 @@ impl Axle {
                 work[i * 9 + 3 * j..i * 9 + 3 * j + 3].copy_from_slice(v);
             }
             read[i * 5] = crate::model::corner::heading(c.spin);
-            read[i * 5 + 1] = -c.spin[2].asin();
+            read[i * 5 + 1] = crate::model::corner::camber(c.spin);
             read[i * 5 + 2..i * 5 + 5].copy_from_slice(&c.wheel_centre);
         }
         (work, read, joints)

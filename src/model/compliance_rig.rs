@@ -202,7 +202,7 @@ fn reading(
     let side = [1.0, -1.0];
     // The heading is positive with the wheel's front turned outboard in each corner's frame.
     let turn = |i: usize| heading(corners[i].spin) - heading(reference[i].spin);
-    let camber = |c: &Deflected| -c.spin[2].asin();
+    let camber = |c: &Deflected| crate::model::corner::camber(c.spin);
     Reading {
         test,
         input,

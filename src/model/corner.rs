@@ -177,8 +177,14 @@ pub struct Wheel {
 impl Wheel {
     /// Its camber against the corner frame's y–z plane, top outboard positive: −asin e_z.
     pub fn camber(&self) -> f64 {
-        -self.spin[2].asin()
+        camber(self.spin)
     }
+}
+
+/// The wheel's camber from its spin axis e (corner frame): the spin axis' inclination to the
+/// y–z plane, −asin e_z, top outboard positive (ISO 8855).
+pub fn camber(spin: V3) -> f64 {
+    -spin[2].asin()
 }
 
 /// A corner ready to solve: its hardpoints and the quantities the design position fixes.
@@ -674,7 +680,7 @@ impl Pose {
 
     /// The wheel's camber against the corner frame's y–z plane, top outboard positive: −asin e_z.
     pub fn camber(&self) -> f64 {
-        -self.spin[2].asin()
+        camber(self.spin)
     }
 
     /// The steering axis' angles and its offsets at the ground (SAE J670: kingpin inclination and
