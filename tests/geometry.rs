@@ -94,6 +94,99 @@ fn axis_angles_and_roll_centre_equal_the_numerical_corner_over_travel_and_roll()
     }
 }
 
+/// `kingpin kinematics`'s summary of the design position against the reference: each slope over
+/// the wheel-centre travel equals the reference's central difference over the same ±0.1 mm (the
+/// model's bump steer, its own rate, against the reference's difference, whose h² error is
+/// 1.6e-7 °/100 mm, to 5e-7), each corner, to 1e-9 of the display unit (°/100 mm, mm/100 mm);
+/// so do the roll centre's height change (to 2e-4 mm/100 mm) and the camber against the ground per
+/// degree of roll
+/// (the contact points moved by ∓y sin φ, the spin axis against the rolled ground's normal). On
+/// the preset and on a car whose right outer tie-rod joint is 8 mm higher and whose left ball
+/// joint is 10 mm further forward (so that neither the corners nor the slopes are alike).
+#[test]
+fn the_k_and_c_summary_s_slopes_equal_the_reference_s() {
+    let mut other = logan();
+    other.front[1].hardpoints.tierod_outer[2] += 0.008;
+    other.front[0].hardpoints.lca_outer[0] += 0.010;
+    let deg = 1f64.to_degrees();
+    let mut compared = 0;
+    for p in [logan(), other] {
+        let summary = kingpin::model::kinematics::summary(&p).unwrap();
+        let figure = |label: &str| summary.iter().find(|f| f.label == label).unwrap().value;
+        for i in 0..2 {
+            let r = reference(&p, i);
+            let (up, down) = [1e-4, -1e-4].map(|z| r.at(r.arm_for_travel(z), 0.0)).into();
+            let per_100_mm = |q: fn(&kingpin_oracle::CornerReading) -> f64, scale: f64| {
+                scale * 0.1 * (q(&up) - q(&down)) / (up.wheel_centre[2] - down.wheel_centre[2])
+            };
+            for (label, reference, tolerance) in [
+                ("bump steer (toe-in)", per_100_mm(|r| r.toe, deg), 5e-7),
+                (
+                    "camber change (bump camber)",
+                    per_100_mm(|r| r.camber, deg),
+                    1e-9,
+                ),
+                ("caster change", per_100_mm(|r| r.caster, deg), 1e-9),
+                (
+                    "kingpin inclination change",
+                    per_100_mm(|r| r.inclination, deg),
+                    1e-9,
+                ),
+                (
+                    "track change (contact point, outboard)",
+                    per_100_mm(|r| r.contact[1], 1e3),
+                    1e-9,
+                ),
+                (
+                    "wheel-centre x (forward; negative: recession)",
+                    per_100_mm(|r| r.wheel_centre[0], 1e3),
+                    1e-9,
+                ),
+            ] {
+                let model = figure(label)[i];
+                assert!(
+                    (model - reference).abs() < tolerance,
+                    "{label}, corner {i}: {model} against the reference's {reference}"
+                );
+                compared += 1;
+            }
+        }
+        let h = [reference(&p, 0), reference(&p, 1)];
+        let parallel = |z: f64| [0, 1].map(|i| h[i].at(h[i].arm_for_travel(z), 0.0));
+        let (up, down) = (parallel(1e-4), parallel(-1e-4));
+        let rc_change =
+            1e3 * 0.1 * (front_roll_centre(&up[0], &up[1]) - front_roll_centre(&down[0], &down[1]))
+                / (up[0].wheel_centre[2] - down[0].wheel_centre[2]);
+        let model = figure("roll centre height change");
+        // The reference's roll centre holds to about 1e-10 m (its rates are differences too),
+        // which the ±0.1 mm difference turns into 5e-5 mm/100 mm.
+        assert!(
+            (model[0] - rc_change).abs() < 2e-4,
+            "{model:?} against {rc_change}"
+        );
+        let phi = 0.01f64.to_radians();
+        let ground = |i: usize, phi: f64| {
+            let side = [1.0, -1.0][i];
+            let y = h[i].at(0.0, 0.0).contact[1];
+            let k = h[i].at(h[i].arm_for_contact_travel(-side * y * phi.sin()), 0.0);
+            -(k.spin[1] * side * phi.sin() + k.spin[2] * phi.cos()).asin()
+        };
+        let model = figure("roll camber (against the ground)");
+        for (i, model) in model.iter().enumerate() {
+            let reference = (ground(i, phi) - ground(i, -phi)) / (2.0 * phi);
+            assert!(
+                (model - reference).abs() < 1e-9,
+                "roll camber {i}: {} against {reference}",
+                model
+            );
+        }
+        compared += 3;
+        let bump = figure("bump steer (toe-in)");
+        assert!(bump[0] != bump[1] || p == logan());
+    }
+    assert_eq!(compared, 30);
+}
+
 #[test]
 fn more_top_mount_offset_means_more_caster_and_more_trail() {
     let mut last = (f64::NEG_INFINITY, f64::NEG_INFINITY);

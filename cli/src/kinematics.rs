@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, anyhow};
-use kingpin::model::kinematics::{Reading, Rig, Sweep, Test, analyse};
+use kingpin::model::kinematics::{Reading, Rig, Sweep, Test, analyse, summary};
 use optimise::study::start_value::SetValue;
 
 use crate::{kinematics_compliance, rig_files};
@@ -222,14 +222,29 @@ pub fn run(args: &Args) -> Result<()> {
         &design,
         &base,
     )?;
-    let table = kinematics_compliance::write(&args.out, &design_c, &base_c)?;
+    let figures = |p: &kingpin::model::vehicle::VehicleParams, which: &str| {
+        let rows = summary(p).map_err(|e| anyhow!("{which}'s summary: {e}"))?;
+        Ok::<_, anyhow::Error>(
+            rows.into_iter()
+                .map(|f| (f.label, f.unit.to_string(), f.value))
+                .collect::<Vec<_>>(),
+        )
+    };
+    let kinematic = rig_files::write_figures(
+        &args.out.join("kinematics_summary.csv"),
+        ("kinematics at the design position", "figure"),
+        &figures(&design_car, "the design")?,
+        &figures(&baseline, "the baseline")?,
+    )?;
+    let compliance = kinematics_compliance::write(&args.out, &design_c, &base_c)?;
     let named = args.vehicle.as_ref().map_or_else(
         || "the FMU's start values".to_string(),
         |p| p.display().to_string(),
     );
     say!(
-        "{table}wrote kinematics.csv, kinematics.svg, compliance.csv, compliance_gradients.csv, \
-         compliance_matrix.csv and compliance.svg in {} (baseline: {named})",
+        "{kinematic}\n{compliance}wrote kinematics.csv, kinematics_summary.csv, kinematics.svg, \
+         compliance.csv, compliance_gradients.csv, compliance_matrix.csv and compliance.svg in {} \
+         (baseline: {named})",
         args.out.display()
     )
 }

@@ -168,10 +168,17 @@ pub fn write(out: &Path, design: &Car, baseline: &Car) -> Result<String> {
     write_matrix(&out.join("compliance_matrix.csv"), design, baseline)?;
     let (design, baseline) = (&design.readings[..], &baseline.readings[..]);
     rig_files::write_csv(&out.join("compliance.csv"), COLUMNS, design, baseline)?;
-    let table = write_gradients(
+    let rows = |r: &[Reading]| -> Result<Vec<rig_files::Figure>> {
+        Ok(reported(&compliance_rig::gradients(r))?
+            .into_iter()
+            .map(|g| (g.label, g.unit, g.value))
+            .collect())
+    };
+    let table = rig_files::write_figures(
         &out.join("compliance_gradients.csv"),
-        &compliance_rig::gradients(design),
-        &compliance_rig::gradients(baseline),
+        ("compliance gradient", "gradient"),
+        &rows(design)?,
+        &rows(baseline)?,
     )?;
     rig_files::write_svg(
         &out.join("compliance.svg"),
@@ -262,34 +269,6 @@ pub fn reported(gradients: &[Reading]) -> Result<Vec<Reported>> {
         }
     }
     Ok(out)
-}
-
-/// The reported gradients of both cars as a CSV and as a text table.
-fn write_gradients(path: &Path, design: &[Reading], baseline: &[Reading]) -> Result<String> {
-    let mut csv =
-        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
-    csv.write_record(["car", "gradient", "unit", "fl", "fr"])?;
-    let mut table = format!(
-        "{:<48} {:>14} {:>9} {:>9} {:>9} {:>9}\n",
-        "compliance gradient", "unit", "fl", "fr", "base fl", "base fr"
-    );
-    let (d, b) = (reported(design)?, reported(baseline)?);
-    for (car, rows) in [("design", &d), ("baseline", &b)] {
-        for r in rows {
-            let [l, r_] = r.value;
-            csv.write_record([car, r.label, &r.unit, &format!("{l}"), &format!("{r_}")])?;
-        }
-    }
-    for (x, y) in d.iter().zip(&b) {
-        let ([l, r], [bl, br]) = (x.value, y.value);
-        table.push_str(&format!(
-            "{:<48} {:>14} {l:>9.4} {r:>9.4} {bl:>9.4} {br:>9.4}\n",
-            x.label, x.unit
-        ));
-    }
-    csv.flush()
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(table)
 }
 
 /// The sweeps: each chart one quantity against one test's load.

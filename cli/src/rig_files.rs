@@ -20,6 +20,39 @@ pub trait RigReading {
     fn input(&self) -> (f64, &'static str);
 }
 
+/// One figure of a rig report for one car: its label, display unit and the fl and fr values.
+pub type Figure = (&'static str, String, [f64; 2]);
+
+/// The figures of both cars as a CSV (`car`, `what`, `unit`, `fl`, `fr`, the values unrounded)
+/// and as the text table to print, `title` heading its first column.
+pub fn write_figures(
+    path: &Path,
+    (title, what): (&str, &str),
+    design: &[Figure],
+    baseline: &[Figure],
+) -> Result<String> {
+    let mut csv =
+        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
+    csv.write_record(["car", what, "unit", "fl", "fr"])?;
+    for (car, rows) in [("design", design), ("baseline", baseline)] {
+        for (label, unit, [l, r]) in rows {
+            csv.write_record([car, label, unit, &format!("{l}"), &format!("{r}")])?;
+        }
+    }
+    csv.flush()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    let mut table = format!(
+        "{title:<48} {:>14} {:>9} {:>9} {:>9} {:>9}\n",
+        "unit", "fl", "fr", "base fl", "base fr"
+    );
+    for ((label, unit, [l, r]), (_, _, [bl, br])) in design.iter().zip(baseline) {
+        table.push_str(&format!(
+            "{label:<48} {unit:>14} {l:>9.4} {r:>9.4} {bl:>9.4} {br:>9.4}\n"
+        ));
+    }
+    Ok(table)
+}
+
 /// One column: its header (with the unit) and how to read it off a reading, in display units.
 pub type Column<R> = (&'static str, fn(&R) -> f64);
 

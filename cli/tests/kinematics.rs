@@ -71,6 +71,36 @@ fn kinematics_writes_the_rig_curves_of_a_design_against_the_baseline() {
         design[32],
         baseline[32]
     );
+    // The summary's bump steer is the curves' slope at the design position (the central
+    // difference of the 5 mm points, within the curve's h² term), printed as well.
+    let (header, summary) = rows(&dir.join("kinematics_summary.csv"));
+    let col = |name: &str| header.iter().position(|h| h == name).expect(name);
+    let figure = |who: &str, what: &str| -> [f64; 2] {
+        let r = summary
+            .iter()
+            .find(|r| &r[col("car")] == who && &r[col("figure")] == what)
+            .expect(what);
+        [r[col("fl")].parse().unwrap(), r[col("fr")].parse().unwrap()]
+    };
+    assert_eq!(summary.len(), 2 * 16);
+    let bump = |who: &str| figure(who, "bump steer (toe-in)");
+    let slope = |curve: &[(f64, f64)]| 10.0 * (curve[17].0 - curve[15].0);
+    for (who, curve) in [("design", &design), ("baseline", &baseline)] {
+        assert!(
+            (bump(who)[0] - slope(curve)).abs() < 2e-3,
+            "{who}: {:?} against {}",
+            bump(who),
+            slope(curve)
+        );
+    }
+    assert!(
+        bump("design")[0] < bump("baseline")[0] - 0.1 && bump("design")[1] == bump("baseline")[1]
+    );
+    let printed = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        printed.contains("kinematics at the design position")
+            && printed.contains("bump steer (toe-in)")
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -262,6 +262,151 @@ pub fn analyse(p: &VehicleParams, rig: &Rig) -> Result<Vec<Reading>, ParameterEr
     Ok(out)
 }
 
+/// One figure of a rig report's summary of the design position: a slope of the parallel-travel
+/// or roll curve there, or a reading there ([`summary`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Figure {
+    /// What rig reports call it.
+    pub label: &'static str,
+    /// Its display unit.
+    pub unit: &'static str,
+    /// Front-left and front-right, in `unit` (one value twice for an axle's figure).
+    pub value: [f64; 2],
+}
+
+/// Half the span of the summary's central differences: wheel-centre travel, m.
+const TRAVEL_SPAN: f64 = 1e-4;
+/// Half the span of the summary's central differences: body roll, rad (0.01°).
+const ROLL_SPAN: f64 = 0.01 * std::f64::consts::PI / 180.0;
+
+/// What a rig report's first page gives of the design position (rack centred, body level): the
+/// gradients of the parallel-travel curves against the wheel-centre travel (bump steer, camber,
+/// caster and inclination change, the contact point's track change, the wheel centre's x, the roll
+/// centre's height change) and of the roll curves against the roll angle (roll steer, the camber
+/// against the ground), each the slope there (SAE J670, ISO 8855:2011 §9: the rate of the angle or
+/// displacement with the travel or roll), and the readings there (wheel rate, roll centre,
+/// anti-dive and anti-lift, ratio, Ackermann, roll stiffness). Bump and roll steer are the
+/// readings' own rates; the other slopes are central differences over ±0.1 mm of travel and ±0.01°
+/// of roll. Their error is the curve's third derivative times h²/6: on the preset below 3e-7 of
+/// the display unit (°/100 mm, mm/100 mm), 8e-6 mm/100 mm for the roll centre's height.
+pub fn summary(p: &VehicleParams) -> Result<Vec<Figure>, ParameterError> {
+    let rig = Rig {
+        travel: Sweep {
+            min: -TRAVEL_SPAN,
+            max: TRAVEL_SPAN,
+            step: TRAVEL_SPAN,
+        },
+        roll: Sweep {
+            min: -ROLL_SPAN,
+            max: ROLL_SPAN,
+            step: ROLL_SPAN,
+        },
+        steer: Some(Sweep {
+            min: 0.0,
+            max: 0.0,
+            step: 1.0,
+        }),
+    };
+    let r = analyse(p, &rig)?;
+    let [down, design, up, left, _, right, ..] = r.as_slice() else {
+        return Err(ParameterError(
+            "the rig's summary: three travel and three roll points expected".into(),
+        ));
+    };
+    let deg = 1f64.to_degrees();
+    // Per 100 mm of each wheel's own travel, in `scale` display units per SI unit.
+    let bump = |q: fn(&Reading) -> [f64; 2], scale: f64| {
+        [0, 1].map(|i| scale * 0.1 * (q(up)[i] - q(down)[i]) / (up.travel[i] - down.travel[i]))
+    };
+    let axle = |v: f64| [v, v];
+    let in_roll = |q: fn(&Reading) -> [f64; 2]| {
+        [0, 1].map(|i| (q(right)[i] - q(left)[i]) / (right.input - left.input))
+    };
+    let rc = |r: &Reading| [r.roll_centre_front; 2];
+    Ok(vec![
+        Figure {
+            label: "bump steer (toe-in)",
+            unit: "deg/100 mm",
+            value: design.bump_steer.map(|v| v * deg * 0.1),
+        },
+        Figure {
+            label: "camber change (bump camber)",
+            unit: "deg/100 mm",
+            value: bump(|r| r.camber, deg),
+        },
+        Figure {
+            label: "caster change",
+            unit: "deg/100 mm",
+            value: bump(|r| r.caster, deg),
+        },
+        Figure {
+            label: "kingpin inclination change",
+            unit: "deg/100 mm",
+            value: bump(|r| r.inclination, deg),
+        },
+        Figure {
+            label: "track change (contact point, outboard)",
+            unit: "mm/100 mm",
+            value: bump(|r| r.track, 1e3),
+        },
+        Figure {
+            label: "wheel-centre x (forward; negative: recession)",
+            unit: "mm/100 mm",
+            value: bump(|r| r.recession, 1e3),
+        },
+        Figure {
+            label: "roll centre height change",
+            unit: "mm/100 mm",
+            value: bump(rc, 1e3),
+        },
+        Figure {
+            label: "roll steer",
+            unit: "deg/deg",
+            value: design.roll_steer,
+        },
+        Figure {
+            label: "roll camber (against the ground)",
+            unit: "deg/deg",
+            value: in_roll(|r| r.camber_ground),
+        },
+        Figure {
+            label: "wheel rate (at the contact point)",
+            unit: "N/mm",
+            value: design.wheel_rate.map(|v| v * 1e-3),
+        },
+        Figure {
+            label: "front roll centre height",
+            unit: "mm",
+            value: axle(design.roll_centre_front * 1e3),
+        },
+        Figure {
+            label: "front roll stiffness (springs and bar)",
+            unit: "N m/deg",
+            value: axle(design.roll_stiffness / deg),
+        },
+        Figure {
+            label: "anti-dive",
+            unit: "%",
+            value: design.anti_dive,
+        },
+        Figure {
+            label: "anti-lift (traction)",
+            unit: "%",
+            value: design.anti_lift,
+        },
+        Figure {
+            label: "steering ratio on centre",
+            unit: "1",
+            value: design.ratio,
+        },
+        Figure {
+            label: "Ackermann on centre",
+            unit: "%",
+            value: axle(design.ackermann),
+        },
+    ])
+}
+
 fn reading(
     p: &VehicleParams,
     s: &Statics,
