@@ -290,7 +290,7 @@ function kinematics() {
   const K = D.kinematics;
   if (!K) return;
   const s = section("kinematics", "Kinematics and compliance (front axle)",
-    "The front axle on a suspension rig, body held (kingpin kinematics): parallel wheel travel, body roll and a steering sweep, from the design variables over the FMU's start values. The selected design (red: the first quantity solid, the second dotted) against the baseline (dashed), as each chart's legend says. Below, the compliance gradients under the static wheel loads, the travel and the steering wheel held.");
+    "The front axle on a suspension rig, body held (kingpin kinematics): parallel wheel travel, body roll and a steering sweep, from the design variables over the FMU's start values. The selected design (red: the first quantity solid, the second dotted) against the baseline (dashed), as each chart's legend says. Below, the design position's slopes and readings (kingpin kinematics' summary), then the compliance gradients under the static wheel loads, the travel and the steering wheel held.");
   const base = K.designs.length - 1;
   const pts = (d, ci, j) => (Array.isArray(K.designs[d]) ? K.designs[d][ci] : []).map((p) => [p[0], p[j]]);
   const panels = html("div", { class: "panels", id: "kinematics-panels" }, s);
@@ -324,26 +324,32 @@ function kinematics() {
   K.designs.forEach((d, i) => {
     if (!Array.isArray(d)) html("p", { class: "note" }, s, `${i === base ? "baseline" : `design ${i}`}: ${d.error}`);
   });
-  const C = K.compliance;
-  if (!C || !C.rows.length) return;
-  const table = html("table", { id: "compliance-table" }, s);
+  figures(s, K.summary, "kinematics-summary-table", "at the design position", base);
+  figures(s, K.compliance, "compliance-table", "compliance gradient", base);
+}
+
+// A rig report's table of figures (T.rows, each design's [fl, fr] per row in T.designs): the
+// selected design against the baseline, the last design.
+function figures(s, T, id, heading, base) {
+  if (!T || !T.rows.length) return;
+  const table = html("table", { id }, s);
   const head = html("tr", {}, table);
-  for (const h of ["compliance gradient", "unit", "selected fl", "selected fr", "baseline fl", "baseline fr"]) html("th", {}, head, h);
-  const cells = C.rows.map((r, k) => {
+  for (const h of [heading, "unit", "selected fl", "selected fr", "baseline fl", "baseline fr"]) html("th", {}, head, h);
+  const cells = T.rows.map((r, k) => {
     const tr = html("tr", {}, table);
     html("td", {}, tr, r.gradient);
     html("td", {}, tr, r.unit);
     const mine = [html("td", {}, tr, ""), html("td", {}, tr, "")];
-    const b = C.designs[base];
+    const b = T.designs[base];
     for (const w of [0, 1]) html("td", {}, tr, Array.isArray(b) ? fmt(b[k][w]) : "–");
     return mine;
   });
   listeners.push(() => {
-    const d = C.designs[selected];
+    const d = T.designs[selected];
     cells.forEach((mine, k) => mine.forEach((td, w) => { td.textContent = Array.isArray(d) ? fmt(d[k][w]) : "–"; }));
   });
-  C.designs.forEach((d, i) => {
-    if (!Array.isArray(d)) html("p", { class: "note" }, s, `${i === base ? "baseline" : `design ${i}`} compliance: ${d.error}`);
+  T.designs.forEach((d, i) => {
+    if (!Array.isArray(d)) html("p", { class: "note" }, s, `${i === base ? "baseline" : `design ${i}`} ${heading}: ${d.error}`);
   });
 }
 

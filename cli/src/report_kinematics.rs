@@ -1,6 +1,7 @@
 //! The study report's kinematics-and-compliance section: for a study of the kingpin FMU, the front
-//! axle's rig curves (`kingpin kinematics`, the same charts) and its compliance gradients (the
-//! same rows as `kingpin kinematics` prints) of each front design and of the baseline, from their
+//! axle's rig curves (`kingpin kinematics`, the same charts), its summary of the design position
+//! and its compliance gradients (the same rows as `kingpin kinematics` prints) of each front
+//! design and of the baseline, from their
 //! design variables over the study's vehicle file (else the FMU's start values).
 
 use optimise::study::Study;
@@ -9,6 +10,7 @@ use serde_json::{Value, json};
 use crate::kinematics::{CHARTS, column, input_label, input_value};
 use crate::kinematics_compliance::reported;
 use crate::rig_files::legend_name;
+use kingpin::model::kinematics::summary;
 
 /// The section's data, or `Null` when the study's FMU is not kingpin (or a design variable is not
 /// one of its Real parameters, e.g. an older FMU): one entry per design in `designs` (the front's,
@@ -46,7 +48,7 @@ pub fn curves(study: &Study, designs: &[Vec<f64>], model_identifier: &str) -> Va
             _ => None,
         })
         .collect();
-    let per_design: Vec<(Value, Value)> = designs
+    let per_design: Vec<(Value, (Value, Value))> = designs
         .iter()
         .map(|x| {
             let values: Vec<(String, f64)> = car
@@ -60,6 +62,13 @@ pub fn curves(study: &Study, designs: &[Vec<f64>], model_identifier: &str) -> Va
                 )
                 .collect();
             let car = kingpin::fmu::vehicle_with(&values);
+            let summary = match car
+                .clone()
+                .and_then(|p| summary(&p).map_err(|e| e.to_string()))
+            {
+                Ok(rows) => json!(rows.iter().map(|r| r.value).collect::<Vec<_>>()),
+                Err(e) => json!({ "error": e }),
+            };
             let readings = car.clone().and_then(|p| {
                 kingpin::model::kinematics::analyse(&p, &Default::default())
                     .map_err(|e| e.to_string())
@@ -97,10 +106,16 @@ pub fn curves(study: &Study, designs: &[Vec<f64>], model_identifier: &str) -> Va
                 ),
                 Err(e) => json!({ "error": e }),
             };
-            (curves, compliance)
+            (curves, (summary, compliance))
         })
         .collect();
-    let (per_design, compliance): (Vec<Value>, Vec<Value>) = per_design.into_iter().unzip();
+    let (per_design, tables): (Vec<Value>, Vec<(Value, Value)>) = per_design.into_iter().unzip();
+    let (summaries, compliance): (Vec<Value>, Vec<Value>) = tables.into_iter().unzip();
+    let summary_rows: Vec<Value> = summary(&kingpin::fmu::default_vehicle())
+        .unwrap_or_default()
+        .iter()
+        .map(|r| json!({"gradient": r.label, "unit": r.unit}))
+        .collect();
     // The rows' labels and units do not depend on the car: any car's reported gradients give them.
     let rows: Vec<Value> =
         kingpin::model::compliance_rig::analyse(&kingpin::fmu::default_vehicle(), 3)
@@ -111,6 +126,7 @@ pub fn curves(study: &Study, designs: &[Vec<f64>], model_identifier: &str) -> Va
             .map(|r| json!({"gradient": r.label, "unit": r.unit}))
             .collect();
     json!({
+        "summary": { "rows": summary_rows, "designs": summaries },
         "compliance": { "rows": rows, "designs": compliance },
         "charts": CHARTS
             .iter()

@@ -177,6 +177,7 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
         "histories",
         "kinematics",
         "kinematics-panels",
+        "kinematics-summary-table",
         "compliance-table",
         "sensitivity",
         "footer",
@@ -186,6 +187,10 @@ fn the_report_renders_every_panel_and_point_in_chromium_offline() {
     assert!(
         html.contains("lateral force compliance steer") && html.contains("deg/100 N m"),
         "the compliance gradients are in the kinematics section"
+    );
+    assert!(
+        html.contains("bump steer (toe-in)") && html.contains("deg/100 mm"),
+        "the summary of the design position is in the kinematics section"
     );
     // The ISO 7401 step metrics of the selected design and the baseline, side by side, each with
     // its unit and the angles in degrees (the DOM as the browser built it).
