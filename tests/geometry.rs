@@ -95,14 +95,14 @@ fn axis_angles_and_roll_centre_equal_the_numerical_corner_over_travel_and_roll()
 }
 
 /// `kingpin kinematics`'s summary of the design position against the reference: each slope over
-/// the wheel-centre travel equals the reference's central difference over the same ±0.1 mm (the
-/// model's bump steer, its own rate, against the reference's difference, whose h² error is
-/// 1.6e-7 °/100 mm, to 5e-7), each corner, to 1e-9 of the display unit (°/100 mm, mm/100 mm);
-/// so do the roll centre's height change (to 2e-4 mm/100 mm) and the camber against the ground per
-/// degree of roll
-/// (the contact points moved by ∓y sin φ, the spin axis against the rolled ground's normal). On
-/// the preset and on a car whose right outer tie-rod joint is 8 mm higher and whose left ball
-/// joint is 10 mm further forward (so that neither the corners nor the slopes are alike).
+/// the wheel-centre travel equals the reference's central difference over the same ±0.1 mm, each
+/// corner, to 1e-9 of the display unit (°/100 mm, mm/100 mm). The model's bump steer and spring
+/// motion ratio are its own rates, the reference's differences have an h² error of 1.6e-7 °/100 mm
+/// and 5e-9: to 5e-7 and 2e-8. So do the roll centre's height change (to 2e-4 mm/100 mm) and the
+/// camber against the ground per degree of roll (the contact points moved by ∓y sin φ, the spin
+/// axis against the rolled ground's normal). On the preset and on a car whose right outer tie-rod
+/// joint is 8 mm higher and whose left ball joint is 10 mm further forward (so that neither the
+/// corners nor the slopes are alike).
 #[test]
 fn the_k_and_c_summary_s_slopes_equal_the_reference_s() {
     let mut other = logan();
@@ -121,6 +121,11 @@ fn the_k_and_c_summary_s_slopes_equal_the_reference_s() {
             };
             for (label, reference, tolerance) in [
                 ("bump steer (toe-in)", per_100_mm(|r| r.toe, deg), 5e-7),
+                (
+                    "spring motion ratio (strut per wheel travel)",
+                    per_100_mm(|r| r.strut_length, -10.0),
+                    2e-8,
+                ),
                 (
                     "camber change (bump camber)",
                     per_100_mm(|r| r.camber, deg),
@@ -184,7 +189,7 @@ fn the_k_and_c_summary_s_slopes_equal_the_reference_s() {
         let bump = figure("bump steer (toe-in)");
         assert!(bump[0] != bump[1] || p == logan());
     }
-    assert_eq!(compared, 30);
+    assert_eq!(compared, 34);
 }
 
 #[test]

@@ -123,6 +123,8 @@ pub const COLUMNS: &[Column] = &[
     }),
     ("wheel_rate_fl [N/mm]", |r| r.wheel_rate[0] * 1e-3),
     ("wheel_rate_fr [N/mm]", |r| r.wheel_rate[1] * 1e-3),
+    ("motion_ratio_fl", |r| r.motion_ratio[0]),
+    ("motion_ratio_fr", |r| r.motion_ratio[1]),
     ("bump_steer_fl [deg/100mm]", |r| r.bump_steer[0] * DEG * 0.1),
     ("bump_steer_fr [deg/100mm]", |r| r.bump_steer[1] * DEG * 0.1),
     ("roll_steer_fl [deg/deg]", |r| r.roll_steer[0]),

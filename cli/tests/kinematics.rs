@@ -82,7 +82,7 @@ fn kinematics_writes_the_rig_curves_of_a_design_against_the_baseline() {
             .expect(what);
         [r[col("fl")].parse().unwrap(), r[col("fr")].parse().unwrap()]
     };
-    assert_eq!(summary.len(), 2 * 16);
+    assert_eq!(summary.len(), 2 * 18);
     let bump = |who: &str| figure(who, "bump steer (toe-in)");
     let slope = |curve: &[(f64, f64)]| 10.0 * (curve[17].0 - curve[15].0);
     for (who, curve) in [("design", &design), ("baseline", &baseline)] {

@@ -163,6 +163,8 @@ pub struct Reading {
     pub roll_centre_rear: f64,
     /// Vertical wheel rate at the contact point, N/m (spring and preload through the linkage).
     pub wheel_rate: [f64; 2],
+    /// The spring's motion ratio: the strut's compression per unit of wheel-centre travel.
+    pub motion_ratio: [f64; 2],
     /// Front roll stiffness at this position, N m/rad: the springs' Σ k_i y_i² (the wheel rates at
     /// the contact points, y_i each contact point's distance from the centre plane, which is its
     /// lever in roll) plus the anti-roll bar's rate.
@@ -283,12 +285,13 @@ const ROLL_SPAN: f64 = 0.01 * std::f64::consts::PI / 180.0;
 /// gradients of the parallel-travel curves against the wheel-centre travel (bump steer, camber,
 /// caster and inclination change, the contact point's track change, the wheel centre's x, the roll
 /// centre's height change) and of the roll curves against the roll angle (roll steer, the camber
-/// against the ground), each the slope there (SAE J670, ISO 8855:2011 §9: the rate of the angle or
-/// displacement with the travel or roll), and the readings there (wheel rate, roll centre,
-/// anti-dive and anti-lift, ratio, Ackermann, roll stiffness). Bump and roll steer are the
-/// readings' own rates; the other slopes are central differences over ±0.1 mm of travel and ±0.01°
-/// of roll. Their error is the curve's third derivative times h²/6: on the preset below 3e-7 of
-/// the display unit (°/100 mm, mm/100 mm), 8e-6 mm/100 mm for the roll centre's height.
+/// against the ground), each the slope there (SAE J670, ISO 8855:2011: the rate of the angle or
+/// displacement with the travel or roll), and the readings there (wheel rate, and in series with
+/// the tyre the ride rate; the spring's motion ratio; roll centre, anti-dive and anti-lift, ratio,
+/// Ackermann, roll stiffness). Bump and roll steer and the motion ratio are the readings' own
+/// rates; the other slopes are central differences over ±0.1 mm of travel and ±0.01° of roll.
+/// Their error is the curve's third derivative times h²/6: on the preset below 3e-7 of the display
+/// unit (°/100 mm, mm/100 mm), 8e-6 mm/100 mm for the roll centre's height.
 pub fn summary(p: &VehicleParams) -> Result<Vec<Figure>, ParameterError> {
     let rig = Rig {
         travel: Sweep {
@@ -375,6 +378,19 @@ pub fn summary(p: &VehicleParams) -> Result<Vec<Figure>, ParameterError> {
             value: design.wheel_rate.map(|v| v * 1e-3),
         },
         Figure {
+            label: "ride rate (wheel rate and tyre in series)",
+            unit: "N/mm",
+            value: [0, 1].map(|i| {
+                let (wheel, tyre) = (design.wheel_rate[i], p.tyre_stiffness[i]);
+                1e-3 * wheel * tyre / (wheel + tyre)
+            }),
+        },
+        Figure {
+            label: "spring motion ratio (strut per wheel travel)",
+            unit: "1",
+            value: design.motion_ratio,
+        },
+        Figure {
             label: "front roll centre height",
             unit: "mm",
             value: axle(design.roll_centre_front * 1e3),
@@ -445,6 +461,7 @@ fn reading(
         roll_centre_lateral,
         roll_centre_rear: 0.0,
         wheel_rate,
+        motion_ratio: k.map(|k| -k.strut_length_rate / k.velocity(k.wheel_centre)[2]),
         roll_stiffness: (0..2)
             .map(|i| wheel_rate[i] * s.corners[i][1].powi(2))
             .sum::<f64>()
