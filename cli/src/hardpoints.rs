@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, anyhow, bail};
-use kingpin::model::kinematics::{Rig, Test, analyse};
+use kingpin::model::kinematics::{Rig, Test, analyse, summary};
 
 use crate::hardpoint_table::{self, Side, Table};
 
@@ -201,6 +201,22 @@ pub fn run(args: &Args) -> Result<()> {
         "  front track {:.1} mm, front roll centre {:.1} mm above the ground",
         car.track_front() * 1e3,
         design.roll_centre_front * 1e3
+    )?;
+    // The gradients a K&C sheet gives beside the alignment (the curves: `kingpin kinematics
+    // --vehicle`).
+    say!("kinematics at the design position                             left     right")?;
+    for f in summary(&car).map_err(|e| anyhow!("{shown}: {e}"))? {
+        say!(
+            "  {:<46} [{:>10}] {:>9.4} {:>9.4}",
+            f.label,
+            f.unit,
+            f.value[0],
+            f.value[1]
+        )?;
+    }
+    say!(
+        "(the curves: kingpin kinematics --vehicle {})",
+        args.out.display()
     )?;
     Ok(())
 }

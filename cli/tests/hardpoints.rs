@@ -121,6 +121,13 @@ fn an_adams_block_and_a_csv_of_the_preset_give_the_preset_s_rig_curves() {
         // The static alignment a user compares with their sheet: the preset's 2° of caster and
         // 12.5° of inclination.
         assert!(said.contains("caster") && said.contains("2.005"), "{said}");
+        // And the K&C summary's gradients, the preset's bump steer and motion ratio among them.
+        assert!(
+            said.contains("bump steer (toe-in)")
+                && said.contains("0.0247")
+                && said.contains("0.9340"),
+            "{said}"
+        );
         let from_file = curves(&dir, Some(&car));
         assert_eq!(from_file.len(), preset.len());
         let mut checked = 0;
