@@ -506,8 +506,9 @@ fn a_linkage_that_steers_one_wheel_the_other_way_is_refused_by_name() {
 
 #[test]
 fn the_figures_docs_logan_md_states_are_the_model_s() {
-    // docs/logan.md describes the preset's linkage in numbers; each is read here from the model, at
-    // the precision the text gives it, so the text cannot drift from the preset.
+    // docs/logan.md describes the preset's linkage and its K&C summary in numbers; each is read
+    // here from the model, at the precision the text gives it, so the text cannot drift from the
+    // preset.
     let p = logan();
     let s = statics(&p);
     let r = references(&p);
@@ -542,6 +543,73 @@ fn the_figures_docs_logan_md_states_are_the_model_s() {
             s.steering_kinematics([0.0; 2], 0.0).roll_steer[0].abs()
         ),
     ];
+    // The K&C summary's table, from `kinematics::summary` at the precision the table gives.
+    let summary = kingpin::model::kinematics::summary(&p).expect("summary");
+    let value = |label: &str| {
+        summary
+            .iter()
+            .find(|f| f.label == label)
+            .expect(label)
+            .value[0]
+    };
+    let signed = |v: f64, digits: usize| {
+        let text = format!("{:+.*}", digits, v);
+        text.replacen('-', "−", 1)
+    };
+    let figures = figures.into_iter().chain([
+        format!(
+            "| bump steer (toe-in) | {} °/100 mm |",
+            signed(value("bump steer (toe-in)"), 4)
+        ),
+        format!(
+            "| camber change | {} °/100 mm |",
+            signed(value("camber change (bump camber)"), 3)
+        ),
+        format!(
+            "| caster change | {} °/100 mm |",
+            signed(value("caster change"), 3)
+        ),
+        format!(
+            "| kingpin inclination change | {} °/100 mm |",
+            signed(value("kingpin inclination change"), 3)
+        ),
+        format!(
+            "| track change at the contact point | {} mm/100 mm",
+            signed(value("track change (contact point, outboard)"), 2)
+        ),
+        format!(
+            "| wheel-centre x | {} mm/100 mm",
+            signed(value("wheel-centre x (forward; negative: recession)"), 2)
+        ),
+        format!(
+            "| roll-centre height change | {} mm/100 mm |",
+            signed(value("roll centre height change"), 1)
+        ),
+        format!("| roll steer | {} °/° |", signed(value("roll steer"), 4)),
+        format!(
+            "| roll camber against the ground | {} °/°",
+            signed(value("roll camber (against the ground)"), 3)
+        ),
+        format!(
+            "| wheel rate, ride rate | {:.2} N/mm, {:.2} N/mm |",
+            value("wheel rate (at the contact point)"),
+            value("ride rate (wheel rate and tyre in series)")
+        ),
+        format!(
+            "| spring motion ratio | {:.3} |",
+            value("spring motion ratio (strut per wheel travel)")
+        ),
+        format!(
+            "| front roll stiffness | {:.0} N m/° |",
+            value("front roll stiffness (springs and bar)")
+        ),
+        format!(
+            "| anti-dive, anti-lift | {:.1} %, {} % |",
+            value("anti-dive"),
+            signed(value("anti-lift (traction)"), 1).trim_start_matches('+')
+        ),
+    ]);
+    let figures: Vec<String> = figures.collect();
     let text = std::fs::read_to_string(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/logan.md"),
     )
