@@ -224,19 +224,11 @@ pub fn run(args: &Args) -> Result<()> {
         &design,
         &base,
     )?;
-    let figures = |p: &kingpin::model::vehicle::VehicleParams, which: &str| {
-        let rows = summary(p).map_err(|e| anyhow!("{which}'s summary: {e}"))?;
-        Ok::<_, anyhow::Error>(
-            rows.into_iter()
-                .map(|f| (f.label, f.unit.to_string(), f.value))
-                .collect::<Vec<_>>(),
-        )
-    };
     let kinematic = rig_files::write_figures(
         &args.out.join("kinematics_summary.csv"),
         ("kinematics at the design position", "figure"),
-        &figures(&design_car, "the design")?,
-        &figures(&baseline, "the baseline")?,
+        &summary(&design_car).map_err(|e| anyhow!("the design's summary: {e}"))?,
+        &summary(&baseline).map_err(|e| anyhow!("the baseline's summary: {e}"))?,
     )?;
     let compliance = kinematics_compliance::write(&args.out, &design_c, &base_c)?;
     let named = args.vehicle.as_ref().map_or_else(

@@ -7,6 +7,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result, anyhow};
 use kingpin::model::compliance_rig::{self, Reading, Test};
+use kingpin::model::kinematics::Figure;
 use nalgebra::DMatrix;
 
 use crate::rig_files;
@@ -168,17 +169,11 @@ pub fn write(out: &Path, design: &Car, baseline: &Car) -> Result<String> {
     write_matrix(&out.join("compliance_matrix.csv"), design, baseline)?;
     let (design, baseline) = (&design.readings[..], &baseline.readings[..]);
     rig_files::write_csv(&out.join("compliance.csv"), COLUMNS, design, baseline)?;
-    let rows = |r: &[Reading]| -> Result<Vec<rig_files::Figure>> {
-        Ok(reported(&compliance_rig::gradients(r))?
-            .into_iter()
-            .map(|g| (g.label, g.unit, g.value))
-            .collect())
-    };
     let table = rig_files::write_figures(
         &out.join("compliance_gradients.csv"),
         ("compliance gradient", "gradient"),
-        &rows(design)?,
-        &rows(baseline)?,
+        &reported(&compliance_rig::gradients(design))?,
+        &reported(&compliance_rig::gradients(baseline))?,
     )?;
     rig_files::write_svg(
         &out.join("compliance.svg"),
@@ -240,18 +235,8 @@ fn write_matrix(path: &Path, design: &Car, baseline: &Car) -> Result<()> {
     Ok(())
 }
 
-/// One reported gradient of one car: its label, unit and the fl and fr values.
-pub struct Reported {
-    /// What a rig report calls it.
-    pub label: &'static str,
-    /// Display unit, e.g. `deg/kN`.
-    pub unit: String,
-    /// Front-left and front-right.
-    pub value: [f64; 2],
-}
-
 /// The gradients a rig report gives, in display units, from the rig's `gradients`.
-pub fn reported(gradients: &[Reading]) -> Result<Vec<Reported>> {
+pub fn reported(gradients: &[Reading]) -> Result<Vec<Figure>> {
     let mut out = Vec::new();
     for &(test, label, a, b) in REPORTED {
         let (unit_per, scale) = per(test);
@@ -261,7 +246,7 @@ pub fn reported(gradients: &[Reading]) -> Result<Vec<Reported>> {
             a.split('[').nth(1).unwrap_or("]").trim_end_matches(']')
         );
         if let Some(g) = gradients.iter().find(|g| g.test == test) {
-            out.push(Reported {
+            out.push(Figure {
                 label,
                 unit,
                 value: [fa(g) * scale, fb(g) * scale],

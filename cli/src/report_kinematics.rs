@@ -1,8 +1,8 @@
 //! The study report's kinematics-and-compliance section: for a study of the kingpin FMU, the front
 //! axle's rig curves (`kingpin kinematics`, the same charts), its summary of the design position
 //! and its compliance gradients (the same rows as `kingpin kinematics` prints) of each front
-//! design and of the baseline, from their
-//! design variables over the study's vehicle file (else the FMU's start values).
+//! design and of the baseline, from their design variables over the study's vehicle file (else the
+//! FMU's start values).
 
 use optimise::study::Study;
 use serde_json::{Value, json};

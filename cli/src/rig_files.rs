@@ -6,6 +6,8 @@ use std::path::Path;
 
 use anyhow::{Context, Result, anyhow};
 
+use kingpin::model::kinematics::Figure;
+
 use crate::plot::{Series, Style, linear_panels};
 
 /// One rig reading as the files need it.
@@ -20,9 +22,6 @@ pub trait RigReading {
     fn input(&self) -> (f64, &'static str);
 }
 
-/// One figure of a rig report for one car: its label, display unit and the fl and fr values.
-pub type Figure = (&'static str, String, [f64; 2]);
-
 /// The figures of both cars as a CSV (`car`, `what`, `unit`, `fl`, `fr`, the values unrounded)
 /// and as the text table to print, `title` heading its first column.
 pub fn write_figures(
@@ -35,7 +34,12 @@ pub fn write_figures(
         csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
     csv.write_record(["car", what, "unit", "fl", "fr"])?;
     for (car, rows) in [("design", design), ("baseline", baseline)] {
-        for (label, unit, [l, r]) in rows {
+        for Figure {
+            label,
+            unit,
+            value: [l, r],
+        } in rows
+        {
             csv.write_record([car, label, unit, &format!("{l}"), &format!("{r}")])?;
         }
     }
@@ -45,7 +49,8 @@ pub fn write_figures(
         "{title:<48} {:>14} {:>9} {:>9} {:>9} {:>9}\n",
         "unit", "fl", "fr", "base fl", "base fr"
     );
-    for ((label, unit, [l, r]), (_, _, [bl, br])) in design.iter().zip(baseline) {
+    for (d, b) in design.iter().zip(baseline) {
+        let (label, unit, [l, r], [bl, br]) = (d.label, &d.unit, d.value, b.value);
         table.push_str(&format!(
             "{label:<48} {unit:>14} {l:>9.4} {r:>9.4} {bl:>9.4} {br:>9.4}\n"
         ));

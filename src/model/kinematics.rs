@@ -264,14 +264,15 @@ pub fn analyse(p: &VehicleParams, rig: &Rig) -> Result<Vec<Reading>, ParameterEr
     Ok(out)
 }
 
-/// One figure of a rig report's summary of the design position: a slope of the parallel-travel
-/// or roll curve there, or a reading there ([`summary`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// One figure of a rig report for one car: here a slope of the parallel-travel or roll curve at
+/// the design position, or a reading there ([`summary`]); the compliance rig's gradients are
+/// figures too.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Figure {
     /// What rig reports call it.
     pub label: &'static str,
-    /// Its display unit.
-    pub unit: &'static str,
+    /// Its display unit, e.g. `deg/100 mm`.
+    pub unit: String,
     /// Front-left and front-right, in `unit` (one value twice for an axle's figure).
     pub value: [f64; 2],
 }
@@ -311,7 +312,7 @@ pub fn summary(p: &VehicleParams) -> Result<Vec<Figure>, ParameterError> {
         }),
     };
     let r = analyse(p, &rig)?;
-    let [down, design, up, left, _, right, ..] = r.as_slice() else {
+    let [down, design, up, minus, _, plus, ..] = r.as_slice() else {
         return Err(ParameterError(
             "the rig's summary: three travel and three roll points expected".into(),
         ));
@@ -323,63 +324,63 @@ pub fn summary(p: &VehicleParams) -> Result<Vec<Figure>, ParameterError> {
     };
     let axle = |v: f64| [v, v];
     let in_roll = |q: fn(&Reading) -> [f64; 2]| {
-        [0, 1].map(|i| (q(right)[i] - q(left)[i]) / (right.input - left.input))
+        [0, 1].map(|i| (q(plus)[i] - q(minus)[i]) / (plus.input - minus.input))
     };
     let rc = |r: &Reading| [r.roll_centre_front; 2];
     Ok(vec![
         Figure {
             label: "bump steer (toe-in)",
-            unit: "deg/100 mm",
+            unit: "deg/100 mm".into(),
             value: design.bump_steer.map(|v| v * deg * 0.1),
         },
         Figure {
             label: "camber change (bump camber)",
-            unit: "deg/100 mm",
+            unit: "deg/100 mm".into(),
             value: bump(|r| r.camber, deg),
         },
         Figure {
             label: "caster change",
-            unit: "deg/100 mm",
+            unit: "deg/100 mm".into(),
             value: bump(|r| r.caster, deg),
         },
         Figure {
             label: "kingpin inclination change",
-            unit: "deg/100 mm",
+            unit: "deg/100 mm".into(),
             value: bump(|r| r.inclination, deg),
         },
         Figure {
             label: "track change (contact point, outboard)",
-            unit: "mm/100 mm",
+            unit: "mm/100 mm".into(),
             value: bump(|r| r.track, 1e3),
         },
         Figure {
             label: "wheel-centre x (forward; negative: recession)",
-            unit: "mm/100 mm",
+            unit: "mm/100 mm".into(),
             value: bump(|r| r.recession, 1e3),
         },
         Figure {
             label: "roll centre height change",
-            unit: "mm/100 mm",
+            unit: "mm/100 mm".into(),
             value: bump(rc, 1e3),
         },
         Figure {
             label: "roll steer",
-            unit: "deg/deg",
+            unit: "deg/deg".into(),
             value: design.roll_steer,
         },
         Figure {
             label: "roll camber (against the ground)",
-            unit: "deg/deg",
+            unit: "deg/deg".into(),
             value: in_roll(|r| r.camber_ground),
         },
         Figure {
             label: "wheel rate (at the contact point)",
-            unit: "N/mm",
+            unit: "N/mm".into(),
             value: design.wheel_rate.map(|v| v * 1e-3),
         },
         Figure {
             label: "ride rate (wheel rate and tyre in series)",
-            unit: "N/mm",
+            unit: "N/mm".into(),
             value: [0, 1].map(|i| {
                 let (wheel, tyre) = (design.wheel_rate[i], p.tyre_stiffness[i]);
                 1e-3 * wheel * tyre / (wheel + tyre)
@@ -387,37 +388,37 @@ pub fn summary(p: &VehicleParams) -> Result<Vec<Figure>, ParameterError> {
         },
         Figure {
             label: "spring motion ratio (strut per wheel travel)",
-            unit: "1",
+            unit: "1".into(),
             value: design.motion_ratio,
         },
         Figure {
             label: "front roll centre height",
-            unit: "mm",
+            unit: "mm".into(),
             value: axle(design.roll_centre_front * 1e3),
         },
         Figure {
             label: "front roll stiffness (springs and bar)",
-            unit: "N m/deg",
+            unit: "N m/deg".into(),
             value: axle(design.roll_stiffness / deg),
         },
         Figure {
             label: "anti-dive",
-            unit: "%",
+            unit: "%".into(),
             value: design.anti_dive,
         },
         Figure {
             label: "anti-lift (traction)",
-            unit: "%",
+            unit: "%".into(),
             value: design.anti_lift,
         },
         Figure {
             label: "steering ratio on centre",
-            unit: "1",
+            unit: "1".into(),
             value: design.ratio,
         },
         Figure {
             label: "Ackermann on centre",
-            unit: "%",
+            unit: "%".into(),
             value: axle(design.ackermann),
         },
     ])
