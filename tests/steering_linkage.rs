@@ -556,59 +556,78 @@ fn the_figures_docs_logan_md_states_are_the_model_s() {
         let text = format!("{:+.*}", digits, v);
         text.replacen('-', "−", 1)
     };
-    let figures = figures.into_iter().chain([
-        format!(
-            "| bump steer (toe-in) | {} °/100 mm |",
-            signed(value("bump steer (toe-in)"), 4)
+    // (the table's row, the summary's label, the digits, the unit and what follows it)
+    let signed_rows = [
+        (
+            "bump steer (toe-in)",
+            "bump steer (toe-in)",
+            4,
+            "°/100 mm |",
         ),
-        format!(
-            "| camber change | {} °/100 mm |",
-            signed(value("camber change (bump camber)"), 3)
+        (
+            "camber change",
+            "camber change (bump camber)",
+            3,
+            "°/100 mm |",
         ),
-        format!(
-            "| caster change | {} °/100 mm |",
-            signed(value("caster change"), 3)
+        ("caster change", "caster change", 3, "°/100 mm |"),
+        (
+            "kingpin inclination change",
+            "kingpin inclination change",
+            3,
+            "°/100 mm |",
         ),
-        format!(
-            "| kingpin inclination change | {} °/100 mm |",
-            signed(value("kingpin inclination change"), 3)
+        (
+            "track change at the contact point",
+            "track change (contact point, outboard)",
+            2,
+            "mm/100 mm",
         ),
-        format!(
-            "| track change at the contact point | {} mm/100 mm",
-            signed(value("track change (contact point, outboard)"), 2)
+        (
+            "wheel-centre x",
+            "wheel-centre x (forward; negative: recession)",
+            2,
+            "mm/100 mm",
         ),
-        format!(
-            "| wheel-centre x | {} mm/100 mm",
-            signed(value("wheel-centre x (forward; negative: recession)"), 2)
+        (
+            "roll-centre height change",
+            "roll centre height change",
+            1,
+            "mm/100 mm |",
         ),
-        format!(
-            "| roll-centre height change | {} mm/100 mm |",
-            signed(value("roll centre height change"), 1)
+        ("roll steer", "roll steer", 4, "°/° |"),
+        (
+            "roll camber against the ground",
+            "roll camber (against the ground)",
+            3,
+            "°/°",
         ),
-        format!("| roll steer | {} °/° |", signed(value("roll steer"), 4)),
-        format!(
-            "| roll camber against the ground | {} °/°",
-            signed(value("roll camber (against the ground)"), 3)
-        ),
-        format!(
-            "| wheel rate, ride rate | {:.2} N/mm, {:.2} N/mm |",
-            value("wheel rate (at the contact point)"),
-            value("ride rate (wheel rate and tyre in series)")
-        ),
-        format!(
-            "| spring motion ratio | {:.3} |",
-            value("spring motion ratio (strut per wheel travel)")
-        ),
-        format!(
-            "| front roll stiffness | {:.0} N m/° |",
-            value("front roll stiffness (springs and bar)")
-        ),
-        format!(
-            "| anti-dive, anti-lift | {:.1} %, {} % |",
-            value("anti-dive"),
-            signed(value("anti-lift (traction)"), 1).trim_start_matches('+')
-        ),
-    ]);
+    ];
+    let figures = figures
+        .into_iter()
+        .chain(signed_rows.map(|(row, label, digits, unit)| {
+            format!("| {row} | {} {unit}", signed(value(label), digits))
+        }))
+        .chain([
+            format!(
+                "| wheel rate, ride rate | {:.2} N/mm, {:.2} N/mm |",
+                value("wheel rate (at the contact point)"),
+                value("ride rate (wheel rate and tyre in series)")
+            ),
+            format!(
+                "| spring motion ratio | {:.3} |",
+                value("spring motion ratio (strut per wheel travel)")
+            ),
+            format!(
+                "| front roll stiffness | {:.0} N m/° |",
+                value("front roll stiffness (springs and bar)")
+            ),
+            format!(
+                "| anti-dive, anti-lift | {:.1} %, {} % |",
+                value("anti-dive"),
+                signed(value("anti-lift (traction)"), 1).trim_start_matches('+')
+            ),
+        ]);
     let figures: Vec<String> = figures.collect();
     let text = std::fs::read_to_string(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/logan.md"),
