@@ -308,6 +308,12 @@ pub const CHARTS: &[(Test, &str, &str, &str)] = &[
     ),
     (
         Test::ParallelTravel,
+        "Spring motion ratio in parallel travel",
+        "motion_ratio_fl",
+        "motion_ratio_fr",
+    ),
+    (
+        Test::ParallelTravel,
         "Roll-centre heights in parallel travel",
         "roll_centre_front [mm]",
         "roll_centre_rear [mm]",

@@ -56,7 +56,7 @@ fn kinematics_layout(html: &str) {
             .unwrap_or(f64::NAN)
     };
     let charts: Vec<&str> = section.split("<svg").skip(1).collect();
-    assert_eq!(charts.len(), 24, "one panel per rig chart");
+    assert_eq!(charts.len(), 25, "one panel per rig chart");
     for chart in charts {
         let mut legends = Vec::new();
         for g in chart.split("<g class=\"legend\">").skip(1) {

@@ -186,7 +186,7 @@ fn the_rig_pages_are_small_multiples_with_their_legends_off_the_curves_and_round
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );
-    let legends = check_page(&dir.join("kinematics.svg"), 24);
+    let legends = check_page(&dir.join("kinematics.svg"), 25);
     // Pairs of corners are told apart by the corner; other pairs by the part of their names that
     // differs; one quantity by the car alone.
     for entry in [
