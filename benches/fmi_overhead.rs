@@ -1,7 +1,7 @@
 //! Cost of the FMI layer: one 10 s run at the communication step given (default 1 ms), (1) calling
 //! the model through the `Model` trait in process and (2) through `fmi::import` and the C API of the
 //! packaged FMU, reading every output after every step in both. Arguments: FMU path, communication
-//! step, `manoeuvre` item (default 4, the step steer), `solver.method` item (default 1, dopri5),
+//! step, `manoeuvre` item (default 4, the step steer), `solver.method` item (default 3, tsit5),
 //! `suspension.joints` item (default 1, compliant; 2 is rigid).
 //! Prints seconds per run; `scripts/bench-fmi` adds FMPy and the ratios.
 
@@ -26,7 +26,7 @@ fn main() {
         .unwrap_or_else(|| "target/fmu/kingpin.fmu".into());
     let h: f64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(0.001);
     let manoeuvre: i32 = args.get(3).and_then(|a| a.parse().ok()).unwrap_or(4);
-    let solver: i32 = args.get(4).and_then(|a| a.parse().ok()).unwrap_or(1);
+    let solver: i32 = args.get(4).and_then(|a| a.parse().ok()).unwrap_or(3);
     let joints: i32 = args.get(5).and_then(|a| a.parse().ok()).unwrap_or(1);
     let steps = (STOP / h).round() as usize;
     let info = model_info();

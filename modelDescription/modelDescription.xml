@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{fb4496b8-636a-8f70-972c-0a069a16de30}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-25T03:44:11Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{ac5e4670-bb85-3e3b-1d56-8cc516877b6a}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-25T07:41:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -118,6 +118,7 @@
       <Enumeration>
         <Item name="dopri5" value="1" description="Dormand-Prince 5(4) with error control at the experiment's tolerance, steps up to solver.max_step"/>
         <Item name="rk4" value="2" description="Classical Runge-Kutta at the fixed step solver.step"/>
+        <Item name="tsit5" value="3" description="Tsitouras 5(4) with error control at the experiment's tolerance, steps up to solver.max_step (fewer steps than dopri5 at a tolerance)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="Joints">
@@ -698,7 +699,7 @@
     <ScalarVariable name="handling.understeer_gradient" valueReference="184" description="Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_step" valueReference="185" description="solver.method = dopri5: the largest internal step (the tolerance is the one the importer gives with the experiment, else the DefaultExperiment's)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.max_step" valueReference="185" description="solver.method = tsit5 or dopri5: the largest internal step (the tolerance is the one the importer gives with the experiment, else the DefaultExperiment's)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.03" min="0.0001" max="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="path.distance" valueReference="186" description="Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" causality="output" variability="continuous" initial="calculated">
@@ -1206,7 +1207,7 @@
       <Enumeration declaredType="TyreModel" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="6" description="Internal integration method" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Solver" start="1"/>
+      <Enumeration declaredType="Solver" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.joints" valueReference="7" description="The front axle's body-side joints: compliant at their rates, or all rigid (the kinematic corner)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Joints" start="1"/>

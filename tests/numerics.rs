@@ -1,6 +1,6 @@
 //! The model is defined by its physics, not by its numerics (docs/model.md §7–8), checked through the
 //! packaged FMU's C API: every manoeuvre converges at RK4's fourth order as the step is refined and the
-//! default Dormand–Prince run is within 1e-5 of an RK4 reference at 0.05 ms or finer (5e-5 for the body's heave
+//! default Tsitouras run, and the Dormand–Prince one, are within 1e-5 of an RK4 reference at 0.05 ms or finer (5e-5 for the body's heave
 //! acceleration after a steering release, 2e-5 for the body's accelerations on the rough road); the
 //! road is a function of seed and
 //! distance; events do not move with the master's clock rounding; the solution and the lane
@@ -66,6 +66,12 @@ impl Run {
         let mut r = self.clone();
         r.integers.push(("solver.method", 2));
         r.reals.push(("solver.step", step));
+        r
+    }
+
+    fn dopri5(&self) -> Run {
+        let mut r = self.clone();
+        r.integers.push(("solver.method", 1));
         r
     }
 
@@ -180,6 +186,7 @@ fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5()
         let coarse = error(&base.rk4(coarse_step));
         let fine = error(&base.rk4(fine_step));
         let default = error(&base);
+        let dopri5 = error(&base.dopri5());
         let tight = error(&base.tolerance(1e-8));
         for (j, name) in outputs.iter().enumerate() {
             let m = base.manoeuvre;
@@ -203,20 +210,21 @@ fn every_manoeuvre_converges_at_fourth_order_and_the_default_solver_meets_1e_5()
             // spectrum passed through the springs, reach 1.5e-5. In the ISO 4138 constant-steer
             // ramp the body's heave acceleration is the slow load transfer's, and its RMS is
             // furthest off at the first communication point, 10 ms in, where it is 2e-6 m/s² and
-            // its integral is read inside the first step: 7.0e-5 of the RMS's largest value with
-            // the tyres' 0.3 m relaxation length (7.9e-6 when read at 50 ms steps), below 1e-5
-            // without it (2.4e-7 at a hundredfold tighter tolerance).
+            // its integral is read inside the first step: 1.0e-4 of the RMS's largest value with
+            // the tyres' 0.3 m relaxation length (7.0e-5 with dopri5), below 1e-5 without it (2.4e-7
+            // at a hundredfold tighter tolerance).
             let limit = match m {
-                3 => 1e-4,
+                3 => 1.5e-4,
                 7 => 5e-5,
                 8 => 2e-5,
                 _ => 1e-5,
             };
-            assert!(
-                default[j] < limit,
-                "manoeuvre {m}, {name}: {:e} from the RK4 reference at the default tolerance",
-                default[j]
-            );
+            for (pair, e) in [("tsit5", default[j]), ("dopri5", dopri5[j])] {
+                assert!(
+                    e < limit,
+                    "manoeuvre {m}, {name}: {pair} {e:e} from the RK4 reference at the default tolerance"
+                );
+            }
             // A hundredfold tighter tolerance: the error falls by more than five, where the
             // default's is above a hundredth of its tolerance (below, both sit at the interpolant's
             // and the reference's noise).
@@ -449,9 +457,10 @@ fn the_lane_change_s_metrics_do_not_depend_on_the_communication_step_or_the_tole
                 m[0], reference[0],
                 "cones hit at {kmh} km/h, {h} s steps, tolerance {tolerance:?}"
             );
-            // The peaks move with the tolerance as the solution does: up to 1.0e-5 of
-            // themselves at 1e-8 (before the parabola, 2.3e-4: the largest sample alone).
-            let within = if tolerance.is_some() { 2e-5 } else { 1e-12 };
+            // The peaks move with the tolerance as the solution does: up to 2.9e-5 of
+            // themselves at 1e-8 (the load transfer at 90 km/h; the others 2e-6 to 8e-6; before
+            // the parabola, 2.3e-4: the largest sample alone).
+            let within = if tolerance.is_some() { 4e-5 } else { 1e-12 };
             for k in 1..3 {
                 assert!(
                     (m[k] / reference[k] - 1.0).abs() < within,

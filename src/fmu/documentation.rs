@@ -34,12 +34,13 @@ or by torque; ISO 8608 road.</p>
 <pre>fmpy simulate kingpin.fmu --start-values manoeuvre 6 --stop-time 9 --show-plot
 fmpy simulate kingpin.fmu --start-values manoeuvre 8 road.class 4 --stop-time 10</pre>
 <h2>Solver</h2>
-<p><code>solver.method</code> = dopri5 (the default) integrates with the Dormand-Prince 5(4) pair at the
+<p><code>solver.method</code> = tsit5 (the default) integrates with Tsitouras' 5(4) pair, dopri5 with
+Dormand-Prince's (the pair of ode45 and SciPy's RK45), at the
 tolerance the importer gives with the experiment (fmi2SetupExperiment, fmi3EnterInitializationMode;
 the DefaultExperiment's 1e-6 when none is), steps up to
 <code>solver.max_step</code> chosen by its error control, not by the communication points: they land on
 the manoeuvre's events (steering ramp and sine starts and ends, the release) and may pass a communication
-point, where the state is the step's fourth-order continuous extension; rk4 uses the fixed step
+point, where the state is the pair's fourth-order continuous extension; rk4 uses the fixed step
 <code>solver.step</code>, landing on each communication point. So results do not depend on the
 communication step or on the importer's clock rounding; the road is a function of
 <code>road.seed</code> and <code>path.distance</code> only. A communication step that would need more than

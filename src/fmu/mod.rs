@@ -710,7 +710,11 @@ mod tests {
             s.real[R::SteeringRatio as usize] = p.statics().map_or(f64::NAN, |st| st.ratio);
             let s = &s;
             let mut settings = Vec::new();
-            for solver in [solver_method::DOPRI5, solver_method::RK4] {
+            for solver in [
+                solver_method::TSIT5,
+                solver_method::DOPRI5,
+                solver_method::RK4,
+            ] {
                 for m in manoeuvre::EXTERNAL..=manoeuvre::STRAIGHT_ROUGH_ROAD {
                     let mut s = s.clone();
                     s.integer[I::Manoeuvre as usize] = m;

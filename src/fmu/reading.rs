@@ -16,7 +16,7 @@ use crate::model::equilibrium;
 use crate::model::linear_handling::G;
 use crate::model::macpherson::MacphersonGeometry;
 use crate::model::manoeuvres::Manoeuvre;
-use crate::model::solver::Method;
+use crate::model::solver::{Method, Pair};
 use crate::model::statics::Statics;
 use crate::model::tyre::TyreModel;
 use crate::model::vehicle::VehicleParams;
@@ -326,16 +326,19 @@ pub(super) fn read_settings(s: &Store) -> Settings {
         road_profile::EXTERNAL => RoadMode::External,
         _ => RoadMode::Smooth,
     };
-    let method = if s.integer[I::SolverMethod as usize] == solver_method::RK4 {
-        Method::Rk4 {
+    let embedded = |pair| Method::Embedded {
+        pair,
+        tolerance: s.tolerance.unwrap_or(DEFAULT_TOLERANCE),
+        max_step: r(R::SolverMaxStep),
+        next: None,
+    };
+    // The setter admits only the declared items.
+    let method = match s.integer[I::SolverMethod as usize] {
+        solver_method::RK4 => Method::Rk4 {
             step: r(R::SolverStep),
-        }
-    } else {
-        Method::Dopri5 {
-            tolerance: s.tolerance.unwrap_or(DEFAULT_TOLERANCE),
-            max_step: r(R::SolverMaxStep),
-            next: None,
-        }
+        },
+        solver_method::DOPRI5 => embedded(Pair::Dopri5),
+        _ => embedded(Pair::Tsit5),
     };
     Settings {
         manoeuvre,

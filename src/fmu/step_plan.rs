@@ -20,7 +20,7 @@ pub(super) fn check_budget(
     if least > settings.max_steps as f64 {
         let (what, step) = match *method {
             Method::Rk4 { step } => ("solver.step", step),
-            Method::Dopri5 { max_step, .. } => ("solver.max_step", max_step),
+            Method::Embedded { max_step, .. } => ("solver.max_step", max_step),
         };
         return Err(StepFailure::Error(format!(
             "a communication step of {h} s needs at least {least:.3e} internal steps of \

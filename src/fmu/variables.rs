@@ -297,7 +297,7 @@ reals! {
     RollStiffness: "handling.roll_stiffness", CalculatedParameter Fixed, NoStart, "N.m/rad" "", [-INF, INF], "Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres";
     UndersteerGradient: "handling.understeer_gradient", CalculatedParameter Fixed, NoStart, "rad.s2/m" "deg/g", [-INF, INF], "Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)";
     // Appended rows keep every earlier value reference.
-    SolverMaxStep: "solver.max_step", Parameter Fixed, V(0.03), "s" "", [1.0e-4, 0.1], "solver.method = dopri5: the largest internal step (the tolerance is the one the importer gives with the experiment, else the DefaultExperiment's)";
+    SolverMaxStep: "solver.max_step", Parameter Fixed, V(0.03), "s" "", [1.0e-4, 0.1], "solver.method = tsit5 or dopri5: the largest internal step (the tolerance is the one the importer gives with the experiment, else the DefaultExperiment's)";
     PathDistance: "path.distance", Output Continuous, NoStart, "m" "", [-INF, INF], "Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" <= o.handling.distance;
     // Outputs: the steering axis from the hardpoints, relative to the body
     InclinationFl: "steering.fl.kingpin_inclination", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive" <= o.front.inclination[0];
@@ -508,7 +508,7 @@ integers! {
     RoadClass: "road.class", enumeration("RoadClass", road_class::C), "ISO 8608 road class (road.profile = iso8608)";
     RoadSeed: "road.seed", Kind::Integer { start: Some(1), min: Some(0), max: None }, "Seed of the ISO 8608 road generator";
     TyreModelSel: "tyre.model", enumeration("TyreModel", tyre_model::MAGIC_FORMULA), "Lateral tyre force law";
-    SolverMethod: "solver.method", enumeration("Solver", solver_method::DOPRI5), "Internal integration method";
+    SolverMethod: "solver.method", enumeration("Solver", solver_method::TSIT5), "Internal integration method";
     SuspensionJoints: "suspension.joints", enumeration("Joints", joints::COMPLIANT), "The front axle's body-side joints: compliant at their rates, or all rigid (the kinematic corner)";
     SolverMaxSteps: "solver.max_steps", Kind::Integer { start: Some(1_000_000), min: Some(1), max: None }, "Most internal steps (tried, rejected ones included) one communication step (DoStep) may take; a step that needs more returns an Error status";
 }
@@ -569,6 +569,7 @@ enumerations! {
     solver_method "Solver" {
         DOPRI5 = 1: "dopri5", "Dormand-Prince 5(4) with error control at the experiment's tolerance, steps up to solver.max_step";
         RK4 = 2: "rk4", "Classical Runge-Kutta at the fixed step solver.step";
+        TSIT5 = 3: "tsit5", "Tsitouras 5(4) with error control at the experiment's tolerance, steps up to solver.max_step (fewer steps than dopri5 at a tolerance)";
     }
     joints "Joints" {
         COMPLIANT = 1: "compliant", "The arm bushings, top mounts and rack mount at their rates: compliance steer and camber under the tyres' loads";

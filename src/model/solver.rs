@@ -1,12 +1,14 @@
-//! Time integration of the model's ODE over one interval: classical fixed-step RK4, or the
-//! Dormand–Prince 5(4) embedded pair with error control (Dormand & Prince 1980; the coefficients,
-//! the error norm, the step-size controller and the starting step follow Hairer, Nørsett & Wanner,
-//! *Solving Ordinary Differential Equations I*, 2nd ed., §II.4–II.5). RK4 lands exactly on the
-//! interval's end. Dormand–Prince takes the steps its error control chooses, which may pass the
-//! interval's end but never the caller's `stop` (the next event: no step straddles a kink of the
-//! inputs, docs/model.md §8), and gives the state anywhere inside its last step by the method's
-//! continuous extension (Hairer et al. §II.6, dense output of order 4): the solution does not depend
-//! on where the caller asks for it.
+//! Time integration of the model's ODE over one interval: classical fixed-step RK4, or an embedded
+//! Runge–Kutta pair of orders 5(4) with error control: Tsitouras' pair (Ch. Tsitouras, "Runge–Kutta
+//! pairs of order 5(4) satisfying only the first column simplifying assumption", *Computers &
+//! Mathematics with Applications* 62(2), 2011, 770–775), the default, or Dormand–Prince's (Dormand &
+//! Prince 1980). The error norm, the step-size controller and the starting step follow Hairer,
+//! Nørsett & Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., §II.4–II.5. RK4 lands
+//! exactly on the interval's end. A pair takes the steps its error control chooses, which may pass
+//! the interval's end but never the caller's `stop` (the next event: no step straddles a kink of the
+//! inputs, docs/model.md §8), and gives the state anywhere inside its last step by the pair's
+//! continuous extension of order 4 (Hairer et al. §II.6; Tsitouras 2011 §3): the solution does not
+//! depend on where the caller asks for it.
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -41,8 +43,10 @@ pub enum Method {
         /// Largest step, s.
         step: f64,
     },
-    /// Dormand–Prince 5(4) with relative and absolute tolerance `tolerance` per state.
-    Dopri5 {
+    /// An embedded 5(4) pair with relative and absolute tolerance `tolerance` per state.
+    Embedded {
+        /// Which pair.
+        pair: Pair,
         /// Local error tolerance (relative and absolute).
         tolerance: f64,
         /// Largest step, s.
@@ -50,6 +54,26 @@ pub enum Method {
         /// The step the controller proposed last (carried across intervals), s.
         next: Option<f64>,
     },
+}
+
+/// The embedded pairs [`Method::Embedded`] offers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Pair {
+    /// Tsitouras 5(4) (2011): smaller error constants than Dormand–Prince's, so fewer steps at a
+    /// tolerance (12 % fewer on the double lane change, scripts/bench-fmi).
+    Tsit5,
+    /// Dormand–Prince 5(4) (1980), the pair of DOPRI5, MATLAB's ode45 and SciPy's RK45.
+    Dopri5,
+}
+
+impl Pair {
+    /// The pair's coefficients.
+    fn tableau(self) -> &'static Tableau {
+        match self {
+            Pair::Tsit5 => &TSIT5,
+            Pair::Dopri5 => &DOPRI5,
+        }
+    }
 }
 
 /// Why an interval was not completed.
@@ -83,17 +107,22 @@ pub struct Accepted<'a, const N: usize> {
     pub x1: &'a SVector<f64, N>,
 }
 
-/// One accepted Dormand–Prince step and its continuous extension: x(t0 + θh), θ ∈ [0, 1], from
-/// the coefficients of Hairer et al. §II.6 (the dense output of DOPRI5), fourth order, equal to the
-/// step's ends at θ = 0 and 1.
+/// One accepted step of a pair and its continuous extension x(t0 + θh) = x0 + h Σ_i b_i(θ) k_i,
+/// θ ∈ [0, 1], fourth order, equal to the step's ends at θ = 0 and 1. It keeps the stages and
+/// weighs them when asked: cheaper than the interpolant's coefficients when a step is asked for
+/// fewer than four states, as at 10 ms communication points.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DenseStep<const N: usize> {
     /// Start of the step, s.
     pub t0: f64,
     /// Its length, s.
     pub h: f64,
-    /// The interpolant's coefficients (Hairer's rcont1–5).
-    r: [SVector<f64, N>; 5],
+    /// The pair that took it.
+    pair: Pair,
+    /// The state at `t0`.
+    x0: SVector<f64, N>,
+    /// The stages.
+    k: [SVector<f64, N>; 7],
 }
 
 impl<const N: usize> DenseStep<N> {
@@ -105,9 +134,15 @@ impl<const N: usize> DenseStep<N> {
     /// The state at `t` inside the step.
     pub fn at(&self, t: f64) -> SVector<f64, N> {
         let theta = ((t - self.t0) / self.h).clamp(0.0, 1.0);
-        let rest = 1.0 - theta;
-        let r = &self.r;
-        r[0] + (r[1] + (r[2] + (r[3] + r[4] * rest) * theta) * rest) * theta
+        let d = &self.pair.tableau().d;
+        let w: [f64; 7] = std::array::from_fn(|i| {
+            self.h * theta * (d[i][0] + theta * (d[i][1] + theta * (d[i][2] + theta * d[i][3])))
+        });
+        let mut x = self.x0;
+        for (w, k) in w.iter().zip(&self.k) {
+            x.axpy(*w, k, 1.0);
+        }
+        x
     }
 }
 
@@ -122,7 +157,7 @@ pub struct Frontier<const N: usize> {
     pub x: SVector<f64, N>,
     /// ẋ at (t, x).
     pub fsal: Option<SVector<f64, N>>,
-    /// The last accepted Dormand–Prince step, ending at `t`.
+    /// The last accepted step of a pair, ending at `t`.
     pub last: Option<DenseStep<N>>,
 }
 
@@ -165,11 +200,11 @@ impl Method {
     pub fn least_steps(&self, h: f64) -> f64 {
         match *self {
             Method::Rk4 { step } => (h / step).ceil(),
-            Method::Dopri5 { max_step, .. } => (h / max_step).ceil(),
+            Method::Embedded { max_step, .. } => (h / max_step).ceil(),
         }
     }
 
-    /// Advance `frontier` until it reaches `t1`: RK4 exactly to `t1`; Dormand–Prince to `t1` or
+    /// Advance `frontier` until it reaches `t1`: RK4 exactly to `t1`; a pair to `t1` or
     /// past it, never past `stop` (≥ `t1`; a step that would end within a sliver of it ends on it).
     /// `accept` sees every step before it is taken and may refuse it, which stops the integration;
     /// `budget` is decremented by every step tried (accepted or rejected) and the integration fails
@@ -234,12 +269,13 @@ impl Method {
                 frontier.fsal = Some(k1);
                 Ok(())
             }
-            Method::Dopri5 {
+            Method::Embedded {
+                pair,
                 tolerance,
                 max_step,
                 next,
             } => {
-                let (tol, hmax) = (*tolerance, *max_step);
+                let (tableau, tol, hmax) = (pair.tableau(), *tolerance, *max_step);
                 let mut t = t0;
                 let mut k1 = known.unwrap_or_else(|| sys.derivative(t, &frontier.x));
                 let mut h =
@@ -252,7 +288,7 @@ impl Method {
                     let last = t + h >= stop - min_step(stop) * 1e3;
                     let step = if last { stop - t } else { h };
                     let x = &frontier.x;
-                    let s = dopri5_step(sys, t, x, &k1, step, tol);
+                    let s = embedded_step(sys, tableau, t, x, &k1, step, tol);
                     if s.err <= 1.0 {
                         let t_new = if last { stop } else { t + step };
                         accept(
@@ -265,11 +301,17 @@ impl Method {
                             },
                         )
                         .map_err(Failure::Stopped)?;
-                        frontier.last = Some(s.dense(t, x, &k1, step));
+                        frontier.last = Some(DenseStep {
+                            t0: t,
+                            h: step,
+                            pair: *pair,
+                            x0: frontier.x,
+                            k: s.k,
+                        });
                         frontier.x = s.x;
                         t = t_new;
                         frontier.t = t;
-                        k1 = s.k[4];
+                        k1 = s.k[6];
                         let grow = if rejected { 1.0 } else { 5.0 };
                         let proposed = step * controller(s.err).min(grow);
                         // A step clipped to land on `stop` does not shrink the next one.
@@ -378,86 +420,231 @@ fn rk4_from<S: System<N>, const N: usize>(
     x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0)
 }
 
-/// One Dormand–Prince step's result: the 5th-order solution, the stages k3–k7 (k7 = ẋ at the
-/// solution, first same as last) and the scaled norm of the embedded error estimate.
-struct Dopri5Step<const N: usize> {
+/// An explicit embedded pair of orders 5(4) in seven stages whose last is ẋ at the new solution
+/// (first same as last): the nodes c_i, the stages' weights a_ij (the last row is the solution's
+/// weights b), the error weights e = b − b̂ (b̂ the embedded fourth-order solution's) and the
+/// continuous extension's b_i(θ) = Σ_m d_im θ^m, m = 1…4.
+struct Tableau {
+    c: [f64; 7],
+    a: [[f64; 6]; 7],
+    e: [f64; 7],
+    d: [[f64; 4]; 7],
+}
+
+/// Tsitouras (2011), Table 1 and the continuous extension of §3 in power form (as OrdinaryDiffEq.jl
+/// states it); the tests check the order conditions.
+const TSIT5: Tableau = Tableau {
+    c: [0.0, 0.161, 0.327, 0.9, 0.980_025_540_904_509_7, 1.0, 1.0],
+    a: [
+        [0.0; 6],
+        [0.161, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [
+            -0.008_480_655_492_356_989,
+            0.335_480_655_492_357,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        ],
+        [
+            2.897_153_057_105_493_5,
+            -6.359_448_489_975_075,
+            4.362_295_432_869_581_5,
+            0.0,
+            0.0,
+            0.0,
+        ],
+        [
+            5.325_864_828_439_257,
+            -11.748_883_564_062_828,
+            7.495_539_342_889_836_5,
+            -0.092_495_066_361_755_25,
+            0.0,
+            0.0,
+        ],
+        [
+            5.861_455_442_946_42,
+            -12.920_969_317_847_11,
+            8.159_367_898_576_159,
+            -0.071_584_973_281_401,
+            -0.028_269_050_394_068_383,
+            0.0,
+        ],
+        [
+            0.096_460_766_818_065_23,
+            0.01,
+            0.479_889_650_414_499_6,
+            1.379_008_574_103_742,
+            -3.290_069_515_436_081,
+            2.324_710_524_099_774,
+        ],
+    ],
+    e: [
+        -0.001_780_011_052_225_777,
+        -0.000_816_434_459_656_746_9,
+        0.007_880_878_010_261_995,
+        -0.144_711_007_173_262_9,
+        0.582_357_165_452_555_2,
+        -0.458_082_105_929_186_97,
+        1.0 / 66.0,
+    ],
+    d: [
+        [
+            1.0,
+            -2.763_706_197_274_826,
+            2.913_255_461_821_912_6,
+            -1.053_088_497_729_021_6,
+        ],
+        [0.0, 0.1317, -0.2234, 0.1017],
+        [
+            0.0,
+            3.930_296_236_894_751_6,
+            -5.941_033_872_131_505,
+            2.490_627_285_651_253,
+        ],
+        [
+            0.0,
+            -12.411_077_166_933_676,
+            30.338_188_630_282_32,
+            -16.548_102_889_244_902,
+        ],
+        [
+            0.0,
+            37.509_313_416_511_04,
+            -88.178_904_894_766_4,
+            47.379_521_962_819_28,
+        ],
+        [
+            0.0,
+            -27.896_526_289_197_286,
+            65.091_894_674_793_66,
+            -34.870_657_861_496_61,
+        ],
+        [0.0, 1.5, -4.0, 2.5],
+    ],
+};
+
+/// Dormand–Prince 5(4): the coefficients and the dense output of DOPRI5 (Hairer et al. §II.5
+/// table 5.2 and §II.6), the latter turned into power form by [`dopri5_dense`].
+const DOPRI5: Tableau = {
+    const B: [f64; 7] = [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+        0.0,
+    ];
+    Tableau {
+        c: [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0],
+        a: [
+            [0.0; 6],
+            [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+            [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+            [
+                19372.0 / 6561.0,
+                -25360.0 / 2187.0,
+                64448.0 / 6561.0,
+                -212.0 / 729.0,
+                0.0,
+                0.0,
+            ],
+            [
+                9017.0 / 3168.0,
+                -355.0 / 33.0,
+                46732.0 / 5247.0,
+                49.0 / 176.0,
+                -5103.0 / 18656.0,
+                0.0,
+            ],
+            [B[0], B[1], B[2], B[3], B[4], B[5]],
+        ],
+        e: [
+            71.0 / 57600.0,
+            0.0,
+            -71.0 / 16695.0,
+            71.0 / 1920.0,
+            -17253.0 / 339200.0,
+            22.0 / 525.0,
+            -1.0 / 40.0,
+        ],
+        d: dopri5_dense(
+            &B,
+            &[
+                -12715105075.0 / 11282082432.0,
+                0.0,
+                87487479700.0 / 32700410799.0,
+                -10690763975.0 / 1880347072.0,
+                701980252875.0 / 199316789632.0,
+                -1453857185.0 / 822651844.0,
+                69997945.0 / 29380423.0,
+            ],
+        ),
+    }
+};
+
+/// DOPRI5's continuous extension x0 + θ r1 + θ(1 − θ) r2 + θ²(1 − θ) r3 + θ²(1 − θ)² r4 (Hairer's
+/// rcont2–5: r1 = h Σ b_i k_i, r2 = h k1 − r1, r3 = r1 − h k7 − r2, r4 = h Σ d_i k_i) in powers of θ.
+const fn dopri5_dense(b: &[f64; 7], dd: &[f64; 7]) -> [[f64; 4]; 7] {
+    let mut d = [[0.0; 4]; 7];
+    let mut i = 0;
+    while i < 7 {
+        let first = if i == 0 { 1.0 } else { 0.0 };
+        let last = if i == 6 { 1.0 } else { 0.0 };
+        d[i] = [
+            first,
+            3.0 * b[i] - 2.0 * first - last + dd[i],
+            -2.0 * b[i] + first + last - 2.0 * dd[i],
+            dd[i],
+        ];
+        i += 1;
+    }
+    d
+}
+
+/// One step of a pair: the fifth-order solution, the seven stages (the last ẋ at the solution,
+/// first same as last) and the scaled norm of the embedded error estimate.
+struct EmbeddedStep<const N: usize> {
     x: SVector<f64, N>,
-    k: [SVector<f64, N>; 5],
+    k: [SVector<f64, N>; 7],
     err: f64,
 }
 
-impl<const N: usize> Dopri5Step<N> {
-    /// The continuous extension of the step of length `h` from `(t, x0)` with ẋ = `k1` there
-    /// (Hairer et al. §II.6: the coefficients d_i of DOPRI5's dense output).
-    fn dense(&self, t: f64, x0: &SVector<f64, N>, k1: &SVector<f64, N>, h: f64) -> DenseStep<N> {
-        const D: [f64; 6] = [
-            -12715105075.0 / 11282082432.0,
-            87487479700.0 / 32700410799.0,
-            -10690763975.0 / 1880347072.0,
-            701980252875.0 / 199316789632.0,
-            -1453857185.0 / 822651844.0,
-            69997945.0 / 29380423.0,
-        ];
-        let [k3, k4, k5, k6, k7] = &self.k;
-        let r2 = self.x - *x0;
-        let r3 = k1 * h - r2;
-        let r4 = r2 - k7 * h - r3;
-        let r5 = (k1 * D[0] + k3 * D[1] + k4 * D[2] + k5 * D[3] + k6 * D[4] + k7 * D[5]) * h;
-        DenseStep {
-            t0: t,
-            h,
-            r: [*x0, r2, r3, r4, r5],
-        }
-    }
-}
-
-/// One Dormand–Prince step of length `h` from `(t, x)` with ẋ = `k1` there.
-fn dopri5_step<S: System<N>, const N: usize>(
+/// One step of length `h` of the pair `tableau` from `(t, x)` with ẋ = `k1` there.
+fn embedded_step<S: System<N>, const N: usize>(
     sys: &mut S,
+    tableau: &Tableau,
     t: f64,
     x: &SVector<f64, N>,
     k1: &SVector<f64, N>,
     h: f64,
     tol: f64,
-) -> Dopri5Step<N> {
-    let k2 = sys.derivative(t + h / 5.0, &(x + k1 * (h / 5.0)));
-    let k3 = sys.derivative(
-        t + 3.0 * h / 10.0,
-        &(x + (k1 * (3.0 / 40.0) + k2 * (9.0 / 40.0)) * h),
-    );
-    let k4 = sys.derivative(
-        t + 4.0 * h / 5.0,
-        &(x + (k1 * (44.0 / 45.0) - k2 * (56.0 / 15.0) + k3 * (32.0 / 9.0)) * h),
-    );
-    let k5 = sys.derivative(
-        t + 8.0 * h / 9.0,
-        &(x + (k1 * (19372.0 / 6561.0) - k2 * (25360.0 / 2187.0) + k3 * (64448.0 / 6561.0)
-            - k4 * (212.0 / 729.0))
-            * h),
-    );
-    let k6 = sys.derivative(
-        t + h,
-        &(x + (k1 * (9017.0 / 3168.0) - k2 * (355.0 / 33.0)
-            + k3 * (46732.0 / 5247.0)
-            + k4 * (49.0 / 176.0)
-            - k5 * (5103.0 / 18656.0))
-            * h),
-    );
-    let x_new = x
-        + (k1 * (35.0 / 384.0) + k3 * (500.0 / 1113.0) + k4 * (125.0 / 192.0)
-            - k5 * (2187.0 / 6784.0)
-            + k6 * (11.0 / 84.0))
-            * h;
-    let k7 = sys.derivative(t + h, &x_new);
-    let e = (k1 * (71.0 / 57600.0) - k3 * (71.0 / 16695.0) + k4 * (71.0 / 1920.0)
-        - k5 * (17253.0 / 339200.0)
-        + k6 * (22.0 / 525.0)
-        - k7 * (1.0 / 40.0))
-        * h;
-    let err = scaled_norm(&e, x, &x_new, &sys.nominal(), tol);
-    Dopri5Step {
-        x: x_new,
-        k: [k3, k4, k5, k6, k7],
+) -> EmbeddedStep<N> {
+    let mut k = [*k1; 7];
+    let mut xi = *x;
+    let mut sum = SVector::<f64, N>::zeros();
+    for i in 1..7 {
+        let a = &tableau.a[i];
+        sum.copy_from(&k[0]);
+        sum *= a[0];
+        for j in 1..i {
+            sum.axpy(a[j], &k[j], 1.0);
+        }
+        xi.copy_from(x);
+        xi.axpy(h, &sum, 1.0);
+        k[i] = sys.derivative(t + tableau.c[i] * h, &xi);
+    }
+    let mut e = k[0] * tableau.e[0];
+    for (w, k) in tableau.e.iter().zip(&k).skip(1) {
+        e.axpy(*w, k, 1.0);
+    }
+    e *= h;
+    let err = scaled_norm(&e, x, &xi, &sys.nominal(), tol);
+    EmbeddedStep {
+        x: xi,
+        k,
         err: if err.is_nan() { f64::INFINITY } else { err },
     }
 }
@@ -475,6 +662,123 @@ mod tests {
 
     fn ok(_: &mut impl FnMut(f64, &V2) -> V2, _: Accepted<'_, 2>) -> Result<(), ()> {
         Ok(())
+    }
+
+    const PAIRS: [Pair; 2] = [Pair::Tsit5, Pair::Dopri5];
+
+    fn embedded(pair: Pair, tolerance: f64, max_step: f64) -> Method {
+        Method::Embedded {
+            pair,
+            tolerance,
+            max_step,
+            next: None,
+        }
+    }
+
+    type Column = [f64; 7];
+
+    fn times(a: &Column, b: &Column) -> Column {
+        std::array::from_fn(|i| a[i] * b[i])
+    }
+
+    fn apply(t: &Tableau, v: &Column) -> Column {
+        std::array::from_fn(|i| (0..6).map(|j| t.a[i][j] * v[j]).sum())
+    }
+
+    fn weigh(b: &Column, v: &Column) -> f64 {
+        b.iter().zip(v).map(|(b, v)| b * v).sum()
+    }
+
+    /// The elementary weights Φ(t) of weights `b` for the rooted trees of orders 1–5 (Butcher's order
+    /// conditions, Hairer et al. §II.2), against 1/γ(t): (Φ, 1/γ, order) per tree.
+    fn conditions(t: &Tableau, b: &Column) -> Vec<(f64, f64, u32)> {
+        let one = [1.0; 7];
+        let c = t.c;
+        let c2 = times(&c, &c);
+        let c3 = times(&c2, &c);
+        let ac = apply(t, &c);
+        let ac2 = apply(t, &c2);
+        let aac = apply(t, &ac);
+        vec![
+            (weigh(b, &one), 1.0, 1),
+            (weigh(b, &c), 1.0 / 2.0, 2),
+            (weigh(b, &c2), 1.0 / 3.0, 3),
+            (weigh(b, &ac), 1.0 / 6.0, 3),
+            (weigh(b, &c3), 1.0 / 4.0, 4),
+            (weigh(b, &times(&c, &ac)), 1.0 / 8.0, 4),
+            (weigh(b, &ac2), 1.0 / 12.0, 4),
+            (weigh(b, &aac), 1.0 / 24.0, 4),
+            (weigh(b, &times(&c3, &c)), 1.0 / 5.0, 5),
+            (weigh(b, &times(&c2, &ac)), 1.0 / 10.0, 5),
+            (weigh(b, &times(&c, &ac2)), 1.0 / 15.0, 5),
+            (weigh(b, &times(&c, &aac)), 1.0 / 30.0, 5),
+            (weigh(b, &times(&ac, &ac)), 1.0 / 20.0, 5),
+            (weigh(b, &apply(t, &c3)), 1.0 / 20.0, 5),
+            (weigh(b, &apply(t, &times(&c, &ac))), 1.0 / 40.0, 5),
+            (weigh(b, &apply(t, &ac2)), 1.0 / 60.0, 5),
+            (weigh(b, &apply(t, &aac)), 1.0 / 120.0, 5),
+        ]
+    }
+
+    /// Each pair's coefficients against the order conditions, which share nothing with how the
+    /// tableaus were written down: the rows sum to the nodes, the solution is fifth order, the
+    /// embedded one fourth (and not fifth: the error estimate is not zero), the continuous extension
+    /// fourth order at every θ and equal to the solution at θ = 1.
+    #[test]
+    fn each_pairs_coefficients_meet_their_order_conditions() {
+        for pair in PAIRS {
+            let t = pair.tableau();
+            for i in 0..7 {
+                let row: f64 = t.a[i].iter().sum();
+                assert!(
+                    (row - t.c[i]).abs() < 1e-14,
+                    "{pair:?} row {i}: {row} vs {}",
+                    t.c[i]
+                );
+            }
+            let b: Column = std::array::from_fn(|j| if j < 6 { t.a[6][j] } else { 0.0 });
+            for (k, (phi, want, order)) in conditions(t, &b).into_iter().enumerate() {
+                assert!(
+                    (phi - want).abs() < 1e-13,
+                    "{pair:?} b, tree {k} (order {order}): {phi} vs {want}"
+                );
+            }
+            let embedded: Column = std::array::from_fn(|j| b[j] - t.e[j]);
+            let mut fifth = 0.0f64;
+            for (k, (phi, want, order)) in conditions(t, &embedded).into_iter().enumerate() {
+                if order <= 4 {
+                    assert!(
+                        (phi - want).abs() < 1e-13,
+                        "{pair:?} b̂, tree {k}: {phi} vs {want}"
+                    );
+                } else {
+                    fifth = fifth.max((phi - want).abs());
+                }
+            }
+            assert!(
+                fifth > 1e-4,
+                "{pair:?}: the embedded solution meets every fifth-order condition"
+            );
+            for theta in [0.1f64, 0.37, 0.5, 0.81, 1.0] {
+                let bt: Column = std::array::from_fn(|i| {
+                    (0..4).map(|m| t.d[i][m] * theta.powi(m as i32 + 1)).sum()
+                });
+                for (k, (phi, want, order)) in conditions(t, &bt).into_iter().enumerate() {
+                    if order <= 4 {
+                        let want = want * theta.powi(order as i32);
+                        assert!(
+                            (phi - want).abs() < 1e-13,
+                            "{pair:?} b(θ = {theta}), tree {k}: {phi} vs {want}"
+                        );
+                    }
+                }
+                if theta == 1.0 {
+                    for i in 0..7 {
+                        assert!((bt[i] - b[i]).abs() < 1e-14, "{pair:?} b({i}) at θ = 1");
+                    }
+                }
+            }
+        }
     }
 
     /// x at `t1` after `intervals` equal intervals, each landing on its end, and the steps tried.
@@ -501,34 +805,27 @@ mod tests {
     }
 
     #[test]
-    fn dopri5_meets_its_tolerance_and_its_error_falls_with_it() {
+    fn each_pair_meets_its_tolerance_and_its_error_falls_with_it() {
         let exact = (3.0f64 * 10.0).cos();
-        let mut last = f64::INFINITY;
-        for tol in [1e-4, 1e-6, 1e-8, 1e-10] {
-            let method = Method::Dopri5 {
-                tolerance: tol,
-                max_step: 1.0,
-                next: None,
-            };
-            let (x, steps) = run(method, 10.0, 7);
-            let err = (x[0] - exact).abs();
-            // Global error within a modest multiple of the local tolerance over 5 periods.
-            assert!(
-                err < 200.0 * tol,
-                "tol {tol}: error {err:e} in {steps} steps"
-            );
-            assert!(err < last, "tol {tol}: error {err:e} did not fall");
-            last = err;
+        for pair in PAIRS {
+            let mut last = f64::INFINITY;
+            for tol in [1e-4, 1e-6, 1e-8, 1e-10] {
+                let (x, steps) = run(embedded(pair, tol, 1.0), 10.0, 7);
+                let err = (x[0] - exact).abs();
+                // Global error within a modest multiple of the local tolerance over 5 periods.
+                assert!(
+                    err < 200.0 * tol,
+                    "{pair:?} tol {tol}: error {err:e} in {steps} steps"
+                );
+                assert!(err < last, "{pair:?} tol {tol}: error {err:e} did not fall");
+                last = err;
+            }
         }
     }
 
     #[test]
-    fn dopri5_lands_exactly_on_each_interval_end_and_carries_its_step() {
-        let mut m = Method::Dopri5 {
-            tolerance: 1e-6,
-            max_step: 0.5,
-            next: None,
-        };
+    fn a_pair_lands_exactly_on_each_interval_end_and_carries_its_step() {
+        let mut m = embedded(Pair::Tsit5, 1e-6, 0.5);
         let mut f = oscillator(1.0);
         let mut frontier = Frontier::at(0.0, V2::new(1.0, 0.0));
         let mut budget = 1000;
@@ -540,17 +837,13 @@ mod tests {
         .unwrap_or_else(|e| panic!("{e:?}"));
         assert_eq!(ends.last().copied(), Some(0.3));
         assert_eq!(frontier.t, 0.3);
-        assert!(matches!(m, Method::Dopri5 { next: Some(h), .. } if h > 0.0 && h <= 0.5));
+        assert!(matches!(m, Method::Embedded { next: Some(h), .. } if h > 0.0 && h <= 0.5));
     }
 
     #[test]
     fn reusing_the_last_stage_changes_no_bit() {
-        let run = |reuse: bool| {
-            let mut m = Method::Dopri5 {
-                tolerance: 1e-8,
-                max_step: 0.5,
-                next: None,
-            };
+        let run = |pair: Pair, reuse: bool| {
+            let mut m = embedded(pair, 1e-8, 0.5);
             let mut f = oscillator(2.0);
             let mut frontier = Frontier::at(0.0, V2::new(1.0, 0.0));
             let mut budget = 100_000;
@@ -564,9 +857,11 @@ mod tests {
             }
             (frontier.x, budget)
         };
-        let (with, without) = (run(true), run(false));
-        assert_eq!(with.0, without.0);
-        assert!(with.1 == without.1);
+        for pair in PAIRS {
+            let (with, without) = (run(pair, true), run(pair, false));
+            assert_eq!(with.0, without.0);
+            assert!(with.1 == without.1);
+        }
     }
 
     #[test]
@@ -589,11 +884,7 @@ mod tests {
     #[test]
     fn a_blow_up_is_an_underflow_not_a_hang() {
         // ẋ = x² from x(0) = 1 blows up at t = 1.
-        let mut m = Method::Dopri5 {
-            tolerance: 1e-6,
-            max_step: 0.1,
-            next: None,
-        };
+        let mut m = embedded(Pair::Tsit5, 1e-6, 0.1);
         let mut f = |_: f64, x: &SVector<f64, 1>| SVector::<f64, 1>::new(x[0] * x[0]);
         let mut frontier = Frontier::at(0.0, SVector::<f64, 1>::new(1.0));
         let mut budget = 1_000_000;
@@ -614,24 +905,33 @@ mod tests {
     fn the_dense_output_is_fourth_order_and_meets_the_steps_ends() {
         let w = 3.0;
         let exact = |t: f64| (w * t).cos();
-        let error = |h: f64| {
-            let mut f = oscillator(w);
-            let t0 = 0.4;
-            let x0 = V2::new(exact(t0), -w * (w * t0).sin());
-            let k1 = f(t0, &x0);
-            let s = dopri5_step(&mut f, t0, &x0, &k1, h, 1.0);
-            let d = s.dense(t0, &x0, &k1, h);
-            assert_eq!(d.at(t0), x0);
-            assert!((d.at(t0 + h) - s.x).amax() <= 1e-15);
-            (0..=8)
-                .map(|i| {
-                    let t = t0 + h * f64::from(i) / 8.0;
-                    (d.at(t)[0] - exact(t)).abs()
-                })
-                .fold(0.0, f64::max)
-        };
-        let order = (error(0.02) / error(0.01)).log2();
-        assert!((order - 5.0).abs() < 0.3, "local order {order}");
+        for pair in PAIRS {
+            let error = |h: f64| {
+                let mut f = oscillator(w);
+                let t0 = 0.4;
+                let x0 = V2::new(exact(t0), -w * (w * t0).sin());
+                let k1 = f(t0, &x0);
+                let tableau = pair.tableau();
+                let s = embedded_step(&mut f, tableau, t0, &x0, &k1, h, 1.0);
+                let d = DenseStep {
+                    t0,
+                    h,
+                    pair,
+                    x0,
+                    k: s.k,
+                };
+                assert_eq!(d.at(t0), x0);
+                assert!((d.at(t0 + h) - s.x).amax() <= 1e-15);
+                (0..=8)
+                    .map(|i| {
+                        let t = t0 + h * f64::from(i) / 8.0;
+                        (d.at(t)[0] - exact(t)).abs()
+                    })
+                    .fold(0.0, f64::max)
+            };
+            let order = (error(0.02) / error(0.01)).log2();
+            assert!((order - 5.0).abs() < 0.3, "{pair:?}: local order {order}");
+        }
     }
 
     /// Steps chosen by the error control alone: asked for a grid of points with `stop` far ahead,
@@ -640,47 +940,44 @@ mod tests {
     #[test]
     fn the_solution_does_not_depend_on_where_it_is_asked_for() {
         let tol = 1e-8;
-        let run = |points: usize| {
-            let mut m = Method::Dopri5 {
-                tolerance: tol,
-                max_step: 1.0,
-                next: None,
+        for pair in PAIRS {
+            let run = |points: usize| {
+                let mut m = embedded(pair, tol, 1.0);
+                let mut f = oscillator(3.0);
+                let mut frontier = Frontier::at(0.0, V2::new(1.0, 0.0));
+                let mut budget = 100_000;
+                let mut ends = Vec::new();
+                let mut worst = 0.0f64;
+                for k in 1..=points {
+                    let t = 5.0 * k as f64 / points as f64;
+                    m.advance(&mut f, &mut frontier, t, 100.0, &mut budget, |_, s| {
+                        ends.push(s.t1);
+                        Ok::<(), ()>(())
+                    })
+                    .unwrap_or_else(|e| panic!("{e:?}"));
+                    assert!(frontier.t >= t && frontier.t <= 100.0);
+                    let x = frontier
+                        .state_at(t, 0.0)
+                        .unwrap_or_else(|| panic!("{t} not covered"));
+                    worst = worst.max((x[0] - (3.0 * t).cos()).abs());
+                }
+                (ends, worst)
             };
-            let mut f = oscillator(3.0);
-            let mut frontier = Frontier::at(0.0, V2::new(1.0, 0.0));
-            let mut budget = 100_000;
-            let mut ends = Vec::new();
-            let mut worst = 0.0f64;
-            for k in 1..=points {
-                let t = 5.0 * k as f64 / points as f64;
-                m.advance(&mut f, &mut frontier, t, 100.0, &mut budget, |_, s| {
-                    ends.push(s.t1);
-                    Ok::<(), ()>(())
-                })
-                .unwrap_or_else(|e| panic!("{e:?}"));
-                assert!(frontier.t >= t && frontier.t <= 100.0);
-                let x = frontier
-                    .state_at(t, 0.0)
-                    .unwrap_or_else(|| panic!("{t} not covered"));
-                worst = worst.max((x[0] - (3.0 * t).cos()).abs());
-            }
-            (ends, worst)
-        };
-        let (coarse, e1) = run(7);
-        let (fine, e2) = run(500);
-        let common = coarse.len().min(fine.len());
-        assert!(common > 20);
-        assert_eq!(coarse[..common], fine[..common]);
-        assert!(e1 < 200.0 * tol && e2 < 200.0 * tol, "{e1:e} {e2:e}");
+            let (coarse, e1) = run(7);
+            let (fine, e2) = run(500);
+            let common = coarse.len().min(fine.len());
+            assert!(common > 20);
+            assert_eq!(coarse[..common], fine[..common]);
+            assert!(
+                e1 < 200.0 * tol && e2 < 200.0 * tol,
+                "{pair:?}: {e1:e} {e2:e}"
+            );
+        }
     }
 
     #[test]
     fn no_step_passes_the_stop() {
-        let mut m = Method::Dopri5 {
-            tolerance: 1e-4,
-            max_step: 1.0,
-            next: None,
-        };
+        let mut m = embedded(Pair::Tsit5, 1e-4, 1.0);
         let mut f = oscillator(1.0);
         let mut frontier = Frontier::at(0.0, V2::new(1.0, 0.0));
         let mut budget = 1000;
