@@ -101,7 +101,17 @@ fn stiff_joints_give_the_kinematic_corner_to_1e_9() {
             let deflection =
                 name.contains("_bushing.deflection_") || name.ends_with("mount.deflection");
             let scale = if deflection { 1.2 * scale } else { scale };
-            for (a, b) in rigid.iter().zip(&stiff) {
+            // A running peak is read at the integration's step ends, so on the way up it is a
+            // staircase whose edges are the steps' ends; those move by about 1e-9 s when the
+            // right-hand side moves by 1e-10 (the error estimate, a difference of stages, magnifies
+            // it by about 1/tolerance), and the staircase by up to 2.4e-9 of its range. The
+            // run's peak, the metric, is its last value.
+            let compared = if name.starts_with("dlc.peak_") {
+                rigid.len() - 1
+            } else {
+                0
+            };
+            for (a, b) in rigid.iter().zip(&stiff).skip(compared) {
                 assert!(
                     (a[j] - b[j]).abs() <= 1e-9 * scale,
                     "manoeuvre {m}, {name}: rigid {} against joints 1e9 times stiffer {}",
