@@ -551,12 +551,6 @@ pub(crate) fn knuckle_force((sd, cd): (f64, f64), fx: f64, fy: f64, fz: f64) -> 
     [fx * cd - fy * sd, fx * sd + fy * cd, fz]
 }
 
-/// The front kinematic roll-centre height above the ground with the corners at `k` (fl, fr): in
-/// the body's front view, each contact point moves square to the line from it through its
-/// instant centre, so the lines square to the contact points' front-view velocities meet at the
-/// roll centre (the point a lateral force at the contact points acts through on the body without
-/// working on the arms, SAE J670); its height is measured square to the ground line through the
-/// two contact points. The corner frames share the vehicle's origin; the right is the mirror.
 /// The on-centre ratio of the finished linkage (steering-wheel over mean road-wheel angle, from a
 /// central difference), checked to turn both wheels into the turn, so that the Ackermann readings
 /// are defined: each wheel's angle at the band's ends has the steering's sign.
@@ -588,6 +582,12 @@ fn on_centre_ratio(statics: &Statics) -> Result<f64, String> {
     Ok(ratio)
 }
 
+/// The front kinematic roll centre with the corners at `k` (fl, fr), as (lateral position, height): in
+/// the body's front view, each contact point moves square to the line from it through its
+/// instant centre, so the lines square to the contact points' front-view velocities meet at the
+/// roll centre (the point a lateral force at the contact points acts through on the body without
+/// working on the arms, SAE J670); its height is measured square to the ground line through the
+/// two contact points. The corner frames share the vehicle's origin; the right is the mirror.
 fn front_roll_centre(k: &[Pose; 2]) -> (f64, f64) {
     let line = |i: usize, side: f64| {
         let p = k[i].contact;
