@@ -472,7 +472,7 @@ impl Corner {
     #[inline(always)]
     pub fn place(&self, w: V3, top: V3, inner: V3) -> Knuckle {
         let a = self.align(w, top);
-        let (turn, reached) = self.rod_turn(&a, inner);
+        let (turn, reached) = self.rod_turn(a.ball_joint, a.axis, a.arm_end, inner);
         Knuckle {
             ball_joint: w,
             strut: a.strut,
@@ -512,11 +512,13 @@ impl Corner {
         }
     }
 
-    /// Step 4: the turn about the steering axis, as (sin, cos), that keeps the tie rod's length to
-    /// the inner joint at `inner`, and whether the rod reaches (at its toggle otherwise).
+    /// Step 4: the turn about the steering axis `u` through the ball joint `w`, as (sin, cos), that
+    /// keeps the tie rod's length to the inner joint at `inner` for the outer joint at `w + arm_end`
+    /// before the turn, and whether the rod reaches (at its toggle otherwise). From a knuckle that
+    /// has already turned, it gives the turn from there: turning `arm_end` about u shifts β alone.
     #[inline(always)]
-    fn rod_turn(&self, a: &Aligned, inner: V3) -> ((f64, f64), bool) {
-        let (ca, cb, cc) = self.rod_coefficients(a.axis, a.arm_end, sub(a.ball_joint, inner));
+    fn rod_turn(&self, w: V3, u: V3, arm_end: V3, inner: V3) -> ((f64, f64), bool) {
+        let (ca, cb, cc) = self.rod_coefficients(u, arm_end, sub(w, inner));
         let inverse_rho = 1.0 / (ca * ca + cb * cb).sqrt();
         let ratio = cc * inverse_rho;
         let cg = ratio.clamp(-1.0, 1.0);
@@ -537,13 +539,37 @@ impl Corner {
         let a = self.align(w, p.top_mount);
         let spin = apply(&a.aligned, self.spin);
         let centre = apply(&a.aligned, sub(p.wheel_centre, p.ball_joint));
+        self.turned(w, a.axis, a.arm_end, spin, centre, racks)
+    }
+
+    /// [`Corner::wheels_at`] at the arm rotation of the solved `pose`: its knuckle turned on from
+    /// where it stands, without aligning it on the strut again.
+    pub fn wheels_from<const N: usize>(&self, pose: &Pose, racks: [f64; N]) -> [Wheel; N] {
+        let w = pose.ball_joint;
+        let (arm_end, centre) = (sub(pose.tie_rod_outer, w), sub(pose.wheel_centre, w));
+        self.turned(w, pose.axis, arm_end, pose.spin, centre, racks)
+    }
+
+    /// The wheel of a knuckle with its ball joint at `w`, steering axis `u`, outer tie-rod joint at
+    /// `w + arm_end`, spin axis `spin` and wheel centre at `w + centre`, turned about u to each rack
+    /// travel of `racks`.
+    fn turned<const N: usize>(
+        &self,
+        w: V3,
+        u: V3,
+        arm_end: V3,
+        spin: V3,
+        centre: V3,
+        racks: [f64; N],
+    ) -> [Wheel; N] {
+        let p = &self.points;
         racks.map(|rack| {
             let inner = [
                 p.tie_rod_inner[0],
                 p.tie_rod_inner[1] + rack,
                 p.tie_rod_inner[2],
             ];
-            let turn = rotation(a.axis, self.rod_turn(&a, inner).0);
+            let turn = rotation(u, self.rod_turn(w, u, arm_end, inner).0);
             let spin = apply(&turn, spin);
             Wheel {
                 spin,

@@ -423,25 +423,25 @@ impl Statics {
     /// Road-wheel angles fl, fr (ISO 8855 steer angles against the body, left positive) with the
     /// arms at `omega` and the steering wheel at `theta`.
     pub fn road_wheel_angles(&self, omega: [f64; 2], theta: f64) -> [f64; 2] {
-        self.road_wheel_angles_at(omega, [theta]).0[0]
+        let wheels = [0, 1].map(|i| {
+            let rack = [1.0, -1.0][i] * self.rack * theta;
+            self.front[i].corner.wheels_at(omega[i], [rack])
+        });
+        road_wheel_angles_of(&wheels)[0]
     }
 
-    /// [`Statics::road_wheel_angles`] at each steering-wheel angle of `thetas`, the arms at
-    /// `omega`, with the wheels there: each corner aligned on its strut once for all of them.
-    fn road_wheel_angles_at<const N: usize>(
+    /// The wheels with the corners as the poses `k` have them, turned on to each steering-wheel
+    /// angle of `thetas`, and their road-wheel angles.
+    fn turned_to<const N: usize>(
         &self,
-        omega: [f64; 2],
+        k: &[Pose; 2],
         thetas: [f64; N],
     ) -> ([[f64; 2]; N], [[Wheel; N]; 2]) {
         let wheels = [0, 1].map(|i| {
-            let side = if i == 0 { 1.0 } else { -1.0 };
-            let racks = thetas.map(|theta| side * self.rack * theta);
-            self.front[i].corner.wheels_at(omega[i], racks)
+            let racks = thetas.map(|theta| [1.0, -1.0][i] * self.rack * theta);
+            self.front[i].corner.wheels_from(&k[i], racks)
         });
-        let angles = std::array::from_fn(|k| {
-            [0, 1].map(|i| [1.0, -1.0][i] * corner::heading(wheels[i][k].spin))
-        });
-        (angles, wheels)
+        (road_wheel_angles_of(&wheels), wheels)
     }
 
     /// What a K&C rig reads off the steering at arms `omega` and steering-wheel angle `theta`
@@ -471,8 +471,6 @@ impl Statics {
             d[i] = side * heading;
         }
         // Each wheel's angle from its straight-ahead value at the current travel.
-        let arms = [k[0].arm, k[1].arm];
-        // Each wheel's angle from its straight-ahead value at the current travel.
         let from = |d: [f64; 2], straight: [f64; 2]| {
             self.ackermann([d[0] - straight[0], d[1] - straight[1]])
         };
@@ -482,14 +480,13 @@ impl Statics {
         // travel).
         let reference = ACKERMANN_REFERENCE * self.ratio;
         [out.ackermann, out.ackermann_error] = if theta.abs() < reference {
-            let ([straight, right, left], wheels) =
-                self.road_wheel_angles_at(arms, [0.0, -reference, reference]);
+            let ([straight, right, left], wheels) = self.turned_to(k, [0.0, -reference, reference]);
             out.centred = wheels.map(|w| w[0]);
             let (right, left) = (from(right, straight), from(left, straight));
             let w = 0.5 * (theta / reference + 1.0);
             [0, 1].map(|j| right[j] + w * (left[j] - right[j]))
         } else {
-            let ([straight], wheels) = self.road_wheel_angles_at(arms, [0.0]);
+            let ([straight], wheels) = self.turned_to(k, [0.0]);
             out.centred = wheels.map(|w| w[0]);
             from(d, straight)
         };
@@ -527,6 +524,12 @@ impl Statics {
         let lateral = self.rear_roll_rates.0 * (travel[0] - travel[1]) / 2.0;
         [lateral, -lateral]
     }
+}
+
+/// Each placement's road-wheel angles fl, fr (ISO 8855, left positive) of the wheels `wheels`
+/// (fl, fr, each at N placements).
+fn road_wheel_angles_of<const N: usize>(wheels: &[[Wheel; N]; 2]) -> [[f64; 2]; N] {
+    std::array::from_fn(|k| [0, 1].map(|i| [1.0, -1.0][i] * corner::heading(wheels[i][k].spin)))
 }
 
 /// The wheel's heading against the body (corner frame: its front turned outboard positive) as
