@@ -72,12 +72,16 @@ pub fn solve(
         let r = c.response(&loads(fy));
         [SIDE[0] * r[0].0, SIDE[1] * r[1].0, r[0].1, r[1].1]
     };
-    // The response is linear in F_y: its value at zero and its rates, from three evaluations;
-    // (steer fl, steer fr, camber fl, camber fr) = base + Σ_k rate_k F_y,k.
+    // The response is linear in F_y: (steer fl, steer fr, camber fl, camber fr) = base + Σ_k
+    // rate_k F_y,k, its rates the matrix's columns of corner k on the loads one newton of F_y,k
+    // adds there (`knuckle_force` is linear; the aligning moment −t_p F_y).
     let base = response([0.0; 2]);
-    let rate = [[1.0, 0.0], [0.0, 1.0]].map(|e| {
-        let r = response(e);
-        [0, 1, 2, 3].map(|m| r[m] - base[m])
+    let rate = [0, 1].map(|k| {
+        let w = &wheels[k];
+        let f = knuckle_force(w.heading, 0.0, SIDE[k], 0.0);
+        let unit = [f[0], f[1], f[2], -trail * SIDE[k]];
+        let [steer_fl, steer_fr, camber_fl, camber_fr] = c.response_rates(k, &unit);
+        [SIDE[0] * steer_fl, SIDE[1] * steer_fr, camber_fl, camber_fr]
     });
     let at = |fy: [f64; 2]| [0, 1, 2, 3].map(|m| base[m] + rate[0][m] * fy[0] + rate[1][m] * fy[1]);
     // Newton's method on r(F_y) = F_tyre(α + δ_c(F_y), γ + γ_c(F_y)) − F_y from F_y = 0, with the

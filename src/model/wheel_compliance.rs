@@ -119,6 +119,18 @@ impl WheelCompliance {
         (up.0 - zero.0, up.1 - zero.1)
     }
 
+    /// The rates of (heading fl, heading fr, camber fl, camber fr) per unit of the load `unit` on
+    /// corner `k` (its contact force x, y, z and moment about z, corner frame): the matrix's
+    /// columns of that corner.
+    pub fn response_rates(&self, k: usize, unit: &[f64; 4]) -> [f64; 4] {
+        let row = |r: usize| {
+            (0..4)
+                .map(|c| self.matrix[r][4 * k + c] * unit[c])
+                .sum::<f64>()
+        };
+        [row(0), row(2), row(1), row(3)]
+    }
+
     /// The change of each wheel's (heading, camber) under the tyre loads `loads` (per corner the
     /// contact force x, y, z and the moment about z, corner frames).
     pub fn response(&self, loads: &[[f64; 4]; 2]) -> [(f64, f64); 2] {
