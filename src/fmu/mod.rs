@@ -76,7 +76,7 @@ impl Pull {
             return [0.0; 2];
         };
         let (dx, dy) = (x[vehicle::PATH] - x0, x[vehicle::PATH + 1] - y0);
-        let (s, c) = psi0.sin_cos();
+        let (s, c) = libm::sincos(psi0);
         [dy * c - dx * s, x[vehicle::PATH + 2] - psi0]
     }
 }

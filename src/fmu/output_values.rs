@@ -78,7 +78,7 @@ impl KingpinFmu {
             steering: Steering {
                 road_wheel_angle: [0, 1].map(|i| {
                     let (s, c) = aux.heading[i];
-                    s.atan2(c) + aux.compliance_steer[i]
+                    libm::atan2(s, c) + aux.compliance_steer[i]
                 }),
                 wheel_angle: sw,
                 wheel_rate: sw_rate,
@@ -103,7 +103,7 @@ impl KingpinFmu {
                 yaw_rate: x[vehicle::R],
                 lateral_acceleration: aux.lateral_acceleration,
                 lateral_velocity: x[vehicle::V],
-                sideslip: x[vehicle::V].atan2(u),
+                sideslip: libm::atan2(x[vehicle::V], u),
                 roll: x[vehicle::ROLL],
                 roll_rate: x[vehicle::NQ + vehicle::ROLL],
                 overturning: aux.overturning,

@@ -282,7 +282,7 @@ mod tests {
     /// 8e-5 low, the parabola's vertex 5e-8; at even 12 ms steps 1.4e-5 and 4e-10.
     #[test]
     fn the_peak_between_samples_is_far_closer_than_the_largest_sample() {
-        let signal = |t: f64| (t - 0.013).cos();
+        let signal = |t: f64| libm::cos(t - 0.013);
         let read = |times: &[f64]| {
             let mut peak = Peak::default();
             let mut sampled: f64 = 0.0;

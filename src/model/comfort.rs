@@ -73,7 +73,7 @@ mod tests {
             let (mut peak, mut t) = (0.0f64, 0.0);
             let settle = 20.0f64.max(8.0 / f);
             while t < settle + 2.0 / f {
-                let step = |q: &[f64; STATES], t: f64| wk(q, (w * t).sin()).0;
+                let step = |q: &[f64; STATES], t: f64| wk(q, libm::sin(w * t)).0;
                 let k1 = step(&q, t);
                 let add = |q: &[f64; STATES], k: &[f64; STATES], h: f64| {
                     let mut r = *q;
@@ -90,7 +90,7 @@ mod tests {
                 }
                 t += dt;
                 if t > settle {
-                    peak = peak.max(wk(&q, (w * t).sin()).1.abs());
+                    peak = peak.max(wk(&q, libm::sin(w * t)).1.abs());
                 }
             }
             let want = metrics::ride::wk_gain(f);

@@ -307,7 +307,7 @@ impl Axle {
         let theta = combine(&[(r1, l.arm_normals[0]), (r2, l.arm_normals[1])]);
         let angle = dot(theta, theta).sqrt();
         let turn = if angle > 0.0 {
-            rotation(theta.map(|v| v / angle), angle.sin_cos())
+            rotation(theta.map(|v| v / angle), libm::sincos(angle))
         } else {
             rotation([1.0, 0.0, 0.0], (0.0, 1.0))
         };

@@ -162,7 +162,7 @@ pub fn lowest_point(c: V3, e: V3, r: f64) -> V3 {
 /// outboard (ISO 8855's steer angle for the left wheel; the mirror image for the right). The
 /// heading stays within ±90° (e_y > 0; `Corner::new` refuses a linkage that turns a wheel further).
 pub fn heading(spin: V3) -> f64 {
-    (-spin[0] / spin[1]).atan()
+    libm::atan(-spin[0] / spin[1])
 }
 
 /// A wheel alone, without the pose's rates ([`Corner::wheels_at`]).
@@ -184,7 +184,7 @@ impl Wheel {
 /// The wheel's camber from its spin axis e (corner frame): the spin axis' inclination to the
 /// y–z plane, −asin e_z, top outboard positive (ISO 8855).
 pub fn camber(spin: V3) -> f64 {
-    -spin[2].asin()
+    -libm::asin(spin[2])
 }
 
 /// A corner ready to solve: its hardpoints and the quantities the design position fixes.
@@ -300,7 +300,7 @@ impl Corner {
                 dot(q, q).sqrt() * 1e3
             ));
         }
-        let (sc, cc) = camber.sin_cos();
+        let (sc, cc) = libm::sincos(camber);
         let mut corner = Corner {
             points: *p,
             arm_axis,
@@ -322,7 +322,10 @@ impl Corner {
             ));
         }
         let delta = corner.rotation_for_heading(u, -toe_in);
-        let outer = add(p.ball_joint, apply(&rotation(u, delta.sin_cos()), arm_end));
+        let outer = add(
+            p.ball_joint,
+            apply(&rotation(u, libm::sincos(delta)), arm_end),
+        );
         let rod = sub(outer, p.tie_rod_inner);
         corner.length2 = dot(rod, rod);
         if corner.length2.sqrt() < 0.05 {
@@ -334,7 +337,7 @@ impl Corner {
         // The branch: the sign of sin γ = sin(δ − β) at the design position, where R_a = I.
         let d = sub(p.ball_joint, p.tie_rod_inner);
         let (a, b, _) = corner.rod_coefficients(u, arm_end, d);
-        let gamma = (delta - b.atan2(a)).sin();
+        let gamma = libm::sin(delta - libm::atan2(b, a));
         if gamma.abs() < 1e-3 {
             return Err(
                 "the tie rod lies on the steering arm's path at the design position (a toggle): the steering arm cannot turn the wheel".into(),
@@ -352,7 +355,7 @@ impl Corner {
     /// The turn δ about the design axis `u` that gives the design wheel the heading `target`
     /// (Newton's method; the heading is monotonic in δ within ±80°).
     fn rotation_for_heading(&self, u: V3, target: f64) -> f64 {
-        let at = |d: f64| heading(apply(&rotation(u, d.sin_cos()), self.spin));
+        let at = |d: f64| heading(apply(&rotation(u, libm::sincos(d)), self.spin));
         let mut d = target;
         for _ in 0..50 {
             let e = 1e-7;
@@ -384,7 +387,7 @@ impl Corner {
         add(
             p.arm_rear,
             apply(
-                &rotation(self.arm_axis, omega.sin_cos()),
+                &rotation(self.arm_axis, libm::sincos(omega)),
                 sub(p.ball_joint, p.arm_rear),
             ),
         )
@@ -724,8 +727,8 @@ impl Pose {
         let offset = [p[0] - ground[0], p[1] - ground[1]];
         AxisAngles {
             // The top mount sits above the ball joint (height > 0): atan of the ratio.
-            inclination: ((w[1] - f[1]) / height).atan(),
-            caster: ((w[0] - f[0]) / height).atan(),
+            inclination: libm::atan((w[1] - f[1]) / height),
+            caster: libm::atan((w[0] - f[0]) / height),
             scrub_radius: offset[0] * lateral[0] + offset[1] * lateral[1],
             caster_trail: -(offset[0] * forward[0] + offset[1] * forward[1]),
         }

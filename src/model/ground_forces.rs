@@ -82,7 +82,7 @@ pub(crate) fn tyres(
             // compliance steer and camber.
             (Some(c), 0) => {
                 alpha += c.steer[i];
-                turn = Some(c.steer[i].sin_cos());
+                turn = Some(libm::sincos(c.steer[i]));
                 c.force[i]
             }
             _ => lateral_at(i, alpha, gamma, aux.fz[i]).0,
@@ -191,7 +191,7 @@ fn slips(
         let axle = i / 2;
         let direction = (ground_v + arm[i] * x[R] + scrub_rate[i]) / (u - s.corners[i][1] * x[R]);
         let t = steer_tangent[i];
-        let alpha = ((t - direction) / (1.0 + t * direction)).atan()
+        let alpha = libm::atan((t - direction) / (1.0 + t * direction))
             + if axle == 1 {
                 p.rear_roll_steer * phi
             } else {

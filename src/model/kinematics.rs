@@ -249,7 +249,7 @@ pub fn analyse(p: &VehicleParams, rig: &Rig) -> Result<Vec<Reading>, ParameterEr
     }
     for phi in rig.roll.points() {
         // Roll φ about the centre plane lifts each contact point by its distance from it.
-        let rise = [0, 1].map(|i| s.corners[i][1] * phi.sin());
+        let rise = [0, 1].map(|i| s.corners[i][1] * libm::sin(phi));
         let contact = |k: &Pose| (k.contact[2], k.velocity(k.contact)[2]);
         let omega = [
             arm_for(&corner[0], -rise[0], contact),
@@ -448,7 +448,10 @@ fn reading(
         camber,
         camber_ground: [0, 1].map(|i| {
             let side = if i == 0 { 1.0 } else { -1.0 };
-            -dot(k[i].spin, [0.0, side * roll.sin(), roll.cos()]).asin()
+            -libm::asin(dot(
+                k[i].spin,
+                [0.0, side * libm::sin(roll), libm::cos(roll)],
+            ))
         }),
         caster: angles.map(|a| a.caster),
         inclination: angles.map(|a| a.inclination),
@@ -478,7 +481,7 @@ fn reading(
     let rear_travel = match test {
         Test::ParallelTravel => [input; 2],
         Test::Roll => {
-            let z = p.track_rear / 2.0 * input.sin();
+            let z = p.track_rear / 2.0 * libm::sin(input);
             [-z, z]
         }
         Test::Steer => [0.0; 2],
@@ -513,13 +516,13 @@ mod tests {
             let phi = r.input;
             for i in 0..2 {
                 let corner = s.front_dynamics(i).corner;
-                let rise = s.corners[i][1] * phi.sin();
+                let rise = s.corners[i][1] * libm::sin(phi);
                 let omega = arm_for(&corner, -rise, |k| (k.contact[2], k.velocity(k.contact)[2]));
                 let k = corner.solve(omega, 0.0);
                 let side = if i == 0 { 1.0 } else { -1.0 };
                 let spin = Vector3::new(k.spin[0], side * k.spin[1], k.spin[2]);
                 let rolled = Rotation3::from_axis_angle(&Vector3::x_axis(), phi) * spin;
-                let ground = -rolled[2].asin();
+                let ground = -libm::asin(rolled[2]);
                 assert!(
                     (r.camber_ground[i] - ground).abs() < 1e-12,
                     "{phi} rad, corner {i}: {} against {ground}",

@@ -47,10 +47,10 @@ pub struct AxisAngles {
 /// z = (1 − cos δ)(s_a tan ν − s_b tan σ)/N² − sin δ (s_b tan ν + s_a tan σ)/N,
 /// N = √(1 + tan²ν + tan²σ), with s_a the caster trail and s_b the scrub radius.
 pub fn turned_contact_height(a: &AxisAngles, delta: f64) -> f64 {
-    let (tn, ts) = (a.caster.tan(), a.inclination.tan());
+    let (tn, ts) = (libm::tan(a.caster), libm::tan(a.inclination));
     let n = (1.0 + tn * tn + ts * ts).sqrt();
-    (1.0 - delta.cos()) * (a.caster_trail * tn - a.scrub_radius * ts) / (n * n)
-        - delta.sin() * (a.scrub_radius * tn + a.caster_trail * ts) / n
+    (1.0 - libm::cos(delta)) * (a.caster_trail * tn - a.scrub_radius * ts) / (n * n)
+        - libm::sin(delta) * (a.scrub_radius * tn + a.caster_trail * ts) / n
 }
 
 #[cfg(test)]
@@ -62,8 +62,8 @@ mod tests {
     /// and inclination σ meeting the ground at (trail, −scrub, 0), the strut on the axis: the
     /// seed's parametrisation, as a mechanism.
     fn from_angles(caster: f64, inclination: f64, trail: f64, scrub: f64, r: f64) -> Corner {
-        let n = (1.0 + caster.tan().powi(2) + inclination.tan().powi(2)).sqrt();
-        let u = [-caster.tan() / n, -inclination.tan() / n, 1.0 / n];
+        let n = (1.0 + libm::tan(caster).powi(2) + libm::tan(inclination).powi(2)).sqrt();
+        let u = [-libm::tan(caster) / n, -libm::tan(inclination) / n, 1.0 / n];
         let at = |s: f64| [trail + s * u[0], -scrub + s * u[1], s * u[2]];
         let w = at(0.1);
         let points = CornerPoints {
@@ -105,7 +105,7 @@ mod tests {
                 // read δ off the spin axis, and compare the design contact point's height.
                 let pose = corner.solve(0.0, 0.0015 * f64::from(i));
                 let e = pose.spin;
-                let delta = dot(u, cross(e0, e)).atan2(dot(across, e));
+                let delta = libm::atan2(dot(u, cross(e0, e)), dot(across, e));
                 widest = widest.max(delta.abs());
                 let z = pose.carry(rest.contact, corner.points())[2] - rest.contact[2];
                 assert!(
@@ -129,15 +129,19 @@ mod tests {
             caster_trail: 0.02,
             scrub_radius: 0.01,
         };
-        let n = (1.0 + a.caster.tan().powi(2) + a.inclination.tan().powi(2)).sqrt();
-        let u = [-a.caster.tan() / n, -a.inclination.tan() / n, 1.0 / n];
+        let n = (1.0 + libm::tan(a.caster).powi(2) + libm::tan(a.inclination).powi(2)).sqrt();
+        let u = [
+            -libm::tan(a.caster) / n,
+            -libm::tan(a.inclination) / n,
+            1.0 / n,
+        ];
         let rodrigues = |d: f64| {
             // v = P − A with P the contact point at the origin.
             let v = [-a.caster_trail, a.scrub_radius, 0.0];
             let w = cross(u, v);
-            let along = dot(u, v) * (1.0 - d.cos());
+            let along = dot(u, v) * (1.0 - libm::cos(d));
             // z of A + R(u, δ) v, A on the ground.
-            v[2] * d.cos() + w[2] * d.sin() + u[2] * along
+            v[2] * libm::cos(d) + w[2] * libm::sin(d) + u[2] * along
         };
         for d in [20f64.to_radians(), -20f64.to_radians(), 0.1, 0.7] {
             assert!(

@@ -57,12 +57,12 @@ impl MacphersonGeometry {
         let wf = [f[0] - w[0], f[1] - w[1]];
         let wc = [c[0] - w[0], c[1] - w[1]];
         MacphersonGeometry {
-            lambda_a: ow[0].hypot(ow[1]),
-            lambda_b: of[0].hypot(of[1]),
-            phi: of[1].atan2(of[0]),
-            omega0: ow[1].atan2(ow[0]),
-            lambda_c: wc[0].hypot(wc[1]),
-            kappa: wf[1].atan2(wf[0]) - wc[1].atan2(wc[0]),
+            lambda_a: libm::hypot(ow[0], ow[1]),
+            lambda_b: libm::hypot(of[0], of[1]),
+            phi: libm::atan2(of[1], of[0]),
+            omega0: libm::atan2(ow[1], ow[0]),
+            lambda_c: libm::hypot(wc[0], wc[1]),
+            kappa: libm::atan2(wf[1], wf[0]) - libm::atan2(wc[1], wc[0]),
             wheel_radius,
             top_mount_offset: 0.0,
             hub_offset: 0.0,
@@ -76,19 +76,19 @@ impl MacphersonGeometry {
     pub fn points(&self, tie_rod: &TieRodPoints) -> CornerPoints {
         let w = [
             0.0,
-            self.lambda_a * self.omega0.cos(),
-            self.lambda_a * self.omega0.sin(),
+            self.lambda_a * libm::cos(self.omega0),
+            self.lambda_a * libm::sin(self.omega0),
         ];
         let f = [
             -self.top_mount_offset,
-            self.lambda_b * self.phi.cos(),
-            self.lambda_b * self.phi.sin(),
+            self.lambda_b * libm::cos(self.phi),
+            self.lambda_b * libm::sin(self.phi),
         ];
-        let strut = (f[2] - w[2]).atan2(f[1] - w[1]);
+        let strut = libm::atan2(f[2] - w[2], f[1] - w[1]);
         let c = [
             self.hub_offset,
-            w[1] + self.lambda_c * (strut - self.kappa).cos(),
-            w[2] + self.lambda_c * (strut - self.kappa).sin(),
+            w[1] + self.lambda_c * libm::cos(strut - self.kappa),
+            w[2] + self.lambda_c * libm::sin(strut - self.kappa),
         ];
         CornerPoints {
             arm_front: [0.15, 0.0, 0.0],
@@ -156,7 +156,7 @@ impl FrontCorner {
     /// The loaded wheel radius the hardpoints imply: the wheel's lowest point is on the ground
     /// (z = 0) at the design position, R_w = z_C / cos γ with γ the static camber.
     pub fn wheel_radius(&self) -> f64 {
-        self.hardpoints.wheel_center[2] / self.static_camber.cos()
+        self.hardpoints.wheel_center[2] / libm::cos(self.static_camber)
     }
 
     /// The contact point's distance outboard of the car's centre plane at the design position with
@@ -164,7 +164,7 @@ impl FrontCorner {
     /// the left corner, −1 for the right.
     pub fn half_track(&self, side: f64) -> f64 {
         let c = self.hardpoints.wheel_center;
-        side * c[1] - c[2] * self.static_camber.tan()
+        side * c[1] - c[2] * libm::tan(self.static_camber)
     }
 
     /// The mechanism's hardpoints in the corner's own frame (x forward, y outboard, z up, origin on
@@ -250,8 +250,8 @@ pub fn from_hardpoints_by_vectors(
 ) -> (f64, [f64; 2], f64) {
     let rotate = |v: [f64; 2], a: f64| {
         [
-            v[0] * a.cos() - v[1] * a.sin(),
-            v[0] * a.sin() + v[1] * a.cos(),
+            v[0] * libm::cos(a) - v[1] * libm::sin(a),
+            v[0] * libm::sin(a) + v[1] * libm::cos(a),
         ]
     };
     let r = rotate([w0[0] - o[0], w0[1] - o[1]], omega);
@@ -261,7 +261,11 @@ pub fn from_hardpoints_by_vectors(
     let turn = (before[0] * after[1] - before[1] * after[0])
         .atan2(before[0] * after[0] + before[1] * after[1]);
     let k = rotate([c0[0] - w0[0], c0[1] - w0[1]], turn);
-    (after[0].hypot(after[1]), [w[0] + k[0], w[1] + k[1]], -turn)
+    (
+        libm::hypot(after[0], after[1]),
+        [w[0] + k[0], w[1] + k[1]],
+        -turn,
+    )
 }
 
 /// One Macpherson corner's dynamic parameters (strut, unsprung mass, tyre) on its mechanism, and
@@ -451,7 +455,7 @@ mod tests {
             let (len, centre, camber) = from_hardpoints_by_vectors(O, W, F, C, omega);
             // Seed eq 24, the law of cosines in triangle OWF.
             let eq24 = (g.lambda_a.powi(2) + g.lambda_b.powi(2)
-                - 2.0 * g.lambda_a * g.lambda_b * (g.phi - g.omega0 - omega).cos())
+                - 2.0 * g.lambda_a * g.lambda_b * libm::cos(g.phi - g.omega0 - omega))
             .sqrt();
             assert!(
                 (k.strut_length - len).abs() < 1e-9 && (k.strut_length - eq24).abs() < 1e-9,

@@ -208,14 +208,17 @@ impl Manoeuvre {
                 if inside <= start || inside >= start + 1.0 / frequency {
                     (0.0, 0.0)
                 } else {
-                    (amplitude * (w * s).sin(), amplitude * w * (w * s).cos())
+                    (
+                        amplitude * libm::sin(w * s),
+                        amplitude * w * libm::cos(w * s),
+                    )
                 }
             }
             Manoeuvre::ConstantRadius { radius, .. } => {
                 // Circle to the left through the origin, centre (0, R); error positive when the
                 // preview point is outside the circle.
                 let p = preview_point(view, 0.6);
-                let error = p[0].hypot(p[1] - radius) - radius;
+                let error = libm::hypot(p[0], p[1] - radius) - radius;
                 (pursuit(view, error, 0.6, 1.0), 0.0)
             }
             Manoeuvre::LaneChange {
@@ -234,7 +237,7 @@ impl Manoeuvre {
 fn preview_point(view: &DriverView, preview: f64) -> [f64; 2] {
     let lp = (view.speed * preview).max(2.0);
     let [x, y, psi] = view.pose;
-    [x + lp * psi.cos(), y + lp * psi.sin()]
+    [x + lp * libm::cos(psi), y + lp * libm::sin(psi)]
 }
 
 /// Steering-wheel angle of the preview driver: δ = (L + K u²) · gain · 2 e / L_p².

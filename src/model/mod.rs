@@ -36,7 +36,7 @@ pub fn roll_centre(left: ([f64; 2], [f64; 2]), right: ([f64; 2], [f64; 2])) -> (
     let s = ((pr[0] - pl[0]) * dr[1] - (pr[1] - pl[1]) * dr[0]) / det;
     let rc = [pl[0] + s * dl[0], pl[1] + s * dl[1]];
     let g = [pl[0] - pr[0], pl[1] - pr[1]];
-    let n = g[0].hypot(g[1]);
+    let n = libm::hypot(g[0], g[1]);
     let mid = [(pl[0] + pr[0]) / 2.0, (pl[1] + pr[1]) / 2.0];
     (
         ((rc[0] - mid[0]) * g[0] + (rc[1] - mid[1]) * g[1]) / n,

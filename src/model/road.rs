@@ -255,7 +255,7 @@ impl Generator {
 pub fn track_spectrum(gd_n0: f64, n: f64) -> (f64, f64) {
     use std::f64::consts::PI;
     let theta = 2.0 * PI * n * GRID;
-    let cos = theta.cos();
+    let cos = libm::cos(theta);
     // |p + q e^{−iθ}|² for real p, q.
     let magnitude = |p: f64, q: f64| p * p + q * q + 2.0 * p * q * cos;
     let decay = (-2.0 * PI * N00 * GRID).exp();
@@ -268,7 +268,11 @@ pub fn track_spectrum(gd_n0: f64, n: f64) -> (f64, f64) {
     };
     let (common, difference) = (tustin(1.0), tustin(0.0));
     let x = PI * n * GRID;
-    let sinc = if x.abs() < 1e-8 { 1.0 } else { x.sin() / x };
+    let sinc = if x.abs() < 1e-8 {
+        1.0
+    } else {
+        libm::sin(x) / x
+    };
     let psd = 2.0 * GRID * ou * (common + difference) * sinc.powi(12);
     (psd, (common - difference) / (common + difference))
 }

@@ -798,7 +798,7 @@ mod tests {
 
     #[test]
     fn rk4_converges_at_fourth_order() {
-        let exact = (3.0f64 * 2.0).cos();
+        let exact = libm::cos(3.0f64 * 2.0);
         let err = |h: f64| (run(Method::Rk4 { step: h }, 2.0, 1).0[0] - exact).abs();
         let order = (err(0.01) / err(0.005)).log2();
         assert!((order - 4.0).abs() < 0.1, "order {order}");
@@ -806,7 +806,7 @@ mod tests {
 
     #[test]
     fn each_pair_meets_its_tolerance_and_its_error_falls_with_it() {
-        let exact = (3.0f64 * 10.0).cos();
+        let exact = libm::cos(3.0f64 * 10.0);
         for pair in PAIRS {
             let mut last = f64::INFINITY;
             for tol in [1e-4, 1e-6, 1e-8, 1e-10] {
@@ -904,12 +904,12 @@ mod tests {
     #[test]
     fn the_dense_output_is_fourth_order_and_meets_the_steps_ends() {
         let w = 3.0;
-        let exact = |t: f64| (w * t).cos();
+        let exact = |t: f64| libm::cos(w * t);
         for pair in PAIRS {
             let error = |h: f64| {
                 let mut f = oscillator(w);
                 let t0 = 0.4;
-                let x0 = V2::new(exact(t0), -w * (w * t0).sin());
+                let x0 = V2::new(exact(t0), -w * libm::sin(w * t0));
                 let k1 = f(t0, &x0);
                 let tableau = pair.tableau();
                 let s = embedded_step(&mut f, tableau, t0, &x0, &k1, h, 1.0);
@@ -959,7 +959,7 @@ mod tests {
                     let x = frontier
                         .state_at(t, 0.0)
                         .unwrap_or_else(|| panic!("{t} not covered"));
-                    worst = worst.max((x[0] - (3.0 * t).cos()).abs());
+                    worst = worst.max((x[0] - libm::cos(3.0 * t)).abs());
                 }
                 (ends, worst)
             };

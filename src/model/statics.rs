@@ -503,8 +503,8 @@ impl Statics {
         };
         let (l, w) = (self.wheelbase, self.track);
         [
-            100.0 * (1.0 / outer.tan() - 1.0 / inner.tan()) * l / w,
-            outer - (1.0 / (1.0 / inner.tan() + w / l)).atan(),
+            100.0 * (1.0 / libm::tan(outer) - 1.0 / libm::tan(inner)) * l / w,
+            outer - libm::atan(1.0 / (1.0 / libm::tan(inner) + w / l)),
         ]
     }
 
@@ -544,7 +544,7 @@ pub(crate) fn wheel_heading(e: V3) -> (f64, f64) {
 fn rest_slip(i: usize, rest: &Pose) -> f64 {
     let side = if i == 0 { 1.0 } else { -1.0 };
     let heading = wheel_heading(rest.spin);
-    side * heading.0.atan2(heading.1)
+    side * libm::atan2(heading.0, heading.1)
 }
 
 /// A tyre's force on the knuckle in the corner frame: the longitudinal force `fx` along the

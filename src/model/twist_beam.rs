@@ -86,16 +86,17 @@ impl TwistBeam {
         // Side view about the pivot line (x forward, z up): the wheel centre at (−l_a, R − z_p).
         let lever = [-self.arm_length, wheel_radius - self.pivot_height];
         let turn = |v: [f64; 2], b: f64| {
-            let (s, c) = b.sin_cos();
+            let (s, c) = libm::sincos(b);
             [v[0] * c - v[1] * s, v[0] * s + v[1] * c]
         };
         // The arm angle that lifts the wheel centre by z: with the lever (l_x, l_z) = r (cos φ,
         // sin φ), l_x sin β + l_z cos β = r sin(β + φ) = l_z + z, on the branch through β = 0 (the
         // lever points back, so φ is in the left half-plane and β + φ = π − asin(…)).
-        let r = lever[0].hypot(lever[1]);
-        let phase = lever[1].atan2(lever[0]);
+        let r = libm::hypot(lever[0], lever[1]);
+        let phase = libm::atan2(lever[1], lever[0]);
         let angle = |z: f64| {
-            let b = std::f64::consts::PI - ((lever[1] + z) / r).clamp(-1.0, 1.0).asin() - phase;
+            let b =
+                std::f64::consts::PI - libm::asin(((lever[1] + z) / r).clamp(-1.0, 1.0)) - phase;
             (b + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
         };
         let beta = travel.map(angle);

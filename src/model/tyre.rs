@@ -163,8 +163,8 @@ impl TyreLateral {
                 let (c, e) = (self.shape, self.curvature);
                 let b = c_alpha / (c * d);
                 let x = b * alpha;
-                let u = x - e * (x - x.atan());
-                let (sin, cos) = (c * u.atan()).sin_cos();
+                let u = x - e * (x - libm::atan(x));
+                let (sin, cos) = libm::sincos(c * libm::atan(u));
                 let du = b * (1.0 - e + e / (1.0 + x * x));
                 (d * sin, d * c * cos * du / (1.0 + u * u))
             }

@@ -278,7 +278,7 @@ pub(crate) fn body_point(x: &SVector<f64, STATES>, g: &[f64; 3], base: usize) ->
 /// The rates of the path X, Y and heading ψ (`PATH`…) at the state `x` and forward speed `u`: the
 /// body's velocity (u, v) turned into the ground's axes, and the yaw rate.
 pub fn path_rate(x: &SVector<f64, STATES>, u: f64) -> [f64; 3] {
-    let (sin_psi, cos_psi) = x[PATH + 2].sin_cos();
+    let (sin_psi, cos_psi) = libm::sincos(x[PATH + 2]);
     [
         u * cos_psi - x[V] * sin_psi,
         u * sin_psi + x[V] * cos_psi,
@@ -352,7 +352,7 @@ fn body(at: &At<'_>, eq: &mut Equations) {
     for k in 0..3 {
         q[k] += body_weight[k];
     }
-    q[2] += roll_lever * (G * phi.sin() + u * x[R]);
+    q[2] += roll_lever * (G * libm::sin(phi) + u * x[R]);
 }
 
 /// The front corners' rows: the Macpherson rows (Lagrangian, `macpherson::CornerDynamics::rows`)
@@ -570,7 +570,7 @@ mod tests {
                 0.0
             }
         });
-        let q = SVector::<f64, NA>::from_fn(|i, _| (i as f64 + 1.0).sin());
+        let q = SVector::<f64, NA>::from_fn(|i, _| libm::sin(i as f64 + 1.0));
         let lu = m.lu().solve(&q).unwrap_or_else(|| panic!("singular"));
         let arrow = solve_arrow(&m, &q);
         assert!((lu - arrow).norm() < 1e-12, "{lu} vs {arrow}");

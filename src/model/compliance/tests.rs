@@ -144,7 +144,7 @@ fn the_linearised_axle_is_the_equilibriums_response_to_small_loads() {
             .flat_map(|c| {
                 [
                     crate::model::corner::heading(c.spin),
-                    -c.spin[2].asin(),
+                    -libm::asin(c.spin[2]),
                     c.wheel_centre[0],
                     c.wheel_centre[1],
                     c.wheel_centre[2],
