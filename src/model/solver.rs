@@ -213,6 +213,9 @@ impl Method {
     /// The frontier's `fsal` is ẋ at its state when the caller knows it (the last evaluation, the
     /// inputs unchanged since); on success it holds ẋ at the new state, else `None`. Reusing it
     /// saves one evaluation and changes no bit of the result.
+    // Kept out of line (one call per interval): `scripts/bench-fmi` counts the instructions inside
+    // it apart from the communication points'.
+    #[inline(never)]
     pub fn advance<S: System<N>, E, const N: usize>(
         &mut self,
         sys: &mut S,
