@@ -139,3 +139,41 @@ impl WheelCompliance {
         [(row(0), row(1)), (row(2), row(3))]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::fmu::default_vehicle;
+
+    /// The rates read off the matrix's columns against the difference of two responses, the
+    /// loads moved on one corner at a time.
+    #[test]
+    fn the_response_rates_are_the_responses_difference() {
+        let p = default_vehicle();
+        let s = p.statics().unwrap_or_else(|e| panic!("{e:?}"));
+        let c = s
+            .compliance()
+            .unwrap_or_else(|| panic!("the preset's joints are compliant"));
+        let unit = [120.0, -850.0, 40.0, 35.0];
+        for k in 0..2 {
+            let mut loads = c.reference;
+            for (l, u) in loads[k].iter_mut().zip(unit) {
+                *l += u;
+            }
+            let [r, base] = [c.response(&loads), c.response(&c.reference)];
+            let difference = [
+                r[0].0 - base[0].0,
+                r[1].0 - base[1].0,
+                r[0].1 - base[0].1,
+                r[1].1 - base[1].1,
+            ];
+            let rates = c.response_rates(k, &unit);
+            for (m, (a, b)) in rates.iter().zip(difference).enumerate() {
+                assert!(
+                    (a - b).abs() <= 1e-12 * b.abs().max(1e-9),
+                    "corner {k}, reading {m}: {a} from the columns, {b} from the responses"
+                );
+            }
+            assert!(rates.iter().any(|r| r.abs() > 1e-6), "{rates:?}");
+        }
+    }
+}
