@@ -106,17 +106,10 @@ impl WheelCompliance {
     /// are the mirror image), rad/N: the loop gains the effective cornering stiffness follows from,
     /// C_eff = C_t / (1 − C_t K − C_γ K_γ).
     pub fn in_phase_gains(&self, trail: f64) -> (f64, f64) {
-        let at = |f: f64| {
-            let loads = [0, 1].map(|i| {
-                let side = [1.0, -1.0][i];
-                let r = self.reference[i];
-                [r[0], r[1] + side * f, r[2], r[3] - trail * side * f]
-            });
-            self.response(&loads)[0]
-        };
-        // The response is linear: one newton's difference is its rate.
-        let (up, zero) = (at(1.0), at(0.0));
-        (up.0 - zero.0, up.1 - zero.1)
+        // One newton outboard on each corner's frame y, the right's the mirror of the left's.
+        let [left, right] = [1.0, -1.0].map(|side| [0.0, side, 0.0, -trail * side]);
+        let [l, r] = [(0, left), (1, right)].map(|(k, unit)| self.response_rates(k, &unit));
+        (l[0] + r[0], l[2] + r[2])
     }
 
     /// The rates of (heading fl, heading fr, camber fl, camber fr) per unit of the load `unit` on
