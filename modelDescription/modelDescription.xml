@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{ac5e4670-bb85-3e3b-1d56-8cc516877b6a}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-25T07:41:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="kingpin" guid="{c1238fdd-37fa-51c4-ef56-21ba0e544530}" description="Coupled Macpherson suspension, steering-axis, ride and handling vehicle model (Renault Logan I defaults)" author="kingpin developers" version="0.1.0" generationTool="kingpin 0.1.0" generationDateAndTime="2026-12-25T10:11:58Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="kingpin" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -700,7 +700,7 @@
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="185" description="solver.method = tsit5 or dopri5: the largest internal step (the tolerance is the one the importer gives with the experiment, else the DefaultExperiment's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.03" min="0.0001" max="0.1"/>
+      <Real unit="s" start="0.04" min="0.0001" max="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="path.distance" valueReference="186" description="Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>

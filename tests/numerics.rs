@@ -500,10 +500,10 @@ fn absurd_steps_are_refused_with_a_message_not_run() {
         (-0.01, vec![], "positive finite"),
         (0.0, vec![], "positive finite"),
         (f64::INFINITY, vec![], "positive finite"),
-        // A budget too small for the work (twenty steps at `solver.max_step` would cover 0.6 s;
+        // A budget too small for the work (twenty steps at `solver.max_step` would cover 0.8 s;
         // the steering ramp needs shorter ones): the adaptive solver stops where it ran out.
         (
-            0.599,
+            0.799,
             vec![("solver.max_steps", 20)],
             "took solver.max_steps = 20",
         ),

@@ -297,7 +297,7 @@ reals! {
     RollStiffness: "handling.roll_stiffness", CalculatedParameter Fixed, NoStart, "N.m/rad" "", [-INF, INF], "Roll stiffness: per axle t^2 k_w/2 + bar in series with the tyres";
     UndersteerGradient: "handling.understeer_gradient", CalculatedParameter Fixed, NoStart, "rad.s2/m" "deg/g", [-INF, INF], "Tyre understeer gradient K = m b/(L C_f) - m a/(L C_r) at static loads (road wheel)";
     // Appended rows keep every earlier value reference.
-    SolverMaxStep: "solver.max_step", Parameter Fixed, V(0.03), "s" "", [1.0e-4, 0.1], "solver.method = tsit5 or dopri5: the largest internal step (the tolerance is the one the importer gives with the experiment, else the DefaultExperiment's)";
+    SolverMaxStep: "solver.max_step", Parameter Fixed, V(0.04), "s" "", [1.0e-4, 0.1], "solver.method = tsit5 or dopri5: the largest internal step (the tolerance is the one the importer gives with the experiment, else the DefaultExperiment's)";
     PathDistance: "path.distance", Output Continuous, NoStart, "m" "", [-INF, INF], "Distance travelled, the integral of the forward speed (the road's coordinate under the front axle)" <= o.handling.distance;
     // Outputs: the steering axis from the hardpoints, relative to the body
     InclinationFl: "steering.fl.kingpin_inclination", Output Continuous, NoStart, "rad" "deg", [-INF, INF], "Front-left kingpin inclination: front-view angle of the axis W-F to the vertical, top inboard positive" <= o.front.inclination[0];
