@@ -150,9 +150,10 @@ pub fn cones_touched<'a>(
     let piece = *piece;
     let ([rx, ry, rpsi], [cx, cy, _]) = piece.rate_bounds();
     let h = piece.duration;
-    let travel = rx.hypot(ry) * h;
+    let speed = norm(rx, ry);
+    let travel = speed * h;
     let [[x0, y0, yaw0], [x1, _, _]] = piece.pose;
-    let reach = 0.5 * length.hypot(width);
+    let reach = 0.5 * norm(length, width);
     let (low, high) = (x0.min(x1) - travel - reach, x0.max(x1) + travel + reach);
     let first = cones.partition_point(|p| p[0] < low);
     let count = cones[first..].iter().take_while(|p| p[0] <= high).count();
@@ -184,19 +185,25 @@ pub fn cones_touched<'a>(
     // The body's lateral velocity at the start, and how far it can move from it: the rate's own
     // change, and the start's velocity turned by the heading's change.
     let lateral =
-        (vy * yaw0.cos() - vx * yaw0.sin()).abs() + cx.hypot(cy) + vx.hypot(vy) * rpsi * h;
+        (vy * yaw0.cos() - vx * yaw0.sin()).abs() + norm(cx, cy) + norm(vx, vy) * rpsi * h;
     near.iter()
         .enumerate()
         .filter(move |(_, cone)| {
             // |a| and |c| in ȧ and ċ (above) are at most the cone's distance.
-            let distance = (cone[0] - x0).hypot(cone[1] - y0) + travel;
+            let distance = norm(cone[0] - x0, cone[1] - y0) + travel;
             let slopes = [
-                (rx.hypot(ry) + rpsi * distance) * h,
+                (speed + rpsi * distance) * h,
                 (lateral + rpsi * distance) * h,
             ];
             touches(|s| g(cone, s), slopes)
         })
         .map(move |(k, _)| first + k)
+}
+
+/// The length of (x, y): the course's distances and the car's speeds are far from where `hypot`'s
+/// care against overflow matters, which costs fifty instructions a call (1 % of the lane change).
+fn norm(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
 }
 
 /// Whether both parts of g(s) are ≤ 0 at once somewhere on [0, 1], for parts whose slopes are at
