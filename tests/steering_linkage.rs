@@ -341,13 +341,17 @@ fn mirror_image_tie_rod_offsets_give_mirror_image_pull() {
         &[("suspension.fr.tierod_outer.y", -y), ("seat.y", 0.0)],
         None,
     );
-    // Small (the moments at zero steer are), but a pull, and mirrored to 1e-12 (N m, m).
+    // Small (the moments at zero steer are), but a pull, and mirrored: the drift to 1e-12 m, the
+    // torque to 1e-11 N m. The torque is the small difference of the two wheels' moments about
+    // their axes (±15.9 N m each, `steering.kingpin_moment_*`), and the mirrored runs round those
+    // differently (the wheels' sums in the other order) over a run's thousands of steps: 1e-11 N m
+    // is 6e-13 of them (2e-12 N m measured).
     assert!(
         tl.abs() > 1e-5 && dl.abs() > 1e-5,
         "a pull: {tl} N m, {dl} m"
     );
     assert!(
-        (tl + tr).abs() < 1e-12 && (dl + dr).abs() < 1e-12,
+        (tl + tr).abs() < 1e-11 && (dl + dr).abs() < 1e-12,
         "mirror images: {tl} vs {tr} N m, {dl} vs {dr} m"
     );
 }
