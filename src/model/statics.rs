@@ -431,7 +431,7 @@ impl Statics {
     }
 
     /// The wheels with the corners as the poses `k` have them, turned on to each steering-wheel
-    /// angle of `thetas`, and their road-wheel angles.
+    /// angle of `thetas`, and the tangents of their road-wheel angles.
     fn turned_to<const N: usize>(
         &self,
         k: &[Pose; 2],
@@ -441,7 +441,9 @@ impl Statics {
             let racks = thetas.map(|theta| [1.0, -1.0][i] * self.rack * theta);
             self.front[i].corner.wheels_from(&k[i], racks)
         });
-        (road_wheel_angles_of(&wheels), wheels)
+        let tangents =
+            std::array::from_fn(|n| [0, 1].map(|i| road_wheel_tangent(i, wheels[i][n].spin)));
+        (tangents, wheels)
     }
 
     /// What a K&C rig reads off the steering at arms `omega` and steering-wheel angle `theta`
@@ -456,23 +458,21 @@ impl Statics {
     /// (as `derivative` leaves them in [`crate::model::vehicle::Aux`]).
     pub fn steering_kinematics_at(&self, k: &[Pose; 2], theta: f64) -> SteeringKinematics {
         let mut out = SteeringKinematics::default();
-        let mut d = [0.0; 2];
-        for i in 0..2 {
-            let side = if i == 0 { 1.0 } else { -1.0 };
-            let (heading, arm, rack) = k[i].heading_rates();
-            let travel = k[i].velocity(k[i].wheel_centre)[2];
+        for (i, pose) in k.iter().enumerate() {
+            let (heading, arm, rack) = pose.heading_rates();
+            let travel = pose.velocity(pose.wheel_centre)[2];
             // In both corner frames a positive heading is toe-out.
             out.toe[i] = -heading;
             out.bump_steer[i] = -arm / travel;
             // Body roll φ moves the left contact point −y_l φ and the right one +|y_r| φ against
             // the body: dδ/dφ = side · arm · (∓ |y|)/(∂P_z/∂Ω).
-            out.roll_steer[i] = -arm * self.corners[i][1].abs() / k[i].velocity(k[i].contact)[2];
+            out.roll_steer[i] = -arm * self.corners[i][1].abs() / pose.velocity(pose.contact)[2];
             out.ratio[i] = 1.0 / (rack * self.rack);
-            d[i] = side * heading;
         }
-        // Each wheel's angle from its straight-ahead value at the current travel.
-        let from = |d: [f64; 2], straight: [f64; 2]| {
-            self.ackermann([d[0] - straight[0], d[1] - straight[1]])
+        // Each wheel's angle from its straight-ahead value at the current travel, as its tangent
+        // tan(δ − δ_0) = (t − t_0)/(1 + t t_0): the cotangent rule needs no angle but the error's.
+        let from = |t: [f64; 2], straight: [f64; 2]| {
+            self.ackermann([0, 1].map(|j| (t[j] - straight[j]) / (1.0 + t[j] * straight[j])))
         };
         // Near centre the cotangents' difference is 0/0 and magnifies any left–right difference of
         // the ratios: between ± the reference the straight line between the values there, at the
@@ -488,23 +488,26 @@ impl Statics {
         } else {
             let ([straight], wheels) = self.turned_to(k, [0.0]);
             out.centred = wheels.map(|w| w[0]);
-            from(d, straight)
+            from([0, 1].map(|i| road_wheel_tangent(i, k[i].spin)), straight)
         };
         out
     }
 
-    /// The Ackermann percentage and error of the road-wheel angles `d` (fl, fr, each from its
-    /// straight-ahead value): the inner wheel is the one on the side of the turn.
-    fn ackermann(&self, d: [f64; 2]) -> [f64; 2] {
-        let (inner, outer) = if d[0] + d[1] > 0.0 {
-            (d[0], d[1])
+    /// The Ackermann percentage and error of the road-wheel angles whose tangents are `t` (fl, fr,
+    /// each from its straight-ahead value): the inner wheel is the one on the side of the turn
+    /// (t_l + t_r = sin(δ_l + δ_r)/(cos δ_l cos δ_r) has the sign of δ_l + δ_r). The error is the
+    /// outer wheel's angle less the one whose cotangent is the inner's plus w/l.
+    fn ackermann(&self, t: [f64; 2]) -> [f64; 2] {
+        let (inner, outer) = if t[0] + t[1] > 0.0 {
+            (t[0], t[1])
         } else {
-            (-d[1], -d[0])
+            (-t[1], -t[0])
         };
         let (l, w) = (self.wheelbase, self.track);
+        let ideal = 1.0 / (1.0 / inner + w / l);
         [
-            100.0 * (1.0 / libm::tan(outer) - 1.0 / libm::tan(inner)) * l / w,
-            outer - libm::atan(1.0 / (1.0 / libm::tan(inner) + w / l)),
+            100.0 * (1.0 / outer - 1.0 / inner) * l / w,
+            libm::atan2(outer - ideal, 1.0 + outer * ideal),
         ]
     }
 
@@ -530,6 +533,12 @@ impl Statics {
 /// (fl, fr, each at N placements).
 fn road_wheel_angles_of<const N: usize>(wheels: &[[Wheel; N]; 2]) -> [[f64; 2]; N] {
     std::array::from_fn(|k| [0, 1].map(|i| [1.0, -1.0][i] * corner::heading(wheels[i][k].spin)))
+}
+
+/// The tangent of front wheel `i`'s road-wheel angle (ISO 8855, left positive) with the spin axis
+/// `e`: the heading's, tan atan(−e_x/e_y) ([`corner::heading`]), the right corner's mirrored.
+fn road_wheel_tangent(i: usize, e: V3) -> f64 {
+    [1.0, -1.0][i] * (-e[0] / e[1])
 }
 
 /// The wheel's heading against the body (corner frame: its front turned outboard positive) as
