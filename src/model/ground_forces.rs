@@ -40,7 +40,7 @@ pub(crate) fn tyres(
     let lagged = [0, 1, 2, 3]
         .map(|i| (p.tyres[i].relaxation_length > 0.0).then(|| s.rest_slip[i] + x[LAG + i]));
     let lateral_at = |i: usize, alpha: f64, gamma: f64, fz: f64| match lagged[i] {
-        Some(lag) => (tyre_lateral(p, i, lag, gamma, fz).0, 0.0),
+        Some(lag) => (tyre_lateral_force(p, i, lag, gamma, fz), 0.0),
         None => tyre_lateral(p, i, alpha, gamma, fz),
     };
     // The front wheels' compliance steer and camber under their tyres' loads (§3.4).
@@ -262,15 +262,22 @@ pub(crate) fn tyre_lateral(
     gamma: f64,
     fz: f64,
 ) -> (f64, f64) {
+    let (force, slope) = p.tyres[i].force_and_slope(p.tyre_model, alpha, fz);
+    (force + camber_thrust(p, i, gamma, fz), slope)
+}
+
+/// [`tyre_lateral`]'s force alone.
+fn tyre_lateral_force(p: &VehicleParams, i: usize, alpha: f64, gamma: f64, fz: f64) -> f64 {
+    p.tyres[i].force(p.tyre_model, alpha, fz) + camber_thrust(p, i, gamma, fz)
+}
+
+/// Tyre `i`'s camber thrust at the inclination `gamma` under the load `fz` (gone in the air).
+fn camber_thrust(p: &VehicleParams, i: usize, gamma: f64, fz: f64) -> f64 {
     let tyre = &p.tyres[i];
-    let camber_force = if i % 2 == 0 {
+    let thrust = if i % 2 == 0 {
         tyre.camber_stiffness * gamma
     } else {
         -tyre.camber_stiffness * gamma
     };
-    let (force, slope) = tyre.force_and_slope(p.tyre_model, alpha, fz);
-    (
-        force + camber_force * tyre::in_contact(p.tyre_stiffness[i], fz),
-        slope,
-    )
+    thrust * tyre::in_contact(p.tyre_stiffness[i], fz)
 }

@@ -141,12 +141,19 @@ impl TyreLateral {
 
     /// Lateral force at slip angle `alpha` (rad, force positive for positive slip) and load `fz`.
     pub fn force(&self, model: TyreModel, alpha: f64, fz: f64) -> f64 {
-        self.force_and_slope(model, alpha, fz).0
+        self.evaluate(model, alpha, fz, false).0
     }
 
     /// The lateral force and its slope ∂F_y/∂α at `alpha` and `fz`, N and N/rad: the slope in
     /// closed form, for the Newton solve of the compliance steer (docs/model.md §3.4).
     pub fn force_and_slope(&self, model: TyreModel, alpha: f64, fz: f64) -> (f64, f64) {
+        self.evaluate(model, alpha, fz, true)
+    }
+
+    /// The force, and its slope when `slope` (else 0): a tyre that answers to its lagged slip
+    /// needs no slope, and the Magic Formula's then takes a sine, not a sine and a cosine.
+    #[inline(always)]
+    fn evaluate(&self, model: TyreModel, alpha: f64, fz: f64, slope: bool) -> (f64, f64) {
         if fz <= 0.0 {
             return (0.0, 0.0);
         }
@@ -155,7 +162,12 @@ impl TyreLateral {
         match model {
             TyreModel::Linear => {
                 let s = c_alpha * alpha / d;
-                (d * saturate(s), c_alpha * saturate_slope(s))
+                let rate = if slope {
+                    c_alpha * saturate_slope(s)
+                } else {
+                    0.0
+                };
+                (d * saturate(s), rate)
             }
             TyreModel::MagicFormula => {
                 // F = D sin(C φ), φ = atan u, u = x − E(x − atan x), x = Bα:
@@ -164,6 +176,9 @@ impl TyreLateral {
                 let b = c_alpha / (c * d);
                 let x = b * alpha;
                 let u = x - e * (x - libm::atan(x));
+                if !slope {
+                    return (d * libm::sin(c * libm::atan(u)), 0.0);
+                }
                 let (sin, cos) = libm::sincos(c * libm::atan(u));
                 let du = b * (1.0 - e + e / (1.0 + x * x));
                 (d * sin, d * c * cos * du / (1.0 + u * u))
