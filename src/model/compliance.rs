@@ -548,44 +548,47 @@ impl Axle {
         g
     }
 
-    /// ∂²E/∂z² by central differences of each share's gradient, assembled.
+    /// ∂²E/∂z² by second differences of each share, assembled: (E(+a) − 2E + E(−a))/h² on the
+    /// diagonal and (E(+a+b) − E(+a−b) − E(−a+b) + E(−a−b))/4h² off it, 2m² + 1 share evaluations
+    /// for m coordinates (differencing the difference gradient took 4m²).
     fn hessian(&self, z: &[f64], loads: &[Loads; 2]) -> DMatrix<f64> {
         let n = z.len();
         let mut h = DMatrix::zeros(n, n);
+        let step = HESSIAN_STEP;
         for i in 0..2 {
             let index = self.indices(i);
             let m = index.len();
             let y0: Vec<f64> = index.iter().map(|&k| z[k]).collect();
-            let local_gradient = |y: &[f64]| -> Vec<f64> {
-                let mut x = y.to_vec();
-                (0..m)
-                    .map(|a| {
-                        let v = x[a];
-                        x[a] = v + GRADIENT_STEP;
-                        let up = self.share(i, &x, loads);
-                        x[a] = v - GRADIENT_STEP;
-                        let down = self.share(i, &x, loads);
-                        x[a] = v;
-                        (up - down) / (2.0 * GRADIENT_STEP)
-                    })
-                    .collect()
-            };
             let mut y = y0.clone();
-            for b in 0..m {
-                y[b] = y0[b] + HESSIAN_STEP;
-                let up = local_gradient(&y);
-                y[b] = y0[b] - HESSIAN_STEP;
-                let down = local_gradient(&y);
-                y[b] = y0[b];
-                for a in 0..m {
-                    h[(index[a], index[b])] += (up[a] - down[a]) / (2.0 * HESSIAN_STEP);
+            let mut at = |moves: &[(usize, f64)]| {
+                for &(a, d) in moves {
+                    y[a] = y0[a] + d;
+                }
+                let e = self.share(i, &y, loads);
+                for &(a, _) in moves {
+                    y[a] = y0[a];
+                }
+                e
+            };
+            let centre = at(&[]);
+            for a in 0..m {
+                let second = at(&[(a, step)]) - 2.0 * centre + at(&[(a, -step)]);
+                h[(index[a], index[a])] += second / (step * step);
+                for b in 0..a {
+                    let mixed = at(&[(a, step), (b, step)])
+                        - at(&[(a, step), (b, -step)])
+                        - at(&[(a, -step), (b, step)])
+                        + at(&[(a, -step), (b, -step)]);
+                    let v = mixed / (4.0 * step * step);
+                    h[(index[a], index[b])] += v;
+                    h[(index[b], index[a])] += v;
                 }
             }
         }
         if self.rack_free() {
             h[(n - 1, n - 1)] += self.rack_rate;
         }
-        (&h + h.transpose()) * 0.5
+        h
     }
 }
 
@@ -641,7 +644,7 @@ const CONVERGED: f64 = 1e-10;
 const MAX_ITERATIONS: usize = 50;
 /// Step of the gradient's differences, m or rad.
 const GRADIENT_STEP: f64 = 1e-6;
-/// Step of the Hessian's differences of the gradient, m or rad.
+/// Step of the Hessian's second differences, m or rad.
 const HESSIAN_STEP: f64 = 1e-5;
 
 #[cfg(test)]
