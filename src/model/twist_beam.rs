@@ -84,33 +84,36 @@ impl TwistBeam {
             return None;
         }
         // Side view about the pivot line (x forward, z up): the wheel centre at (−l_a, R − z_p).
+        // Turned about the pivot until it has risen by z it is at (−√(r² − (l_z + z)²), l_z + z),
+        // r the lever's length: the branch through the design position, where the lever points
+        // back (clamped at the lever's reach).
         let lever = [-self.arm_length, wheel_radius - self.pivot_height];
-        let turn = |v: [f64; 2], b: f64| {
-            let (s, c) = libm::sincos(b);
-            [v[0] * c - v[1] * s, v[0] * s + v[1] * c]
-        };
-        // The arm angle that lifts the wheel centre by z: with the lever (l_x, l_z) = r (cos φ,
-        // sin φ), l_x sin β + l_z cos β = r sin(β + φ) = l_z + z, on the branch through β = 0 (the
-        // lever points back, so φ is in the left half-plane and β + φ = π − asin(…)).
-        let r = libm::hypot(lever[0], lever[1]);
-        let phase = libm::atan2(lever[1], lever[0]);
-        let angle = |z: f64| {
-            let b =
-                std::f64::consts::PI - libm::asin(((lever[1] + z) / r).clamp(-1.0, 1.0)) - phase;
-            (b + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
-        };
-        let beta = travel.map(angle);
-        let shear = turn(
+        let r2 = lever[0] * lever[0] + lever[1] * lever[1];
+        let r = r2.sqrt();
+        let wheel = travel.map(|z| {
+            let height = (lever[1] + z).clamp(-r, r);
+            [-(r2 - height * height).max(0.0).sqrt(), height]
+        });
+        // The cross beam turns with the arms' mean angle: its direction bisects the two arms'
+        // turns (cos β, sin β) = (l·w, l × w)/r², whose angles differ by far less than π.
+        let turned = wheel.map(|w| {
             [
-                -self.beam_offset,
-                self.shear_centre_height - self.pivot_height,
-            ],
-            (beta[0] + beta[1]) / 2.0,
-        );
+                (lever[0] * w[0] + lever[1] * w[1]) / r2,
+                (lever[0] * w[1] - lever[1] * w[0]) / r2,
+            ]
+        });
+        let sum = [turned[0][0] + turned[1][0], turned[0][1] + turned[1][1]];
+        let norm = (sum[0] * sum[0] + sum[1] * sum[1]).sqrt();
+        let (c, s) = (sum[0] / norm, sum[1] / norm);
+        let base = [
+            -self.beam_offset,
+            self.shear_centre_height - self.pivot_height,
+        ];
+        let shear = [base[0] * c - base[1] * s, base[0] * s + base[1] * c];
         // Front view (y lateral, z up from the static ground) of each side's contact point and
         // instant centre; the right side is the mirror image.
         let side = |i: usize, sign: f64| {
-            let w = turn(lever, beta[i]);
+            let w = wheel[i];
             let tau = w[0] / shear[0];
             let ic = [
                 sign * self.pivot_lateral * (1.0 - tau),
