@@ -644,7 +644,9 @@ const CONVERGED: f64 = 1e-10;
 const MAX_ITERATIONS: usize = 50;
 /// Step of the gradient's differences, m or rad.
 const GRADIENT_STEP: f64 = 1e-6;
-/// Step of the Hessian's second differences, m or rad.
+/// Step of the Hessian's second differences, m or rad: their rounding, ε |E| / h² with |E| a few
+/// hundred joules (the strut spring's preload energy), is ~1e-3 N/m against joint rates of 1e5 N/m
+/// and up, and their truncation (h/ℓ)² with ℓ the corner's lengths (0.1–0.5 m) is ~1e-8.
 const HESSIAN_STEP: f64 = 1e-5;
 
 #[cfg(test)]
