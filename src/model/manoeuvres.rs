@@ -237,7 +237,8 @@ impl Manoeuvre {
 fn preview_point(view: &DriverView, preview: f64) -> [f64; 2] {
     let lp = (view.speed * preview).max(2.0);
     let [x, y, psi] = view.pose;
-    [x + lp * libm::cos(psi), y + lp * libm::sin(psi)]
+    let (sin, cos) = libm::sincos(psi);
+    [x + lp * cos, y + lp * sin]
 }
 
 /// Steering-wheel angle of the preview driver: δ = (L + K u²) · gain · 2 e / L_p².
