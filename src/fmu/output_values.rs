@@ -10,7 +10,6 @@ use super::outputs::{
     Tyres,
 };
 use super::{KingpinFmu, settings_pull};
-use crate::model::corner::Wheel;
 use crate::model::macpherson::CornerDynamics;
 use crate::model::statics::Statics;
 use crate::model::vehicle::{self, Aux, Inputs, STATES, SteerInput};
@@ -47,6 +46,7 @@ impl KingpinFmu {
         };
         // The same arms with the rack centred: what the travel does, apart from the steer.
         let centred = kc.centred;
+        let centred_camber = centred.map(|w| w.camber());
         Some(Outputs {
             ride: Ride {
                 heave: x[vehicle::HEAVE],
@@ -65,7 +65,7 @@ impl KingpinFmu {
                 slip: aux.slip,
                 lateral_force: aux.fy,
             },
-            front: front(s, &x, aux, &centred),
+            front: front(s, &x, aux, &centred_camber),
             rear: Rear {
                 travel: aux.rear_travel,
                 camber: aux.rear_camber,
@@ -84,7 +84,7 @@ impl KingpinFmu {
                 wheel_rate: sw_rate,
                 kingpin_moment: aux.kingpin_moment,
                 wheel_torque: aux.steering_torque,
-                camber_from_steer: [0, 1].map(|i| aux.camber[i] - centred[i].camber()),
+                camber_from_steer: [0, 1].map(|i| aux.camber[i] - centred_camber[i]),
                 lift: -[0, 1]
                     .map(|i| aux.front[i].map_or(0.0, |k| k.contact[2] - centred[i].contact[2]))
                     .iter()
@@ -151,9 +151,9 @@ impl KingpinFmu {
     }
 }
 
-/// The front corners' outputs, once the derivative has placed them (`aux.front`); `centred` the
-/// same arms with the rack centred.
-fn front(s: &Statics, x: &SVector<f64, STATES>, aux: &Aux, centred: &[Wheel; 2]) -> Front {
+/// The front corners' outputs, once the derivative has placed them (`aux.front`); `centred_camber`
+/// the wheels' camber on the same arms with the rack centred.
+fn front(s: &Statics, x: &SVector<f64, STATES>, aux: &Aux, centred_camber: &[f64; 2]) -> Front {
     let mut f = Front::default();
     for (i, k) in aux.front.iter().enumerate() {
         let Some(k) = k else { continue };
@@ -162,7 +162,7 @@ fn front(s: &Statics, x: &SVector<f64, STATES>, aux: &Aux, centred: &[Wheel; 2])
         f.strut[i] = rest.strut_length - k.strut_length;
         f.strut_rate[i] = -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i];
         f.travel[i] = k.wheel_centre[2] - rest.wheel_centre[2];
-        f.camber[i] = centred[i].camber() - rest.camber();
+        f.camber[i] = centred_camber[i] - rest.camber();
         f.track[i] = k.contact[1] - rest.contact[1];
         f.recession[i] = k.wheel_centre[0] - rest.wheel_centre[0];
         (f.anti_dive[i], f.anti_lift[i]) = s.anti_pitch(k);
