@@ -40,9 +40,9 @@ impl KingpinFmu {
             SteerInput::Torque(_) => (x[vehicle::SW], x[vehicle::SW + 1]),
         };
         let spectral = self.spectrum.map_or([0.0; 3], |(_, v)| v);
-        let kc = match aux.front {
-            [Some(fl), Some(fr)] => s.steering_kinematics_at(&[fl, fr], sw),
-            _ => s.steering_kinematics([x[vehicle::ARM], x[vehicle::ARM + 1]], sw),
+        let kc = match &aux.front {
+            Some(poses) => s.steering_kinematics_at(poses, sw),
+            None => s.steering_kinematics([x[vehicle::ARM], x[vehicle::ARM + 1]], sw),
         };
         // The same arms with the rack centred: what the travel does, apart from the steer.
         let centred = kc.centred;
@@ -86,7 +86,10 @@ impl KingpinFmu {
                 wheel_torque: aux.steering_torque,
                 camber_from_steer: [0, 1].map(|i| aux.camber[i] - centred_camber[i]),
                 lift: -[0, 1]
-                    .map(|i| aux.front[i].map_or(0.0, |k| k.contact[2] - centred[i].contact[2]))
+                    .map(|i| {
+                        (aux.front.as_ref())
+                            .map_or(0.0, |k| k[i].contact[2] - centred[i].contact[2])
+                    })
                     .iter()
                     .sum::<f64>()
                     / 2.0,
@@ -155,26 +158,25 @@ impl KingpinFmu {
 /// the wheels' camber on the same arms with the rack centred.
 fn front(s: &Statics, x: &SVector<f64, STATES>, aux: &Aux, centred_camber: &[f64; 2]) -> Front {
     let mut f = Front::default();
-    for (i, k) in aux.front.iter().enumerate() {
-        let Some(k) = k else { continue };
-        let rest = &s.rest()[i];
-        f.arm[i] = x[vehicle::ARM + i];
-        f.strut[i] = rest.strut_length - k.strut_length;
-        f.strut_rate[i] = -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i];
-        f.travel[i] = k.wheel_centre[2] - rest.wheel_centre[2];
-        f.camber[i] = centred_camber[i] - rest.camber();
-        f.track[i] = k.contact[1] - rest.contact[1];
-        f.recession[i] = k.wheel_centre[0] - rest.wheel_centre[0];
-        (f.anti_dive[i], f.anti_lift[i]) = s.anti_pitch(k);
-        f.motion_ratio[i] = CornerDynamics::motion_ratio(k);
-        let a = k.axis_angles();
-        f.inclination[i] = a.inclination;
-        f.scrub[i] = a.scrub_radius;
-        f.caster[i] = a.caster;
-        f.caster_trail[i] = a.caster_trail;
-    }
-    if let [Some(fl), Some(fr)] = aux.front {
-        f.roll_centre = s.front_roll_centre(&[fl, fr]).1;
+    if let Some(poses) = &aux.front {
+        for (i, k) in poses.iter().enumerate() {
+            let rest = &s.rest()[i];
+            f.arm[i] = x[vehicle::ARM + i];
+            f.strut[i] = rest.strut_length - k.strut_length;
+            f.strut_rate[i] = -k.strut_length_rate * x[vehicle::NQ + vehicle::ARM + i];
+            f.travel[i] = k.wheel_centre[2] - rest.wheel_centre[2];
+            f.camber[i] = centred_camber[i] - rest.camber();
+            f.track[i] = k.contact[1] - rest.contact[1];
+            f.recession[i] = k.wheel_centre[0] - rest.wheel_centre[0];
+            (f.anti_dive[i], f.anti_lift[i]) = s.anti_pitch(k);
+            f.motion_ratio[i] = CornerDynamics::motion_ratio(k);
+            let a = k.axis_angles();
+            f.inclination[i] = a.inclination;
+            f.scrub[i] = a.scrub_radius;
+            f.caster[i] = a.caster;
+            f.caster_trail[i] = a.caster_trail;
+        }
+        f.roll_centre = s.front_roll_centre(poses).1;
     }
     f.compliance_steer = aux.compliance_steer;
     f.compliance_camber = aux.compliance_camber;

@@ -396,6 +396,14 @@ impl Corner {
     /// The pose at arm rotation `omega` (rad, about the pivot axis from the design position) with
     /// the inner tie-rod joint moved `rack` along y (m).
     pub fn solve(&self, omega: f64, rack: f64) -> Pose {
+        let mut pose = Pose::default();
+        self.solve_into(omega, rack, &mut pose);
+        pose
+    }
+
+    /// [`Corner::solve`] into `pose`, where the model keeps it: a returned pose is copied on its
+    /// way there (57 numbers, twice per evaluation of the model).
+    pub fn solve_into(&self, omega: f64, rack: f64, pose: &mut Pose) {
         let p = &self.points;
         let a = self.arm_axis;
         let w = self.ball_joint_at(omega);
@@ -442,7 +450,7 @@ impl Corner {
             cross(omega_rate, cross(omega_rate, arm_end)),
         );
         let mu2 = -(dot(v_outer, v_outer) + dot(m, a_outer)) / f;
-        Pose {
+        *pose = Pose {
             arm: omega,
             rack,
             ball_joint: w,
@@ -463,7 +471,7 @@ impl Corner {
             angular_curvature: add(normal2, scale(u, mu2)),
             rack_angular_rate: scale(u, m[1] / f),
             reached: knuckle.reached,
-        }
+        };
     }
 
     /// The knuckle placed on its joints (steps 2–4 of the module docs) with the ball joint at `w`,

@@ -182,8 +182,12 @@ fn slips(
         side * (k.velocity(k.contact)[1] * arm_rate) + k.rack_velocity(k.contact)[1] * rack_rate
     };
     let scrub_rate = [
-        aux.front[0].map_or(0.0, |k| front_scrub(&k, x[NQ + ARM], 1.0)),
-        aux.front[1].map_or(0.0, |k| front_scrub(&k, x[NQ + ARM + 1], -1.0)),
+        aux.front
+            .as_ref()
+            .map_or(0.0, |k| front_scrub(&k[0], x[NQ + ARM], 1.0)),
+        aux.front
+            .as_ref()
+            .map_or(0.0, |k| front_scrub(&k[1], x[NQ + ARM + 1], -1.0)),
         rear_scrub_rate,
         rear_scrub_rate,
     ];
@@ -231,7 +235,7 @@ pub(crate) fn steering_loads(
     // flip.
     aux.rack_force = 0.0;
     for i in 0..2 {
-        let Some(k) = &aux.front[i] else {
+        let Some(k) = aux.front.as_ref().map(|f| &f[i]) else {
             continue;
         };
         let side = if i == 0 { 1.0 } else { -1.0 };

@@ -219,8 +219,10 @@ pub struct Aux {
     pub fx: [f64; 4],
     /// Road-wheel angles fl, fr as (sin, cos), vehicle axes (left positive).
     pub heading: [(f64, f64); 2],
-    /// Front corners' poses fl, fr.
-    pub front: [Option<Pose>; 2],
+    /// Front corners' poses fl, fr (none before the first evaluation). Solved in place and read by
+    /// reference: a pose is 57 numbers, and copying the poses in and out took 2 % of the lane
+    /// change's instructions.
+    pub front: Option<[Pose; 2]>,
     /// Rear suspension travel (wheel relative to body, up), m.
     pub rear_travel: [f64; 2],
     /// Rear camber against the body rl, rr (top outboard), rad.
@@ -371,12 +373,16 @@ fn front_corners(
     let mut travel = [0.0; 2];
     let mut jz = [0.0; 2];
     let mut heading = [(0.0, 1.0); 2];
+    let poses = aux.front.get_or_insert_with(Default::default);
     for i in 0..2 {
         let g = lever(s.corners[i]);
         let side = if i == 0 { 1.0 } else { -1.0 };
-        let k = s.front[i].corner.solve(x[ARM + i], side * rack);
+        s.front[i]
+            .corner
+            .solve_into(x[ARM + i], side * rack, &mut poses[i]);
+        let k = &poses[i];
         let rows = s.front[i].rows(
-            &k,
+            k,
             s.lambda_free[i],
             s.rest[i].contact[2],
             x[NQ + ARM + i],
@@ -403,7 +409,6 @@ fn front_corners(
         aux.tyre_deflection[i] = rows.tyre_deflection;
         aux.camber[i] = k.camber();
         heading[i] = wheel_heading(k.spin);
-        aux.front[i] = Some(k);
     }
     // Road-wheel angles in vehicle axes (left positive; the right corner's frame is the mirror),
     // as (sin, cos): the angles themselves are only read at the outputs.
