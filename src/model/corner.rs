@@ -41,41 +41,60 @@
 use serde::{Deserialize, Serialize};
 
 use crate::model::kingpin::{AxisAngles, V3, cross, dot, sub};
+use crate::model::lanes::{Lane, Pair};
 
-/// One front corner's hardpoints at the design position, in its corner frame (m).
+/// One front corner's hardpoints at the design position, in its corner frame (m); a [`Pair`] of
+/// them holds both front corners'.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-pub struct CornerPoints {
+pub struct CornerPoints<L = f64> {
     /// A point of the lower arm's pivot axis (the front bushing).
-    pub arm_front: V3,
+    pub arm_front: [L; 3],
     /// A second point of the pivot axis (the rear bushing).
-    pub arm_rear: V3,
+    pub arm_rear: [L; 3],
     /// Lower ball joint W, between the arm and the knuckle.
-    pub ball_joint: V3,
+    pub ball_joint: [L; 3],
     /// A knuckle point on the strut's axis (the axis runs from it through the top mount).
-    pub strut_lower: V3,
+    pub strut_lower: [L; 3],
     /// Strut top mount F (body): the upper strut's pivot.
-    pub top_mount: V3,
+    pub top_mount: [L; 3],
     /// Outer tie-rod joint T on the steering arm, with the wheel straight ahead.
-    pub tie_rod_outer: V3,
+    pub tie_rod_outer: [L; 3],
     /// Inner tie-rod joint I on the rack, centred.
-    pub tie_rod_inner: V3,
+    pub tie_rod_inner: [L; 3],
     /// Wheel centre C, with the wheel straight ahead.
-    pub wheel_centre: V3,
+    pub wheel_centre: [L; 3],
     /// Loaded wheel radius R_w.
-    pub wheel_radius: f64,
+    pub wheel_radius: L,
 }
 
-type M3 = [[f64; 3]; 3];
+impl CornerPoints<Pair> {
+    /// The left corner's points in the first lane, the right's in the second.
+    fn pair(l: &CornerPoints, r: &CornerPoints) -> CornerPoints<Pair> {
+        CornerPoints {
+            arm_front: Pair::zip3(l.arm_front, r.arm_front),
+            arm_rear: Pair::zip3(l.arm_rear, r.arm_rear),
+            ball_joint: Pair::zip3(l.ball_joint, r.ball_joint),
+            strut_lower: Pair::zip3(l.strut_lower, r.strut_lower),
+            top_mount: Pair::zip3(l.top_mount, r.top_mount),
+            tie_rod_outer: Pair::zip3(l.tie_rod_outer, r.tie_rod_outer),
+            tie_rod_inner: Pair::zip3(l.tie_rod_inner, r.tie_rod_inner),
+            wheel_centre: Pair::zip3(l.wheel_centre, r.wheel_centre),
+            wheel_radius: Pair::new([l.wheel_radius, r.wheel_radius]),
+        }
+    }
+}
 
-fn add(a: V3, b: V3) -> V3 {
+type M3<L = f64> = [[L; 3]; 3];
+
+fn add<L: Lane>(a: [L; 3], b: [L; 3]) -> [L; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
-fn scale(a: V3, k: f64) -> V3 {
+fn scale<L: Lane>(a: [L; 3], k: L) -> [L; 3] {
     [a[0] * k, a[1] * k, a[2] * k]
 }
 
-fn apply(r: &M3, v: V3) -> V3 {
+fn apply<L: Lane>(r: &M3<L>, v: [L; 3]) -> [L; 3] {
     [
         r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
         r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
@@ -83,8 +102,8 @@ fn apply(r: &M3, v: V3) -> V3 {
     ]
 }
 
-fn multiply(a: &M3, b: &M3) -> M3 {
-    let mut m = [[0.0; 3]; 3];
+fn multiply<L: Lane>(a: &M3<L>, b: &M3<L>) -> M3<L> {
+    let mut m = [[L::default(); 3]; 3];
     for (i, row) in m.iter_mut().enumerate() {
         for (j, v) in row.iter_mut().enumerate() {
             *v = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
@@ -95,8 +114,8 @@ fn multiply(a: &M3, b: &M3) -> M3 {
 
 /// The rotation about the unit axis `u` by the angle whose (sin, cos) is given:
 /// I cos δ + (1 − cos δ) u uᵀ + sin δ \[u\]× (Rodrigues).
-pub fn rotation(u: V3, (s, c): (f64, f64)) -> M3 {
-    let k = 1.0 - c;
+pub fn rotation<L: Lane>(u: [L; 3], (s, c): (L, L)) -> M3<L> {
+    let k = L::splat(1.0) - c;
     [
         [
             c + k * u[0] * u[0],
@@ -118,10 +137,11 @@ pub fn rotation(u: V3, (s, c): (f64, f64)) -> M3 {
 
 /// The smallest rotation taking the unit vector `a` onto the unit vector `b`:
 /// c I + [v]× + v vᵀ/(1 + c) with v = a × b, c = a·b (a and b less than 180° apart).
-fn alignment(a: V3, b: V3) -> M3 {
+fn alignment<L: Lane>(a: [L; 3], b: [L; 3]) -> M3<L> {
     let v = cross(a, b);
     let c = dot(a, b);
-    let k = 1.0 / (1.0 + c);
+    let one = L::splat(1.0);
+    let k = one / (one + c);
     [
         [
             c + k * v[0] * v[0],
@@ -147,13 +167,14 @@ fn unit(v: V3) -> V3 {
 
 /// The lowest point of the wheel disc of centre `c`, unit spin axis `e` and radius `r`: where it
 /// meets a flat road.
-pub fn lowest_point(c: V3, e: V3, r: f64) -> V3 {
-    let s = (1.0 - e[2] * e[2]).max(1e-300).sqrt();
+pub fn lowest_point<L: Lane>(c: [L; 3], e: [L; 3], r: L) -> [L; 3] {
+    let one = L::splat(1.0);
+    let s = (one - e[2] * e[2]).at_least(1e-300).sqrt();
     let k = r / s;
     [
         c[0] + k * e[2] * e[0],
         c[1] + k * e[2] * e[1],
-        c[2] + k * (e[2] * e[2] - 1.0),
+        c[2] + k * (e[2] * e[2] - one),
     ]
 }
 
@@ -187,69 +208,100 @@ pub fn camber(spin: V3) -> f64 {
     -libm::asin(spin[2])
 }
 
-/// A corner ready to solve: its hardpoints and the quantities the design position fixes.
+/// A corner ready to solve: its hardpoints and the quantities the design position fixes; as
+/// `Corner<Pair>`, both front corners, solved together ([`Corner::solve_pair_into`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Corner {
-    points: CornerPoints,
+pub struct Corner<L = f64> {
+    points: CornerPoints<L>,
     /// Unit direction of the arm's pivot axis.
-    arm_axis: V3,
+    arm_axis: [L; 3],
     /// The foot of the ball joint's perpendicular on the strut axis, at design (a knuckle point).
-    strut_foot: V3,
+    strut_foot: [L; 3],
     /// Unit direction of the strut axis at design, towards the top mount.
-    strut_direction: V3,
+    strut_direction: [L; 3],
     /// The ball joint's squared distance from the strut axis, e².
-    offset2: f64,
+    offset2: L,
     /// The wheel's spin axis at design before the static toe (static camber only).
-    spin: V3,
+    spin: [L; 3],
     /// The tie rod's squared length, from the static toe.
-    length2: f64,
+    length2: L,
     /// The sign of sin γ at the design position (module docs, step 4).
-    branch: f64,
+    branch: L,
 }
 
 /// The corner's bodies at one arm rotation Ω and rack travel s, with their rates.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Pose {
+pub struct Pose<L: Lane = f64> {
     /// The arm rotation Ω this pose is at, rad.
-    pub arm: f64,
+    pub arm: L,
     /// The rack travel s this pose is at (the inner joint's, along y), m.
-    pub rack: f64,
+    pub rack: L,
     /// Ball joint W.
-    pub ball_joint: V3,
+    pub ball_joint: [L; 3],
     /// Top mount F.
-    pub top_mount: V3,
+    pub top_mount: [L; 3],
     /// The knuckle's rotation from the design hardpoints (rows).
-    rotation: M3,
+    rotation: M3<L>,
     /// Unit steering axis u = (F − W)/|F − W|.
-    pub axis: V3,
+    pub axis: [L; 3],
     /// Unit strut direction d, towards the top mount.
-    pub strut_direction: V3,
+    pub strut_direction: [L; 3],
     /// Strut length τ: from the foot of the ball joint's perpendicular to F, along the strut.
-    pub strut_length: f64,
+    pub strut_length: L,
     /// dτ/dΩ.
-    pub strut_length_rate: f64,
+    pub strut_length_rate: L,
     /// Wheel centre C.
-    pub wheel_centre: V3,
+    pub wheel_centre: [L; 3],
     /// Unit spin axis e, outboard.
-    pub spin: V3,
+    pub spin: [L; 3],
     /// Contact point P: the lowest point of the wheel disc.
-    pub contact: V3,
+    pub contact: [L; 3],
     /// Outer tie-rod joint T.
-    pub tie_rod_outer: V3,
+    pub tie_rod_outer: [L; 3],
     /// Inner tie-rod joint I (with the rack's travel).
-    pub tie_rod_inner: V3,
+    pub tie_rod_inner: [L; 3],
     /// W′ = dW/dΩ.
-    ball_joint_rate: V3,
+    ball_joint_rate: [L; 3],
     /// W″.
-    ball_joint_curvature: V3,
+    ball_joint_curvature: [L; 3],
     /// ω: the knuckle's angular velocity per unit Ω̇ (rack held).
-    pub angular_rate: V3,
+    pub angular_rate: [L; 3],
     /// α = dω/dΩ.
-    pub angular_curvature: V3,
+    pub angular_curvature: [L; 3],
     /// The knuckle's angular velocity per unit ṡ of the rack (arm held): along u.
-    pub rack_angular_rate: V3,
+    pub rack_angular_rate: [L; 3],
     /// False when the tie rod cannot reach (beyond its toggle): the knuckle is then at the toggle.
-    pub reached: bool,
+    pub reached: L::Mask,
+}
+
+impl Pose<Pair> {
+    /// The corner of lane `i` (0 left, 1 right).
+    #[inline(always)]
+    fn lane(&self, i: usize) -> Pose {
+        let v = |v: [Pair; 3]| Pair::lane3(v, i);
+        Pose {
+            arm: self.arm.lanes()[i],
+            rack: self.rack.lanes()[i],
+            ball_joint: v(self.ball_joint),
+            top_mount: v(self.top_mount),
+            rotation: self.rotation.map(v),
+            axis: v(self.axis),
+            strut_direction: v(self.strut_direction),
+            strut_length: self.strut_length.lanes()[i],
+            strut_length_rate: self.strut_length_rate.lanes()[i],
+            wheel_centre: v(self.wheel_centre),
+            spin: v(self.spin),
+            contact: v(self.contact),
+            tie_rod_outer: v(self.tie_rod_outer),
+            tie_rod_inner: v(self.tie_rod_inner),
+            ball_joint_rate: v(self.ball_joint_rate),
+            ball_joint_curvature: v(self.ball_joint_curvature),
+            angular_rate: v(self.angular_rate),
+            angular_curvature: v(self.angular_curvature),
+            rack_angular_rate: v(self.rack_angular_rate),
+            reached: self.reached[i],
+        }
+    }
 }
 
 impl Corner {
@@ -368,26 +420,29 @@ impl Corner {
         }
         d
     }
+}
 
+/// The closure, for one corner (`f64`) or both front corners at once ([`Pair`]).
+impl<L: Lane> Corner<L> {
     /// A, B, C of the rod's length condition (module docs, step 4) for the axis `u`, the knuckle
     /// vector `r0` from W to the outer joint before the turn about u, and d = W − I.
-    fn rod_coefficients(&self, u: V3, r0: V3, d: V3) -> (f64, f64, f64) {
+    fn rod_coefficients(&self, u: [L; 3], r0: [L; 3], d: [L; 3]) -> (L, L, L) {
         let (h, ud) = (dot(u, r0), dot(u, d));
         (
             dot(d, r0) - h * ud,
             dot(d, cross(u, r0)),
-            0.5 * (self.length2 - dot(d, d) - dot(r0, r0)) - h * ud,
+            L::splat(0.5) * (self.length2 - dot(d, d) - dot(r0, r0)) - h * ud,
         )
     }
 
     /// Step 1 of the module docs: the ball joint with the arm turned `omega` about its pivot axis.
     #[inline(always)]
-    fn ball_joint_at(&self, omega: f64) -> V3 {
+    fn ball_joint_at(&self, omega: L) -> [L; 3] {
         let p = &self.points;
         add(
             p.arm_rear,
             apply(
-                &rotation(self.arm_axis, libm::sincos(omega)),
+                &rotation(self.arm_axis, omega.sincos()),
                 sub(p.ball_joint, p.arm_rear),
             ),
         )
@@ -395,7 +450,7 @@ impl Corner {
 
     /// The pose at arm rotation `omega` (rad, about the pivot axis from the design position) with
     /// the inner tie-rod joint moved `rack` along y (m).
-    pub fn solve(&self, omega: f64, rack: f64) -> Pose {
+    pub fn solve(&self, omega: L, rack: L) -> Pose<L> {
         let mut pose = Pose::default();
         self.solve_into(omega, rack, &mut pose);
         pose
@@ -403,7 +458,8 @@ impl Corner {
 
     /// [`Corner::solve`] into `pose`, where the model keeps it: a returned pose is copied on its
     /// way there (57 numbers, twice per evaluation of the model).
-    pub fn solve_into(&self, omega: f64, rack: f64, pose: &mut Pose) {
+    #[inline(always)]
+    pub fn solve_into(&self, omega: L, rack: L, pose: &mut Pose<L>) {
         let p = &self.points;
         let a = self.arm_axis;
         let w = self.ball_joint_at(omega);
@@ -429,7 +485,7 @@ impl Corner {
         // First rates, from the differentiated constraints (module docs).
         let dq = dot(d, q);
         let dtau = -dot(dw, q) / dq;
-        let g = scale(add(dw, scale(d, dtau)), -1.0);
+        let g = scale(add(dw, scale(d, dtau)), L::splat(-1.0));
         let normal = scale(cross(q, g), inverse_l * inverse_l);
         let arm_end = sub(outer, w);
         let m = sub(outer, inner);
@@ -442,7 +498,7 @@ impl Corner {
             scale(cross(omega_rate, d), dtau),
         );
         let ddtau = -dot(q, h) / dq;
-        let g2 = scale(add(h, scale(d, ddtau)), -1.0);
+        let g2 = scale(add(h, scale(d, ddtau)), L::splat(-1.0));
         let normal2 = scale(cross(q, g2), inverse_l * inverse_l);
         let v_outer = add(dw, cross(omega_rate, arm_end));
         let a_outer = add(
@@ -481,7 +537,7 @@ impl Corner {
     // Inlined into `solve` on the hot path: as a call it cost 2.6 % more instructions on the lane
     // change (callgrind, benches/fmi_overhead).
     #[inline(always)]
-    pub fn place(&self, w: V3, top: V3, inner: V3) -> Knuckle {
+    pub fn place(&self, w: [L; 3], top: [L; 3], inner: [L; 3]) -> Knuckle<L> {
         let a = self.align(w, top);
         let (turn, reached) = self.rod_turn(a.ball_joint, a.axis, a.arm_end, inner);
         Knuckle {
@@ -498,13 +554,13 @@ impl Corner {
     /// Steps 2–3 of the module docs: the strut's length and the knuckle turned so that its strut
     /// axis passes through the top mount, before the turn about the steering axis.
     #[inline(always)]
-    fn align(&self, w: V3, top: V3) -> Aligned {
+    fn align(&self, w: [L; 3], top: [L; 3]) -> Aligned<L> {
         let p = &self.points;
         // 2. The strut's length.
         let q = sub(top, w);
         let l2 = dot(q, q);
-        let inverse_l = 1.0 / l2.sqrt();
-        let tau = (l2 - self.offset2).max(0.0).sqrt();
+        let inverse_l = L::splat(1.0) / l2.sqrt();
+        let tau = (l2 - self.offset2).at_least(0.0).sqrt();
         // 3. The knuckle turned so that its strut axis passes through F.
         let along = sub(
             add(self.strut_foot, scale(self.strut_direction, tau)),
@@ -528,19 +584,48 @@ impl Corner {
     /// before the turn, and whether the rod reaches (at its toggle otherwise). From a knuckle that
     /// has already turned, it gives the turn from there: turning `arm_end` about u shifts β alone.
     #[inline(always)]
-    fn rod_turn(&self, w: V3, u: V3, arm_end: V3, inner: V3) -> ((f64, f64), bool) {
+    fn rod_turn(&self, w: [L; 3], u: [L; 3], arm_end: [L; 3], inner: [L; 3]) -> ((L, L), L::Mask) {
         let (ca, cb, cc) = self.rod_coefficients(u, arm_end, sub(w, inner));
-        let inverse_rho = 1.0 / (ca * ca + cb * cb).sqrt();
+        let one = L::splat(1.0);
+        let inverse_rho = one / (ca * ca + cb * cb).sqrt();
         let ratio = cc * inverse_rho;
-        let cg = ratio.clamp(-1.0, 1.0);
-        let sg = self.branch * (1.0 - cg * cg).sqrt();
+        let cg = ratio.clamp_unit();
+        let sg = self.branch * (one - cg * cg).sqrt();
         let (cbeta, sbeta) = (ca * inverse_rho, cb * inverse_rho);
         (
             (sbeta * cg + cbeta * sg, cbeta * cg - sbeta * sg),
-            ratio.abs() <= 1.0,
+            ratio.within_unit(),
         )
     }
+}
 
+impl Corner<Pair> {
+    /// Both front corners, the left in the first lane and the right in the second.
+    pub fn pair(l: &Corner, r: &Corner) -> Corner<Pair> {
+        let zip = |a: f64, b: f64| Pair::new([a, b]);
+        Corner {
+            points: CornerPoints::pair(&l.points, &r.points),
+            arm_axis: Pair::zip3(l.arm_axis, r.arm_axis),
+            strut_foot: Pair::zip3(l.strut_foot, r.strut_foot),
+            strut_direction: Pair::zip3(l.strut_direction, r.strut_direction),
+            offset2: zip(l.offset2, r.offset2),
+            spin: Pair::zip3(l.spin, r.spin),
+            length2: zip(l.length2, r.length2),
+            branch: zip(l.branch, r.branch),
+        }
+    }
+
+    /// Both corners' [`Corner::solve_into`] at once, each corner's arm rotation and rack travel
+    /// (in its own frame) given: the same operations, two-wide, so `poses` equal the corners'
+    /// own solutions bit for bit.
+    pub fn solve_pair_into(&self, omega: [f64; 2], rack: [f64; 2], poses: &mut [Pose; 2]) {
+        let mut pair = Pose::default();
+        self.solve_into(Pair::new(omega), Pair::new(rack), &mut pair);
+        *poses = [pair.lane(0), pair.lane(1)];
+    }
+}
+
+impl Corner {
     /// The wheel alone (spin axis and contact point) at arm rotation `omega` for each rack travel
     /// of `racks`: the poses' `spin` and `contact` without their rates, the knuckle aligned on the
     /// strut once for all of them (only the turn about the steering axis depends on the rack).
@@ -597,45 +682,48 @@ impl Corner {
 
 /// The knuckle aligned on its strut, before the turn about the steering axis ([`Corner::align`]).
 #[derive(Debug, Clone, Copy)]
-struct Aligned {
-    ball_joint: V3,
-    strut: V3,
-    inverse_length: f64,
-    axis: V3,
-    strut_length: f64,
-    aligned: M3,
+struct Aligned<L> {
+    ball_joint: [L; 3],
+    strut: [L; 3],
+    inverse_length: L,
+    axis: [L; 3],
+    strut_length: L,
+    aligned: M3<L>,
     /// The outer tie-rod joint less the ball joint, aligned.
-    arm_end: V3,
+    arm_end: [L; 3],
 }
 
 /// The knuckle placed on its joints ([`Corner::place`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Knuckle {
+pub struct Knuckle<L: Lane = f64> {
     /// Ball joint W.
-    pub ball_joint: V3,
+    pub ball_joint: [L; 3],
     /// F − W.
-    strut: V3,
+    strut: [L; 3],
     /// 1/|F − W|.
-    inverse_length: f64,
+    inverse_length: L,
     /// Unit steering axis (F − W)/|F − W|.
-    pub axis: V3,
+    pub axis: [L; 3],
     /// Strut length τ (module docs, step 2).
-    pub strut_length: f64,
+    pub strut_length: L,
     /// The knuckle's rotation from the design hardpoints.
-    rotation: M3,
+    rotation: M3<L>,
     /// False when the tie rod cannot reach (the knuckle is then at the toggle).
-    pub reached: bool,
+    pub reached: L::Mask,
 }
 
-impl Knuckle {
+impl<L: Lane> Knuckle<L> {
     /// Where the knuckle point that sits at `design` in the design hardpoints `points` is now.
-    pub fn carry(&self, design: V3, points: &CornerPoints) -> V3 {
+    #[inline(always)]
+    pub fn carry(&self, design: [L; 3], points: &CornerPoints<L>) -> [L; 3] {
         add(
             self.ball_joint,
             apply(&self.rotation, sub(design, points.ball_joint)),
         )
     }
+}
 
+impl Knuckle {
     /// The rotation taking the knuckle from `from` to here, R Rₒᵀ.
     fn turn(&self, from: &Knuckle) -> M3 {
         let mut m = [[0.0; 3]; 3];

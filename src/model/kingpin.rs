@@ -5,16 +5,18 @@
 //! closed form is kept because the seed states its lift that way, and it is tested here against the
 //! mechanism. The seed's printed forms have typos; docs/model.md §3 derives this one.
 
+use crate::model::lanes::Lane;
+
 /// A 3-vector in a corner frame.
 pub type V3 = [f64; 3];
 
 /// a · b.
-pub fn dot(a: V3, b: V3) -> f64 {
+pub fn dot<L: Lane>(a: [L; 3], b: [L; 3]) -> L {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// a × b.
-pub fn cross(a: V3, b: V3) -> V3 {
+pub fn cross<L: Lane>(a: [L; 3], b: [L; 3]) -> [L; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -23,7 +25,7 @@ pub fn cross(a: V3, b: V3) -> V3 {
 }
 
 /// a − b.
-pub fn sub(a: V3, b: V3) -> V3 {
+pub fn sub<L: Lane>(a: [L; 3], b: [L; 3]) -> [L; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 

@@ -10,6 +10,7 @@ pub mod equilibrium;
 mod ground_forces;
 pub mod kinematics;
 pub mod kingpin;
+pub mod lanes;
 pub mod linear_handling;
 pub mod logan;
 pub mod macpherson;

@@ -8,6 +8,7 @@ use crate::model::ParameterError;
 use crate::model::compliance::{Joints, front_axle};
 use crate::model::corner::{self, Corner, Pose, Wheel};
 use crate::model::kingpin::V3;
+use crate::model::lanes::Pair;
 use crate::model::linear_handling::G;
 use crate::model::macpherson::CornerDynamics;
 use crate::model::tyre;
@@ -29,6 +30,8 @@ pub struct Statics {
     pub(crate) lambda_free: [f64; 2],
     pub(crate) rest: [Pose; 2],
     pub(crate) front: [CornerDynamics; 2],
+    /// Both front corners' mechanisms, solved together on the hot path.
+    pub(crate) front_pair: Corner<Pair>,
     /// The front wheels' compliance about the static loads (none when every joint is rigid).
     pub(crate) compliance: Option<WheelCompliance>,
     /// Rack travel towards the left per radian of steering-wheel angle, m/rad: the rack gain with
@@ -201,6 +204,7 @@ impl VehicleParams {
             body_cg,
             lambda_free,
             rest,
+            front_pair: Corner::pair(&front[0].corner, &front[1].corner),
             front,
             compliance,
             rack,

@@ -374,12 +374,12 @@ fn front_corners(
     let mut jz = [0.0; 2];
     let mut heading = [(0.0, 1.0); 2];
     let poses = aux.front.get_or_insert_with(Default::default);
+    // The right corner's frame is the mirror image: its rack travel is −s.
+    s.front_pair
+        .solve_pair_into([x[ARM], x[ARM + 1]], [rack, -rack], poses);
     for i in 0..2 {
         let g = lever(s.corners[i]);
         let side = if i == 0 { 1.0 } else { -1.0 };
-        s.front[i]
-            .corner
-            .solve_into(x[ARM + i], side * rack, &mut poses[i]);
         let k = &poses[i];
         let rows = s.front[i].rows(
             k,

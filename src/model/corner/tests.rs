@@ -1,7 +1,8 @@
 //! Tests of the 3-D Macpherson corner's closure ([`super::Corner::solve`]) on a general corner:
 //! every joint kept, the rates and curvatures against central differences of the pose, the static
 //! toe and camber at the design position, the tie rod's lever against the rack rate by virtual work,
-//! and a corner that cannot assemble refused with its reason.
+//! a corner that cannot assemble refused with its reason, and two corners solved as a pair equal
+//! to each solved alone.
 use super::*;
 
 /// A corner with nothing special: the arm axis inclined in side and plan view, the ball joint
@@ -53,6 +54,44 @@ fn the_pose_keeps_every_joint() {
         let off = cross(sub(p.top_mount, lower), pose.strut_direction);
         assert!(dot(off, off).sqrt() < 1e-12, "top mount off the strut axis");
         assert!((length(pose.tie_rod_outer, pose.tie_rod_inner) - c.length2.sqrt()).abs() < 1e-12);
+    }
+}
+
+/// The pair solve does each corner's operations two-wide: its poses are the corners' own, bit for
+/// bit, with different hardpoints, toe and camber on the two sides, and past the tie rod's toggle
+/// on one side only.
+#[test]
+fn two_corners_solved_as_a_pair_equal_each_solved_alone() {
+    let left = solved();
+    let (mut p, _, _) = general();
+    p.ball_joint[1] += 0.012;
+    p.top_mount[0] -= 0.02;
+    p.tie_rod_inner[2] -= 0.015;
+    let right = Corner::new(&p, -0.3f64.to_radians(), 0.8f64.to_radians())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let pair = Corner::pair(&left, &right);
+    // Debug prints each number in the shortest form that reads back to its bits.
+    let bits = |k: &Pose| format!("{k:?}");
+    let mut poses = [Pose::default(); 2];
+    for (omega, rack) in [
+        ([0.0, 0.0], [0.0, 0.0]),
+        ([0.2, -0.1], [0.03, -0.03]),
+        ([-0.15, 0.05], [0.4, 0.0]),
+    ] {
+        pair.solve_pair_into(omega, rack, &mut poses);
+        let alone = [
+            left.solve(omega[0], rack[0]),
+            right.solve(omega[1], rack[1]),
+        ];
+        assert_eq!(
+            poses[0].reached,
+            rack[0] < 0.3,
+            "the left rod reaches at {rack:?}"
+        );
+        for i in 0..2 {
+            assert_eq!(poses[i], alone[i], "corner {i} at {omega:?}, {rack:?}");
+            assert_eq!(bits(&poses[i]), bits(&alone[i]));
+        }
     }
 }
 
