@@ -188,11 +188,11 @@ pub fn heading(spin: V3) -> f64 {
 
 /// A wheel alone, without the pose's rates ([`Corner::wheels_at`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Wheel {
+pub struct Wheel<L = f64> {
     /// The spin axis (unit, outboard).
-    pub spin: V3,
+    pub spin: [L; 3],
     /// The contact point on a flat road.
-    pub contact: V3,
+    pub contact: [L; 3],
 }
 
 impl Wheel {
@@ -597,6 +597,35 @@ impl<L: Lane> Corner<L> {
             ratio.within_unit(),
         )
     }
+
+    /// The wheel of a knuckle with its ball joint at `w`, steering axis `u`, outer tie-rod joint at
+    /// `w + arm_end`, spin axis `spin` and wheel centre at `w + centre`, turned about u to each rack
+    /// travel of `racks`.
+    #[inline(always)]
+    fn turned<const N: usize>(
+        &self,
+        w: [L; 3],
+        u: [L; 3],
+        arm_end: [L; 3],
+        spin: [L; 3],
+        centre: [L; 3],
+        racks: [L; N],
+    ) -> [Wheel<L>; N] {
+        let p = &self.points;
+        racks.map(|rack| {
+            let inner = [
+                p.tie_rod_inner[0],
+                p.tie_rod_inner[1] + rack,
+                p.tie_rod_inner[2],
+            ];
+            let turn = rotation(u, self.rod_turn(w, u, arm_end, inner).0);
+            let spin = apply(&turn, spin);
+            Wheel {
+                spin,
+                contact: lowest_point(add(w, apply(&turn, centre)), spin, p.wheel_radius),
+            }
+        })
+    }
 }
 
 impl Corner<Pair> {
@@ -623,6 +652,37 @@ impl Corner<Pair> {
         self.solve_into(Pair::new(omega), Pair::new(rack), &mut pair);
         *poses = [pair.lane(0), pair.lane(1)];
     }
+
+    /// Both corners' wheels at the arm rotations of the solved `poses`, each knuckle turned on from
+    /// where it stands (without aligning it on the strut again) to each of its rack travels
+    /// `racks` (in its own frame): [`Corner::wheels_at`] for two corners at once.
+    pub fn wheels_from<const N: usize>(
+        &self,
+        poses: &[Pose; 2],
+        racks: [[f64; N]; 2],
+    ) -> [[Wheel; N]; 2] {
+        let zip3 = |v: fn(&Pose) -> V3| Pair::zip3(v(&poses[0]), v(&poses[1]));
+        let w = zip3(|k| k.ball_joint);
+        let (arm_end, centre) = (
+            sub(zip3(|k| k.tie_rod_outer), w),
+            sub(zip3(|k| k.wheel_centre), w),
+        );
+        let racks = std::array::from_fn(|n| Pair::new([racks[0][n], racks[1][n]]));
+        let wheels = self.turned(
+            w,
+            zip3(|k| k.axis),
+            arm_end,
+            zip3(|k| k.spin),
+            centre,
+            racks,
+        );
+        [0, 1].map(|i| {
+            wheels.map(|wheel| Wheel {
+                spin: Pair::lane3(wheel.spin, i),
+                contact: Pair::lane3(wheel.contact, i),
+            })
+        })
+    }
 }
 
 impl Corner {
@@ -636,42 +696,6 @@ impl Corner {
         let spin = apply(&a.aligned, self.spin);
         let centre = apply(&a.aligned, sub(p.wheel_centre, p.ball_joint));
         self.turned(w, a.axis, a.arm_end, spin, centre, racks)
-    }
-
-    /// [`Corner::wheels_at`] at the arm rotation of the solved `pose`: its knuckle turned on from
-    /// where it stands, without aligning it on the strut again.
-    pub fn wheels_from<const N: usize>(&self, pose: &Pose, racks: [f64; N]) -> [Wheel; N] {
-        let w = pose.ball_joint;
-        let (arm_end, centre) = (sub(pose.tie_rod_outer, w), sub(pose.wheel_centre, w));
-        self.turned(w, pose.axis, arm_end, pose.spin, centre, racks)
-    }
-
-    /// The wheel of a knuckle with its ball joint at `w`, steering axis `u`, outer tie-rod joint at
-    /// `w + arm_end`, spin axis `spin` and wheel centre at `w + centre`, turned about u to each rack
-    /// travel of `racks`.
-    fn turned<const N: usize>(
-        &self,
-        w: V3,
-        u: V3,
-        arm_end: V3,
-        spin: V3,
-        centre: V3,
-        racks: [f64; N],
-    ) -> [Wheel; N] {
-        let p = &self.points;
-        racks.map(|rack| {
-            let inner = [
-                p.tie_rod_inner[0],
-                p.tie_rod_inner[1] + rack,
-                p.tie_rod_inner[2],
-            ];
-            let turn = rotation(u, self.rod_turn(w, u, arm_end, inner).0);
-            let spin = apply(&turn, spin);
-            Wheel {
-                spin,
-                contact: lowest_point(add(w, apply(&turn, centre)), spin, p.wheel_radius),
-            }
-        })
     }
 
     /// The wheel's spin axis (unit, outboard) of a placed knuckle.

@@ -441,10 +441,8 @@ impl Statics {
         k: &[Pose; 2],
         thetas: [f64; N],
     ) -> ([[f64; 2]; N], [[Wheel; N]; 2]) {
-        let wheels = [0, 1].map(|i| {
-            let racks = thetas.map(|theta| [1.0, -1.0][i] * self.rack * theta);
-            self.front[i].corner.wheels_from(&k[i], racks)
-        });
+        let racks = [0, 1].map(|i| thetas.map(|theta| [1.0, -1.0][i] * self.rack * theta));
+        let wheels = self.front_pair.wheels_from(k, racks);
         let tangents =
             std::array::from_fn(|n| [0, 1].map(|i| road_wheel_tangent(i, wheels[i][n].spin)));
         (tangents, wheels)

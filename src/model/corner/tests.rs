@@ -59,7 +59,7 @@ fn the_pose_keeps_every_joint() {
 
 /// The pair solve does each corner's operations two-wide: its poses are the corners' own, bit for
 /// bit, with different hardpoints, toe and camber on the two sides, and past the tie rod's toggle
-/// on one side only.
+/// on one side only; and the pair's wheels turned on from them are each corner's solved afresh.
 #[test]
 fn two_corners_solved_as_a_pair_equal_each_solved_alone() {
     let left = solved();
@@ -91,6 +91,26 @@ fn two_corners_solved_as_a_pair_equal_each_solved_alone() {
         for i in 0..2 {
             assert_eq!(poses[i], alone[i], "corner {i} at {omega:?}, {rack:?}");
             assert_eq!(bits(&poses[i]), bits(&alone[i]));
+        }
+        // The wheels turned on from the solved poses are the ones each corner solves afresh there.
+        let racks = [[rack[0], rack[0] - 0.01], [rack[1], rack[1] + 0.02]];
+        let wheels = pair.wheels_from(&poses, racks);
+        for (i, corner) in [left, right].iter().enumerate() {
+            for (n, wheel) in wheels[i].iter().enumerate() {
+                let fresh = corner.solve(omega[i], racks[i][n]);
+                for (a, b) in wheel
+                    .spin
+                    .iter()
+                    .chain(&wheel.contact)
+                    .zip(fresh.spin.iter().chain(&fresh.contact))
+                {
+                    assert!(
+                        (a - b).abs() < 1e-12,
+                        "corner {i}, rack {}: {a} against {b}",
+                        racks[i][n]
+                    );
+                }
+            }
         }
     }
 }
