@@ -212,7 +212,8 @@ impl Method {
     /// past it, never past `stop` (≥ `t1`; a step that would end within a sliver of it ends on it).
     /// `accept` sees every step before it is taken and may refuse it, which stops the integration;
     /// `budget` is decremented by every step tried (accepted or rejected) and the integration fails
-    /// when it would go below zero. On failure the frontier holds the last accepted state.
+    /// when it would go below zero. On failure the frontier holds the last accepted state, and no
+    /// step to interpolate in.
     ///
     /// The frontier's `fsal` is ẋ at its state when the caller knows it (the last evaluation, the
     /// inputs unchanged since); on success it holds ẋ at the new state, else `None`. Reusing it
@@ -282,69 +283,109 @@ impl Method {
                 max_step,
                 next,
             } => {
-                let (tableau, tol, hmax) = (pair.tableau(), *tolerance, *max_step);
-                let mut t = t0;
-                let mut k1 = known.unwrap_or_else(|| sys.derivative(t, &frontier.x));
-                let mut h =
-                    next.unwrap_or_else(|| initial_step(sys, t, &frontier.x, &k1, tol, hmax));
-                let mut rejected = false;
-                while t1 - t > min_step(t1) {
-                    spend(t)?;
-                    h = h.min(hmax);
-                    // Never past `stop`; stretch a step that would leave a sliver before it.
-                    let last = t + h >= stop - min_step(stop) * 1e3;
-                    let step = if last { stop - t } else { h };
-                    let x = &frontier.x;
-                    let s = embedded_step(sys, tableau, t, x, &k1, step, tol);
-                    if s.err <= 1.0 {
-                        let t_new = if last { stop } else { t + step };
-                        accept(
-                            sys,
-                            Accepted {
-                                t0: t,
-                                x0: x,
-                                t1: t_new,
-                                x1: &s.x,
-                            },
-                        )
-                        .map_err(Failure::Stopped)?;
-                        frontier.last = Some(DenseStep {
-                            t0: t,
-                            h: step,
-                            pair: *pair,
-                            x0: frontier.x,
-                            k: s.k,
-                        });
-                        frontier.x = s.x;
-                        t = t_new;
-                        frontier.t = t;
-                        k1 = s.k[6];
-                        let grow = if rejected { 1.0 } else { 5.0 };
-                        let proposed = step * controller(s.err).min(grow);
-                        // A step clipped to land on `stop` does not shrink the next one.
-                        if !last || proposed > h {
-                            h = proposed;
-                        }
-                        rejected = false;
-                    } else {
-                        // Not finite (the state blew up) or too large: shrink and retry.
-                        h = if s.err.is_finite() {
-                            step * controller(s.err)
-                        } else {
-                            step * 0.2
-                        };
-                        rejected = true;
-                        if h < min_step(t) {
-                            return Err(Failure::Underflow { at: t });
-                        }
-                    }
+                let k1 = known.unwrap_or_else(|| sys.derivative(t0, &frontier.x));
+                let settings = (*pair, *tolerance, *max_step);
+                let done = pair_steps(sys, frontier, k1, (t1, stop), settings, next, spend, accept);
+                if done.is_err() {
+                    // The buffer may hold a refused try's stages.
+                    frontier.last = None;
                 }
-                *next = Some(h);
-                frontier.fsal = Some(k1);
-                Ok(())
+                done
             }
         }
     }
+}
+
+/// [`Method::advance`] for a pair, from `frontier` (ẋ = `k1` there) to `t1` or past it, never
+/// past `stop`. Each try writes its stages into the frontier's last step in place (a step's stages
+/// are 7 states: building and moving them was 1.4 % of the lane change's instructions), which holds the last accepted
+/// step when this returns `Ok`.
+#[allow(clippy::too_many_arguments)]
+fn pair_steps<S: System<N>, E, const N: usize>(
+    sys: &mut S,
+    frontier: &mut Frontier<N>,
+    k1: SVector<f64, N>,
+    (t1, stop): (f64, f64),
+    (pair, tol, hmax): (Pair, f64, f64),
+    next: &mut Option<f64>,
+    mut spend: impl FnMut(f64) -> Result<(), Failure<E>>,
+    mut accept: impl FnMut(&mut S, Accepted<'_, N>) -> Result<(), E>,
+) -> Result<(), Failure<E>> {
+    let tableau = pair.tableau();
+    let mut t = frontier.t;
+    let mut h = next.unwrap_or_else(|| initial_step(sys, t, &frontier.x, &k1, tol, hmax));
+    if t1 - t <= min_step(t1) {
+        *next = Some(h);
+        frontier.fsal = Some(k1);
+        return Ok(());
+    }
+    let mut rejected = false;
+    let mut xi = frontier.x;
+    // The last step's buffer, reused: only its first stage and its start are set here.
+    let dense = match &mut frontier.last {
+        Some(d) => {
+            (d.pair, d.x0, d.k[0]) = (pair, frontier.x, k1);
+            d
+        }
+        None => frontier.last.insert(DenseStep {
+            t0: t,
+            h,
+            pair,
+            x0: frontier.x,
+            k: [k1; 7],
+        }),
+    };
+    while t1 - t > min_step(t1) {
+        spend(t)?;
+        h = h.min(hmax);
+        // Never past `stop`; stretch a step that would leave a sliver before it.
+        let last = t + h >= stop - min_step(stop) * 1e3;
+        let step = if last { stop - t } else { h };
+        (dense.t0, dense.h) = (t, step);
+        let err = embedded_step(sys, tableau, dense, &mut xi, tol);
+        if err <= 1.0 {
+            let t_new = if last { stop } else { t + step };
+            accept(
+                sys,
+                Accepted {
+                    t0: t,
+                    x0: &dense.x0,
+                    t1: t_new,
+                    x1: &xi,
+                },
+            )
+            .map_err(Failure::Stopped)?;
+            frontier.x = xi;
+            t = t_new;
+            frontier.t = t;
+            let grow = if rejected { 1.0 } else { 5.0 };
+            let proposed = step * controller(err).min(grow);
+            // A step clipped to land on `stop` does not shrink the next one.
+            if !last || proposed > h {
+                h = proposed;
+            }
+            rejected = false;
+            if t1 - t > min_step(t1) {
+                // The next step starts here, from this one's last stage (first same as last).
+                dense.x0 = xi;
+                dense.k[0] = dense.k[6];
+            }
+        } else {
+            // Not finite (the state blew up) or too large: shrink and retry.
+            h = if err.is_finite() {
+                step * controller(err)
+            } else {
+                step * 0.2
+            };
+            rejected = true;
+            if h < min_step(t) {
+                return Err(Failure::Underflow { at: t });
+            }
+        }
+    }
+    *next = Some(h);
+    frontier.fsal = Some(dense.k[6]);
+    Ok(())
 }
 
 /// The step-size factor for a scaled error `err` (safety 0.9, exponent 1/5, within [0.2, 5]).
@@ -427,26 +468,18 @@ fn rk4_from<S: System<N>, const N: usize>(
     x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0)
 }
 
-/// One step of a pair: the fifth-order solution, the seven stages (the last ẋ at the solution,
-/// first same as last) and the scaled norm of the embedded error estimate.
-struct EmbeddedStep<const N: usize> {
-    x: SVector<f64, N>,
-    k: [SVector<f64, N>; 7],
-    err: f64,
-}
-
-/// One step of length `h` of the pair `tableau` from `(t, x)` with ẋ = `k1` there.
+/// One step of the pair `tableau` over `d` (from `(d.t0, d.x0)`, length `d.h`, ẋ = `d.k[0]` at
+/// its start): the other six stages into `d.k` (the last ẋ at the solution, first same as last),
+/// the fifth-order solution into `xi`. Returns the scaled norm of the embedded error estimate
+/// (infinite when it is not a number).
 fn embedded_step<S: System<N>, const N: usize>(
     sys: &mut S,
     tableau: &Tableau,
-    t: f64,
-    x: &SVector<f64, N>,
-    k1: &SVector<f64, N>,
-    h: f64,
+    d: &mut DenseStep<N>,
+    xi: &mut SVector<f64, N>,
     tol: f64,
-) -> EmbeddedStep<N> {
-    let mut k = [*k1; 7];
-    let mut xi = *x;
+) -> f64 {
+    let (t, h, x, k) = (d.t0, d.h, &d.x0, &mut d.k);
     let mut sum = SVector::<f64, N>::zeros();
     for i in 1..7 {
         let a = &tableau.a[i];
@@ -457,19 +490,15 @@ fn embedded_step<S: System<N>, const N: usize>(
         }
         xi.copy_from(x);
         xi.axpy(h, &sum, 1.0);
-        k[i] = sys.derivative(t + tableau.c[i] * h, &xi);
+        k[i] = sys.derivative(t + tableau.c[i] * h, xi);
     }
     let mut e = k[0] * tableau.e[0];
-    for (w, k) in tableau.e.iter().zip(&k).skip(1) {
+    for (w, k) in tableau.e.iter().zip(k.iter()).skip(1) {
         e.axpy(*w, k, 1.0);
     }
     e *= h;
-    let err = scaled_norm(&e, x, &xi, &sys.nominal(), tol);
-    EmbeddedStep {
-        x: xi,
-        k,
-        err: if err.is_nan() { f64::INFINITY } else { err },
-    }
+    let err = scaled_norm(&e, x, xi, &sys.nominal(), tol);
+    if err.is_nan() { f64::INFINITY } else { err }
 }
 
 #[cfg(test)]

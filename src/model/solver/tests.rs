@@ -260,16 +260,17 @@ fn the_dense_output_is_fourth_order_and_meets_the_steps_ends() {
             let x0 = V2::new(exact(t0), -w * libm::sin(w * t0));
             let k1 = f(t0, &x0);
             let tableau = pair.tableau();
-            let s = embedded_step(&mut f, tableau, t0, &x0, &k1, h, 1.0);
-            let d = DenseStep {
+            let mut d = DenseStep {
                 t0,
                 h,
                 pair,
                 x0,
-                k: s.k,
+                k: [k1; 7],
             };
+            let mut x1 = x0;
+            embedded_step(&mut f, tableau, &mut d, &mut x1, 1.0);
             assert_eq!(d.at(t0), x0);
-            assert!((d.at(t0 + h) - s.x).amax() <= 1e-15);
+            assert!((d.at(t0 + h) - x1).amax() <= 1e-15);
             (0..=8)
                 .map(|i| {
                     let t = t0 + h * f64::from(i) / 8.0;
