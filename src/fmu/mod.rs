@@ -196,10 +196,11 @@ impl KingpinFmu {
             released: self.online.released.is_some(),
             measuring: t + CLOCK_TOLERANCE * t.abs().max(1.0) >= settings.measurement_start,
             aux: &mut aux,
+            evaluated: None,
             inside: t,
         };
-        let inputs = plant.inputs(t, &x);
         plant.derivative(t, &x);
+        let inputs = plant.evaluated.unwrap_or_else(|| plant.inputs(t, &x));
         self.update_spectrum(store, inputs.speed);
         self.write_outputs(store, t, &aux, &inputs);
     }
@@ -369,6 +370,7 @@ impl Model for KingpinFmu {
             released: online.released.is_some(),
             measuring: t + eps >= settings.measurement_start,
             aux: &mut self.scratch,
+            evaluated: None,
             inside: 0.5 * (t + cuts[0]),
         };
         let mut reported = (t, x_t);
@@ -472,7 +474,9 @@ impl Model for KingpinFmu {
         // After a completed step the last derivative call was at (end, x): its quantities are the
         // outputs'. After a failure the state is the last accepted one.
         let x = failure.as_ref().map_or(reported.1, |_| frontier.x);
-        let at_end = failure.is_none().then(|| plant.inputs(end, &x));
+        let at_end = failure
+            .is_none()
+            .then(|| plant.evaluated.unwrap_or_else(|| plant.inputs(end, &x)));
         self.online = online;
         self.method = method;
         self.x.copy_from_slice(x.as_slice());

@@ -32,6 +32,8 @@ pub(super) struct Plant<'a> {
     pub(super) measuring: bool,
     /// The quantities of the last derivative call.
     pub(super) aux: &'a mut Aux,
+    /// The inputs of the last derivative call (with `aux`, what the outputs at its state read).
+    pub(super) evaluated: Option<Inputs>,
     /// A time inside the interval being integrated: it picks the piece of a piecewise input
     /// ([`Manoeuvre::steer`]).
     pub(super) inside: f64,
@@ -78,6 +80,7 @@ impl Plant<'_> {
 impl System<STATES> for Plant<'_> {
     fn derivative(&mut self, t: f64, x: &SVector<f64, STATES>) -> SVector<f64, STATES> {
         let inputs = self.inputs(t, x);
+        self.evaluated = Some(inputs);
         derivative(self.p, self.s, x, &inputs, self.aux)
     }
 
