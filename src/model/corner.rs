@@ -209,7 +209,7 @@ pub fn camber(spin: V3) -> f64 {
 }
 
 /// A corner ready to solve: its hardpoints and the quantities the design position fixes; as
-/// `Corner<Pair>`, both front corners, solved together ([`Corner::solve_pair_into`]).
+/// `Corner<Pair>`, both front corners, solved together ([`Corner::solve_pair`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Corner<L = f64> {
     points: CornerPoints<L>,
@@ -275,6 +275,12 @@ pub struct Pose<L: Lane = f64> {
 }
 
 impl Pose<Pair> {
+    /// Each corner's pose, left then right.
+    #[inline(always)]
+    pub fn split(&self) -> [Pose; 2] {
+        [self.lane(0), self.lane(1)]
+    }
+
     /// The corner of lane `i` (0 left, 1 right).
     #[inline(always)]
     fn lane(&self, i: usize) -> Pose {
@@ -644,13 +650,14 @@ impl Corner<Pair> {
         }
     }
 
-    /// Both corners' [`Corner::solve_into`] at once, each corner's arm rotation and rack travel
-    /// (in its own frame) given: the same operations, two-wide, so `poses` equal the corners'
-    /// own solutions bit for bit.
-    pub fn solve_pair_into(&self, omega: [f64; 2], rack: [f64; 2], poses: &mut [Pose; 2]) {
+    /// Both corners' [`Corner::solve`] at once, each corner's arm rotation and rack travel (in
+    /// its own frame) given: the same operations, two-wide, so the pair's lanes
+    /// ([`Pose::split`]) equal the corners' own solutions bit for bit.
+    #[inline(always)]
+    pub fn solve_pair(&self, omega: [f64; 2], rack: [f64; 2]) -> Pose<Pair> {
         let mut pair = Pose::default();
         self.solve_into(Pair::new(omega), Pair::new(rack), &mut pair);
-        *poses = [pair.lane(0), pair.lane(1)];
+        pair
     }
 
     /// Both corners' wheels at the arm rotations of the solved `poses`, each knuckle turned on from
@@ -781,9 +788,11 @@ impl Knuckle {
     }
 }
 
-impl Pose {
+/// The knuckle's point velocities, for one corner or both at once.
+impl<L: Lane> Pose<L> {
     /// The velocity per unit Ω̇ (rack held) of the knuckle point now at `point`: W′ + ω × (p − W).
-    pub fn velocity(&self, point: V3) -> V3 {
+    #[inline(always)]
+    pub fn velocity(&self, point: [L; 3]) -> [L; 3] {
         add(
             self.ball_joint_rate,
             cross(self.angular_rate, sub(point, self.ball_joint)),
@@ -791,7 +800,8 @@ impl Pose {
     }
 
     /// d²/dΩ² of the knuckle point now at `point`: W″ + α × r + ω × (ω × r), r = p − W.
-    pub fn acceleration(&self, point: V3) -> V3 {
+    #[inline(always)]
+    pub fn acceleration(&self, point: [L; 3]) -> [L; 3] {
         let r = sub(point, self.ball_joint);
         let w = self.angular_rate;
         add(
@@ -801,10 +811,13 @@ impl Pose {
     }
 
     /// The velocity per unit ṡ of the rack (arm held) of the knuckle point now at `point`.
-    pub fn rack_velocity(&self, point: V3) -> V3 {
+    #[inline(always)]
+    pub fn rack_velocity(&self, point: [L; 3]) -> [L; 3] {
         cross(self.rack_angular_rate, sub(point, self.ball_joint))
     }
+}
 
+impl Pose {
     /// The knuckle point that sits at `design` in the design hardpoints, where it is now.
     pub fn carry(&self, design: V3, points: &CornerPoints) -> V3 {
         add(

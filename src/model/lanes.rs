@@ -36,6 +36,10 @@ pub trait Lane:
     fn clamp_unit(self) -> Self;
     /// |x| ≤ 1.
     fn within_unit(self) -> Self::Mask;
+    /// The number of lane `i`.
+    fn lane(self, i: usize) -> f64;
+    /// The numbers `f(i)` in lanes `i`: a scalar function (a branching one) lane by lane.
+    fn from_lanes(f: impl Fn(usize) -> f64) -> Self;
 }
 
 impl Lane for f64 {
@@ -68,6 +72,16 @@ impl Lane for f64 {
     #[inline(always)]
     fn within_unit(self) -> bool {
         self.abs() <= 1.0
+    }
+
+    #[inline(always)]
+    fn lane(self, _: usize) -> f64 {
+        self
+    }
+
+    #[inline(always)]
+    fn from_lanes(f: impl Fn(usize) -> f64) -> f64 {
+        f(0)
     }
 }
 
@@ -255,6 +269,16 @@ impl Lane for Pair {
     fn within_unit(self) -> [bool; 2] {
         self.lanes().map(|x| x.abs() <= 1.0)
     }
+
+    #[inline(always)]
+    fn lane(self, i: usize) -> f64 {
+        self.lanes()[i]
+    }
+
+    #[inline(always)]
+    fn from_lanes(f: impl Fn(usize) -> f64) -> Pair {
+        Pair::new([f(0), f(1)])
+    }
 }
 
 #[cfg(test)]
@@ -285,6 +309,11 @@ mod tests {
                 assert_eq!(pair.to_bits(), scalar.to_bits(), "operation {k}, lane {i}");
             }
             assert_eq!(p.within_unit()[i], x.abs() <= 1.0);
+            assert_eq!(p.lane(i).to_bits(), x.to_bits());
+            assert_eq!(
+                Pair::from_lanes(|j| a[j] * b[j]).lane(i).to_bits(),
+                (x * y).to_bits()
+            );
         }
     }
 }

@@ -14,6 +14,7 @@
 use crate::model::compliance::Joints;
 use crate::model::corner::{Corner, CornerPoints, Pose};
 use crate::model::kingpin::{V3, sub};
+use crate::model::lanes::{Lane, Pair};
 use crate::model::tyre::{static_deflection, vertical_load};
 use serde::{Deserialize, Serialize};
 
@@ -295,23 +296,127 @@ pub struct CornerDynamics {
     pub static_aligning: f64,
 }
 
-/// The corner's rows of M a = Q (from its Lagrangian) at one instant.
+/// The corner's rows of M a = Q (from its Lagrangian) at one instant; as `CornerRows<Pair>`, both
+/// front corners'.
 #[derive(Debug, Clone, Copy)]
-pub struct CornerRows {
+pub struct CornerRows<L = f64> {
     /// M[arm, arm] = m_u |C′|² + I_u ω_x².
-    pub arm_mass: f64,
+    pub arm_mass: L,
     /// M[body point, arm] = m_u C′_z.
-    pub coupling: f64,
+    pub coupling: L,
     /// Q_arm without the tyre: strut, gravity and velocity-squared terms (the tyre's work is
     /// `Pose::arm_work` of its force, added once its lateral force is known).
-    pub arm_force: f64,
+    pub arm_force: L,
     /// Force on the body point without the tyre (unsprung weight, velocity-squared term); M[body,
     /// body] gets m_u.
-    pub body_force: f64,
+    pub body_force: L,
     /// Tyre vertical load, N.
-    pub tyre_load: f64,
+    pub tyre_load: L,
     /// Tyre deflection, m.
-    pub tyre_deflection: f64,
+    pub tyre_deflection: L,
+}
+
+impl CornerRows<Pair> {
+    /// Each corner's rows, left then right.
+    pub fn split(&self) -> [CornerRows; 2] {
+        [0, 1].map(|i| CornerRows {
+            arm_mass: self.arm_mass.lane(i),
+            coupling: self.coupling.lane(i),
+            arm_force: self.arm_force.lane(i),
+            body_force: self.body_force.lane(i),
+            tyre_load: self.tyre_load.lane(i),
+            tyre_deflection: self.tyre_deflection.lane(i),
+        })
+    }
+}
+
+/// The constants of a corner's rows ([`CornerDynamics::rows`]), for one corner or, as
+/// `RowConstants<Pair>`, both front corners at once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RowConstants<L> {
+    strut_stiffness: L,
+    strut_damping: L,
+    unsprung_mass: L,
+    wheel_roll_inertia: L,
+    tyre_stiffness: L,
+    tyre_damping: L,
+    /// The tyre's deflection under its static load.
+    static_deflection: L,
+}
+
+impl RowConstants<Pair> {
+    /// Both front corners' constants, the left in the first lane.
+    pub fn pair(l: &CornerDynamics, r: &CornerDynamics) -> RowConstants<Pair> {
+        let [a, b] = [l.row_constants(), r.row_constants()];
+        let zip = |f: fn(&RowConstants<f64>) -> f64| Pair::new([f(&a), f(&b)]);
+        RowConstants {
+            strut_stiffness: zip(|c| c.strut_stiffness),
+            strut_damping: zip(|c| c.strut_damping),
+            unsprung_mass: zip(|c| c.unsprung_mass),
+            wheel_roll_inertia: zip(|c| c.wheel_roll_inertia),
+            tyre_stiffness: zip(|c| c.tyre_stiffness),
+            tyre_damping: zip(|c| c.tyre_damping),
+            static_deflection: zip(|c| c.static_deflection),
+        }
+    }
+}
+
+/// The state a corner's rows are taken at, beside its pose (the arguments of
+/// [`CornerDynamics::rows`]).
+#[derive(Debug, Clone, Copy)]
+pub struct RowState<L> {
+    /// The strut's free length.
+    pub lambda_free: L,
+    /// The contact point's height at the design position.
+    pub rest_contact: L,
+    /// Ω̇.
+    pub omega_rate: L,
+    /// The rack's rate ṡ.
+    pub rack_rate: L,
+    /// The body point's height and rate, from static.
+    pub body: (L, L),
+    /// The road's height and rate under the tyre.
+    pub road: (L, L),
+}
+
+/// The rows of [`CornerDynamics::rows`], for one corner or both at once (docs there).
+#[inline(always)]
+pub fn rows_of<L: Lane>(c: &RowConstants<L>, k: &Pose<L>, at: &RowState<L>) -> CornerRows<L> {
+    let (j, cc) = (k.velocity(k.wheel_centre), k.acceleration(k.wheel_centre));
+    let (w, alpha) = (k.angular_rate, k.angular_curvature);
+    let (omega_rate, (body, body_rate), (road, road_rate)) = (at.omega_rate, at.body, at.road);
+    let mu = c.unsprung_mass;
+    let contact = body + k.contact[2] - at.rest_contact;
+    let deflection = c.static_deflection + road - contact;
+    let rate = road_rate
+        - body_rate
+        - k.velocity(k.contact)[2] * omega_rate
+        - k.rack_velocity(k.contact)[2] * at.rack_rate;
+    let load = L::from_lanes(|i| {
+        vertical_load(
+            c.tyre_stiffness.lane(i),
+            c.tyre_damping.lane(i),
+            deflection.lane(i),
+            rate.lane(i),
+        )
+    });
+    let strut = c.strut_stiffness * (at.lambda_free - k.strut_length)
+        - c.strut_damping * k.strut_length_rate * omega_rate;
+    let w2 = omega_rate * omega_rate;
+    let g = L::splat(GRAVITY);
+    CornerRows {
+        arm_mass: mu * (j[0] * j[0] + j[1] * j[1] + j[2] * j[2])
+            + c.wheel_roll_inertia * w[0] * w[0],
+        coupling: mu * j[2],
+        arm_force: strut * k.strut_length_rate
+            - mu * g * j[2]
+            - (mu * (j[0] * cc[0] + j[1] * cc[1] + j[2] * cc[2])
+                + c.wheel_roll_inertia * w[0] * alpha[0])
+                * w2,
+        body_force: -mu * g - mu * cc[2] * w2,
+        tyre_load: load,
+        tyre_deflection: deflection,
+    }
 }
 
 /// Standard gravity, m/s².
@@ -328,8 +433,8 @@ impl CornerDynamics {
                 / (self.strut_stiffness * k.strut_length_rate)
     }
 
-    /// Rows at the corner's pose `k`, the arm rate Ω̇ and the rack's rate ṡ, the body point's
-    /// height and rate (from static), the road height and rate under the tyre; `rest_contact` is
+    /// Rows at the corner's pose `k` and the state `at`: the arm rate Ω̇ and the rack's rate ṡ, the
+    /// body point's height and rate (from static), the road height and rate under the tyre, and
     /// the contact point's height at the design position.
     ///
     /// With T = ½ m_u |ż_b e_z + C′ Ω̇|² + ½ I_u (ω_x Ω̇)², V = ½ k_s (τ − τ_free)² + m_u g (z_b + C_z)
@@ -345,44 +450,20 @@ impl CornerDynamics {
     /// with Q_tyre the tyre force's virtual work at the steered contact point (`Pose::arm_work`).
     /// The rack's motion moves the contact point (its rate reaches the tyre's damping) but its
     /// inertia is the steering column's: the wheel's turn about its axis adds nothing to T here.
-    #[allow(clippy::too_many_arguments)]
-    pub fn rows(
-        &self,
-        k: &Pose,
-        lambda_free: f64,
-        rest_contact: f64,
-        omega_rate: f64,
-        rack_rate: f64,
-        body: f64,
-        body_rate: f64,
-        road: f64,
-        road_rate: f64,
-    ) -> CornerRows {
-        let (j, cc) = (k.velocity(k.wheel_centre), k.acceleration(k.wheel_centre));
-        let (w, alpha) = (k.angular_rate, k.angular_curvature);
-        let mu = self.unsprung_mass;
-        let contact = body + k.contact[2] - rest_contact;
-        let deflection = static_deflection(self.tyre_stiffness, self.static_load) + road - contact;
-        let rate = road_rate
-            - body_rate
-            - k.velocity(k.contact)[2] * omega_rate
-            - k.rack_velocity(k.contact)[2] * rack_rate;
-        let load = vertical_load(self.tyre_stiffness, self.tyre_damping, deflection, rate);
-        let strut = self.strut_stiffness * (lambda_free - k.strut_length)
-            - self.strut_damping * k.strut_length_rate * omega_rate;
-        let w2 = omega_rate * omega_rate;
-        CornerRows {
-            arm_mass: mu * (j[0] * j[0] + j[1] * j[1] + j[2] * j[2])
-                + self.wheel_roll_inertia * w[0] * w[0],
-            coupling: mu * j[2],
-            arm_force: strut * k.strut_length_rate
-                - mu * GRAVITY * j[2]
-                - (mu * (j[0] * cc[0] + j[1] * cc[1] + j[2] * cc[2])
-                    + self.wheel_roll_inertia * w[0] * alpha[0])
-                    * w2,
-            body_force: -mu * GRAVITY - mu * cc[2] * w2,
-            tyre_load: load,
-            tyre_deflection: deflection,
+    pub fn rows(&self, k: &Pose, at: &RowState<f64>) -> CornerRows {
+        rows_of(&self.row_constants(), k, at)
+    }
+
+    /// The constants [`CornerDynamics::rows`] reads.
+    pub fn row_constants(&self) -> RowConstants<f64> {
+        RowConstants {
+            strut_stiffness: self.strut_stiffness,
+            strut_damping: self.strut_damping,
+            unsprung_mass: self.unsprung_mass,
+            wheel_roll_inertia: self.wheel_roll_inertia,
+            tyre_stiffness: self.tyre_stiffness,
+            tyre_damping: self.tyre_damping,
+            static_deflection: static_deflection(self.tyre_stiffness, self.static_load),
         }
     }
 
@@ -490,5 +571,60 @@ mod tests {
         );
         assert!((rise - 0.270).abs() < 5e-4 && (ratio - 0.852).abs() < 5e-4);
         assert!((k.strut_length - 0.6587).abs() < 5e-5);
+    }
+
+    /// Both front corners' rows taken at once are each corner's own, bit for bit, with different
+    /// masses, rates and states on the two sides, the right tyre lifting off in one of them.
+    #[test]
+    fn the_pairs_rows_are_each_corners_own() {
+        let mut p = crate::fmu::default_vehicle();
+        p.front[1].unsprung_mass += 3.0;
+        p.front[1].strut_stiffness *= 1.2;
+        p.front[1].strut_damping *= 0.7;
+        p.front[1].hardpoints.lca_outer[2] += 0.004;
+        let s = p.statics().unwrap_or_else(|e| panic!("{e}"));
+        let pair = Corner::pair(&s.front[0].corner, &s.front[1].corner);
+        let constants = RowConstants::pair(&s.front[0], &s.front[1]);
+        for (omega, rack, rates, lift) in [
+            ([0.0, 0.0], [0.0, 0.0], [0.0, 0.0], 0.0),
+            ([0.05, -0.08], [0.01, -0.01], [0.7, -1.3], 0.0),
+            ([-0.1, 0.02], [-0.02, 0.02], [-2.0, 0.4], 0.2),
+        ] {
+            let poses = pair.solve_pair(omega, rack);
+            let at = |i: usize| RowState {
+                lambda_free: s.front[i].free_length(),
+                rest_contact: s.rest[i].contact[2],
+                omega_rate: rates[i],
+                rack_rate: [0.03, -0.03][i],
+                body: ([0.002, 0.001 + lift][i], [-0.1, 0.05][i]),
+                road: ([0.0, -0.004][i], [0.0, 0.3][i]),
+            };
+            let both = |f: &dyn Fn(&RowState<f64>) -> f64| Pair::new([f(&at(0)), f(&at(1))]);
+            let paired = rows_of(
+                &constants,
+                &poses,
+                &RowState {
+                    lambda_free: both(&|a| a.lambda_free),
+                    rest_contact: both(&|a| a.rest_contact),
+                    omega_rate: both(&|a| a.omega_rate),
+                    rack_rate: both(&|a| a.rack_rate),
+                    body: (both(&|a| a.body.0), both(&|a| a.body.1)),
+                    road: (both(&|a| a.road.0), both(&|a| a.road.1)),
+                },
+            )
+            .split();
+            let alone = poses.split();
+            for i in 0..2 {
+                let single = s.front[i].rows(&alone[i], &at(i));
+                assert_eq!(
+                    format!("{:?}", paired[i]),
+                    format!("{single:?}"),
+                    "corner {i}"
+                );
+            }
+            if lift > 0.0 {
+                assert_eq!(paired[1].tyre_load, 0.0, "the right tyre is off the road");
+            }
+        }
     }
 }

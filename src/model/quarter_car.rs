@@ -5,7 +5,7 @@
 use nalgebra::{Matrix2, Vector2};
 
 use crate::model::corner::Pose;
-use crate::model::macpherson::CornerDynamics;
+use crate::model::macpherson::{CornerDynamics, RowState};
 use crate::model::vehicle::VehicleParams;
 
 /// Standard gravity, m/s².
@@ -56,17 +56,15 @@ impl QuarterCar {
     pub fn derivative(&self, x: &QuarterState, road: f64, road_rate: f64) -> QuarterState {
         let (free, rest) = self.rest();
         let k = self.corner.corner.solve(x[1], 0.0);
-        let rows = self.corner.rows(
-            &k,
-            free,
-            rest.contact[2],
-            x[3],
-            0.0,
-            x[0],
-            x[2],
-            road,
-            road_rate,
-        );
+        let at = RowState {
+            lambda_free: free,
+            rest_contact: rest.contact[2],
+            omega_rate: x[3],
+            rack_rate: 0.0,
+            body: (x[0], x[2]),
+            road: (road, road_rate),
+        };
+        let rows = self.corner.rows(&k, &at);
         let mu = self.corner.unsprung_mass;
         let m = Matrix2::new(
             self.sprung_mass + mu,

@@ -10,7 +10,7 @@ use crate::model::corner::{self, Corner, Pose, Wheel};
 use crate::model::kingpin::V3;
 use crate::model::lanes::Pair;
 use crate::model::linear_handling::G;
-use crate::model::macpherson::CornerDynamics;
+use crate::model::macpherson::{CornerDynamics, RowConstants};
 use crate::model::tyre;
 use crate::model::vehicle::VehicleParams;
 use crate::model::wheel_compliance::WheelCompliance;
@@ -30,8 +30,9 @@ pub struct Statics {
     pub(crate) lambda_free: [f64; 2],
     pub(crate) rest: [Pose; 2],
     pub(crate) front: [CornerDynamics; 2],
-    /// Both front corners' mechanisms, solved together on the hot path.
+    /// Both front corners' mechanisms, solved together on the hot path, and their rows' constants.
     pub(crate) front_pair: Corner<Pair>,
+    pub(crate) front_rows: RowConstants<Pair>,
     /// The front wheels' compliance about the static loads (none when every joint is rigid).
     pub(crate) compliance: Option<WheelCompliance>,
     /// Rack travel towards the left per radian of steering-wheel angle, m/rad: the rack gain with
@@ -205,6 +206,7 @@ impl VehicleParams {
             lambda_free,
             rest,
             front_pair: Corner::pair(&front[0].corner, &front[1].corner),
+            front_rows: RowConstants::pair(&front[0], &front[1]),
             front,
             compliance,
             rack,

@@ -37,8 +37,9 @@ use serde::{Deserialize, Serialize};
 use crate::model::comfort;
 use crate::model::corner::Pose;
 use crate::model::ground_forces;
+use crate::model::lanes::Pair;
 use crate::model::linear_handling::G;
-use crate::model::macpherson::FrontCorner;
+use crate::model::macpherson::{FrontCorner, RowState, rows_of};
 use crate::model::statics::{Statics, wheel_heading};
 use crate::model::steering::Steering;
 use crate::model::twist_beam::TwistBeam;
@@ -373,25 +374,29 @@ fn front_corners(
     let mut travel = [0.0; 2];
     let mut jz = [0.0; 2];
     let mut heading = [(0.0, 1.0); 2];
-    let poses = aux.front.get_or_insert_with(Default::default);
-    // The right corner's frame is the mirror image: its rack travel is −s.
-    s.front_pair
-        .solve_pair_into([x[ARM], x[ARM + 1]], [rack, -rack], poses);
+    let g = [0, 1].map(|i| lever(s.corners[i]));
+    // Both corners at once; the right corner's frame is the mirror image: its rack travel is −s.
+    let pair = s.front_pair.solve_pair([x[ARM], x[ARM + 1]], [rack, -rack]);
+    let both = |f: &dyn Fn(usize) -> f64| Pair::new([f(0), f(1)]);
+    let rows = rows_of(
+        &s.front_rows,
+        &pair,
+        &RowState {
+            lambda_free: Pair::new(s.lambda_free),
+            rest_contact: both(&|i| s.rest[i].contact[2]),
+            omega_rate: Pair::new([x[NQ + ARM], x[NQ + ARM + 1]]),
+            rack_rate: Pair::new([rack_rate, -rack_rate]),
+            body: (
+                both(&|i| body_point(x, &g[i], 0)),
+                both(&|i| body_point(x, &g[i], NQ)),
+            ),
+            road: (both(&|i| inp.road[i]), both(&|i| inp.road_rate[i])),
+        },
+    )
+    .split();
+    let poses = aux.front.insert(pair.split());
     for i in 0..2 {
-        let g = lever(s.corners[i]);
-        let side = if i == 0 { 1.0 } else { -1.0 };
-        let k = &poses[i];
-        let rows = s.front[i].rows(
-            k,
-            s.lambda_free[i],
-            s.rest[i].contact[2],
-            x[NQ + ARM + i],
-            side * rack_rate,
-            body_point(x, &g, 0),
-            body_point(x, &g, NQ),
-            inp.road[i],
-            inp.road_rate[i],
-        );
+        let (g, rows, k) = (g[i], rows[i], &poses[i]);
         for a in 0..3 {
             for b in 0..3 {
                 m[(a, b)] += p.front[i].unsprung_mass * g[a] * g[b];

@@ -72,13 +72,12 @@ fn two_corners_solved_as_a_pair_equal_each_solved_alone() {
     let pair = Corner::pair(&left, &right);
     // Debug prints each number in the shortest form that reads back to its bits.
     let bits = |k: &Pose| format!("{k:?}");
-    let mut poses = [Pose::default(); 2];
     for (omega, rack) in [
         ([0.0, 0.0], [0.0, 0.0]),
         ([0.2, -0.1], [0.03, -0.03]),
         ([-0.15, 0.05], [0.4, 0.0]),
     ] {
-        pair.solve_pair_into(omega, rack, &mut poses);
+        let poses = pair.solve_pair(omega, rack).split();
         let alone = [
             left.solve(omega[0], rack[0]),
             right.solve(omega[1], rack[1]),
