@@ -30,8 +30,9 @@ pub struct Statics {
     pub(crate) lambda_free: [f64; 2],
     pub(crate) rest: [Pose; 2],
     pub(crate) front: [CornerDynamics; 2],
-    /// Both front corners' mechanisms, solved together on the hot path, and their rows' constants.
+    /// Both front corners' mechanisms (`front`'s), solved together on the hot path.
     pub(crate) front_pair: Corner<Pair>,
+    /// Both front corners' constants of their rows of the equations of motion.
     pub(crate) front_rows: RowConstants<Pair>,
     /// The front wheels' compliance about the static loads (none when every joint is rigid).
     pub(crate) compliance: Option<WheelCompliance>,
