@@ -1,8 +1,8 @@
-//! The numbers the front corner's closure computes with ([`Lane`]): one corner's `f64`, or both
-//! front corners at once as a [`Pair`], whose element-wise operations the compiler packs into
-//! two-wide SIMD instructions (SSE2, part of every x86-64). Each lane of a pair does exactly the
-//! scalar operations of its corner, so a pair's results equal the two corners' one by one, bit
-//! for bit.
+//! The numbers a front corner's closure and its rows of the equations of motion compute with
+//! ([`Lane`]): one corner's `f64`, or both front corners at once as a [`Pair`], whose element-wise
+//! operations are two-wide SIMD instructions (SSE2, part of every x86-64). Each lane of a pair does
+//! exactly the scalar operations of its corner, so a pair's results equal the two corners' one by
+//! one, bit for bit.
 //!
 //! On x86-64 a pair lives in one SSE2 register and its operations are the packed instructions
 //! themselves: left to the compiler's vectoriser, plain `[f64; 2]` arithmetic came out half
@@ -10,7 +10,7 @@
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-/// A number of the corner's closure: `f64` for one corner, [`Pair`] for the axle's two.
+/// A number of the corner's computations: `f64` for one corner, [`Pair`] for the axle's two.
 pub trait Lane:
     Copy
     + Default
