@@ -34,6 +34,9 @@ pub struct Statics {
     pub(crate) front_pair: Corner<Pair>,
     /// Both front corners' constants of their rows of the equations of motion.
     pub(crate) front_rows: RowConstants<Pair>,
+    /// The body rows' block of the mass matrix with the front unsprung masses
+    /// ([`crate::model::vehicle::body_block`]).
+    pub(crate) body_block: [[f64; 3]; 3],
     /// The front wheels' compliance about the static loads (none when every joint is rigid).
     pub(crate) compliance: Option<WheelCompliance>,
     /// Rack travel towards the left per radian of steering-wheel angle, m/rad: the rack gain with
@@ -208,6 +211,7 @@ impl VehicleParams {
             rest,
             front_pair: Corner::pair(&front[0].corner, &front[1].corner),
             front_rows: RowConstants::pair(&front[0], &front[1]),
+            body_block: [[0.0; 3]; 3],
             front,
             compliance,
             rack,
@@ -227,6 +231,7 @@ impl VehicleParams {
             rest_slip: [rest_slip(0, &rest[0]), rest_slip(1, &rest[1]), 0.0, 0.0],
         };
         statics.ratio = on_centre_ratio(&statics)?;
+        statics.body_block = crate::model::vehicle::body_block(self, &statics);
         Ok(statics)
     }
 

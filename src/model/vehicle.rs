@@ -338,9 +338,11 @@ fn body(at: &At<'_>, eq: &mut Equations) {
     let u = at.inp.speed;
     let phi = x[ROLL];
     let roll_lever = s.sprung_mass * s.roll_arm + s.unsprung_roll_lever;
-    m[(0, 0)] = s.body_mass;
-    m[(1, 1)] = p.pitch_inertia;
-    m[(2, 2)] = p.roll_inertia + s.sprung_mass * s.roll_arm.powi(2) + s.unsprung_roll_inertia;
+    for (a, row) in s.body_block.iter().enumerate() {
+        for (b, v) in row.iter().enumerate() {
+            m[(a, b)] = *v;
+        }
+    }
     m[(8, 8)] = p.mass;
     m[(8, 2)] = -roll_lever;
     m[(2, 8)] = m[(8, 2)];
@@ -356,6 +358,25 @@ fn body(at: &At<'_>, eq: &mut Equations) {
         q[k] += body_weight[k];
     }
     q[2] += roll_lever * (G * libm::sin(phi) + u * x[R]);
+}
+
+/// The body rows' block of the mass matrix (heave, pitch, roll; [`body`]'s inertia) with the front
+/// wheels' unsprung masses on their levers, which the state does not change: worked out once, with
+/// [`Statics`].
+pub(crate) fn body_block(p: &VehicleParams, s: &Statics) -> [[f64; 3]; 3] {
+    let mut m = [[0.0; 3]; 3];
+    m[0][0] = s.body_mass;
+    m[1][1] = p.pitch_inertia;
+    m[2][2] = p.roll_inertia + s.sprung_mass * s.roll_arm.powi(2) + s.unsprung_roll_inertia;
+    for i in 0..2 {
+        let g = lever(s.corners[i]);
+        for a in 0..3 {
+            for b in 0..3 {
+                m[a][b] += p.front[i].unsprung_mass * g[a] * g[b];
+            }
+        }
+    }
+    m
 }
 
 /// The front corners' rows: the Macpherson rows (Lagrangian, `macpherson::CornerDynamics::rows`)
@@ -398,9 +419,6 @@ fn front_corners(
     for i in 0..2 {
         let (g, rows, k) = (g[i], rows[i], &poses[i]);
         for a in 0..3 {
-            for b in 0..3 {
-                m[(a, b)] += p.front[i].unsprung_mass * g[a] * g[b];
-            }
             m[(a, 3 + i)] += rows.coupling * g[a];
             m[(3 + i, a)] += rows.coupling * g[a];
             q[a] += (rows.body_force + rows.tyre_load) * g[a];
