@@ -19,11 +19,11 @@ pub struct WheelCompliance {
     pub matrix: [[f64; 8]; 4],
     /// The loads the matrix is taken about: the static tyre force and aligning moment per corner.
     pub reference: [[f64; 4]; 2],
-    /// The same columns for the outputs: the wheel centres (x, y, z of the left, then the right
-    /// corner), m/N and m/(N m).
-    centre: [[f64; 8]; 6],
-    /// The same columns for the joints' deflections ([`JOINT_READINGS`]).
-    deflection: [[f64; 8]; JOINT_READINGS],
+    /// The same columns for the outputs, stored column by column (each one load's rates): the
+    /// wheel centres (x, y, z of the left, then the right corner), m/N and m/(N m).
+    centre: [[f64; 6]; 8],
+    /// The same columns for the joints' deflections ([`JOINT_READINGS`]), column by column.
+    deflection: [[f64; JOINT_READINGS]; 8],
     /// The joints' deflections under the reference loads, m.
     rest: [f64; JOINT_READINGS],
     /// Each corner's joints with their axes, and the rack mount's rate ([`Axle::joints`]).
@@ -55,8 +55,8 @@ impl WheelCompliance {
         WheelCompliance {
             matrix: ROWS.map(|r| columns(&linear.matrix, r)),
             reference: statics.map(|l| [l.contact[0], l.contact[1], l.contact[2], l.moment[2]]),
-            centre: CENTRE.map(|r| columns(&linear.matrix, r)),
-            deflection: std::array::from_fn(|r| columns(&linear.joints, r)),
+            centre: COLUMNS.map(|c| CENTRE.map(|r| linear.matrix[(r, c)])),
+            deflection: COLUMNS.map(|c| std::array::from_fn(|r| linear.joints[(r, c)])),
             rest: linear.rest,
             joints: axle.joints(),
         }
@@ -66,12 +66,13 @@ impl WheelCompliance {
     /// loads `loads` (as [`WheelCompliance::response`] takes them).
     pub fn parts(&self, loads: &[[f64; 4]; 2]) -> Parts {
         let d = self.change(loads);
-        let row = |m: &[f64; 8]| (0..8).map(|k| m[k] * d[k]).sum::<f64>();
-        let joint = |r: usize| self.rest[r] + row(&self.deflection[r]);
+        let centre = columns_times(&self.centre, &d);
+        let moved = columns_times(&self.deflection, &d);
+        let joint = |r: usize| self.rest[r] + moved[r];
         let mut parts = Parts::default();
         let (bushings, rack_rate) = &self.joints;
         for (i, corner) in bushings.iter().enumerate() {
-            parts.centre[i] = [0, 1, 2].map(|k| row(&self.centre[3 * i + k]));
+            parts.centre[i] = [0, 1, 2].map(|k| centre[3 * i + k]);
             for (j, (bushing, axis)) in corner.iter().enumerate() {
                 let delta = [0, 1, 2].map(|k| joint(9 * i + 3 * j + k));
                 parts.deflection[i][j] = delta;
@@ -131,6 +132,19 @@ impl WheelCompliance {
         let row = |r: usize| (0..8).map(|k| self.matrix[r][k] * d[k]).sum::<f64>();
         [(row(0), row(1)), (row(2), row(3))]
     }
+}
+
+/// The matrix whose columns are `columns` times `d`, one column after the other: each reading's
+/// sum runs over the loads in their order as a row's would (from −0.0, as `f64`'s `Sum` does),
+/// while the readings go two to a register.
+fn columns_times<const N: usize>(columns: &[[f64; N]; 8], d: &[f64; 8]) -> [f64; N] {
+    let mut out = [-0.0; N];
+    for (column, dk) in columns.iter().zip(d) {
+        for (o, m) in out.iter_mut().zip(column) {
+            *o += m * dk;
+        }
+    }
+    out
 }
 
 #[cfg(test)]
