@@ -46,9 +46,16 @@ macro_rules! reals {
             )? )*
         }
 
+        /// The number of Real variables.
+        const REALS: usize = [$(R::$id),*].len();
+
         /// Copy each output row's field of `o` (`<= o.…`) into `real`, the store's Reals by
-        /// value reference.
+        /// value reference (a store built from this table has them all; the one length check
+        /// leaves the copies without one each).
         pub fn write_outputs(o: &Outputs, real: &mut [f64]) {
+            let Some(real) = real.get_mut(..REALS) else {
+                return;
+            };
             $( $( real[R::$id as usize] = o $(.$oseg $([$oidx])?)+; )? )*
         }
 
