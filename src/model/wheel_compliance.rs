@@ -3,8 +3,6 @@
 //! wheels' heading and camber per unit of the tyres' loads, with the wheel centres' movement and
 //! the joints' deflections and forces for the outputs.
 
-use nalgebra::DMatrix;
-
 use crate::model::compliance::{Axle, Bushing, JOINT_READINGS, Linearised, Loads};
 use crate::model::kingpin::V3;
 
@@ -15,8 +13,9 @@ use crate::model::kingpin::V3;
 /// [`Axle::linearised`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelCompliance {
-    /// ∂(heading, camber)/∂(F_x, F_y, F_z, M_z), rad/N and rad/(N m).
-    pub matrix: [[f64; 8]; 4],
+    /// ∂(heading, camber)/∂(F_x, F_y, F_z, M_z), rad/N and rad/(N m), column by column: each
+    /// load's rates of (heading fl, camber fl, heading fr, camber fr).
+    matrix: [[f64; 4]; 8],
     /// The loads the matrix is taken about: the static tyre force and aligning moment per corner.
     pub reference: [[f64; 4]; 2],
     /// The same columns for the outputs, stored column by column (each one load's rates): the
@@ -51,9 +50,8 @@ impl WheelCompliance {
         const ROWS: [usize; 4] = [0, 1, 5, 6];
         const CENTRE: [usize; 6] = [2, 3, 4, 7, 8, 9];
         const COLUMNS: [usize; 8] = [0, 1, 2, 5, 9, 10, 11, 14];
-        let columns = |m: &DMatrix<f64>, r: usize| COLUMNS.map(|c| m[(r, c)]);
         WheelCompliance {
-            matrix: ROWS.map(|r| columns(&linear.matrix, r)),
+            matrix: COLUMNS.map(|c| ROWS.map(|r| linear.matrix[(r, c)])),
             reference: statics.map(|l| [l.contact[0], l.contact[1], l.contact[2], l.moment[2]]),
             centre: COLUMNS.map(|c| CENTRE.map(|r| linear.matrix[(r, c)])),
             deflection: COLUMNS.map(|c| std::array::from_fn(|r| linear.joints[(r, c)])),
@@ -117,27 +115,24 @@ impl WheelCompliance {
     /// corner `k` (its contact force x, y, z and moment about z, corner frame): the matrix's
     /// columns of that corner.
     pub fn response_rates(&self, k: usize, unit: &[f64; 4]) -> [f64; 4] {
-        let row = |r: usize| {
-            (0..4)
-                .map(|c| self.matrix[r][4 * k + c] * unit[c])
-                .sum::<f64>()
-        };
-        [row(0), row(2), row(1), row(3)]
+        let [steer_fl, camber_fl, steer_fr, camber_fr] =
+            columns_times(&std::array::from_fn(|c| self.matrix[4 * k + c]), unit);
+        [steer_fl, steer_fr, camber_fl, camber_fr]
     }
 
     /// The change of each wheel's (heading, camber) under the tyre loads `loads` (per corner the
     /// contact force x, y, z and the moment about z, corner frames).
     pub fn response(&self, loads: &[[f64; 4]; 2]) -> [(f64, f64); 2] {
-        let d = self.change(loads);
-        let row = |r: usize| (0..8).map(|k| self.matrix[r][k] * d[k]).sum::<f64>();
-        [(row(0), row(1)), (row(2), row(3))]
+        let [steer_fl, camber_fl, steer_fr, camber_fr] =
+            columns_times(&self.matrix, &self.change(loads));
+        [(steer_fl, camber_fl), (steer_fr, camber_fr)]
     }
 }
 
 /// The matrix whose columns are `columns` times `d`, one column after the other: each reading's
 /// sum runs over the loads in their order as a row's would (from −0.0, as `f64`'s `Sum` does),
 /// while the readings go two to a register.
-fn columns_times<const N: usize>(columns: &[[f64; N]; 8], d: &[f64; 8]) -> [f64; N] {
+fn columns_times<const N: usize, const M: usize>(columns: &[[f64; N]; M], d: &[f64; M]) -> [f64; N] {
     let mut out = [-0.0; N];
     for (column, dk) in columns.iter().zip(d) {
         for (o, m) in out.iter_mut().zip(column) {
