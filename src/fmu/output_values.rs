@@ -10,6 +10,7 @@ use super::outputs::{
     Tyres,
 };
 use super::{KingpinFmu, settings_pull};
+use crate::model::corner::Pose;
 use crate::model::macpherson::CornerDynamics;
 use crate::model::statics::Statics;
 use crate::model::vehicle::{self, Aux, Inputs, STATES, SteerInput};
@@ -40,7 +41,8 @@ impl KingpinFmu {
             SteerInput::Torque(_) => (x[vehicle::SW], x[vehicle::SW + 1]),
         };
         let spectral = self.spectrum.map_or([0.0; 3], |(_, v)| v);
-        let kc = match &aux.front {
+        let poses = aux.front_poses();
+        let kc = match &poses {
             Some(poses) => s.steering_kinematics_at(poses, sw),
             None => s.steering_kinematics([x[vehicle::ARM], x[vehicle::ARM + 1]], sw),
         };
@@ -65,7 +67,7 @@ impl KingpinFmu {
                 slip: aux.slip,
                 lateral_force: aux.fy,
             },
-            front: front(s, &x, aux, &centred_camber),
+            front: front(s, &x, aux, poses.as_ref(), &centred_camber),
             rear: Rear {
                 travel: aux.rear_travel,
                 camber: aux.rear_camber,
@@ -87,8 +89,7 @@ impl KingpinFmu {
                 camber_from_steer: [0, 1].map(|i| aux.camber[i] - centred_camber[i]),
                 lift: -[0, 1]
                     .map(|i| {
-                        (aux.front.as_ref())
-                            .map_or(0.0, |k| k[i].contact[2] - centred[i].contact[2])
+                        (poses.as_ref()).map_or(0.0, |k| k[i].contact[2] - centred[i].contact[2])
                     })
                     .iter()
                     .sum::<f64>()
@@ -154,11 +155,17 @@ impl KingpinFmu {
     }
 }
 
-/// The front corners' outputs, once the derivative has placed them (`aux.front`); `centred_camber`
-/// the wheels' camber on the same arms with the rack centred.
-fn front(s: &Statics, x: &SVector<f64, STATES>, aux: &Aux, centred_camber: &[f64; 2]) -> Front {
+/// The front corners' outputs, once the derivative has placed them (`poses`, from `aux.front`);
+/// `centred_camber` the wheels' camber on the same arms with the rack centred.
+fn front(
+    s: &Statics,
+    x: &SVector<f64, STATES>,
+    aux: &Aux,
+    poses: Option<&[Pose; 2]>,
+    centred_camber: &[f64; 2],
+) -> Front {
     let mut f = Front::default();
-    if let Some(poses) = &aux.front {
+    if let Some(poses) = poses {
         for (i, k) in poses.iter().enumerate() {
             let rest = &s.rest()[i];
             f.arm[i] = x[vehicle::ARM + i];

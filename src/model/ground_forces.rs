@@ -6,7 +6,7 @@
 //! [`crate::model::vehicle::derivative`].
 
 use crate::model::compliance_steer;
-use crate::model::corner::Pose;
+use crate::model::lanes::Pair;
 use crate::model::statics::knuckle_force;
 use crate::model::tyre;
 use crate::model::vehicle::{ARM, At, Equations, LAG, NQ, R, ROLL, V, VehicleParams, lever};
@@ -178,16 +178,15 @@ fn slips(
     // times the roll travel's rate.
     let rear_scrub = s.rear_roll_rates.0;
     let rear_scrub_rate = rear_scrub * (rear_rel_rate[0] - rear_rel_rate[1]) / 2.0;
-    let front_scrub = |k: &Pose, arm_rate: f64, side: f64| {
-        side * (k.velocity(k.contact)[1] * arm_rate) + k.rack_velocity(k.contact)[1] * rack_rate
-    };
+    let front_scrub = aux.front.as_ref().map_or([0.0; 2], |k| {
+        let (arm, rack) = (k.velocity(k.contact)[1], k.rack_velocity(k.contact)[1]);
+        [(0, 1.0), (1, -1.0)].map(|(i, side)| {
+            side * (arm.lanes()[i] * x[NQ + ARM + i]) + rack.lanes()[i] * rack_rate
+        })
+    });
     let scrub_rate = [
-        aux.front
-            .as_ref()
-            .map_or(0.0, |k| front_scrub(&k[0], x[NQ + ARM], 1.0)),
-        aux.front
-            .as_ref()
-            .map_or(0.0, |k| front_scrub(&k[1], x[NQ + ARM + 1], -1.0)),
+        front_scrub[0],
+        front_scrub[1],
         rear_scrub_rate,
         rear_scrub_rate,
     ];
@@ -234,21 +233,24 @@ pub(crate) fn steering_loads(
     // the rack travel per radian). In the mirrored right corner frame y and the sense of turning
     // flip.
     aux.rack_force = 0.0;
-    for i in 0..2 {
-        let Some(k) = aux.front.as_ref().map(|f| &f[i]) else {
-            continue;
-        };
-        let side = if i == 0 { 1.0 } else { -1.0 };
-        let fy = side * aux.fy[i];
-        let force = knuckle_force(heading[i], aux.fx[i], fy, aux.fz[i]);
-        let aligning = -p.pneumatic_trail * fy;
-        q[3 + i] += k.arm_work(force, aligning);
+    if let Some(k) = aux.front.as_ref() {
+        // Both corners at once (each lane its corner's, in its own frame).
+        const SIDE: [f64; 2] = [1.0, -1.0];
+        let fy = [0, 1].map(|i| SIDE[i] * aux.fy[i]);
+        let force = [0, 1].map(|i| knuckle_force(heading[i], aux.fx[i], fy[i], aux.fz[i]));
+        let force = [0, 1, 2].map(|c| Pair::new([force[0][c], force[1][c]]));
+        let aligning = Pair::new(fy.map(|f| -p.pneumatic_trail * f));
+        let work = k.arm_work(force, aligning).lanes();
         let local = k.axis_moment(force, aligning);
-        aux.kingpin_moment[i] = side * local;
         let (lever, n) = k.tie_rod();
-        let tension = -local / lever;
-        aux.tie_rod_force[i] = tension;
-        aux.rack_force += side * tension * n[1];
+        let tension = (-local / lever).lanes();
+        let (local, n) = (local.lanes(), n[1].lanes());
+        for i in 0..2 {
+            q[3 + i] += work[i];
+            aux.kingpin_moment[i] = SIDE[i] * local[i];
+            aux.tie_rod_force[i] = tension[i];
+            aux.rack_force += SIDE[i] * tension[i] * n[i];
+        }
     }
     let through_pinion = if at_stop { 0.0 } else { s.rack };
     aux.steering_torque = aux.rack_force * through_pinion;

@@ -35,7 +35,7 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use crate::model::comfort;
-use crate::model::corner::Pose;
+use crate::model::corner::{Pose, camber};
 use crate::model::ground_forces;
 use crate::model::lanes::Pair;
 use crate::model::linear_handling::G;
@@ -220,10 +220,11 @@ pub struct Aux {
     pub fx: [f64; 4],
     /// Road-wheel angles fl, fr as (sin, cos), vehicle axes (left positive).
     pub heading: [(f64, f64); 2],
-    /// Front corners' poses fl, fr (none before the first evaluation). Solved in place and read by
-    /// reference: a pose is 57 numbers, and copying the poses in and out took 2 % of the lane
-    /// change's instructions.
-    pub front: Option<[Pose; 2]>,
+    /// Both front corners' poses as a pair, fl and fr in its lanes (none before the first
+    /// evaluation): the derivative reads them two-wide, and only the outputs split them into the
+    /// corners' own ([`Aux::front_poses`]). A pose is 57 numbers; splitting it at every
+    /// derivative call took 2 % of the lane change's instructions.
+    pub front: Option<Pose<Pair>>,
     /// Rear suspension travel (wheel relative to body, up), m.
     pub rear_travel: [f64; 2],
     /// Rear camber against the body rl, rr (top outboard), rad.
@@ -252,6 +253,13 @@ pub struct Aux {
     pub compliance_camber: [f64; 2],
     /// The loads on the front knuckles the compliance answers to (`compliance_steer::Solved`).
     pub knuckle_loads: [[f64; 4]; 2],
+}
+
+impl Aux {
+    /// The front corners' own poses fl, fr, split from the pair the derivative left.
+    pub fn front_poses(&self) -> Option<[Pose; 2]> {
+        self.front.as_ref().map(Pose::split)
+    }
 }
 
 /// What one evaluation reads: the car, what its parameters fix, the state and the inputs.
@@ -397,11 +405,13 @@ fn front_corners(
     let mut heading = [(0.0, 1.0); 2];
     let g = [0, 1].map(|i| lever(s.corners[i]));
     // Both corners at once; the right corner's frame is the mirror image: its rack travel is −s.
-    let pair = s.front_pair.solve_pair([x[ARM], x[ARM + 1]], [rack, -rack]);
+    let pair = &*aux
+        .front
+        .insert(s.front_pair.solve_pair([x[ARM], x[ARM + 1]], [rack, -rack]));
     let both = |f: &dyn Fn(usize) -> f64| Pair::new([f(0), f(1)]);
     let rows = rows_of(
         &s.front_rows,
-        &pair,
+        pair,
         &RowState {
             lambda_free: Pair::new(s.lambda_free),
             rest_contact: both(&|i| s.rest[i].contact[2]),
@@ -415,9 +425,10 @@ fn front_corners(
         },
     )
     .split();
-    let poses = aux.front.insert(pair.split());
+    let contact_rate = pair.velocity(pair.contact);
     for i in 0..2 {
-        let (g, rows, k) = (g[i], rows[i], &poses[i]);
+        let (g, rows) = (g[i], rows[i]);
+        let spin = Pair::lane3(pair.spin, i);
         for a in 0..3 {
             m[(a, 3 + i)] += rows.coupling * g[a];
             m[(3 + i, a)] += rows.coupling * g[a];
@@ -426,12 +437,12 @@ fn front_corners(
         m[(3 + i, 3 + i)] = rows.arm_mass;
         q[3 + i] += rows.arm_force;
         // The bar acts on the contact-point travel, so that it adds exactly its K to the roll stiffness.
-        travel[i] = k.contact[2] - s.rest[i].contact[2];
-        jz[i] = k.velocity(k.contact)[2];
+        travel[i] = pair.contact[2].lanes()[i] - s.rest[i].contact[2];
+        jz[i] = contact_rate[2].lanes()[i];
         aux.fz[i] = rows.tyre_load;
         aux.tyre_deflection[i] = rows.tyre_deflection;
-        aux.camber[i] = k.camber();
-        heading[i] = wheel_heading(k.spin);
+        aux.camber[i] = camber(spin);
+        heading[i] = wheel_heading(spin);
     }
     // Road-wheel angles in vehicle axes (left positive; the right corner's frame is the mirror),
     // as (sin, cos): the angles themselves are only read at the outputs.

@@ -132,7 +132,10 @@ impl WheelCompliance {
 /// The matrix whose columns are `columns` times `d`, one column after the other: each reading's
 /// sum runs over the loads in their order as a row's would (from −0.0, as `f64`'s `Sum` does),
 /// while the readings go two to a register.
-fn columns_times<const N: usize, const M: usize>(columns: &[[f64; N]; M], d: &[f64; M]) -> [f64; N] {
+fn columns_times<const N: usize, const M: usize>(
+    columns: &[[f64; N]; M],
+    d: &[f64; M],
+) -> [f64; N] {
     let mut out = [-0.0; N];
     for (column, dk) in columns.iter().zip(d) {
         for (o, m) in out.iter_mut().zip(column) {

@@ -86,7 +86,7 @@ impl Pose<Pair> {
     }
 }
 
-/// The knuckle's point velocities, for one corner or both at once.
+/// The knuckle's point velocities and the loads' work and moments, for one corner or both at once.
 impl<L: Lane> Pose<L> {
     /// The velocity per unit Ω̇ (rack held) of the knuckle point now at `point`: W′ + ω × (p − W).
     #[inline(always)]
@@ -112,6 +112,36 @@ impl<L: Lane> Pose<L> {
     #[inline(always)]
     pub fn rack_velocity(&self, point: [L; 3]) -> [L; 3] {
         cross(self.rack_angular_rate, sub(point, self.ball_joint))
+    }
+
+    /// The tie rod's lever: the moment about the steering axis per newton of its tension,
+    /// u·((T − W) × n), and n, the unit vector from the outer joint to the inner one.
+    #[inline(always)]
+    pub fn tie_rod(&self) -> (L, [L; 3]) {
+        let rod = sub(self.tie_rod_inner, self.tie_rod_outer);
+        let n = scale(rod, L::splat(1.0) / dot(rod, rod).sqrt());
+        (
+            dot(
+                self.axis,
+                cross(sub(self.tie_rod_outer, self.ball_joint), n),
+            ),
+            n,
+        )
+    }
+
+    /// The moment about the steering axis (positive turns the wheel towards +δ about u) of a force
+    /// `force` at the contact point and a moment `aligning` about the vertical:
+    /// u · ((P − W) × F) + u_z M_z.
+    #[inline(always)]
+    pub fn axis_moment(&self, force: [L; 3], aligning: L) -> L {
+        dot(self.axis, cross(sub(self.contact, self.ball_joint), force)) + self.axis[2] * aligning
+    }
+
+    /// The generalised force on Ω (rack held) of a force `force` on the knuckle at the contact
+    /// point and a moment `aligning` about the vertical: their virtual work F·v_P + M_z ω_z.
+    #[inline(always)]
+    pub fn arm_work(&self, force: [L; 3], aligning: L) -> L {
+        dot(force, self.velocity(self.contact)) + aligning * self.angular_rate[2]
     }
 }
 
@@ -163,32 +193,5 @@ impl Pose {
             scrub_radius: offset[0] * lateral[0] + offset[1] * lateral[1],
             caster_trail: -(offset[0] * forward[0] + offset[1] * forward[1]),
         }
-    }
-
-    /// The tie rod's lever: the moment about the steering axis per newton of its tension,
-    /// u·((T − W) × n), and n, the unit vector from the outer joint to the inner one.
-    pub fn tie_rod(&self) -> (f64, V3) {
-        let rod = sub(self.tie_rod_inner, self.tie_rod_outer);
-        let n = scale(rod, 1.0 / dot(rod, rod).sqrt());
-        (
-            dot(
-                self.axis,
-                cross(sub(self.tie_rod_outer, self.ball_joint), n),
-            ),
-            n,
-        )
-    }
-
-    /// The moment about the steering axis (positive turns the wheel towards +δ about u) of a force
-    /// `force` at the contact point and a moment `aligning` about the vertical:
-    /// u · ((P − W) × F) + u_z M_z.
-    pub fn axis_moment(&self, force: V3, aligning: f64) -> f64 {
-        dot(self.axis, cross(sub(self.contact, self.ball_joint), force)) + self.axis[2] * aligning
-    }
-
-    /// The generalised force on Ω (rack held) of a force `force` on the knuckle at the contact
-    /// point and a moment `aligning` about the vertical: their virtual work F·v_P + M_z ω_z.
-    pub fn arm_work(&self, force: V3, aligning: f64) -> f64 {
-        dot(force, self.velocity(self.contact)) + aligning * self.angular_rate[2]
     }
 }
