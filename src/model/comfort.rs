@@ -6,6 +6,8 @@
 //! model's accelerations live, and its 628 rad/s poles would hold an explicit integrator to
 //! millisecond steps in every manoeuvre.
 
+use crate::model::lanes::Lane;
+
 /// Filter states per weighted signal: three second-order sections.
 pub const STATES: usize = 6;
 
@@ -27,15 +29,19 @@ pub fn gain_squared(f: f64) -> f64 {
         .norm_sqr()
 }
 
-/// The filter states' rates for input `u` (m/s²), and the weighted acceleration.
-pub fn wk(q: &[f64], u: f64) -> ([f64; STATES], f64) {
-    let mut dq = [0.0; STATES];
+/// The filter states' rates for input `u` (m/s²), and the weighted acceleration: for one signal
+/// (`f64`), or for two at once ([`crate::model::lanes::Pair`], the body's and the seat's, each lane its own filter's
+/// scalar operations).
+#[inline(always)]
+pub fn wk<L: Lane>(q: &[L; STATES], u: L) -> ([L; STATES], L) {
+    let mut dq = [L::default(); STATES];
     let mut input = u;
     for (k, (a, c)) in canonical().iter().enumerate() {
         let (x1, x2) = (q[2 * k], q[2 * k + 1]);
+        let [a0, a1, a2, c0, c1, c2] = [a[0], a[1], a[2], c[0], c[1], c[2]].map(L::splat);
         dq[2 * k] = x2;
-        dq[2 * k + 1] = (input - a[0] * x1 - a[1] * x2) / a[2];
-        input = c[0] * x1 + c[1] * x2 + c[2] * input;
+        dq[2 * k + 1] = (input - a0 * x1 - a1 * x2) / a2;
+        input = c0 * x1 + c1 * x2 + c2 * input;
     }
     (dq, input)
 }

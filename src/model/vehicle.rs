@@ -545,10 +545,14 @@ fn rates(
     let on = if inp.measuring { 1.0 } else { 0.0 };
     dx[RMS] = on * a[0] * a[0];
     dx[RMS + 1] = on * a[7] * a[7];
-    for (k, acceleration) in [a[0], a[7]].into_iter().enumerate() {
-        let at = WK + k * comfort::STATES;
-        let (dq, weighted) = comfort::wk(&x.as_slice()[at..at + comfort::STATES], acceleration);
-        dx.as_mut_slice()[at..at + comfort::STATES].copy_from_slice(&dq);
+    // The body's and the seat's Wk filters side by side, one in each lane.
+    const N: usize = comfort::STATES;
+    let q = std::array::from_fn(|j| Pair::new([x[WK + j], x[WK + N + j]]));
+    let (dq, weighted) = comfort::wk(&q, Pair::new([a[0], a[7]]));
+    for (j, rate) in dq.iter().enumerate() {
+        [dx[WK + j], dx[WK + N + j]] = rate.lanes();
+    }
+    for (k, weighted) in weighted.lanes().into_iter().enumerate() {
         dx[WK_RMS + k] = on * weighted * weighted;
         aux.weighted[k] = weighted;
     }
