@@ -1,8 +1,9 @@
-//! The numbers a front corner's closure and its rows of the equations of motion compute with
-//! ([`Lane`]): one corner's `f64`, or both front corners at once as a [`Pair`], whose element-wise
-//! operations are two-wide SIMD instructions (SSE2, part of every x86-64). Each lane of a pair does
-//! exactly the scalar operations of its corner, so a pair's results equal the two corners' one by
-//! one, bit for bit.
+//! The numbers a front corner's closure, its rows of the equations of motion and its loads' work
+//! compute with ([`Lane`]): one corner's `f64`, or both front corners at once as a [`Pair`], whose
+//! element-wise operations are two-wide SIMD instructions (SSE2, part of every x86-64); the body's
+//! and the seat's Wk filters run as a pair the same way. Each lane of a pair does exactly the
+//! scalar operations of its corner (or filter), so a pair's results equal the two one by one, bit
+//! for bit.
 //!
 //! On x86-64 a pair lives in one SSE2 register and its operations are the packed instructions
 //! themselves: left to the compiler's vectoriser, plain `[f64; 2]` arithmetic came out half
