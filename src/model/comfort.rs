@@ -30,8 +30,8 @@ pub fn gain_squared(f: f64) -> f64 {
 }
 
 /// The filter states' rates for input `u` (m/s²), and the weighted acceleration: for one signal
-/// (`f64`), or for two at once ([`crate::model::lanes::Pair`], the body's and the seat's, each lane its own filter's
-/// scalar operations).
+/// (`f64`), or for two at once ([`crate::model::lanes::Pair`]: the body's and the seat's, each
+/// lane doing its own filter's scalar operations).
 #[inline(always)]
 pub fn wk<L: Lane>(q: &[L; STATES], u: L) -> ([L; STATES], L) {
     let mut dq = [L::default(); STATES];
